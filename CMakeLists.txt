@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(lgp_workbench VERSION 0.1.0 LANGUAGES CXX)
+
+# LGP Workbench: Logic-Geometric Programming planner (Toussaint, IJCAI 2015).
+# Every dependency comes from Debian 12 packages; nothing is downloaded at build time.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(LGP_BUILD_TESTS "Build the test suite" ON)
+option(LGP_SANITIZE "Sanitizer to build with: '', 'thread', 'address'" "")
+
+add_compile_options(-Wall -Wextra)
+if(LGP_SANITIZE)
+  add_compile_options(-fsanitize=${LGP_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${LGP_SANITIZE})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Optional reference solver for `lgp bench nlp` (Debian coinor-libipopt-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(LGP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

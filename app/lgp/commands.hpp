@@ -1,0 +1,18 @@
+#pragma once
+// Subcommands of `lgp`. Each registers itself on the CLI11 app and, when selected, sets `run`
+// to the function that does the work and returns the exit code (see docs/cli.md):
+// 0 success, 1 ran but found nothing feasible / a checked target missed, 2 bad input or usage.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace lgp::app {
+
+using Runner = std::function<int()>;
+
+void registerCheckCommand(CLI::App& app, Runner& run);  // lgp check SCENE.yaml
+void registerGenCommand(CLI::App& app, Runner& run);    // lgp gen --objects N --seed S -o F
+void registerBenchCommand(CLI::App& app, Runner& run);  // lgp bench nlp|...
+
+}  // namespace lgp::app

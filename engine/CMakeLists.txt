@@ -1,0 +1,13 @@
+# lgp_engine: the planner without any graphics. It links Eigen, FCL, assimp and yaml-cpp only;
+# the link line is the proof that no GL, GLFW or ImGui reaches the engine.
+add_library(lgp_engine STATIC)
+target_include_directories(lgp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lgp_engine
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE fcl assimp::assimp yaml-cpp nlohmann_json::nlohmann_json)
+set_target_properties(lgp_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Each module lists its own sources (target_sources into lgp_engine).
+foreach(module core geom kin collision scene optim)
+  add_subdirectory(src/${module})
+endforeach()

@@ -1,0 +1,16 @@
+#pragma once
+// Atomic file output: write to a temporary name beside the target, then rename, so a failed
+// run never leaves a half-written file.
+
+#include <string>
+
+namespace lgp {
+
+/// Writes `contents` to `path` atomically. Throws InputError (field "output") if the
+/// directory is not writable.
+void writeFileAtomic(const std::string& path, const std::string& contents);
+
+/// Reads a whole file; throws InputError naming the file if it cannot be read.
+std::string readFile(const std::string& path);
+
+}  // namespace lgp

@@ -1,0 +1,61 @@
+#pragma once
+// Primitive shapes and triangle meshes. Every shape is centred on its own frame; cylinders and
+// capsules have their axis along the local z axis (FCL's convention).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgp/core/types.hpp"
+
+namespace lgp::geom {
+
+enum class ShapeType { Box, Cylinder, Sphere, Capsule, Mesh };
+
+/// "box", "cylinder", "sphere", "capsule", "mesh".
+const char* shapeTypeName(ShapeType t);
+
+/// A triangle mesh in its own frame (metres). Loaded with assimp (see loadMesh).
+struct TriangleMesh {
+  std::vector<Vec3> vertices;
+  std::vector<Eigen::Vector3i> triangles;  // indices into vertices, counter-clockwise outside
+  std::string source;                      // the file it came from, for messages
+
+  /// Axis-aligned bounds of the vertices in the mesh frame.
+  Vec3 lower() const;
+  Vec3 upper() const;
+};
+
+struct Shape {
+  ShapeType type = ShapeType::Box;
+  // Box: full extents (sx, sy, sz). Cylinder: (radius, height, 0). Sphere: (radius, 0, 0).
+  // Capsule: (radius, length of the segment between the cap centres, 0). Mesh: unused (0).
+  Vec3 size = Vec3::Zero();
+  std::shared_ptr<const TriangleMesh> mesh;  // only for ShapeType::Mesh
+
+  static Shape box(double sx, double sy, double sz);
+  static Shape cylinder(double radius, double height);
+  static Shape sphere(double radius);
+  static Shape capsule(double radius, double length);
+  static Shape fromMesh(std::shared_ptr<const TriangleMesh> mesh);
+
+  /// Half extents of the axis-aligned bounding box in the shape frame (about the frame origin
+  /// for primitives; meshes report max(|lower|, |upper|) per axis).
+  Vec3 halfExtents() const;
+  /// Height of the top face above the shape's centre (half the z extent; meshes: upper z).
+  double topHeight() const;
+  /// Height of the bottom face below the shape's centre, as a positive number.
+  double bottomDepth() const;
+  /// Half extents (x, y) of the support area of the top face: the rectangle a placed object's
+  /// centre may occupy is this minus the object's own half extents.
+  Vec2 supportHalfExtents() const;
+  /// Volume in cubic metres (meshes: of the bounding box).
+  double volume() const;
+};
+
+/// Loads a triangle mesh (any format assimp reads: OBJ, STL, PLY, ...), triangulated, with
+/// vertices joined. Throws lgp::InputError naming the file if it is unreadable or has no
+/// triangles. `scale` multiplies every vertex.
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, double scale = 1.0);
+
+}  // namespace lgp::geom

@@ -1,0 +1,1 @@
+target_sources(lgp_engine PRIVATE error.cpp rng.cpp file.cpp)

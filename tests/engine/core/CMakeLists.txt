@@ -1,0 +1,1 @@
+lgp_add_test(core_test core_test.cpp)

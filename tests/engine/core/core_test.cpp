@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
+#include "lgp/core/pose.hpp"
+#include "lgp/core/rng.hpp"
+
+namespace lgp {
+namespace {
+
+TEST(Rng, SameSeedSameStreamDifferentSeedDifferentStream) {
+  Rng a(1), b(1), c(2);
+  for (int i = 0; i < 100; ++i) {
+    const uint64_t x = a.next();
+    EXPECT_EQ(x, b.next());
+    EXPECT_NE(x, c.next());
+  }
+}
+
+TEST(Rng, FixedStreamForSeedZero) {
+  // The stream is part of the file-format promise (`lgp gen`: same seed, same bytes): pin it.
+  Rng r(0);
+  EXPECT_EQ(r.next(), 0x99ec5f36cb75f2b4ULL);
+}
+
+TEST(Rng, DistributionsHaveTheirMoments) {
+  Rng r(9);
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  std::vector<int> counts(5, 0);
+  for (int i = 0; i < n; ++i) {
+    const double u = r.normal(1.0, 2.0);
+    sum += u;
+    sum2 += u * u;
+    const int k = r.integer(5);
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, 5);
+    counts[k]++;
+    const double v = r.uniform(-3, -1);
+    ASSERT_GE(v, -3);
+    ASSERT_LT(v, -1);
+  }
+  const double mean = sum / n, var = sum2 / n - mean * mean;
+  EXPECT_NEAR(mean, 1.0, 0.02);
+  EXPECT_NEAR(var, 4.0, 0.06);
+  for (int c : counts) EXPECT_NEAR(c, n / 5, n / 100);
+}
+
+TEST(Pose, ComposeInverseAndApply) {
+  const Pose a(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.5, Vec3(1, 0, 1).normalized())));
+  const Pose b = Pose::fromXYZYaw(Vec3(-1, 0, 0.5), 1.2);
+  EXPECT_TRUE((a * a.inverse()).isApprox(Pose()));
+  const Vec3 x(0.3, -0.7, 0.2);
+  EXPECT_TRUE(((a * b) * x).isApprox(a * (b * x)));
+}
+
+TEST(InputError, MessageNamesFileLineColumnAndField) {
+  const InputError e("scene.yaml", 12, 5, "objects[3].size", "must be positive, got -0.1");
+  EXPECT_STREQ(e.what(), "scene.yaml:12:5: 'objects[3].size': must be positive, got -0.1");
+  EXPECT_EQ(e.line(), 12);
+  const InputError flag("--objects", "must be in 1..1000, got 0");
+  EXPECT_STREQ(flag.what(), "'--objects': must be in 1..1000, got 0");
+}
+
+TEST(File, AtomicWriteLeavesNoTemporaryAndFailsCleanly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lgp_core_test_files";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "out.txt").string();
+  writeFileAtomic(path, "hello\n");
+  EXPECT_EQ(readFile(path), "hello\n");
+  int entries = 0;
+  for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
+  EXPECT_EQ(entries, 1);
+  EXPECT_THROW(writeFileAtomic((dir / "missing" / "x.txt").string(), "x"), InputError);
+  EXPECT_THROW(readFile((dir / "nope").string()), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lgp

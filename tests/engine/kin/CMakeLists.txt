@@ -1,0 +1,1 @@
+lgp_add_test(kin_test jacobian_test.cpp model_test.cpp)

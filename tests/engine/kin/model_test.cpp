@@ -1,0 +1,169 @@
+// Model structure, forward kinematics values and kinematic switches (reparenting).
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "kin_fixtures.hpp"
+#include "lgp/kin/data.hpp"
+#include "lgp/kin/features.hpp"
+
+namespace lgp {
+namespace {
+
+kin::Frame makeFrame(const std::string& name, int parent, kin::JointType t,
+                     const Pose& origin = Pose()) {
+  kin::Frame f;
+  f.name = name;
+  f.parent = parent;
+  f.origin = origin;
+  f.joint.type = t;
+  return f;
+}
+
+TEST(KinModel, ConfigurationLayoutFollowsFrameOrder) {
+  const kin::Model m = test::allJointsModel();
+  // trans3 3 + ball 4 + hinge 1 + free 7 + txyphi 3 + prismatic 1 + hinge 1 + ball 4
+  EXPECT_EQ(m.nq(), 24);
+  EXPECT_EQ(m.frame(m.findFrame("free")).joint.qIndex, 8);
+  EXPECT_EQ(m.frame(m.findFrame("tip")).joint.qIndex, -1);
+  EXPECT_EQ(m.frameOfCoordinate(10), m.findFrame("free"));
+  const VecX q = m.neutralConfiguration();
+  EXPECT_EQ(q[3], 1.0);   // ball w
+  EXPECT_EQ(q[11], 1.0);  // free joint's quaternion w
+  EXPECT_EQ(q.sum(), 3.0);
+  EXPECT_EQ(m.findFrame("nope"), -1);
+  EXPECT_TRUE(m.isAncestor(m.findFrame("ball"), m.findFrame("tip")));
+  EXPECT_FALSE(m.isAncestor(m.findFrame("branch_hinge"), m.findFrame("tip")));
+}
+
+TEST(KinModel, RejectsProgrammerErrors) {
+  kin::Model m;
+  m.addFrame(makeFrame("a", -1, kin::JointType::Fixed));
+  EXPECT_THROW(m.addFrame(makeFrame("a", -1, kin::JointType::Fixed)), std::invalid_argument);
+  EXPECT_THROW(m.addFrame(makeFrame("b", 5, kin::JointType::Fixed)), std::invalid_argument);
+  EXPECT_THROW(m.addFrame(makeFrame("", 0, kin::JointType::Fixed)), std::invalid_argument);
+  kin::Frame h = makeFrame("h", 0, kin::JointType::Hinge);
+  h.joint.axis = Vec3::Zero();
+  EXPECT_THROW(m.addFrame(h), std::invalid_argument);
+  kin::Frame l = makeFrame("l", 0, kin::JointType::Trans3);
+  l.joint.lower = VecX::Zero(2);
+  l.joint.upper = VecX::Ones(2);
+  EXPECT_THROW(m.addFrame(l), std::invalid_argument);
+}
+
+TEST(KinModel, LimitsDefaultToUnbounded) {
+  kin::Model m;
+  kin::Frame f = makeFrame("base", -1, kin::JointType::Trans3);
+  f.joint.lower = Vec3(-1, -2, 0);
+  f.joint.upper = Vec3(1, 2, 0.5);
+  m.addFrame(f);
+  m.addFrame(makeFrame("arm", 0, kin::JointType::Hinge));
+  EXPECT_EQ(m.lowerLimits()[1], -2);
+  EXPECT_EQ(m.upperLimits()[2], 0.5);
+  EXPECT_TRUE(std::isinf(m.lowerLimits()[3]));
+}
+
+TEST(KinForward, AnalyticPosesOfEachJoint) {
+  kin::Model m;
+  const int base = m.addFrame(makeFrame("base", -1, kin::JointType::Trans3, Pose::translation(Vec3(0, 0, 1))));
+  kin::Frame hinge = makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(1, 0, 0)));
+  hinge.joint.axis = Vec3::UnitZ();
+  const int h = m.addFrame(hinge);
+  const int tip = m.addFrame(makeFrame("tip", h, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
+  const int obj = m.addFrame(makeFrame("obj", tip, kin::JointType::TransXYPhi));
+  kin::Data d(m);
+  VecX q(7);
+  q << 0.1, 0.2, 0.3, M_PI / 2, 0.2, -0.1, M_PI / 4;
+  kin::forward(m, d, q);
+  EXPECT_TRUE(d.pose[base].pos.isApprox(Vec3(0.1, 0.2, 1.3)));
+  EXPECT_TRUE(d.pose[h].pos.isApprox(Vec3(1.1, 0.2, 1.3)));
+  EXPECT_TRUE(d.pose[tip].pos.isApprox(Vec3(1.1, 0.7, 1.3)));  // rotated 90 deg about z
+  // transXYPhi: (x, y) in the tip frame (rotated 90 deg), then yaw
+  EXPECT_TRUE(d.pose[obj].pos.isApprox(Vec3(1.1 + 0.1, 0.7 + 0.2, 1.3)));
+  const double yaw = Eigen::AngleAxisd(d.pose[obj].rot).angle();
+  EXPECT_NEAR(yaw, M_PI / 2 + M_PI / 4, 1e-12);
+}
+
+TEST(KinForward, BallJointNormalizesItsQuaternion) {
+  kin::Model m;
+  m.addFrame(makeFrame("b", -1, kin::JointType::Ball));
+  m.addFrame(makeFrame("t", 0, kin::JointType::Fixed, Pose::translation(Vec3(1, 0, 0))));
+  kin::Data d(m);
+  const Quat r(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+  VecX q(4);
+  q << 3 * r.w(), 3 * r.x(), 3 * r.y(), 3 * r.z();  // scaled: same rotation
+  kin::forward(m, d, q);
+  EXPECT_TRUE(d.pose[1].pos.isApprox(Vec3(0, 0, -1), 1e-12));
+}
+
+TEST(KinSwitch, ReparentKeepPoseAttachesWithoutMoving) {
+  // A gripper on a hinge and an object on a table; grasp = reparent the object to the gripper.
+  kin::Model m;
+  kin::Frame arm = makeFrame("arm", -1, kin::JointType::Hinge, Pose::translation(Vec3(0, 0, 0.5)));
+  arm.joint.axis = Vec3::UnitZ();
+  const int a = m.addFrame(arm);
+  m.addFrame(makeFrame("gripper", a, kin::JointType::Fixed, Pose::translation(Vec3(0.6, 0, 0))));
+  const int table = m.addFrame(makeFrame("table", -1, kin::JointType::Fixed));
+  const int obj = m.addFrame(makeFrame("obj", table, kin::JointType::TransXYPhi, Pose::translation(Vec3(0, 0, 0.5))));
+  VecX q(4);
+  q << 0.3, 0.6, 0.05, 0.2;
+  kin::Data d(m);
+  kin::forward(m, d, q);
+  const Pose before = d.pose[obj];
+
+  const int gripper = m.findFrame("gripper");
+  kin::Joint fixed;
+  const kin::SwitchResult s = kin::reparentKeepPose(m, q, obj, gripper, fixed);
+  EXPECT_EQ(s.model.nq(), 1);  // the object's transXYPhi is gone
+  const int newObj = s.frameMap[obj];
+  EXPECT_EQ(s.model.frame(newObj).parent, s.frameMap[gripper]);
+  kin::Data d2(s.model);
+  kin::forward(s.model, d2, s.q);
+  EXPECT_TRUE(d2.pose[newObj].isApprox(before, 1e-12));
+  // now the object moves with the arm
+  VecX q2 = s.q;
+  q2[0] += 0.5;
+  kin::forward(s.model, d2, q2);
+  EXPECT_FALSE(d2.pose[newObj].isApprox(before, 1e-3));
+  EXPECT_NEAR((d2.pose[newObj].pos - Vec3(0, 0, 0.5)).head<2>().norm(),
+              (before.pos - Vec3(0, 0, 0.5)).head<2>().norm(), 1e-12);
+}
+
+TEST(KinSwitch, ReparentPutsObjectOnSupportAndRenumbersForParentOrder) {
+  // obj (frame 0) is placed on a support that comes later in the frame order.
+  kin::Model m;
+  const int obj = m.addFrame(makeFrame("obj", -1, kin::JointType::Free));
+  m.addFrame(makeFrame("obj_child", obj, kin::JointType::Hinge));
+  const int support = m.addFrame(makeFrame("support", -1, kin::JointType::Trans3));
+  VecX q(11);
+  q << 1, 2, 3, 1, 0, 0, 0, 0.7, 0.1, 0.2, 0.3;
+  kin::Joint place;
+  place.type = kin::JointType::TransXYPhi;
+  VecX value(3);
+  value << 0.05, -0.05, 0.3;
+  const kin::SwitchResult s =
+      kin::reparent(m, q, obj, support, place, Pose::translation(Vec3(0, 0, 0.2)), value);
+  ASSERT_EQ(s.model.numFrames(), 3);
+  EXPECT_EQ(s.model.frame(0).name, "support");
+  EXPECT_EQ(s.model.frame(1).name, "obj");
+  EXPECT_EQ(s.model.frame(2).name, "obj_child");
+  EXPECT_EQ(s.frameMap[obj], 1);
+  EXPECT_EQ(s.model.nq(), 3 + 3 + 1);
+  // support keeps (0.1, 0.2, 0.3), obj gets the given value, the child's hinge keeps 0.7
+  VecX expected(7);
+  expected << 0.1, 0.2, 0.3, 0.05, -0.05, 0.3, 0.7;
+  EXPECT_TRUE(s.q.isApprox(expected));
+  kin::Data d(s.model);
+  kin::forward(s.model, d, s.q);
+  EXPECT_TRUE(d.pose[1].pos.isApprox(Vec3(0.15, 0.15, 0.5)));
+}
+
+TEST(KinSwitch, RejectsCycles) {
+  kin::Model m;
+  const int a = m.addFrame(makeFrame("a", -1, kin::JointType::Fixed));
+  const int b = m.addFrame(makeFrame("b", a, kin::JointType::Fixed));
+  EXPECT_THROW(kin::reparent(m, VecX(), a, b, kin::Joint(), Pose()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lgp
