@@ -13,7 +13,7 @@ function(lgp_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core kin collision scene optim)
+foreach(module core geom kin collision scene optim)
   add_subdirectory(engine/${module})
 endforeach()
 add_subdirectory(app)

@@ -1,0 +1,1 @@
+lgp_add_test(geom_test geom_test.cpp)
