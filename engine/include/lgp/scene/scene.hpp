@@ -1,0 +1,180 @@
+#pragma once
+// A scene: the tower problem's tables and objects, the robot's kinematic chain, the logic domain,
+// the objective and the planner options, as plain values. Read from YAML (docs/scene-format.md)
+// with loadScene, written back with writeScene, turned into a kin::Model with buildKinematics.
+//
+// Conventions: metres, radians; world frame z up; quaternions (w, x, y, z). Every table and
+// object stands upright (only a rotation about the vertical axis) and every object rests `on`
+// a table or another object: its bottom touches that thing's top face.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgp/core/pose.hpp"
+#include "lgp/geom/shape.hpp"
+#include "lgp/kin/model.hpp"
+
+namespace lgp::scene {
+
+enum class ObjectKind {
+  Block,     // a box standing on the table: size (sx, sy, sz)
+  Cylinder,  // upright cylinder: radius, height
+  Board,     // a thin box lying flat: size (sx, sy, sz), sz the thickness
+  Cup,       // upright, cylinder-like: radius, height; optionally drawn and collided as a mesh
+};
+
+/// "block", "cylinder", "board", "cup".
+const char* objectKindName(ObjectKind kind);
+/// True and sets *kind if `name` is one of the names above.
+bool parseObjectKind(const std::string& name, ObjectKind* kind);
+
+/// A box table standing on the floor, fixed in the world.
+struct Table {
+  std::string name;
+  Vec3 size = Vec3::Zero();  // full extents (sx, sy, sz), metres
+  Pose pose;                 // world pose of the box centre; rotation about z only
+  bool buildSite = false;    // the table the tower is assembled on (exactly one per scene)
+
+  double topZ() const { return pose.pos.z() + 0.5 * size.z(); }  // world z of the top face
+};
+
+/// A movable object of the tower problem.
+struct Object {
+  std::string name;
+  ObjectKind kind = ObjectKind::Block;
+  // Block, Board: full extents (sx, sy, sz). Cylinder, Cup: (radius, height, 0). Metres.
+  Vec3 size = Vec3::Zero();
+  Pose pose;       // world pose of the object's centre; rotation about z only
+  std::string on;  // the table or object it rests on initially (the symbolic `supports`)
+  // Cup only, optional: mesh used to draw and collide the cup instead of its cylinder, in the
+  // object frame (centred on the object's centre, metres). `mesh` is the resolved file path
+  // (absolute after loadScene); `meshData` its loaded triangles (null until loaded).
+  std::string mesh;
+  std::shared_ptr<const geom::TriangleMesh> meshData;
+
+  bool isRound() const { return kind == ObjectKind::Cylinder || kind == ObjectKind::Cup; }
+  double radius() const { return size.x(); }                         // Cylinder, Cup
+  double height() const { return isRound() ? size.y() : size.z(); }  // z extent, every kind
+  /// The primitive shape used for support geometry (Cup: its cylinder).
+  geom::Shape primitiveShape() const;
+};
+
+enum class ObjectiveType {
+  Tower,      // the paper's: a high, stable construction (reward by depth levels)
+  CupHeight,  // the introduction's: maximise the height of the cup, stably placed
+};
+
+/// "tower", "cup_height".
+const char* objectiveTypeName(ObjectiveType type);
+
+/// The end-state objective psi(x(T)) and the reward r of the tower problem (paper, appendix A;
+/// docs/scene-format.md). Weights of sum-of-squares terms multiply the residual.
+struct Objective {
+  ObjectiveType type = ObjectiveType::Tower;
+  double supportPrecision = 10.0;      // scale of the 4 support-area inequalities per support
+  double spreadWeight = 0.3;           // spread of several supporters: 0.3 * (1 - d), d in m
+  double centringWeightSingle = 1.0;   // object over its single supporter's centre
+  double centringWeightSeveral = 0.1;  // object over its several supporters' centroid
+  double supportReward = 0.2;          // reward 0.2 * n^2 per object with n supporters
+  double depthReward = 10.0;           // Tower: reward per level of the highest object
+  double heightReward = 50.0;          // CupHeight: reward per metre of the cup's height
+  std::string cup;                     // CupHeight: the cup object; empty: the scene's only cup
+};
+
+/// One shape attached to a robot link.
+struct LinkShape {
+  geom::ShapeType type = geom::ShapeType::Box;
+  // As geom::Shape::size: Box (sx, sy, sz); Cylinder (radius, height, 0); Sphere (radius, 0, 0);
+  // Capsule (radius, length between cap centres, 0); Mesh unused. Metres.
+  Vec3 size = Vec3::Zero();
+  Pose local;        // pose of the shape centre in the link frame
+  std::string mesh;  // Mesh: resolved file path; meshData its triangles (null until loaded)
+  std::shared_ptr<const geom::TriangleMesh> meshData;
+};
+
+/// One link of the robot's kinematic chain: world_T_link = world_T_parent * origin * joint(q).
+struct RobotLink {
+  std::string name;
+  std::string parent = "world";  // "world" or an earlier link
+  kin::JointType joint = kin::JointType::Fixed;
+  Vec3 axis = Vec3::UnitZ();  // Hinge, Prismatic: axis in the origin frame (non-zero)
+  VecX lower, upper;          // optional limits, kin::jointDim(joint) entries each, or empty
+  Pose origin;                // parent-frame pose of the joint's reference frame
+  std::vector<LinkShape> shapes;
+};
+
+/// Options of `lgp plan` stored with the scene, so that a saved scene runs unchanged.
+struct PlannerOptions {
+  int rollouts = 100;     // random rollouts (> 0)
+  uint64_t seed = 0;      // seed of the one random generator
+  int threads = 1;        // worker threads (1..256)
+  double seconds = 60.0;  // wall-clock budget in seconds (> 0)
+  int maxDepth = 100;     // maximal number of actions per rollout (> 0)
+
+  bool IsValid(std::string* why) const;
+};
+
+struct Scene {
+  std::string name;
+  std::string domain;  // the logic domain (PDDL) file; absolute after loadScene
+  Objective objective;
+  std::vector<Table> tables;
+  std::vector<Object> objects;
+  std::vector<RobotLink> robot;  // in order, parents first; empty: no robot
+  PlannerOptions planner;
+
+  /// The table marked as build site (the scene must be valid).
+  const Table& buildSite() const;
+  /// The table or object with this name, or null.
+  const Table* findTable(const std::string& name) const;
+  const Object* findObject(const std::string& name) const;
+  /// The objects of one kind, in scene order.
+  std::vector<const Object*> objectsOfKind(ObjectKind kind) const;
+  /// Number of configuration coordinates of the robot (the paper's robot: 15).
+  int robotCoordinates() const;
+};
+
+// Equality of every value (meshData is compared by path only): loadScene(writeScene(s)) == s.
+bool operator==(const Table& a, const Table& b);
+bool operator==(const Object& a, const Object& b);
+bool operator==(const Objective& a, const Objective& b);
+bool operator==(const LinkShape& a, const LinkShape& b);
+bool operator==(const RobotLink& a, const RobotLink& b);
+bool operator==(const PlannerOptions& a, const PlannerOptions& b);
+bool operator==(const Scene& a, const Scene& b);
+
+/// Reads and validates a scene file. Relative `domain:` and `mesh:` paths are resolved against
+/// the scene file's directory and stored absolute; meshes are loaded. Throws lgp::InputError
+/// naming the file, the 1-based line and column, the field path (e.g. "objects[3].size") and
+/// what was expected.
+Scene loadScene(const std::string& path);
+/// The same for YAML text that is (or will be) the file `path`: `path` names the file in
+/// messages and is the base of relative paths.
+Scene parseScene(const std::string& yamlText, const std::string& path);
+
+/// Checks everything about a scene that does not need its file: names, sizes, references,
+/// supports (bottom on the supporter's top face within 1 mm, centre over it), footprints of
+/// objects on the same supporter not overlapping, one build site, robot links, objective,
+/// planner options. Throws lgp::InputError with the field path (no file position).
+void validateScene(const Scene& scene);
+
+/// The scene as YAML text that parseScene reads back into an equal Scene. Numbers are written
+/// in their shortest exact form. With `outputPath`, file paths are written relative to its
+/// directory; without, as stored.
+std::string writeScene(const Scene& scene, const std::string& outputPath = "");
+
+/// The kinematic model: every table a frame attached to the world at its pose (Fixed); every
+/// object a frame with a Fixed joint parented to the thing it rests on, origin = the pose
+/// relative to it (parents precede children); the robot links with their joints. Shapes are
+/// attached (cups with a mesh get the mesh). The robot's coordinates come first in q (objects
+/// and tables have none). The scene must be valid.
+kin::Model buildKinematics(const Scene& scene);
+
+/// The paper's robot: a translational base (trans3, limits basePosition + [lower, upper]) with a
+/// 3-link arm of ball joints hanging down from it (15 coordinates, 12 degrees of freedom).
+/// Links "base", "arm1", "arm2", "hand".
+std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, const Vec3& upper);
+
+}  // namespace lgp::scene

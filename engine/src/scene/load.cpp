@@ -1,0 +1,553 @@
+// Scene loading: the only file that includes yaml-cpp. It checks syntax, fields and types,
+// resolves and reads the files a scene names (domain, meshes), and leaves the semantic checks
+// to validate.cpp, handing it the position of every field.
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
+#include "source_map.hpp"
+
+namespace lgp::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A node with where it is: its field path and the mark to report (the value's own, or its
+// key's where the value is empty, since yaml-cpp marks an empty value at the next token).
+struct Value {
+  YAML::Node node;
+  YAML::Mark mark;
+  std::string path;
+};
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      break;
+  }
+  std::string s = n.Scalar();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return (n.Tag() == "!" ? "the quoted string \"" : "'") + s + (n.Tag() == "!" ? "\"" : "'");
+}
+
+std::string joinKeys(const std::vector<std::string>& keys) {
+  std::string s;
+  for (const std::string& k : keys) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+class Parser;
+
+// The entries of a map node, checked against the fields it may have.
+class Map {
+ public:
+  const Value* get(const std::string& key) const {
+    for (const auto& [k, v] : entries_)
+      if (k == key) return &v;
+    return nullptr;
+  }
+  const std::string& path() const { return self_.path; }
+  const YAML::Mark& mark() const { return self_.mark; }
+  std::string field(const std::string& key) const {
+    return self_.path.empty() ? key : self_.path + "." + key;
+  }
+
+ private:
+  friend class Parser;
+  Value self_;
+  std::vector<std::pair<std::string, Value>> entries_;
+};
+
+const std::vector<std::string> kRootKeys = {"name",    "domain", "objective", "tables",
+                                            "objects", "robot",  "planner"};
+const std::vector<std::string> kObjectiveKeys = {"type",
+                                                 "support_precision",
+                                                 "spread_weight",
+                                                 "centring_weight_single",
+                                                 "centring_weight_several",
+                                                 "support_reward",
+                                                 "depth_reward",
+                                                 "height_reward",
+                                                 "cup"};
+const std::vector<std::string> kTableKeys = {"name", "size", "position",
+                                             "yaw",  "quat", "build_site"};
+const std::vector<std::string> kObjectKeys = {"name",     "kind", "size", "radius", "height",
+                                              "position", "yaw",  "quat", "on",     "mesh"};
+const std::vector<std::string> kRobotKeys = {"links"};
+const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
+                                            "position", "yaw",    "quat",  "shapes"};
+const std::vector<std::string> kLimitKeys = {"lower", "upper"};
+const std::vector<std::string> kShapeKeys = {"type", "size",     "radius", "height", "length",
+                                             "mesh", "position", "yaw",    "quat"};
+const std::vector<std::string> kPlannerKeys = {"rollouts", "seed", "threads", "seconds",
+                                               "max_depth"};
+
+class Parser {
+ public:
+  explicit Parser(const std::string& file) : file_(file), where_(file) {
+    std::error_code ec;
+    dir_ = fs::absolute(fs::path(file).parent_path(), ec).lexically_normal();
+  }
+
+  Scene parse(const std::string& yaml) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(yaml);
+    } catch (const YAML::Exception& e) {
+      fail(e.mark, "", "malformed YAML: " + e.msg);
+    }
+    if (root.IsNull() || !root.IsDefined())
+      throw InputError(file_, 1, 1, "",
+                       "the scene is empty: expected a map with the fields " + joinKeys(kRootKeys));
+    Value top{root, root.Mark(), ""};
+    if (!root.IsMap()) fail(top, "expected a map with the fields " + joinKeys(kRootKeys));
+    const Map m = map(top, kRootKeys, "");
+
+    Scene s;
+    s.name = text(need(m, "name", "the scene's name"));
+    s.domain = domainFile(need(m, "domain",
+                               "the logic domain file (PDDL), e.g. "
+                               "../domains/tower.pddl"));
+    if (const Value* v = m.get("objective")) s.objective = objective(*v);
+    for (const Value& v : sequence(need(m, "tables", "a list of tables")))
+      s.tables.push_back(table(v));
+    for (const Value& v : sequence(need(m, "objects", "a list of objects")))
+      s.objects.push_back(object(v));
+    if (const Value* v = m.get("robot")) s.robot = robot(*v);
+    if (const Value* v = m.get("planner")) s.planner = planner(*v);
+    detail::validate(s, where_);
+    return s;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Mark& mk, const std::string& field,
+                         const std::string& message) const {
+    const bool known = !mk.is_null() && mk.line >= 0;
+    throw InputError(file_, known ? mk.line + 1 : 0, known ? mk.column + 1 : 0, field, message);
+  }
+  [[noreturn]] void fail(const Value& v, const std::string& message) const {
+    fail(v.mark, v.path, message);
+  }
+
+  void record(const Value& v) {
+    if (!v.mark.is_null() && v.mark.line >= 0)
+      where_.add(v.path, v.mark.line + 1, v.mark.column + 1);
+  }
+
+  Map map(const Value& v, const std::vector<std::string>& known, const char* what) {
+    if (!v.node.IsMap())
+      fail(v, std::string("expected ") + (*what ? what : "a map") + " with the fields " +
+                  joinKeys(known) + ", got " + describe(v.node));
+    Map m;
+    m.self_ = v;
+    record(v);
+    for (const auto& kv : v.node) {
+      const YAML::Node& key = kv.first;
+      if (!key.IsScalar())
+        fail(key.Mark(), v.path, "a field name must be a plain word, got " + describe(key));
+      const std::string k = key.Scalar();
+      const std::string fieldPath = m.field(k);
+      if (m.get(k)) {
+        const int first = where_.locate(fieldPath).first;
+        fail(key.Mark(), fieldPath,
+             "duplicate field '" + k + "'" +
+                 (first > 0 ? " (first given at line " + std::to_string(first) + ")" : ""));
+      }
+      if (std::find(known.begin(), known.end(), k) == known.end()) {
+        const std::string close = detail::closestMatch(k, known);
+        fail(key.Mark(), fieldPath,
+             "unknown field '" + k + "'" +
+                 (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                 "; known fields here: " + joinKeys(known));
+      }
+      const YAML::Node& val = kv.second;
+      const bool empty = val.IsNull() || val.Mark().is_null();
+      Value entry{val, empty ? key.Mark() : val.Mark(), fieldPath};
+      record(entry);
+      m.entries_.emplace_back(k, entry);
+    }
+    return m;
+  }
+
+  Value need(const Map& m, const std::string& key, const std::string& what) {
+    if (const Value* v = m.get(key)) return *v;
+    fail(m.mark(), m.field(key), "missing required field '" + key + "': " + what);
+  }
+
+  std::vector<Value> sequence(const Value& v) {
+    if (!v.node.IsSequence())
+      fail(v, "expected a list (- item per line, or [a, b]), got " + describe(v.node));
+    std::vector<Value> out;
+    size_t i = 0;
+    for (const auto& item : v.node) {
+      Value e{item, item.Mark().is_null() ? v.mark : item.Mark(),
+              v.path + "[" + std::to_string(i++) + "]"};
+      record(e);
+      out.push_back(e);
+    }
+    return out;
+  }
+
+  const std::string& scalar(const Value& v, const char* expected) {
+    if (!v.node.IsScalar())
+      fail(v, std::string("expected ") + expected + ", got " + describe(v.node));
+    return v.node.Scalar();
+  }
+
+  std::string text(const Value& v) {
+    const std::string& s = scalar(v, "a text");
+    if (s.empty()) fail(v, "expected a non-empty text");
+    return s;
+  }
+
+  double number(const Value& v) {
+    const std::string& s = scalar(v, "a number");
+    if (v.node.Tag() == "!")
+      fail(v, "expected a number, got " + describe(v.node) + " (remove the quotes)");
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (b != e && *b == '+') ++b;
+    double x = 0;
+    const auto r = std::from_chars(b, e, x);
+    if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x))
+      fail(v, "expected a number, got " + describe(v.node));
+    return x;
+  }
+
+  int64_t integer(const Value& v, int64_t lo, int64_t hi, const char* what) {
+    const std::string& s = scalar(v, what);
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (b != e && *b == '+') ++b;
+    int64_t x = 0;
+    const auto r = std::from_chars(b, e, x);
+    if (v.node.Tag() == "!" || r.ec != std::errc() || r.ptr != e || x < lo || x > hi)
+      fail(v, std::string("expected ") + what + ", got " + describe(v.node));
+    return x;
+  }
+
+  uint64_t unsignedInteger(const Value& v, const char* what) {
+    const std::string& s = scalar(v, what);
+    uint64_t x = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (v.node.Tag() == "!" || r.ec != std::errc() || r.ptr != s.data() + s.size())
+      fail(v, std::string("expected ") + what + ", got " + describe(v.node));
+    return x;
+  }
+
+  bool boolean(const Value& v) {
+    const std::string& s = scalar(v, "true or false");
+    if (v.node.Tag() != "!") {
+      if (s == "true" || s == "True" || s == "TRUE") return true;
+      if (s == "false" || s == "False" || s == "FALSE") return false;
+    }
+    fail(v, "expected true or false, got " + describe(v.node));
+  }
+
+  VecX numbers(const Value& v, int n, const char* shape) {
+    if (!v.node.IsSequence())
+      fail(v, "expected a list of " + std::to_string(n) + " numbers " + shape + ", got " +
+                  describe(v.node));
+    const std::vector<Value> items = sequence(v);
+    if (static_cast<int>(items.size()) != n)
+      fail(v, "expected a list of " + std::to_string(n) + " numbers " + shape + ", got " +
+                  std::to_string(items.size()) + " number" + (items.size() == 1 ? "" : "s"));
+    VecX x(n);
+    for (int i = 0; i < n; ++i) x[i] = number(items[i]);
+    return x;
+  }
+
+  Vec3 vec3(const Value& v, const char* shape) { return numbers(v, 3, shape); }
+
+  // position (optional where `positionRequired` is false), then yaw or quat (optional).
+  Pose pose(const Map& m, bool positionRequired) {
+    Pose p;
+    if (const Value* v = m.get("position"))
+      p.pos = vec3(*v, "[x, y, z] in metres");
+    else if (positionRequired)
+      need(m, "position", "the centre [x, y, z] in metres, world frame");
+    const Value* yaw = m.get("yaw");
+    const Value* quat = m.get("quat");
+    if (yaw && quat) fail(*quat, "give either 'yaw' or 'quat', not both");
+    if (yaw) p.rot = Pose::fromXYZYaw(Vec3::Zero(), number(*yaw)).rot;
+    if (quat) {
+      const VecX q = numbers(*quat, 4, "[w, x, y, z]");
+      const double n2 = q.squaredNorm();
+      if (!(n2 > 1e-18)) fail(*quat, "the quaternion [w, x, y, z] must not be zero");
+      p.rot = quatFromWxyz(Vec4(q));
+      // Keep a unit quaternion bit for bit, so that a written scene reads back equal.
+      if (std::abs(n2 - 1.0) > 1e-12) p.rot.normalize();
+    }
+    return p;
+  }
+
+  fs::path resolve(const std::string& p) const {
+    const fs::path path(p);
+    return (path.is_absolute() ? path : dir_ / path).lexically_normal();
+  }
+
+  std::string domainFile(const Value& v) {
+    const fs::path p = resolve(text(v));
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec))
+      fail(v, "the domain file '" + p.string() +
+                  "' does not exist (relative paths start at the scene file's directory)");
+    std::ifstream in(p);
+    if (!in) fail(v, "the domain file '" + p.string() + "' cannot be read");
+    return p.string();
+  }
+
+  std::string meshFile(const Value& v, std::shared_ptr<const geom::TriangleMesh>* data) {
+    const fs::path p = resolve(text(v));
+    try {
+      *data = geom::loadMesh(p.string());
+    } catch (const InputError& e) {
+      fail(v, "cannot load the mesh '" + p.string() + "': " + e.message() +
+                  " (relative paths start at the scene file's directory)");
+    }
+    return p.string();
+  }
+
+  void forbid(const Map& m, const std::string& key, const std::string& why) {
+    if (const Value* v = m.get(key)) fail(*v, "'" + key + "' does not apply here: " + why);
+  }
+
+  Objective objective(const Value& v) {
+    const Map m = map(v, kObjectiveKeys, "the objective: a map");
+    Objective o;
+    const Value type = need(m, "type", "tower or cup_height");
+    const std::string t = text(type);
+    if (t == "tower")
+      o.type = ObjectiveType::Tower;
+    else if (t == "cup_height")
+      o.type = ObjectiveType::CupHeight;
+    else {
+      const std::string close = detail::closestMatch(t, {"tower", "cup_height"});
+      fail(type, "unknown objective type '" + t + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; expected tower or cup_height");
+    }
+    auto read = [&](const char* key, double* x) {
+      if (const Value* e = m.get(key)) *x = number(*e);
+    };
+    read("support_precision", &o.supportPrecision);
+    read("spread_weight", &o.spreadWeight);
+    read("centring_weight_single", &o.centringWeightSingle);
+    read("centring_weight_several", &o.centringWeightSeveral);
+    read("support_reward", &o.supportReward);
+    if (o.type == ObjectiveType::Tower) {
+      read("depth_reward", &o.depthReward);
+      forbid(m, "height_reward", "it belongs to objective type cup_height");
+      forbid(m, "cup", "it belongs to objective type cup_height");
+    } else {
+      forbid(m, "depth_reward", "it belongs to objective type tower");
+      read("height_reward", &o.heightReward);
+      if (const Value* e = m.get("cup")) o.cup = text(*e);
+    }
+    return o;
+  }
+
+  Table table(const Value& v) {
+    const Map m = map(v, kTableKeys, "a table: a map");
+    Table t;
+    t.name = text(need(m, "name", "the table's name"));
+    t.size = vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
+    t.pose = pose(m, true);
+    if (const Value* e = m.get("build_site")) t.buildSite = boolean(*e);
+    return t;
+  }
+
+  Object object(const Value& v) {
+    const Map m = map(v, kObjectKeys, "an object: a map");
+    Object o;
+    o.name = text(need(m, "name", "the object's name"));
+    const Value kind = need(m, "kind", "block, cylinder, board or cup");
+    const std::string k = text(kind);
+    if (!parseObjectKind(k, &o.kind)) {
+      const std::string close = detail::closestMatch(k, {"block", "cylinder", "board", "cup"});
+      fail(kind, "unknown object kind '" + k + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; expected block, cylinder, board or cup");
+    }
+    const std::string kindName = objectKindName(o.kind);
+    if (o.isRound()) {
+      forbid(m, "size", "a " + kindName + " has 'radius' and 'height'");
+      const double r = number(need(m, "radius", "the radius in metres"));
+      const double h = number(need(m, "height", "the height in metres"));
+      o.size = Vec3(r, h, 0);
+    } else {
+      forbid(m, "radius", "a " + kindName + " has 'size: [sx, sy, sz]'");
+      forbid(m, "height", "a " + kindName + " has 'size: [sx, sy, sz]'");
+      o.size =
+          vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
+    }
+    if (const Value* e = m.get("mesh")) {
+      if (o.kind != ObjectKind::Cup) fail(*e, "only cups have a mesh");
+      o.mesh = meshFile(*e, &o.meshData);
+    }
+    o.pose = pose(m, true);
+    o.on = text(need(m, "on", "the table or object it rests on"));
+    return o;
+  }
+
+  std::vector<RobotLink> robot(const Value& v) {
+    const Map m = map(v, kRobotKeys, "the robot: a map");
+    std::vector<RobotLink> links;
+    for (const Value& l : sequence(need(m, "links", "the list of links, parents first")))
+      links.push_back(link(l));
+    return links;
+  }
+
+  RobotLink link(const Value& v) {
+    const Map m = map(v, kLinkKeys, "a link: a map");
+    RobotLink l;
+    l.name = text(need(m, "name", "the link's name"));
+    if (const Value* e = m.get("parent")) l.parent = text(*e);
+    const Value joint =
+        need(m, "joint", "fixed, hinge, prismatic, trans3, transXYPhi, ball or free");
+    const std::string j = text(joint);
+    static const kin::JointType kTypes[] = {kin::JointType::Fixed,      kin::JointType::Hinge,
+                                            kin::JointType::Prismatic,  kin::JointType::Trans3,
+                                            kin::JointType::TransXYPhi, kin::JointType::Ball,
+                                            kin::JointType::Free};
+    bool found = false;
+    std::vector<std::string> names;
+    for (kin::JointType t : kTypes) {
+      names.push_back(kin::jointTypeName(t));
+      if (j == kin::jointTypeName(t)) {
+        l.joint = t;
+        found = true;
+      }
+    }
+    if (!found) {
+      const std::string close = detail::closestMatch(j, names);
+      fail(joint, "unknown joint type '" + j + "'" +
+                      (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; expected " +
+                      joinKeys(names));
+    }
+    const bool axial = l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic;
+    if (const Value* e = m.get("axis")) {
+      if (!axial) fail(*e, "'axis' applies to hinge and prismatic joints only");
+      l.axis = vec3(*e, "[x, y, z]");
+    } else if (axial) {
+      need(m, "axis", "the joint axis [x, y, z] in the origin frame");
+    }
+    if (const Value* e = m.get("limits")) {
+      const int dim = kin::jointDim(l.joint);
+      if (dim == 0) fail(*e, "a fixed joint has no coordinates to limit");
+      const Map lm = map(*e, kLimitKeys, "limits: a map");
+      const std::string shape =
+          "(one per coordinate of the " + std::string(kin::jointTypeName(l.joint)) + " joint)";
+      l.lower = numbers(need(lm, "lower", "the lower limits"), dim, shape.c_str());
+      l.upper = numbers(need(lm, "upper", "the upper limits"), dim, shape.c_str());
+    }
+    l.origin = pose(m, false);
+    if (const Value* e = m.get("shapes"))
+      for (const Value& s : sequence(*e)) l.shapes.push_back(linkShape(s));
+    return l;
+  }
+
+  LinkShape linkShape(const Value& v) {
+    const Map m = map(v, kShapeKeys, "a shape: a map");
+    LinkShape s;
+    const Value type = need(m, "type", "box, cylinder, sphere, capsule or mesh");
+    const std::string t = text(type);
+    const std::vector<std::string> names = {"box", "cylinder", "sphere", "capsule", "mesh"};
+    const auto it = std::find(names.begin(), names.end(), t);
+    if (it == names.end()) {
+      const std::string close = detail::closestMatch(t, names);
+      fail(type, "unknown shape type '" + t + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; expected box, cylinder, sphere, capsule or mesh");
+    }
+    s.type = static_cast<geom::ShapeType>(it - names.begin());
+    // Which size fields each type takes, in the order of geom::Shape::size.
+    std::vector<std::string> wanted;
+    switch (s.type) {
+      case geom::ShapeType::Box:
+        wanted = {"size"};
+        break;
+      case geom::ShapeType::Cylinder:
+        wanted = {"radius", "height"};
+        break;
+      case geom::ShapeType::Sphere:
+        wanted = {"radius"};
+        break;
+      case geom::ShapeType::Capsule:
+        wanted = {"radius", "length"};
+        break;
+      case geom::ShapeType::Mesh:
+        wanted = {"mesh"};
+        break;
+    }
+    for (const char* key : {"size", "radius", "height", "length", "mesh"})
+      if (std::find(wanted.begin(), wanted.end(), key) == wanted.end())
+        forbid(m, key, "a " + t + " shape has " + joinKeys(wanted));
+    if (s.type == geom::ShapeType::Box) {
+      s.size =
+          vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
+    } else if (s.type == geom::ShapeType::Mesh) {
+      s.mesh = meshFile(need(m, "mesh", "the mesh file"), &s.meshData);
+    } else {
+      for (size_t k = 0; k < wanted.size(); ++k)
+        s.size[static_cast<int>(k)] = number(need(m, wanted[k], "in metres"));
+    }
+    s.local = pose(m, false);
+    return s;
+  }
+
+  PlannerOptions planner(const Value& v) {
+    const Map m = map(v, kPlannerKeys, "the planner options: a map");
+    PlannerOptions p;
+    constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
+    if (const Value* e = m.get("rollouts"))
+      p.rollouts = static_cast<int>(integer(*e, 1, kMaxInt, "a positive integer"));
+    if (const Value* e = m.get("seed")) p.seed = unsignedInteger(*e, "a non-negative integer");
+    if (const Value* e = m.get("threads"))
+      p.threads = static_cast<int>(integer(*e, 1, 256, "an integer in 1..256"));
+    if (const Value* e = m.get("seconds")) p.seconds = number(*e);
+    if (const Value* e = m.get("max_depth"))
+      p.maxDepth = static_cast<int>(integer(*e, 1, kMaxInt, "a positive integer"));
+    return p;
+  }
+
+  std::string file_;
+  detail::SourceMap where_;
+  fs::path dir_;
+};
+
+}  // namespace
+
+Scene parseScene(const std::string& yamlText, const std::string& path) {
+  try {
+    return Parser(path).parse(yamlText);
+  } catch (const InputError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp throws past the parse step (e.g. on a malformed alias).
+    throw InputError(path, e.mark.is_null() ? 0 : e.mark.line + 1,
+                     e.mark.is_null() ? 0 : e.mark.column + 1, "", "malformed YAML: " + e.msg);
+  }
+}
+
+Scene loadScene(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path, 0, 0, "", "the scene file does not exist or is not a regular file");
+  return parseScene(readFile(path), path);
+}
+
+}  // namespace lgp::scene

@@ -1,0 +1,186 @@
+// Scene value helpers: names of enumerations, queries, equality, the paper's robot.
+#include "lgp/scene/scene.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace lgp::scene {
+
+const char* objectKindName(ObjectKind kind) {
+  switch (kind) {
+    case ObjectKind::Block:
+      return "block";
+    case ObjectKind::Cylinder:
+      return "cylinder";
+    case ObjectKind::Board:
+      return "board";
+    case ObjectKind::Cup:
+      return "cup";
+  }
+  return "?";
+}
+
+bool parseObjectKind(const std::string& name, ObjectKind* kind) {
+  for (ObjectKind k : {ObjectKind::Block, ObjectKind::Cylinder, ObjectKind::Board, ObjectKind::Cup})
+    if (name == objectKindName(k)) {
+      *kind = k;
+      return true;
+    }
+  return false;
+}
+
+const char* objectiveTypeName(ObjectiveType type) {
+  switch (type) {
+    case ObjectiveType::Tower:
+      return "tower";
+    case ObjectiveType::CupHeight:
+      return "cup_height";
+  }
+  return "?";
+}
+
+geom::Shape Object::primitiveShape() const {
+  if (isRound()) return geom::Shape::cylinder(size.x(), size.y());
+  return geom::Shape::box(size.x(), size.y(), size.z());
+}
+
+bool PlannerOptions::IsValid(std::string* why) const {
+  auto bad = [&](const char* msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  if (rollouts < 1) return bad("rollouts must be a positive integer");
+  if (threads < 1 || threads > 256) return bad("threads must be an integer in 1..256");
+  if (!(seconds > 0) || !std::isfinite(seconds)) return bad("seconds must be a positive number");
+  if (maxDepth < 1) return bad("max_depth must be a positive integer");
+  return true;
+}
+
+const Table& Scene::buildSite() const {
+  for (const Table& t : tables)
+    if (t.buildSite) return t;
+  assert(false && "Scene::buildSite: the scene has no build site (validate it first)");
+  return tables.front();
+}
+
+const Table* Scene::findTable(const std::string& n) const {
+  for (const Table& t : tables)
+    if (t.name == n) return &t;
+  return nullptr;
+}
+
+const Object* Scene::findObject(const std::string& n) const {
+  for (const Object& o : objects)
+    if (o.name == n) return &o;
+  return nullptr;
+}
+
+std::vector<const Object*> Scene::objectsOfKind(ObjectKind kind) const {
+  std::vector<const Object*> out;
+  for (const Object& o : objects)
+    if (o.kind == kind) out.push_back(&o);
+  return out;
+}
+
+int Scene::robotCoordinates() const {
+  int n = 0;
+  for (const RobotLink& l : robot) n += kin::jointDim(l.joint);
+  return n;
+}
+
+namespace {
+
+// Exact equality: a round trip through the writer must reproduce every bit.
+bool samePose(const Pose& a, const Pose& b) {
+  return a.pos == b.pos && a.rot.coeffs() == b.rot.coeffs();
+}
+
+bool sameVector(const VecX& a, const VecX& b) { return a.size() == b.size() && a == b; }
+
+}  // namespace
+
+bool operator==(const Table& a, const Table& b) {
+  return a.name == b.name && a.size == b.size && samePose(a.pose, b.pose) &&
+         a.buildSite == b.buildSite;
+}
+
+bool operator==(const Object& a, const Object& b) {
+  return a.name == b.name && a.kind == b.kind && a.size == b.size && samePose(a.pose, b.pose) &&
+         a.on == b.on && a.mesh == b.mesh;
+}
+
+bool operator==(const Objective& a, const Objective& b) {
+  return a.type == b.type && a.supportPrecision == b.supportPrecision &&
+         a.spreadWeight == b.spreadWeight && a.centringWeightSingle == b.centringWeightSingle &&
+         a.centringWeightSeveral == b.centringWeightSeveral && a.supportReward == b.supportReward &&
+         a.depthReward == b.depthReward && a.heightReward == b.heightReward && a.cup == b.cup;
+}
+
+bool operator==(const LinkShape& a, const LinkShape& b) {
+  return a.type == b.type && a.size == b.size && samePose(a.local, b.local) && a.mesh == b.mesh;
+}
+
+bool operator==(const RobotLink& a, const RobotLink& b) {
+  return a.name == b.name && a.parent == b.parent && a.joint == b.joint && a.axis == b.axis &&
+         sameVector(a.lower, b.lower) && sameVector(a.upper, b.upper) &&
+         samePose(a.origin, b.origin) && a.shapes == b.shapes;
+}
+
+bool operator==(const PlannerOptions& a, const PlannerOptions& b) {
+  return a.rollouts == b.rollouts && a.seed == b.seed && a.threads == b.threads &&
+         a.seconds == b.seconds && a.maxDepth == b.maxDepth;
+}
+
+bool operator==(const Scene& a, const Scene& b) {
+  return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
+         a.tables == b.tables && a.objects == b.objects && a.robot == b.robot &&
+         a.planner == b.planner;
+}
+
+std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, const Vec3& upper) {
+  // A gantry carriage moving in x, y, z with an arm of three 0.3 m links hanging down from it:
+  // the neutral posture points straight down, which is the homing posture the paper's weak
+  // prior prefers (reaching from above).
+  auto capsule = [](double radius, double length, double zCentre) {
+    LinkShape s;
+    s.type = geom::ShapeType::Capsule;
+    s.size = Vec3(radius, length, 0);
+    s.local = Pose::translation(Vec3(0, 0, zCentre));
+    return s;
+  };
+  std::vector<RobotLink> links(4);
+  RobotLink& base = links[0];
+  base.name = "base";
+  base.parent = "world";
+  base.joint = kin::JointType::Trans3;
+  base.origin = Pose::translation(basePosition);
+  base.lower = lower;
+  base.upper = upper;
+  LinkShape carriage;
+  carriage.type = geom::ShapeType::Box;
+  carriage.size = Vec3(0.2, 0.2, 0.1);
+  base.shapes.push_back(carriage);
+
+  const char* names[] = {"arm1", "arm2", "hand"};
+  const double offsets[] = {-0.05, -0.3, -0.3};  // joint below the previous link's end
+  for (int i = 0; i < 3; ++i) {
+    RobotLink& l = links[i + 1];
+    l.name = names[i];
+    l.parent = links[i].name;
+    l.joint = kin::JointType::Ball;
+    l.origin = Pose::translation(Vec3(0, 0, offsets[i]));
+    if (i < 2) {
+      l.shapes.push_back(capsule(0.03, 0.24, -0.15) /* spans 0.3 m */);
+    } else {
+      l.shapes.push_back(capsule(0.03, 0.09, -0.075) /* spans 0.15 m */);
+      LinkShape gripper;
+      gripper.type = geom::ShapeType::Box;
+      gripper.size = Vec3(0.08, 0.08, 0.02);
+      gripper.local = Pose::translation(Vec3(0, 0, -0.16));
+      l.shapes.push_back(gripper);
+    }
+  }
+  return links;
+}
+
+}  // namespace lgp::scene

@@ -1,0 +1,489 @@
+// Semantic checks of a scene: names, sizes, references, supports, overlaps, the robot chain,
+// the objective and the planner options. The loader checks syntax and types; everything a
+// Scene value can get wrong is checked here, so generated and edited scenes get the same checks.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "lgp/core/error.hpp"
+#include "source_map.hpp"
+
+namespace lgp::scene {
+namespace detail {
+
+std::pair<int, int> SourceMap::locate(const std::string& field) const {
+  std::string f = field;
+  while (!f.empty()) {
+    auto it = marks_.find(f);
+    if (it != marks_.end()) return it->second;
+    const size_t cut = f.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    f.resize(cut);
+  }
+  return {0, 0};
+}
+
+void SourceMap::fail(const std::string& field, const std::string& message) const {
+  const auto [line, column] = locate(field);
+  throw InputError(file_, line, column, field, message);
+}
+
+namespace {
+
+constexpr double kSupportTolerance = 1e-3;  // metres: bottom on the top face, overlaps
+constexpr double kUprightTolerance = 1e-6;  // 1 - cos(tilt)
+
+std::string num(double x) { return formatNumber(x); }
+
+std::string vec(const Vec3& v) {
+  std::string s = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  s += num(v.x());
+  s += ", ";
+  s += num(v.y());
+  s += ", ";
+  s += num(v.z());
+  return s += "]";
+}
+
+std::string lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// PDDL constants and frame names: a letter, then letters, digits, '_' or '-'.
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+bool isUpright(const Quat& q) { return (q * Vec3::UnitZ()).z() >= 1.0 - kUprightTolerance; }
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// A footprint on a supporter's top face: an oriented rectangle or a disc (world xy).
+struct Footprint {
+  Vec2 centre;
+  Vec2 axisX, axisY;  // unit axes of a rectangle
+  Vec2 half;          // rectangle half extents
+  double radius = 0;  // > 0: a disc
+  double bound = 0;   // radius of a bounding disc
+};
+
+Footprint footprintOf(const Object& o) {
+  Footprint f;
+  f.centre = o.pose.pos.head<2>();
+  if (o.isRound()) {
+    f.radius = o.radius();
+    f.bound = f.radius;
+  } else {
+    const Vec3 ax = o.pose.rot * Vec3::UnitX();
+    f.axisX = ax.head<2>().normalized();
+    f.axisY = Vec2(-f.axisX.y(), f.axisX.x());
+    f.half = 0.5 * o.size.head<2>();
+    f.bound = f.half.norm();
+  }
+  return f;
+}
+
+// Penetration deeper than the tolerance counts as overlap.
+bool overlaps(const Footprint& a, const Footprint& b) {
+  const Vec2 d = b.centre - a.centre;
+  if (d.norm() >= a.bound + b.bound - kSupportTolerance) return false;
+  if (a.radius > 0 && b.radius > 0) return d.norm() < a.radius + b.radius - kSupportTolerance;
+  if (a.radius > 0 || b.radius > 0) {
+    const Footprint& box = a.radius > 0 ? b : a;
+    const Footprint& disc = a.radius > 0 ? a : b;
+    const Vec2 rel = disc.centre - box.centre;
+    const Vec2 local(rel.dot(box.axisX), rel.dot(box.axisY));
+    const Vec2 closest = local.cwiseMax(-box.half).cwiseMin(box.half);
+    return (local - closest).norm() < disc.radius - kSupportTolerance;
+  }
+  // Separating axis test over the four rectangle axes.
+  for (const Vec2& u : {a.axisX, a.axisY, b.axisX, b.axisY}) {
+    const double ra = a.half.x() * std::abs(a.axisX.dot(u)) + a.half.y() * std::abs(a.axisY.dot(u));
+    const double rb = b.half.x() * std::abs(b.axisX.dot(u)) + b.half.y() * std::abs(b.axisY.dot(u));
+    if (std::abs(d.dot(u)) >= ra + rb - kSupportTolerance) return false;
+  }
+  return true;
+}
+
+class Validator {
+ public:
+  Validator(const Scene& s, const SourceMap& w) : scene_(s), where_(w) {}
+
+  void run() {
+    if (scene_.name.empty()) fail("name", "the scene needs a name");
+    if (scene_.domain.empty()) fail("domain", "the scene needs a logic domain file (PDDL)");
+    objectiveNumbers();
+    tables();
+    objects();
+    supports();
+    robot();
+    objectiveCup();
+    planner();
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+    where_.fail(field, message);
+  }
+
+  // "objects[0]" or "objects[0] at line 15", to point at another field in a message.
+  std::string ref(const std::string& field) const {
+    const int line = where_.locate(field).first;
+    return line > 0 ? field + " at line " + std::to_string(line) : field;
+  }
+
+  void name(const std::string& n, const std::string& field, const char* what) {
+    if (!isIdentifier(n))
+      fail(field, std::string(what) +
+                      " name starts with a letter and has only letters, "
+                      "digits, '_' and '-' (names become PDDL constants and frame names), got '" +
+                      n + "'");
+    const std::string key = lowercase(n);
+    if (key == "world") fail(field, "'world' is reserved for the world frame");
+    auto [it, fresh] = names_.emplace(key, field);
+    if (!fresh)
+      fail(field, "duplicate name '" + n + "': " + ref(it->second) +
+                      " has it already (names are compared ignoring case, as in PDDL)");
+  }
+
+  void positive(double x, const std::string& field, const std::string& what) {
+    if (!(x > 0) || !std::isfinite(x))
+      fail(field, what + " must be a positive number of metres, got " + num(x));
+  }
+
+  void positiveSize(const Vec3& s, const std::string& field) {
+    for (int k = 0; k < 3; ++k)
+      if (!(s[k] > 0) || !std::isfinite(s[k]))
+        fail(field + "[" + std::to_string(k) + "]",
+             "sizes must be positive numbers of metres, got " + vec(s));
+  }
+
+  void pose(const Pose& p, const std::string& base, bool upright, const char* what) {
+    if (!finite(p.pos)) fail(base + ".position", "position must be finite");
+    const std::string rotField = where_.pick({base + ".quat", base + ".yaw"});
+    if (!p.rot.coeffs().allFinite() || std::abs(p.rot.norm() - 1.0) > 1e-6)
+      fail(rotField, "the rotation quaternion must have unit length");
+    if (upright && !isUpright(p.rot))
+      fail(rotField, std::string(what) +
+                         " stand upright: only a rotation about the vertical z "
+                         "axis (yaw) is allowed");
+  }
+
+  void objectiveNumbers() {
+    const Objective& o = scene_.objective;
+    auto check = [&](double x, const char* key, bool strictlyPositive) {
+      if (!std::isfinite(x) || x < 0 || (strictlyPositive && x == 0))
+        fail(std::string("objective.") + key,
+             std::string("must be ") + (strictlyPositive ? "a positive" : "a non-negative") +
+                 " number, got " + num(x));
+    };
+    check(o.supportPrecision, "support_precision", true);
+    check(o.spreadWeight, "spread_weight", false);
+    check(o.centringWeightSingle, "centring_weight_single", false);
+    check(o.centringWeightSeveral, "centring_weight_several", false);
+    check(o.supportReward, "support_reward", false);
+    check(o.depthReward, "depth_reward", false);
+    check(o.heightReward, "height_reward", false);
+  }
+
+  void tables() {
+    if (scene_.tables.empty())
+      fail("tables", "a scene needs at least one table, one of them marked 'build_site: true'");
+    int site = -1;
+    for (size_t i = 0; i < scene_.tables.size(); ++i) {
+      const Table& t = scene_.tables[i];
+      const std::string f = "tables[" + std::to_string(i) + "]";
+      name(t.name, f + ".name", "a table");
+      positiveSize(t.size, f + ".size");
+      pose(t.pose, f, true, "tables");
+      if (t.buildSite) {
+        if (site >= 0)
+          fail(f + ".build_site", "a second build site: '" + scene_.tables[site].name + "' (" +
+                                      ref("tables[" + std::to_string(site) + "]") +
+                                      ") is already the build site; mark exactly one table");
+        site = static_cast<int>(i);
+      }
+    }
+    if (site < 0)
+      fail("tables",
+           "no table is the build site: mark the table the tower is built on with "
+           "'build_site: true' (exactly one)");
+  }
+
+  void objects() {
+    if (scene_.objects.empty()) fail("objects", "a scene needs at least one object");
+    for (size_t i = 0; i < scene_.objects.size(); ++i) {
+      const Object& o = scene_.objects[i];
+      const std::string f = "objects[" + std::to_string(i) + "]";
+      name(o.name, f + ".name", "an object");
+      if (o.isRound()) {
+        positive(o.radius(), f + ".radius", "radius");
+        positive(o.size.y(), f + ".height", "height");
+      } else {
+        positiveSize(o.size, f + ".size");
+        if (o.kind == ObjectKind::Board && !(o.size.z() < std::min(o.size.x(), o.size.y())))
+          fail(f + ".size[2]", "a board lies flat: its thickness size[2] = " + num(o.size.z()) +
+                                   " must be smaller than its length and width");
+      }
+      if (!o.mesh.empty() && o.kind != ObjectKind::Cup) fail(f + ".mesh", "only cups have a mesh");
+      pose(o.pose, f, true, "objects");
+    }
+    // References and cycles after every name is known (names are unique by now).
+    const size_t n = scene_.objects.size();
+    for (size_t i = 0; i < n; ++i) objectIndex_.emplace(scene_.objects[i].name, i);
+    for (const Table& t : scene_.tables) tableOf_.emplace(t.name, &t);
+    for (size_t i = 0; i < n; ++i) {
+      const Object& o = scene_.objects[i];
+      const std::string f = "objects[" + std::to_string(i) + "].on";
+      if (o.on.empty()) fail(f, "every object rests on a table or another object");
+      if (o.on == o.name) fail(f, "'" + o.name + "' cannot rest on itself");
+      if (!tableOf_.count(o.on) && !objectIndex_.count(o.on)) {
+        std::vector<std::string> candidates;
+        for (const Table& t : scene_.tables) candidates.push_back(t.name);
+        for (const Object& x : scene_.objects) candidates.push_back(x.name);
+        const std::string close = closestMatch(o.on, candidates);
+        fail(f, "no table or object named '" + o.on + "'" +
+                    (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+      }
+    }
+    // Walk each chain of supports down once (linear time): reaching an object already on the
+    // current walk closes a cycle, reported at its first member in scene order.
+    std::vector<char> state(n, 0);  // 0 unvisited, 1 on the current walk, 2 ends on a table
+    for (size_t i = 0; i < n; ++i) {
+      std::vector<size_t> walk;
+      for (size_t cur = i;;) {
+        if (state[cur] == 2) break;
+        if (state[cur] == 1) {
+          const auto start = std::find(walk.begin(), walk.end(), cur);
+          const size_t first = *std::min_element(start, walk.end());
+          std::string chain = scene_.objects[first].name;
+          size_t k = first;
+          do {
+            k = objectIndex_.at(scene_.objects[k].on);
+            chain += " -> " + scene_.objects[k].name;
+          } while (k != first);
+          fail("objects[" + std::to_string(first) + "].on",
+               "the 'on' relation has a cycle (" + chain +
+                   "): every chain of supports must end on a table");
+        }
+        state[cur] = 1;
+        walk.push_back(cur);
+        const auto next = objectIndex_.find(scene_.objects[cur].on);
+        if (next == objectIndex_.end()) break;  // a table
+        cur = next->second;
+      }
+      for (size_t k : walk) state[k] = 2;
+    }
+  }
+
+  // Each object's bottom lies on its supporter's top face and its centre is over that face;
+  // objects on the same supporter do not intersect.
+  void supports() {
+    std::map<std::string, std::vector<size_t>> bySupporter;
+    for (size_t i = 0; i < scene_.objects.size(); ++i) {
+      const Object& o = scene_.objects[i];
+      const std::string f = "objects[" + std::to_string(i) + "]";
+      Pose sp;
+      double top = 0;
+      Vec2 half;        // rectangle half extents of the top face, or
+      double disc = 0;  // its radius
+      if (const auto t = tableOf_.find(o.on); t != tableOf_.end()) {
+        sp = t->second->pose;
+        top = 0.5 * t->second->size.z();
+        half = 0.5 * t->second->size.head<2>();
+      } else {
+        const Object* s = &scene_.objects[objectIndex_.at(o.on)];
+        sp = s->pose;
+        top = 0.5 * s->height();
+        if (s->isRound())
+          disc = s->radius();
+        else
+          half = 0.5 * s->size.head<2>();
+      }
+      const double topZ = sp.pos.z() + top;
+      const double expected = topZ + 0.5 * o.height();
+      if (std::abs(o.pose.pos.z() - expected) > kSupportTolerance)
+        fail(f + ".position[2]",
+             "'" + o.name + "' rests on '" + o.on + "', whose top face is at z = " + num(topZ) +
+                 ", so its centre must be at z = " + num(expected) + " (half its height above; " +
+                 "within 1 mm), got z = " + num(o.pose.pos.z()));
+      const Vec3 rel = sp.inverse() * o.pose.pos;
+      const bool inside =
+          disc > 0 ? std::hypot(rel.x(), rel.y()) <= disc + 1e-9
+                   : std::abs(rel.x()) <= half.x() + 1e-9 && std::abs(rel.y()) <= half.y() + 1e-9;
+      if (!inside) {
+        const std::string face = disc > 0 ? "a disc of radius " + num(disc)
+                                          : "+-" + num(half.x()) + " along its x axis and +-" +
+                                                num(half.y()) + " along its y axis";
+        fail(f + ".position", "the centre of '" + o.name + "' is not over the top face of '" +
+                                  o.on + "': it is at (" + num(rel.x()) + ", " + num(rel.y()) +
+                                  ") from the centre of '" + o.on + "', whose top face is " + face);
+      }
+      bySupporter[o.on].push_back(i);
+    }
+    for (const auto& [supporter, members] : bySupporter) {
+      std::vector<Footprint> prints;
+      for (size_t i : members) prints.push_back(footprintOf(scene_.objects[i]));
+      for (size_t b = 1; b < members.size(); ++b)
+        for (size_t a = 0; a < b; ++a)
+          if (overlaps(prints[a], prints[b])) {
+            const Object& oa = scene_.objects[members[a]];
+            const Object& ob = scene_.objects[members[b]];
+            const std::string fa = "objects[" + std::to_string(members[a]) + "]";
+            fail("objects[" + std::to_string(members[b]) + "].position",
+                 "'" + ob.name + "' overlaps '" + oa.name + "' (" + ref(fa) + ") on '" + supporter +
+                     "': objects resting on the same thing must not intersect");
+          }
+    }
+  }
+
+  void robot() {
+    std::unordered_map<std::string, size_t> index;
+    for (size_t i = 0; i < scene_.robot.size(); ++i) index.emplace(scene_.robot[i].name, i);
+    for (size_t i = 0; i < scene_.robot.size(); ++i) {
+      const RobotLink& l = scene_.robot[i];
+      const std::string f = "robot.links[" + std::to_string(i) + "]";
+      name(l.name, f + ".name", "a link");
+      if (l.parent != "world") {
+        auto it = index.find(l.parent);
+        if (it == index.end()) {
+          std::string what = "no link named '" + l.parent + "'";
+          if (scene_.findTable(l.parent) || scene_.findObject(l.parent))
+            what = "'" + l.parent + "' is a table or object, not a robot link";
+          std::vector<std::string> candidates{"world"};
+          for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
+          const std::string close = closestMatch(l.parent, candidates);
+          fail(f + ".parent", what + " (a parent is 'world' or an earlier link" +
+                                  (close.empty() ? "" : "; did you mean '" + close + "'?") + ")");
+        }
+        if (it->second >= i)
+          fail(f + ".parent", "link '" + l.parent + "' is listed " +
+                                  (it->second == i ? "as this very link" : "after this link") +
+                                  ": list each link after its parent");
+      }
+      const int dim = kin::jointDim(l.joint);
+      if (l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic)
+        if (!l.axis.allFinite() || l.axis.norm() < 1e-9)
+          fail(f + ".axis", "the joint axis must be a non-zero vector");
+      if (l.lower.size() != l.upper.size() || (l.lower.size() != 0 && l.lower.size() != dim))
+        fail(f + ".limits", std::string("a ") + kin::jointTypeName(l.joint) + " joint has " +
+                                std::to_string(dim) + " coordinates: 'lower' and 'upper' need " +
+                                std::to_string(dim) + " numbers each");
+      for (int k = 0; k < l.lower.size(); ++k)
+        if (!std::isfinite(l.lower[k]) || !std::isfinite(l.upper[k]) || l.lower[k] > l.upper[k])
+          fail(f + ".limits.lower[" + std::to_string(k) + "]",
+               "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
+                   std::to_string(k) + "] = " + num(l.upper[k]));
+      pose(l.origin, f, false, "links");
+      for (size_t k = 0; k < l.shapes.size(); ++k)
+        shape(l.shapes[k], f + ".shapes[" + std::to_string(k) + "]");
+    }
+  }
+
+  void shape(const LinkShape& s, const std::string& f) {
+    switch (s.type) {
+      case geom::ShapeType::Box:
+        positiveSize(s.size, f + ".size");
+        break;
+      case geom::ShapeType::Cylinder:
+        positive(s.size.x(), f + ".radius", "radius");
+        positive(s.size.y(), f + ".height", "height");
+        break;
+      case geom::ShapeType::Sphere:
+        positive(s.size.x(), f + ".radius", "radius");
+        break;
+      case geom::ShapeType::Capsule:
+        positive(s.size.x(), f + ".radius", "radius");
+        positive(s.size.y(), f + ".length", "length");
+        break;
+      case geom::ShapeType::Mesh:
+        if (s.mesh.empty()) fail(f + ".mesh", "a mesh shape needs a mesh file");
+        break;
+    }
+    pose(s.local, f, false, "shapes");
+  }
+
+  void objectiveCup() {
+    const Objective& o = scene_.objective;
+    if (o.type == ObjectiveType::Tower) {
+      if (!o.cup.empty()) fail("objective.cup", "'cup' applies to objective type cup_height only");
+      return;
+    }
+    if (!o.cup.empty()) {
+      const Object* c = scene_.findObject(o.cup);
+      if (!c) fail("objective.cup", "no object named '" + o.cup + "'");
+      if (c->kind != ObjectKind::Cup)
+        fail("objective.cup", "'" + o.cup + "' is a " + objectKindName(c->kind) + ", not a cup");
+      return;
+    }
+    const auto cups = scene_.objectsOfKind(ObjectKind::Cup);
+    if (cups.size() != 1)
+      fail("objective.type", "objective type cup_height needs a cup: the scene has " +
+                                 std::to_string(cups.size()) +
+                                 " objects of kind cup; name the one to lift with 'cup:'");
+  }
+
+  void planner() {
+    const PlannerOptions& p = scene_.planner;
+    if (p.rollouts < 1) fail("planner.rollouts", "must be a positive integer");
+    if (p.threads < 1 || p.threads > 256) fail("planner.threads", "must be an integer in 1..256");
+    if (!(p.seconds > 0) || !std::isfinite(p.seconds))
+      fail("planner.seconds", "must be a positive number of seconds");
+    if (p.maxDepth < 1) fail("planner.max_depth", "must be a positive integer");
+  }
+
+  const Scene& scene_;
+  const SourceMap& where_;
+  std::unordered_map<std::string, std::string> names_;  // lowercase name -> field that has it
+  std::unordered_map<std::string, size_t> objectIndex_;
+  std::unordered_map<std::string, const Table*> tableOf_;
+};
+
+}  // namespace
+
+void validate(const Scene& scene, const SourceMap& where) { Validator(scene, where).run(); }
+
+// Levenshtein distance, for "did you mean" hints.
+static size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      const size_t cost = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                  std::tolower(static_cast<unsigned char>(b[j - 1]))
+                              ? 0
+                              : 1;
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + cost});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t bestDistance = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const size_t d = editDistance(word, c);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace detail
+
+void validateScene(const Scene& scene) { detail::validate(scene, detail::SourceMap()); }
+
+}  // namespace lgp::scene

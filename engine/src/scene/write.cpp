@@ -1,0 +1,210 @@
+// Scene writing: YAML text by hand, so that the output is deterministic byte for byte (field
+// order fixed, numbers in their shortest exact form, no library version in the loop).
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <locale>
+#include <sstream>
+
+#include "source_map.hpp"
+
+namespace lgp::scene {
+
+namespace detail {
+
+std::string formatNumber(double x) {
+  if (x == 0) return "0";  // also -0
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest round-trip form
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace detail
+
+namespace {
+
+namespace fs = std::filesystem;
+using detail::formatNumber;
+
+std::string num(double x) { return formatNumber(x); }
+
+std::string list(const VecX& v) {
+  std::string s = "[";
+  for (int i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+// Plain scalars where YAML reads them back as the same text, double-quoted otherwise.
+std::string str(const std::string& s) {
+  bool plain = !s.empty() && s != "true" && s != "false" && s != "null" && s != "~" && s != "yes" &&
+               s != "no" && s.front() != '-';
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+          c == '/'))
+      plain = false;
+  double ignored;
+  if (plain && std::from_chars(s.data(), s.data() + s.size(), ignored).ptr == s.data() + s.size())
+    plain = false;  // would read back as a number
+  if (plain) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
+  return q + "\"";
+}
+
+class Writer {
+ public:
+  explicit Writer(const std::string& outputPath) {
+    out_.imbue(std::locale::classic());  // integers without digit grouping, whatever the user's
+    if (!outputPath.empty()) {
+      std::error_code ec;
+      base_ = fs::absolute(fs::path(outputPath), ec).parent_path().lexically_normal();
+    }
+  }
+
+  std::string write(const Scene& s) {
+    out_ << "# LGP Workbench scene: the format is described in docs/scene-format.md.\n";
+    out_ << "name: " << str(s.name) << "\n";
+    out_ << "domain: " << str(path(s.domain)) << "\n";
+    objective(s.objective);
+    out_ << "tables:\n";
+    for (const Table& t : s.tables) {
+      out_ << "  - name: " << str(t.name) << "\n";
+      out_ << "    size: " << list(t.size) << "\n";
+      pose(t.pose, "    ", true);
+      if (t.buildSite) out_ << "    build_site: true\n";
+    }
+    out_ << "objects:\n";
+    for (const Object& o : s.objects) {
+      out_ << "  - name: " << str(o.name) << "\n";
+      out_ << "    kind: " << objectKindName(o.kind) << "\n";
+      if (o.isRound()) {
+        out_ << "    radius: " << num(o.radius()) << "\n";
+        out_ << "    height: " << num(o.size.y()) << "\n";
+      } else {
+        out_ << "    size: " << list(o.size) << "\n";
+      }
+      if (!o.mesh.empty()) out_ << "    mesh: " << str(path(o.mesh)) << "\n";
+      pose(o.pose, "    ", true);
+      out_ << "    on: " << str(o.on) << "\n";
+    }
+    if (!s.robot.empty()) {
+      out_ << "robot:\n  links:\n";
+      for (const RobotLink& l : s.robot) link(l);
+    }
+    const PlannerOptions& p = s.planner;
+    out_ << "planner:\n";
+    out_ << "  rollouts: " << p.rollouts << "\n";
+    out_ << "  seed: " << p.seed << "\n";
+    out_ << "  threads: " << p.threads << "\n";
+    out_ << "  seconds: " << num(p.seconds) << "\n";
+    out_ << "  max_depth: " << p.maxDepth << "\n";
+    return out_.str();
+  }
+
+ private:
+  std::string path(const std::string& p) const {
+    if (base_.empty() || !fs::path(p).is_absolute()) return p;
+    const fs::path rel = fs::path(p).lexically_relative(base_);
+    return rel.empty() ? p : rel.generic_string();
+  }
+
+  void objective(const Objective& o) {
+    out_ << "objective:\n";
+    out_ << "  type: " << objectiveTypeName(o.type) << "\n";
+    if (o.type == ObjectiveType::CupHeight && !o.cup.empty())
+      out_ << "  cup: " << str(o.cup) << "\n";
+    out_ << "  support_precision: " << num(o.supportPrecision) << "\n";
+    out_ << "  spread_weight: " << num(o.spreadWeight) << "\n";
+    out_ << "  centring_weight_single: " << num(o.centringWeightSingle) << "\n";
+    out_ << "  centring_weight_several: " << num(o.centringWeightSeveral) << "\n";
+    out_ << "  support_reward: " << num(o.supportReward) << "\n";
+    if (o.type == ObjectiveType::Tower)
+      out_ << "  depth_reward: " << num(o.depthReward) << "\n";
+    else
+      out_ << "  height_reward: " << num(o.heightReward) << "\n";
+  }
+
+  // position always where required, else only when non-zero; the rotation as yaw where that
+  // reads back bit for bit, else as a quaternion; nothing for the identity.
+  void pose(const Pose& p, const std::string& indent, bool positionRequired) {
+    if (positionRequired || p.pos != Vec3::Zero())
+      out_ << indent << "position: " << list(p.pos) << "\n";
+    const Quat& q = p.rot;
+    if (q.coeffs() == Quat::Identity().coeffs()) return;
+    if (q.x() == 0 && q.y() == 0) {
+      // The shortest decimal yaw that gives this quaternion bit for bit ("0.3" for a yaw read
+      // as 0.3, where atan2 would give 0.30000000000000004).
+      const double yaw = 2.0 * std::atan2(q.z(), q.w());
+      for (int digits = 1; digits <= 17; ++digits) {
+        char buf[64];
+        const auto r =
+            std::to_chars(buf, buf + sizeof buf, yaw, std::chars_format::general, digits);
+        double back = 0;
+        std::from_chars(buf, r.ptr, back);
+        if (Pose::fromXYZYaw(Vec3::Zero(), back).rot.coeffs() == q.coeffs()) {
+          out_ << indent << "yaw: " << num(back) << "\n";
+          return;
+        }
+      }
+    }
+    out_ << indent << "quat: " << list(quatToWxyz(q)) << "\n";
+  }
+
+  void link(const RobotLink& l) {
+    out_ << "    - name: " << str(l.name) << "\n";
+    out_ << "      parent: " << str(l.parent) << "\n";
+    out_ << "      joint: " << kin::jointTypeName(l.joint) << "\n";
+    if (l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic)
+      out_ << "      axis: " << list(l.axis) << "\n";
+    pose(l.origin, "      ", false);
+    if (l.lower.size() > 0 || l.upper.size() > 0) {
+      out_ << "      limits:\n";
+      out_ << "        lower: " << list(l.lower) << "\n";
+      out_ << "        upper: " << list(l.upper) << "\n";
+    }
+    if (l.shapes.empty()) return;
+    out_ << "      shapes:\n";
+    for (const LinkShape& s : l.shapes) {
+      out_ << "        - type: " << geom::shapeTypeName(s.type) << "\n";
+      const std::string in = "          ";
+      switch (s.type) {
+        case geom::ShapeType::Box:
+          out_ << in << "size: " << list(s.size) << "\n";
+          break;
+        case geom::ShapeType::Cylinder:
+          out_ << in << "radius: " << num(s.size.x()) << "\n";
+          out_ << in << "height: " << num(s.size.y()) << "\n";
+          break;
+        case geom::ShapeType::Sphere:
+          out_ << in << "radius: " << num(s.size.x()) << "\n";
+          break;
+        case geom::ShapeType::Capsule:
+          out_ << in << "radius: " << num(s.size.x()) << "\n";
+          out_ << in << "length: " << num(s.size.y()) << "\n";
+          break;
+        case geom::ShapeType::Mesh:
+          out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
+          break;
+      }
+      pose(s.local, in, false);
+    }
+  }
+
+  fs::path base_;
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string writeScene(const Scene& scene, const std::string& outputPath) {
+  return Writer(outputPath).write(scene);
+}
+
+}  // namespace lgp::scene

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# CLI tests of `lgp gen` and `lgp check`.  Usage: cli_test.sh LGP SOURCE_DIR WORK_DIR CASE
+# Each case works in WORK_DIR/CASE, asserts exit codes, output text and the files left behind.
+set -u
+lgp=$1
+src=$2
+case=$4
+work=$3/$case
+rm -rf "$work" && mkdir -p "$work" || exit 1
+domain=$src/assets/domains/tower.pddl
+
+fail() {
+  echo "FAIL [$case]: $*"
+  exit 1
+}
+
+# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
+expect() {
+  local want=$1
+  shift
+  "$lgp" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
+}
+
+# nothing_written: no file but the captured output is left in $work (no scene, no temporary).
+nothing_written() {
+  local left
+  left=$(cd "$work" && ls -A | grep -v -x -e out -e err)
+  [ -z "$left" ] || fail "after '$*' these files were left: $left"
+}
+
+contains() {  # contains FILE TEXT
+  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
+}
+
+case $case in
+  gen_bad_flags)
+    out=$work/scene.yaml
+    while IFS= read -r flags; do
+      # shellcheck disable=SC2086  # the flags are split on purpose
+      expect 2 gen $flags -o "$out"
+      nothing_written "lgp gen $flags"
+    done <<EOF2
+--objects 0 --domain $domain
+--objects 1001 --domain $domain
+--objects abc --domain $domain
+--objects 10 --cylinders 1.5 --domain $domain
+--objects 10 --cylinders -0.1 --domain $domain
+--objects 10 --blocks 2 --domain $domain
+--objects 10 --cylinders 0.7 --blocks 0.4 --domain $domain
+--objects 10 --seed -3 --domain $domain
+--objects 10 --domain $work/missing.pddl
+--objects 10 --cup-mesh $src/assets/meshes/cup.obj --domain $domain
+--objects 10 --cup --cup-mesh $work/missing.obj --domain $domain
+--objects 10 --no-such-flag --domain $domain
+EOF2
+    expect 2 gen --objects 0 --domain "$domain" -o "$out"
+    contains "$work/err" "'--objects': the number of objects must be in 1..1000, got 0"
+    expect 2 gen --objects 10 --cylinders 0.7 --blocks 0.4 --domain "$domain" -o "$out"
+    contains "$work/err" "'--blocks': --cylinders 0.7 and --blocks 0.4 sum to more than 1"
+    expect 2 gen --objects 10 --domain "$domain"  # no -o
+    nothing_written "lgp gen without -o"
+    expect 2 gen --objects 10 --domain "$domain" -o "$work/no/such/dir/scene.yaml"
+    nothing_written "lgp gen into a missing directory"
+    ;;
+
+  gen_same_seed_same_bytes)
+    for flags in "--objects 25 --seed 7" "--objects 40 --seed 3 --blocks 0.3 --cup" \
+                 "--objects 12 --seed 5 --cup --cup-mesh $src/assets/meshes/cup.obj"; do
+      # shellcheck disable=SC2086
+      expect 0 gen $flags --domain "$domain" -o "$work/a.yaml"
+      contains "$work/out" "wrote $work/a.yaml"
+      # shellcheck disable=SC2086
+      expect 0 gen $flags --domain "$domain" -o "$work/b.yaml"
+      cmp -s "$work/a.yaml" "$work/b.yaml" || fail "same flags, different bytes: $flags"
+      expect 0 check "$work/a.yaml"
+    done
+    expect 0 gen --objects 25 --seed 7 --domain "$domain" -o "$work/a.yaml"
+    expect 0 gen --objects 25 --seed 8 --domain "$domain" -o "$work/b.yaml"
+    cmp -s "$work/a.yaml" "$work/b.yaml" && fail "seeds 7 and 8 gave the same scene"
+    # Overwriting an existing file is atomic: the old file is replaced, no temporary stays.
+    left=$(cd "$work" && ls -A | grep -v -x -e out -e err -e a.yaml -e b.yaml)
+    [ -z "$left" ] || fail "temporary files left: $left"
+    ;;
+
+  gen_reproduces_random100)
+    # From a directory laid out like the source tree, so that the default domain is found
+    # (assets/domains/tower.pddl under the working directory) and the relative path is the same.
+    mkdir -p "$work/assets/scenes" "$work/assets/domains" && cp "$domain" "$work/assets/domains/"
+    (cd "$work" && "$lgp" gen --objects 100 --seed 1 -o assets/scenes/random100.yaml >out 2>err) ||
+      fail "lgp gen failed: $(cat "$work/err")"
+    cmp "$work/assets/scenes/random100.yaml" "$src/assets/scenes/random100.yaml" ||
+      fail "assets/scenes/random100.yaml is not what 'lgp gen --objects 100 --seed 1' writes"
+    ;;
+
+  check_summary)
+    expect 0 check "$src/assets/scenes/tower3.yaml"
+    contains "$work/out" "scene      tower3"
+    contains "$work/out" "domain     $domain"
+    contains "$work/out" "objective  tower: support_precision 10, spread_weight 0.3"
+    contains "$work/out" "build_table  0.6 x 0.6 x 0.05 m, top at z = 0.6  [build site]"
+    contains "$work/out" "cylinder    2  cyl1, cyl2"
+    contains "$work/out" "board       1  board1"
+    contains "$work/out" "robot      4 links, 15 coordinates"
+    contains "$work/out" "base  trans3"
+    contains "$work/out" "kinematics 9 frames, 15 configuration coordinates, 12 degrees of freedom"
+    contains "$work/out" "planner    rollouts 100, seed 0, threads 1, seconds 60, max_depth 100"
+    expect 0 check "$src/assets/scenes/tower12.yaml"
+    contains "$work/out" "objective  cup_height (cup 'cup'): "
+    contains "$work/out" "cup         1  cup"
+    ;;
+
+  check_bad_input)
+    scenes=$src/tests/data/scenes
+    expect 2 check "$scenes/overlap.yaml"
+    contains "$work/err" "lgp: error: $scenes/overlap.yaml:24:15: 'objects[1].position': 'board1' overlaps 'cyl1'"
+    expect 2 check "$scenes/malformed_yaml.yaml"
+    contains "$work/err" "$scenes/malformed_yaml.yaml:20:7: malformed YAML"
+    expect 2 check "$scenes/missing_domain.yaml"
+    contains "$work/err" "'domain': the domain file"
+    expect 2 check "$work/does_not_exist.yaml"
+    contains "$work/err" "does_not_exist.yaml: the scene file does not exist"
+    expect 2 check
+    expect 2 check "$scenes/valid.yaml" extra_argument
+    ;;
+
+  *) fail "unknown case" ;;
+esac
+echo "ok [$case]"
