@@ -1,0 +1,3 @@
+target_sources(lgp_engine PRIVATE
+  sexpr.cpp domain.cpp domain_reader.cpp problem.cpp problem_reader.cpp state.cpp state_index.cpp
+  ground_action.cpp grounder.cpp)

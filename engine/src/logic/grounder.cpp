@@ -1,0 +1,434 @@
+#include "lgp/logic/grounder.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <limits>
+
+#include "state_index.hpp"
+
+namespace lgp::logic {
+
+namespace {
+
+// A precondition literal compiled against the parameter list.
+struct CompiledLiteral {
+  PredicateId predicate = 0;
+  std::uint8_t arity = 0;
+  bool negated = false;
+  bool equality = false;
+  std::array<std::int8_t, kMaxArity> var{};    // parameter index, or -1 for a constant
+  std::array<ObjectId, kMaxArity> constant{};  // where var == -1
+  std::uint16_t varMask = 0;                   // parameters it mentions
+  int singleVar = -1;                          // the one parameter, if exactly one
+};
+
+struct CompiledAction {
+  int numParameters = 0;
+  std::array<TypeId, kMaxParameters> types{};
+  bool never = false;                   // e.g. (not (= ?x ?x))
+  std::vector<CompiledLiteral> ground;  // no variables: one test per state
+  std::vector<CompiledLiteral> unary;   // one variable: exact candidate filters
+  std::vector<CompiledLiteral> join;    // positive atoms over >= 2 variables
+  std::vector<CompiledLiteral> multi;   // negative atoms, (in)equalities over >= 2 variables
+};
+
+enum class Role : std::uint8_t { Bound, Free, Repeat };
+
+// One level of the backtracking: match a join literal, or enumerate one parameter.
+struct Step {
+  const CompiledLiteral* literal = nullptr;  // null: enumerate `var`
+  int var = -1;
+  std::array<Role, kMaxArity> role{};
+  std::uint32_t checkBegin = 0, checkEnd = 0;  // literals to test once this step has bound
+};
+
+CompiledLiteral compile(const Literal& l) {
+  CompiledLiteral c;
+  c.predicate = l.atom.predicate;
+  c.arity = l.atom.arity;
+  c.negated = l.negated;
+  c.equality = l.kind == Literal::Kind::Equality;
+  for (int i = 0; i < c.arity; ++i) {
+    const Term& t = l.atom.args[i];
+    if (t.isVariable()) {
+      c.var[i] = static_cast<std::int8_t>(t.index);
+      c.varMask |= static_cast<std::uint16_t>(1u << t.index);
+    } else {
+      c.var[i] = -1;
+      c.constant[i] = static_cast<ObjectId>(t.index);
+    }
+  }
+  if (std::popcount(c.varMask) == 1) c.singleVar = std::countr_zero(c.varMask);
+  return c;
+}
+
+}  // namespace
+
+struct Grounder::Impl {
+  const Problem& problem;
+  int numObjects = 0;
+  int numPredicates = 0;
+  int words = 1;  // 64-bit words per object bitset
+  std::vector<CompiledAction> actions;
+  std::vector<std::uint64_t> typeBits;  // per type, `words` each
+
+  detail::StateIndex index;  // of the state being grounded
+
+  // Per-action scratch.
+  std::vector<std::uint64_t> cand;  // kMaxParameters bitsets
+  std::vector<std::uint64_t> tmp;   // one bitset
+  std::vector<Step> steps;
+  std::vector<const CompiledLiteral*> checks;
+  std::vector<std::uint8_t> usedJoin, usedMulti;  // per literal: already a step or a check
+  std::array<ObjectId, kMaxParameters> bind{};
+  int numSteps = 0;
+  const CompiledAction* current = nullptr;
+  std::uint16_t currentIndex = 0;
+  std::vector<GroundAction>* out = nullptr;
+
+  explicit Impl(const Problem& p)
+      : problem(p),
+        numObjects(p.numObjects()),
+        numPredicates(static_cast<int>(p.domain().predicates().size())),
+        index(numPredicates, numObjects) {
+    const Domain& d = p.domain();
+    words = index.words();
+    typeBits.assign(d.types().size() * words, 0);
+    for (size_t t = 0; t < d.types().size(); ++t) {
+      for (ObjectId o : p.objectsOfType(static_cast<TypeId>(t))) {
+        typeBits[t * words + o / 64] |= std::uint64_t{1} << (o % 64);
+      }
+    }
+    size_t maxSteps = 0, maxChecks = 0, maxJoin = 0, maxMulti = 0;
+    for (const Action& a : d.actions()) {
+      CompiledAction c;
+      c.numParameters = a.numParameters();
+      std::copy(a.parameterTypes.begin(), a.parameterTypes.end(), c.types.begin());
+      for (const Literal& l : a.precondition) {
+        CompiledLiteral cl = compile(l);
+        if (cl.equality && cl.var[0] >= 0 && cl.var[0] == cl.var[1]) {
+          if (cl.negated) c.never = true;  // (not (= ?x ?x)); (= ?x ?x) is always true
+          continue;
+        }
+        if (cl.varMask == 0) {
+          if (cl.equality) {
+            if ((cl.constant[0] == cl.constant[1]) == cl.negated) c.never = true;
+          } else {
+            c.ground.push_back(cl);
+          }
+        } else if (cl.singleVar >= 0) {
+          c.unary.push_back(cl);
+        } else if (!cl.negated && !cl.equality) {
+          c.join.push_back(cl);
+        } else {
+          c.multi.push_back(cl);
+        }
+      }
+      maxSteps = std::max(maxSteps, c.join.size() + c.numParameters);
+      maxChecks = std::max(maxChecks, c.join.size() + c.multi.size());
+      maxJoin = std::max(maxJoin, c.join.size());
+      maxMulti = std::max(maxMulti, c.multi.size());
+      actions.push_back(std::move(c));
+    }
+    cand.assign(static_cast<size_t>(kMaxParameters) * words, 0);
+    tmp.assign(words, 0);
+    steps.resize(maxSteps + 1);
+    checks.resize(maxChecks + 1);
+    usedJoin.resize(maxJoin + 1);
+    usedMulti.resize(maxMulti + 1);
+  }
+
+  // --- per action ---------------------------------------------------------------------------
+
+  std::uint64_t* candidates(int v) { return cand.data() + static_cast<size_t>(v) * words; }
+
+  static bool test(const std::uint64_t* bits, ObjectId o) {
+    return (bits[o / 64] >> (o % 64)) & 1u;
+  }
+
+  ObjectId value(const CompiledLiteral& l, int i) const {
+    return l.var[i] >= 0 ? bind[l.var[i]] : l.constant[i];
+  }
+
+  Atom instantiate(const CompiledLiteral& l) const {
+    std::array<ObjectId, kMaxArity> args{};
+    for (int i = 0; i < l.arity; ++i) args[i] = value(l, i);
+    return Atom::make(l.predicate, std::span<const ObjectId>(args.data(), l.arity));
+  }
+
+  bool satisfied(const CompiledLiteral& l) const {
+    const bool truth = l.equality ? value(l, 0) == value(l, 1) : index.holds(instantiate(l));
+    return truth != l.negated;
+  }
+
+  // The exact set of values of the literal's one variable that make it true, into `tmp`.
+  const std::uint64_t* unarySet(const CompiledLiteral& l) {
+    int pos = -1, constPos = -1, n = 0;
+    for (int i = 0; i < l.arity; ++i) {
+      if (l.var[i] >= 0) {
+        pos = pos < 0 ? i : pos;
+        ++n;
+      } else if (constPos < 0) {
+        constPos = i;
+      }
+    }
+    if (n == 1 && constPos < 0) return index.projection(l.predicate, pos);  // e.g. (done ?x)
+    std::fill(tmp.begin(), tmp.end(), 0);
+    const detail::StateIndex::Range r =
+        constPos >= 0 ? index.lookup(l.predicate, constPos, l.constant[constPos])
+                      : index.all(l.predicate);
+    for (std::uint32_t k = r.first; k < r.last; ++k) {
+      const Atom a = index.atom(r, k);
+      const ObjectId v = a.arg(pos);
+      bool ok = true;
+      for (int i = 0; i < l.arity && ok; ++i) {
+        ok = l.var[i] >= 0 ? a.arg(i) == v : a.arg(i) == l.constant[i];
+      }
+      if (ok) tmp[v / 64] |= std::uint64_t{1} << (v % 64);
+    }
+    return tmp.data();
+  }
+
+  // Step 1-2: candidate sets from types and one-variable literals, projections of the others.
+  bool filter(const CompiledAction& a) {
+    for (const CompiledLiteral& l : a.ground) {
+      if (!satisfied(l)) return false;
+    }
+    for (int v = 0; v < a.numParameters; ++v) {
+      std::copy_n(typeBits.data() + static_cast<size_t>(a.types[v]) * words, words, candidates(v));
+    }
+    for (const CompiledLiteral& l : a.unary) {
+      std::uint64_t* c = candidates(l.singleVar);
+      if (l.equality) {
+        const ObjectId k = l.var[0] >= 0 ? l.constant[1] : l.constant[0];
+        const bool had = test(c, k);
+        if (!l.negated) {
+          std::fill(c, c + words, 0);
+          if (had) c[k / 64] |= std::uint64_t{1} << (k % 64);
+        } else {
+          c[k / 64] &= ~(std::uint64_t{1} << (k % 64));
+        }
+        continue;
+      }
+      const std::uint64_t* s = unarySet(l);
+      if (l.negated) {
+        for (int w = 0; w < words; ++w) c[w] &= ~s[w];
+      } else {
+        for (int w = 0; w < words; ++w) c[w] &= s[w];
+      }
+    }
+    for (const CompiledLiteral& l : a.join) {
+      for (int i = 0; i < l.arity; ++i) {
+        if (l.var[i] < 0) continue;
+        const std::uint64_t* s = index.projection(l.predicate, i);
+        std::uint64_t* c = candidates(l.var[i]);
+        for (int w = 0; w < words; ++w) c[w] &= s[w];
+      }
+    }
+    for (int v = 0; v < a.numParameters; ++v) {
+      const std::uint64_t* c = candidates(v);
+      bool any = false;
+      for (int w = 0; w < words && !any; ++w) any = c[w] != 0;
+      if (!any) return false;
+    }
+    return true;
+  }
+
+  std::uint32_t popcount(int v) {
+    const std::uint64_t* c = candidates(v);
+    std::uint32_t n = 0;
+    for (int w = 0; w < words; ++w) n += static_cast<std::uint32_t>(std::popcount(c[w]));
+    return n;
+  }
+
+  // Expected matches of a join literal given the bound parameters: the smallest (average)
+  // bucket over its bound positions, or all atoms of its predicate.
+  std::uint32_t estimate(const CompiledLiteral& l, std::uint16_t bound) {
+    std::uint32_t best = index.count(l.predicate);
+    for (int i = 0; i < l.arity; ++i) {
+      std::uint32_t e;
+      if (l.var[i] < 0) {
+        e = index.lookup(l.predicate, i, l.constant[i]).size();
+      } else if (bound >> l.var[i] & 1u) {
+        const std::uint32_t d = std::max<std::uint32_t>(1, index.distinct(l.predicate, i));
+        e = (index.count(l.predicate) + d - 1) / d;
+      } else {
+        continue;
+      }
+      best = std::min(best, e);
+    }
+    return best;
+  }
+
+  // Step 3: a greedy order, cheapest step first, with each check placed after the step that
+  // binds its last variable.
+  void plan(const CompiledAction& a) {
+    const std::uint16_t all = static_cast<std::uint16_t>((1u << a.numParameters) - 1);
+    std::uint16_t bound = 0;
+    std::fill_n(usedJoin.begin(), a.join.size(), 0);
+    std::fill_n(usedMulti.begin(), a.multi.size(), 0);
+    numSteps = 0;
+    std::uint32_t nChecks = 0;
+    while (bound != all) {
+      int bestJoin = -1, bestVar = -1;
+      std::uint32_t bestCost = std::numeric_limits<std::uint32_t>::max();
+      for (size_t j = 0; j < a.join.size(); ++j) {
+        if (usedJoin[j]) continue;
+        const std::uint32_t e = estimate(a.join[j], bound);
+        if (e < bestCost) {
+          bestCost = e;
+          bestJoin = static_cast<int>(j);
+        }
+      }
+      for (int v = 0; v < a.numParameters; ++v) {
+        if (bound >> v & 1u) continue;
+        const std::uint32_t e = popcount(v);
+        if (e < bestCost) {
+          bestCost = e;
+          bestVar = v;
+          bestJoin = -1;
+        }
+      }
+      Step& s = steps[numSteps++];
+      if (bestJoin >= 0) {
+        const CompiledLiteral& l = a.join[bestJoin];
+        usedJoin[bestJoin] = 1;
+        s.literal = &l;
+        s.var = -1;
+        std::uint16_t local = bound;
+        for (int i = 0; i < l.arity; ++i) {
+          if (l.var[i] < 0 || (bound >> l.var[i] & 1u)) {
+            s.role[i] = Role::Bound;
+          } else if (local >> l.var[i] & 1u) {
+            s.role[i] = Role::Repeat;
+          } else {
+            s.role[i] = Role::Free;
+            local |= static_cast<std::uint16_t>(1u << l.var[i]);
+          }
+        }
+        bound = local;
+      } else {
+        s.literal = nullptr;
+        s.var = bestVar;
+        bound |= static_cast<std::uint16_t>(1u << bestVar);
+      }
+      s.checkBegin = nChecks;
+      for (size_t j = 0; j < a.join.size(); ++j) {
+        if (!usedJoin[j] && (a.join[j].varMask & ~bound) == 0) {
+          usedJoin[j] = 1;
+          checks[nChecks++] = &a.join[j];
+        }
+      }
+      for (size_t j = 0; j < a.multi.size(); ++j) {
+        if (!usedMulti[j] && (a.multi[j].varMask & ~bound) == 0) {
+          usedMulti[j] = 1;
+          checks[nChecks++] = &a.multi[j];
+        }
+      }
+      s.checkEnd = nChecks;
+    }
+  }
+
+  bool passes(const Step& s) const {
+    for (std::uint32_t c = s.checkBegin; c < s.checkEnd; ++c) {
+      if (!satisfied(*checks[c])) return false;
+    }
+    return true;
+  }
+
+  void emit() {
+    GroundAction g;
+    g.action = currentIndex;
+    std::copy_n(bind.begin(), current->numParameters, g.args.begin());
+    out->push_back(g);
+  }
+
+  // Binds the free positions of `s.literal` from atom `a`; false if it does not match.
+  bool match(const Step& s, Atom a) {
+    const CompiledLiteral& l = *s.literal;
+    for (int i = 0; i < l.arity; ++i) {
+      const ObjectId v = a.arg(i);
+      switch (s.role[i]) {
+        case Role::Bound:
+          if (v != value(l, i)) return false;
+          break;
+        case Role::Free:
+          if (!test(candidates(l.var[i]), v)) return false;
+          bind[l.var[i]] = v;
+          break;
+        case Role::Repeat:
+          if (v != bind[l.var[i]]) return false;
+          break;
+      }
+    }
+    return true;
+  }
+
+  void descend(int depth) {
+    if (depth == numSteps) {
+      emit();
+      return;
+    }
+    const Step& s = steps[depth];
+    if (!s.literal) {
+      const std::uint64_t* c = candidates(s.var);
+      for (int w = 0; w < words; ++w) {
+        for (std::uint64_t bits = c[w]; bits; bits &= bits - 1) {
+          bind[s.var] = static_cast<ObjectId>(w * 64 + std::countr_zero(bits));
+          if (passes(s)) descend(depth + 1);
+        }
+      }
+      return;
+    }
+    // Match against the smallest bucket of a bound position, or all atoms of the predicate.
+    const CompiledLiteral& l = *s.literal;
+    detail::StateIndex::Range r = index.all(l.predicate);
+    for (int i = 0; i < l.arity && r.size() > 0; ++i) {
+      if (s.role[i] != Role::Bound) continue;
+      const detail::StateIndex::Range b = index.lookup(l.predicate, i, value(l, i));
+      if (b.size() < r.size()) r = b;
+    }
+    for (std::uint32_t k = r.first; k < r.last; ++k) {
+      const Atom a = index.atom(r, k);
+      if (match(s, a) && passes(s)) descend(depth + 1);
+    }
+  }
+
+  void ground(std::uint16_t schema, std::vector<GroundAction>& o) {
+    const CompiledAction& a = actions[schema];
+    if (a.never || !filter(a)) return;
+    current = &a;
+    currentIndex = schema;
+    out = &o;
+    plan(a);
+    if (numSteps == 0) {  // no parameters: the ground literals were all there was to test
+      emit();
+      return;
+    }
+    descend(0);
+  }
+};
+
+Grounder::Grounder(const Problem& problem) : impl_(std::make_unique<Impl>(problem)) {}
+Grounder::~Grounder() = default;
+Grounder::Grounder(Grounder&&) noexcept = default;
+Grounder& Grounder::operator=(Grounder&&) noexcept = default;
+
+const Problem& Grounder::problem() const { return impl_->problem; }
+
+void Grounder::applicable(const State& state, std::vector<GroundAction>& out) {
+  out.clear();
+  impl_->index.reset(state);
+  for (size_t a = 0; a < impl_->actions.size(); ++a) {
+    impl_->ground(static_cast<std::uint16_t>(a), out);
+  }
+}
+
+std::vector<GroundAction> ground(const Problem& problem, const State& state) {
+  std::vector<GroundAction> out;
+  Grounder(problem).applicable(state, out);
+  return out;
+}
+
+}  // namespace lgp::logic
