@@ -19,7 +19,9 @@ option(LGP_SANITIZE "Sanitizer to build with: '', 'thread', 'address'" "")
 
 add_compile_options(-Wall -Wextra)
 if(LGP_SANITIZE)
+  # ifunc resolvers of function multi-versioning run before the sanitizer runtime is up.
   add_compile_options(-fsanitize=${LGP_SANITIZE} -fno-omit-frame-pointer -g)
+  add_compile_definitions(LGP_NO_MULTIVERSION)
   add_link_options(-fsanitize=${LGP_SANITIZE})
 endif()
 

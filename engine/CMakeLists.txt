@@ -8,6 +8,6 @@ target_link_libraries(lgp_engine
 set_target_properties(lgp_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Each module lists its own sources (target_sources into lgp_engine).
-foreach(module core geom kin collision scene optim)
+foreach(module core geom kin collision scene optim levels logic search planner io)
   add_subdirectory(src/${module})
 endforeach()

@@ -14,5 +14,6 @@ using Runner = std::function<int()>;
 void registerCheckCommand(CLI::App& app, Runner& run);  // lgp check SCENE.yaml
 void registerGenCommand(CLI::App& app, Runner& run);    // lgp gen --objects N --seed S -o F
 void registerBenchCommand(CLI::App& app, Runner& run);  // lgp bench nlp|...
+void registerPlanCommand(CLI::App& app, Runner& run);   // lgp plan SCENE.yaml [--json F]
 
 }  // namespace lgp::app

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   lgp::app::registerCheckCommand(app, run);
   lgp::app::registerGenCommand(app, run);
   lgp::app::registerBenchCommand(app, run);
+  lgp::app::registerPlanCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,276 @@
+// `lgp bench endspace`: the paper's Figure 3(a) on random tower problems of 10 to 100 objects
+// (scene::generateTowerProblem): the time of one purely symbolic random rollout and of one
+// level-1 (end-space) optimization of its final state, median and max per object-count bucket,
+// side by side with the 2015 system's medians; a table and JSON (--json).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench.hpp"
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
+#include "lgp/core/rng.hpp"
+#include "lgp/core/timer.hpp"
+#include "lgp/levels/end_space.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/scene/generator.hpp"
+#include "lgp/search/evaluation.hpp"
+#include "lgp/search/rollout.hpp"
+
+namespace lgp::app {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// The 2015 system's medians (its own data files; a 2.8 GHz dual-core laptop), per bucket, and
+// the targets of the issue: level 1 at least 10x faster, rollouts at least 100x faster.
+struct Bucket {
+  const char* name;
+  int lo, hi;                          // object counts, inclusive
+  double paperRollout, paperEndSpace;  // seconds
+};
+constexpr Bucket kBuckets[] = {{"<20", 0, 19, 0.002, 0.026},
+                               {"20-39", 20, 39, 0.025, 0.080},
+                               {"40-59", 40, 59, 0.220, 0.230},
+                               {"60-79", 60, 79, 0.670, 0.390},
+                               {"80-100", 80, 1000, 3.4, 0.820}};
+constexpr double kEndSpaceTarget = 10.0;
+constexpr double kRolloutTarget = 100.0;
+
+struct EndspaceArgs {
+  int minObjects = 10;
+  int maxObjects = 100;
+  int stepObjects = 5;
+  int seeds = 2;
+  int rollouts = 5;
+  int maxDepth = 100;
+  std::string domain;
+  std::string json;
+  bool check = false;
+};
+
+struct Sample {
+  int objects = 0;
+  uint64_t seed = 0;
+  int steps = 0;
+  double rolloutSeconds = 0;
+  double endSpaceSeconds = 0;
+  int dimension = 0;
+  bool feasible = false;
+  int iterations = 0;
+  std::string termination;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+}
+
+double maxOf(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+// The tower domain when --domain is not given: beside the working directory's assets, or the
+// source tree's assets seen from the executable (build-*/bin/lgp).
+std::string findDomain() {
+  std::vector<fs::path> candidates{fs::path("assets/domains/tower.pddl")};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / "../../assets/domains/tower.pddl");
+    candidates.push_back(exe.parent_path() / "../assets/domains/tower.pddl");
+  }
+  for (const fs::path& c : candidates)
+    if (fs::is_regular_file(c, ec)) return fs::absolute(c).lexically_normal().string();
+  throw InputError("--domain", "no tower domain found; give the PDDL file with --domain PATH");
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "";
+}
+
+std::string ms(double s) {
+  char b[32];
+  if (s < 1e-3)
+    std::snprintf(b, sizeof b, "%.1f us", s * 1e6);
+  else
+    std::snprintf(b, sizeof b, "%.2f ms", s * 1e3);
+  return b;
+}
+
+int benchEndspace(const EndspaceArgs& a) {
+  if (a.minObjects < 1 || a.maxObjects > 1000 || a.minObjects > a.maxObjects)
+    throw InputError("--min-objects/--max-objects", "1 <= min <= max <= 1000 expected");
+  if (a.stepObjects < 1) throw InputError("--step", "a positive step is expected");
+  if (a.seeds < 1 || a.seeds > 1000) throw InputError("--seeds", "1..1000 expected");
+  if (a.rollouts < 1 || a.rollouts > 10000) throw InputError("--rollouts", "1..10000 expected");
+  if (a.maxDepth < 1) throw InputError("--max-depth", "a positive integer is expected");
+  const std::string domainPath = a.domain.empty() ? findDomain() : a.domain;
+  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(domainPath));
+  const optim::Options solver = search::searchEndSpaceSolverOptions();
+
+  std::printf("lgp bench endspace: %d..%d objects (step %d) x %d seeds x %d rollouts; %s\n",
+              a.minObjects, a.maxObjects, a.stepObjects, a.seeds, a.rollouts, cpuModel().c_str());
+  std::fflush(stdout);
+  std::vector<Sample> samples;
+  for (int n = a.minObjects; n <= a.maxObjects; n += a.stepObjects) {
+    for (int k = 0; k < a.seeds; ++k) {
+      scene::GeneratorOptions g;
+      g.objects = n;
+      g.seed = static_cast<uint64_t>(1000 * n + k);
+      g.domain = domainPath;
+      const scene::Scene sc = scene::generateTowerProblem(g);
+      const logic::Problem problem = levels::towerProblem(sc, domain);
+      search::RolloutWorkspace ws(problem);
+      std::vector<logic::GroundAction> actions;
+      for (int r = 0; r < a.rollouts; ++r) {
+        Sample s;
+        s.objects = n;
+        s.seed = g.seed;
+        Rng rng(search::deriveSeed(g.seed, 0, static_cast<uint64_t>(r)));
+        logic::State state = problem.initialState();
+        actions.clear();
+        Stopwatch clock;
+        s.steps = search::rollout(state, a.maxDepth, rng, ws, actions);
+        s.rolloutSeconds = clock.seconds();
+
+        clock.reset();
+        const levels::Structure st = levels::structureFromState(sc, problem, state);
+        Rng solveRng(search::deriveSeed(g.seed, 1, static_cast<uint64_t>(r)));
+        const levels::EndSpaceResult res = levels::solveEndSpace(sc, st, solver, solveRng);
+        s.endSpaceSeconds = clock.seconds();
+        s.dimension = static_cast<int>(res.x.size());
+        s.feasible = res.feasible;
+        s.iterations = res.report.iterations;
+        s.termination = std::string(optim::terminationName(res.report.termination));
+        samples.push_back(s);
+      }
+    }
+    std::fprintf(stderr, "\r  %d objects done   ", n);
+    std::fflush(stderr);
+  }
+  std::fprintf(stderr, "\r");
+
+  std::printf(
+      "\n| objects | problems | samples | rollout median | rollout max | 2015 median | "
+      "speed-up (>= %gx) | level 1 median | level 1 max | 2015 median | speed-up "
+      "(>= %gx) | feasible |\n",
+      kRolloutTarget, kEndSpaceTarget);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  json buckets = json::array();
+  bool met = true;
+  for (const Bucket& b : kBuckets) {
+    std::vector<double> rollout, endspace;
+    std::set<std::pair<int, uint64_t>> problems;
+    int feasible = 0, steps = 0, dims = 0;
+    for (const Sample& s : samples) {
+      if (s.objects < b.lo || s.objects > b.hi) continue;
+      rollout.push_back(s.rolloutSeconds);
+      endspace.push_back(s.endSpaceSeconds);
+      problems.insert({s.objects, s.seed});
+      feasible += s.feasible;
+      steps = std::max(steps, s.steps);
+      dims = std::max(dims, s.dimension);
+    }
+    if (rollout.empty()) continue;
+    const double rMed = median(rollout), eMed = median(endspace);
+    const double rRatio = b.paperRollout / rMed, eRatio = b.paperEndSpace / eMed;
+    const bool rMet = rRatio >= kRolloutTarget, eMet = eRatio >= kEndSpaceTarget;
+    met = met && rMet && eMet;
+    std::printf("| %s | %zu | %zu | %s | %s | %s | %.0fx%s | %s | %s | %s | %.1fx%s | %d/%zu |\n",
+                b.name, problems.size(), rollout.size(), ms(rMed).c_str(),
+                ms(maxOf(rollout)).c_str(), ms(b.paperRollout).c_str(), rRatio,
+                rMet ? "" : " (missed)", ms(eMed).c_str(), ms(maxOf(endspace)).c_str(),
+                ms(b.paperEndSpace).c_str(), eRatio, eMet ? "" : " (missed)", feasible,
+                endspace.size());
+    buckets.push_back({{"bucket", b.name},
+                       {"min_objects", b.lo},
+                       {"max_objects", std::min(b.hi, 100)},
+                       {"problems", problems.size()},
+                       {"samples", rollout.size()},
+                       {"rollout",
+                        {{"median_seconds", rMed},
+                         {"max_seconds", maxOf(rollout)},
+                         {"max_steps", steps},
+                         {"paper_median_seconds", b.paperRollout},
+                         {"speedup", rRatio},
+                         {"target_speedup", kRolloutTarget},
+                         {"met", rMet}}},
+                       {"level1",
+                        {{"median_seconds", eMed},
+                         {"max_seconds", maxOf(endspace)},
+                         {"max_dimension", dims},
+                         {"feasible", feasible},
+                         {"paper_median_seconds", b.paperEndSpace},
+                         {"speedup", eRatio},
+                         {"target_speedup", kEndSpaceTarget},
+                         {"met", eMet}}}});
+  }
+  std::printf("\ntargets (rollouts >= %gx, level 1 >= %gx faster than 2015 in every bucket): %s\n",
+              kRolloutTarget, kEndSpaceTarget, met ? "met" : "MISSED");
+
+  if (!a.json.empty()) {
+    json raw = json::array();
+    for (const Sample& s : samples)
+      raw.push_back({{"objects", s.objects},
+                     {"seed", s.seed},
+                     {"rollout_steps", s.steps},
+                     {"rollout_seconds", s.rolloutSeconds},
+                     {"level1_seconds", s.endSpaceSeconds},
+                     {"level1_dimension", s.dimension},
+                     {"level1_feasible", s.feasible},
+                     {"level1_iterations", s.iterations},
+                     {"level1_termination", s.termination}});
+    json j = {{"benchmark", "endspace"},
+              {"cpu", cpuModel()},
+              {"objects", {{"min", a.minObjects}, {"max", a.maxObjects}, {"step", a.stepObjects}}},
+              {"seeds", a.seeds},
+              {"rollouts_per_problem", a.rollouts},
+              {"max_depth", a.maxDepth},
+              {"targets_met", met},
+              {"buckets", buckets},
+              {"samples", raw}};
+    writeFileAtomic(a.json, j.dump(2) + "\n");
+    std::printf("wrote %s\n", a.json.c_str());
+  }
+  return !a.check || met ? 0 : 1;
+}
+
+}  // namespace
+
+void registerBenchEndspace(CLI::App& bench, Runner& run) {
+  CLI::App* cmd = bench.add_subcommand(
+      "endspace",
+      "Figure 3(a): one symbolic rollout and one level-1 optimization on random "
+      "problems of 10 to 100 objects, vs the 2015 system");
+  auto a = std::make_shared<EndspaceArgs>();
+  cmd->add_option("--min-objects", a->minObjects, "Smallest problem (default 10)");
+  cmd->add_option("--max-objects", a->maxObjects, "Largest problem (default 100)");
+  cmd->add_option("--step", a->stepObjects, "Object-count step (default 5)");
+  cmd->add_option("--seeds", a->seeds, "Random problems per object count (default 2)");
+  cmd->add_option("--rollouts", a->rollouts,
+                  "Rollouts (each followed by its level-1 solve) per problem (default 5)");
+  cmd->add_option("--max-depth", a->maxDepth, "Actions per rollout at most (default 100)");
+  cmd->add_option("--domain", a->domain, "The tower domain (default: assets/domains/tower.pddl)");
+  cmd->add_flag("--check", a->check, "Exit 1 when a target is missed");
+  cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
+  cmd->callback([&run, a] { run = [a] { return benchEndspace(*a); }; });
+}
+
+}  // namespace lgp::app

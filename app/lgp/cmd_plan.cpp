@@ -1,0 +1,214 @@
+// `lgp plan SCENE.yaml`: search for the best action sequence of a tower scene (MCTS or random
+// rollouts, level-1 evaluation of every final state), print a summary, optionally write the plan
+// as JSON (docs/plan-json.md). Flags default to the scene's `planner:` block.
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
+#include "lgp/core/timer.hpp"
+#include "lgp/io/plan_json.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
+#include "lgp/search/worker_pool.hpp"
+
+namespace lgp::app {
+namespace {
+
+struct PlanArgs {
+  std::string scene;
+  std::string json;
+  std::string mode = "mcts";
+  std::string seed;  // parsed here: CLI11 reads "-3" as a huge unsigned number
+  int rollouts = 0;
+  double seconds = 0;
+  int threads = 0;
+  int maxDepth = 0;
+  double exploration = search::Options().exploration;
+  int top = search::Options().topK;
+  bool noCache = false;
+  bool quiet = false;
+  // which flags were given (the rest come from the scene's planner block)
+  CLI::Option* rolloutsFlag = nullptr;
+  CLI::Option* secondsFlag = nullptr;
+  CLI::Option* threadsFlag = nullptr;
+  CLI::Option* maxDepthFlag = nullptr;
+};
+
+search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
+  search::Options o = search::optionsFromScene(s.planner);
+  if (!search::parseMode(a.mode, &o.mode))
+    throw InputError("--mode", "mcts or random expected, got '" + a.mode + "'");
+  if (a.rolloutsFlag->count()) o.rollouts = a.rollouts;
+  if (a.secondsFlag->count()) o.seconds = a.seconds;
+  if (!a.seed.empty()) {
+    const auto r = std::from_chars(a.seed.data(), a.seed.data() + a.seed.size(), o.seed);
+    if (r.ec != std::errc() || r.ptr != a.seed.data() + a.seed.size())
+      throw InputError("--seed", "a non-negative integer is expected, got '" + a.seed + "'");
+  }
+  if (a.threadsFlag->count())
+    o.threads = a.threads == 0 ? std::min(256, search::hardwareThreads()) : a.threads;
+  if (a.maxDepthFlag->count()) o.maxDepth = a.maxDepth;
+  o.exploration = a.exploration;
+  o.topK = a.top;
+  o.cache = !a.noCache;
+  if (o.rollouts <= 0)
+    throw InputError("--rollouts",
+                     "a positive integer is expected, got " + std::to_string(o.rollouts));
+  if (!(o.seconds > 0)) throw InputError("--seconds", "a positive number of seconds is expected");
+  if (o.threads < 1 || o.threads > 256)
+    throw InputError("--threads",
+                     "0 (all cores) or 1..256 expected, got " + std::to_string(o.threads));
+  if (o.maxDepth <= 0)
+    throw InputError("--max-depth",
+                     "a positive integer is expected, got " + std::to_string(o.maxDepth));
+  if (!(o.exploration >= 0) || !std::isfinite(o.exploration))
+    throw InputError("--exploration", "a finite number >= 0 is expected");
+  if (o.topK <= 0) throw InputError("--top", "a positive integer is expected");
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError("options", why);
+  return o;
+}
+
+// A one-line progress bar redrawn in place on a terminal, at most every 0.1 s.
+class ProgressBar {
+ public:
+  explicit ProgressBar(const search::Options& o) : options_(o), tty_(isatty(STDERR_FILENO)) {}
+  bool operator()(const search::Mcts& m) {
+    if (!tty_ || clock_.seconds() < next_) return true;
+    next_ = clock_.seconds() + 0.1;
+    draw(m);
+    return true;
+  }
+  void finish(const search::Mcts& m) {
+    if (!tty_) return;
+    draw(m);
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void draw(const search::Mcts& m) {
+    const double byRollouts = static_cast<double>(m.iterations()) / options_.rollouts;
+    const double bySeconds =
+        std::isfinite(options_.seconds) ? clock_.seconds() / options_.seconds : 0;
+    const double done = std::min(1.0, std::max(byRollouts, bySeconds));
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(done * kWidth);
+    char bar[kWidth + 1];
+    for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
+    bar[kWidth] = '\0';
+    std::string best = "-";
+    if (!m.candidates().empty()) {
+      char b[64];
+      const auto& e = m.candidates().front().evaluation;
+      std::snprintf(b, sizeof b, "%.3f%s", e.score, e.feasible ? "" : " (infeasible)");
+      best = b;
+    }
+    std::fprintf(stderr, "\r[%s] %d/%d rollouts, %d nodes, best %s, %.1f s   ", bar, m.iterations(),
+                 options_.rollouts, m.tree().size(), best.c_str(), clock_.seconds());
+    std::fflush(stderr);
+  }
+  search::Options options_;
+  bool tty_;
+  Stopwatch clock_;
+  double next_ = 0;
+};
+
+std::string ms(double seconds) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g ms", seconds * 1e3);
+  return b;
+}
+
+// Fails before the search when the JSON could not be written afterwards.
+void checkOutputDirectory(const std::string& file) {
+  if (file.empty()) return;
+  std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
+    throw InputError("--json", "the directory '" + dir.string() + "' of '" + file +
+                                   "' does not exist or is not writable");
+}
+
+int plan(const PlanArgs& a) {
+  const scene::Scene s = scene::loadScene(a.scene);
+  const search::Options options = searchOptions(a, s);
+  checkOutputDirectory(a.json);
+  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
+  const logic::Problem problem = levels::towerProblem(s, domain);
+
+  search::Mcts mcts(
+      problem, search::level1Evaluator(s, problem, search::searchEndSpaceSolverOptions()), options);
+  ProgressBar bar(options);
+  if (a.quiet) {
+    mcts.run();
+  } else {
+    mcts.run(-1, [&bar](const search::Mcts& m) { return bar(m); });
+    bar.finish(mcts);
+  }
+  const search::Report report = mcts.report();
+  const search::Counters& c = report.counters;
+
+  std::printf("lgp plan %s: %s search, seed %llu, %d thread%s\n", s.name.c_str(),
+              search::modeName(options.mode), static_cast<unsigned long long>(options.seed),
+              options.threads, options.threads == 1 ? "" : "s");
+  std::printf("search     %d iterations (stopped: %s), %d nodes, %lld cache hits, %.3f s\n",
+              c.iterations, search::stopReasonName(report.stop), c.nodes,
+              static_cast<long long>(c.cacheHits), c.seconds);
+  std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", c.evaluations,
+              c.feasibleEvaluations, ms(c.level1MedianSeconds).c_str(),
+              ms(c.level1MaxSeconds).c_str());
+  const search::Candidate* best = report.best();
+  if (!best) {
+    std::printf("best       none (nothing was evaluated)\n");
+  } else {
+    const search::Evaluation& e = best->evaluation;
+    std::printf("best       %s: r = %.4g, f = %.4g, score r - f = %.4g, depth %d, height %.3f m\n",
+                e.feasible ? "feasible" : "INFEASIBLE", e.reward, e.cost, e.score, e.depth,
+                e.height);
+    for (size_t i = 0; i < best->actionTexts.size(); ++i)
+      std::printf("  %2zu. %s\n", i + 1, best->actionTexts[i].c_str());
+    if (best->actionTexts.empty()) std::printf("  (no action)\n");
+  }
+  if (!a.json.empty()) {
+    writeFileAtomic(a.json, io::planJson(s, io::PlanRun{a.scene, options}, report));
+    std::printf("wrote %s\n", a.json.c_str());
+  }
+  return best && best->evaluation.feasible ? 0 : 1;
+}
+
+}  // namespace
+
+void registerPlanCommand(CLI::App& app, Runner& run) {
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Search the best action sequence of a tower scene (MCTS + level-1 end space)");
+  auto a = std::make_shared<PlanArgs>();
+  cmd->add_option("scene", a->scene, "The scene file (YAML, docs/scene-format.md)")->required();
+  a->rolloutsFlag =
+      cmd->add_option("--rollouts", a->rollouts, "Rollouts (iterations) to run (scene default)");
+  a->secondsFlag = cmd->add_option("--seconds", a->seconds, "Wall-clock budget (scene default)");
+  cmd->add_option("--seed", a->seed, "Random seed, a non-negative integer (scene default)");
+  a->threadsFlag = cmd->add_option("--threads", a->threads,
+                                   "Level-1 evaluation threads; 0: all cores (scene default)");
+  a->maxDepthFlag =
+      cmd->add_option("--max-depth", a->maxDepth, "Actions per sequence at most (scene default)");
+  cmd->add_option("--mode", a->mode, "mcts (default) or random (the 2015 experiment's rollouts)");
+  cmd->add_option("--exploration", a->exploration, "UCT exploration constant (default 1.414)");
+  cmd->add_option("--top", a->top, "Candidates to keep and write (default 10)");
+  cmd->add_flag("--no-cache", a->noCache, "Solve every final state, even ones seen before");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
+  cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
+}
+
+}  // namespace lgp::app

@@ -1,0 +1,27 @@
+#pragma once
+// JSON documents of plans and planner snapshots (schema: docs/plan-json.md). The documents are
+// returned as text; the JSON library stays inside engine/src/io.
+
+#include <string>
+
+#include "lgp/planner/snapshot.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
+
+namespace lgp::io {
+
+/// What was asked of the search, recorded next to the result.
+struct PlanRun {
+  std::string scenePath;    // as given on the command line
+  search::Options options;  // the options the search ran with
+};
+
+/// The `lgp plan` document: scene, objective, seed, options, search counters, the best plan
+/// (actions, r, f, score, feasibility, the end configuration of every table and object), the
+/// other candidates, level-1 and rollout timings. `best` is null when nothing was evaluated.
+std::string planJson(const scene::Scene& scene, const PlanRun& run, const search::Report& report);
+
+/// A planner snapshot: state, counters, candidates with their bodies and the flattened tree.
+std::string snapshotJson(const planner::Snapshot& snapshot);
+
+}  // namespace lgp::io

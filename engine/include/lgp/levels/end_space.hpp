@@ -1,0 +1,127 @@
+#pragma once
+// Level 1 of the paper (section 4.1): optimization over the effective end space. From the final
+// structure, every placed object gets a transXYPhi joint on its first supporter's top face, a
+// second supporter adds an equality on the heights, unmoved objects stay fixed; the tower
+// objective psi (appendix A) supplies the terms. See docs/end-space.md for the mapping and each
+// term.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgp/core/rng.hpp"
+#include "lgp/kin/data.hpp"
+#include "lgp/kin/features.hpp"
+#include "lgp/levels/structure.hpp"
+#include "lgp/optim/options.hpp"
+#include "lgp/optim/problem.hpp"
+#include "lgp/optim/report.hpp"
+
+namespace lgp::levels {
+
+/// What a term of the end-space NLP stands for (for the inspector and for tests).
+enum class TermKind : std::uint8_t {
+  kSupportArea,     // ineq: the inner footprint within the outer body's top face (x10)
+  kEqualHeight,     // eq: a further supporter's top at the height of the first one's
+  kSpread,          // sos: 0.3 (1 - d), d a supporter's distance to the supporters' centre
+  kCentring,        // sos: weight * (object centre - supporters' centre), 3 terms
+  kLoadCentring,    // sos: weight * (centroid of the object and all above - supporters' centre)
+  kNonPenetration,  // ineq: -10 * footprint distance of two bodies at overlapping heights
+};
+const char* termKindName(TermKind kind);
+
+struct TermInfo {
+  TermKind kind;
+  optim::TermType type;
+  int body = -1;   // the object the term is about
+  int other = -1;  // the supporter or the other body, -1 if none
+};
+
+struct EndSpaceOptions {
+  double noise = 0.1;            // std. dev. of the N(0, noise) start (metres / radians)
+  bool nonPenetration = true;    // add the non-penetration inequalities
+  double penetrationScale = 10;  // scale of the non-penetration inequalities
+  double nearMargin = 0.05;      // non-round pairs whose bounding circles are farther apart
+                                 // than this use the circle gap (a lower bound, metres)
+  double feasibilityTolerance = 1e-3;  // max violation (units of the scaled terms) to count as
+                                       // feasible
+  bool IsValid(std::string* why) const;
+};
+
+/// The level-1 NLP of one structure. Variables: (x, y, phi) of each placed object's transXYPhi
+/// joint, relative to its first supporter's centre frame, in support order.
+class EndSpaceProblem : public optim::Problem {
+ public:
+  EndSpaceProblem(const scene::Scene& scene, const Structure& structure,
+                  const EndSpaceOptions& options = EndSpaceOptions());
+  ~EndSpaceProblem() override;
+
+  int dimension() const override { return model_.nq(); }
+  std::vector<optim::TermType> termTypes() const override;
+  optim::JacobianFormat jacobianFormat() const override;
+  void evaluate(const VecX& x, VecX& phi, MatX* J) override;
+  void evaluateSparse(const VecX& x, VecX& phi, optim::SparseJacobian* J) override;
+
+  /// The end-state kinematics (tables and objects; no robot). Frame of body b: bodyFrame(b).
+  const kin::Model& model() const { return model_; }
+  int bodyFrame(int body) const { return bodyFrame_[body]; }
+  const std::vector<TermInfo>& terms() const { return info_; }
+  /// A start point: every placed object at its supporter's centre plus N(0, noise).
+  VecX initialGuess(Rng& rng) const;
+  /// World pose of every body's centre at x.
+  std::vector<Pose> bodyPoses(const VecX& x);
+
+  struct Impl;  // internal: geometry, term lists, scratch (end_space.cpp)
+
+ private:
+  void evaluateRows(const VecX& x);
+  const scene::Scene& scene_;
+  Structure structure_;
+  EndSpaceOptions options_;
+  kin::Model model_;
+  std::vector<int> bodyFrame_;
+  std::vector<TermInfo> info_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The reward of a structure (appendix A): r = depthReward * h + supportReward * sum n^2 over
+/// the objects in the construction (h: depth of the highest piece, n: number of supporters);
+/// cup_height: heightReward * (height of the cup's bottom above the build table), 0 if the cup
+/// is not in the construction.
+struct Reward {
+  double reward = 0;  // r
+  int depth = 0;      // h, levels
+  double height = 0;  // world z of the highest top face in the construction above the build
+                      // table's top, metres
+};
+Reward evaluateReward(const scene::Scene& scene, const Structure& s,
+                      const std::vector<Pose>& poses);
+
+/// Result of one level-1 evaluation.
+struct EndSpaceResult {
+  VecX x;                    // the joint values
+  std::vector<Pose> poses;   // world pose of every body
+  double cost = 0;           // f: the sum of squared sos terms
+  double reward = 0;         // r
+  double score = 0;          // r - f
+  int depth = 0;
+  double height = 0;
+  bool feasible = false;     // constraints within EndSpaceOptions::feasibilityTolerance
+  double maxEqViolation = 0;
+  double maxIneqViolation = 0;
+  VecX termValues;           // phi at x, in the order of EndSpaceProblem::terms()
+  std::vector<TermInfo> terms;
+  optim::Report report;
+};
+
+/// Builds and solves the level-1 NLP. `start` (size = dimension) warm-starts it; otherwise the
+/// start is initialGuess(rng).
+EndSpaceResult solveEndSpace(const scene::Scene& scene, const Structure& structure,
+                             const optim::Options& solverOptions, Rng& rng,
+                             const EndSpaceOptions& options = EndSpaceOptions(),
+                             const VecX* start = nullptr);
+
+/// Solver options tuned for level 1 (tolerances in the units of the scaled terms).
+optim::Options defaultEndSpaceSolverOptions();
+
+}  // namespace lgp::levels

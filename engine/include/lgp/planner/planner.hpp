@@ -1,0 +1,135 @@
+#pragma once
+// The planner service: the search on a background thread, driven by commands, observed through
+// immutable snapshots.
+//
+//   Planner p(scene);            // builds the logic problem; the thread waits, state idle
+//   p.start();                   // runs until a budget is spent (state finished)
+//   p.pause(); p.step(10);       // ... or is paused, or runs 10 iterations and pauses
+//   auto s = p.snapshot();       // any thread, any time: the latest std::shared_ptr<const
+//   Snapshot>
+//
+// Commands return at once: they are queued and applied by the search thread at one point of its
+// loop, between iterations (pending evaluations are backed up first). The search thread owns the
+// search tree alone; it publishes a new Snapshot at most every Options::publishSeconds while
+// running and after every command, swapping a shared_ptr under a mutex held only for the swap.
+// An exception inside the search (a failing evaluator, a bad domain surprise, bad_alloc) never
+// escapes the thread: the state becomes failed with the exception's message; reset() recovers.
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lgp/logic/problem.hpp"
+#include "lgp/planner/snapshot.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/evaluation.hpp"
+#include "lgp/search/mcts.hpp"
+
+namespace lgp::planner {
+
+struct Options {
+  search::Options search;
+  double publishSeconds = 0.05;  // least time between two snapshots while running, > 0
+  int snapshotNodes = 20000;     // tree nodes copied into a snapshot at most (the first ones:
+                                 // parents before children), >= 1
+
+  /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
+  bool IsValid(std::string* why) const;
+};
+
+/// Makes the evaluator of final states for a scene and its logic problem (both outlive it).
+using EvaluatorFactory =
+    std::function<search::Evaluator(const scene::Scene&, const logic::Problem&)>;
+
+/// The level-1 evaluator (search::level1Evaluator with search::searchEndSpaceSolverOptions).
+EvaluatorFactory level1EvaluatorFactory();
+
+class Planner {
+ public:
+  /// Loads the scene's domain and builds its logic problem on the calling thread (throws
+  /// lgp::InputError for a bad domain, std::invalid_argument for invalid options), then starts
+  /// the search thread, idle.
+  explicit Planner(scene::Scene scene, const Options& options = Options(),
+                   EvaluatorFactory evaluator = level1EvaluatorFactory());
+  /// Ends the search (pending evaluations finish) and joins the thread.
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// Run until a budget is spent: from idle, paused, or finished with budget left (after
+  /// stop(), or after setOptions raised a budget). Ignored while failed.
+  void start();
+  /// Running -> paused.
+  void pause();
+  /// Run `iterations` (> 0) more iterations, then pause (from idle, paused or running).
+  void step(int iterations);
+  /// End the run: finished, results kept (start() may continue while budget is left).
+  void stop();
+  /// Discard the tree, cache and candidates: idle, with the latest options in full effect.
+  void reset();
+  /// New options. Budgets (rollouts, seconds), exploration, penalty, top-K, threads and the
+  /// planner's own fields apply at the next command point; mode, seed, depth, cache and node
+  /// limits at the next reset(). Throws std::invalid_argument when invalid.
+  void setOptions(const Options& options);
+
+  /// The latest snapshot (never null). Takes a mutex only to copy the pointer.
+  std::shared_ptr<const Snapshot> snapshot() const;
+  /// Waits until a published snapshot satisfies `pred` or `timeoutSeconds` pass; returns the
+  /// latest snapshot either way (check it with pred again).
+  std::shared_ptr<const Snapshot> waitFor(const std::function<bool(const Snapshot&)>& pred,
+                                          double timeoutSeconds) const;
+
+  const scene::Scene& scene() const { return *scene_; }
+  const logic::Problem& problem() const { return *problem_; }
+
+ private:
+  struct Command {
+    enum class Kind { kStart, kPause, kStep, kStop, kReset, kOptions };
+    explicit Command(Kind k) : kind(k) {}
+    Kind kind;
+    int iterations = 0;
+    Options options;
+  };
+  void push(Command c);
+  void loop();
+  void apply(const Command& c);
+  void runOnce();
+  void publish();
+  void fail(const std::string& message);
+
+  // Constant after construction; shared read-only with the search thread.
+  std::unique_ptr<const scene::Scene> scene_;
+  std::unique_ptr<const logic::Problem> problem_;
+  search::Evaluator evaluator_;
+  std::vector<Body> initialBodies_;
+
+  // Owned by the search thread once it runs.
+  std::unique_ptr<search::Mcts> mcts_;
+  Options options_;
+  RunState state_ = RunState::kIdle;
+  std::string message_;
+  int stepRemaining_ = 0;  // > 0: iterations left of a step command
+  std::uint64_t version_ = 0;
+  std::shared_ptr<const Snapshot> lastGood_;  // for the failed state's tree and candidates
+
+  // Commands: any thread pushes, the search thread takes.
+  mutable std::mutex commandMutex_;
+  std::condition_variable commandCv_;
+  std::vector<Command> commands_;
+  bool quit_ = false;
+  std::atomic<bool> interrupt_{false};  // a command or quit is waiting: return from run()
+
+  // Publication.
+  mutable std::mutex snapshotMutex_;
+  mutable std::condition_variable snapshotCv_;
+  std::shared_ptr<const Snapshot> latest_;
+
+  std::thread thread_;  // last: starts after everything above is built
+};
+
+}  // namespace lgp::planner

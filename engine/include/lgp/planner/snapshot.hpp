@@ -1,0 +1,79 @@
+#pragma once
+// What the planner publishes: an immutable picture of the search, plain values only. Nothing in
+// a Snapshot points into live engine state, so the UI, the CLI and the JSON export read it on any
+// thread while the search goes on.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lgp/core/pose.hpp"
+#include "lgp/geom/shape.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
+#include "lgp/search/tree.hpp"
+
+namespace lgp::planner {
+
+enum class RunState : std::uint8_t {
+  kIdle,      // nothing searched yet (or reset)
+  kRunning,   // the search thread is iterating
+  kPaused,    // stopped in the middle; start() resumes, step(n) runs n iterations
+  kFinished,  // a budget is spent, the tree is exhausted, or stop() was called
+  kFailed,    // the search threw: Snapshot::message says what; reset() starts over
+};
+const char* runStateName(RunState s);  // "idle", "running", "paused", "finished", "failed"
+
+/// A table or object of the scene at some pose, with what is needed to draw it.
+struct Body {
+  std::string name;
+  std::string kind;  // "table", or scene::objectKindName: "block", "cylinder", "board", "cup"
+  geom::ShapeType shape = geom::ShapeType::Box;  // Box or Cylinder (a cup: its cylinder)
+  Vec3 size = Vec3::Zero();  // Box: full extents (sx, sy, sz); Cylinder: (radius, height, 0); m
+  std::string mesh;          // cups drawn as a mesh: the file, else ""
+  Pose pose;                 // world pose of the shape's centre, metres
+};
+
+/// Every body of the scene (tables, then objects, in scene order) at `poses` (the same order,
+/// as search::Evaluation::poses); empty `poses`: the scene's initial poses.
+std::vector<Body> bodiesAt(const scene::Scene& scene, const std::vector<Pose>& poses = {});
+
+/// One node of the search tree, flattened. Parents come before their children.
+struct TreeNode {
+  int id = 0;
+  int parent = -1;
+  int depth = 0;
+  std::string action;  // PDDL text of the action from the parent ("" at the root)
+  int visits = 0;
+  int inFlight = 0;
+  double mean = 0.0;  // mean backed-up value (score, less the infeasibility penalty)
+  double best = 0.0;  // best backed-up value (meaningless while visits == 0)
+  int children = 0;
+  int untried = 0;  // successors not yet expanded (MCTS)
+  bool terminal = false;
+  bool exhausted = false;
+  std::array<search::LevelStats, search::kNumLevels> levels{};
+};
+
+/// A top-K candidate and its end configuration.
+struct CandidateView {
+  search::Candidate candidate;  // actions, evaluation (r, f, score, feasible, poses), ...
+  std::vector<Body> bodies;     // bodiesAt(scene, candidate.evaluation.poses)
+};
+
+struct Snapshot {
+  std::uint64_t version = 0;  // grows by one with every publication
+  RunState state = RunState::kIdle;
+  std::string message;  // why it stopped or failed; "" while running
+  search::StopReason stop = search::StopReason::kNone;
+  search::Options options;  // the options in effect
+  search::Counters counters;
+  int totalNodes = 1;                     // nodes in the tree
+  std::vector<TreeNode> nodes;            // the first min(totalNodes, Options::snapshotNodes) nodes
+  std::vector<CandidateView> candidates;  // best first
+  std::vector<Body> initialBodies;        // the scene at its initial poses
+  std::string sceneName;
+};
+
+}  // namespace lgp::planner

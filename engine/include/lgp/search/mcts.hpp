@@ -1,0 +1,190 @@
+#pragma once
+// Monte Carlo tree search over action sequences (paper 4.3), and the 2015 experiment's mode of
+// pure random rollouts that keeps the best. One iteration:
+//
+//   MCTS:   selection (UCT over normalized values) -> expansion of one untried successor ->
+//           symbolic rollout to a terminal state or the depth limit -> level-1 evaluation of the
+//           final state (cached by state) -> backup of the value along the path;
+//   random: a symbolic rollout from the root -> evaluation -> its path recorded in the tree and
+//           backed up.
+//
+// The value of an evaluation is its score r - f, less Options::infeasiblePenalty when the end
+// configuration is infeasible. Candidates (distinct final states) are ranked feasible first, then
+// by score.
+//
+// Threads: the search itself runs on the caller's thread; with threads > 1 the evaluations run on
+// a WorkerPool while the caller keeps selecting (virtual loss spreads the pending rollouts), and
+// results are backed up in submission order, so a run depends on (seed, threads) but not on
+// timing. With threads == 1 everything runs inline: the same seed gives bit-identical results.
+// Every random choice draws from an Rng seeded from (seed, iteration); the evaluation of a state
+// is seeded from (seed, state hash), so a cache hit returns exactly what a new solve would.
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgp/core/rng.hpp"
+#include "lgp/logic/ground_action.hpp"
+#include "lgp/logic/problem.hpp"
+#include "lgp/logic/state.hpp"
+#include "lgp/search/evaluation.hpp"
+#include "lgp/search/evaluation_cache.hpp"
+#include "lgp/search/tree.hpp"
+
+namespace lgp::search {
+
+enum class Mode : std::uint8_t {
+  kMcts,    // UCT tree search
+  kRandom,  // pure random rollouts from the root, keep the best (the 2015 experiment)
+};
+const char* modeName(Mode mode);                      // "mcts", "random"
+bool parseMode(const std::string& name, Mode* mode);  // true and sets *mode for those names
+
+struct Options {
+  Mode mode = Mode::kMcts;
+  int rollouts = 100;     // iterations in total (each one rollout + evaluation), > 0
+  double seconds = 60.0;  // wall-clock budget of the search (all run() calls), s, > 0 or inf
+  uint64_t seed = 0;      // the one seed every random choice derives from
+  int threads = 1;        // evaluation threads, 1..256 (1: everything inline, reproducible)
+  int maxDepth = 100;     // actions per sequence (tree path + rollout), > 0
+  double exploration = 1.4142135623730951;  // UCT constant c on values normalized to [0, 1], >= 0
+  double infeasiblePenalty = 20.0;          // subtracted from the score of infeasible ends, >= 0
+  int topK = 10;                            // candidates kept (distinct final states), > 0
+  bool cache = true;                        // reuse evaluations of equal final states
+  int cacheCapacity = 100000;               // final states the cache holds at most, > 0
+  int maxNodes = 1000000;  // tree nodes at most, > 0; beyond it the tree stops growing
+
+  /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
+  bool IsValid(std::string* why) const;
+};
+
+/// A distinct final state found by the search, with the sequence that first reached it.
+struct Candidate {
+  std::vector<logic::GroundAction> actions;
+  std::vector<std::string> actionTexts;  // logic::toString of each, PDDL style
+  std::uint64_t stateHash = 0;           // State::hash() of the final state
+  std::vector<std::string> facts;        // logic::facts of the final state
+  Evaluation evaluation;
+  int iteration = 0;  // 0-based iteration that first reached it
+  int node = -1;      // the deepest tree node of its sequence
+};
+
+/// The seed the search passes to the Evaluator for a final state with this State::hash().
+uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash);
+
+/// Ranking of candidates: feasible first, then higher score, then earlier iteration.
+bool betterCandidate(const Candidate& a, const Candidate& b);
+
+enum class StopReason : std::uint8_t {
+  kNone,        // run() has not returned yet / nothing ran
+  kIterations,  // the iterations asked of this run() are done
+  kRollouts,    // Options::rollouts iterations done in total
+  kSeconds,     // Options::seconds elapsed
+  kExhausted,   // MCTS: every action sequence has been expanded and evaluated
+  kStopped,     // the caller's stop predicate returned true
+};
+const char* stopReasonName(StopReason r);  // "iterations", "rollouts", "seconds", ...
+
+/// Counters and timings of a search so far (plain values, cheap to copy).
+struct Counters {
+  int iterations = 0;             // completed iterations (each backed up one evaluation)
+  int rollouts = 0;               // symbolic rollouts run (one per iteration)
+  std::int64_t rolloutSteps = 0;  // actions applied by rollouts
+  int nodes = 1;                  // tree nodes
+  std::int64_t cacheHits = 0;     // iterations whose final state was already cached (or pending)
+  int cacheEntries = 0;           // distinct final states in the cache
+  int evaluations = 0;            // level-1 solves actually run (iterations - cache hits)
+  int feasibleEvaluations = 0;
+  double seconds = 0.0;         // wall time spent in run() calls, seconds
+  double rolloutSeconds = 0.0;  // of which in selection, expansion and symbolic rollouts
+  double level1Seconds = 0.0;   // sum of the level-1 solve times (on any thread)
+  double level1MedianSeconds = 0.0;
+  double level1MaxSeconds = 0.0;
+  double rolloutMedianSeconds = 0.0;  // per rollout (selection + expansion + rollout)
+  double rolloutMaxSeconds = 0.0;
+  bool exhausted = false;  // the MCTS tree covers the whole action space
+};
+
+/// What a run did.
+struct Report {
+  StopReason stop = StopReason::kNone;
+  std::string message;  // one line: why it stopped, best score
+  Counters counters;
+  std::vector<Candidate> candidates;  // the top-K, best first
+  const Candidate* best() const { return candidates.empty() ? nullptr : &candidates.front(); }
+};
+
+class Mcts;
+/// Progress: called on the search thread after each backup; return false to stop the run (it
+/// then drains the pending evaluations and returns kStopped). The search may be read through
+/// its const accessors.
+using ProgressCallback = std::function<bool(const Mcts&)>;
+
+class Mcts {
+ public:
+  /// `problem` must outlive the search. `evaluator` evaluates final states (see Evaluator).
+  /// Throws std::invalid_argument when the options are not valid.
+  Mcts(const logic::Problem& problem, Evaluator evaluator, const Options& options);
+  ~Mcts();
+  Mcts(const Mcts&) = delete;
+  Mcts& operator=(const Mcts&) = delete;
+
+  /// Runs at most `iterations` more iterations (< 0: no limit of its own) within the budgets of
+  /// the options (total rollouts and seconds), until exhausted or until `progress`
+  /// returns false. Pending evaluations are always finished and backed up before it returns.
+  /// Exceptions of the evaluator propagate (after the workers have finished their tasks); the
+  /// search is then in an unspecified but destructible state.
+  StopReason run(int iterations = -1, const ProgressCallback& progress = {});
+
+  /// Budgets and exploration may change between runs (rollouts, seconds, exploration,
+  /// infeasiblePenalty, topK, threads); the other fields take effect only through reset().
+  /// Throws std::invalid_argument when invalid.
+  void setOptions(const Options& options);
+  /// Back to an empty tree, cache and counters, as newly constructed with the current options.
+  void reset();
+
+  /// The options in effect (setOptions' structural fields only after reset()).
+  const Options& options() const { return options_; }
+  const Tree& tree() const { return tree_; }
+  /// Counters so far, medians included (O(iterations): not for every backup).
+  Counters counters() const;
+  int iterations() const { return counters_.iterations; }  // cheap
+  const std::vector<Candidate>& candidates() const { return candidates_; }
+  /// Counters, candidates and the reason of the last run().
+  Report report() const;
+  StopReason lastStop() const { return lastStop_; }
+  bool finished() const;  // the rollout budget is spent or the tree is exhausted
+
+ private:
+  struct Job;
+  struct Impl;
+  void submitIteration(Job& job);
+  void backup(Job& job);
+
+  const logic::Problem& problem_;
+  Evaluator evaluator_;
+  Options options_;    // in effect
+  Options requested_;  // the last setOptions(); becomes options_ at reset()
+  Tree tree_;
+  EvaluationCache cache_;
+  Counters counters_;
+  std::vector<Candidate> candidates_;
+  StopReason lastStop_ = StopReason::kNone;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The search options a scene's `planner:` block asks for (rollouts, seconds, seed, threads,
+/// max depth); the other fields keep their defaults.
+Options optionsFromScene(const scene::PlannerOptions& planner);
+
+/// Convenience: a whole search of a tower scene with the level-1 evaluator: builds the domain
+/// and logic problem of the scene, runs until a budget is spent. Throws InputError for a bad
+/// domain; std::invalid_argument for bad options.
+Report planScene(const scene::Scene& scene, const Options& options,
+                 const ProgressCallback& progress = {});
+
+}  // namespace lgp::search

@@ -1,0 +1,146 @@
+#include "newton_system.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace lgp::optim::detail {
+
+void NewtonSystem::setupDense(int n) {
+  kind_ = LinearSolver::kDense;
+  sparse_ = false;
+  n_ = n;
+  h_dense_.setZero(n, n);
+  a_dense_.setZero(n, n);
+  llt_ = Eigen::LLT<MatX>(n);
+}
+
+bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>& use_row,
+                               const SparseHessian* extra, LinearSolver requested,
+                               double banded_fill_ratio) {
+  sparse_ = true;
+  n_ = static_cast<int>(J.cols());
+  if (!assembler_.analyze(J, use_row, extra)) return false;
+  const int b = assembler_.bandwidth();
+  if (requested == LinearSolver::kAuto) {
+    // A band Cholesky fills the whole band and nothing else; choose it when the band is not
+    // much larger than the matrix itself (KOMO: ~1.2x), else let AMD ordering find less fill.
+    const double band_entries = static_cast<double>(n_) * (b + 1);
+    requested =
+        band_entries <= banded_fill_ratio * static_cast<double>(assembler_.pattern().nonZeros())
+            ? LinearSolver::kBanded
+            : LinearSolver::kSparse;
+  }
+  kind_ = requested;
+  switch (kind_) {
+    case LinearSolver::kBanded:
+      assembler_.setLayout(GramAssembler::Layout::kBandLower);
+      h_band_.assign(assembler_.valueCount(), 0.0);
+      band_.resize(n_, b);
+      break;
+    case LinearSolver::kSparse:
+      h_sparse_ = assembler_.pattern();
+      a_sparse_ = h_sparse_;
+      ldlt_.analyzePattern(a_sparse_);
+      break;
+    default:
+      kind_ = LinearSolver::kDense;
+      h_sparse_ = assembler_.pattern();
+      h_dense_.setZero(n_, n_);
+      a_dense_.setZero(n_, n_);
+      llt_ = Eigen::LLT<MatX>(n_);
+      break;
+  }
+  return true;
+}
+
+void NewtonSystem::assembleDense(const MatX& J, const VecX& w, const MatX* extra) {
+  assert(!sparse_);
+  const Eigen::Index m = J.rows();
+  jw_.resize(m, n_);
+  for (Eigen::Index r = 0; r < m; ++r) jw_.row(r) = std::sqrt(w[r]) * J.row(r);
+  h_dense_.setZero();
+  h_dense_.selfadjointView<Eigen::Lower>().rankUpdate(jw_.transpose());
+  if (extra) h_dense_.triangularView<Eigen::Lower>() += *extra;
+}
+
+void NewtonSystem::assembleSparse(const SparseJacobian& J, const VecX& w,
+                                  const SparseHessian* extra) {
+  assert(sparse_);
+  if (kind_ == LinearSolver::kBanded) {
+    assembler_.assemble(J, w, extra, h_band_.data());
+    return;
+  }
+  assembler_.assemble(J, w, extra, h_sparse_.valuePtr());
+  if (kind_ == LinearSolver::kDense) h_dense_ = MatX(h_sparse_.transpose());  // lower triangle
+}
+
+double NewtonSystem::maxDiagonal() const {
+  if (kind_ == LinearSolver::kDense) return n_ ? h_dense_.diagonal().maxCoeff() : 0.0;
+  const double* h = kind_ == LinearSolver::kBanded ? h_band_.data() : h_sparse_.valuePtr();
+  double d = 0.0;
+  for (int p : assembler_.diagonalPositions()) d = std::max(d, h[p]);
+  return d;
+}
+
+bool NewtonSystem::solve(double damping, const std::vector<char>& fixed, bool any_fixed,
+                         const VecX& rhs, VecX& delta) {
+  switch (kind_) {
+    case LinearSolver::kDense: {
+      a_dense_.triangularView<Eigen::Lower>() = h_dense_;
+      a_dense_.diagonal().array() += damping;
+      if (any_fixed)
+        for (int i = 0; i < n_; ++i)
+          if (fixed[i]) {
+            a_dense_.row(i).head(i).setZero();
+            a_dense_.col(i).tail(n_ - i).setZero();
+            a_dense_(i, i) = 1.0;
+          }
+      llt_.compute(a_dense_);
+      if (llt_.info() != Eigen::Success) return false;
+      delta = rhs;
+      llt_.solveInPlace(delta);
+      return delta.allFinite();
+    }
+    case LinearSolver::kSparse: {
+      double* a = a_sparse_.valuePtr();
+      std::copy(h_sparse_.valuePtr(), h_sparse_.valuePtr() + h_sparse_.nonZeros(), a);
+      for (int p : assembler_.diagonalPositions()) a[p] += damping;
+      if (any_fixed)
+        for (int j = 0; j < n_; ++j)
+          for (int p = a_sparse_.outerIndexPtr()[j]; p < a_sparse_.outerIndexPtr()[j + 1]; ++p) {
+            const int i = a_sparse_.innerIndexPtr()[p];
+            if (fixed[i] || fixed[j]) a[p] = (i == j) ? 1.0 : 0.0;
+          }
+      ldlt_.factorize(a_sparse_);
+      if (ldlt_.info() != Eigen::Success) return false;
+      // LDLT exists for indefinite matrices too; a descent direction needs D > 0.
+      if (n_ > 0 && !(ldlt_.vectorD().minCoeff() > 0.0)) return false;
+      delta = ldlt_.solve(rhs);
+      return delta.allFinite();
+    }
+    case LinearSolver::kBanded: {
+      double* band = band_.data();
+      std::copy(h_band_.begin(), h_band_.end(), band);
+      for (int p : assembler_.diagonalPositions()) band[p] += damping;
+      const int b = band_.bandwidth();
+      if (any_fixed)
+        for (int f = 0; f < n_; ++f)
+          if (fixed[f]) {
+            for (int k = 1; k <= std::min(b, n_ - 1 - f); ++k) band_.lower(f + k, f) = 0.0;
+            for (int j = std::max(0, f - b); j < f; ++j) band_.lower(f, j) = 0.0;
+            band_.lower(f, f) = 1.0;
+          }
+      if (!band_.factorize()) return false;
+      delta = rhs;
+      band_.solveInPlace(delta);
+      return delta.allFinite();
+    }
+    case LinearSolver::kAuto:
+      break;
+  }
+  assert(false);
+  return false;
+}
+
+}  // namespace lgp::optim::detail

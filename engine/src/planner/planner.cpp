@@ -1,0 +1,295 @@
+#include "lgp/planner/planner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <utility>
+
+#include "lgp/core/timer.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+
+namespace lgp::planner {
+
+bool Options::IsValid(std::string* why) const {
+  if (!search.IsValid(why)) return false;
+  if (!(publishSeconds > 0)) {
+    if (why) *why = "publishSeconds must be > 0";
+    return false;
+  }
+  if (snapshotNodes < 1) {
+    if (why) *why = "snapshotNodes must be >= 1, got " + std::to_string(snapshotNodes);
+    return false;
+  }
+  return true;
+}
+
+EvaluatorFactory level1EvaluatorFactory() {
+  return [](const scene::Scene& scene, const logic::Problem& problem) {
+    return search::level1Evaluator(scene, problem, search::searchEndSpaceSolverOptions());
+  };
+}
+
+namespace {
+
+void validate(const Options& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("planner options: " + why);
+}
+
+std::unique_ptr<const logic::Problem> buildProblem(const scene::Scene& scene) {
+  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(scene.domain));
+  return std::make_unique<const logic::Problem>(levels::towerProblem(scene, std::move(domain)));
+}
+
+}  // namespace
+
+Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory evaluator)
+    : scene_(std::make_unique<const scene::Scene>(std::move(scene))), options_(options) {
+  validate(options);
+  problem_ = buildProblem(*scene_);
+  evaluator_ = evaluator(*scene_, *problem_);
+  initialBodies_ = bodiesAt(*scene_);
+  mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
+  publish();  // the idle snapshot, before any reader can ask
+  thread_ = std::thread([this] { loop(); });
+}
+
+Planner::~Planner() {
+  {
+    std::lock_guard<std::mutex> lock(commandMutex_);
+    quit_ = true;
+  }
+  interrupt_ = true;
+  commandCv_.notify_all();
+  thread_.join();
+}
+
+void Planner::push(Command c) {
+  {
+    std::lock_guard<std::mutex> lock(commandMutex_);
+    commands_.push_back(std::move(c));
+  }
+  interrupt_ = true;
+  commandCv_.notify_all();
+}
+
+void Planner::start() { push(Command(Command::Kind::kStart)); }
+void Planner::pause() { push(Command(Command::Kind::kPause)); }
+void Planner::stop() { push(Command(Command::Kind::kStop)); }
+void Planner::reset() { push(Command(Command::Kind::kReset)); }
+
+void Planner::step(int iterations) {
+  if (iterations <= 0) throw std::invalid_argument("planner step: iterations must be > 0");
+  Command c(Command::Kind::kStep);
+  c.iterations = iterations;
+  push(std::move(c));
+}
+
+void Planner::setOptions(const Options& options) {
+  validate(options);
+  Command c(Command::Kind::kOptions);
+  c.options = options;
+  push(std::move(c));
+}
+
+std::shared_ptr<const Snapshot> Planner::snapshot() const {
+  std::lock_guard<std::mutex> lock(snapshotMutex_);
+  return latest_;
+}
+
+std::shared_ptr<const Snapshot> Planner::waitFor(const std::function<bool(const Snapshot&)>& pred,
+                                                 double timeoutSeconds) const {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeoutSeconds));
+  std::shared_ptr<const Snapshot> s = snapshot();
+  while (!pred(*s)) {
+    std::unique_lock<std::mutex> lock(snapshotMutex_);
+    const std::uint64_t seen = s->version;
+    if (!snapshotCv_.wait_until(lock, deadline, [&] { return latest_->version != seen; }))
+      return latest_;
+    s = latest_;
+  }
+  return s;
+}
+
+// The search thread: wait for commands while not running; while running, run the search in
+// pieces that end when a command arrives, applying commands between pieces.
+void Planner::loop() {
+  for (;;) {
+    std::vector<Command> batch;
+    {
+      std::unique_lock<std::mutex> lock(commandMutex_);
+      commandCv_.wait(lock,
+                      [&] { return quit_ || !commands_.empty() || state_ == RunState::kRunning; });
+      if (quit_) return;
+      batch.swap(commands_);
+      interrupt_ = false;
+    }
+    try {
+      for (const Command& c : batch) apply(c);
+      if (state_ == RunState::kRunning) runOnce();
+      if (!batch.empty() || state_ != RunState::kRunning) publish();
+    } catch (const std::exception& e) {
+      fail(e.what());
+    } catch (...) {
+      fail("unknown exception in the search");
+    }
+  }
+}
+
+void Planner::apply(const Command& c) {
+  using K = Command::Kind;
+  if (state_ == RunState::kFailed && c.kind != K::kReset && c.kind != K::kOptions) return;
+  switch (c.kind) {
+    case K::kStart:
+      stepRemaining_ = 0;
+      if (mcts_->finished()) {
+        state_ = RunState::kFinished;
+        message_ = "the budget is spent (raise it with new options, or reset)";
+      } else {
+        state_ = RunState::kRunning;
+        message_.clear();
+      }
+      break;
+    case K::kPause:
+      if (state_ == RunState::kRunning) {
+        state_ = RunState::kPaused;
+        message_ = "paused";
+      }
+      break;
+    case K::kStep:
+      if (mcts_->finished()) {
+        state_ = RunState::kFinished;
+        message_ = "the budget is spent (raise it with new options, or reset)";
+      } else {
+        stepRemaining_ = c.iterations;
+        state_ = RunState::kRunning;
+        message_.clear();
+      }
+      break;
+    case K::kStop:
+      state_ = RunState::kFinished;
+      stepRemaining_ = 0;
+      message_ = "stopped";
+      break;
+    case K::kReset:
+      mcts_->reset();
+      state_ = RunState::kIdle;
+      stepRemaining_ = 0;
+      message_.clear();
+      lastGood_.reset();
+      break;
+    case K::kOptions:
+      options_.publishSeconds = c.options.publishSeconds;
+      options_.snapshotNodes = c.options.snapshotNodes;
+      options_.search = c.options.search;
+      mcts_->setOptions(c.options.search);
+      break;
+  }
+}
+
+void Planner::runOnce() {
+  Stopwatch sincePublish;
+  const search::ProgressCallback progress = [&](const search::Mcts&) {
+    if (sincePublish.seconds() >= options_.publishSeconds) {
+      publish();
+      sincePublish.reset();
+    }
+    return !interrupt_.load();
+  };
+  const int before = mcts_->iterations();
+  const search::StopReason r = mcts_->run(stepRemaining_ > 0 ? stepRemaining_ : -1, progress);
+  if (stepRemaining_ > 0) {
+    stepRemaining_ -= mcts_->iterations() - before;
+    if (stepRemaining_ <= 0 && r != search::StopReason::kRollouts &&
+        r != search::StopReason::kSeconds && r != search::StopReason::kExhausted) {
+      stepRemaining_ = 0;
+      state_ = RunState::kPaused;
+      message_ = "paused after the step";
+      return;
+    }
+  }
+  switch (r) {
+    case search::StopReason::kRollouts:
+    case search::StopReason::kSeconds:
+    case search::StopReason::kExhausted:
+      state_ = RunState::kFinished;
+      stepRemaining_ = 0;
+      message_ = mcts_->report().message;
+      break;
+    default:  // kStopped by a command (applied next), or kIterations of a step still going
+      break;
+  }
+}
+
+void Planner::publish() {
+  auto s = std::make_shared<Snapshot>();
+  s->version = ++version_;
+  s->state = state_;
+  s->message = message_;
+  s->sceneName = scene_->name;
+  s->initialBodies = initialBodies_;
+  if (state_ == RunState::kFailed && lastGood_) {
+    // The search is unusable after an exception: show what it had found.
+    s->options = lastGood_->options;
+    s->counters = lastGood_->counters;
+    s->stop = lastGood_->stop;
+    s->totalNodes = lastGood_->totalNodes;
+    s->nodes = lastGood_->nodes;
+    s->candidates = lastGood_->candidates;
+  } else if (state_ != RunState::kFailed) {
+    const search::Mcts& m = *mcts_;
+    s->options = m.options();
+    s->counters = m.counters();
+    s->stop = m.lastStop();
+    const search::Tree& tree = m.tree();
+    s->totalNodes = tree.size();
+    const int n = std::min(tree.size(), options_.snapshotNodes);
+    s->nodes.reserve(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const search::Node& src = tree.node(i);
+      TreeNode t;
+      t.id = i;
+      t.parent = src.parent;
+      t.depth = src.depth;
+      t.action = src.actionText;
+      t.visits = src.visits;
+      t.inFlight = src.inFlight;
+      t.mean = src.mean();
+      t.best = src.visits > 0 ? src.best : 0.0;
+      t.children = static_cast<int>(src.children.size());
+      t.untried = static_cast<int>(src.untried.size());
+      t.terminal = src.terminal;
+      t.exhausted = src.exhausted;
+      t.levels = src.levels;
+      s->nodes.push_back(std::move(t));
+    }
+    for (const search::Candidate& c : m.candidates())
+      s->candidates.push_back({c, bodiesAt(*scene_, c.evaluation.poses)});
+  }
+  std::shared_ptr<const Snapshot> published = std::move(s);
+  if (state_ != RunState::kFailed) lastGood_ = published;
+  {
+    std::lock_guard<std::mutex> lock(snapshotMutex_);
+    latest_ = published;
+  }
+  snapshotCv_.notify_all();
+}
+
+void Planner::fail(const std::string& message) {
+  state_ = RunState::kFailed;
+  stepRemaining_ = 0;
+  message_ = message;
+  // The search may be half-way through an iteration: start it over (same options) so that a
+  // later reset() finds a consistent object. The failed snapshot keeps the last good tree.
+  try {
+    mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
+  } catch (...) {
+    // options_ were valid when set; nothing sensible is left to do but report the failure
+  }
+  publish();
+}
+
+}  // namespace lgp::planner

@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# CLI tests of `lgp plan` (and a smoke run of `lgp bench endspace`).  Usage: plan_test.sh LGP SOURCE_DIR WORK_DIR CASE
+# Each case works in WORK_DIR/CASE, asserts exit codes, output text and the files left behind.
+set -u
+lgp=$1
+src=$2
+case=$4
+work=$3/$case
+rm -rf "$work" && mkdir -p "$work" || exit 1
+tower3=$src/assets/scenes/tower3.yaml
+
+fail() {
+  echo "FAIL [$case]: $*"
+  exit 1
+}
+
+# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
+expect() {
+  local want=$1
+  shift
+  "$lgp" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
+}
+
+# nothing_written: no file but the captured output (and given fixtures) is left in $work.
+nothing_written() {
+  local left
+  left=$(cd "$work" && ls -A | grep -v -x -e out -e err -e bad.pddl -e scene.yaml)
+  [ -z "$left" ] || fail "after '$*' these files were left: $left"
+}
+
+contains() {  # contains FILE TEXT
+  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
+}
+
+json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+case $case in
+  plan_summary_and_json)
+    expect 0 plan "$tower3" --seed 1 --json "$work/plan.json"
+    contains "$work/out" "lgp plan tower3: mcts search, seed 1, 1 thread"
+    contains "$work/out" "best       feasible: r = 30.6"
+    contains "$work/out" "(place-board-on-1 board1 table cyl"
+    contains "$work/out" "wrote $work/plan.json"
+    [ "$(json_get "$work/plan.json" 'd["objective"], d["seed"], d["best"]["feasible"]')" = \
+      "tower 1 True" ] || fail "unexpected JSON header: $(head -c 300 "$work/plan.json")"
+    [ "$(json_get "$work/plan.json" 'len(d["best"]["objects"])')" = 5 ] || fail "objects"
+    [ "$(json_get "$work/plan.json" 'round(d["best"]["reward"], 6)')" = 30.6 ] || fail "reward"
+    [ "$(json_get "$work/plan.json" 'all(k in d["search"] for k in ["iterations", "rollouts", "nodes", "cache_hits", "seconds"]) and all(k in d["levels"]["1"] for k in ["evaluations", "median_seconds", "max_seconds"])')" = \
+      True ] || fail "search or levels fields missing: $(json_get "$work/plan.json" 'd["search"], d["levels"]')"
+    [ "$(json_get "$work/plan.json" 'sorted(d["best"]["objects"][2].keys())')" = \
+      "['kind', 'name', 'position', 'quaternion', 'shape']" ] || fail "object fields"
+    ;;
+  plan_flags_override_scene)
+    expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --json "$work/p.json"
+    [ "$(json_get "$work/p.json" 'd["search"]["iterations"], d["options"]["threads"], d["options"]["mode"], d["search"]["stop"]')" = \
+      "7 2 random rollouts" ] || fail "flags not applied: $(json_get "$work/p.json" 'd["options"]')"
+    # defaults come from the scene's planner block: rollouts 100, seed 0, threads 1
+    sed -e 's/^  rollouts: 100/  rollouts: 4/' -e 's/^  seed: 0/  seed: 9/' "$tower3" \
+      | sed -e "s#^domain: .*#domain: $src/assets/domains/tower.pddl#" >"$work/scene.yaml"
+    expect 0 plan "$work/scene.yaml" --mode random --json "$work/d.json"
+    [ "$(json_get "$work/d.json" 'd["search"]["iterations"], d["seed"], d["options"]["threads"]')" = \
+      "4 9 1" ] || fail "scene defaults not used: $(json_get "$work/d.json" 'd["options"]')"
+    ;;
+  plan_same_seed_same_plan)
+    expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/a.json"
+    expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/b.json"
+    strip='json.dumps([d["best"], d["candidates"], d["search"]["nodes"], d["search"]["cache_hits"]])'
+    a=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c.pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/a.json")
+    b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c.pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/b.json")
+    [ "$a" = "$b" ] || fail "the same seed gave different plans"
+    ;;
+  plan_bad_input)
+    out=$work/plan.json
+    expect 2 plan "$work/missing.yaml" --json "$out"
+    contains "$work/err" "missing.yaml"
+    nothing_written "missing scene"
+    expect 2 plan "$src/tests/data/scenes/missing_domain.yaml" --json "$out"
+    contains "$work/err" "missing.pddl"
+    nothing_written "missing domain"
+    expect 2 plan "$src/tests/data/scenes/malformed_yaml.yaml" --json "$out"
+    nothing_written "malformed scene"
+    # a domain that parses but is not the tower domain
+    printf '(define (domain other)\n  (:requirements :strips)\n  (:predicates (p))\n)\n' >"$work/bad.pddl"
+    sed -e "s#^domain: .*#domain: $work/bad.pddl#" "$tower3" >"$work/scene.yaml"
+    expect 2 plan "$work/scene.yaml" --json "$out"
+    contains "$work/err" "the tower domain needs"
+    nothing_written "wrong domain"
+    # a syntax error in the domain names the file and the line
+    printf '(define (domain tower)\n  (:requirements :strips)\n  (:predicates (p)\n' >"$work/bad.pddl"
+    expect 2 plan "$work/scene.yaml" --json "$out"
+    contains "$work/err" "bad.pddl"
+    nothing_written "broken domain"
+    while IFS= read -r flags; do
+      # shellcheck disable=SC2086  # the flags are split on purpose
+      expect 2 plan "$tower3" $flags --json "$out"
+      nothing_written "lgp plan $flags"
+    done <<EOF2
+--rollouts 0
+--rollouts abc
+--seconds 0
+--seconds -1
+--threads 300
+--threads -2
+--seed -3
+--seed x
+--max-depth 0
+--mode uct
+--exploration -1
+--top 0
+--no-such-flag
+EOF2
+    expect 2 plan "$tower3" --mode uct
+    contains "$work/err" "'--mode': mcts or random expected, got 'uct'"
+    expect 2 plan "$tower3" --json "$work/no/such/dir/plan.json"
+    nothing_written "unwritable output"
+    ;;
+  bench_endspace_smoke)
+    # not a timing test: the table and the JSON are there, bad flags are refused
+    expect 0 bench endspace --min-objects 10 --max-objects 25 --step 15 --seeds 1 --rollouts 1 \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/bench.json"
+    contains "$work/out" "| <20 | 1 | 1 |"
+    contains "$work/out" "| 20-39 | 1 | 1 |"
+    [ "$(json_get "$work/bench.json" 'd["benchmark"], len(d["buckets"]), len(d["samples"])')" = \
+      "endspace 2 2" ] || fail "bench JSON: $(head -c 400 "$work/bench.json")"
+    rm "$work/bench.json"
+    expect 2 bench endspace --seeds 0 --json "$work/bench.json"
+    expect 2 bench endspace --min-objects 50 --max-objects 20 --json "$work/bench.json"
+    expect 2 bench endspace --domain "$work/missing.pddl" --json "$work/bench.json"
+    nothing_written "bad bench flags"
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "ok [$case]"

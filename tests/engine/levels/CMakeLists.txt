@@ -1,0 +1,1 @@
+lgp_add_test(levels_test end_space_test.cpp symbolic_test.cpp)

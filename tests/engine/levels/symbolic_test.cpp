@@ -1,0 +1,82 @@
+// The scene-to-logic bridge of the tower domain, end to end on the shipped 3-object scene:
+// symbolic actions from the initial state, the structure of the final state, its level-1 optimum.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "lgp/levels/end_space.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/logic/ground_action.hpp"
+#include "lgp/logic/grounder.hpp"
+#include "lgp/scene/scene.hpp"
+
+namespace lgp::levels {
+namespace {
+
+struct Tower3 : ::testing::Test {
+  void SetUp() override {
+    scene = scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml");
+    domain = std::make_shared<logic::Domain>(logic::loadDomain(scene.domain));
+    problem = std::make_unique<logic::Problem>(towerProblem(scene, domain));
+  }
+  std::set<std::string> applicable(const logic::State& s) {
+    logic::Grounder g(*problem);
+    std::vector<logic::GroundAction> acts;
+    g.applicable(s, acts);
+    std::set<std::string> out;
+    for (const auto& a : acts) out.insert(logic::toString(*problem, a));
+    return out;
+  }
+  logic::State act(const logic::State& s, const std::string& action) {
+    return logic::apply(*problem, logic::parseGroundAction(*problem, action), s);
+  }
+  scene::Scene scene;
+  std::shared_ptr<logic::Domain> domain;
+  std::unique_ptr<logic::Problem> problem;
+};
+
+TEST_F(Tower3, InitialFactsAndActions) {
+  const logic::State s0 = problem->initialState();
+  const auto facts = logic::facts(*problem, s0);
+  EXPECT_NE(std::find(facts.begin(), facts.end(), "(build-site build_table)"), facts.end());
+  EXPECT_NE(std::find(facts.begin(), facts.end(), "(supports table board1)"), facts.end());
+  EXPECT_NE(std::find(facts.begin(), facts.end(), "(free cyl2)"), facts.end());
+  // only pillars can go onto the (empty) build table
+  EXPECT_EQ(applicable(s0), (std::set<std::string>{
+                                "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)",
+                                "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)"}));
+  const Structure st = structureFromState(scene, *problem, s0);
+  EXPECT_EQ(st.supporters, initialStructure(scene).supporters);
+  EXPECT_EQ(std::count(st.placed.begin(), st.placed.end(), 1), 0);
+}
+
+TEST_F(Tower3, BoardOnTwoCylindersEndToEnd) {
+  logic::State s = problem->initialState();
+  s = act(s, "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)");
+  s = act(s, "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)");
+  EXPECT_EQ(applicable(s), (std::set<std::string>{
+                               "(place-board-on-1 board1 table cyl1 lvl1 lvl2)",
+                               "(place-board-on-1 board1 table cyl2 lvl1 lvl2)",
+                               "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)",
+                               "(place-board-on-2 board1 table cyl2 cyl1 lvl1 lvl2)"}));
+  s = act(s, "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)");
+  EXPECT_TRUE(applicable(s).empty());  // nothing is left to place
+  const Structure st = structureFromState(scene, *problem, s);
+  const int board = bodyIndex(scene, "board1");
+  EXPECT_EQ(st.supporters[board].size(), 2u);
+  EXPECT_TRUE(st.placed[board]);
+  Rng rng(1);
+  const EndSpaceResult r = solveEndSpace(scene, st, defaultEndSpaceSolverOptions(), rng);
+  ASSERT_TRUE(r.feasible) << r.report.summary();
+  EXPECT_EQ(r.depth, 2);
+  EXPECT_NEAR(r.reward, 10 * 2 + 0.2 * (1 + 1 + 4), 1e-12);
+  // the cylinders end at opposite corners of the 0.3 x 0.5 board, inset by their radius
+  const Vec3 c1 = r.poses[board].inverse() * r.poses[bodyIndex(scene, "cyl1")].pos;
+  EXPECT_NEAR(std::abs(c1.x()), 0.10, 2e-3);
+  EXPECT_NEAR(std::abs(c1.y()), 0.20, 2e-3);
+}
+
+}  // namespace
+}  // namespace lgp::levels

@@ -1,0 +1,1 @@
+lgp_add_test(planner_test planner_test.cpp)

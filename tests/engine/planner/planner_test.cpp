@@ -1,0 +1,301 @@
+// The planner service: commands from other threads (start, pause, step, stop, reset, options),
+// snapshots that are consistent values, a failing search that becomes a failed state, and a
+// stress run of concurrent commands and readers (run it under ThreadSanitizer: build-tsan).
+#include "lgp/planner/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "lgp/core/error.hpp"
+#include "lgp/scene/scene.hpp"
+
+namespace lgp::planner {
+namespace {
+
+constexpr double kTimeout = 60.0;  // generous: sanitizers and a loaded machine are slow
+
+scene::Scene tower3() {
+  return scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml");
+}
+
+Options randomOptions(int rollouts) {
+  Options o;
+  o.search.mode = search::Mode::kRandom;
+  o.search.rollouts = rollouts;
+  o.search.seed = 3;
+  o.publishSeconds = 0.005;
+  return o;
+}
+
+// A synthetic evaluator: score = number of facts, with an optional delay and failure switch.
+struct SyntheticEvaluator {
+  std::shared_ptr<std::atomic<int>> calls = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> failAfter = std::make_shared<std::atomic<int>>(-1);
+  std::chrono::microseconds delay{0};
+
+  EvaluatorFactory factory() const {
+    return [*this](const scene::Scene&, const logic::Problem&) {
+      return [*this](const logic::State& s, uint64_t) {
+        const int n = ++*calls;
+        const int limit = failAfter->load();
+        if (limit >= 0 && n > limit) throw std::runtime_error("evaluator failed on purpose");
+        if (delay.count() > 0) std::this_thread::sleep_for(delay);
+        search::Evaluation e;
+        e.feasible = true;
+        e.reward = e.score = static_cast<double>(s.size());
+        return e;
+      };
+    };
+  }
+};
+
+bool isState(const Snapshot& s, RunState st) { return s.state == st; }
+
+void expectConsistent(const Snapshot& s) {
+  ASSERT_FALSE(s.nodes.empty());
+  EXPECT_LE(static_cast<int>(s.nodes.size()), s.totalNodes);
+  EXPECT_EQ(s.nodes[0].parent, -1);
+  for (size_t i = 1; i < s.nodes.size(); ++i) {
+    EXPECT_EQ(s.nodes[i].id, static_cast<int>(i));
+    EXPECT_GE(s.nodes[i].parent, 0);
+    EXPECT_LT(s.nodes[i].parent, static_cast<int>(i));  // parents first
+    EXPECT_FALSE(s.nodes[i].action.empty());
+  }
+  // the root saw every backed-up iteration (taken at the same moment as the counters)
+  EXPECT_EQ(s.nodes[0].visits, s.counters.iterations);
+  EXPECT_EQ(s.counters.nodes, s.totalNodes);
+  for (size_t i = 1; i < s.candidates.size(); ++i)
+    EXPECT_FALSE(search::betterCandidate(s.candidates[i].candidate, s.candidates[i - 1].candidate));
+}
+
+TEST(Planner, StartsIdleAndRunsToTheBudget) {
+  Planner p(tower3(), randomOptions(40));
+  auto s = p.snapshot();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->state, RunState::kIdle);
+  EXPECT_EQ(s->counters.iterations, 0);
+  EXPECT_EQ(s->initialBodies.size(), 5u);
+  EXPECT_EQ(s->sceneName, "tower3");
+  p.start();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kFinished) << s->message;
+  EXPECT_EQ(s->counters.iterations, 40);
+  EXPECT_EQ(s->stop, search::StopReason::kRollouts);
+  expectConsistent(*s);
+  ASSERT_FALSE(s->candidates.empty());
+  const CandidateView& best = s->candidates.front();
+  EXPECT_TRUE(best.candidate.evaluation.feasible);
+  EXPECT_NEAR(best.candidate.evaluation.reward, 30.6, 1e-9);  // the level-1 evaluator
+  ASSERT_EQ(best.bodies.size(), 5u);
+  EXPECT_EQ(best.bodies[2].name, "cyl1");
+  EXPECT_EQ(best.bodies[2].shape, geom::ShapeType::Cylinder);
+  EXPECT_TRUE(best.bodies[2].pose.pos.isApprox(best.candidate.evaluation.poses[2].pos));
+  // start again: nothing left to do
+  p.start();
+  s = p.waitFor([&](const Snapshot& x) { return x.version > s->version; }, kTimeout);
+  EXPECT_EQ(s->state, RunState::kFinished);
+  EXPECT_EQ(s->counters.iterations, 40);
+}
+
+TEST(Planner, StepRunsExactlyThatManyIterations) {
+  SyntheticEvaluator ev;
+  Planner p(tower3(), randomOptions(1000), ev.factory());
+  p.step(5);
+  auto s = p.waitFor(
+      [](const Snapshot& x) { return isState(x, RunState::kPaused) && x.counters.iterations > 0; },
+      kTimeout);
+  ASSERT_EQ(s->state, RunState::kPaused) << s->message;
+  EXPECT_EQ(s->counters.iterations, 5);
+  p.step(3);
+  s = p.waitFor(
+      [](const Snapshot& x) { return isState(x, RunState::kPaused) && x.counters.iterations > 5; },
+      kTimeout);
+  EXPECT_EQ(s->counters.iterations, 8);
+  expectConsistent(*s);
+  EXPECT_THROW(p.step(0), std::invalid_argument);
+}
+
+TEST(Planner, PauseHoldsAndStartResumes) {
+  SyntheticEvaluator ev;
+  ev.delay = std::chrono::microseconds(500);
+  Planner p(tower3(), randomOptions(1000000), ev.factory());
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return x.counters.iterations >= 5; }, kTimeout);
+  EXPECT_EQ(s->state, RunState::kRunning);
+  p.pause();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kPaused);
+  const int held = s->counters.iterations;
+  const int calls = ev.calls->load();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_EQ(p.snapshot()->counters.iterations, held);
+  EXPECT_EQ(ev.calls->load(), calls);  // no evaluation runs while paused
+  p.start();
+  s = p.waitFor([&](const Snapshot& x) { return x.counters.iterations >= held + 5; }, kTimeout);
+  EXPECT_GE(s->counters.iterations, held + 5);
+  p.stop();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  EXPECT_EQ(s->state, RunState::kFinished);
+  EXPECT_EQ(s->message, "stopped");
+  expectConsistent(*s);
+}
+
+TEST(Planner, ResetAndOptions) {
+  SyntheticEvaluator ev;
+  Planner p(tower3(), randomOptions(10), ev.factory());
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  EXPECT_EQ(s->counters.iterations, 10);
+  // a larger budget continues the same search
+  Options more = randomOptions(25);
+  more.search.seed = 99;  // structural: only after reset
+  p.setOptions(more);
+  p.start();
+  s = p.waitFor(
+      [](const Snapshot& x) {
+        return isState(x, RunState::kFinished) && x.counters.iterations > 10;
+      },
+      kTimeout);
+  EXPECT_EQ(s->counters.iterations, 25);
+  EXPECT_EQ(s->options.seed, 3u);
+  p.reset();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kIdle); }, kTimeout);
+  EXPECT_EQ(s->counters.iterations, 0);
+  EXPECT_EQ(s->totalNodes, 1);
+  EXPECT_TRUE(s->candidates.empty());
+  EXPECT_EQ(s->options.seed, 99u);
+  Options bad = more;
+  bad.search.rollouts = 0;
+  EXPECT_THROW(p.setOptions(bad), std::invalid_argument);
+  bad = more;
+  bad.publishSeconds = 0;
+  EXPECT_THROW(p.setOptions(bad), std::invalid_argument);
+}
+
+TEST(Planner, ExceptionInTheSearchBecomesAFailedState) {
+  for (int threads : {1, 2}) {
+    SyntheticEvaluator ev;
+    ev.failAfter->store(6);
+    Options o = randomOptions(1000);
+    o.search.cache = false;
+    o.search.threads = threads;
+    Planner p(tower3(), o, ev.factory());
+    p.step(3);  // a good snapshot first
+    p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+    p.start();
+    auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFailed); }, kTimeout);
+    ASSERT_EQ(s->state, RunState::kFailed) << threads << " threads";
+    EXPECT_EQ(s->message, "evaluator failed on purpose");
+    EXPECT_GE(s->counters.iterations, 3);  // the last good tree is still shown
+    // commands other than reset are ignored while failed
+    p.start();
+    p.step(2);
+    s = p.waitFor([&](const Snapshot& x) { return x.version >= s->version + 1; }, kTimeout);
+    EXPECT_EQ(s->state, RunState::kFailed);
+    // reset recovers
+    ev.failAfter->store(-1);
+    p.reset();
+    p.step(4);
+    s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+    ASSERT_EQ(s->state, RunState::kPaused) << s->message;
+    EXPECT_EQ(s->counters.iterations, 4);
+  }
+}
+
+TEST(Planner, BadDomainThrowsOnTheCallingThread) {
+  scene::Scene s = tower3();
+  s.domain = std::string(LGP_SOURCE_DIR) + "/tests/data/logic/blocks.pddl";
+  EXPECT_THROW(Planner p(s), lgp::InputError);
+}
+
+TEST(Planner, DestroyedWhileRunning) {
+  SyntheticEvaluator ev;
+  ev.delay = std::chrono::microseconds(200);
+  for (int threads : {1, 3}) {
+    Options o = randomOptions(1000000);
+    o.search.threads = threads;
+    Planner p(tower3(), o, ev.factory());
+    p.start();
+    p.waitFor([](const Snapshot& x) { return x.counters.iterations > 2; }, kTimeout);
+  }  // the destructor interrupts the search and joins
+}
+
+// Commands from several threads at once, readers walking snapshots meanwhile. The assertions
+// are the snapshot invariants; ThreadSanitizer (build-tsan) checks the rest.
+TEST(Planner, ConcurrentCommandsAndReadersAreRaceFree) {
+  SyntheticEvaluator ev;
+  for (int threads : {1, 2}) {
+    Options o = randomOptions(1000000);
+    o.search.threads = threads;
+    o.search.mode = threads == 1 ? search::Mode::kRandom : search::Mode::kMcts;
+    Planner p(tower3(), o, ev.factory());
+    std::atomic<bool> done{false};
+    std::vector<std::thread> workers;
+    for (int w = 0; w < 3; ++w) {
+      workers.emplace_back([&, w] {
+        std::mt19937 gen(static_cast<unsigned>(w + 1));
+        while (!done) {
+          switch (gen() % 7) {
+            case 0:
+              p.start();
+              break;
+            case 1:
+              p.pause();
+              break;
+            case 2:
+              p.step(1 + static_cast<int>(gen() % 5));
+              break;
+            case 3:
+              p.stop();
+              break;
+            case 4:
+              if (gen() % 4 == 0) p.reset();
+              break;
+            case 5: {
+              Options n = o;
+              n.search.rollouts = 100 + static_cast<int>(gen() % 1000);
+              n.snapshotNodes = 1 + static_cast<int>(gen() % 50);
+              p.setOptions(n);
+              break;
+            }
+            default:
+              p.snapshot();
+              break;
+          }
+          std::this_thread::sleep_for(std::chrono::microseconds(gen() % 300));
+        }
+      });
+    }
+    std::atomic<int> snapshotsRead{0};
+    std::thread reader([&] {
+      uint64_t last = 0;
+      while (!done) {
+        const auto s = p.snapshot();
+        EXPECT_GE(s->version, last);  // versions only grow
+        last = s->version;
+        if (s->state != RunState::kFailed) expectConsistent(*s);
+        ++snapshotsRead;
+      }
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    done = true;
+    for (auto& t : workers) t.join();
+    reader.join();
+    EXPECT_GT(snapshotsRead.load(), 10);
+    p.start();
+    p.stop();
+    const auto s =
+        p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+    EXPECT_EQ(s->state, RunState::kFinished) << s->message;
+    expectConsistent(*s);
+  }
+}
+
+}  // namespace
+}  // namespace lgp::planner

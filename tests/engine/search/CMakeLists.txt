@@ -1,0 +1,1 @@
+lgp_add_test(search_test mcts_test.cpp)

@@ -1,0 +1,453 @@
+// MCTS and random rollouts on the shipped 3-object tower: the best structure is found, a seed
+// reproduces a run bit for bit, the cache is used, threads and failing evaluators behave.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "lgp/search/worker_pool.hpp"
+#include "search_fixtures.hpp"
+
+namespace lgp::search {
+namespace {
+
+using test::TowerScene;
+
+Options tower3Options(Mode mode, int rollouts = 100) {
+  Options o;
+  o.mode = mode;
+  o.rollouts = rollouts;
+  o.seed = 7;
+  return o;
+}
+
+bool hasAction(const Candidate& c, const std::string& prefix) {
+  return std::any_of(c.actionTexts.begin(), c.actionTexts.end(),
+                     [&](const std::string& a) { return a.rfind(prefix, 0) == 0; });
+}
+
+TEST(SearchOptions, IsValidNamesTheField) {
+  Options o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why));
+  o.rollouts = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("rollouts"), std::string::npos) << why;
+  o = Options();
+  o.threads = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("threads"), std::string::npos) << why;
+  o = Options();
+  o.exploration = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("exploration"), std::string::npos) << why;
+  o = Options();
+  o.seconds = 0;
+  EXPECT_FALSE(o.IsValid(nullptr));
+  Mode m;
+  EXPECT_TRUE(parseMode("random", &m));
+  EXPECT_EQ(m, Mode::kRandom);
+  EXPECT_FALSE(parseMode("uct", &m));
+}
+
+TEST(SearchOptions, ConstructorRejectsInvalidOptions) {
+  TowerScene t;
+  Options o;
+  o.maxDepth = 0;
+  EXPECT_THROW(Mcts(*t.problem, t.evaluator(), o), std::invalid_argument);
+}
+
+TEST(Rollout, ReachesATerminalStateAndRespectsTheStepLimit) {
+  TowerScene t;
+  RolloutWorkspace ws(*t.problem);
+  Rng rng(3);
+  for (int i = 0; i < 20; ++i) {
+    logic::State s = t.problem->initialState();
+    std::vector<logic::GroundAction> acts;
+    bool terminal = false;
+    const int steps = rollout(s, 100, rng, ws, acts, &terminal);
+    EXPECT_TRUE(terminal);
+    EXPECT_EQ(steps, static_cast<int>(acts.size()));
+    EXPECT_GE(steps, 2);  // at least both cylinders onto the build table, or one and the board
+    EXPECT_LE(steps, 3);  // every object is placed at most once
+    // replaying the actions reaches the same state
+    logic::State replay = t.problem->initialState();
+    for (const auto& a : acts) {
+      ASSERT_TRUE(logic::isApplicable(*t.problem, replay, a));
+      replay = logic::apply(*t.problem, a, replay);
+    }
+    EXPECT_EQ(replay, s);
+  }
+  logic::State s = t.problem->initialState();
+  std::vector<logic::GroundAction> acts;
+  bool terminal = true;
+  EXPECT_EQ(rollout(s, 1, rng, ws, acts, &terminal), 1);
+  EXPECT_FALSE(terminal);
+}
+
+TEST(Rollout, DerivedSeedsDiffer) {
+  std::set<uint64_t> seeds;
+  for (uint64_t stream = 0; stream < 3; ++stream)
+    for (uint64_t i = 0; i < 100; ++i) seeds.insert(deriveSeed(5, stream, i));
+  seeds.insert(deriveSeed(6, 0, 0));
+  EXPECT_EQ(seeds.size(), 301u);
+  EXPECT_EQ(deriveSeed(5, 1, 9), deriveSeed(5, 1, 9));
+}
+
+// The oracle: every terminal state of tower3 evaluated. The board on both cylinders scores
+// r = 21.2; the tallest construction, cylinder - board - cylinder (depth 3, r = 30.6), scores
+// higher under the paper's reward (10 per level dominates 0.2 n^2 per support).
+TEST(Tower3, ExhaustiveOracle) {
+  TowerScene t;
+  const auto finals = t.terminalStates();
+  EXPECT_GE(finals.size(), 4u);
+  const Evaluator eval = t.evaluator();
+  bool sawBoardOnTwo = false;
+  for (const logic::State& s : finals) {
+    const Evaluation e = eval(s, evaluationSeed(7, s.hash()));
+    const auto st = levels::structureFromState(t.scene, *t.problem, s);
+    const int board = levels::bodyIndex(t.scene, "board1");
+    if (st.supporters[board].size() == 2) {
+      sawBoardOnTwo = true;
+      EXPECT_TRUE(e.feasible);
+      EXPECT_NEAR(e.reward, 21.2, 1e-9);
+      EXPECT_EQ(e.depth, 2);
+      EXPECT_LT(e.cost, 0.8);
+    }
+  }
+  EXPECT_TRUE(sawBoardOnTwo);
+  Evaluation best;
+  test::bestTerminalScore(t, 7, &best);
+  EXPECT_EQ(best.depth, 3);
+  EXPECT_NEAR(best.reward, 30 + 0.2 * 3, 1e-9);
+}
+
+TEST(Tower3, MctsFindsTheBestStructure) {
+  TowerScene t;
+  Evaluation oracle;
+  const double best = test::bestTerminalScore(t, 7, &oracle);
+  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts));
+  const StopReason stop = mcts.run();
+  const Report r = mcts.report();
+  ASSERT_NE(r.best(), nullptr);
+  // tower3 has few sequences: MCTS expands all of them well before 100 rollouts
+  EXPECT_EQ(stop, StopReason::kExhausted) << r.message;
+  EXPECT_TRUE(r.counters.exhausted);
+  EXPECT_LT(r.counters.iterations, 100);
+  EXPECT_TRUE(r.best()->evaluation.feasible);
+  EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best);
+  EXPECT_DOUBLE_EQ(r.best()->evaluation.reward, oracle.reward);
+  EXPECT_TRUE(hasAction(*r.best(), "(place-board-on-1 board1 table cyl"));
+  EXPECT_TRUE(hasAction(*r.best(), "(place-pillar-on-board cyl"));
+  EXPECT_EQ(r.best()->evaluation.poses.size(), 5u);  // 2 tables + 3 objects
+  // the board-on-both-cylinders structure is among the candidates with r = 21.2
+  const bool found = std::any_of(r.candidates.begin(), r.candidates.end(), [](const Candidate& c) {
+    return hasAction(c, "(place-board-on-2 board1") && std::abs(c.evaluation.reward - 21.2) < 1e-9;
+  });
+  EXPECT_TRUE(found);
+  // candidates are distinct final states, ranked
+  std::set<uint64_t> hashes;
+  for (const Candidate& c : r.candidates) hashes.insert(c.stateHash);
+  EXPECT_EQ(hashes.size(), r.candidates.size());
+  EXPECT_TRUE(std::is_sorted(r.candidates.begin(), r.candidates.end(), betterCandidate));
+}
+
+TEST(Tower3, RandomRolloutsFindTheBestStructure) {
+  TowerScene t;
+  const double best = test::bestTerminalScore(t, 7);
+  Mcts search(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 60));
+  EXPECT_EQ(search.run(), StopReason::kRollouts);
+  const Report r = search.report();
+  EXPECT_EQ(r.counters.iterations, 60);
+  EXPECT_EQ(r.counters.rollouts, 60);
+  ASSERT_NE(r.best(), nullptr);
+  EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best);
+  // the rollouts' sequences are recorded in the tree, sharing prefixes
+  EXPECT_GT(r.counters.nodes, 4);
+  EXPECT_EQ(search.tree().root().visits, 60);
+  int leafVisits = 0;
+  for (const Node& n : search.tree().nodes())
+    if (n.children.empty()) leafVisits += n.visits;
+  EXPECT_EQ(leafVisits, 60);
+}
+
+TEST(Tower3, CacheHitsAreCounted) {
+  TowerScene t;
+  const size_t distinct = t.terminalStates().size();
+  Mcts search(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 50));
+  search.run();
+  const Counters c = search.counters();
+  // every final state is solved once; the other iterations hit the cache
+  EXPECT_LE(static_cast<size_t>(c.evaluations), distinct);
+  EXPECT_EQ(c.evaluations, c.cacheEntries);
+  EXPECT_EQ(c.cacheHits, c.iterations - c.evaluations);
+  EXPECT_GT(c.cacheHits, 30);
+
+  Options noCache = tower3Options(Mode::kRandom, 50);
+  noCache.cache = false;
+  Mcts uncached(*t.problem, t.evaluator(), noCache);
+  uncached.run();
+  EXPECT_EQ(uncached.counters().cacheHits, 0);
+  EXPECT_EQ(uncached.counters().evaluations, 50);
+  // a cache hit returns exactly what a new solve gives: the same results either way
+  ASSERT_EQ(uncached.candidates().size(), search.candidates().size());
+  for (size_t i = 0; i < search.candidates().size(); ++i) {
+    EXPECT_EQ(uncached.candidates()[i].stateHash, search.candidates()[i].stateHash);
+    EXPECT_EQ(uncached.candidates()[i].evaluation.score, search.candidates()[i].evaluation.score);
+  }
+}
+
+void expectSameRun(const Mcts& a, const Mcts& b) {
+  ASSERT_EQ(a.tree().size(), b.tree().size());
+  for (int i = 0; i < a.tree().size(); ++i) {
+    const Node& x = a.tree().node(i);
+    const Node& y = b.tree().node(i);
+    EXPECT_EQ(x.parent, y.parent);
+    EXPECT_EQ(x.actionText, y.actionText);
+    EXPECT_EQ(x.visits, y.visits);
+    EXPECT_EQ(x.valueSum, y.valueSum);  // bit-identical, not just close
+    EXPECT_EQ(x.best, y.best);
+    EXPECT_EQ(x.levels[0].cost, y.levels[0].cost);
+  }
+  ASSERT_EQ(a.candidates().size(), b.candidates().size());
+  for (size_t i = 0; i < a.candidates().size(); ++i) {
+    const Candidate& x = a.candidates()[i];
+    const Candidate& y = b.candidates()[i];
+    EXPECT_EQ(x.actionTexts, y.actionTexts);
+    EXPECT_EQ(x.evaluation.score, y.evaluation.score);
+    EXPECT_EQ(x.evaluation.cost, y.evaluation.cost);
+    ASSERT_EQ(x.evaluation.poses.size(), y.evaluation.poses.size());
+    for (size_t k = 0; k < x.evaluation.poses.size(); ++k) {
+      EXPECT_EQ(x.evaluation.poses[k].pos, y.evaluation.poses[k].pos);
+      EXPECT_EQ(x.evaluation.poses[k].rot.coeffs(), y.evaluation.poses[k].rot.coeffs());
+    }
+  }
+  EXPECT_EQ(a.counters().cacheHits, b.counters().cacheHits);
+  EXPECT_EQ(a.counters().iterations, b.counters().iterations);
+}
+
+TEST(Tower3, SameSeedOneThreadIsBitIdentical) {
+  TowerScene t;
+  for (Mode mode : {Mode::kMcts, Mode::kRandom}) {
+    Options o = tower3Options(mode, 40);
+    Mcts a(*t.problem, t.evaluator(), o);
+    Mcts b(*t.problem, t.evaluator(), o);
+    a.run();
+    // b in pieces: the same iterations in several run() calls give the same search
+    b.run(7);
+    b.run(13);
+    b.run();
+    expectSameRun(a, b);
+    // a different seed explores differently (random mode: other rollouts)
+    if (mode == Mode::kRandom) {
+      o.seed = 8;
+      Mcts c(*t.problem, t.evaluator(), o);
+      c.run();
+      bool differs = c.tree().size() != a.tree().size();
+      for (int i = 0; !differs && i < a.tree().size(); ++i)
+        differs = a.tree().node(i).visits != c.tree().node(i).visits;
+      EXPECT_TRUE(differs);
+    }
+  }
+}
+
+// Not required, but true by construction: results are backed up in submission order, so with
+// several threads a run depends on (seed, threads) only, not on timing.
+TEST(Tower6, SameSeedAndThreadsReproduce) {
+  TowerScene t("assets/scenes/tower6.yaml");
+  Options o = tower3Options(Mode::kMcts, 80);
+  o.threads = 3;
+  Mcts a(*t.problem, t.evaluator(), o);
+  Mcts b(*t.problem, t.evaluator(), o);
+  a.run();
+  b.run();
+  expectSameRun(a, b);
+}
+
+TEST(Tower3, ResetRepeatsTheRun) {
+  TowerScene t;
+  Mcts a(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 30));
+  Mcts b(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 30));
+  a.run();
+  b.run(5);
+  b.reset();
+  EXPECT_EQ(b.tree().size(), 1);
+  EXPECT_EQ(b.counters().iterations, 0);
+  b.run();
+  expectSameRun(a, b);
+}
+
+TEST(Tower3, ThreadsFindTheSameBest) {
+  TowerScene t;
+  const double best = test::bestTerminalScore(t, 7);
+  for (Mode mode : {Mode::kMcts, Mode::kRandom}) {
+    Options o = tower3Options(mode, 60);
+    o.threads = 3;
+    Mcts search(*t.problem, t.evaluator(), o);
+    search.run();
+    const Report r = search.report();
+    ASSERT_NE(r.best(), nullptr) << modeName(mode);
+    EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best) << modeName(mode);
+    EXPECT_EQ(search.tree().root().inFlight, 0);
+    EXPECT_EQ(r.counters.cacheHits + r.counters.evaluations, r.counters.iterations);
+  }
+}
+
+TEST(Tower3, RunStopsAtTheAskedIterationsAndResumes) {
+  TowerScene t;
+  Mcts search(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 20));
+  EXPECT_EQ(search.run(5), StopReason::kIterations);
+  EXPECT_EQ(search.iterations(), 5);
+  int calls = 0;
+  EXPECT_EQ(search.run(-1, [&](const Mcts& m) { return ++calls < 3 && m.iterations() > 0; }),
+            StopReason::kStopped);
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(search.iterations(), 8);
+  EXPECT_EQ(search.run(), StopReason::kRollouts);
+  EXPECT_EQ(search.iterations(), 20);
+  EXPECT_TRUE(search.finished());
+  EXPECT_EQ(search.run(), StopReason::kRollouts);  // nothing more to do
+  EXPECT_EQ(search.iterations(), 20);
+  Options more = search.options();
+  more.rollouts = 25;
+  search.setOptions(more);
+  search.run();
+  EXPECT_EQ(search.iterations(), 25);
+}
+
+TEST(Tower3, SecondsBudgetStopsTheSearch) {
+  TowerScene t;
+  Options o = tower3Options(Mode::kRandom, 1000000);
+  o.seconds = 0.2;
+  // an evaluator that takes 10 ms: the budget, not the rollouts, ends the run
+  Evaluator slow = [&](const logic::State& s, uint64_t seed) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return t.evaluator()(s, seed);
+  };
+  o.cache = false;
+  Mcts search(*t.problem, slow, o);
+  EXPECT_EQ(search.run(), StopReason::kSeconds);
+  EXPECT_GT(search.iterations(), 3);
+  EXPECT_LT(search.iterations(), 100);
+  EXPECT_GE(search.counters().seconds, 0.2);
+}
+
+TEST(Evaluator, ExceptionPropagatesFromTheSearchThreadAndThePool) {
+  TowerScene t;
+  for (int threads : {1, 2}) {
+    std::atomic<int> calls{0};
+    Evaluator failing = [&](const logic::State&, uint64_t) -> Evaluation {
+      if (++calls >= 3) throw std::runtime_error("solver exploded");
+      Evaluation e;
+      e.feasible = true;
+      return e;
+    };
+    Options o = tower3Options(Mode::kRandom, 50);
+    o.cache = false;
+    o.threads = threads;
+    Mcts search(*t.problem, failing, o);
+    try {
+      search.run();
+      ADD_FAILURE() << "no exception with " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "solver exploded");
+    }
+  }
+}
+
+// A synthetic evaluator on tower3 where the best end is a specific, rare sequence: MCTS must
+// steer towards it through backed-up values rather than stumble on it.
+TEST(Mcts, UsesBackedUpValues) {
+  TowerScene t;
+  const auto board = *t.problem->findObject("board1");
+  const auto onPred = *t.problem->domain().findPredicate("supports");
+  const auto cyl1 = *t.problem->findObject("cyl1");
+  Evaluator synthetic = [&](const logic::State& s, uint64_t) {
+    Evaluation e;
+    e.feasible = true;
+    // score 10 when board1 rests on cyl1 only, 1 otherwise
+    const bool onCyl1 = s.holds(logic::Atom::make(onPred, {cyl1, board}));
+    int supporters = 0;
+    for (const auto& a : s.atoms(onPred))
+      if (a.arg(1) == board) ++supporters;
+    e.score = e.reward = (onCyl1 && supporters == 1) ? 10.0 : 1.0;
+    return e;
+  };
+  Mcts search(*t.problem, synthetic, tower3Options(Mode::kMcts, 200));
+  search.run();
+  const Report r = search.report();
+  ASSERT_NE(r.best(), nullptr);
+  EXPECT_EQ(r.best()->evaluation.score, 10.0);
+  EXPECT_TRUE(hasAction(*r.best(), "(place-board-on-1 board1 table cyl1"));
+  // the root's mean lies between the worst and the best value, and its best is the best
+  EXPECT_EQ(search.tree().root().best, 10.0);
+  EXPECT_GT(search.tree().root().mean(), 1.0);
+  EXPECT_LT(search.tree().root().mean(), 10.0);
+}
+
+// tower6 (3 cylinders, 2 boards, a block): too many sequences to stumble on the best by
+// chance in a few rollouts. MCTS reaches the exhaustive optimum and, by exploiting backed-up
+// values, samples better sequences on average than random rollouts do.
+TEST(Tower6, MctsReachesTheOptimumAndExploitsIt) {
+  TowerScene t("assets/scenes/tower6.yaml");
+  Evaluation oracle;
+  const double best = test::bestTerminalScore(t, 7, &oracle);
+  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 300));
+  mcts.run();
+  ASSERT_NE(mcts.report().best(), nullptr);
+  // the optimal structure (its reward); the geometry of a mirror-image variant may cost a
+  // little more
+  EXPECT_DOUBLE_EQ(mcts.report().best()->evaluation.reward, oracle.reward);
+  EXPECT_GE(mcts.report().best()->evaluation.score, best - 0.1);
+  Mcts random(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 300));
+  random.run();
+  ASSERT_NE(random.report().best(), nullptr);
+  EXPECT_LE(random.report().best()->evaluation.score, best);
+  // the root's mean is the average value of all sampled sequences
+  EXPECT_GT(mcts.tree().root().mean(), random.tree().root().mean());
+}
+
+TEST(EvaluationCache, KeysByCanonicalState) {
+  TowerScene t;
+  EvaluationCache cache(2);
+  const logic::State s0 = t.problem->initialState();
+  // the same atoms in another order are the same key
+  std::vector<logic::Atom> atoms(s0.atoms().begin(), s0.atoms().end());
+  std::reverse(atoms.begin(), atoms.end());
+  const logic::State same(atoms);
+  EXPECT_EQ(cache.find(s0), -1);
+  const int slot = cache.insertPending(s0);
+  ASSERT_EQ(slot, 0);
+  EXPECT_FALSE(cache.ready(slot));
+  EXPECT_EQ(cache.find(same), slot);
+  Evaluation e;
+  e.score = 4.5;
+  cache.fulfil(slot, e);
+  EXPECT_TRUE(cache.ready(slot));
+  EXPECT_EQ(cache.evaluation(cache.find(same)).score, 4.5);
+  EXPECT_EQ(cache.hits(), 2);
+  EXPECT_EQ(cache.misses(), 1);
+  // capacity
+  atoms.pop_back();
+  EXPECT_EQ(cache.insertPending(logic::State(atoms)), 1);
+  atoms.pop_back();
+  EXPECT_EQ(cache.insertPending(logic::State(atoms)), -1);
+  EXPECT_EQ(cache.size(), 2u);
+}
+
+TEST(WorkerPool, RunsTasksAndCarriesExceptions) {
+  WorkerPool pool(3);
+  std::vector<std::future<int>> results;
+  for (int i = 0; i < 20; ++i) results.push_back(pool.submit([i] { return i * i; }));
+  auto failing = pool.submit([]() -> int { throw std::logic_error("task failed"); });
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(results[i].get(), i * i);
+  EXPECT_THROW(failing.get(), std::logic_error);
+  EXPECT_GE(hardwareThreads(), 1);
+}
+
+}  // namespace
+}  // namespace lgp::search

@@ -1,0 +1,68 @@
+#pragma once
+// Shared fixtures of the search tests: the shipped 3-object tower scene with its logic problem,
+// and an exhaustive oracle over its final states.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/logic/grounder.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/evaluation.hpp"
+#include "lgp/search/mcts.hpp"
+#include "lgp/search/rollout.hpp"
+
+namespace lgp::search::test {
+
+struct TowerScene {
+  explicit TowerScene(const std::string& file = "assets/scenes/tower3.yaml")
+      : scene(scene::loadScene(std::string(LGP_SOURCE_DIR) + "/" + file)),
+        domain(std::make_shared<logic::Domain>(logic::loadDomain(scene.domain))),
+        problem(std::make_unique<logic::Problem>(levels::towerProblem(scene, domain))) {}
+
+  Evaluator evaluator() const {
+    return level1Evaluator(scene, *problem, searchEndSpaceSolverOptions());
+  }
+
+  /// Every distinct terminal state reachable from the initial state (depth-first).
+  std::vector<logic::State> terminalStates() const {
+    logic::Grounder grounder(*problem);
+    std::vector<logic::State> out;
+    std::unordered_set<logic::State> seen;
+    std::function<void(const logic::State&)> visit = [&](const logic::State& s) {
+      if (!seen.insert(s).second) return;
+      std::vector<logic::GroundAction> acts;
+      grounder.applicable(s, acts);
+      if (acts.empty()) out.push_back(s);
+      for (const auto& a : acts) visit(logic::apply(*problem, a, s));
+    };
+    visit(problem->initialState());
+    return out;
+  }
+
+  scene::Scene scene;
+  std::shared_ptr<logic::Domain> domain;
+  std::unique_ptr<logic::Problem> problem;
+};
+
+/// The best value any terminal state reaches, evaluated with the search's seeds.
+inline double bestTerminalScore(const TowerScene& t, uint64_t seed, Evaluation* best = nullptr) {
+  const Evaluator eval = t.evaluator();
+  double top = -1e300;
+  for (const logic::State& s : t.terminalStates()) {
+    const Evaluation e = eval(s, evaluationSeed(seed, s.hash()));
+    if (e.feasible && e.score > top) {
+      top = e.score;
+      if (best) *best = e;
+    }
+  }
+  return top;
+}
+
+}  // namespace lgp::search::test
