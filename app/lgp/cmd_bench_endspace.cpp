@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
@@ -82,21 +83,6 @@ double maxOf(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
-// The tower domain when --domain is not given: beside the working directory's assets, or the
-// source tree's assets seen from the executable (build-*/bin/lgp).
-std::string findDomain() {
-  std::vector<fs::path> candidates{fs::path("assets/domains/tower.pddl")};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path() / "../../assets/domains/tower.pddl");
-    candidates.push_back(exe.parent_path() / "../assets/domains/tower.pddl");
-  }
-  for (const fs::path& c : candidates)
-    if (fs::is_regular_file(c, ec)) return fs::absolute(c).lexically_normal().string();
-  throw InputError("--domain", "no tower domain found; give the PDDL file with --domain PATH");
-}
-
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -121,7 +107,8 @@ int benchEndspace(const EndspaceArgs& a) {
   if (a.seeds < 1 || a.seeds > 1000) throw InputError("--seeds", "1..1000 expected");
   if (a.rollouts < 1 || a.rollouts > 10000) throw InputError("--rollouts", "1..10000 expected");
   if (a.maxDepth < 1) throw InputError("--max-depth", "a positive integer is expected");
-  const std::string domainPath = a.domain.empty() ? findDomain() : a.domain;
+  const std::string domainPath =
+      a.domain.empty() ? fs::absolute(findTowerDomain()).lexically_normal().string() : a.domain;
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(domainPath));
   const optim::Options solver = search::searchEndSpaceSolverOptions();
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "assets.hpp"
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
@@ -27,27 +28,6 @@ struct GenArgs {
   std::string domain;
   std::string name;
 };
-
-// The tower domain when --domain is not given: beside the working directory's assets, or the
-// source tree's assets seen from the executable (build-*/bin/lgp).
-std::string findDomain() {
-  std::vector<fs::path> candidates{fs::path("assets/domains/tower.pddl")};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path dir = exe.parent_path();
-    candidates.push_back(dir / "../../assets/domains/tower.pddl");
-    candidates.push_back(dir / "../assets/domains/tower.pddl");
-    candidates.push_back(dir / "../share/lgp/assets/domains/tower.pddl");
-  }
-  std::string tried;
-  for (const fs::path& c : candidates) {
-    if (fs::is_regular_file(c, ec)) return c.string();
-    tried += (tried.empty() ? "" : ", ") + c.lexically_normal().string();
-  }
-  throw InputError("--domain", "no tower domain found (looked for " + tried +
-                                   "); give the PDDL file with --domain PATH");
-}
 
 std::string num(double x) {
   char buf[32];
@@ -81,7 +61,7 @@ int gen(const GenArgs& a) {
   if (a.cylinders + a.blocks > 1 + 1e-12)
     throw InputError("--blocks", "--cylinders " + num(a.cylinders) + " and --blocks " +
                                      num(a.blocks) + " sum to more than 1 (the rest are boards)");
-  o.domain = absolute(a.domain.empty() ? findDomain() : a.domain);
+  o.domain = absolute(a.domain.empty() ? findTowerDomain() : a.domain);
   if (!a.cupMesh.empty()) {
     if (!a.cup) throw InputError("--cup-mesh", "needs --cup");
     o.cupMesh = absolute(a.cupMesh);
