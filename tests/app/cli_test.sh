@@ -1,38 +1,8 @@
 #!/usr/bin/env bash
 # CLI tests of `lgp gen` and `lgp check`.  Usage: cli_test.sh LGP SOURCE_DIR WORK_DIR CASE
-# Each case works in WORK_DIR/CASE, asserts exit codes, output text and the files left behind.
-set -u
-lgp=$1
-src=$2
-case=$4
-work=$3/$case
-rm -rf "$work" && mkdir -p "$work" || exit 1
+# (harness: cli_lib.sh)
+source "$(dirname "$0")/cli_lib.sh" "$@"
 domain=$src/assets/domains/tower.pddl
-
-fail() {
-  echo "FAIL [$case]: $*"
-  exit 1
-}
-
-# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
-expect() {
-  local want=$1
-  shift
-  "$lgp" "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
-}
-
-# nothing_written: no file but the captured output is left in $work (no scene, no temporary).
-nothing_written() {
-  local left
-  left=$(cd "$work" && ls -A | grep -v -x -e out -e err)
-  [ -z "$left" ] || fail "after '$*' these files were left: $left"
-}
-
-contains() {  # contains FILE TEXT
-  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
-}
 
 case $case in
   gen_bad_flags)

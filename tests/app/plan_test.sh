@@ -1,38 +1,9 @@
 #!/usr/bin/env bash
 # CLI tests of `lgp plan` (and a smoke run of `lgp bench endspace`).  Usage: plan_test.sh LGP SOURCE_DIR WORK_DIR CASE
-# Each case works in WORK_DIR/CASE, asserts exit codes, output text and the files left behind.
-set -u
-lgp=$1
-src=$2
-case=$4
-work=$3/$case
-rm -rf "$work" && mkdir -p "$work" || exit 1
+# (harness: cli_lib.sh)
+source "$(dirname "$0")/cli_lib.sh" "$@"
 tower3=$src/assets/scenes/tower3.yaml
-
-fail() {
-  echo "FAIL [$case]: $*"
-  exit 1
-}
-
-# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
-expect() {
-  local want=$1
-  shift
-  "$lgp" "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
-}
-
-# nothing_written: no file but the captured output (and given fixtures) is left in $work.
-nothing_written() {
-  local left
-  left=$(cd "$work" && ls -A | grep -v -x -e out -e err -e bad.pddl -e scene.yaml)
-  [ -z "$left" ] || fail "after '$*' these files were left: $left"
-}
-
-contains() {  # contains FILE TEXT
-  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
-}
+fixtures=(bad.pddl scene.yaml)
 
 json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"

@@ -1,0 +1,39 @@
+# The harness shared by the CLI test scripts (sourced). Usage of a script: SCRIPT LGP SOURCE_DIR
+# WORK_DIR CASE. Each case works in WORK_DIR/CASE and asserts exit codes, output text and the
+# files left behind. A script may set `fixtures` (file names it creates in $work itself) before
+# calling nothing_written.
+set -u
+lgp=$1
+src=$2
+case=$4
+work=$3/$case
+rm -rf "$work" && mkdir -p "$work" || exit 1
+fixtures=()
+
+fail() {
+  echo "FAIL [$case]: $*"
+  exit 1
+}
+
+# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
+expect() {
+  local want=$1
+  shift
+  "$lgp" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
+}
+
+# nothing_written: no file but the captured output and the fixtures is left in $work (no output
+# file, no temporary).
+nothing_written() {
+  local left allowed=(-e out -e err)
+  local f
+  for f in "${fixtures[@]}"; do allowed+=(-e "$f"); done
+  left=$(cd "$work" && ls -A | grep -v -x "${allowed[@]}")
+  [ -z "$left" ] || fail "after '$*' these files were left: $left"
+}
+
+contains() {  # contains FILE TEXT
+  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
+}
