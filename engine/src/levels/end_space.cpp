@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
-#include <limits>
 #include "lgp/optim/solver.hpp"
+#include "planar_chain.hpp"
 
 namespace lgp::levels {
 
@@ -68,38 +69,6 @@ BodyGeometry geometryOf(const scene::Scene& scene, int body) {
   return g;
 }
 
-// One term row: value and sparse gradient entries (col, value), sorted and merged on finish.
-struct Row {
-  double value = 0;
-  std::vector<std::pair<int, double>> entries;
-  void clear() {
-    value = 0;
-    entries.clear();
-  }
-  // entries += coef * (row r of J)
-  void add(const kin::Jacobian& J, int r, double coef) {
-    for (size_t c = 0; c < J.cols.size(); ++c)
-      entries.emplace_back(J.cols[c], coef * J.J(r, static_cast<Eigen::Index>(c)));
-  }
-  // entries += coef * u^T (rows 0..2 of J)
-  void addDot(const kin::Jacobian& J, const Vec3& u, double coef) {
-    for (size_t c = 0; c < J.cols.size(); ++c)
-      entries.emplace_back(J.cols[c], coef * u.dot(J.J.col(static_cast<Eigen::Index>(c)).head<3>()));
-  }
-  void finish() {
-    std::sort(entries.begin(), entries.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    size_t w = 0;
-    for (size_t i = 0; i < entries.size(); ++i) {
-      if (w > 0 && entries[w - 1].first == entries[i].first)
-        entries[w - 1].second += entries[i].second;
-      else
-        entries[w++] = entries[i];
-    }
-    entries.resize(w);
-  }
-};
-
 struct SupportTerm {
   int body, supporter;  // the object and one of its supporters
   int inner, outer;     // which footprint must lie within which
@@ -108,7 +77,6 @@ struct SupportTerm {
 
 struct PairTerm {
   int a, b;
-  bool bothRound;
 };
 
 }  // namespace
@@ -116,23 +84,18 @@ struct PairTerm {
 struct EndSpaceProblem::Impl {
   std::vector<BodyGeometry> geo;
   std::vector<SupportTerm> supports;
-  std::vector<int> multiSupported;   // placed bodies with >= 2 supporters
-  std::vector<int> centred;          // placed bodies (>= 1 supporter)
+  std::vector<int> multiSupported;      // placed bodies with >= 2 supporters
+  std::vector<int> centred;             // placed bodies resting on objects only
   std::vector<std::vector<int>> loads;  // per entry of `loaded`: the body and all above it
-  std::vector<int> loaded;           // placed bodies with something above them
+  std::vector<int> loaded;              // centred bodies with something above them
   std::vector<PairTerm> pairs;
   std::vector<optim::TermType> types;
+  std::vector<int> variable;  // per body: index of its x, or -1
 
-  kin::Data data;
-  std::vector<Row> rows;
+  std::unique_ptr<detail::PlanarChain> chain;
+  detail::RowSet rows;
   int m = 0;
-
-  // sparse pattern of the last evaluation
-  bool havePattern = false;
-  std::vector<std::vector<int>> patternCols;
-
-  kin::Jacobian J1, J2, J3;
-  std::vector<kin::Jacobian> Js;
+  std::vector<Vec2> l, w;  // scratch: supporter points in a frame, and in the world
 };
 
 EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& structure,
@@ -147,25 +110,26 @@ EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& str
   I.geo.resize(n);
   for (int b = 0; b < n; ++b) I.geo[b] = geometryOf(scene, b);
 
-  // The end-state kinematics, in support order.
-  bodyFrame_.assign(n, -1);
-  for (int b : supportOrder(S)) {
-    kin::Frame f;
-    f.name = bodyName(scene, b);
-    const bool free = !S.isTable(b) && S.placed[b];
-    if (free) {
-      const int sup = S.supporters[b][0];
-      f.parent = bodyFrame_[sup];
-      f.origin = Pose::translation(Vec3(0, 0, I.geo[sup].top + I.geo[b].bottom));
-      f.joint.type = kin::JointType::TransXYPhi;
+  // The end-state kinematics: a transXYPhi joint per placed body on its first supporter's top
+  // face, variables in support order; everything else where the scene has it.
+  const std::vector<int> order = supportOrder(S);
+  std::vector<int> parent(n, -1), dof(n, -1);
+  std::vector<double> dz(n, 0.0);
+  std::vector<Pose> fixed(n);
+  for (int b : order) {
+    if (!S.isTable(b) && S.placed[b]) {
+      parent[b] = S.supporters[b][0];
+      dof[b] = nq_;
+      nq_ += 3;
+      dz[b] = I.geo[parent[b]].top + I.geo[b].bottom;
     } else {
-      f.origin = S.isTable(b) ? scene.tables[b].pose : scene.objects[S.objectIndex(b)].pose;
+      fixed[b] = S.isTable(b) ? scene.tables[b].pose : scene.objects[S.objectIndex(b)].pose;
     }
-    f.shapes.push_back({I.geo[b].shape, Pose()});
-    bodyFrame_[b] = model_.addFrame(std::move(f));
   }
-  I.data = kin::Data(model_);
-  kin::forward(model_, I.data, model_.neutralConfiguration());
+  I.variable = dof;
+  I.chain = std::make_unique<detail::PlanarChain>(parent, dof, dz, fixed, order);
+  const VecX zero = VecX::Zero(nq_);
+  I.chain->forward(zero.data());
 
   using T = optim::TermType;
   auto addInfo = [&](TermKind k, T t, int body, int other, int count) {
@@ -219,9 +183,8 @@ EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& str
     // vertical extents overlap can collide, all others never.
     std::vector<double> lo(n), hi(n);
     for (int b = 0; b < n; ++b) {
-      const double z = I.data.pose[bodyFrame_[b]].pos.z();
-      lo[b] = z - I.geo[b].bottom;
-      hi[b] = z + I.geo[b].top;
+      lo[b] = I.chain->z(b) - I.geo[b].bottom;
+      hi[b] = I.chain->z(b) + I.geo[b].top;
     }
     auto rests = [&](int a, int b) {
       return std::find(S.supporters[a].begin(), S.supporters[a].end(), b) != S.supporters[a].end();
@@ -231,12 +194,15 @@ EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& str
         if (!S.placed[a] && !S.placed[b]) continue;
         if (std::min(hi[a], hi[b]) - std::max(lo[a], lo[b]) <= 1e-6) continue;
         if (rests(a, b) || rests(b, a)) continue;
-        I.pairs.push_back({a, b, I.geo[a].round && I.geo[b].round});
+        I.pairs.push_back({a, b});
         addInfo(TermKind::kNonPenetration, T::kIneq, a, b, 1);
       }
   }
   I.m = static_cast<int>(I.types.size());
-  I.rows.resize(I.m);
+  // The sparsity pattern is structural: record it once.
+  I.rows.startPattern(nq_);
+  evaluateRows(zero);
+  I.rows.finishPattern();
 }
 
 EndSpaceProblem::~EndSpaceProblem() = default;
@@ -244,147 +210,162 @@ EndSpaceProblem::~EndSpaceProblem() = default;
 std::vector<optim::TermType> EndSpaceProblem::termTypes() const { return impl_->types; }
 
 optim::JacobianFormat EndSpaceProblem::jacobianFormat() const {
-  return model_.nq() <= 60 ? optim::JacobianFormat::kDense : optim::JacobianFormat::kSparse;
+  return nq_ <= 60 ? optim::JacobianFormat::kDense : optim::JacobianFormat::kSparse;
 }
 
 VecX EndSpaceProblem::initialGuess(Rng& rng) const {
-  VecX x(model_.nq());
+  VecX x(nq_);
   for (int i = 0; i < x.size(); ++i) x[i] = rng.normal(0.0, options_.noise);
   return x;
 }
 
 std::vector<Pose> EndSpaceProblem::bodyPoses(const VecX& x) {
-  kin::forward(model_, impl_->data, x);
+  impl_->chain->forward(x.data());
   std::vector<Pose> out(structure_.numBodies());
-  for (int b = 0; b < structure_.numBodies(); ++b) out[b] = impl_->data.pose[bodyFrame_[b]];
+  for (int b = 0; b < structure_.numBodies(); ++b) out[b] = impl_->chain->pose(b);
   return out;
 }
 
+int EndSpaceProblem::bodyVariable(int body) const { return impl_->variable.at(body); }
+
 namespace {
 
-// Evaluates every term into rows (the order of EndSpaceProblem's TermInfo list).
+// Evaluates every term into the rows (the order of EndSpaceProblem's TermInfo list). Every
+// derivative comes from PlanarChain::chainGradient through rel()/emit().
 struct Evaluator {
-  const kin::Model& model;
+  const detail::PlanarChain& K;
   const Structure& S;
   const EndSpaceOptions& opt;
   const scene::Objective& objective;
-  const std::vector<int>& frame;
   EndSpaceProblem::Impl& I;
-  int r = 0;
+  detail::RowSet& R;
 
-  Row& next() {
-    Row& row = I.rows[r++];
-    row.clear();
-    return row;
+  void begin(double value) {
+    R.begin();
+    R.setValue(value);
   }
 
-  // World point at height `dz` above body b's centre, with its Jacobian.
-  Vec3 point(int b, double dz, kin::Jacobian& J) {
-    return kin::position(model, I.data, frame[b], Vec3(0, 0, dz), &J);
+  // The point with offset `local` (xy, B's frame) from B's centre, in H's frame; *w: in the
+  // world.
+  Vec2 rel(int B, const Vec2& local, int H, Vec2* w) const {
+    *w = K.point(B, local);
+    return K.unrotate(H, *w - K.position(H));
   }
+  // row += coef * a^T d(rel(B, ., H)) / dq for the point at world w: B's chain moves the point,
+  // H's chain moves the frame (the opposite sign); joints above both cancel.
+  void emit(int B, int H, const Vec2& w, const Vec2& a, double coef) {
+    const int stop = K.commonAncestor(B, H);
+    const Vec2 aw = coef * K.rotate(H, a);
+    auto add = [this](int col, double d) { R.add(col, d); };
+    K.chainGradient(B, stop, w, aw, add);
+    K.chainGradient(H, stop, w, -aw, add);
+  }
+
+  double top(int b) const { return K.z(b) + I.geo[b].top; }
 
   void supportArea(const SupportTerm& st) {
     const double scale = objective.supportPrecision;
     const Vec2 H = I.geo[st.outer].supportHalf();
-    auto bound = [&](const Vec3& p, const kin::Jacobian& J, const Vec2& lim) {
+    auto bound = [&](const Vec2& l, const Vec2& w, const Vec2& lim) {
       for (int axis = 0; axis < 2; ++axis)
         for (double sign : {1.0, -1.0}) {
-          Row& row = next();
-          row.value = scale * (sign * p[axis] - lim[axis]);
-          row.add(J, axis, scale * sign);
+          begin(scale * (sign * l[axis] - lim[axis]));
+          emit(st.inner, st.outer, w, sign * Vec2::Unit(axis), scale);
         }
     };
+    Vec2 w;
     if (st.innerRound) {
-      const Vec3 p = kin::relativePosition(model, I.data, frame[st.outer], frame[st.inner],
-                                           Vec3::Zero(), &I.J1);
-      bound(p, I.J1, H - Vec2::Constant(I.geo[st.inner].radius));
+      const Vec2 l = rel(st.inner, Vec2::Zero(), st.outer, &w);
+      bound(l, w, H - Vec2::Constant(I.geo[st.inner].radius));
     } else {
       const Vec2 h = I.geo[st.inner].half;
       for (double sx : {1.0, -1.0})
         for (double sy : {1.0, -1.0}) {
-          const Vec3 p = kin::relativePosition(model, I.data, frame[st.outer], frame[st.inner],
-                                               Vec3(sx * h.x(), sy * h.y(), 0), &I.J1);
-          bound(p, I.J1, H);
+          const Vec2 l = rel(st.inner, Vec2(sx * h.x(), sy * h.y()), st.outer, &w);
+          bound(l, w, H);
         }
     }
   }
 
-  // Mean of the supporters' top-centre points (the contact plane) and their Jacobians in I.Js.
+  // The supporters' top-centre points (the contact plane) in the first supporter's frame
+  // (I.l, world: I.w) and their mean (xy in that frame, z in the world).
   Vec3 supportCentre(int b) {
     const auto& sup = S.supporters[b];
-    I.Js.resize(sup.size());
+    I.l.resize(sup.size());
+    I.w.resize(sup.size());
     Vec3 c = Vec3::Zero();
-    for (size_t j = 0; j < sup.size(); ++j) c += point(sup[j], I.geo[sup[j]].top, I.Js[j]);
+    for (size_t j = 0; j < sup.size(); ++j) {
+      I.l[j] = rel(sup[j], Vec2::Zero(), sup[0], &I.w[j]);
+      c += Vec3(I.l[j].x(), I.l[j].y(), top(sup[j]));
+    }
     return c / static_cast<double>(sup.size());
   }
-
-  void multiSupport(int b, const scene::Objective& w) {
+  // row += coef * a^T d(mean supporter point)/dq
+  void emitCentre(int b, const Vec2& a, double coef) {
     const auto& sup = S.supporters[b];
     const double k = static_cast<double>(sup.size());
-    // equal heights of the further supporters' tops
-    const Vec3 p0 = point(sup[0], I.geo[sup[0]].top, I.J1);
-    for (size_t j = 1; j < sup.size(); ++j) {
-      const Vec3 pj = point(sup[j], I.geo[sup[j]].top, I.J2);
-      Row& row = next();
-      row.value = w.supportPrecision * (pj.z() - p0.z());
-      row.add(I.J2, 2, w.supportPrecision);
-      row.add(I.J1, 2, -w.supportPrecision);
-      row.finish();
-    }
-    // spread: w (1 - d_j), d_j = |p_j - c|
+    for (size_t j = 1; j < sup.size(); ++j) emit(sup[j], sup[0], I.w[j], a, coef / k);
+  }
+
+  void multiSupport(int b) {
+    const auto& sup = S.supporters[b];
+    const double k = static_cast<double>(sup.size());
+    // equal heights of the further supporters' tops (constant: heights are structural)
+    for (size_t j = 1; j < sup.size(); ++j)
+      begin(objective.supportPrecision * (top(sup[j]) - top(sup[0])));
+    // spread: w (1 - d_j), d_j = |p_j - c|, a distance, so any frame will do: the first
+    // supporter's
     const Vec3 c = supportCentre(b);
-    std::vector<Vec3> p(sup.size());
-    for (size_t j = 0; j < sup.size(); ++j) p[j] = I.data.pose[frame[sup[j]]] * Vec3(0, 0, I.geo[sup[j]].top);
     for (size_t j = 0; j < sup.size(); ++j) {
-      const Vec3 v = p[j] - c;
+      const Vec3 v = Vec3(I.l[j].x(), I.l[j].y(), top(sup[j])) - c;
       const double d = v.norm();
-      Row& row = next();
-      row.value = w.spreadWeight * (1.0 - d);
-      const Vec3 u = d > 1e-12 ? Vec3(v / d) : Vec3::Zero();
-      // d(d) = u^T (J_j - mean_i J_i)
-      for (size_t i = 0; i < sup.size(); ++i)
-        row.addDot(I.Js[i], u, -w.spreadWeight * ((i == j ? 1.0 : 0.0) - 1.0 / k));
-      row.finish();
+      begin(objective.spreadWeight * (1.0 - d));
+      const Vec2 u = d > 1e-12 ? Vec2(v.head<2>() / d) : Vec2::Zero();
+      // d(d) = u^T (dp_j - mean_i dp_i); p_0 is constant in its own frame
+      for (size_t i = 1; i < sup.size(); ++i)
+        emit(sup[i], sup[0], I.w[i], u,
+             -objective.spreadWeight * ((i == j ? 1.0 : 0.0) - 1.0 / k));
     }
   }
 
-  void centring(int b, const scene::Objective& w) {
-    const double weight = S.supporters[b].size() >= 2 ? w.centringWeightSeveral : w.centringWeightSingle;
-    const Vec3 c = supportCentre(b);
-    const Vec3 p = point(b, -I.geo[b].bottom, I.J1);
-    const double k = static_cast<double>(S.supporters[b].size());
-    for (int axis = 0; axis < 3; ++axis) {
-      Row& row = next();
-      row.value = weight * (p[axis] - c[axis]);
-      row.add(I.J1, axis, weight);
-      for (const kin::Jacobian& Js : I.Js) row.add(Js, axis, -weight / k);
-      row.finish();
-    }
+  double centringWeight(int b) const {
+    return S.supporters[b].size() >= 2 ? objective.centringWeightSeveral
+                                       : objective.centringWeightSingle;
   }
 
-  void loadCentring(int b, const std::vector<int>& load, const scene::Objective& w) {
-    const double weight = S.supporters[b].size() >= 2 ? w.centringWeightSeveral : w.centringWeightSingle;
+  // weight * (bottom centre - supporters' centre), xy in the first supporter's frame (the
+  // squared norm, the cost, is that of the world-frame offset)
+  void centring(int b) {
+    const double weight = centringWeight(b);
+    const int s0 = S.supporters[b][0];
     const Vec3 c = supportCentre(b);
-    const double k = static_cast<double>(S.supporters[b].size());
+    Vec2 w;
+    const Vec2 l = rel(b, Vec2::Zero(), s0, &w);
+    for (int axis = 0; axis < 2; ++axis) {
+      begin(weight * (l[axis] - c[axis]));
+      emit(b, s0, w, Vec2::Unit(axis), weight);
+      emitCentre(b, Vec2::Unit(axis), -weight);
+    }
+    begin(weight * (K.z(b) - I.geo[b].bottom - c.z()));
+  }
+
+  void loadCentring(int b, const std::vector<int>& load) {
+    const double weight = centringWeight(b);
+    const int s0 = S.supporters[b][0];
+    const Vec3 c = supportCentre(b);
     double mass = 0;
     for (int a : load) mass += I.geo[a].volume;
-    Vec3 g = Vec3::Zero();
-    Row& rx = next();
-    Row& ry = next();
-    for (int a : load) {
-      const double wa = I.geo[a].volume / mass;
-      g += wa * point(a, 0.0, I.J2);
-      rx.add(I.J2, 0, weight * wa);
-      ry.add(I.J2, 1, weight * wa);
+    Vec2 g = Vec2::Zero();
+    Vec2 w;
+    for (int a : load) g += I.geo[a].volume / mass * rel(a, Vec2::Zero(), s0, &w);
+    for (int axis = 0; axis < 2; ++axis) {
+      begin(weight * (g[axis] - c[axis]));
+      for (int a : load) {
+        rel(a, Vec2::Zero(), s0, &w);
+        emit(a, s0, w, Vec2::Unit(axis), weight * I.geo[a].volume / mass);
+      }
+      emitCentre(b, Vec2::Unit(axis), -weight);
     }
-    for (const kin::Jacobian& Js : I.Js) {
-      rx.add(Js, 0, -weight / k);
-      ry.add(Js, 1, -weight / k);
-    }
-    rx.value = weight * (g.x() - c.x());
-    ry.value = weight * (g.y() - c.y());
-    rx.finish();
-    ry.finish();
   }
 
   // Signed distance of a point l (in a box body's frame, xy) to that box's footprint and its
@@ -404,98 +385,83 @@ struct Evaluator {
     return -in[axis];
   }
 
-  bool farApart(const PairTerm& pt, Row& row, double scale) {
-    const Vec3 pa = point(pt.a, 0.0, I.J1), pb = point(pt.b, 0.0, I.J2);
-    Vec3 v = pb - pa;
-    v.z() = 0;
-    const double dist = v.norm();
-    const double gap = dist - I.geo[pt.a].circumradius() - I.geo[pt.b].circumradius();
-    if (gap <= opt.nearMargin) return false;
-    const Vec3 u = v / dist;
-    row.value = -scale * gap;
-    row.addDot(I.J2, u, -scale);
-    row.addDot(I.J1, u, scale);
-    return true;
-  }
-
   // Footprint signed distance of two upright bodies at overlapping heights (then it is their
   // 3D distance): exact closed forms for circle-circle, circle-box and box-box (the latter:
   // the nearest corner-to-box distance when apart, the separating-axis overlap when
-  // penetrating), written into `row` as -scale * d with the exact gradient.
+  // penetrating), written as -scale * d with the exact gradient. Pairs whose bounding circles
+  // are farther apart than nearMargin use the circle gap, a lower bound.
   void nonPenetration(const PairTerm& pt) {
     const double scale = opt.penetrationScale;
     const BodyGeometry &ga = I.geo[pt.a], &gb = I.geo[pt.b];
-    Row& row = next();
-    if (ga.round && gb.round) {
-      const Vec3 pa = point(pt.a, 0.0, I.J1), pb = point(pt.b, 0.0, I.J2);
-      Vec3 v = pb - pa;
-      v.z() = 0;
-      const double dist = v.norm();
-      const Vec3 u = dist > 1e-12 ? Vec3(v / dist) : Vec3::UnitX();
-      row.value = -scale * (dist - ga.radius - gb.radius);
-      row.addDot(I.J2, u, -scale);
-      row.addDot(I.J1, u, scale);
-    } else if (farApart(pt, row, scale)) {
-      // bounding circles farther apart than nearMargin: their gap, a lower bound, is enough
+    Vec2 w;
+    const Vec2 l = rel(pt.b, Vec2::Zero(), pt.a, &w);  // b's centre in a's frame
+    const double dist = l.norm();
+    const Vec2 u = dist > 1e-12 ? Vec2(l / dist) : Vec2::UnitX();
+    const bool circles = ga.round && gb.round;
+    const double gap = dist - (circles ? ga.radius + gb.radius
+                                       : ga.circumradius() + gb.circumradius());
+    if (circles || gap > opt.nearMargin) {
+      begin(-scale * gap);
+      emit(pt.b, pt.a, w, u, -scale);
     } else if (ga.round != gb.round) {
       const int box = ga.round ? pt.b : pt.a, disc = ga.round ? pt.a : pt.b;
-      const Vec3 l = kin::relativePosition(model, I.data, frame[box], frame[disc], Vec3::Zero(), &I.J1);
+      const Vec2 ld = rel(disc, Vec2::Zero(), box, &w);
       Vec2 g;
-      const double d = pointBoxDistance(l.head<2>(), I.geo[box].half, &g) - I.geo[disc].radius;
-      row.value = -scale * d;
-      row.add(I.J1, 0, -scale * g.x());
-      row.add(I.J1, 1, -scale * g.y());
+      const double d = pointBoxDistance(ld, I.geo[box].half, &g) - I.geo[disc].radius;
+      begin(-scale * d);
+      emit(disc, box, w, g, -scale);
     } else {
-      // corners of each box in the other's frame
-      double sat = -std::numeric_limits<double>::infinity();
-      double nearest = std::numeric_limits<double>::infinity();
-      kin::Jacobian* satJ = nullptr;
-      int satAxis = 0;
-      double satSign = 0;
-      kin::Jacobian* nearJ = nullptr;
-      Vec2 nearGrad = Vec2::Zero();
-      I.Js.resize(8);
-      for (int side = 0; side < 2; ++side) {
-        const int host = side == 0 ? pt.a : pt.b, guest = side == 0 ? pt.b : pt.a;
-        const Vec2 h = I.geo[host].half, hg = I.geo[guest].half;
-        // per axis of the host: extreme corner coordinates of the guest
-        double minC[2] = {1e300, 1e300}, maxC[2] = {-1e300, -1e300};
-        int minK[2] = {0, 0}, maxK[2] = {0, 0};
-        for (int k = 0; k < 4; ++k) {
-          const Vec3 corner((k & 1 ? 1 : -1) * hg.x(), (k & 2 ? 1 : -1) * hg.y(), 0);
-          kin::Jacobian& J = I.Js[side * 4 + k];
-          const Vec3 l = kin::relativePosition(model, I.data, frame[host], frame[guest], corner, &J);
-          Vec2 g;
-          const double d = pointBoxDistance(l.head<2>(), h, &g);
-          if (d < nearest) {
-            nearest = d;
-            nearJ = &J;
-            nearGrad = g;
-          }
-          for (int ax = 0; ax < 2; ++ax) {
-            if (l[ax] < minC[ax]) minC[ax] = l[ax], minK[ax] = side * 4 + k;
-            if (l[ax] > maxC[ax]) maxC[ax] = l[ax], maxK[ax] = side * 4 + k;
-          }
-        }
-        for (int ax = 0; ax < 2; ++ax) {
-          const double above = minC[ax] - h[ax];   // guest beyond the host's + face
-          const double below = -h[ax] - maxC[ax];  // guest beyond the host's - face
-          if (above > sat) sat = above, satJ = &I.Js[minK[ax]], satAxis = ax, satSign = 1;
-          if (below > sat) sat = below, satJ = &I.Js[maxK[ax]], satAxis = ax, satSign = -1;
-        }
-      }
-      if (sat < 0) {  // penetrating: minus the smallest overlap over the four axes
-        row.value = -scale * sat;
-        row.add(*satJ, satAxis, -scale * satSign);
-      } else {        // apart: the nearest corner is one end of the closest pair
-        row.value = -scale * nearest;
-        row.add(*nearJ, 0, -scale * nearGrad.x());
-        row.add(*nearJ, 1, -scale * nearGrad.y());
-      }
-      // the same columns whichever branch: both frames' coordinates
-      for (int k = 0; k < 8; ++k) row.add(I.Js[k], 0, 0.0);
+      boxBox(pt, scale);
     }
-    row.finish();
+  }
+
+  void boxBox(const PairTerm& pt, double scale) {
+    struct Corner {
+      int host, guest;
+      Vec2 w;
+    };
+    Corner corners[8];
+    double sat = -std::numeric_limits<double>::infinity();
+    double nearest = std::numeric_limits<double>::infinity();
+    int satK = 0, satAxis = 0, nearK = 0;
+    double satSign = 0;
+    Vec2 nearGrad = Vec2::Zero();
+    for (int side = 0; side < 2; ++side) {
+      const int host = side == 0 ? pt.a : pt.b, guest = side == 0 ? pt.b : pt.a;
+      const Vec2 h = I.geo[host].half, hg = I.geo[guest].half;
+      // per axis of the host: extreme corner coordinates of the guest
+      double minC[2] = {1e300, 1e300}, maxC[2] = {-1e300, -1e300};
+      int minK[2] = {0, 0}, maxK[2] = {0, 0};
+      for (int k = 0; k < 4; ++k) {
+        Corner& c = corners[side * 4 + k];
+        c.host = host;
+        c.guest = guest;
+        const Vec2 l = rel(guest, Vec2((k & 1 ? 1 : -1) * hg.x(), (k & 2 ? 1 : -1) * hg.y()),
+                           host, &c.w);
+        Vec2 g;
+        const double d = pointBoxDistance(l, h, &g);
+        if (d < nearest) nearest = d, nearK = side * 4 + k, nearGrad = g;
+        for (int ax = 0; ax < 2; ++ax) {
+          if (l[ax] < minC[ax]) minC[ax] = l[ax], minK[ax] = side * 4 + k;
+          if (l[ax] > maxC[ax]) maxC[ax] = l[ax], maxK[ax] = side * 4 + k;
+        }
+      }
+      for (int ax = 0; ax < 2; ++ax) {
+        const double above = minC[ax] - h[ax];   // guest beyond the host's + face
+        const double below = -h[ax] - maxC[ax];  // guest beyond the host's - face
+        if (above > sat) sat = above, satK = minK[ax], satAxis = ax, satSign = 1;
+        if (below > sat) sat = below, satK = maxK[ax], satAxis = ax, satSign = -1;
+      }
+    }
+    if (sat < 0) {  // penetrating: minus the smallest overlap over the four axes
+      const Corner& c = corners[satK];
+      begin(-scale * sat);
+      emit(c.guest, c.host, c.w, Vec2::Unit(satAxis), -scale * satSign);
+    } else {  // apart: the nearest corner is one end of the closest pair
+      const Corner& c = corners[nearK];
+      begin(-scale * nearest);
+      emit(c.guest, c.host, c.w, nearGrad, -scale);
+    }
   }
 };
 
@@ -503,61 +469,54 @@ struct Evaluator {
 
 void EndSpaceProblem::evaluateRows(const VecX& x) {
   Impl& I = *impl_;
-  kin::forward(model_, I.data, x);
-  Evaluator e{model_, structure_, options_, scene_.objective, bodyFrame_, I};
+  I.chain->forward(x.data());
+  I.rows.rewind();
+  Evaluator e{*I.chain, structure_, options_, scene_.objective, I, I.rows};
   for (const SupportTerm& st : I.supports) e.supportArea(st);
-  for (int b : I.multiSupported) e.multiSupport(b, scene_.objective);
-  for (int b : I.centred) e.centring(b, scene_.objective);
-  for (size_t i = 0; i < I.loaded.size(); ++i) e.loadCentring(I.loaded[i], I.loads[i], scene_.objective);
+  for (int b : I.multiSupported) e.multiSupport(b);
+  for (int b : I.centred) e.centring(b);
+  for (size_t i = 0; i < I.loaded.size(); ++i) e.loadCentring(I.loaded[i], I.loads[i]);
   for (const PairTerm& p : I.pairs) e.nonPenetration(p);
-  if (e.r != I.m) throw std::logic_error("EndSpaceProblem: term count mismatch");
+  if (I.rows.used() != I.m) throw std::logic_error("EndSpaceProblem: term count mismatch");
 }
 
 void EndSpaceProblem::evaluate(const VecX& x, VecX& phi, MatX* J) {
   evaluateRows(x);
   const Impl& I = *impl_;
   phi.resize(I.m);
-  for (int i = 0; i < I.m; ++i) phi[i] = I.rows[i].value;
+  for (int i = 0; i < I.m; ++i) phi[i] = I.rows.value(i);
   if (!J) return;
-  J->setZero(I.m, model_.nq());
+  J->setZero(I.m, nq_);
+  const auto& start = I.rows.rowStart();
+  const auto& cols = I.rows.columns();
+  const auto& vals = I.rows.jacobian();
   for (int i = 0; i < I.m; ++i)
-    for (const auto& [c, v] : I.rows[i].entries) (*J)(i, c) += v;
+    for (int k = start[i]; k < start[i + 1]; ++k) (*J)(i, cols[k]) = vals[k];
 }
 
 void EndSpaceProblem::evaluateSparse(const VecX& x, VecX& phi, optim::SparseJacobian* J) {
   evaluateRows(x);
-  Impl& I = *impl_;
+  const Impl& I = *impl_;
   phi.resize(I.m);
-  for (int i = 0; i < I.m; ++i) phi[i] = I.rows[i].value;
+  for (int i = 0; i < I.m; ++i) phi[i] = I.rows.value(i);
   if (!J) return;
-  // The pattern is structural (each row's columns are those of the frames involved), so it is
-  // built once; the values are then written in place.
-  bool same = I.havePattern && J->rows() == I.m && J->cols() == model_.nq() &&
-              J->nonZeros() > 0;
-  if (same) {
-    for (int i = 0; i < I.m && same; ++i) {
-      const auto& e = I.rows[i].entries;
-      const int begin = J->outerIndexPtr()[i], end = J->outerIndexPtr()[i + 1];
-      if (end - begin != static_cast<int>(e.size())) same = false;
-      for (int k = begin; same && k < end; ++k) same = J->innerIndexPtr()[k] == e[k - begin].first;
-    }
-  }
+  const auto& start = I.rows.rowStart();
+  const auto& cols = I.rows.columns();
+  const auto& vals = I.rows.jacobian();
+  const int nnz = static_cast<int>(vals.size());
+  // The pattern is fixed (RowSet, columns sorted per row): build it once per matrix, then
+  // write the values in place.
+  const bool same = J->rows() == I.m && J->cols() == nq_ && J->isCompressed() &&
+                    J->nonZeros() == nnz &&
+                    std::equal(start.begin(), start.end(), J->outerIndexPtr()) &&
+                    std::equal(cols.begin(), cols.end(), J->innerIndexPtr());
   if (!same) {
-    std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i < I.m; ++i)
-      for (const auto& [c, v] : I.rows[i].entries) t.emplace_back(i, c, v);
-    J->resize(I.m, model_.nq());
-    J->setFromTriplets(t.begin(), t.end());
-    J->makeCompressed();
-    I.havePattern = true;
-    return;
+    J->resize(I.m, nq_);
+    J->resizeNonZeros(nnz);
+    std::copy(start.begin(), start.end(), J->outerIndexPtr());
+    std::copy(cols.begin(), cols.end(), J->innerIndexPtr());
   }
-  double* values = J->valuePtr();
-  for (int i = 0; i < I.m; ++i) {
-    const int begin = J->outerIndexPtr()[i];
-    const auto& e = I.rows[i].entries;
-    for (size_t k = 0; k < e.size(); ++k) values[begin + k] = e[k].second;
-  }
+  std::copy(vals.begin(), vals.end(), J->valuePtr());
 }
 
 Reward evaluateReward(const scene::Scene& scene, const Structure& s,
@@ -592,6 +551,12 @@ optim::Options defaultEndSpaceSolverOptions() {
   o.gradient_tolerance = 1e-5;
   o.step_tolerance = 1e-3;
   o.max_evaluations = 500;
+  // The end space is a large-residual least-squares problem (spread and centring never reach
+  // zero), where Gauss-Newton creeps: three steps in a row below 0.1% of the merit end an inner
+  // loop (the score moves by well under 0.1 on 100-object problems). A violation that stalls for
+  // two outer iterations while mu rises 25x is infeasibility.
+  o.cost_tolerance = 1e-3;
+  o.infeasible_stall_iterations = 2;
   o.record_trace = true;
   return o;
 }

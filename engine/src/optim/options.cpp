@@ -31,6 +31,9 @@ bool Options::IsValid(std::string* why) const {
   };
   if (!positive(constraint_tolerance, "constraint_tolerance")) return false;
   if (!positive(gradient_tolerance, "gradient_tolerance")) return false;
+  if (!(std::isfinite(cost_tolerance) && cost_tolerance >= 0.0))
+    return fail(why, "cost_tolerance must be a finite number >= 0, got " + num(cost_tolerance));
+  if (!atLeast(cost_stall_steps, 1, "cost_stall_steps")) return false;
   if (!(std::isfinite(step_tolerance) && step_tolerance >= 0.0))
     return fail(why, "step_tolerance must be a finite number >= 0, got " + num(step_tolerance));
   if (!atLeast(max_iterations, 1, "max_iterations")) return false;

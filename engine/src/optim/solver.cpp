@@ -97,6 +97,7 @@ class Solver {
   VecX delta_;
   double last_gradient_ = kInf;  // projected gradient where the inner loop stopped
   int tiny_steps_ = 0;           // consecutive steps accepted below rounding
+  int small_decreases_ = 0;      // consecutive accepted steps below cost_tolerance
   std::vector<char> fixed_;
   bool any_fixed_ = false;
 };
@@ -447,6 +448,7 @@ bool Solver::newtonDirection() {
 // Newton iterations on the augmented Lagrangian for fixed multipliers and mu, until its
 // projected gradient is at most `tolerance` (or a full step is negligible).
 InnerEnd Solver::inner(int outer, double tolerance) {
+  small_decreases_ = 0;
   for (;;) {
     const double merit_now = merit(cur_.phi);
     gradient(cur_);
@@ -501,6 +503,9 @@ InnerEnd Solver::inner(int outer, double tolerance) {
       }
     }
     tiny_steps_ = accepted && below_rounding ? tiny_steps_ + 1 : 0;
+    small_decreases_ = accepted && actual < opt_.cost_tolerance * (1.0 + std::abs(merit_now))
+                           ? small_decreases_ + 1
+                           : 0;
 
     // Levenberg-Marquardt damping from the gain ratio actual / predicted decrease (Nielsen's
     // rule); the step bound grows after good full steps that hit it and shrinks on failure.
@@ -560,6 +565,11 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     if (accepted && alpha == 1.0 && !capped &&
         step <= opt_.step_tolerance * (1.0 + cur_.x.lpNorm<Eigen::Infinity>())) {
       last_gradient_ = 0.0;  // as stationary as the step tolerance can tell
+      return InnerEnd::kStationary;
+    }
+    if (small_decreases_ >= opt_.cost_stall_steps) {
+      small_decreases_ = 0;
+      last_gradient_ = 0.0;  // as stationary as the cost tolerance can tell
       return InnerEnd::kStationary;
     }
   }

@@ -10,7 +10,10 @@
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/grounder.hpp"
+#include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
+#include "lgp/search/rollout.hpp"
+#include "support/finite_difference.hpp"
 
 namespace lgp::levels {
 namespace {
@@ -76,6 +79,55 @@ TEST_F(Tower3, BoardOnTwoCylindersEndToEnd) {
   const Vec3 c1 = r.poses[board].inverse() * r.poses[bodyIndex(scene, "cyl1")].pos;
   EXPECT_NEAR(std::abs(c1.x()), 0.10, 2e-3);
   EXPECT_NEAR(std::abs(c1.y()), 0.20, 2e-3);
+}
+
+// The closed-form end-space Jacobian on what the search produces: random rollouts of generated
+// 20- and 30-object problems (towers several levels deep, boards on two supporters in different
+// chains, box-box, box-disc and disc-disc pairs), on a build table turned by a yaw so that no
+// frame is axis-aligned, at start points near and far from the supporters' centres.
+TEST(EndSpaceOnRollouts, JacobianMatchesFiniteDifferences) {
+  int rows = 0, multi = 0;
+  for (int objects : {20, 30}) {
+    scene::GeneratorOptions g;
+    g.objects = objects;
+    g.seed = 77 + objects;
+    g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+    scene::Scene sc = scene::generateTowerProblem(g);
+    for (scene::Table& t : sc.tables)
+      if (t.buildSite) t.pose = Pose::fromXYZYaw(t.pose.pos, 0.4);
+    auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
+    const logic::Problem problem = towerProblem(sc, domain);
+    search::RolloutWorkspace ws(problem);
+    for (int r = 0; r < 3; ++r) {
+      Rng rng(100 * objects + r);
+      logic::State state = problem.initialState();
+      std::vector<logic::GroundAction> actions;
+      search::rollout(state, 100, rng, ws, actions);
+      const Structure st = structureFromState(sc, problem, state);
+      for (int b = 0; b < st.numBodies(); ++b) multi += st.placed[b] && st.supporters[b].size() > 1;
+      EndSpaceProblem p(sc, st);
+      for (double spread : {1.0, 3.0}) {
+        const VecX x = p.initialGuess(rng) * spread;
+        VecX phi;
+        MatX J;
+        p.evaluate(x, phi, &J);
+        rows += static_cast<int>(phi.size());
+        auto f = [&](const VecX& y) {
+          VecX v;
+          p.evaluate(y, v, nullptr);
+          return v;
+        };
+        EXPECT_TRUE(test::jacobianNear(J, test::numericJacobian(f, x, 1e-7), 1e-4))
+            << objects << " objects, rollout " << r << ", spread " << spread;
+        VecX phiS;
+        optim::SparseJacobian JS;
+        p.evaluateSparse(x, phiS, &JS);
+        EXPECT_TRUE(MatX(JS).isApprox(J, 1e-12));
+      }
+    }
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_GT(multi, 0);  // some board rests on two supporters
 }
 
 }  // namespace

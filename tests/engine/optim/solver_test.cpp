@@ -284,6 +284,28 @@ TEST(Solver, CancelFlagFromAnotherThreadStopsWithinOneIteration) {
   EXPECT_LE(report.iterations, iterations_when_set + 1);
 }
 
+// cost_tolerance ends an inner loop after a few steps that barely lower the merit: never more
+// iterations than without it, the same optimum up to what it gives away, and fewer iterations
+// where Newton creeps (Rosenbrock's curved valley at least).
+TEST(Solver, CostToleranceEndsSlowTailsNearTheOptimum) {
+  int fewer = 0;
+  for (const std::string& name : referenceProblemNames()) {
+    ReferenceProblem ref = makeReferenceProblem(name);
+    VecX a = ref.x0, b = ref.x0;
+    Report exact, loose;
+    solve(*ref.problem, Options(), a, &exact);
+    Options o;
+    o.cost_tolerance = 1e-3;
+    solve(*ref.problem, o, b, &loose);
+    ASSERT_TRUE(exact.converged()) << name << ": " << exact.summary();
+    EXPECT_TRUE(loose.converged()) << name << ": " << loose.summary();
+    EXPECT_LE(loose.iterations, exact.iterations) << name;
+    EXPECT_NEAR(loose.cost, ref.optimal_cost, 1e-2 * (1.0 + std::abs(ref.optimal_cost))) << name;
+    fewer += loose.iterations < exact.iterations;
+  }
+  EXPECT_GE(fewer, 1);
+}
+
 TEST(Solver, WarmStartFromTheSolutionNeedsFewIterations) {
   ReferenceProblem ref = makeReferenceProblem("hs100");
   VecX x = ref.x0;
@@ -370,6 +392,8 @@ TEST(Options, EachInvalidFieldIsNamed) {
       {"constraint_tolerance", [](Options& o) { o.constraint_tolerance = 0.0; }},
       {"gradient_tolerance", [](Options& o) { o.gradient_tolerance = -1.0; }},
       {"max_iterations", [](Options& o) { o.max_iterations = 0; }},
+      {"cost_tolerance", [](Options& o) { o.cost_tolerance = -1e-3; }},
+      {"cost_stall_steps", [](Options& o) { o.cost_stall_steps = 0; }},
       {"mu_max", [](Options& o) { o.mu_max = 0.5; }},
       {"mu_progress", [](Options& o) { o.mu_progress = 2.0; }},
       {"damping_max", [](Options& o) { o.damping_max = 1e-12; }},

@@ -10,8 +10,6 @@
 #include <vector>
 
 #include "lgp/core/rng.hpp"
-#include "lgp/kin/data.hpp"
-#include "lgp/kin/features.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/optim/options.hpp"
 #include "lgp/optim/problem.hpp"
@@ -49,27 +47,29 @@ struct EndSpaceOptions {
 };
 
 /// The level-1 NLP of one structure. Variables: (x, y, phi) of each placed object's transXYPhi
-/// joint, relative to its first supporter's centre frame, in support order.
+/// joint, relative to its first supporter's centre frame, in support order (supportOrder).
+/// Evaluated in closed form (every body stands upright, so a pose is a yaw and a position): see
+/// docs/end-space.md. Terms that compare two bodies are written in one of the bodies' frames, so
+/// joints above their common ancestor do not enter the row.
 class EndSpaceProblem : public optim::Problem {
  public:
   EndSpaceProblem(const scene::Scene& scene, const Structure& structure,
                   const EndSpaceOptions& options = EndSpaceOptions());
   ~EndSpaceProblem() override;
 
-  int dimension() const override { return model_.nq(); }
+  int dimension() const override { return nq_; }
   std::vector<optim::TermType> termTypes() const override;
   optim::JacobianFormat jacobianFormat() const override;
   void evaluate(const VecX& x, VecX& phi, MatX* J) override;
   void evaluateSparse(const VecX& x, VecX& phi, optim::SparseJacobian* J) override;
 
-  /// The end-state kinematics (tables and objects; no robot). Frame of body b: bodyFrame(b).
-  const kin::Model& model() const { return model_; }
-  int bodyFrame(int body) const { return bodyFrame_[body]; }
   const std::vector<TermInfo>& terms() const { return info_; }
   /// A start point: every placed object at its supporter's centre plus N(0, noise).
   VecX initialGuess(Rng& rng) const;
   /// World pose of every body's centre at x.
   std::vector<Pose> bodyPoses(const VecX& x);
+  /// Variable index of a placed body's x (then y, phi); -1 for a fixed body.
+  int bodyVariable(int body) const;
 
   struct Impl;  // internal: geometry, term lists, scratch (end_space.cpp)
 
@@ -78,8 +78,7 @@ class EndSpaceProblem : public optim::Problem {
   const scene::Scene& scene_;
   Structure structure_;
   EndSpaceOptions options_;
-  kin::Model model_;
-  std::vector<int> bodyFrame_;
+  int nq_ = 0;
   std::vector<TermInfo> info_;
   std::unique_ptr<Impl> impl_;
 };

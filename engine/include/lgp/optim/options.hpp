@@ -40,6 +40,12 @@ struct Options {
   /// ... or when a full step that hit no bound changes no x_i by more than
   /// step_tolerance * (1 + |x|_inf). rai stops at 1e-2, far too loose for HS accuracy.
   double step_tolerance = 1e-9;
+  /// ... or when `cost_stall_steps` accepted steps in a row each lowered the augmented
+  /// Lagrangian by less than cost_tolerance * (1 + |merit|) (rai's stopFTolerance, relative).
+  /// Ends the slow tails of large-residual problems, where Gauss-Newton converges linearly.
+  /// 0 (default): off.
+  double cost_tolerance = 0.0;
+  int cost_stall_steps = 3;
   int max_iterations = 1000;       // Newton iterations in total (accepted and rejected)
   int max_evaluations = 1000;      // problem evaluations in total (rai: stopEvals 1000)
   int max_outer_iterations = 100;  // multiplier updates
