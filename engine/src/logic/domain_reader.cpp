@@ -248,9 +248,30 @@ class DomainReader {
     }
   }
 
-  Term readTerm(const SExpr& e, const Action& a, const std::string& field) const {
+  // The variables of a (not (exists (?o - t ...) atom)) being read: name, type, uses.
+  struct Quantified {
+    std::string name;
+    TypeId type = 0;
+    const SExpr* where = nullptr;
+    int uses = 0;
+  };
+
+  Term readTerm(const SExpr& e, const Action& a, const std::string& field,
+                std::vector<Quantified>* quantified = nullptr) const {
     if (e.isList) fail(e, field, "expected a variable or constant, got " + describe(e));
     if (e.text[0] == '?') {
+      if (quantified) {
+        for (Quantified& q : *quantified) {
+          if (q.name != e.text) continue;
+          if (++q.uses > 1) {
+            fail(e, field,
+                 "'" + e.text +
+                     "' appears twice in the atom (a variable of a negated 'exists' may appear "
+                     "once)");
+          }
+          return Term{Term::Kind::Any, q.type};
+        }
+      }
       auto it = std::find(a.parameterNames.begin(), a.parameterNames.end(), e.text);
       if (it == a.parameterNames.end()) {
         std::string params;
@@ -267,7 +288,8 @@ class DomainReader {
   }
 
   // An atom (p t1 .. tn): known predicate, right arity, declared terms of compatible types.
-  AtomPattern readAtom(const SExpr& e, const Action& a, const std::string& field) const {
+  AtomPattern readAtom(const SExpr& e, const Action& a, const std::string& field,
+                       std::vector<Quantified>* quantified = nullptr) const {
     const SExpr& head = e.items[0];
     if (!isName(head)) fail(head, field, "expected a predicate name, got " + describe(head));
     auto pid = domain_.findPredicate(head.text);
@@ -284,13 +306,15 @@ class DomainReader {
     at.arity = static_cast<std::uint8_t>(n);
     for (int i = 0; i < n; ++i) {
       const SExpr& arg = e.items[i + 1];
-      at.args[i] = readTerm(arg, a, field);
+      at.args[i] = readTerm(arg, a, field, quantified);
+      const Term& t = at.args[i];
       const TypeId want = p.parameterTypes[i];
-      const TypeId have = at.args[i].isVariable() ? a.parameterTypes[at.args[i].index]
-                                                  : domain_.constants()[at.args[i].index].type;
+      const TypeId have = t.kind == Term::Kind::Variable ? a.parameterTypes[t.index]
+                          : t.kind == Term::Kind::Any    ? t.index
+                                                         : domain_.constants()[t.index].type;
       // A variable of a supertype may still match; disjoint types never can.
       const bool ok = domain_.isSubtype(have, want) ||
-                      (at.args[i].isVariable() && domain_.isSubtype(want, have));
+                      (t.kind != Term::Kind::Constant && domain_.isSubtype(want, have));
       if (!ok) {
         fail(arg, field,
              "'" + arg.text + "' is a " + domain_.types()[have].name + ", but argument " +
@@ -319,8 +343,13 @@ class DomainReader {
       return;  // () : no precondition
     }
     const SExpr& head = e.items[0];
+    if (negated && head.isSymbol("exists")) {
+      readNegatedExists(e, a, field);
+      return;
+    }
     rejectUnsupported(head, field,
-                      "a precondition is a conjunction of atoms, negated atoms and (= ...)");
+                      "a precondition is a conjunction of atoms, negated atoms, (= ...) and "
+                      "(not (exists (?v - type) atom))");
     if (head.isSymbol("and")) {
       if (negated) fail(head, field, "'(not (and ...))' is not supported: negate atoms only");
       for (size_t k = 1; k < e.items.size(); ++k) readCondition(e.items[k], a, field, false);
@@ -345,6 +374,46 @@ class DomainReader {
       lit.atom.args[1] = readTerm(e.items[2], a, field);
     } else {
       lit.atom = readAtom(e, a, field);
+    }
+    a.precondition.push_back(lit);
+  }
+
+  // (not (exists (?o - t ...) (p ...))): no atom matches, the ?o standing for any object of t.
+  void readNegatedExists(const SExpr& e, Action& a, const std::string& field) {
+    if (e.items.size() != 3 || !e.items[1].isList) {
+      fail(e, field, "expected (exists (?v - type ...) (predicate ...))");
+    }
+    std::vector<Quantified> quantified;
+    for (const auto& tn : detail::parseTypedList(file_, e.items[1], 0, field)) {
+      if (!isVariable(*tn.name)) {
+        fail(*tn.name, field, "expected a variable like ?x, got " + describe(*tn.name));
+      }
+      const std::string& name = tn.name->text;
+      if (std::find(a.parameterNames.begin(), a.parameterNames.end(), name) !=
+          a.parameterNames.end()) {
+        fail(*tn.name, field, "'" + name + "' is already a parameter of the action");
+      }
+      for (const Quantified& q : quantified) {
+        if (q.name == name) fail(*tn.name, field, "'" + name + "' is declared twice");
+      }
+      quantified.push_back({name, typeOf(tn, field), tn.name, 0});
+    }
+    if (quantified.empty()) fail(e.items[1], field, "'exists' declares no variable");
+    const SExpr& body = e.items[2];
+    if (!body.isList || body.items.empty() || body.items[0].isSymbol("and") ||
+        body.items[0].isSymbol("not") || body.items[0].isSymbol("=") ||
+        body.items[0].isSymbol("exists")) {
+      fail(body, field,
+           "the body of a negated 'exists' must be one atom like (supports ?x ?o), got " +
+               describe(body));
+    }
+    rejectUnsupported(body.items[0], field, "the body of a negated 'exists' is one atom");
+    Literal lit;
+    lit.negated = true;
+    lit.where = {e.line, e.column};
+    lit.atom = readAtom(body, a, field, &quantified);
+    for (const Quantified& q : quantified) {
+      if (q.uses == 0) fail(*q.where, field, "'" + q.name + "' does not appear in the atom");
     }
     a.precondition.push_back(lit);
   }

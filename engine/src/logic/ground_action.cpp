@@ -31,6 +31,28 @@ struct Change {
   bool operator==(const Change& o) const { return atom == o.atom && add == o.add; }
 };
 
+// Whether some atom of the state matches a pattern with `Any` terms (the other terms bound).
+bool anyMatches(const Problem& problem, const State& state, const AtomPattern& p,
+                const GroundAction& a) {
+  for (Atom x : state.atoms(p.predicate)) {
+    bool match = true;
+    for (int i = 0; i < p.arity && match; ++i) {
+      const Term& t = p.args[i];
+      match =
+          t.kind == Term::Kind::Any ? problem.isA(x.arg(i), t.index) : x.arg(i) == valueOf(t, a);
+    }
+    if (match) return true;
+  }
+  return false;
+}
+
+bool hasAny(const AtomPattern& p) {
+  for (int i = 0; i < p.arity; ++i) {
+    if (p.args[i].kind == Term::Kind::Any) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool isApplicable(const Problem& problem, const State& state, const GroundAction& a) {
@@ -46,6 +68,8 @@ bool isApplicable(const Problem& problem, const State& state, const GroundAction
     bool truth;
     if (l.kind == Literal::Kind::Equality) {
       truth = valueOf(l.atom.args[0], a) == valueOf(l.atom.args[1], a);
+    } else if (hasAny(l.atom)) {
+      truth = anyMatches(problem, state, l.atom, a);
     } else {
       truth = state.holds(instantiate(l.atom, a));
     }

@@ -17,11 +17,17 @@ struct CompiledLiteral {
   std::uint8_t arity = 0;
   bool negated = false;
   bool equality = false;
-  std::array<std::int8_t, kMaxArity> var{};    // parameter index, or -1 for a constant
-  std::array<ObjectId, kMaxArity> constant{};  // where var == -1
+  std::array<std::int8_t, kMaxArity> var{};    // parameter index, kConstant or kAny
+  std::array<ObjectId, kMaxArity> constant{};  // where var == kConstant
+  std::array<TypeId, kMaxArity> anyType{};     // where var == kAny: the objects it matches
   std::uint16_t varMask = 0;                   // parameters it mentions
   int singleVar = -1;                          // the one parameter, if exactly one
+  bool hasAny = false;         // (not (exists (?o ...) atom)): negated, some var == kAny
+  bool anyRestricted = false;  // some kAny position is narrower than the predicate's type
 };
+
+constexpr std::int8_t kConstant = -1;
+constexpr std::int8_t kAny = -2;
 
 struct CompiledAction {
   int numParameters = 0;
@@ -43,7 +49,7 @@ struct Step {
   std::uint32_t checkBegin = 0, checkEnd = 0;  // literals to test once this step has bound
 };
 
-CompiledLiteral compile(const Literal& l) {
+CompiledLiteral compile(const Domain& d, const Literal& l) {
   CompiledLiteral c;
   c.predicate = l.atom.predicate;
   c.arity = l.atom.arity;
@@ -51,11 +57,18 @@ CompiledLiteral compile(const Literal& l) {
   c.equality = l.kind == Literal::Kind::Equality;
   for (int i = 0; i < c.arity; ++i) {
     const Term& t = l.atom.args[i];
-    if (t.isVariable()) {
+    if (t.kind == Term::Kind::Variable) {
       c.var[i] = static_cast<std::int8_t>(t.index);
       c.varMask |= static_cast<std::uint16_t>(1u << t.index);
+    } else if (t.kind == Term::Kind::Any) {
+      c.var[i] = kAny;
+      c.anyType[i] = t.index;
+      c.hasAny = true;
+      // A well-typed atom always has an object of the predicate's type at i.
+      const TypeId declared = d.predicates()[c.predicate].parameterTypes[i];
+      c.anyRestricted |= !d.isSubtype(declared, t.index);
     } else {
-      c.var[i] = -1;
+      c.var[i] = kConstant;
       c.constant[i] = static_cast<ObjectId>(t.index);
     }
   }
@@ -81,6 +94,9 @@ struct Grounder::Impl {
   std::vector<Step> steps;
   std::vector<const CompiledLiteral*> checks;
   std::vector<std::uint8_t> usedJoin, usedMulti;  // per literal: already a step or a check
+  std::vector<std::uint32_t> joinBase;            // per join literal (prepareEstimates)
+  std::vector<std::array<std::uint32_t, kMaxArity>> joinAvg;
+  std::array<std::uint32_t, kMaxParameters> varCount{};
   std::array<ObjectId, kMaxParameters> bind{};
   int numSteps = 0;
   const CompiledAction* current = nullptr;
@@ -106,7 +122,7 @@ struct Grounder::Impl {
       c.numParameters = a.numParameters();
       std::copy(a.parameterTypes.begin(), a.parameterTypes.end(), c.types.begin());
       for (const Literal& l : a.precondition) {
-        CompiledLiteral cl = compile(l);
+        CompiledLiteral cl = compile(d, l);
         if (cl.equality && cl.var[0] >= 0 && cl.var[0] == cl.var[1]) {
           if (cl.negated) c.never = true;  // (not (= ?x ?x)); (= ?x ?x) is always true
           continue;
@@ -136,6 +152,8 @@ struct Grounder::Impl {
     steps.resize(maxSteps + 1);
     checks.resize(maxChecks + 1);
     usedJoin.resize(maxJoin + 1);
+    joinBase.resize(maxJoin + 1);
+    joinAvg.resize(maxJoin + 1);
     usedMulti.resize(maxMulti + 1);
   }
 
@@ -157,8 +175,41 @@ struct Grounder::Impl {
     return Atom::make(l.predicate, std::span<const ObjectId>(args.data(), l.arity));
   }
 
-  bool satisfied(const CompiledLiteral& l) const {
-    const bool truth = l.equality ? value(l, 0) == value(l, 1) : index.holds(instantiate(l));
+  // Whether atom `a` of the literal's predicate matches it, every parameter bound, a kAny
+  // position taking any object of its type.
+  bool matchesBound(const CompiledLiteral& l, Atom a) const {
+    for (int i = 0; i < l.arity; ++i) {
+      const ObjectId v = a.arg(i);
+      if (l.var[i] == kAny) {
+        if (l.anyRestricted && !test(typeBits.data() + size_t{l.anyType[i]} * words, v)) {
+          return false;
+        }
+      } else if (v != value(l, i)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // (exists (?o ...) atom) with every parameter bound: scan the smallest bucket of a bound
+  // position (all atoms of the predicate if it has none).
+  bool anyHolds(const CompiledLiteral& l) {
+    detail::StateIndex::Range r = index.all(l.predicate);
+    for (int i = 0; i < l.arity && r.size() > 0; ++i) {
+      if (l.var[i] == kAny) continue;
+      const detail::StateIndex::Range b = index.lookup(l.predicate, i, value(l, i));
+      if (b.size() < r.size()) r = b;
+    }
+    for (std::uint32_t k = r.first; k < r.last; ++k) {
+      if (matchesBound(l, index.atom(r, k))) return true;
+    }
+    return false;
+  }
+
+  bool satisfied(const CompiledLiteral& l) {
+    const bool truth = l.equality ? value(l, 0) == value(l, 1)
+                       : l.hasAny ? anyHolds(l)
+                                  : index.holds(instantiate(l));
     return truth != l.negated;
   }
 
@@ -169,11 +220,12 @@ struct Grounder::Impl {
       if (l.var[i] >= 0) {
         pos = pos < 0 ? i : pos;
         ++n;
-      } else if (constPos < 0) {
+      } else if (l.var[i] == kConstant && constPos < 0) {
         constPos = i;
       }
     }
-    if (n == 1 && constPos < 0) return index.projection(l.predicate, pos);  // e.g. (done ?x)
+    // e.g. (done ?x), or (not (exists (?o - object) (supports ?x ?o))): a projection
+    if (n == 1 && constPos < 0 && !l.anyRestricted) return index.projection(l.predicate, pos);
     std::fill(tmp.begin(), tmp.end(), 0);
     const detail::StateIndex::Range r =
         constPos >= 0 ? index.lookup(l.predicate, constPos, l.constant[constPos])
@@ -183,7 +235,13 @@ struct Grounder::Impl {
       const ObjectId v = a.arg(pos);
       bool ok = true;
       for (int i = 0; i < l.arity && ok; ++i) {
-        ok = l.var[i] >= 0 ? a.arg(i) == v : a.arg(i) == l.constant[i];
+        if (l.var[i] >= 0) {
+          ok = a.arg(i) == v;
+        } else if (l.var[i] == kConstant) {
+          ok = a.arg(i) == l.constant[i];
+        } else {
+          ok = !l.anyRestricted || test(typeBits.data() + size_t{l.anyType[i]} * words, a.arg(i));
+        }
       }
       if (ok) tmp[v / 64] |= std::uint64_t{1} << (v % 64);
     }
@@ -196,7 +254,9 @@ struct Grounder::Impl {
       if (!satisfied(l)) return false;
     }
     for (int v = 0; v < a.numParameters; ++v) {
-      std::copy_n(typeBits.data() + static_cast<size_t>(a.types[v]) * words, words, candidates(v));
+      const std::uint64_t* t = typeBits.data() + static_cast<size_t>(a.types[v]) * words;
+      std::uint64_t* c = candidates(v);
+      for (int w = 0; w < words; ++w) c[w] = t[w];  // mostly one word: no memmove call
     }
     for (const CompiledLiteral& l : a.unary) {
       std::uint64_t* c = candidates(l.singleVar);
@@ -242,21 +302,36 @@ struct Grounder::Impl {
     return n;
   }
 
-  // Expected matches of a join literal given the bound parameters: the smallest (average)
-  // bucket over its bound positions, or all atoms of its predicate.
-  std::uint32_t estimate(const CompiledLiteral& l, std::uint16_t bound) {
-    std::uint32_t best = index.count(l.predicate);
-    for (int i = 0; i < l.arity; ++i) {
-      std::uint32_t e;
-      if (l.var[i] < 0) {
-        e = index.lookup(l.predicate, i, l.constant[i]).size();
-      } else if (bound >> l.var[i] & 1u) {
-        const std::uint32_t d = std::max<std::uint32_t>(1, index.distinct(l.predicate, i));
-        e = (index.count(l.predicate) + d - 1) / d;
-      } else {
-        continue;
+  // The inputs of the cost estimates, once per action and state (the greedy loop below only
+  // compares them): per join literal the atoms of its predicate or of a constant's bucket, and
+  // per variable position the average bucket once that variable is bound; per parameter the
+  // number of candidates.
+  void prepareEstimates(const CompiledAction& a) {
+    for (size_t j = 0; j < a.join.size(); ++j) {
+      const CompiledLiteral& l = a.join[j];
+      const std::uint32_t count = index.count(l.predicate);
+      std::uint32_t base = count;
+      for (int i = 0; i < l.arity; ++i) {
+        joinAvg[j][i] = std::numeric_limits<std::uint32_t>::max();
+        if (l.var[i] < 0) {
+          base = std::min(base, index.lookup(l.predicate, i, l.constant[i]).size());
+        } else {
+          const std::uint32_t d = std::max<std::uint32_t>(1, index.distinct(l.predicate, i));
+          joinAvg[j][i] = (count + d - 1) / d;
+        }
       }
-      best = std::min(best, e);
+      joinBase[j] = base;
+    }
+    for (int v = 0; v < a.numParameters; ++v) varCount[v] = popcount(v);
+  }
+
+  // Expected matches of join literal j given the bound parameters: the smallest (average)
+  // bucket over its bound positions, or all atoms of its predicate.
+  std::uint32_t estimate(const CompiledAction& a, size_t j, std::uint16_t bound) const {
+    const CompiledLiteral& l = a.join[j];
+    std::uint32_t best = joinBase[j];
+    for (int i = 0; i < l.arity; ++i) {
+      if (l.var[i] >= 0 && (bound >> l.var[i] & 1u)) best = std::min(best, joinAvg[j][i]);
     }
     return best;
   }
@@ -264,6 +339,7 @@ struct Grounder::Impl {
   // Step 3: a greedy order, cheapest step first, with each check placed after the step that
   // binds its last variable.
   void plan(const CompiledAction& a) {
+    prepareEstimates(a);
     const std::uint16_t all = static_cast<std::uint16_t>((1u << a.numParameters) - 1);
     std::uint16_t bound = 0;
     std::fill_n(usedJoin.begin(), a.join.size(), 0);
@@ -275,7 +351,7 @@ struct Grounder::Impl {
       std::uint32_t bestCost = std::numeric_limits<std::uint32_t>::max();
       for (size_t j = 0; j < a.join.size(); ++j) {
         if (usedJoin[j]) continue;
-        const std::uint32_t e = estimate(a.join[j], bound);
+        const std::uint32_t e = estimate(a, j, bound);
         if (e < bestCost) {
           bestCost = e;
           bestJoin = static_cast<int>(j);
@@ -283,7 +359,7 @@ struct Grounder::Impl {
       }
       for (int v = 0; v < a.numParameters; ++v) {
         if (bound >> v & 1u) continue;
-        const std::uint32_t e = popcount(v);
+        const std::uint32_t e = varCount[v];
         if (e < bestCost) {
           bestCost = e;
           bestVar = v;
@@ -330,7 +406,7 @@ struct Grounder::Impl {
     }
   }
 
-  bool passes(const Step& s) const {
+  bool passes(const Step& s) {
     for (std::uint32_t c = s.checkBegin; c < s.checkEnd; ++c) {
       if (!satisfied(*checks[c])) return false;
     }

@@ -14,6 +14,8 @@ StateIndex::StateIndex(int numPredicates, int numObjects)
   projStamp_.assign(slots, 0);
   proj_.assign(slots * words_, 0);
   projCount_.assign(slots, 0);
+  firstStamp_.assign(numPredicates, 0);
+  firstOff_.assign(static_cast<size_t>(numPredicates) * (numObjects + 1), 0);
   csrStamp_.assign(slots, 0);
   csrOffsets_.assign(slots * (numObjects + 1), 0);
   cursor_.assign(numObjects, 0);
@@ -25,6 +27,7 @@ void StateIndex::reset(const State& s) {
   if (++stamp_ == 0) {  // wrapped around: invalidate explicitly
     std::fill(projStamp_.begin(), projStamp_.end(), 0);
     std::fill(csrStamp_.begin(), csrStamp_.end(), 0);
+    std::fill(firstStamp_.begin(), firstStamp_.end(), 0);
     stamp_ = 1;
   }
   std::uint32_t i = 0;
@@ -45,14 +48,15 @@ void StateIndex::reset(const State& s) {
   }
 }
 
-StateIndex::Range StateIndex::firstArgRange(PredicateId p, ObjectId v) const {
-  const Atom* b = atoms_ + predBegin_[p];
-  const Atom* e = atoms_ + predBegin_[p + 1];
-  const std::uint64_t lo = Atom::firstKey(p) | (std::uint64_t{v} << Atom::argShift(0));
-  const std::uint64_t hi = lo + (std::uint64_t{1} << Atom::argShift(0));
-  const Atom* f = std::lower_bound(b, e, Atom{lo});
-  const Atom* l = std::lower_bound(f, e, Atom{hi});
-  return {nullptr, static_cast<std::uint32_t>(f - atoms_), static_cast<std::uint32_t>(l - atoms_)};
+void StateIndex::buildFirst(PredicateId p) {
+  firstStamp_[p] = stamp_;
+  std::uint32_t* off = firstOff_.data() + static_cast<size_t>(p) * (numObjects_ + 1);
+  std::uint32_t i = predBegin_[p];
+  const std::uint32_t end = predBegin_[p + 1];
+  for (int o = 0; o <= numObjects_; ++o) {
+    off[o] = i;
+    while (i < end && atoms_[i].arg(0) == o) ++i;
+  }
 }
 
 void StateIndex::buildProjection(PredicateId p, int pos) {

@@ -4,8 +4,8 @@
 // For each (predicate, argument position) "slot" it offers, on first use per state:
 //  - the projection: the set of objects occurring at that position (a bitset) and its size;
 //  - the atoms with a given object at that position: for position 0 a contiguous range of the
-//    state (atoms are sorted by predicate, then arg0), for other positions a bucket of a
-//    counting-sort index (CSR).
+//    state (atoms are sorted by predicate, then arg0) found through a per-predicate offset table,
+//    for other positions a bucket of a counting-sort index (CSR).
 // Nothing is allocated per state once the buffers have grown to the largest state seen.
 
 #include <algorithm>
@@ -36,9 +36,13 @@ class StateIndex {
   Range all(PredicateId p) const { return {nullptr, predBegin_[p], predBegin_[p + 1]}; }
   Atom atom(const Range& r, std::uint32_t k) const { return atoms_[r.indices ? r.indices[k] : k]; }
 
-  bool holds(Atom a) const {
-    const PredicateId p = a.predicate();
-    return std::binary_search(atoms_ + predBegin_[p], atoms_ + predBegin_[p + 1], a);
+  /// Membership: a search in the bucket of the atom's first argument (a few atoms, mostly).
+  bool holds(Atom a) {
+    const Range r = firstArgRange(a.predicate(), a.arg(0));
+    const Atom* b = atoms_ + r.first;
+    const Atom* e = atoms_ + r.last;
+    if (r.size() <= 8) return std::find(b, e, a) != e;
+    return std::binary_search(b, e, a);
   }
 
   /// Objects at argument `pos` of the atoms of `p` (`words()` words).
@@ -65,7 +69,13 @@ class StateIndex {
 
  private:
   static size_t slot(PredicateId p, int pos) { return static_cast<size_t>(p) * kMaxArity + pos; }
-  Range firstArgRange(PredicateId p, ObjectId v) const;
+  // Atoms of `p` are sorted by their first argument: a table of where each object's run starts.
+  Range firstArgRange(PredicateId p, ObjectId v) {
+    if (firstStamp_[p] != stamp_) buildFirst(p);
+    const std::uint32_t* off = firstOff_.data() + static_cast<size_t>(p) * (numObjects_ + 1);
+    return {nullptr, off[v], off[v + 1]};
+  }
+  void buildFirst(PredicateId p);
   void buildProjection(PredicateId p, int pos);
   void buildCsr(PredicateId p, int pos);
 
@@ -79,6 +89,8 @@ class StateIndex {
   std::vector<std::uint32_t> projStamp_;   // per slot
   std::vector<std::uint64_t> proj_;        // per slot: `words_` words
   std::vector<std::uint32_t> projCount_;   // per slot
+  std::vector<std::uint32_t> firstStamp_;  // per predicate
+  std::vector<std::uint32_t> firstOff_;    // per predicate: numObjects + 1 atom positions
   std::vector<std::uint32_t> csrStamp_;    // per slot (positions >= 1 only)
   std::vector<std::uint32_t> csrOffsets_;  // per slot: numObjects + 1 bucket offsets
   std::vector<std::uint32_t> csrEntries_;  // per position: atom positions, bucketed by value

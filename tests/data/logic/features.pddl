@@ -1,6 +1,6 @@
 ; Small schemata that exercise each corner of the grounder (compared with brute force).
 (define (domain features)
-  (:requirements :strips :typing :negative-preconditions :equality)
+  (:requirements :strips :typing :negative-preconditions :equality :existential-preconditions)
   (:types item thing - object
           gadget - item)
   (:constants home - item)
@@ -42,6 +42,19 @@
     :parameters (?x - item)
     :precondition (and (= ?x home) (p ?x))
     :effect (not (p ?x)))
+  (:action lonely                   ; negated existentials: a narrower type, a constant
+    :parameters (?x - item)
+    :precondition (and (p ?x) (not (exists (?y - gadget) (r ?x ?y)))
+                       (not (exists (?z - object) (s ?z home ?x))))
+    :effect (q ?x))
+  (:action quiet                    ; a negated existential without parameters
+    :parameters ()
+    :precondition (not (exists (?x - item ?y - item) (r ?x ?y)))
+    :effect (flag))
+  (:action unlinked                 ; a negated existential over two parameters
+    :parameters (?x - item ?y - item)
+    :precondition (and (p ?x) (p ?y) (not (exists (?z - object) (s ?z ?x ?y))))
+    :effect (r ?x ?y))
   (:action never
     :parameters (?x - item)
     :precondition (not (= ?x ?x))

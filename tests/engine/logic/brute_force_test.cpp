@@ -46,8 +46,9 @@ TEST(GrounderVsBruteForce, TowerRandomStates10To20Objects) {
     const Problem p = test::makeTowerProblem(n);
     ASSERT_EQ(p.numObjects(), total);
     Grounder g(p);
-    for (int k = 0; k < 25; ++k) {
-      const State s = test::randomState(p, rng);
+    for (int k = 0; k < 40; ++k) {
+      // Sparse supports: with dense ones hardly any object is clear, so nothing would apply.
+      const State s = test::randomState(p, rng, {{"supports", 0.1}});
       if (expectSameActions(
               p, s, g,
               "problem " + std::to_string(problem) + " random state " + std::to_string(k)) > 0) {

@@ -8,6 +8,8 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/rng.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/scene/scene.hpp"
 #include "logic_fixtures.hpp"
 
 namespace lgp::logic {
@@ -97,6 +99,141 @@ TEST(Grounder, CupGoesOnABoardOrAFreeBlockButNotACylinder) {
   EXPECT_TRUE(applicableStrings(p, t).empty());
 }
 
+// Objects that start on other objects, as scenes may have them (tower12: the cup on board3):
+// table carries cyl1, cyl2, board1, board2; board1 carries the cup; cyl2 carries block1;
+// board2 carries block2 and block3. build is the build site at l0.
+Problem makeStackedProblem() {
+  Problem p(test::towerDomain(), "stacked");
+  p.addObject("table", "table");
+  p.addObject("build", "table");
+  for (const char* c : {"cyl1", "cyl2"}) p.addObject(c, "cylinder");
+  for (const char* b : {"block1", "block2", "block3"}) p.addObject(b, "block");
+  for (const char* b : {"board1", "board2"}) p.addObject(b, "board");
+  p.addObject("cup", "cup");
+  for (int i = 0; i < 10; ++i) p.addObject(test::numbered("l", i), "level");
+  for (int i = 0; i + 1 < 10; ++i)
+    p.addInit("next", {test::numbered("l", i), test::numbered("l", i + 1)});
+  p.addInit("build-site", {"build"});
+  p.addInit("depth", {"build", "l0"});
+  for (const char* o : {"cyl1", "cyl2", "board1", "board2"}) p.addInit("supports", {"table", o});
+  p.addInit("supports", {"board1", "cup"});
+  p.addInit("supports", {"cyl2", "block1"});
+  p.addInit("supports", {"board2", "block2"});
+  p.addInit("supports", {"board2", "block3"});
+  for (const char* q : {"cyl1", "block1", "block2", "block3"}) p.addInit("free", {q});
+  return p;
+}
+
+// Whether some applicable action moves `object` (its first parameter is what it moves).
+bool moves(const Problem& p, const State& s, const std::string& object) {
+  const ObjectId o = *p.findObject(object);
+  for (const GroundAction& a : ground(p, s)) {
+    if (a.args[0] == o) return true;
+  }
+  return false;
+}
+
+TEST(Grounder, OnlyAClearObjectIsMoved) {
+  const Problem p = makeStackedProblem();
+  State s = p.initialState();
+  // Nothing that carries something moves: not board1 (the cup), cyl2 (block1), board2 (two).
+  EXPECT_EQ(applicableStrings(p, s),
+            (Strings{"(place-pillar-on-table cyl1 table build l0 l1)",
+                     "(place-pillar-on-table block1 cyl2 build l0 l1)",
+                     "(place-pillar-on-table block2 board2 build l0 l1)",
+                     "(place-pillar-on-table block3 board2 build l0 l1)"}));
+  EXPECT_FALSE(
+      isApplicable(p, s, parseGroundAction(p, "(place-pillar-on-table cyl2 table build l0 l1)")));
+
+  s = step(p, s, "(place-pillar-on-table cyl1 table build l0 l1)");
+  EXPECT_FALSE(moves(p, s, "board1"));  // the cup is still on it
+  EXPECT_FALSE(
+      isApplicable(p, s, parseGroundAction(p, "(place-board-on-1 board1 table cyl1 l1 l2)")));
+  EXPECT_FALSE(moves(p, s, "board2"));
+  EXPECT_TRUE(moves(p, s, "block2"));
+
+  // The cup leaves board1 (onto block1, placed first): board1 becomes movable.
+  s = step(p, s, "(place-pillar-on-table block1 cyl2 build l0 l1)");
+  EXPECT_TRUE(moves(p, s, "cyl2"));  // block1 left it
+  EXPECT_FALSE(moves(p, s, "board1"));
+  s = step(p, s, "(place-cup-on-block cup board1 block1 l1 l2)");
+  EXPECT_TRUE(moves(p, s, "board1"));
+  EXPECT_TRUE(
+      isApplicable(p, s, parseGroundAction(p, "(place-board-on-1 board1 table cyl1 l1 l2)")));
+
+  // board2 carries two blocks: still stuck after one leaves, movable after both.
+  s = step(p, s, "(place-pillar-on-table block2 board2 build l0 l1)");
+  EXPECT_FALSE(moves(p, s, "board2"));
+  s = step(p, s, "(place-pillar-on-table block3 board2 build l0 l1)");
+  EXPECT_TRUE(moves(p, s, "board2"));
+  EXPECT_TRUE(isApplicable(
+      p, s, parseGroundAction(p, "(place-board-on-2 board2 table block2 block3 l1 l2)")));
+  EXPECT_EQ(test::strings(p, ground(p, s)), test::strings(p, test::bruteForceGround(p, s)));
+}
+
+TEST(Grounder, APillarThatCarriedSomethingIsFreeOncePlaced) {
+  // cyl2 starts under block1, so it is not free; once block1 is gone and cyl2 placed, a board
+  // can go on it (placing a pillar makes it free: it was clear).
+  const Problem p = makeStackedProblem();
+  EXPECT_FALSE(p.initialState().holds(p.atom("free", {"cyl2"})));
+  State s = step(p, p.initialState(), "(place-pillar-on-table block1 cyl2 build l0 l1)");
+  s = step(p, s, "(place-pillar-on-table cyl2 table build l0 l1)");
+  EXPECT_TRUE(s.holds(p.atom("free", {"cyl2"})));
+  s = step(p, s, "(place-pillar-on-table cyl1 table build l0 l1)");
+  s = step(p, s, "(place-pillar-on-table block2 board2 build l0 l1)");
+  s = step(p, s, "(place-pillar-on-table block3 board2 build l0 l1)");
+  const Strings got = applicableStrings(p, s);
+  EXPECT_TRUE(got.count("(place-board-on-1 board2 table cyl2 l1 l2)"));
+  EXPECT_TRUE(got.count("(place-board-on-2 board2 table cyl1 cyl2 l1 l2)"));
+  // The board on two pillars of equal depth sits one level up and takes both pillars' freedom.
+  s = step(p, s, "(place-board-on-2 board2 table cyl1 cyl2 l1 l2)");
+  EXPECT_TRUE(s.holds(p.atom("depth", {"board2", "l2"})));
+  EXPECT_FALSE(s.holds(p.atom("free", {"cyl1"})));
+  EXPECT_FALSE(s.holds(p.atom("free", {"cyl2"})));
+  EXPECT_FALSE(moves(p, s, "cyl2"));  // placed objects stay
+}
+
+// The reported case: in tower12 the cup starts on board3; no plan may move board3 from under it.
+TEST(Grounder, Tower12Board3StaysUnderTheCupUntilTheCupLeaves) {
+  const scene::Scene sc =
+      scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower12.yaml");
+  const Problem p = levels::towerProblem(sc, test::towerDomain());
+  State s = p.initialState();
+  ASSERT_TRUE(s.holds(p.atom("supports", {"board3", "cup"})));
+  Grounder g(p);
+  std::vector<GroundAction> actions;
+  Rng rng(12);
+  // Random plays that never move the cup: board3 never becomes movable.
+  for (int k = 0; k < 12; ++k) {
+    g.applicable(s, actions);
+    EXPECT_FALSE(moves(p, s, "board3")) << toString(p, s);
+    std::erase_if(actions,
+                  [&](const GroundAction& a) { return a.args[0] == *p.findObject("cup"); });
+    if (actions.empty()) break;
+    s = apply(p, actions[rng.integer(static_cast<int>(actions.size()))], s);
+  }
+  s = step(p, p.initialState(), "(place-pillar-on-table block1 table build_table lvl0 lvl1)");
+  EXPECT_FALSE(moves(p, s, "board3"));
+  s = step(p, s, "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)");
+  EXPECT_FALSE(moves(p, s, "board3"));
+  s = step(p, s, "(place-cup-on-block cup board3 block1 lvl1 lvl2)");
+  EXPECT_TRUE(
+      isApplicable(p, s, parseGroundAction(p, "(place-board-on-1 board3 table cyl1 lvl1 lvl2)")));
+}
+
+TEST(Grounder, ABoardOnTwoPillarsNeedsEqualDepths) {
+  const Problem p = test::makeTowerProblem({.cylinders = 3, .boards = 2});
+  State s = step(p, p.initialState(), "(place-pillar-on-table cyl1 table_large build l0 l1)");
+  s = step(p, s, "(place-pillar-on-table cyl2 table_large build l0 l1)");
+  s = step(p, s, "(place-board-on-1 board1 table_large cyl1 l1 l2)");
+  s = step(p, s, "(place-pillar-on-board cyl3 table_large board1 l2 l3)");
+  // cyl2 (depth l1) and cyl3 (l3) are free, but not at one depth: board2 goes on one of them.
+  EXPECT_EQ(applicableStrings(p, s), (Strings{"(place-board-on-1 board2 table_large cyl2 l1 l2)",
+                                              "(place-board-on-1 board2 table_large cyl3 l3 l4)"}));
+  s = step(p, s, "(place-board-on-1 board2 table_large cyl3 l3 l4)");
+  EXPECT_TRUE(s.holds(p.atom("depth", {"board2", "l4"})));
+}
+
 TEST(Grounder, SymmetricActionsAreDistinctButShareTheirSuccessor) {
   const Problem p = test::makeTowerProblem({.cylinders = 2, .boards = 1, .levels = 4});
   State s = step(p, p.initialState(), "(place-pillar-on-table cyl1 table_large build l0 l1)");
@@ -151,8 +288,25 @@ TEST(Grounder, FeatureCornersByHand) {
                      "(unbound g x t)",  // (r g home) rules out ?y = home
                      "(unbound g g t)",
                      "(is-home home)",
+                     // (r g home) does not count against g: home is no gadget
+                     "(lonely g)",
+                     "(lonely home)",
+                     "(unlinked g g)",
+                     "(unlinked g home)",
+                     "(unlinked home g)",
+                     "(unlinked home home)",
                  }));
   EXPECT_EQ(test::strings(p, test::bruteForceGround(p, p.initialState())), got);
+  // (quiet) fails on (r x x); (s x home g) blocks (lonely g), (s t g home) blocks (unlinked g
+  // home).
+  p.addInit("s", {"x", "home", "g"});
+  p.addInit("s", {"t", "g", "home"});
+  Strings blocked = got;
+  blocked.erase("(lonely g)");
+  blocked.erase("(unlinked g home)");
+  blocked.erase("(unlinked home g)");
+  EXPECT_EQ(applicableStrings(p, p.initialState()), blocked);
+  EXPECT_EQ(test::strings(p, test::bruteForceGround(p, p.initialState())), blocked);
 }
 
 TEST(GroundAction, PrintsAndParsesBack) {

@@ -2,6 +2,7 @@
 // Shared helpers of the logic tests: tower problems as the scene mapping derives them (see the
 // header comment of assets/domains/tower.pddl), random states, and a brute-force grounder.
 
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -127,13 +128,16 @@ inline std::vector<GroundAction> bruteForceGround(const Problem& p, const State&
 }
 
 /// A random set of well-typed atoms: each predicate keeps each typed tuple with its own
-/// probability, drawn from [0.02, 0.5] per state.
-inline State randomState(const Problem& p, Rng& rng) {
+/// probability, drawn from [0.02, 0.5] per state and multiplied by `scale[name]` (default 1).
+/// (A tower state keeps (supports X Y) sparse, or hardly any object would be clear.)
+inline State randomState(const Problem& p, Rng& rng,
+                         const std::map<std::string, double>& scale = {}) {
   std::vector<Atom> atoms;
   const auto& preds = p.domain().predicates();
   for (size_t k = 0; k < preds.size(); ++k) {
     const Predicate& pred = preds[k];
-    const double keep = rng.uniform(0.02, 0.5);
+    const auto sc = scale.find(pred.name);
+    const double keep = rng.uniform(0.02, 0.5) * (sc == scale.end() ? 1.0 : sc->second);
     std::vector<std::span<const ObjectId>> domains;
     bool empty = false;
     for (TypeId t : pred.parameterTypes) {

@@ -30,8 +30,9 @@ const Action& actionNamed(const Domain& d, const std::string& name) {
 TEST(DomainParser, ReadsTheTowerDomain) {
   const Domain d = loadDomain(test::towerDomainPath());
   EXPECT_EQ(d.name(), "tower");
-  EXPECT_EQ(d.requirements(), (std::vector<std::string>{":strips", ":typing",
-                                                        ":negative-preconditions", ":equality"}));
+  EXPECT_EQ(d.requirements(),
+            (std::vector<std::string>{":strips", ":typing", ":negative-preconditions", ":equality",
+                                      ":existential-preconditions"}));
   // object + table board pillar cup level cylinder block
   ASSERT_EQ(d.types().size(), 8u);
   const TypeId object = 0, pillar = *d.findType("pillar"), cylinder = *d.findType("cylinder");
@@ -51,7 +52,7 @@ TEST(DomainParser, ReadsTheTowerDomain) {
   EXPECT_EQ(on2.parameterNames,
             (std::vector<std::string>{"?b", "?from", "?p1", "?p2", "?d", "?db"}));
   EXPECT_EQ(on2.parameterTypes[2], pillar);
-  ASSERT_EQ(on2.precondition.size(), 10u);
+  ASSERT_EQ(on2.precondition.size(), 11u);
   const Literal& neq = on2.precondition[2];  // (not (= ?p1 ?p2))
   EXPECT_EQ(neq.kind, Literal::Kind::Equality);
   EXPECT_TRUE(neq.negated);
@@ -61,6 +62,20 @@ TEST(DomainParser, ReadsTheTowerDomain) {
   EXPECT_EQ(notDone.kind, Literal::Kind::Atom);
   EXPECT_TRUE(notDone.negated);
   EXPECT_EQ(notDone.atom.predicate, *d.findPredicate("done"));
+  // (not (exists (?o - object) (supports ?b ?o))): nothing rests on the board it moves.
+  const Literal& clear = on2.precondition[10];
+  EXPECT_EQ(clear.kind, Literal::Kind::Atom);
+  EXPECT_TRUE(clear.negated);
+  EXPECT_EQ(clear.atom.predicate, *d.findPredicate("supports"));
+  EXPECT_EQ(clear.atom.args[0], (Term{Term::Kind::Variable, 0}));
+  EXPECT_EQ(clear.atom.args[1], (Term{Term::Kind::Any, object}));
+  for (const Action& a : d.actions()) {  // every action checks that what it moves is clear
+    const auto n =
+        std::count_if(a.precondition.begin(), a.precondition.end(), [](const Literal& l) {
+          return l.atom.arity == 2 && l.atom.args[1].kind == Term::Kind::Any;
+        });
+    EXPECT_EQ(n, 1) << a.name;
+  }
   EXPECT_EQ(on2.addEffects.size(), 5u);     // supports x2, done, movable, depth
   EXPECT_EQ(on2.deleteEffects.size(), 3u);  // supports, free x2
   EXPECT_EQ(actionNamed(d, "place-cup-on-block").parameterTypes[2], *d.findType("block"));
@@ -149,7 +164,8 @@ TEST(DomainParserErrors, UnexpectedTokens) {
   EXPECT_EQ(domainError("(define (domain d) (:predicates (p ?x))\n"
                         "  (:action a :parameters (?x) :precondition (or (p ?x) (p ?x))))"),
             "bad.pddl:2:46: 'action a: precondition': 'or' is not supported in this PDDL subset "
-            "(a precondition is a conjunction of atoms, negated atoms and (= ...))");
+            "(a precondition is a conjunction of atoms, negated atoms, (= ...) and "
+            "(not (exists (?v - type) atom)))");
   EXPECT_EQ(domainError("(define (domain d) (:predicates (p ?x)) (:define (domain e)))"),
             "bad.pddl:1:42: 'domain': unsupported section ':define' (this PDDL subset has "
             ":requirements, :types, :constants, :predicates and :action)");
@@ -160,7 +176,7 @@ TEST(DomainParserErrors, UnexpectedTokens) {
 TEST(DomainParserErrors, UnsupportedRequirementNamesTheSupportedOnes) {
   EXPECT_EQ(domainError("(define (domain d)\n  (:requirements :strips :fluents))"),
             "bad.pddl:2:26: 'requirements': unsupported requirement ':fluents' (supported: "
-            ":strips :typing :negative-preconditions :equality)");
+            ":strips :typing :negative-preconditions :equality :existential-preconditions)");
 }
 
 // Line 4 of each case below (after kHead), with the columns of its tokens:
@@ -182,6 +198,34 @@ TEST(DomainParserErrors, UnknownPredicateWrongArityUndeclaredVariable) {
             "bad.pddl:4:56: 'action a: precondition': undeclared variable '?y' (parameters: ?x)");
   EXPECT_EQ(domainError(kHead + "  (:action a :parameters (?x) :precondition () :effect (on ?x)))"),
             "bad.pddl:4:56: 'action a: effect': 'on' takes 2 arguments, got 1");
+}
+
+TEST(DomainParserErrors, NegatedExistentials) {
+  // (on ?x ?y) untyped; columns as in kHead's comment: the precondition starts at 45.
+  const std::string a = kHead + "  (:action a :parameters (?x - pillar) :precondition ";
+  auto err = [&](const std::string& pre) { return domainError(a + pre + " :effect ()))"); };
+  EXPECT_EQ(err("(not (exists (?o) (on ?x ?o)))"), "(no error)");
+  EXPECT_EQ(err("(exists (?o) (on ?x ?o))"),
+            "bad.pddl:4:55: 'action a: precondition': 'exists' is not supported in this PDDL "
+            "subset (a precondition is a conjunction of atoms, negated atoms, (= ...) and "
+            "(not (exists (?v - type) atom)))");
+  EXPECT_EQ(err("(not (exists (?o) (on ?o ?o)))"),
+            "bad.pddl:4:79: 'action a: precondition': '?o' appears twice in the atom (a "
+            "variable of a negated 'exists' may appear once)");
+  EXPECT_EQ(err("(not (exists (?o ?q) (on ?x ?o)))"),
+            "bad.pddl:4:71: 'action a: precondition': '?q' does not appear in the atom");
+  EXPECT_EQ(err("(not (exists (?x) (on ?x ?x)))"),
+            "bad.pddl:4:68: 'action a: precondition': '?x' is already a parameter of the action");
+  EXPECT_EQ(err("(not (exists (?o) (and (on ?x ?o) (on ?o ?x))))"),
+            "bad.pddl:4:72: 'action a: precondition': the body of a negated 'exists' must be one "
+            "atom like (supports ?x ?o), got '(and ...)'");
+  EXPECT_EQ(err("(not (exists (?o - table) (free ?o)))"),
+            "bad.pddl:4:86: 'action a: precondition': '?o' is a table, but argument 1 of 'free' "
+            "must be a pillar");
+  EXPECT_EQ(domainError(kHead + "  (:action a :parameters (?x) :precondition () :effect "
+                                "(not (exists (?o) (on ?x ?o)))))"),
+            "bad.pddl:4:62: 'action a: effect': 'exists' is not supported in this PDDL subset "
+            "(an effect is a conjunction of atoms and negated atoms)");
 }
 
 TEST(DomainParserErrors, UnknownTypeTypeClashAndDuplicates) {

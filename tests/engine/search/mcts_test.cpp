@@ -391,19 +391,21 @@ TEST(Mcts, UsesBackedUpValues) {
 
 // tower6 (3 cylinders, 2 boards, a block): too many sequences to stumble on the best by
 // chance in a few rollouts. MCTS reaches the exhaustive optimum and, by exploiting backed-up
-// values, samples better sequences on average than random rollouts do.
+// values, samples better sequences on average than random rollouts do. block1 starts on board2,
+// so board2 moves only after block1 (only a clear object is picked up): 405 terminal states,
+// and the optimum (the five-high tower, reward 51.8) needs about 400 iterations with seed 7.
 TEST(Tower6, MctsReachesTheOptimumAndExploitsIt) {
   TowerScene t("assets/scenes/tower6.yaml");
   Evaluation oracle;
   const double best = test::bestTerminalScore(t, 7, &oracle);
-  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 300));
+  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 500));
   mcts.run();
   ASSERT_NE(mcts.report().best(), nullptr);
   // the optimal structure (its reward); the geometry of a mirror-image variant may cost a
   // little more
   EXPECT_DOUBLE_EQ(mcts.report().best()->evaluation.reward, oracle.reward);
   EXPECT_GE(mcts.report().best()->evaluation.score, best - 0.1);
-  Mcts random(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 300));
+  Mcts random(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 500));
   random.run();
   ASSERT_NE(random.report().best(), nullptr);
   EXPECT_LE(random.report().best()->evaluation.score, best);

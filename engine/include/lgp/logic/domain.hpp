@@ -1,5 +1,6 @@
 #pragma once
-// A planning domain in a PDDL subset: :strips :typing :negative-preconditions :equality.
+// A planning domain in a PDDL subset: :strips :typing :negative-preconditions :equality
+// :existential-preconditions (the last only negated: "nothing matches this atom").
 //
 //   (define (domain NAME)
 //     (:requirements :strips :typing ...)         ; others are rejected, naming the supported ones
@@ -7,7 +8,8 @@
 //     (:constants k1 - a)                          ; objects every problem of the domain has
 //     (:predicates (p ?x - a ?y - c) ...)          ; at most kMaxArity arguments
 //     (:action NAME :parameters (?x - a ...)       ; at most kMaxParameters
-//                   :precondition (and L ...)      ; L: atom, (not atom), (= t t), (not (= t t))
+//                   :precondition (and L ...)      ; L: atom, (not atom), (= t t), (not (= t t)),
+//                                                  ;    (not (exists (?o - t ...) atom))
 //                   :effect (and E ...)))          ; E: atom (add) or (not atom) (delete)
 //
 // The requirement flags are checked against the supported list; as in most planners, the
@@ -46,11 +48,14 @@ struct Predicate {
   int arity() const { return static_cast<int>(parameterTypes.size()); }
 };
 
-/// An argument of a literal or effect inside an action: a parameter or a domain constant.
+/// An argument of a literal or effect inside an action: a parameter, a domain constant, or a
+/// variable of a negated existential, (not (exists (?o - t) (supports ?x ?o))): `Any` matches
+/// every object of type t. `Any` terms occur only in such literals, each at most once per atom.
 struct Term {
-  enum class Kind : std::uint8_t { Variable, Constant };
+  enum class Kind : std::uint8_t { Variable, Constant, Any };
   Kind kind = Kind::Variable;
-  std::uint16_t index = 0;  // Variable: index into Action::parameterNames; Constant: its ObjectId
+  std::uint16_t index = 0;  // Variable: index into Action::parameterNames; Constant: its
+                            // ObjectId; Any: the TypeId its objects must have
   bool isVariable() const { return kind == Kind::Variable; }
   friend bool operator==(const Term&, const Term&) = default;
 };
@@ -62,7 +67,8 @@ struct AtomPattern {
   std::array<Term, kMaxArity> args{};
 };
 
-/// One conjunct of a precondition.
+/// One conjunct of a precondition. (not (exists (?o - t) (p ?x ?o))) is a negated Atom literal
+/// whose pattern holds an `Any` term: no atom of the state matches it.
 struct Literal {
   enum class Kind : std::uint8_t { Atom, Equality };
   Kind kind = Kind::Atom;
@@ -88,8 +94,8 @@ struct Constant {
 };
 
 /// The requirement flags this subset accepts, in the order they are listed in messages.
-inline constexpr std::array<std::string_view, 4> kSupportedRequirements = {
-    ":strips", ":typing", ":negative-preconditions", ":equality"};
+inline constexpr std::array<std::string_view, 5> kSupportedRequirements = {
+    ":strips", ":typing", ":negative-preconditions", ":equality", ":existential-preconditions"};
 
 class Domain {
  public:

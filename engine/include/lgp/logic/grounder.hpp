@@ -13,6 +13,9 @@
 //     is enumerated directly; every bound value must be in its candidate set;
 //  4. negative literals, (= ...) and (not (= ...)) with several variables are checked as soon as
 //     their variables are bound.
+// A negated existential, (not (exists (?o - t) (supports ?x ?o))), is a one-variable literal when
+// it has one parameter: ?x loses every object in the projection of (supports _ _) on position 0
+// (or, for a narrower t, of the atoms whose ?o is a t); with several it is a step-4 check.
 //
 // Symmetric schemata: (place-board-on-2 b f ?p1 ?p2 ...) and the same with ?p1, ?p2 swapped are
 // distinct actions with the same successor. Both are returned (they are distinct PDDL actions);
