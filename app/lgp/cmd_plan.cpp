@@ -34,6 +34,7 @@ struct PlanArgs {
   int threads = 0;
   int maxDepth = 0;
   double exploration = search::Options().exploration;
+  double rolloutStop = search::Options().rolloutStop;
   int top = search::Options().topK;
   bool noCache = false;
   bool quiet = false;
@@ -59,6 +60,7 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
     o.threads = a.threads == 0 ? std::min(256, search::hardwareThreads()) : a.threads;
   if (a.maxDepthFlag->count()) o.maxDepth = a.maxDepth;
   o.exploration = a.exploration;
+  o.rolloutStop = a.rolloutStop;
   o.topK = a.top;
   o.cache = !a.noCache;
   if (o.rollouts <= 0)
@@ -73,6 +75,8 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
                      "a positive integer is expected, got " + std::to_string(o.maxDepth));
   if (!(o.exploration >= 0) || !std::isfinite(o.exploration))
     throw InputError("--exploration", "a finite number >= 0 is expected");
+  if (!(o.rolloutStop >= 0 && o.rolloutStop < 1))
+    throw InputError("--rollout-stop", "a probability in [0, 1) is expected");
   if (o.topK <= 0) throw InputError("--top", "a positive integer is expected");
   std::string why;
   if (!o.IsValid(&why)) throw InputError("options", why);
@@ -204,6 +208,9 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
       cmd->add_option("--max-depth", a->maxDepth, "Actions per sequence at most (scene default)");
   cmd->add_option("--mode", a->mode, "mcts (default) or random (the 2015 experiment's rollouts)");
   cmd->add_option("--exploration", a->exploration, "UCT exploration constant (default 1.414)");
+  cmd->add_option("--rollout-stop", a->rolloutStop,
+                  "MCTS: chance of ending a rollout before each action (default 0.1; 0: full "
+                  "rollouts as the paper)");
   cmd->add_option("--top", a->top, "Candidates to keep and write (default 10)");
   cmd->add_flag("--no-cache", a->noCache, "Solve every final state, even ones seen before");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");

@@ -46,6 +46,7 @@ json optionsJson(const search::Options& o) {
           {"seed", o.seed},
           {"threads", o.threads},
           {"max_depth", o.maxDepth},
+          {"rollout_stop", o.rolloutStop},
           {"exploration", o.exploration},
           {"infeasible_penalty", o.infeasiblePenalty},
           {"top_k", o.topK},

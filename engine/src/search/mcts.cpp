@@ -81,6 +81,8 @@ bool Options::IsValid(std::string* why) const {
   if (threads < 1 || threads > 256)
     return fail("threads must be in 1..256, got " + std::to_string(threads));
   if (maxDepth <= 0) return fail("maxDepth must be > 0, got " + std::to_string(maxDepth));
+  if (!(rolloutStop >= 0 && rolloutStop < 1))
+    return fail("rolloutStop must be in [0, 1), got " + std::to_string(rolloutStop));
   if (!(exploration >= 0) || !std::isfinite(exploration))
     return fail("exploration must be finite and >= 0, got " + std::to_string(exploration));
   if (!(infeasiblePenalty >= 0) || !std::isfinite(infeasiblePenalty))
@@ -320,7 +322,14 @@ void Mcts::submitIteration(Job& job) {
         pn.exhausted = true;
       }
     } else {
-      const int steps = rollout(state, options_.maxDepth - leaf.depth, rng, s.ws, job.actions);
+      int limit = options_.maxDepth - leaf.depth;
+      // A geometric rollout length: stop before each action with probability rolloutStop.
+      if (options_.rolloutStop > 0) {
+        int len = 0;
+        while (len < limit && !(rng.uniform() < options_.rolloutStop)) ++len;
+        limit = len;
+      }
+      const int steps = rollout(state, limit, rng, s.ws, job.actions);
       counters_.rolloutSteps += steps;
     }
   } else {

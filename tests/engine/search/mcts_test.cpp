@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "lgp/scene/generator.hpp"
 #include "lgp/search/worker_pool.hpp"
 #include "search_fixtures.hpp"
 
@@ -45,6 +46,10 @@ TEST(SearchOptions, IsValidNamesTheField) {
   o.exploration = -1;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("exploration"), std::string::npos) << why;
+  o = Options();
+  o.rolloutStop = 1.0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("rolloutStop"), std::string::npos) << why;
   o = Options();
   o.seconds = 0;
   EXPECT_FALSE(o.IsValid(nullptr));
@@ -411,6 +416,38 @@ TEST(Tower6, MctsReachesTheOptimumAndExploitsIt) {
   EXPECT_LE(random.report().best()->evaluation.score, best);
   // the root's mean is the average value of all sampled sequences
   EXPECT_GT(mcts.tree().root().mean(), random.tree().root().mean());
+}
+
+// What rolloutStop is for: on a generated 60-object problem full rollouts place (nearly) every
+// object, crowd the build table and give no feasible structure in 40 iterations; geometric
+// rollouts (stop 0.1) evaluate structures of every size, find feasible ones and take fewer
+// symbolic steps per rollout.
+TEST(RolloutStop, FindsFeasibleStructuresWhereFullRolloutsCannot) {
+  scene::GeneratorOptions g;
+  g.objects = 60;
+  g.seed = 5;
+  g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+  const scene::Scene sc = scene::generateTowerProblem(g);
+  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
+  const logic::Problem problem = levels::towerProblem(sc, domain);
+  const Evaluator eval = level1Evaluator(sc, problem, searchEndSpaceSolverOptions());
+  auto run = [&](double stop) {
+    Options o;
+    o.rollouts = 40;
+    o.seed = 3;
+    o.rolloutStop = stop;
+    Mcts mcts(problem, eval, o);
+    mcts.run();
+    return std::make_pair(mcts.report().counters, mcts.report().best()->evaluation);
+  };
+  const auto [fullCounters, fullBest] = run(0.0);
+  const auto [shortCounters, shortBest] = run(0.1);
+  EXPECT_EQ(fullCounters.feasibleEvaluations, 0);
+  EXPECT_FALSE(fullBest.feasible);
+  EXPECT_GT(shortCounters.feasibleEvaluations, 10);
+  EXPECT_TRUE(shortBest.feasible);
+  EXPECT_GE(shortBest.depth, 3);
+  EXPECT_LT(shortCounters.rolloutSteps * 3, fullCounters.rolloutSteps);
 }
 
 TEST(EvaluationCache, KeysByCanonicalState) {

@@ -51,6 +51,12 @@ struct Options {
   uint64_t seed = 0;      // the one seed every random choice derives from
   int threads = 1;        // evaluation threads, 1..256 (1: everything inline, reproducible)
   int maxDepth = 100;     // actions per sequence (tree path + rollout), > 0
+  /// MCTS only: probability of ending a rollout before each of its actions, in [0, 1). 0 rolls
+  /// out to a terminal state or maxDepth (the paper). The tower goal is an objective on the
+  /// final geometry, so every state is a final state: on large problems full rollouts place
+  /// every object and crowd the build site into infeasibility, while short ones (mean length
+  /// 1 / rolloutStop - 1 beyond the tree) let the search evaluate structures of every size.
+  double rolloutStop = 0.1;
   double exploration = 1.4142135623730951;  // UCT constant c on values normalized to [0, 1], >= 0
   double infeasiblePenalty = 20.0;          // subtracted from the score of infeasible ends, >= 0
   int topK = 10;                            // candidates kept (distinct final states), > 0
