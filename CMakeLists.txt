@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(LGP_BUILD_TESTS "Build the test suite" ON)
+option(LGP_BUILD_UI "Build the renderer, the panels and lgp-workbench" ON)
 option(LGP_SANITIZE "Sanitizer to build with: '', 'thread', 'address'" "")
 
 add_compile_options(-Wall -Wextra)
@@ -38,6 +39,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
 
 add_subdirectory(engine)
+if(LGP_BUILD_UI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(LGP_BUILD_TESTS)

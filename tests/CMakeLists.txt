@@ -14,13 +14,16 @@ function(lgp_add_test name)
 endfunction()
 
 set(LGP_ALL_TEST_MODULES core geom kin collision scene optim levels logic search planner io)
-set(LGP_TEST_MODULES "${LGP_ALL_TEST_MODULES};app" CACHE STRING
-    "Test suites to build (engine modules, and app for the CLI tests)")
+set(LGP_TEST_MODULES "${LGP_ALL_TEST_MODULES};ui;app" CACHE STRING
+    "Test suites to build (engine modules, ui for the renderer and panels, app for the CLI tests)")
 foreach(module ${LGP_ALL_TEST_MODULES})
   if(module IN_LIST LGP_TEST_MODULES)
     add_subdirectory(engine/${module})
   endif()
 endforeach()
+if(ui IN_LIST LGP_TEST_MODULES AND LGP_BUILD_UI)
+  add_subdirectory(ui)
+endif()
 if(app IN_LIST LGP_TEST_MODULES)
   add_subdirectory(app)
 endif()
