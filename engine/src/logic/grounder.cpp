@@ -32,7 +32,7 @@ constexpr std::int8_t kAny = -2;
 struct CompiledAction {
   int numParameters = 0;
   std::array<TypeId, kMaxParameters> types{};
-  bool never = false;                   // e.g. (not (= ?x ?x))
+  bool never = false;                   // e.g. (not (= ?x ?x)), or a parameter type without objects
   std::vector<CompiledLiteral> ground;  // no variables: one test per state
   std::vector<CompiledLiteral> unary;   // one variable: exact candidate filters
   std::vector<CompiledLiteral> join;    // positive atoms over >= 2 variables
@@ -76,6 +76,13 @@ CompiledLiteral compile(const Domain& d, const Literal& l) {
   return c;
 }
 
+// Per predicate, for the state index.
+std::vector<int> arities(const Domain& d) {
+  std::vector<int> a;
+  for (const Predicate& p : d.predicates()) a.push_back(p.arity());
+  return a;
+}
+
 }  // namespace
 
 struct Grounder::Impl {
@@ -107,7 +114,7 @@ struct Grounder::Impl {
       : problem(p),
         numObjects(p.numObjects()),
         numPredicates(static_cast<int>(p.domain().predicates().size())),
-        index(numPredicates, numObjects) {
+        index(arities(p.domain()), numObjects) {
     const Domain& d = p.domain();
     words = index.words();
     typeBits.assign(d.types().size() * words, 0);
@@ -121,6 +128,9 @@ struct Grounder::Impl {
       CompiledAction c;
       c.numParameters = a.numParameters();
       std::copy(a.parameterTypes.begin(), a.parameterTypes.end(), c.types.begin());
+      for (int v = 0; v < c.numParameters; ++v) {
+        c.never = c.never || p.objectsOfType(c.types[v]).empty();  // e.g. no cup in the scene
+      }
       for (const Literal& l : a.precondition) {
         CompiledLiteral cl = compile(d, l);
         if (cl.equality && cl.var[0] >= 0 && cl.var[0] == cl.var[1]) {
@@ -200,10 +210,7 @@ struct Grounder::Impl {
       const detail::StateIndex::Range b = index.lookup(l.predicate, i, value(l, i));
       if (b.size() < r.size()) r = b;
     }
-    for (std::uint32_t k = r.first; k < r.last; ++k) {
-      if (matchesBound(l, index.atom(r, k))) return true;
-    }
-    return false;
+    return index.any(r, [&](Atom a) { return matchesBound(l, a); });
   }
 
   bool satisfied(const CompiledLiteral& l) {
@@ -230,8 +237,7 @@ struct Grounder::Impl {
     const detail::StateIndex::Range r =
         constPos >= 0 ? index.lookup(l.predicate, constPos, l.constant[constPos])
                       : index.all(l.predicate);
-    for (std::uint32_t k = r.first; k < r.last; ++k) {
-      const Atom a = index.atom(r, k);
+    index.any(r, [&](Atom a) {
       const ObjectId v = a.arg(pos);
       bool ok = true;
       for (int i = 0; i < l.arity && ok; ++i) {
@@ -244,7 +250,8 @@ struct Grounder::Impl {
         }
       }
       if (ok) tmp[v / 64] |= std::uint64_t{1} << (v % 64);
-    }
+      return false;
+    });
     return tmp.data();
   }
 
@@ -264,19 +271,22 @@ struct Grounder::Impl {
         const ObjectId k = l.var[0] >= 0 ? l.constant[1] : l.constant[0];
         const bool had = test(c, k);
         if (!l.negated) {
+          if (!had) return false;
           std::fill(c, c + words, 0);
-          if (had) c[k / 64] |= std::uint64_t{1} << (k % 64);
+          c[k / 64] |= std::uint64_t{1} << (k % 64);
         } else {
           c[k / 64] &= ~(std::uint64_t{1} << (k % 64));
         }
         continue;
       }
       const std::uint64_t* s = unarySet(l);
+      std::uint64_t any = 0;
       if (l.negated) {
-        for (int w = 0; w < words; ++w) c[w] &= ~s[w];
+        for (int w = 0; w < words; ++w) any |= c[w] &= ~s[w];
       } else {
-        for (int w = 0; w < words; ++w) c[w] &= s[w];
+        for (int w = 0; w < words; ++w) any |= c[w] &= s[w];
       }
+      if (!any) return false;  // no value left: nothing applies (the rest cannot add one)
     }
     for (const CompiledLiteral& l : a.join) {
       for (int i = 0; i < l.arity; ++i) {
@@ -465,10 +475,10 @@ struct Grounder::Impl {
       const detail::StateIndex::Range b = index.lookup(l.predicate, i, value(l, i));
       if (b.size() < r.size()) r = b;
     }
-    for (std::uint32_t k = r.first; k < r.last; ++k) {
-      const Atom a = index.atom(r, k);
+    index.any(r, [&](Atom a) {
       if (match(s, a) && passes(s)) descend(depth + 1);
-    }
+      return false;
+    });
   }
 
   void ground(std::uint16_t schema, std::vector<GroundAction>& o) {

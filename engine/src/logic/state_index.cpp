@@ -5,45 +5,123 @@
 
 namespace lgp::logic::detail {
 
-StateIndex::StateIndex(int numPredicates, int numObjects)
-    : numPredicates_(numPredicates),
+StateIndex::StateIndex(const std::vector<int>& arities, int numObjects, int bitLimit)
+    : numPredicates_(static_cast<int>(arities.size())),
       numObjects_(numObjects),
       words_(std::max(1, (numObjects + 63) / 64)) {
-  const size_t slots = static_cast<size_t>(numPredicates) * kMaxArity;
-  predBegin_.assign(numPredicates + 1, 0);
+  const size_t slots = static_cast<size_t>(numPredicates_) * kMaxArity;
+  mode_.resize(numPredicates_);
+  rowBase_.assign(slots, 0);
+  size_t rows = 0;
+  for (int p = 0; p < numPredicates_; ++p) {
+    const int n = arities[p];
+    mode_[p] = n == 0                           ? Mode::Nullary
+               : n > 2 || numObjects > bitLimit ? Mode::Lazy
+               : n == 1                         ? Mode::Unary
+                                                : Mode::Binary;
+    if (mode_[p] == Mode::Binary) {
+      for (int pos = 0; pos < 2; ++pos) {
+        rowBase_[slot(static_cast<PredicateId>(p), pos)] = rows;
+        rows += static_cast<size_t>(numObjects) * words_;
+      }
+    }
+  }
+  rows_.assign(rows, 0);
+  cnt_.assign(slots * numObjects, 0);
+  count_.assign(numPredicates_, 0);
+  predBegin_.assign(numPredicates_ + 1, 0);
   projStamp_.assign(slots, 0);
   proj_.assign(slots * words_, 0);
   projCount_.assign(slots, 0);
-  firstStamp_.assign(numPredicates, 0);
-  firstOff_.assign(static_cast<size_t>(numPredicates) * (numObjects + 1), 0);
+  firstStamp_.assign(numPredicates_, 0);
+  firstOff_.assign(static_cast<size_t>(numPredicates_) * (numObjects + 1), 0);
   csrStamp_.assign(slots, 0);
   csrOffsets_.assign(slots * (numObjects + 1), 0);
   cursor_.assign(numObjects, 0);
 }
 
+void StateIndex::insert(Atom a) {
+  const PredicateId p = a.predicate();
+  assert(p < numPredicates_ && "the state holds a predicate of another domain");
+  ++count_[p];
+  const Mode m = mode_[p];
+  if (m == Mode::Nullary || m == Mode::Lazy) return;
+  const int arity = m == Mode::Unary ? 1 : 2;
+  for (int pos = 0; pos < arity; ++pos) {
+    const size_t s = slot(p, pos);
+    const ObjectId v = a.arg(pos);
+    assert(v < numObjects_);
+    if (cnt_[s * numObjects_ + v]++ == 0) {
+      proj_[s * words_ + v / 64] |= std::uint64_t{1} << (v % 64);
+      ++projCount_[s];
+    }
+    if (m == Mode::Binary) {
+      const ObjectId o = a.arg(1 - pos);
+      rows_[rowBase_[s] + size_t{v} * words_ + o / 64] |= std::uint64_t{1} << (o % 64);
+    }
+  }
+}
+
+void StateIndex::erase(Atom a) {
+  const PredicateId p = a.predicate();
+  --count_[p];
+  const Mode m = mode_[p];
+  if (m == Mode::Nullary || m == Mode::Lazy) return;
+  const int arity = m == Mode::Unary ? 1 : 2;
+  for (int pos = 0; pos < arity; ++pos) {
+    const size_t s = slot(p, pos);
+    const ObjectId v = a.arg(pos);
+    if (--cnt_[s * numObjects_ + v] == 0) {
+      proj_[s * words_ + v / 64] &= ~(std::uint64_t{1} << (v % 64));
+      --projCount_[s];
+    }
+    if (m == Mode::Binary) {
+      const ObjectId o = a.arg(1 - pos);
+      rows_[rowBase_[s] + size_t{v} * words_ + o / 64] &= ~(std::uint64_t{1} << (o % 64));
+    }
+  }
+}
+
 void StateIndex::reset(const State& s) {
-  atoms_ = s.atoms().data();
-  numAtoms_ = static_cast<std::uint32_t>(s.size());
+  // Both sequences are sorted: one merge finds the atoms that left and the ones that came.
+  const std::span<const Atom> next = s.atoms();
+  size_t i = 0, j = 0;
+  const size_t n = atoms_.size(), m = next.size();
+  while (i < n && j < m) {
+    if (atoms_[i] == next[j]) {
+      ++i;
+      ++j;
+    } else if (atoms_[i] < next[j]) {
+      erase(atoms_[i++]);
+    } else {
+      insert(next[j++]);
+    }
+  }
+  for (; i < n; ++i) erase(atoms_[i]);
+  for (; j < m; ++j) insert(next[j]);
+  atoms_.assign(next.begin(), next.end());
+
+  std::uint32_t begin = 0;
+  for (int p = 0; p < numPredicates_; ++p) {
+    predBegin_[p] = begin;
+    begin += count_[p];
+  }
+  predBegin_[numPredicates_] = begin;
+  assert(begin == m);
+#ifndef NDEBUG
+  for (Atom a : atoms_) {
+    for (int k = 0; k < kMaxArity; ++k) assert(a.arg(k) < numObjects_ || numObjects_ == 0);
+  }
+#endif
   if (++stamp_ == 0) {  // wrapped around: invalidate explicitly
     std::fill(projStamp_.begin(), projStamp_.end(), 0);
     std::fill(csrStamp_.begin(), csrStamp_.end(), 0);
     std::fill(firstStamp_.begin(), firstStamp_.end(), 0);
     stamp_ = 1;
   }
-  std::uint32_t i = 0;
-  for (int p = 0; p < numPredicates_; ++p) {
-    predBegin_[p] = i;
-    while (i < numAtoms_ && atoms_[i].predicate() == p) ++i;
-  }
-  predBegin_[numPredicates_] = numAtoms_;
-  assert(i == numAtoms_ && "the state holds a predicate of another domain");
-#ifndef NDEBUG
-  for (std::uint32_t k = 0; k < numAtoms_; ++k) {
-    for (int a = 0; a < kMaxArity; ++a) assert(atoms_[k].arg(a) < numObjects_ || numObjects_ == 0);
-  }
-#endif
-  if (csrCapacity_ < numAtoms_) {
-    csrCapacity_ = std::max<std::uint32_t>(numAtoms_, 2 * csrCapacity_);
+  const std::uint32_t numAtoms = static_cast<std::uint32_t>(m);
+  if (csrCapacity_ < numAtoms) {
+    csrCapacity_ = std::max<std::uint32_t>(numAtoms, 2 * csrCapacity_);
     csrEntries_.assign(static_cast<size_t>(kMaxArity) * csrCapacity_, 0);
   }
 }

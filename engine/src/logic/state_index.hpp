@@ -1,14 +1,26 @@
 #pragma once
-// Internal to the grounder: per-state indices over one State's atoms, built lazily.
+// Internal to the grounder: indices over the atoms of the state being grounded.
 //
-// For each (predicate, argument position) "slot" it offers, on first use per state:
-//  - the projection: the set of objects occurring at that position (a bitset) and its size;
-//  - the atoms with a given object at that position: for position 0 a contiguous range of the
-//    state (atoms are sorted by predicate, then arg0) found through a per-predicate offset table,
-//    for other positions a bucket of a counting-sort index (CSR).
+// The index keeps its own copy of the state's atoms and, on reset(), updates itself from the
+// atoms that differ from the previously indexed state (a merge of the two sorted sequences), so
+// grounding the successor of a rollout step costs O(atoms changed) plus one pass over the atoms
+// instead of a rebuild; atoms of static predicates (next, build-site, ...) are never touched.
+//
+// Predicates of arity <= 2 (all of the tower domain) are kept as bit relations, updated per
+// changed atom: for each (predicate, argument position) "slot" the projection (the objects
+// occurring at that position, a bitset, with its size), per object the number of atoms with that
+// object there, and for binary predicates per object the bitset of the other argument (a row of
+// the relation and of its transpose). Lookups then walk a bitset in ascending object order:
+// the same atoms, in the same (sorted) order, as the ranges of the state below.
+//
+// Predicates of arity 3 and 4, and every predicate of problems with more than kMaxBitObjects
+// objects (where the rows would be large), are indexed lazily per state as before: on first use,
+// the projection, for position 0 a contiguous range of the atoms (sorted by predicate, then arg0)
+// through a per-predicate offset table, for other positions a counting-sort index (CSR).
 // Nothing is allocated per state once the buffers have grown to the largest state seen.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -19,28 +31,81 @@ namespace lgp::logic::detail {
 
 class StateIndex {
  public:
-  /// Atoms `first..last` of the state, or through `indices` (atom positions) when not null.
+  /// Problems with more objects index every predicate lazily (bit rows would be large).
+  static constexpr int kMaxBitObjects = 1024;
+
+  /// A sequence of atoms of one predicate, in ascending key order. Either atoms `first..last` of
+  /// the indexed state, through `indices` (atom positions) when not null; or, when `bits` is not
+  /// null, the atoms `base | b << shift` for every set bit b of `bits` (`words` words).
   struct Range {
-    const std::uint32_t* indices;
-    std::uint32_t first, last;
+    const std::uint32_t* indices = nullptr;
+    std::uint32_t first = 0, last = 0;  // last - first: the number of atoms in every form
+    const std::uint64_t* bits = nullptr;
+    int words = 0;
+    int shift = 0;
+    std::uint64_t base = 0;
     std::uint32_t size() const { return last - first; }
   };
 
-  StateIndex(int numPredicates, int numObjects);
+  /// `bitLimit`: the most objects for which predicates of arity <= 2 are bit relations (tests
+  /// lower it to exercise the lazy form).
+  StateIndex(const std::vector<int>& arities, int numObjects, int bitLimit = kMaxBitObjects);
 
-  /// Indexes `s` (which must outlive the use) and invalidates the caches of the previous state.
+  /// Indexes (a copy of) `s`, updating from the previously indexed state.
   void reset(const State& s);
 
   int words() const { return words_; }  // 64-bit words per object bitset
-  std::uint32_t count(PredicateId p) const { return predBegin_[p + 1] - predBegin_[p]; }
-  Range all(PredicateId p) const { return {nullptr, predBegin_[p], predBegin_[p + 1]}; }
-  Atom atom(const Range& r, std::uint32_t k) const { return atoms_[r.indices ? r.indices[k] : k]; }
+  std::uint32_t count(PredicateId p) const { return count_[p]; }
+  Range all(PredicateId p) const {
+    Range r;
+    r.first = predBegin_[p];
+    r.last = predBegin_[p + 1];
+    return r;
+  }
 
-  /// Membership: a search in the bucket of the atom's first argument (a few atoms, mostly).
+  /// Calls `f(atom)` for each atom of `r` in order until it returns true; whether one did.
+  template <class F>
+  bool any(const Range& r, F&& f) const {
+    if (r.size() == 0) return false;
+    if (r.bits) {
+      for (int w = 0; w < r.words; ++w) {
+        for (std::uint64_t b = r.bits[w]; b; b &= b - 1) {
+          const std::uint64_t o = static_cast<std::uint64_t>(w * 64 + std::countr_zero(b));
+          if (f(Atom{r.base | (o << r.shift)})) return true;
+        }
+      }
+      return false;
+    }
+    const Atom* atoms = atoms_.data();
+    if (r.indices) {
+      for (std::uint32_t k = r.first; k < r.last; ++k) {
+        if (f(atoms[r.indices[k]])) return true;
+      }
+    } else {
+      for (std::uint32_t k = r.first; k < r.last; ++k) {
+        if (f(atoms[k])) return true;
+      }
+    }
+    return false;
+  }
+
+  /// Membership.
   bool holds(Atom a) {
-    const Range r = firstArgRange(a.predicate(), a.arg(0));
-    const Atom* b = atoms_ + r.first;
-    const Atom* e = atoms_ + r.last;
+    const PredicateId p = a.predicate();
+    switch (mode_[p]) {
+      case Mode::Nullary:
+        return count_[p] > 0;
+      case Mode::Unary:
+        return test(proj_.data() + slot(p, 0) * words_, a.arg(0));
+      case Mode::Binary:
+        return test(rows_.data() + rowBase_[slot(p, 0)] + size_t{a.arg(0)} * words_, a.arg(1));
+      case Mode::Lazy:
+        break;
+    }
+    // A search in the bucket of the atom's first argument (a few atoms, mostly).
+    const Range r = firstArgRange(p, a.arg(0));
+    const Atom* b = atoms_.data() + r.first;
+    const Atom* e = atoms_.data() + r.last;
     if (r.size() <= 8) return std::find(b, e, a) != e;
     return std::binary_search(b, e, a);
   }
@@ -48,7 +113,7 @@ class StateIndex {
   /// Objects at argument `pos` of the atoms of `p` (`words()` words).
   const std::uint64_t* projection(PredicateId p, int pos) {
     const size_t s = slot(p, pos);
-    if (projStamp_[s] != stamp_) buildProjection(p, pos);
+    if (mode_[p] == Mode::Lazy && projStamp_[s] != stamp_) buildProjection(p, pos);
     return proj_.data() + s * words_;
   }
   /// How many distinct objects occur at argument `pos` of `p`.
@@ -59,21 +124,60 @@ class StateIndex {
 
   /// The atoms of `p` whose argument `pos` is `v`.
   Range lookup(PredicateId p, int pos, ObjectId v) {
-    if (pos == 0) return firstArgRange(p, v);
     const size_t s = slot(p, pos);
-    if (csrStamp_[s] != stamp_) buildCsr(p, pos);
-    const std::uint32_t* off = csrOffsets_.data() + s * (numObjects_ + 1);
-    return {csrEntries_.data() + static_cast<size_t>(pos) * csrCapacity_ + predBegin_[p], off[v],
-            off[v + 1]};
+    switch (mode_[p]) {
+      case Mode::Nullary:
+        break;
+      case Mode::Unary: {
+        Range r;
+        if (test(proj_.data() + s * words_, v)) {
+          r.bits = &kOne;
+          r.words = 1;
+          r.last = 1;
+          r.base = Atom::make(p, {v}).key;
+        }
+        return r;
+      }
+      case Mode::Binary: {
+        Range r;
+        r.last = cnt_[s * numObjects_ + v];
+        r.bits = rows_.data() + rowBase_[s] + size_t{v} * words_;
+        r.words = words_;
+        r.shift = Atom::argShift(1 - pos);
+        r.base = Atom::firstKey(p) | (std::uint64_t{v} << Atom::argShift(pos));
+        return r;
+      }
+      case Mode::Lazy:
+        if (pos == 0) return firstArgRange(p, v);
+        if (csrStamp_[s] != stamp_) buildCsr(p, pos);
+        const std::uint32_t* off = csrOffsets_.data() + s * (numObjects_ + 1);
+        Range r;
+        r.indices = csrEntries_.data() + static_cast<size_t>(pos) * csrCapacity_ + predBegin_[p];
+        r.first = off[v];
+        r.last = off[v + 1];
+        return r;
+    }
+    return Range{};
   }
 
  private:
+  enum class Mode : std::uint8_t { Nullary, Unary, Binary, Lazy };
+  static constexpr std::uint64_t kOne = 1;
+
   static size_t slot(PredicateId p, int pos) { return static_cast<size_t>(p) * kMaxArity + pos; }
+  static bool test(const std::uint64_t* bits, ObjectId o) {
+    return (bits[o / 64] >> (o % 64)) & 1u;
+  }
+  void insert(Atom a);
+  void erase(Atom a);
   // Atoms of `p` are sorted by their first argument: a table of where each object's run starts.
   Range firstArgRange(PredicateId p, ObjectId v) {
     if (firstStamp_[p] != stamp_) buildFirst(p);
     const std::uint32_t* off = firstOff_.data() + static_cast<size_t>(p) * (numObjects_ + 1);
-    return {nullptr, off[v], off[v + 1]};
+    Range r;
+    r.first = off[v];
+    r.last = off[v + 1];
+    return r;
   }
   void buildFirst(PredicateId p);
   void buildProjection(PredicateId p, int pos);
@@ -82,13 +186,19 @@ class StateIndex {
   int numPredicates_ = 0;
   int numObjects_ = 0;
   int words_ = 1;
-  const Atom* atoms_ = nullptr;
-  std::uint32_t numAtoms_ = 0;
-  std::uint32_t stamp_ = 0;                // caches are valid while their stamp equals this
-  std::vector<std::uint32_t> predBegin_;   // numPredicates + 1
+  std::vector<Mode> mode_;                // per predicate
+  std::vector<Atom> atoms_;               // the indexed state
+  std::vector<std::uint32_t> count_;      // per predicate: its atoms
+  std::vector<std::uint32_t> predBegin_;  // numPredicates + 1: where each one's atoms start
+  std::vector<std::uint64_t> proj_;       // per slot: `words_` words
+  std::vector<std::uint32_t> projCount_;  // per slot: bits set in proj_
+  // Bit relations (Unary, Binary).
+  std::vector<std::uint32_t> cnt_;   // per slot and object: atoms with it at that position
+  std::vector<size_t> rowBase_;      // per slot of a Binary predicate: offset into rows_
+  std::vector<std::uint64_t> rows_;  // per such slot and object: `words_` words
+  // Lazy indices, valid while their stamp equals stamp_.
+  std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> projStamp_;   // per slot
-  std::vector<std::uint64_t> proj_;        // per slot: `words_` words
-  std::vector<std::uint32_t> projCount_;   // per slot
   std::vector<std::uint32_t> firstStamp_;  // per predicate
   std::vector<std::uint32_t> firstOff_;    // per predicate: numObjects + 1 atom positions
   std::vector<std::uint32_t> csrStamp_;    // per slot (positions >= 1 only)

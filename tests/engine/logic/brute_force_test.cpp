@@ -114,5 +114,77 @@ TEST(GrounderVsBruteForce, BlocksWorldsRandomStates) {
   }
 }
 
+// The grounder updates its state index from the previously grounded state's atoms. Fed a
+// sequence of states (reachable ones: a few atoms change; random ones: most change), a reused
+// grounder returns exactly what a fresh one (index built from nothing) returns, in the same order.
+void expectIncrementalMatchesFresh(const Problem& p, Grounder& g, const State& s,
+                                   const std::string& what) {
+  std::vector<GroundAction> reused, fresh;
+  g.applicable(s, reused);
+  Grounder(p).applicable(s, fresh);
+  EXPECT_EQ(reused, fresh) << what << "\nstate: " << toString(p, s);
+}
+
+TEST(GrounderIncrementalIndex, TowerRolloutsAndJumpsMatchAFreshGrounder) {
+  Rng rng(11);
+  int nonEmpty = 0;
+  for (int problem = 0; problem < 8; ++problem) {
+    const Problem p = test::makeTowerProblem(test::randomTowerObjects(4 + rng.integer(30), rng));
+    Grounder g(p);
+    std::vector<GroundAction> actions;
+    State s = p.initialState(), next;
+    for (int step = 0; step < 60; ++step) {
+      const std::string what =
+          "problem " + std::to_string(problem) + " step " + std::to_string(step);
+      expectIncrementalMatchesFresh(p, g, s, what);
+      g.applicable(s, actions);
+      nonEmpty += !actions.empty();
+      if (actions.empty() || rng.bernoulli(0.1)) {
+        // a jump to an unrelated state and back, or a restart, as a search switching nodes does
+        expectIncrementalMatchesFresh(p, g, test::randomState(p, rng, {{"supports", 0.1}}), what);
+        if (actions.empty()) s = p.initialState();
+        continue;
+      }
+      apply(p, actions[rng.integer(static_cast<int>(actions.size()))], s, next);
+      std::swap(s, next);
+    }
+    expectIncrementalMatchesFresh(p, g, State(), "empty state");
+    expectIncrementalMatchesFresh(p, g, p.initialState(), "initial state after the empty one");
+  }
+  EXPECT_GT(nonEmpty, 200);  // the comparison is not vacuous
+}
+
+TEST(GrounderIncrementalIndex, OtherDomainsMatchAFreshGrounder) {
+  // features.pddl has a ternary predicate (indexed per state) beside unary and binary ones.
+  Rng rng(12);
+  for (const char* file : {"features.pddl", "blocks.pddl", "move-blocks.pddl"}) {
+    const auto d = std::make_shared<const Domain>(loadDomain(test::dataPath(file)));
+    const auto& types = d->types();
+    for (int problem = 0; problem < 4; ++problem) {
+      Problem p(d);
+      const int n = 3 + rng.integer(7);
+      for (int i = 0; i < n; ++i) {
+        p.addObject(test::numbered("o", i),
+                    static_cast<TypeId>(rng.integer(static_cast<int>(types.size()))));
+      }
+      Grounder g(p);
+      std::vector<GroundAction> actions;
+      State s = test::randomState(p, rng), next;
+      for (int step = 0; step < 40; ++step) {
+        const std::string what = std::string(file) + " problem " + std::to_string(problem) +
+                                 " step " + std::to_string(step);
+        expectIncrementalMatchesFresh(p, g, s, what);
+        g.applicable(s, actions);
+        if (actions.empty() || rng.bernoulli(0.2)) {
+          s = test::randomState(p, rng);
+          continue;
+        }
+        apply(p, actions[rng.integer(static_cast<int>(actions.size()))], s, next);
+        std::swap(s, next);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lgp::logic

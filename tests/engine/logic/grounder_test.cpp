@@ -419,6 +419,32 @@ TEST(Grounder, HundredObjectRolloutsMatchTheRuleCounts) {
   }
 }
 
+TEST(Grounder, ProblemsBeyondTheBitIndexLimitMatchTheRuleCounts) {
+  // Over 1024 objects the state index keeps no per-object bit rows: every predicate is indexed
+  // per state from the sorted atoms. The same rule counts hold there.
+  Rng rng(21);
+  const Problem p = test::makeTowerProblem(test::randomTowerObjects(520, rng));
+  ASSERT_GT(p.numObjects(), 1024);
+  Grounder g(p);
+  std::vector<GroundAction> actions;
+  State s = p.initialState(), next;
+  for (int steps = 0; steps < 25; ++steps) {
+    g.applicable(s, actions);
+    std::map<std::string, int> counts;
+    for (const auto& name : {"place-pillar-on-table", "place-pillar-on-board", "place-board-on-1",
+                             "place-board-on-2", "place-cup-on-board", "place-cup-on-block"}) {
+      counts[name] = 0;
+    }
+    for (const auto& a : actions) ++counts[p.domain().actions()[a.action].name];
+    ASSERT_EQ(counts, expectedTowerCounts(p, s)) << "step " << steps;
+    ASSERT_EQ(std::set<GroundAction>(actions.begin(), actions.end()).size(), actions.size());
+    for (const auto& a : actions) ASSERT_TRUE(isApplicable(p, s, a)) << toString(p, a);
+    ASSERT_FALSE(actions.empty());
+    apply(p, actions[rng.integer(static_cast<int>(actions.size()))], s, next);
+    std::swap(s, next);
+  }
+}
+
 TEST(Grounder, IsReusableAcrossStatesAndAgreesWithTheConvenienceForm) {
   Rng rng(5);
   const Problem p = test::makeTowerProblem(test::randomTowerObjects(40, rng));

@@ -21,7 +21,9 @@
 // distinct actions with the same successor. Both are returned (they are distinct PDDL actions);
 // a search that wants distinct children dedupes successors by State::hash() and operator==.
 //
-// A Grounder owns preallocated scratch: make one per thread and reuse it for every state.
+// A Grounder owns preallocated scratch: make one per thread and reuse it for every state. Its
+// index of the state is updated from the atoms that differ from the state grounded before, so
+// successive states that differ by a few atoms (a rollout, a child node) are the cheap case.
 
 #include <cstdint>
 #include <memory>
