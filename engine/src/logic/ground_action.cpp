@@ -94,31 +94,42 @@ void apply(const Problem& problem, const GroundAction& a, const State& state, St
   size_t k = 0;
   for (const AtomPattern& p : act.deleteEffects) changes[k++] = {instantiate(p, a), false};
   for (const AtomPattern& p : act.addEffects) changes[k++] = {instantiate(p, a), true};
-  std::sort(changes, changes + n);
+  if (n <= kInline) {  // a handful: insertion sort beats std::sort's setup
+    for (size_t i = 1; i < n; ++i) {
+      const Change c = changes[i];
+      size_t j = i;
+      for (; j > 0 && c < changes[j - 1]; --j) changes[j] = changes[j - 1];
+      changes[j] = c;
+    }
+  } else {
+    std::sort(changes, changes + n);
+  }
   const size_t m = static_cast<size_t>(std::unique(changes, changes + n) - changes);
 
+  // One merge of the sorted atoms with the sorted changes, written in place into `out`'s
+  // storage (grown only when the successor may be larger than any state it held before).
   std::vector<Atom>& dst = StateBuilder::atoms(out);
-  dst.clear();
-  dst.reserve(state.size() + act.addEffects.size());
   const std::span<const Atom> src = state.atoms();
+  const size_t bound = src.size() + act.addEffects.size();
+  if (dst.size() < bound) dst.resize(bound);
+  Atom* o = dst.data();
+  const Atom* in = src.data();
+  const Atom* const end = in + src.size();
   std::uint64_t h = state.hash();
-  size_t cur = 0;
   for (size_t c = 0; c < m; ++c) {
     const Atom x = changes[c].atom;
-    const size_t pos =
-        static_cast<size_t>(std::lower_bound(src.begin() + cur, src.end(), x) - src.begin());
-    dst.insert(dst.end(), src.begin() + cur, src.begin() + pos);
-    cur = pos;
-    const bool present = cur < src.size() && src[cur] == x;
-    if (present) ++cur;
+    while (in != end && *in < x) *o++ = *in++;
+    const bool present = in != end && *in == x;
+    if (present) ++in;
     if (changes[c].add) {
-      dst.push_back(x);
+      *o++ = x;
       if (!present) h += atomHash(x);
     } else if (present) {
       h -= atomHash(x);
     }
   }
-  dst.insert(dst.end(), src.begin() + cur, src.end());
+  while (in != end) *o++ = *in++;
+  dst.resize(static_cast<size_t>(o - dst.data()));
   StateBuilder::setHash(out, h);
 }
 

@@ -41,10 +41,21 @@ struct CompiledAction {
 
 enum class Role : std::uint8_t { Bound, Free, Repeat };
 
+// How a join step walks its matches. General: the atoms of a range of the state index, each
+// matched against the literal. For a binary predicate kept as a bit relation in a one-word
+// problem (<= 64 objects), one word per step instead: OneBound, (p a ?y) or (p ?x a) with the
+// other position free: the row of the bound value and the free variable's candidates;
+// NoneBound, (p ?x ?y): the projection on position 0 and candidates of ?x, then per x its row
+// and the candidates of ?y. Both visit exactly the matches of the general walk, in its order
+// (ascending free values; for NoneBound ascending (x, y), the order of the sorted atoms).
+enum class Walk : std::uint8_t { General, OneBound, NoneBound };
+
 // One level of the backtracking: match a join literal, or enumerate one parameter.
 struct Step {
   const CompiledLiteral* literal = nullptr;  // null: enumerate `var`
   int var = -1;
+  Walk walk = Walk::General;
+  std::uint8_t boundPos = 0;  // OneBound: the bound position (the other one is free)
   std::array<Role, kMaxArity> role{};
   std::uint32_t checkBegin = 0, checkEnd = 0;  // literals to test once this step has bound
 };
@@ -90,6 +101,7 @@ struct Grounder::Impl {
   int numObjects = 0;
   int numPredicates = 0;
   int words = 1;  // 64-bit words per object bitset
+  bool oneWord = false;  // one word per bitset and GrounderOptions::oneWordPaths: Walk applies
   std::vector<CompiledAction> actions;
   std::vector<std::uint64_t> typeBits;  // per type, `words` each
 
@@ -110,13 +122,14 @@ struct Grounder::Impl {
   std::uint16_t currentIndex = 0;
   std::vector<GroundAction>* out = nullptr;
 
-  explicit Impl(const Problem& p)
+  Impl(const Problem& p, GrounderOptions options)
       : problem(p),
         numObjects(p.numObjects()),
         numPredicates(static_cast<int>(p.domain().predicates().size())),
         index(arities(p.domain()), numObjects) {
     const Domain& d = p.domain();
     words = index.words();
+    oneWord = words == 1 && options.oneWordPaths;
     typeBits.assign(d.types().size() * words, 0);
     for (size_t t = 0; t < d.types().size(); ++t) {
       for (ObjectId o : p.objectsOfType(static_cast<TypeId>(t))) {
@@ -214,6 +227,10 @@ struct Grounder::Impl {
   }
 
   bool satisfied(const CompiledLiteral& l) {
+    if (!l.equality && !l.hasAny && l.arity == 2 && index.isBinary(l.predicate)) {
+      // A bit of the relation's row: no atom to pack and look up.
+      return test(index.row(l.predicate, 0, value(l, 0)), value(l, 1)) != l.negated;
+    }
     const bool truth = l.equality ? value(l, 0) == value(l, 1)
                        : l.hasAny ? anyHolds(l)
                                   : index.holds(instantiate(l));
@@ -394,6 +411,16 @@ struct Grounder::Impl {
           }
         }
         bound = local;
+        s.walk = Walk::General;
+        if (oneWord && l.arity == 2 && index.isBinary(l.predicate)) {
+          if (s.role[0] == Role::Free && s.role[1] == Role::Free) {
+            s.walk = Walk::NoneBound;
+          } else if (s.role[0] != s.role[1] && s.role[0] != Role::Repeat &&
+                     s.role[1] != Role::Repeat) {
+            s.walk = Walk::OneBound;
+            s.boundPos = s.role[0] == Role::Bound ? 0 : 1;
+          }
+        }
       } else {
         s.literal = nullptr;
         s.var = bestVar;
@@ -467,8 +494,32 @@ struct Grounder::Impl {
       }
       return;
     }
-    // Match against the smallest bucket of a bound position, or all atoms of the predicate.
     const CompiledLiteral& l = *s.literal;
+    if (s.walk == Walk::OneBound) {
+      const int b = s.boundPos;
+      const int fv = l.var[1 - b];
+      std::uint64_t bits = index.row(l.predicate, b, value(l, b))[0] & candidates(fv)[0];
+      for (; bits; bits &= bits - 1) {
+        bind[fv] = static_cast<ObjectId>(std::countr_zero(bits));
+        if (passes(s)) descend(depth + 1);
+      }
+      return;
+    }
+    if (s.walk == Walk::NoneBound) {
+      const int v0 = l.var[0], v1 = l.var[1];
+      const std::uint64_t c1 = candidates(v1)[0];
+      for (std::uint64_t xs = index.projection(l.predicate, 0)[0] & candidates(v0)[0]; xs;
+           xs &= xs - 1) {
+        const ObjectId x = static_cast<ObjectId>(std::countr_zero(xs));
+        bind[v0] = x;
+        for (std::uint64_t ys = index.row(l.predicate, 0, x)[0] & c1; ys; ys &= ys - 1) {
+          bind[v1] = static_cast<ObjectId>(std::countr_zero(ys));
+          if (passes(s)) descend(depth + 1);
+        }
+      }
+      return;
+    }
+    // Match against the smallest bucket of a bound position, or all atoms of the predicate.
     detail::StateIndex::Range r = index.all(l.predicate);
     for (int i = 0; i < l.arity && r.size() > 0; ++i) {
       if (s.role[i] != Role::Bound) continue;
@@ -496,7 +547,8 @@ struct Grounder::Impl {
   }
 };
 
-Grounder::Grounder(const Problem& problem) : impl_(std::make_unique<Impl>(problem)) {}
+Grounder::Grounder(const Problem& problem, GrounderOptions options)
+    : impl_(std::make_unique<Impl>(problem, options)) {}
 Grounder::~Grounder() = default;
 Grounder::Grounder(Grounder&&) noexcept = default;
 Grounder& Grounder::operator=(Grounder&&) noexcept = default;

@@ -55,6 +55,13 @@ class StateIndex {
   void reset(const State& s);
 
   int words() const { return words_; }  // 64-bit words per object bitset
+  /// Whether `p` is kept as a bit relation (arity 2, not lazy): row() is valid for it.
+  bool isBinary(PredicateId p) const { return mode_[p] == Mode::Binary; }
+  /// For a binary (isBinary) `p`: the objects o such that the atom has `v` at `pos` and o at
+  /// the other position (`words()` words).
+  const std::uint64_t* row(PredicateId p, int pos, ObjectId v) const {
+    return rows_.data() + rowBase_[slot(p, pos)] + size_t{v} * words_;
+  }
   std::uint32_t count(PredicateId p) const { return count_[p]; }
   Range all(PredicateId p) const {
     Range r;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "lgp/core/rng.hpp"
 #include "lgp/logic/grounder.hpp"
@@ -183,6 +184,139 @@ TEST(GrounderIncrementalIndex, OtherDomainsMatchAFreshGrounder) {
         std::swap(s, next);
       }
     }
+  }
+}
+
+// Problems with <= 64 objects match binary join literals a word at a time (GrounderOptions::
+// oneWordPaths). On the same states that path returns exactly what the general atom walk
+// returns, in the same order.
+void expectOneWordMatchesGeneral(const Problem& p, Grounder& fast, Grounder& general,
+                                 const State& s, const std::string& what) {
+  std::vector<GroundAction> a, b;
+  fast.applicable(s, a);
+  general.applicable(s, b);
+  EXPECT_EQ(a, b) << what << "\nstate: " << toString(p, s);
+}
+
+TEST(GrounderOneWordPaths, TowerStatesMatchTheGeneralWalkInOrder) {
+  Rng rng(64);
+  int nonEmpty = 0;
+  for (int problem = 0; problem < 10; ++problem) {
+    // 2-28 movables; with tables and levels at most 64 objects in all (one word).
+    const Problem p = test::makeTowerProblem(test::randomTowerObjects(2 + rng.integer(27), rng));
+    ASSERT_LE(p.numObjects(), 64);
+    Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+    std::vector<GroundAction> actions;
+    State s = p.initialState(), next;
+    for (int step = 0; step < 50; ++step) {
+      const std::string what =
+          "problem " + std::to_string(problem) + " step " + std::to_string(step);
+      expectOneWordMatchesGeneral(p, fast, general, s, what);
+      for (double density : {0.05, 0.1, 0.3}) {
+        expectOneWordMatchesGeneral(p, fast, general,
+                                    test::randomState(p, rng, {{"supports", density}}), what);
+      }
+      fast.applicable(s, actions);
+      nonEmpty += !actions.empty();
+      if (actions.empty()) {
+        s = p.initialState();
+        continue;
+      }
+      apply(p, actions[rng.integer(static_cast<int>(actions.size()))], s, next);
+      std::swap(s, next);
+    }
+  }
+  EXPECT_GT(nonEmpty, 200);  // the comparison is not vacuous
+}
+
+TEST(GrounderOneWordPaths, OtherDomainsAndEdgeSizesMatchTheGeneralWalk) {
+  // Mixed arities (features.pddl has a ternary predicate), 1 and 64 objects (the edge of a word).
+  Rng rng(65);
+  for (const char* file : {"features.pddl", "blocks.pddl", "move-blocks.pddl"}) {
+    const auto d = std::make_shared<const Domain>(loadDomain(test::dataPath(file)));
+    const auto& types = d->types();
+    for (int n : {1, 3, 9, 40, 63, 64}) {
+      Problem p(d);
+      for (int i = 0; i < n; ++i) {
+        p.addObject(test::numbered("o", i),
+                    static_cast<TypeId>(rng.integer(static_cast<int>(types.size()))));
+      }
+      Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+      for (int k = 0; k < 30; ++k) {
+        expectOneWordMatchesGeneral(p, fast, general, test::randomState(p, rng),
+                                    std::string(file) + " " + std::to_string(n) + " objects");
+      }
+    }
+  }
+}
+
+TEST(GrounderOneWordPaths, RepeatedVariablesAndConstantsMatchBruteForce) {
+  // (r ?x ?x) takes the general walk, (r c ?y) and (r ?y c) are one-variable filters, and
+  // (r ?x ?y) (r ?y ?z) chains a free-free step into a one-bound step.
+  const auto d = std::make_shared<const Domain>(parseDomain(R"(
+    (define (domain edges)
+      (:requirements :strips :typing :negative-preconditions :equality)
+      (:types node)
+      (:constants c - node)
+      (:predicates (r ?a - node ?b - node) (s ?a - node ?b - node) (m ?a - node))
+      (:action loop :parameters (?x - node ?y - node)
+        :precondition (and (r ?x ?x) (s ?x ?y) (not (r ?y ?y)))
+        :effect (and (m ?x)))
+      (:action path :parameters (?x - node ?y - node ?z - node)
+        :precondition (and (r ?x ?y) (s ?y ?z) (not (= ?x ?z)) (not (s ?z ?x)))
+        :effect (and (not (r ?x ?y)) (r ?y ?z)))
+      (:action fromc :parameters (?y - node ?z - node)
+        :precondition (and (r c ?y) (s ?z ?y) (r ?y c) (not (m ?z)))
+        :effect (and (m ?y) (not (m ?y)) (m ?z))))
+  )", "edges.pddl"));
+  Rng rng(66);
+  for (int n : {2, 5, 12, 30}) {
+    Problem p(d);
+    for (int i = 0; i < n; ++i) p.addObject(test::numbered("v", i), "node");
+    Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+    for (int k = 0; k < 40; ++k) {
+      const State s = test::randomState(p, rng);
+      const std::string what = std::to_string(n) + " nodes, state " + std::to_string(k);
+      expectOneWordMatchesGeneral(p, fast, general, s, what);
+      expectSameActions(p, s, fast, what);
+    }
+  }
+}
+
+// apply() merges the sorted effects into the state in place of `out`'s old atoms: against the
+// set definition (deletes removed, then adds inserted), with `out` reused across states of
+// every size, for arbitrary (also inapplicable) ground actions and effects that delete and add
+// the same atom.
+TEST(Apply, MatchesTheSetDefinitionReusingItsOutput) {
+  Rng rng(67);
+  const Problem p = test::makeTowerProblem(test::randomTowerObjects(12, rng));
+  const Domain& d = p.domain();
+  State out;
+  for (int k = 0; k < 400; ++k) {
+    const State s = test::randomState(p, rng, {{"supports", rng.uniform(0.0, 0.5)}});
+    GroundAction a;
+    a.action = static_cast<std::uint16_t>(rng.integer(static_cast<int>(d.actions().size())));
+    const Action& act = d.actions()[a.action];
+    for (int i = 0; i < act.numParameters(); ++i) {
+      const auto objs = p.objectsOfType(act.parameterTypes[i]);
+      if (!objs.empty()) a.args[i] = objs[rng.integer(static_cast<int>(objs.size()))];
+    }
+    std::set<Atom> want(s.atoms().begin(), s.atoms().end());
+    auto inst = [&](const AtomPattern& pat) {
+      std::array<ObjectId, kMaxArity> args{};
+      for (int i = 0; i < pat.arity; ++i) {
+        const Term& t = pat.args[i];
+        args[i] = t.isVariable() ? a.args[t.index] : static_cast<ObjectId>(t.index);
+      }
+      return Atom::make(pat.predicate, std::span<const ObjectId>(args.data(), pat.arity));
+    };
+    for (const AtomPattern& e : act.deleteEffects) want.erase(inst(e));
+    for (const AtomPattern& e : act.addEffects) want.insert(inst(e));
+    const State expected(std::vector<Atom>(want.begin(), want.end()));
+    apply(p, a, s, out);
+    ASSERT_TRUE(out == expected) << "state " << k << ": " << toString(p, a);
+    ASSERT_EQ(out.hash(), expected.hash());
+    ASSERT_TRUE(apply(p, a, s) == expected);
   }
 }
 

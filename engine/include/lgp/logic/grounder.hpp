@@ -35,10 +35,17 @@
 
 namespace lgp::logic {
 
+struct GrounderOptions {
+  /// Problems with at most 64 objects match binary join literals one machine word at a time
+  /// (row & candidates). false: the general atom-by-atom walk (tests compare the two: same
+  /// actions, same order).
+  bool oneWordPaths = true;
+};
+
 class Grounder {
  public:
   /// Keeps a reference to `problem`, which must outlive the Grounder and not change.
-  explicit Grounder(const Problem& problem);
+  explicit Grounder(const Problem& problem, GrounderOptions options = {});
   ~Grounder();
   Grounder(const Grounder&) = delete;
   Grounder& operator=(const Grounder&) = delete;
