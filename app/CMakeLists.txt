@@ -7,3 +7,8 @@ if(IPOPT_FOUND)
   target_link_libraries(lgp PRIVATE PkgConfig::IPOPT)
   target_compile_definitions(lgp PRIVATE LGP_HAVE_IPOPT=1)
 endif()
+
+# lgp-workbench: links the panels and the renderer (only when the UI is built).
+if(TARGET lgp_ui)
+  add_subdirectory(workbench)
+endif()

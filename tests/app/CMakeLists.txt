@@ -21,3 +21,17 @@ foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.sh $<TARGET_FILE:lgp>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plan_work ${case})
 endforeach()
+
+# `lgp-workbench` (workbench_test.sh, one ctest entry per case): headless snapshots, bad input,
+# no display, exports that `lgp plan` runs, and the real GLFW window under xvfb-run. Cases skip
+# (exit 77) where EGL or xvfb-run is missing.
+if(TARGET lgp-workbench)
+  foreach(case headless_snapshot_reproducible headless_panels_and_select headless_bad_input
+               no_display_suggests_headless export_runs_in_lgp_plan xvfb_window)
+    add_test(NAME lgp_workbench_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workbench_test.sh $<TARGET_FILE:lgp-workbench>
+                     $<TARGET_FILE:lgp> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/workbench_work
+                     ${case})
+    set_tests_properties(lgp_workbench_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()

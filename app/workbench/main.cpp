@@ -1,0 +1,197 @@
+// `lgp-workbench`: the interactive LGP workbench, or with --headless a PNG snapshot of it
+// rendered on an EGL surfaceless context (docs/workbench.md).
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "lgp/core/error.hpp"
+#include "lgp/scene/generator.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
+#include "lgp/search/worker_pool.hpp"
+#include "lgp/ui/front_ends.hpp"
+
+namespace {
+
+struct Args {
+  std::string scene;
+  bool headless = false;
+  std::string snapshot;
+  std::string size = "1280x720";
+  int rollouts = 200;
+  std::string seed;
+  std::string select = "best";
+  std::string panel = "all";
+  int frames = 3;
+  std::string exportDir;
+  bool timings = false;
+  bool run = false;
+  int threads = 0;  // 0: the scene's
+  int benchFrames = 0;
+  int objects = 0;  // > 0: generate a problem instead of loading SCENE
+  CLI::Option* rolloutsFlag = nullptr;
+  CLI::Option* framesFlag = nullptr;
+};
+
+// The shipped default scene, from the working directory or seen from the executable
+// (build*/bin/lgp-workbench), as `lgp` finds its domain.
+std::string defaultScene() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates{"assets/scenes/tower12.yaml"};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) candidates.push_back(exe.parent_path() / "../../assets/scenes/tower12.yaml");
+  for (const fs::path& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+  throw lgp::InputError("SCENE", "no scene given and assets/scenes/tower12.yaml not found");
+}
+
+std::string defaultDomain() {
+  const std::string scene = defaultScene();
+  return std::filesystem::absolute(std::filesystem::path(scene).parent_path() /
+                                   "../domains/tower.pddl")
+      .lexically_normal()
+      .string();
+}
+
+void parseSize(const std::string& text, int* w, int* h) {
+  const auto x = text.find('x');
+  auto number = [&text](std::size_t from, std::size_t to, int* out) {
+    const auto r = std::from_chars(text.data() + from, text.data() + to, *out);
+    return r.ec == std::errc() && r.ptr == text.data() + to;
+  };
+  if (x == std::string::npos || !number(0, x, w) || !number(x + 1, text.size(), h))
+    throw lgp::InputError("--size", "WxH expected (e.g. 1280x720), got '" + text + "'");
+}
+
+std::uint64_t parseSeed(const std::string& text) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+    throw lgp::InputError("--seed", "a non-negative integer is expected, got '" + text + "'");
+  return v;
+}
+
+int run(const Args& a) {
+  int width = 0, height = 0;
+  parseSize(a.size, &width, &height);
+  lgp::ui::PanelSet panels;
+  if (!lgp::ui::parsePanelSet(a.panel, &panels))
+    throw lgp::InputError("--panel",
+                          "all, viewport, tree or candidates expected, got '" + a.panel + "'");
+  if (a.threads < 0 || a.threads > 256)
+    throw lgp::InputError("--threads", "0 (the scene's) or 1..256 expected");
+
+  if (a.benchFrames > 0) {
+    lgp::scene::Scene s;
+    std::string path = a.scene;
+    if (a.objects > 0) {
+      lgp::scene::GeneratorOptions g;
+      g.objects = a.objects;
+      g.seed = a.seed.empty() ? 0 : parseSeed(a.seed);
+      g.domain = defaultDomain();
+      std::string why;
+      if (!g.IsValid(&why)) throw lgp::InputError("--objects", why);
+      s = lgp::scene::generateTowerProblem(g);
+      path = "";
+    } else {
+      if (path.empty()) path = defaultScene();
+      s = lgp::scene::loadScene(path);
+    }
+    return lgp::ui::benchmarkFrames(path, s, width, height, a.benchFrames,
+                                    a.threads > 0 ? a.threads : 1);
+  }
+
+  const std::string scenePath = a.scene.empty() ? defaultScene() : a.scene;
+  if (a.headless) {
+    if (a.snapshot.empty())
+      throw lgp::InputError("--snapshot", "--headless needs --snapshot OUT.png");
+    lgp::ui::HeadlessOptions h;
+    h.scenePath = scenePath;
+    h.snapshot = a.snapshot;
+    h.width = width;
+    h.height = height;
+    h.rollouts = a.rollouts;
+    if (!a.seed.empty()) h.seed = parseSeed(a.seed);
+    h.select = a.select;
+    h.panels = panels;
+    h.frames = a.frames;
+    h.exportDir = a.exportDir;
+    h.timings = a.timings;
+    return lgp::ui::runHeadless(h);
+  }
+  if (!a.snapshot.empty()) throw lgp::InputError("--snapshot", "only with --headless");
+  if (!lgp::ui::displayAvailable()) {
+    std::cerr << "lgp-workbench: no display ($DISPLAY and $WAYLAND_DISPLAY are unset).\n"
+                 "  For a picture of the workbench without a display run:\n"
+                 "    lgp-workbench --headless "
+              << scenePath << " --snapshot workbench.png\n";
+    return 2;
+  }
+  lgp::scene::Scene s = lgp::scene::loadScene(scenePath);
+  lgp::planner::Options po;
+  po.search = lgp::search::optionsFromScene(s.planner);
+  if (!a.seed.empty()) po.search.seed = parseSeed(a.seed);
+  if (a.threads > 0) po.search.threads = a.threads;
+  if (a.rolloutsFlag->count()) po.search.rollouts = a.rollouts;
+  std::string why;
+  if (!po.IsValid(&why)) throw lgp::InputError("options", why);
+  lgp::ui::WindowOptions w;
+  w.width = width;
+  w.height = height;
+  w.exportDir = a.exportDir.empty() ? "." : a.exportDir;
+  if (a.framesFlag->count()) w.frames = a.frames;
+  w.exportLastFrame = !a.exportDir.empty();
+  w.run = a.run;
+  return lgp::ui::runWindow(std::move(s), scenePath, po, w);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lgp-workbench: the LGP planner workbench (interactive, or --headless snapshots)",
+               "lgp-workbench"};
+  Args a;
+  app.add_option("scene", a.scene, "Scene file (default assets/scenes/tower12.yaml)");
+  app.add_flag("--headless", a.headless, "No window: render on EGL and write --snapshot");
+  app.add_option("--snapshot", a.snapshot, "Headless: the PNG to write (atomically)");
+  app.add_option("--size", a.size, "Window / snapshot size WxH (default 1280x720)");
+  a.rolloutsFlag =
+      app.add_option("--rollouts", a.rollouts,
+                     "Headless: iterations run before drawing (default 200); window: budget");
+  app.add_option("--seed", a.seed, "Search seed (default: the scene's)");
+  app.add_option("--select", a.select, "Headless: best (default), none, or a node id to select");
+  app.add_option("--panel", a.panel, "Headless: all (default), viewport, tree or candidates");
+  a.framesFlag = app.add_option("--frames", a.frames,
+                                "Frames to draw: headless >= 3 (default 3); window: close after N");
+  app.add_option("--export", a.exportDir,
+                 "Directory for exports (Ctrl+E; headless: written after the snapshot)");
+  app.add_flag("--run", a.run, "Window: start the search at once");
+  app.add_flag("--timings", a.timings, "Headless: show measured times (the PNG then varies)");
+  app.add_option("--threads", a.threads, "Evaluation threads (default: the scene's)");
+  app.add_option("--bench-frames", a.benchFrames,
+                 "Measure N frames of the full workbench headless while the search runs");
+  app.add_option("--objects", a.objects, "With --bench-frames: a generated problem of N objects");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return run(a);
+  } catch (const lgp::InputError& e) {
+    std::cerr << "lgp-workbench: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "lgp-workbench: error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,142 @@
+#!/usr/bin/env bash
+# CLI tests of `lgp-workbench`. Usage: workbench_test.sh WORKBENCH LGP SOURCE_DIR WORK_DIR CASE
+# Each case works in WORK_DIR/CASE. Exit 77 (ctest SKIP_RETURN_CODE) when EGL or xvfb-run is
+# missing here, with a message saying which.
+set -u
+wb=$1
+lgp=$2
+src=$3
+case=$5
+work=$4/$case
+rm -rf "$work" && mkdir -p "$work" || exit 1
+tower6=$src/assets/scenes/tower6.yaml
+
+fail() {
+  echo "FAIL [$case]: $*"
+  exit 1
+}
+skip() {
+  echo "SKIP [$case]: $*"
+  exit 77
+}
+# expect CODE ARGS...: runs lgp-workbench ARGS; stdout/stderr in $work/out, $work/err.
+expect() {
+  local want=$1
+  shift
+  "$wb" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [ "$got" -ne "$want" ] && grep -q "EGL) unavailable" "$work/err"; then
+    skip "no EGL context here: $(cat "$work/err")"
+  fi
+  [ "$got" -eq "$want" ] || fail "lgp-workbench $* exited $got, expected $want; stderr: $(cat "$work/err")"
+}
+contains() {  # contains FILE TEXT
+  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
+}
+only_output_left() {  # no file but out and err in $work
+  local left
+  left=$(cd "$work" && ls -A | grep -v -x -e out -e err)
+  [ -z "$left" ] || fail "after '$*' these files were left: $left"
+}
+json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+case $case in
+  headless_snapshot_reproducible)
+    expect 0 --headless "$tower6" --snapshot "$work/a.png" --rollouts 60 --seed 3 --size 640x360
+    contains "$work/out" "wrote $work/a.png (640x360, 60 iterations"
+    expect 0 --headless "$tower6" --snapshot "$work/b.png" --rollouts 60 --seed 3 --size 640x360
+    cmp -s "$work/a.png" "$work/b.png" || fail "the same flags gave different PNGs"
+    [ "$(head -c 8 "$work/a.png" | od -An -c | tr -d ' ')" = '211PNG\r\n032\n' ] || fail "not a PNG"
+    expect 0 --headless "$tower6" --snapshot "$work/c.png" --rollouts 60 --seed 4 --size 640x360
+    ! cmp -s "$work/a.png" "$work/c.png" || fail "another seed gave the same picture"
+    ;;
+  headless_panels_and_select)
+    for p in viewport tree candidates; do
+      expect 0 --headless "$tower6" --snapshot "$work/$p.png" --panel $p --size 320x240 --rollouts 20
+    done
+    expect 0 --headless "$tower6" --snapshot "$work/n.png" --select 3 --rollouts 20 --frames 5
+    contains "$work/out" "20 iterations, 21 nodes"
+    ;;
+  headless_bad_input)
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --size 10x10
+    contains "$work/err" "'--size'"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --size big
+    contains "$work/err" "WxH expected"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --select first
+    contains "$work/err" "'--select'"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --select 999 --rollouts 5
+    contains "$work/err" "node 999 does not exist"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --panel trees
+    contains "$work/err" "'--panel'"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --seed -3
+    contains "$work/err" "'--seed'"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --rollouts -1
+    contains "$work/err" "'--rollouts'"
+    expect 2 --headless "$tower6"
+    contains "$work/err" "--headless needs --snapshot"
+    expect 2 --headless "$tower6" --snapshot "$work/missing/x.png"
+    contains "$work/err" "does not exist or is not writable"
+    expect 2 --headless "$work/nothere.yaml" --snapshot "$work/x.png"
+    contains "$work/err" "nothere.yaml"
+    printf 'name: bad\nobjects: [1\n' >"$work/bad.yaml"
+    expect 2 --headless "$work/bad.yaml" --snapshot "$work/x.png"
+    contains "$work/err" "bad.yaml:"
+    rm "$work/bad.yaml"
+    only_output_left "bad input"
+    ;;
+  no_display_suggests_headless)
+    env -u DISPLAY -u WAYLAND_DISPLAY "$wb" "$tower6" >"$work/out" 2>"$work/err"
+    [ $? -eq 2 ] || fail "expected exit 2 without a display"
+    contains "$work/err" "no display"
+    contains "$work/err" "--headless"
+    only_output_left "no display"
+    ;;
+  export_runs_in_lgp_plan)
+    # What the GUI saves, the CLI runs: the exported scene carries the options in effect.
+    expect 0 --headless "$tower6" --snapshot "$work/s.png" --rollouts 40 --seed 7 --export "$work"
+    contains "$work/out" "wrote $work/tower6-scene.yaml"
+    "$lgp" plan "$work/tower6-scene.yaml" -q --json "$work/cli.json" >"$work/plan.out" 2>&1 ||
+      fail "lgp plan of the exported scene failed: $(cat "$work/plan.out")"
+    [ "$(json_get "$work/cli.json" 'd["search"]["iterations"], d["seed"], d["options"]["threads"]')" = \
+      "40 7 1" ] || fail "exported options not used: $(json_get "$work/cli.json" 'd["options"]')"
+    [ "$(json_get "$work/cli.json" 'd["best"]["actions"]')" = \
+      "$(json_get "$work/tower6-plan.json" 'd["best"]["actions"]')" ] ||
+      fail "the CLI found another plan than the workbench"
+    [ "$(json_get "$work/tower6-tree.json" 'd["format"], len(d["nodes"])')" = "lgp-snapshot 41" ] ||
+      fail "tree JSON"
+    ;;
+  xvfb_window)
+    command -v xvfb-run >/dev/null || skip "xvfb-run is not installed (apt-get install xvfb xauth)"
+    xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$tower6" --frames 5 --export "$work" \
+      >"$work/out" 2>"$work/err" || fail "the window run failed: $(cat "$work/err")"
+    contains "$work/out" "closed after 5 frames"
+    # --frames with --export exports the last frame through the window's own read-back.
+    [ -s "$work/tower6-screenshot.png" ] || fail "no screenshot of the window"
+    python3 - "$work/tower6-screenshot.png" <<'PY' || fail "the window screenshot is blank or mis-sized"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (1280, 720), (w, h)
+chunks, i = b"", 8
+while i < len(data):
+    n, = struct.unpack(">I", data[i:i + 4]); t = data[i + 4:i + 8]
+    if t == b"IDAT": chunks += data[i + 8:i + 8 + n]
+    i += 12 + n
+raw = zlib.decompress(chunks)
+assert len(set(raw[::97])) > 20, "too few distinct bytes: blank"
+PY
+    "$lgp" check "$work/tower6-scene.yaml" >/dev/null || fail "the exported scene does not check"
+    # Closing the window while the search runs stops it cleanly (exit 0, the thread joined).
+    xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$src/assets/scenes/tower12.yaml" --run \
+      --rollouts 1000000 --frames 20 >"$work/out2" 2>"$work/err2" ||
+      fail "closing during a search failed: $(cat "$work/err2")"
+    contains "$work/err2" "stopping the search"
+    contains "$work/out2" "closed after 20 frames"
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "PASS [$case]"

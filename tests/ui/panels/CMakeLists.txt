@@ -1,0 +1,15 @@
+# Panel and workbench tests. Layout, tree graph, node states and the draw list need no GL; the
+# golden, smoke and export tests skip with a message where no EGL context can be created.
+# Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
+lgp_add_test(panels_test
+  layout_test.cpp
+  node_states_test.cpp
+  scene_draw_test.cpp
+  tree_graph_test.cpp)
+target_link_libraries(panels_test PRIVATE lgp_ui)
+
+lgp_add_test(workbench_test
+  export_test.cpp
+  golden_test.cpp
+  smoke_test.cpp)
+target_link_libraries(workbench_test PRIVATE lgp_ui lgp_render)

@@ -1,0 +1,88 @@
+// The headless run's exports: what the GUI saves is a scene `lgp plan` reads with the options in
+// effect, the plan and tree JSON documents; bad flags are errors naming the flag.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
+#include "lgp/render/context.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/ui/front_ends.hpp"
+
+namespace lgp::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+class WorkbenchExport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string why;
+    if (!render::HeadlessContext::available(&why)) GTEST_SKIP() << "no EGL context: " << why;
+    // One folder per test: ctest runs the tests of this file as parallel processes.
+    dir_ = fs::path(LGP_BINARY_DIR) / "tests" / "workbench_export" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(WorkbenchExport, WritesSceneWithOptionsPlanAndTree) {
+  HeadlessOptions o;
+  o.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml";
+  o.rollouts = 7;
+  o.seed = 4;
+  o.width = 320;
+  o.height = 240;
+  o.exportDir = dir_.string();
+  const HeadlessResult r = renderHeadless(o);
+  ASSERT_EQ(r.exported.size(), 4u);
+  for (const std::string& f : r.exported) EXPECT_TRUE(fs::is_regular_file(f)) << f;
+  const scene::Scene s = scene::loadScene((dir_ / "tower3-scene.yaml").string());
+  EXPECT_EQ(s.planner.rollouts, 7);
+  EXPECT_EQ(s.planner.seed, 4u);
+  EXPECT_EQ(s.planner.threads, 1);
+  EXPECT_EQ(s.objects.size(), 3u);
+  const std::string plan = readFile((dir_ / "tower3-plan.json").string());
+  EXPECT_NE(plan.find("\"format\": \"lgp-plan\""), std::string::npos) << plan.substr(0, 200);
+  EXPECT_NE(plan.find("\"iterations\": 7"), std::string::npos);
+  const std::string tree = readFile((dir_ / "tower3-tree.json").string());
+  EXPECT_NE(tree.find("\"format\": \"lgp-snapshot\""), std::string::npos);
+  EXPECT_NE(tree.find("\"nodes\""), std::string::npos);
+}
+
+TEST_F(WorkbenchExport, BadFlagsNameTheFlagAndWriteNothing) {
+  HeadlessOptions o;
+  o.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml";
+  o.snapshot = (dir_ / "x.png").string();
+  auto fieldOf = [](const HeadlessOptions& h) {
+    try {
+      runHeadless(h);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("(no error)");
+  };
+  HeadlessOptions bad = o;
+  bad.select = "first";
+  EXPECT_EQ(fieldOf(bad), "--select");
+  bad = o;
+  bad.select = "999";
+  EXPECT_EQ(fieldOf(bad), "--select");
+  bad = o;
+  bad.width = 8;
+  EXPECT_EQ(fieldOf(bad), "--size");
+  bad = o;
+  bad.rollouts = -1;
+  EXPECT_EQ(fieldOf(bad), "--rollouts");
+  bad = o;
+  bad.snapshot = (dir_ / "missing" / "x.png").string();
+  EXPECT_EQ(fieldOf(bad), "--snapshot");
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace lgp::ui

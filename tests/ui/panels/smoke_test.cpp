@@ -1,0 +1,193 @@
+// Every panel headless for a few hundred frames with scripted input: keys step and run the
+// search, clicks select tree nodes and candidates, drags scrub the solver trace and orbit the
+// camera. Asserts what a user would see: the selection follows the clicks, nothing failed, no
+// error in the log, and the frames are not blank.
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "lgp/render/context.hpp"
+#include "lgp/render/framebuffer.hpp"
+#include "lgp/ui/workbench.hpp"
+
+namespace lgp::ui {
+namespace {
+
+class WorkbenchSmoke : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string why;
+    if (!render::HeadlessContext::available(&why)) GTEST_SKIP() << "no EGL context: " << why;
+    context_ = std::make_unique<render::HeadlessContext>();
+    planner::Options o;
+    o.search.threads = 1;
+    o.search.rollouts = 400;
+    o.search.seed = 2;
+    WorkbenchConfig config;
+    config.headless = true;
+    const std::string path = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";
+    wb_ = std::make_unique<Workbench>(scene::loadScene(path), path, o, config);
+    target_ = std::make_unique<render::Framebuffer>(kW, kH);
+  }
+  void TearDown() override {
+    wb_.reset();
+    target_.reset();
+    context_.reset();
+  }
+
+  // One frame; every 25th is checked for content.
+  void frame() {
+    target_->bind();
+    wb_->frame(Workbench::FrameInput{kW, kH, {}, {}});
+    if (++frames_ % 25 == 0) expectNotBlank();
+  }
+  // Frames until the scripted input is consumed, plus `extra`.
+  void drain(int extra = 2) {
+    for (int guard = 0; wb_->inputPending() && guard < 100; ++guard) frame();
+    for (int i = 0; i < extra; ++i) frame();
+  }
+  void key(int k, bool shift = false) {
+    InputEvent e{InputEvent::Kind::kKey};
+    e.key = k;
+    e.shift = shift;
+    wb_->queueInput({e});
+    drain();
+  }
+  void drag(float x0, float y0, float x1, float y1, int button = 0) {
+    using K = InputEvent::Kind;
+    std::vector<InputEvent> ev{{K::kMouseMove, x0, y0}, {K::kMouseDown, x0, y0, button}};
+    for (int i = 1; i <= 4; ++i)
+      ev.push_back({K::kMouseMove, x0 + (x1 - x0) * i / 4, y0 + (y1 - y0) * i / 4});
+    ev.push_back({K::kMouseUp, x1, y1, button});
+    // Moves between button changes are applied one per frame only when separated: queue them
+    // as separate batches so ImGui sees the drag progress.
+    for (const InputEvent& e : ev) {
+      wb_->queueInput({e});
+      drain(1);
+    }
+  }
+  void waitPaused(int iterations) {
+    const auto s = wb_->planner().waitFor(
+        [iterations](const planner::Snapshot& x) {
+          return x.counters.iterations >= iterations && x.state != planner::RunState::kRunning;
+        },
+        60);
+    ASSERT_GE(s->counters.iterations, iterations);
+    drain(2);
+  }
+  void expectNotBlank() {
+    const render::Image img = target_->read();
+    std::set<std::uint32_t> colours;
+    for (std::size_t p = 0; p < img.rgba.size(); p += 4 * 37)
+      colours.insert(img.rgba[p] | img.rgba[p + 1] << 8 | img.rgba[p + 2] << 16);
+    EXPECT_GT(colours.size(), 40u) << "frame " << frames_ << " looks blank";
+  }
+
+  static constexpr int kW = 1280, kH = 720;
+  std::unique_ptr<render::HeadlessContext> context_;
+  std::unique_ptr<Workbench> wb_;
+  std::unique_ptr<render::Framebuffer> target_;
+  int frames_ = 0;
+};
+
+TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
+  UiState& ui = wb_->ui();
+  for (int i = 0; i < 5; ++i) frame();
+  key(GLFW_KEY_S);  // step 1
+  waitPaused(1);
+  EXPECT_EQ(wb_->snapshot().counters.iterations, 1);
+  EXPECT_FALSE(ui.lastPath.empty());
+  key(GLFW_KEY_S, /*shift=*/true);  // step 10
+  waitPaused(11);
+  EXPECT_EQ(wb_->snapshot().counters.iterations, 11);
+  key(GLFW_KEY_SPACE);  // run ...
+  for (int i = 0; i < 20; ++i) frame();
+  key(GLFW_KEY_SPACE);  // ... and pause (or it finished its budget meanwhile)
+  waitPaused(12);
+
+  // Click three tree nodes: the selection follows each click.
+  ui.treeFitRequested = true;
+  frame();
+  int clicked = 0;
+  for (const int want : {1, 2, 3}) {
+    auto it = ui.nodesOnScreen.find(want);
+    if (it == ui.nodesOnScreen.end()) continue;
+    wb_->queueInput(clickAt(it->second.x, it->second.y));
+    drain();
+    EXPECT_EQ(ui.selectedNode, want);
+    ++clicked;
+  }
+  EXPECT_GT(clicked, 0) << "no node of the tree was on screen";
+
+  // Re-run level 1 for the selection, then scrub the solver trace from its end to its start.
+  ASSERT_TRUE(ui.itemRects.count("inspector.rerun"));
+  const ItemRect rerun = ui.itemRects["inspector.rerun"];
+  wb_->queueInput(clickAt(rerun.cx(), rerun.cy()));
+  drain(3);
+  ASSERT_TRUE(ui.inspection.has_value());
+  EXPECT_TRUE(ui.inspection->error.empty()) << ui.inspection->error;
+  EXPECT_EQ(ui.inspection->node, ui.selectedNode);
+  EXPECT_FALSE(ui.inspection->level1.terms.empty());
+  ASSERT_GT(ui.inspection->level1.result.report.trace.size(), 2u);
+  {
+    ASSERT_TRUE(ui.itemRects.count("solver.slider"));
+    const ItemRect s = ui.itemRects["solver.slider"];
+    EXPECT_EQ(ui.solverIteration,
+              static_cast<int>(ui.inspection->level1.result.report.trace.size()) - 1);
+    drag(s.x1 - 3, s.cy(), s.x0 - 20, s.cy());
+    EXPECT_EQ(ui.solverIteration, 0);
+  }
+
+  // Candidates: click the second, overlay the first as ghosts.
+  const int candidates = static_cast<int>(wb_->snapshot().candidates.size());
+  ASSERT_GE(candidates, 2);
+  const ItemRect c1 = ui.itemRects["candidate.1"];
+  wb_->queueInput(clickAt(c1.cx(), c1.cy()));
+  drain();
+  EXPECT_EQ(ui.selectedCandidate, 1);
+  const ItemRect g0 = ui.itemRects["ghost.0"];
+  wb_->queueInput(clickAt(g0.x0 + 8, g0.cy()));
+  drain();
+  EXPECT_EQ(ui.ghostCandidate, 0);
+
+  // Viewport: a drag orbits, a click picks a body.
+  const ItemRect v = ui.itemRects["viewport.image"];
+  const float azimuth = ui.camera.azimuth;
+  drag(v.cx() - 60, v.cy(), v.cx() + 60, v.cy());
+  EXPECT_NE(ui.camera.azimuth, azimuth);
+  // Tree: the wheel zooms, the list view and the around-selection scope draw.
+  const ItemRect t = ui.itemRects["tree.canvas"];
+  const float zoom = ui.treeZoom;
+  wb_->queueInput(
+      {{InputEvent::Kind::kMouseMove, t.cx(), t.cy()}, {InputEvent::Kind::kWheel, 0, 0, 0, 2.f}});
+  drain();
+  EXPECT_GT(ui.treeZoom, zoom);
+  ui.treeScope = TreeScope::kAroundSelection;
+  for (int i = 0; i < 10; ++i) frame();
+  ui.treeAsList = true;
+  for (int i = 0; i < 10; ++i) frame();
+  ui.treeAsList = false;
+  key(GLFW_KEY_F1);
+  EXPECT_TRUE(ui.showHelp);
+  for (int i = 0; i < 10; ++i) frame();
+  key(GLFW_KEY_F1);
+  EXPECT_FALSE(ui.showHelp);
+
+  // Run to the end of the budget while drawing, then reset.
+  key(GLFW_KEY_SPACE);
+  for (int i = 0; frames_ < 300 || (i < 2000 && wb_->busy()); ++i) frame();
+  key(GLFW_KEY_R);
+  wb_->planner().waitFor([](const planner::Snapshot& s) { return s.totalNodes == 1; }, 30);
+  drain(5);
+  EXPECT_EQ(wb_->snapshot().totalNodes, 1);
+  EXPECT_EQ(ui.selectedNode, -1);
+
+  EXPECT_GE(frames_, 300);
+  EXPECT_NE(wb_->snapshot().state, planner::RunState::kFailed) << wb_->snapshot().message;
+  for (const LogEntry& e : ui.log) EXPECT_NE(e.level, LogLevel::kError) << e.text;
+}
+
+}  // namespace
+}  // namespace lgp::ui

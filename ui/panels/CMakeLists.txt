@@ -1,0 +1,30 @@
+# lgp_ui: the ImGui panels over planner snapshots, the workbench's frame loop, and its window
+# (GLFW) and headless (EGL) front ends. Links the engine and the renderer; the engine never
+# sees ImGui or GLFW.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+
+add_library(lgp_ui STATIC
+  src/candidates.cpp
+  src/controls.cpp
+  src/headless.cpp
+  src/help.cpp
+  src/inspector.cpp
+  src/layout.cpp
+  src/log.cpp
+  src/node_states.cpp
+  src/scene_draw.cpp
+  src/solver.cpp
+  src/tree.cpp
+  src/tree_graph.cpp
+  src/tree_list.cpp
+  src/viewport.cpp
+  src/window.cpp
+  src/workbench.cpp
+  src/workbench_commands.cpp
+  src/workbench_views.cpp)
+target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lgp_ui
+  PUBLIC lgp_engine lgp_render
+  PRIVATE PkgConfig::IMGUI glfw OpenGL::OpenGL ${CMAKE_DL_LIBS})

@@ -1,0 +1,70 @@
+#pragma once
+// The two ways to run the workbench: in a GLFW window (interactive), or headless on an EGL
+// surfaceless context, where the search is advanced deterministically before the frames are
+// drawn and the last frame is written as a PNG.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lgp/planner/planner.hpp"
+#include "lgp/render/image.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/ui/layout.hpp"
+
+namespace lgp::ui {
+
+struct HeadlessOptions {
+  std::string scenePath;              // the scene file (loadScene)
+  std::string snapshot;               // PNG to write (atomically)
+  int width = 1280, height = 720;     // pixels
+  int rollouts = 200;                 // iterations advanced before drawing, >= 0 (one thread)
+  std::optional<std::uint64_t> seed;  // else the scene's planner seed
+  std::string select = "best";        // "best", "none" or a node id: selected and re-run on level 1
+  PanelSet panels = PanelSet::kAll;
+  int frames = 3;         // frames drawn (>= 3: ImGui settles focus on frame 1)
+  std::string exportDir;  // non-empty: also write the Ctrl+E exports there
+  bool timings = false;   // show measured times (then the PNG varies between runs)
+};
+
+/// What a headless run drew.
+struct HeadlessResult {
+  render::Image image;                // the last frame, top row first
+  std::vector<std::string> exported;  // files written by HeadlessOptions::exportDir
+  int iterations = 0, nodes = 0;
+  std::string best;  // r - f of the best candidate, "-" when none
+};
+
+/// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as
+/// runHeadless; `snapshot` is only checked when not empty.
+HeadlessResult renderHeadless(const HeadlessOptions& options);
+
+/// Runs headless and writes the snapshot. Returns the process exit code (0). Throws
+/// lgp::InputError for bad input (scene, flags, output directory) before anything is written,
+/// std::runtime_error when no EGL context can be made.
+int runHeadless(const HeadlessOptions& options);
+
+/// Frame-time benchmark: the full workbench at width x height on EGL while the search runs
+/// (`threads` evaluation threads, budget large enough not to finish), `frames` frames after a
+/// warm-up. Prints the frame times (median, 95th percentile, max) and returns 0.
+int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
+                    int frames, int threads);
+
+struct WindowOptions {
+  int width = 1280, height = 720;
+  std::string exportDir = ".";
+  int frames = 0;                // > 0: close after this many frames (the xvfb test)
+  bool exportLastFrame = false;  // with frames: export (Ctrl+E) on the last frame
+  bool run = false;              // start the search at once
+};
+
+/// True when a display server is reachable ($DISPLAY or $WAYLAND_DISPLAY set).
+bool displayAvailable();
+
+/// The interactive workbench in a GLFW window until it is closed or Ctrl+Q. Returns the exit
+/// code. Throws std::runtime_error when no window can be opened.
+int runWindow(scene::Scene scene, const std::string& scenePath, const planner::Options& options,
+              const WindowOptions& window);
+
+}  // namespace lgp::ui

@@ -1,0 +1,42 @@
+#pragma once
+// The workbench's panels. Each is a function of the latest snapshot and the UI state: it draws
+// one ImGui window (Begin ... End, placed by the caller with SetNextWindowPos/Size) and asks for
+// changes through UiState::request. Main thread only, inside an ImGui frame.
+
+#include "lgp/planner/snapshot.hpp"
+#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/ui_state.hpp"
+
+namespace lgp::ui {
+
+/// What a panel may read besides the snapshot: derived per-node facts (states, cached marks).
+struct PanelContext {
+  const planner::Snapshot& snapshot;
+  const NodeStates& nodeStates;
+};
+
+void controlsPanel(const PanelContext& c, UiState& ui);    // controls.cpp
+void treePanel(const PanelContext& c, UiState& ui);        // tree.cpp (graph) + tree_list.cpp
+void inspectorPanel(const PanelContext& c, UiState& ui);   // inspector.cpp
+void candidatesPanel(const PanelContext& c, UiState& ui);  // candidates.cpp
+void viewportPanel(const PanelContext& c, UiState& ui);    // viewport.cpp
+void solverPanel(const PanelContext& c, UiState& ui);      // solver.cpp
+void logPanel(const PanelContext& c, UiState& ui);         // log.cpp
+void helpWindow(UiState& ui);                              // help.cpp
+
+/// The list view of the tree (inside the tree panel's window), ImGuiListClipper over the nodes
+/// in depth-first order.
+void treeList(const PanelContext& c, UiState& ui);
+
+/// The keyboard shortcuts (help window and docs/workbench.md list the same).
+struct Shortcut {
+  const char* keys;
+  const char* what;
+};
+extern const Shortcut kShortcuts[];
+extern const int kNumShortcuts;
+
+/// "r - f" of the snapshot's best candidate as text, "-" when there is none.
+std::string bestScoreText(const planner::Snapshot& s);
+
+}  // namespace lgp::ui

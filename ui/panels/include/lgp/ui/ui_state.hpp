@@ -1,0 +1,158 @@
+#pragma once
+// What the panels share: the user's selection and view settings, the commands they ask for, the
+// log, and a few read-only facts the Workbench fills in before the panels run (textures of the
+// offscreen views, the last inspection). Plain values, main thread only; no planner internals.
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lgp/levels/inspect.hpp"
+#include "lgp/render/camera.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
+
+namespace lgp::ui {
+
+/// A request from a panel or a shortcut. The Workbench applies them after the panels ran, at one
+/// point of the frame, so no panel talks to the planner directly.
+struct Command {
+  enum class Kind {
+    kRun,  // start (or resume) the search
+    kPause,
+    kToggleRun,     // Space: run when not running, else pause
+    kStep,          // step `count` iterations
+    kReset,         // discard the tree; new options take full effect
+    kApplyOptions,  // UiState::options -> planner (budgets now, structural ones at reset)
+    kLoadScene,     // load UiState::scenePath, a new planner
+    kGenerate,      // a random problem of UiState::generateObjects, generateSeed
+    kRerunLevel1,   // re-run level 1 for the selected node (inspector)
+    kScreenshot,    // PNG of the whole window into the export directory
+    kExport,        // plan JSON, tree JSON, scene file (+ screenshot) into the export directory
+    kQuit,
+  };
+  Kind kind;
+  int count = 0;
+};
+
+enum class LogLevel { kInfo, kWarning, kError };
+
+struct LogEntry {
+  double time = 0;  // seconds since the workbench started
+  LogLevel level = LogLevel::kInfo;
+  std::string text;
+};
+
+/// Which part of the tree the graph draws.
+enum class TreeScope {
+  kToDepth,         // every node up to maxDepth
+  kAroundSelection  // the selection's ancestors, siblings and subtree to maxDepth below it
+};
+
+/// A node's place on screen in the last frame (for scripted clicks and tests).
+struct NodeOnScreen {
+  float x = 0, y = 0;  // centre, window pixels
+  float radius = 0;
+};
+
+/// The selected node's level-1 re-run (Command::kRerunLevel1), shown by the inspector and the
+/// solver panel.
+struct NodeInspection {
+  int node = -1;
+  std::string source;  // which final state was solved and why (see inspector.cpp)
+  std::vector<std::string> actions;
+  std::vector<std::string> facts;
+  levels::Level1Inspection level1;
+  std::string error;  // non-empty when the re-run failed (the message)
+};
+
+/// Screen rectangle of a named item in the last frame (window pixels).
+struct ItemRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float cx() const { return 0.5f * (x0 + x1); }
+  float cy() const { return 0.5f * (y0 + y1); }
+};
+
+struct UiState {
+  // --- Selection -------------------------------------------------------------------------------
+  int selectedNode = -1;         // tree node id, -1 none
+  int hoveredNode = -1;          // under the mouse this frame
+  int selectedCandidate = -1;    // index into Snapshot::candidates shown in the viewport, -1: scene
+  bool candidateChosen = false;  // the user picked one; else the viewport follows the best
+  int ghostCandidate = -1;       // second candidate overlaid as ghosts, -1 none
+  int selectedBody = -1;         // body picked in the viewport (Snapshot body index), -1 none
+  std::vector<int> lastPath;     // node ids of the path touched by the latest iteration
+
+  // --- Tree view -------------------------------------------------------------------------------
+  TreeScope treeScope = TreeScope::kToDepth;
+  int treeMaxDepth = 6;              // levels drawn below the root (or below the selection)
+  float treeZoom = 1.0f;             // pixels per layout unit multiplier
+  float treePanX = 0, treePanY = 0;  // layout offset, pixels
+  bool treeAsList = false;           // the list view instead of the graph
+  bool treeFitRequested = true;      // fit the drawn part into the panel on the next frame
+  bool treeAutoFit = true;           // keep fitting as the tree grows, until the user pans or zooms
+  std::map<int, NodeOnScreen> nodesOnScreen;  // filled by the graph every frame
+
+  // --- Planner settings the controls edit --------------------------------------------------------
+  search::Options options;   // what kApplyOptions sends (threads, rollouts, objective, ...)
+  std::string scenePath;     // kLoadScene
+  int generateObjects = 12;  // kGenerate
+  int generateSeed = 0;
+  bool generateCup = false;  // one object is a cup and the objective cup_height
+  scene::ObjectiveType objective = scene::ObjectiveType::Tower;  // kApplyOptions; a change
+                                                                 // rebuilds the planner
+  bool sceneHasCup = false;  // cup_height is only offered when the scene has a cup
+
+  // --- Inspector / solver ------------------------------------------------------------------------
+  std::optional<NodeInspection> inspection;
+  bool inspectionPending = false;  // a re-run is on its way (the inspector shows it)
+  int solverIteration = -1;        // scrubbed iteration of the trace, -1: the last
+  bool inspectorOnlyViolated = false;
+
+  // --- Viewport ----------------------------------------------------------------------------------
+  render::Camera camera;
+  bool cameraFrameRequested = true;            // fit the camera to the scene on the next frame
+  std::string hoveredBody;                     // name under the mouse in the viewport
+  std::array<float, 2> viewportMouse{-1, -1};  // mouse in viewport pixels, -1: not over it
+  bool viewportClicked = false;                // a click (no drag) this frame: pick
+  bool viewportDoubleClicked = false;          // centre the camera on the picked point
+
+  // --- Log -------------------------------------------------------------------------------------
+  std::deque<LogEntry> log;  // oldest first, at most kMaxLog entries
+  static constexpr size_t kMaxLog = 2000;
+  char logFilter[128] = "";
+  bool logShowInfo = true, logShowWarnings = true, logShowErrors = true;
+
+  // --- Facts the Workbench provides before the panels run ---------------------------------------
+  double time = 0;                            // seconds since start (fixed steps when headless)
+  unsigned viewportTexture = 0;               // GL texture of the viewport's offscreen render
+  int viewportWidth = 0, viewportHeight = 0;  // its size in pixels; the panel writes the size
+                                              // it wants, rendered from the next frame on
+  std::vector<unsigned> thumbnailTextures;    // one per candidate shown in the strip
+  int thumbnailSize = 160;                    // pixels per side of a thumbnail
+  double rolloutsPerSecond = 0;               // measured over the last second of snapshots
+  double frameMs = 0;                         // CPU time of the previous frame, ms
+  // Changes with every new planner and every reset, unique across Workbench instances: the
+  // panels' caches (tree layout, list order) key on it with the snapshot version.
+  std::uint64_t generation = 0;
+  std::string sceneLabel;  // "tower12 (assets/scenes/tower12.yaml)"
+  std::string exportDir = ".";
+  bool showHelp = false;
+  bool showTimings = true;  // measured times; headless hides them so snapshots reproduce
+
+  // --- Output of the panels ----------------------------------------------------------------------
+  std::vector<Command> commands;
+  // Where some items were drawn ("viewport.image", "tree.canvas", "solver.slider",
+  // "inspector.rerun", "candidate.<i>"), for scripted input in tests.
+  std::map<std::string, ItemRect> itemRects;
+  void recordItem(const std::string& name);  // the last ImGui item's rectangle (panels.cpp)
+  void request(Command::Kind kind, int count = 0) { commands.push_back(Command{kind, count}); }
+  void addLog(LogLevel level, std::string text);
+};
+
+}  // namespace lgp::ui

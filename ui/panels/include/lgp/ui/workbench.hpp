@@ -1,0 +1,156 @@
+#pragma once
+// The workbench: owns the planner (background search thread), the renderer and its offscreen
+// views, the UI state, and runs one frame at a time on the main thread:
+//
+//   latest snapshot -> derived state (node states, touched path, log) -> offscreen renders
+//   (viewport, candidate thumbnails; only when their inputs changed) -> ImGui panels ->
+//   ImGui draw data into the bound framebuffer -> the panels' commands to the planner.
+//
+// The same class runs in a GLFW window (window.cpp) and headless on an EGL context
+// (headless.cpp); headless frames use a fixed frame time and scripted input (InputEvent), and
+// level-1 re-runs complete before the next frame, so a snapshot is reproducible.
+
+#include <deque>
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgp/planner/planner.hpp"
+#include "lgp/render/draw_list.hpp"
+#include "lgp/render/framebuffer.hpp"
+#include "lgp/render/image.hpp"
+#include "lgp/render/renderer.hpp"
+#include "lgp/scene/scene.hpp"
+#include "lgp/ui/layout.hpp"
+#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/ui_state.hpp"
+
+namespace lgp::ui {
+
+struct WorkbenchConfig {
+  PanelSet panels = PanelSet::kAll;
+  bool headless = false;           // fixed frame time, scripted input, blocking re-runs
+  double frameSeconds = 1.0 / 60;  // io.DeltaTime when headless, seconds
+  std::string exportDir = ".";     // Ctrl+E / Ctrl+P output directory
+  int shadowMapSize = 1024;        // renderer shadow map texels per side
+};
+
+/// Scripted input for headless runs and tests, in window pixels (top-left origin).
+struct InputEvent {
+  enum class Kind { kMouseMove, kMouseDown, kMouseUp, kWheel, kKey };
+  Kind kind = Kind::kMouseMove;
+  float x = 0, y = 0;                // kMouseMove
+  int button = 0;                    // kMouseDown / kMouseUp: 0 left, 1 right, 2 middle
+  float wheel = 0;                   // kWheel: steps, positive away from the user
+  int key = 0;                       // kKey: a GLFW key code, pressed for one frame
+  bool ctrl = false, shift = false;  // kKey modifiers
+};
+/// A click at (x, y): move, press, release (three frames).
+std::vector<InputEvent> clickAt(float x, float y);
+
+/// Where the last frame's CPU time went, milliseconds (the benchmark prints them).
+struct FrameTimes {
+  double snapshot = 0;    // taking the snapshot, node states, inspection poll
+  double views = 0;       // offscreen viewport and thumbnails (when re-rendered)
+  double panels = 0;      // ImGui NewFrame .. Render (panel code)
+  double draw = 0;        // clearing and ImGui's draw data into the target
+  int viewsRendered = 0;  // offscreen renders this frame
+  int vertices = 0;       // ImGui vertices drawn this frame
+};
+
+class Workbench {
+ public:
+  /// Needs a current GL 3.3 core context for its whole life. Creates the ImGui context and its
+  /// OpenGL3 backend and a planner for `scene` (idle). `scenePath` labels the scene ("" for a
+  /// generated one). Throws lgp::InputError for a bad domain, std::runtime_error for GL.
+  Workbench(scene::Scene scene, std::string scenePath, const planner::Options& options,
+            WorkbenchConfig config);
+  /// Stops the search (pending evaluations finish) and releases the GL objects.
+  ~Workbench();
+  Workbench(const Workbench&) = delete;
+  Workbench& operator=(const Workbench&) = delete;
+
+  struct FrameInput {
+    int width = 1280, height = 720;  // framebuffer pixels the UI is drawn into (bound by caller)
+    std::function<void()> platformNewFrame;  // window: ImGui_ImplGlfw_NewFrame; headless: empty
+    std::function<render::Image()> grab;     // reads the finished frame (screenshots)
+  };
+  /// One frame into the currently bound framebuffer.
+  void frame(const FrameInput& in);
+
+  /// Queued scripted input (headless): applied in order, one mouse-button or key change per frame.
+  void queueInput(const std::vector<InputEvent>& events);
+  bool inputPending() const { return !input_.empty(); }
+
+  const FrameTimes& frameTimes() const { return times_; }
+  planner::Planner& planner() { return *planner_; }
+  const planner::Snapshot& snapshot() const { return *snapshot_; }
+  UiState& ui() { return ui_; }
+  const scene::Scene& scene() const { return scene_; }
+  bool quitRequested() const { return quit_; }
+  /// The last frame applied commands: the planner answers asynchronously, keep drawing.
+  bool commandedLastFrame() const { return commanded_; }
+  /// True while something may change on screen without input (search running, re-run pending).
+  bool busy() const;
+
+  /// Commands as the panels issue them, applied at once (for main's flags and tests).
+  void apply(const Command& c);
+  /// Writes the exports (Ctrl+E) into exportDir: plan JSON, tree JSON, scene file and, when
+  /// `shot` is not empty, the screenshot. Returns the files written. Throws lgp::InputError.
+  std::vector<std::string> exportAll(const render::Image& shot);
+  /// File name stem of the exports: exportDir/<scene name>.
+  std::string exportStem() const;
+  /// The scene with the planner options in effect, as the scene file the export writes.
+  scene::Scene sceneWithOptions() const;
+  /// Waits for a pending level-1 re-run (headless and tests).
+  void finishInspection();
+
+ private:
+  void replacePlanner(scene::Scene scene, std::string scenePath);
+  void takeSnapshot();
+  void pollInspection(bool wait);
+  void startInspection();
+  void renderViews();
+  void handleShortcuts();
+  void drawPanels(int width, int height);
+  void applyInput();
+  int meshId(const std::string& file);
+  const std::vector<planner::Body>& shownBodies() const;
+
+  WorkbenchConfig config_;
+  scene::Scene scene_;
+  std::string scenePath_;
+  planner::Options options_;
+  std::unique_ptr<planner::Planner> planner_;
+  std::unique_ptr<NodeStates> nodeStates_;
+  std::vector<std::future<void>> retiring_;  // old planners being destroyed off the UI thread
+  std::shared_ptr<const planner::Snapshot> snapshot_;
+  planner::RunState lastState_ = planner::RunState::kIdle;
+  std::uint64_t lastVersion_ = ~0ull;
+
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::Framebuffer> viewport_;
+  std::string viewportKey_;
+  render::DrawList viewportList_;
+  // Thumbnails by final-state hash and size: a candidate entering the top K renders once, the
+  // others keep theirs when the ranking shifts.
+  std::map<std::pair<std::uint64_t, int>, std::unique_ptr<render::Framebuffer>> thumbnails_;
+  std::map<std::string, int> meshIds_;
+  std::vector<std::unique_ptr<render::MeshData>> meshes_;
+
+  UiState ui_;
+  std::future<NodeInspection> inspection_;
+  std::deque<InputEvent> input_;
+  std::vector<int> keysUp_;  // scripted keys to release next frame
+  bool screenshotRequested_ = false, exportRequested_ = false;
+  bool quit_ = false;
+  bool commanded_ = false;
+  FrameTimes times_;
+  double rateTime_ = 0;
+  int rateIterations_ = 0;
+};
+
+}  // namespace lgp::ui

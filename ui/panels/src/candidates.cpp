@@ -1,0 +1,85 @@
+// Candidates: the top-K end configurations as rendered thumbnails with their scores, side by
+// side. Click shows one in the viewport (and selects its tree node); "ghost" overlays a second.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+void candidatesPanel(const PanelContext& c, UiState& ui) {
+  if (!ImGui::Begin("Candidates", nullptr,
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoBackground |
+                        ImGuiWindowFlags_HorizontalScrollbar)) {
+    ImGui::End();
+    return;
+  }
+  const std::vector<planner::CandidateView>& cands = c.snapshot.candidates;
+  if (cands.empty()) {
+    ImGui::TextDisabled("No candidates yet: run or step the search.");
+    ImGui::End();
+    return;
+  }
+  // Thumbnails fill the strip's height less three text lines; rendered at that size from the
+  // next frame on.
+  const float textH = 3 * ImGui::GetTextLineHeightWithSpacing() + 10;
+  ui.thumbnailSize = static_cast<int>(std::clamp(
+      ImGui::GetContentRegionAvail().y - textH - ImGui::GetStyle().ScrollbarSize, 48.f, 256.f));
+  const float side = static_cast<float>(ui.thumbnailSize);
+  for (int i = 0; i < static_cast<int>(cands.size()); ++i) {
+    const search::Candidate& cand = cands[i].candidate;
+    const search::Evaluation& e = cand.evaluation;
+    ImGui::PushID(i);
+    if (i > 0) ImGui::SameLine();
+    ImGui::BeginGroup();
+    const bool shown = ui.selectedCandidate == i;
+    const bool ghost = ui.ghostCandidate == i;
+    const ImVec4 border = shown   ? ImVec4(1, 1, 1, 1)
+                          : ghost ? ImVec4(0.5f, 0.8f, 1, 1)
+                                  : ImVec4(0.3f, 0.3f, 0.35f, 1);
+    ImGui::PushStyleColor(ImGuiCol_Button, border);
+    ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(2, 2));
+    const unsigned tex =
+        i < static_cast<int>(ui.thumbnailTextures.size()) ? ui.thumbnailTextures[i] : 0;
+    bool clicked = false;
+    if (tex != 0) {
+      // GL textures are bottom row first: flip v.
+      clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(tex)),
+                                   ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
+    } else {
+      clicked = ImGui::Button("...", ImVec2(side + 4, side + 4));
+    }
+    ui.recordItem("candidate." + std::to_string(i));
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor();
+    if (clicked) {
+      ui.selectedCandidate = i;
+      ui.candidateChosen = true;
+      if (cand.node >= 0) ui.selectedNode = cand.node;
+      if (ui.ghostCandidate == i) ui.ghostCandidate = -1;
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      for (std::size_t k = 0; k < cand.actionTexts.size(); ++k)
+        ImGui::Text("%2zu. %s", k + 1, cand.actionTexts[k].c_str());
+      if (cand.actionTexts.empty()) ImGui::TextUnformatted("(no action)");
+      ImGui::EndTooltip();
+    }
+    // Two short lines so the labels stay within the thumbnail's width.
+    ImGui::TextColored(e.feasible ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
+                       "#%d %.4g%s", i + 1, e.score, e.feasible ? "" : " inf");
+    ImGui::TextDisabled("d%d f %.1e", e.depth, e.cost);
+    bool g = ghost;
+    if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;
+    ui.recordItem("ghost." + std::to_string(i));
+    ImGui::EndGroup();
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,141 @@
+// Controls: the problem (load a scene file, generate a random one), the search (run / pause /
+// step / reset), its options, and live counters.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lgp/search/worker_pool.hpp"
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+std::string bestScoreText(const planner::Snapshot& s) {
+  if (s.candidates.empty()) return "-";
+  const search::Evaluation& e = s.candidates.front().candidate.evaluation;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g%s", e.score, e.feasible ? "" : " (infeasible)");
+  return b;
+}
+
+namespace {
+
+void problemSection(UiState& ui) {
+  ImGui::TextWrapped("Scene: %s", ui.sceneLabel.c_str());
+  static char path[512];
+  // The buffer mirrors UiState::scenePath; ImGui edits it in place.
+  std::snprintf(path, sizeof path, "%s", ui.scenePath.c_str());
+  ImGui::SetNextItemWidth(-60);
+  if (ImGui::InputText("##scene", path, sizeof path)) ui.scenePath = path;
+  ImGui::SameLine();
+  if (ImGui::Button("Load")) ui.request(Command::Kind::kLoadScene);
+
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("objects", &ui.generateObjects);
+  ui.generateObjects = std::clamp(ui.generateObjects, 1, 1000);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("seed##gen", &ui.generateSeed);
+  ui.generateSeed = std::max(0, ui.generateSeed);
+  ImGui::Checkbox("with a cup", &ui.generateCup);
+  ImGui::SameLine();
+  if (ImGui::Button("Generate")) ui.request(Command::Kind::kGenerate);
+}
+
+void searchSection(const planner::Snapshot& s, UiState& ui) {
+  const bool running = s.state == planner::RunState::kRunning;
+  if (ImGui::Button(running ? "Pause" : "Run", ImVec2(60, 0)))
+    ui.request(running ? Command::Kind::kPause : Command::Kind::kRun);
+  ImGui::SameLine();
+  if (ImGui::Button("Step 1")) ui.request(Command::Kind::kStep, 1);
+  ImGui::SameLine();
+  if (ImGui::Button("Step 10")) ui.request(Command::Kind::kStep, 10);
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) ui.request(Command::Kind::kReset);
+  const ImVec4 colour = s.state == planner::RunState::kFailed ? ImVec4(1, 0.4f, 0.4f, 1)
+                        : running                             ? ImVec4(0.5f, 1, 0.5f, 1)
+                                                              : ImVec4(0.85f, 0.85f, 0.85f, 1);
+  ImGui::TextColored(colour, "%s", planner::runStateName(s.state));
+  if (!s.message.empty()) {
+    ImGui::SameLine();
+    ImGui::TextWrapped("%s", s.message.c_str());
+  }
+}
+
+void optionsSection(UiState& ui) {
+  search::Options& o = ui.options;
+  int mode = o.mode == search::Mode::kMcts ? 0 : 1;
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::Combo("mode", &mode, "mcts\0random\0")) {
+    o.mode = mode == 0 ? search::Mode::kMcts : search::Mode::kRandom;
+  }
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("rollout budget", &o.rollouts, 10, 100);
+  o.rollouts = std::max(1, o.rollouts);
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("top K", &o.topK);
+  o.topK = std::clamp(o.topK, 1, 100);
+  ImGui::SetNextItemWidth(120);
+  float c = static_cast<float>(o.exploration);
+  if (ImGui::SliderFloat("exploration", &c, 0.f, 4.f, "%.3f")) o.exploration = c;
+  int objective = ui.objective == scene::ObjectiveType::Tower ? 0 : 1;
+  ImGui::SetNextItemWidth(120);
+  if (ui.sceneHasCup) {
+    if (ImGui::Combo("objective", &objective, "tower\0cup_height\0"))
+      ui.objective = objective == 0 ? scene::ObjectiveType::Tower : scene::ObjectiveType::CupHeight;
+  } else {
+    ImGui::TextDisabled("objective: tower (no cup)");
+  }
+  int seed = static_cast<int>(std::min<std::uint64_t>(o.seed, 1u << 30));
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputInt("search seed", &seed)) o.seed = static_cast<std::uint64_t>(std::max(0, seed));
+  if (ImGui::Button("Apply options")) ui.request(Command::Kind::kApplyOptions);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Budgets, threads and exploration apply now; mode, seed and objective "
+        "at the next reset (the objective rebuilds the planner)");
+}
+
+void countersSection(const planner::Snapshot& s, const UiState& ui) {
+  const search::Counters& c = s.counters;
+  if (!ImGui::BeginTable("counters", 2, ImGuiTableFlags_SizingStretchProp)) return;
+  auto row = [](const char* name, const char* fmt, auto... v) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextUnformatted(name);
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text(fmt, v...);
+  };
+  row("iterations", "%d / %d", c.iterations, s.options.rollouts);
+  if (ui.showTimings) row("rollouts/s", "%.0f", ui.rolloutsPerSecond);
+  row("nodes", "%d", s.totalNodes);
+  row("cache hits", "%lld (%d states)", static_cast<long long>(c.cacheHits), c.cacheEntries);
+  row("level-1 solves", "%d (%d feasible)", c.evaluations, c.feasibleEvaluations);
+  if (ui.showTimings) row("median solve", "%.3g ms", c.level1MedianSeconds * 1e3);
+  row("best r - f", "%s", bestScoreText(s).c_str());
+  row("threads", "%d", s.options.threads);
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void controlsPanel(const PanelContext& c, UiState& ui) {
+  if (!ImGui::Begin("Controls", nullptr,
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoBackground)) {
+    ImGui::End();
+    return;
+  }
+  problemSection(ui);
+  ImGui::Separator();
+  searchSection(c.snapshot, ui);
+  ImGui::Separator();
+  countersSection(c.snapshot, ui);
+  if (ImGui::CollapsingHeader("Search options", ImGuiTreeNodeFlags_DefaultOpen)) optionsSection(ui);
+  ImGui::End();
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,194 @@
+// Headless front end: EGL surfaceless context, the same Workbench with a fixed frame time, the
+// search advanced by exactly N iterations on one thread before the frames are drawn.
+#include <GL/gl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "lgp/core/error.hpp"
+#include "lgp/core/timer.hpp"
+#include "lgp/render/context.hpp"
+#include "lgp/render/framebuffer.hpp"
+#include "lgp/ui/front_ends.hpp"
+#include "lgp/ui/panels.hpp"
+#include "lgp/ui/workbench.hpp"
+
+namespace lgp::ui {
+namespace {
+
+void checkWritableDirectory(const std::string& file, const std::string& flag) {
+  std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
+    throw InputError(flag, "the directory '" + dir.string() + "' of '" + file +
+                               "' does not exist or is not writable");
+}
+
+int parseSelect(const std::string& text) {
+  if (text == "best") return -2;
+  if (text == "none") return -1;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < 0 || v > std::numeric_limits<int>::max())
+    throw InputError(
+        "--select",
+        "best, none or a node id (a non-negative integer) expected, got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+HeadlessResult renderHeadless(const HeadlessOptions& o) {
+  if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192)
+    throw InputError("--size", "WxH with each side in 64..8192 expected, got " +
+                                   std::to_string(o.width) + "x" + std::to_string(o.height));
+  if (o.rollouts < 0) throw InputError("--rollouts", "a non-negative integer is expected");
+  if (o.frames < 3) throw InputError("--frames", "at least 3 frames are needed");
+  const int select = parseSelect(o.select);
+  if (!o.snapshot.empty()) checkWritableDirectory(o.snapshot, "--snapshot");
+  if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
+    throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
+  scene::Scene scene = scene::loadScene(o.scenePath);
+
+  // One thread, the seed, exactly N iterations, no time budget: the same tree every run.
+  planner::Options po;
+  po.search = search::optionsFromScene(scene.planner);
+  if (o.seed) po.search.seed = *o.seed;
+  po.search.threads = 1;
+  po.search.rollouts = std::max(1, o.rollouts);
+  po.search.seconds = std::numeric_limits<double>::infinity();
+
+  render::HeadlessContext context;
+  WorkbenchConfig config;
+  config.headless = true;
+  config.panels = o.panels;
+  config.exportDir = o.exportDir.empty() ? "." : o.exportDir;
+  Workbench wb(std::move(scene), o.scenePath, po, config);
+  wb.ui().showTimings = o.timings;  // measured times would make the PNG differ per run
+  if (o.rollouts > 0) {
+    wb.planner().start();
+    auto done = [](const planner::Snapshot& s) {
+      return s.state == planner::RunState::kFinished || s.state == planner::RunState::kFailed;
+    };
+    const auto s = wb.planner().waitFor(done, 1e9);
+    if (s->state == planner::RunState::kFailed)
+      throw std::runtime_error("the search failed: " + s->message);
+  }
+  render::Framebuffer target(o.width, o.height);
+  const Workbench::FrameInput in{o.width, o.height, {}, [&target] { return target.read(); }};
+  target.bind();
+  wb.frame(in);  // takes the final snapshot
+  const planner::Snapshot& s = wb.snapshot();
+  if (select == -2 && !s.candidates.empty()) {
+    wb.ui().selectedNode = s.candidates.front().candidate.node;
+  } else if (select >= 0) {
+    if (select >= static_cast<int>(s.nodes.size()))
+      throw InputError("--select", "node " + std::to_string(select) +
+                                       " does not exist (the tree has " +
+                                       std::to_string(s.nodes.size()) + " nodes)");
+    wb.ui().selectedNode = select;
+  }
+  if (wb.ui().selectedNode >= 0) {
+    wb.apply(Command{Command::Kind::kRerunLevel1});
+    wb.finishInspection();
+  }
+  wb.ui().treeFitRequested = true;
+  for (int f = 1; f < o.frames; ++f) {
+    target.bind();
+    wb.frame(in);
+  }
+  HeadlessResult r;
+  r.image = target.read();
+  if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
+  r.iterations = wb.snapshot().counters.iterations;
+  r.nodes = wb.snapshot().totalNodes;
+  r.best = bestScoreText(wb.snapshot());
+  return r;
+}
+
+int runHeadless(const HeadlessOptions& o) {
+  if (o.snapshot.empty()) throw InputError("--snapshot", "a PNG file to write is needed");
+  const HeadlessResult r = renderHeadless(o);
+  for (const std::string& f : r.exported) std::printf("wrote %s\n", f.c_str());
+  render::writePng(o.snapshot, r.image);
+  std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),
+              o.width, o.height, r.iterations, r.nodes, r.best.c_str());
+  return 0;
+}
+
+int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
+                    int frames, int threads) {
+  render::HeadlessContext context;
+  planner::Options po;
+  po.search = search::optionsFromScene(scene.planner);
+  po.search.threads = threads;
+  po.search.rollouts = 1000000;
+  po.search.seconds = 3600;
+  WorkbenchConfig config;
+  config.headless = true;
+  Workbench wb(scene, scenePath, po, config);
+  render::Framebuffer target(width, height);
+  const Workbench::FrameInput in{width, height, {}, {}};
+  wb.planner().start();
+  // Warm-up: shader compilation and the first candidates; then select the best so the
+  // inspector, solver and candidates panels all have content.
+  for (int f = 0; f < 30; ++f) {
+    target.bind();
+    wb.frame(in);
+  }
+  if (!wb.snapshot().candidates.empty()) {
+    wb.ui().selectedNode = wb.snapshot().candidates.front().candidate.node;
+    wb.apply(Command{Command::Kind::kRerunLevel1});
+    wb.finishInspection();
+  }
+  // The same frames measured twice: while the search runs (it takes one core of the machine's
+  // CPUs, which the software rasterizer shares) and after pausing it.
+  for (const bool running : {true, false}) {
+    if (!running) {
+      wb.planner().pause();
+      wb.planner().waitFor(
+          [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
+    }
+    std::vector<double> ms;
+    ms.reserve(frames);
+    FrameTimes sum;
+    for (int f = 0; f < frames; ++f) {
+      Stopwatch clock;
+      target.bind();
+      wb.frame(in);
+      glFinish();  // count the rasterization, not only its submission
+      ms.push_back(clock.seconds() * 1e3);
+      const FrameTimes& t = wb.frameTimes();
+      sum.snapshot += t.snapshot;
+      sum.views += t.views;
+      sum.panels += t.panels;
+      sum.draw += t.draw;
+      sum.viewsRendered += t.viewsRendered;
+      sum.vertices += t.vertices;
+    }
+    const planner::Snapshot& s = wb.snapshot();
+    std::sort(ms.begin(), ms.end());
+    const auto at = [&ms](double q) {
+      return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))];
+    };
+    std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)\n", frames,
+                width, height, scene.objects.size(), running ? "running" : "paused",
+                s.counters.iterations, s.totalNodes);
+    std::printf("  frame time ms: median %.2f, p95 %.2f, max %.2f\n", at(0.5), at(0.95), ms.back());
+    std::printf(
+        "  mean per frame ms: snapshot %.2f, offscreen views %.2f (%d renders), panels "
+        "%.2f, ImGui draw %.2f (+ glFinish), %d ImGui vertices\n",
+        sum.snapshot / frames, sum.views / frames, sum.viewsRendered, sum.panels / frames,
+        sum.draw / frames, sum.vertices / frames);
+  }
+  return 0;
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,56 @@
+// Help (F1): every shortcut and gesture, the same table docs/workbench.md lists.
+#include <imgui.h>
+
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+void UiState::recordItem(const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  itemRects[name] = ItemRect{a.x, a.y, b.x, b.y};
+}
+
+const Shortcut kShortcuts[] = {
+    {"Space", "run / pause the search"},
+    {"S", "step one iteration"},
+    {"Shift+S", "step ten iterations"},
+    {"R", "reset the search (new options take full effect)"},
+    {"Ctrl+P", "screenshot (PNG) into the export directory"},
+    {"Ctrl+E", "export plan JSON, tree JSON, scene file and a screenshot"},
+    {"Ctrl+Q", "quit (a running search is stopped cleanly)"},
+    {"F1", "this help"},
+    {"Viewport: left drag", "orbit the camera"},
+    {"Viewport: right / middle drag", "pan"},
+    {"Viewport: wheel", "zoom"},
+    {"Viewport: click / double-click", "pick a body / centre the camera on it"},
+    {"Tree: drag / wheel", "pan / zoom the graph"},
+    {"Tree: click a node", "select it (inspector, solver)"},
+    {"Candidates: click / ghost", "show in the viewport / overlay a second one"},
+};
+const int kNumShortcuts = static_cast<int>(sizeof kShortcuts / sizeof kShortcuts[0]);
+
+void helpWindow(UiState& ui) {
+  if (!ui.showHelp) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Always);
+  if (ImGui::Begin("Help", &ui.showHelp, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize)) {
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 200);
+      ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
+      for (int i = 0; i < kNumShortcuts; ++i) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(kShortcuts[i].keys);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(kShortcuts[i].what);
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TextDisabled("F1 or the close button hides this window.");
+  }
+  ImGui::End();
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,83 @@
+// The list view of the search tree: every node in depth-first order, indented by depth, with
+// ImGuiListClipper so only the visible rows are submitted (stays fast with 20000 nodes).
+#include <imgui.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+void treeList(const PanelContext& c, UiState& ui) {
+  const std::vector<planner::TreeNode>& nodes = c.snapshot.nodes;
+  // Depth-first order, recomputed when the tree changes (children follow creation order).
+  static std::vector<int> order;
+  static std::uint64_t key = ~0ull, keyGeneration = 0;
+  static std::size_t keySize = 0;
+  if (key != c.snapshot.version || keySize != nodes.size() || keyGeneration != ui.generation) {
+    std::vector<std::vector<int>> children(nodes.size());
+    for (std::size_t i = 1; i < nodes.size(); ++i)
+      if (nodes[i].parent >= 0) children[nodes[i].parent].push_back(static_cast<int>(i));
+    order.clear();
+    std::vector<int> stack;
+    if (!nodes.empty()) stack.push_back(0);
+    while (!stack.empty()) {
+      const int id = stack.back();
+      stack.pop_back();
+      order.push_back(id);
+      for (auto it = children[id].rbegin(); it != children[id].rend(); ++it) stack.push_back(*it);
+    }
+    key = c.snapshot.version;
+    keySize = nodes.size();
+    keyGeneration = ui.generation;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable;
+  if (!ImGui::BeginTable("nodes", 7, flags)) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, 40);
+  ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
+  ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
+  ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, 55);
+  ImGui::TableSetupColumn("L1", ImGuiTableColumnFlags_WidthFixed, 30);
+  ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed, 40);
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(order.size()));
+  while (clipper.Step()) {
+    for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+      const planner::TreeNode& t = nodes[order[row]];
+      ImGui::PushID(t.id);
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::Indent(t.depth * 8.f + 1.f);
+      const bool selected = t.id == ui.selectedNode;
+      if (ImGui::Selectable(t.id == 0 ? "(root)" : t.action.c_str(), selected,
+                            ImGuiSelectableFlags_SpanAllColumns))
+        ui.selectedNode = t.id;
+      if (ImGui::IsItemHovered()) ui.hoveredNode = t.id;
+      ImGui::Unindent(t.depth * 8.f + 1.f);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%d", t.id);
+      ImGui::TableSetColumnIndex(2);
+      ImGui::Text("%d", t.visits);
+      ImGui::TableSetColumnIndex(3);
+      if (t.visits > 0) ImGui::Text("%.3g", t.mean);
+      ImGui::TableSetColumnIndex(4);
+      if (t.visits > 0) ImGui::Text("%.3g", t.best);
+      ImGui::TableSetColumnIndex(5);
+      if (t.levels[0].evaluations > 0)
+        ImGui::TextColored(
+            t.levels[0].feasible ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.4f, 0.4f, 1),
+            t.levels[0].feasible ? "ok" : "inf");
+      ImGui::TableSetColumnIndex(6);
+      ImGui::Text("%s%s", c.nodeStates.cached(t) ? "C" : "", t.exhausted ? "X" : "");
+      ImGui::PopID();
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,85 @@
+// Viewport: the selected candidate's end configuration (or the scene's initial one), rendered
+// offscreen by the Workbench and shown as an image; mouse gestures drive the orbit camera.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+void viewportPanel(const PanelContext& c, UiState& ui) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  const bool open = ImGui::Begin("Viewport", nullptr,
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                                     ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoScrollbar |
+                                     ImGuiWindowFlags_NoScrollWithMouse |
+                                     // the image covers it: one full fill less for the
+                                     // software rasterizer
+                                     ImGuiWindowFlags_NoBackground);
+  ImGui::PopStyleVar();
+  if (!open) {
+    ImGui::End();
+    return;
+  }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  // The Workbench renders at the size asked for here from the next frame on.
+  ui.viewportWidth = std::max(1, static_cast<int>(avail.x));
+  ui.viewportHeight = std::max(1, static_cast<int>(avail.y));
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  if (ui.viewportTexture != 0) {
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(ui.viewportTexture)),
+                 avail, ImVec2(0, 1), ImVec2(1, 0));
+  } else {
+    ImGui::Dummy(avail);
+  }
+  // An invisible button over the image owns the mouse while a drag lasts (it keeps the gesture
+  // even when the cursor leaves the image).
+  ImGui::SetCursorScreenPos(origin);
+  ImGui::InvisibleButton("view", ImVec2(std::max(1.f, avail.x), std::max(1.f, avail.y)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  ui.recordItem("viewport.image");
+  ImGuiIO& io = ImGui::GetIO();
+  ui.viewportMouse = {-1, -1};
+  ui.viewportClicked = ui.viewportDoubleClicked = false;
+  if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
+    ui.viewportMouse = {io.MousePos.x - origin.x, io.MousePos.y - origin.y};
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+      ui.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+        ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+      ui.camera.pan(io.MouseDelta.x, io.MouseDelta.y, ui.viewportHeight);
+    if (io.MouseWheel != 0) ui.camera.zoom(io.MouseWheel);
+    // A click without a drag picks (the Workbench casts the ray against the draw list).
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f)
+      ui.viewportClicked = true;
+    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) ui.viewportDoubleClicked = true;
+  }
+
+  // Overlay: what is shown, and the body under the mouse.
+  const planner::Snapshot& s = c.snapshot;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  char line[256];
+  if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
+    const search::Evaluation& e = s.candidates[ui.selectedCandidate].candidate.evaluation;
+    std::snprintf(line, sizeof line, "candidate #%d: r - f = %.4g, depth %d, height %.3f m%s",
+                  ui.selectedCandidate + 1, e.score, e.depth, e.height,
+                  e.feasible ? "" : " (infeasible)");
+  } else {
+    std::snprintf(line, sizeof line, "%s: initial configuration", s.sceneName.c_str());
+  }
+  dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(235, 235, 235, 255), line);
+  if (ui.ghostCandidate >= 0 && ui.ghostCandidate < static_cast<int>(s.candidates.size())) {
+    std::snprintf(line, sizeof line, "ghost: candidate #%d", ui.ghostCandidate + 1);
+    dl->AddText(ImVec2(origin.x + 8, origin.y + 22), IM_COL32(140, 200, 255, 255), line);
+  }
+  if (!ui.hoveredBody.empty())
+    dl->AddText(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255),
+                ui.hoveredBody.c_str());
+  ImGui::End();
+}
+
+}  // namespace lgp::ui

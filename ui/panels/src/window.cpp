@@ -1,0 +1,107 @@
+// Window front end: a GLFW window with the ImGui GLFW backend. While the search runs (or right
+// after a command) the loop polls at the display rate; otherwise it blocks in glfwWaitEvents.
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "lgp/ui/front_ends.hpp"
+#include "lgp/ui/workbench.hpp"
+
+namespace lgp::ui {
+namespace {
+
+void glfwError(int code, const char* text) {
+  std::fprintf(stderr, "glfw error %d: %s\n", code, text);
+}
+
+render::Image grabWindow(int w, int h) {
+  render::Image img(w, h);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  // GL rows come bottom first; images are top row first.
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h / 2; ++y)
+    std::swap_ranges(img.rgba.begin() + y * row, img.rgba.begin() + (y + 1) * row,
+                     img.rgba.begin() + (h - 1 - y) * row);
+  return img;
+}
+
+}  // namespace
+
+bool displayAvailable() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (wl && *wl);
+}
+
+int runWindow(scene::Scene scene, const std::string& scenePath, const planner::Options& options,
+              const WindowOptions& window) {
+  glfwSetErrorCallback(glfwError);
+  if (!glfwInit()) throw std::runtime_error("GLFW could not be initialized (no display?)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* win =
+      glfwCreateWindow(window.width, window.height, "LGP Workbench", nullptr, nullptr);
+  if (!win) {
+    glfwTerminate();
+    throw std::runtime_error("no OpenGL 3.3 core window could be opened");
+  }
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(1);
+  int frames = 0;
+  {
+    WorkbenchConfig config;
+    config.exportDir = window.exportDir;
+    Workbench wb(std::move(scene), scenePath, options, config);
+    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    if (window.run) wb.apply(Command{Command::Kind::kRun});
+    double activeUntil = 0;  // keep polling this long after a frame that issued commands
+    while (!glfwWindowShouldClose(win) && !wb.quitRequested() &&
+           (window.frames <= 0 || frames < window.frames)) {
+      // Draw the first frames at once; then poll while something moves, else sleep on events.
+      // A run limited to N frames (tests) has no user to send events: it always polls.
+      if (frames < 3 || window.frames > 0 || wb.busy() || glfwGetTime() < activeUntil)
+        glfwWaitEventsTimeout(1.0 / 60);
+      else
+        glfwWaitEvents();
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(win, &w, &h);
+      if (w <= 0 || h <= 0) continue;  // minimized
+      const std::size_t logBefore = wb.ui().log.size();
+      const std::uint64_t versionBefore = wb.snapshot().version;
+      // A frame-limited run with an export directory exports its last frame (Ctrl+E), which
+      // tests the window's own read-back path.
+      if (window.frames > 0 && window.exportLastFrame && frames == window.frames - 1)
+        wb.apply(Command{Command::Kind::kExport});
+      Workbench::FrameInput in{w, h, [] { ImGui_ImplGlfw_NewFrame(); },
+                               [w, h] { return grabWindow(w, h); }};
+      wb.frame(in);
+      glfwSwapBuffers(win);
+      ++frames;
+      // A command (its log line, a new snapshot) or ImGui wanting another frame for an
+      // animation keeps the loop awake for a second: the planner answers asynchronously.
+      if (wb.commandedLastFrame() || wb.ui().log.size() != logBefore ||
+          wb.snapshot().version != versionBefore || ImGui::GetIO().MouseDown[0] ||
+          ImGui::GetIO().MouseDown[1] || ImGui::GetIO().MouseDown[2])
+        activeUntil = glfwGetTime() + 1.0;
+    }
+    if (wb.snapshot().state == planner::RunState::kRunning)
+      std::fprintf(stderr, "lgp-workbench: stopping the search\n");
+    ImGui_ImplGlfw_Shutdown();
+  }  // the Workbench (and its planner thread) ends here, with the context still current
+  glfwDestroyWindow(win);
+  glfwTerminate();
+  std::printf("lgp-workbench: closed after %d frames\n", frames);
+  return 0;
+}
+
+}  // namespace lgp::ui

@@ -1,0 +1,258 @@
+// The per-frame loop of the workbench (see workbench.hpp): snapshot, views, panels, commands.
+#include "lgp/ui/workbench.hpp"
+
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "lgp/core/timer.hpp"
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+
+std::vector<InputEvent> clickAt(float x, float y) {
+  InputEvent move{InputEvent::Kind::kMouseMove, x, y};
+  InputEvent down{InputEvent::Kind::kMouseDown, x, y};
+  InputEvent up{InputEvent::Kind::kMouseUp, x, y};
+  return {move, down, up};
+}
+
+Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::Options& options,
+                     WorkbenchConfig config)
+    : config_(std::move(config)), options_(options) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is computed, never restored from a file
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0;
+  if (!ImGui_ImplOpenGL3_Init("#version 330")) {
+    ImGui::DestroyContext();
+    throw std::runtime_error("ImGui OpenGL3 backend: initialization failed");
+  }
+  render::RendererOptions ro;
+  ro.shadowMapSize = config_.shadowMapSize;
+  renderer_ = std::make_unique<render::Renderer>(ro);
+  viewport_ = std::make_unique<render::Framebuffer>(640, 400);
+  ui_.options = options_.search;
+  ui_.exportDir = config_.exportDir;
+  replacePlanner(std::move(scene), std::move(scenePath));
+}
+
+Workbench::~Workbench() {
+  planner_.reset();  // stops the search thread cleanly
+  for (std::future<void>& f : retiring_) f.wait();
+  if (inspection_.valid()) inspection_.wait();
+  thumbnails_.clear();
+  viewport_.reset();
+  renderer_.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool Workbench::busy() const {
+  return snapshot_->state == planner::RunState::kRunning || ui_.inspectionPending ||
+         !input_.empty() || !keysUp_.empty();
+}
+
+void Workbench::queueInput(const std::vector<InputEvent>& events) {
+  input_.insert(input_.end(), events.begin(), events.end());
+}
+
+void Workbench::takeSnapshot() {
+  std::shared_ptr<const planner::Snapshot> s = planner_->snapshot();
+  if (s->version == lastVersion_ && snapshot_) return;
+  const std::shared_ptr<const planner::Snapshot> previous = snapshot_;
+  snapshot_ = std::move(s);
+  lastVersion_ = snapshot_->version;
+  const planner::Snapshot& now = *snapshot_;
+  nodeStates_->update(now);
+
+  // The path touched by the latest iteration: every iteration expands at most one node, so
+  // when the tree grew it is the path to the newest node; otherwise (revisits of terminal
+  // nodes) the nodes whose visits changed since the previous snapshot.
+  if (previous && previous->nodes.size() < now.nodes.size()) {
+    ui_.lastPath = pathTo(now, static_cast<int>(now.nodes.size()) - 1);
+  } else if (previous && previous->nodes.size() == now.nodes.size()) {
+    std::vector<int> touched;
+    for (std::size_t i = 0; i < now.nodes.size(); ++i)
+      if (now.nodes[i].visits != previous->nodes[i].visits) touched.push_back(static_cast<int>(i));
+    if (!touched.empty()) ui_.lastPath = std::move(touched);
+  } else {
+    ui_.lastPath.clear();
+  }
+
+  if (now.state != lastState_) {
+    const bool failed = now.state == planner::RunState::kFailed;
+    std::string line = std::string("search ") + planner::runStateName(now.state);
+    if (!now.message.empty()) line += ": " + now.message;
+    ui_.addLog(failed ? LogLevel::kError : LogLevel::kInfo, line);
+    lastState_ = now.state;
+  }
+  // Follow the best candidate until the user picks one; keep indices inside the snapshot.
+  const int n = static_cast<int>(now.candidates.size());
+  if (!ui_.candidateChosen) ui_.selectedCandidate = n > 0 ? 0 : -1;
+  if (ui_.selectedCandidate >= n) ui_.selectedCandidate = n - 1;
+  if (ui_.ghostCandidate >= n) ui_.ghostCandidate = -1;
+  if (ui_.selectedNode >= static_cast<int>(now.nodes.size())) ui_.selectedNode = -1;
+
+  // Rollouts per second over windows of at least half a second of UI time.
+  if (ui_.time - rateTime_ >= 0.5 || now.counters.iterations < rateIterations_) {
+    const double dt = ui_.time - rateTime_;
+    ui_.rolloutsPerSecond = dt > 0 && now.counters.iterations >= rateIterations_
+                                ? (now.counters.iterations - rateIterations_) / dt
+                                : 0;
+    rateTime_ = ui_.time;
+    rateIterations_ = now.counters.iterations;
+  }
+  if (now.state != planner::RunState::kRunning && now.counters.seconds > 0)
+    ui_.rolloutsPerSecond = now.counters.iterations / now.counters.seconds;
+}
+
+void Workbench::applyInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  for (int k : keysUp_) io.KeysDown[k] = false;
+  keysUp_.clear();
+  io.KeyCtrl = io.KeyShift = false;
+  // Apply events until one changes a button or key: ImGui needs a frame to see each change.
+  while (!input_.empty()) {
+    const InputEvent e = input_.front();
+    input_.pop_front();
+    bool change = false;
+    switch (e.kind) {
+      case InputEvent::Kind::kMouseMove:
+        io.MousePos = ImVec2(e.x, e.y);
+        break;
+      case InputEvent::Kind::kMouseDown:
+        io.MousePos = ImVec2(e.x, e.y);
+        if (e.button >= 0 && e.button < IM_ARRAYSIZE(io.MouseDown)) io.MouseDown[e.button] = true;
+        change = true;
+        break;
+      case InputEvent::Kind::kMouseUp:
+        io.MousePos = ImVec2(e.x, e.y);
+        if (e.button >= 0 && e.button < IM_ARRAYSIZE(io.MouseDown)) io.MouseDown[e.button] = false;
+        change = true;
+        break;
+      case InputEvent::Kind::kWheel:
+        io.MouseWheel += e.wheel;
+        change = true;
+        break;
+      case InputEvent::Kind::kKey:
+        if (e.key < 0 || e.key >= IM_ARRAYSIZE(io.KeysDown)) break;  // not a key ImGui knows
+        io.KeysDown[e.key] = true;
+        io.KeyCtrl = e.ctrl;
+        io.KeyShift = e.shift;
+        keysUp_.push_back(e.key);
+        change = true;
+        break;
+    }
+    if (change) break;
+  }
+}
+
+void Workbench::handleShortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) ui_.showHelp = !ui_.showHelp;
+  if (io.WantTextInput) return;  // typing into a field is not a shortcut
+  if (io.KeyCtrl) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_P, false)) ui_.request(Command::Kind::kScreenshot);
+    if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) ui_.request(Command::Kind::kExport);
+    if (ImGui::IsKeyPressed(GLFW_KEY_Q, false)) ui_.request(Command::Kind::kQuit);
+    return;
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) ui_.request(Command::Kind::kToggleRun);
+  if (ImGui::IsKeyPressed(GLFW_KEY_S, false))
+    ui_.request(Command::Kind::kStep, io.KeyShift ? 10 : 1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) ui_.request(Command::Kind::kReset);
+}
+
+void Workbench::drawPanels(int width, int height) {
+  const auto rects =
+      computeLayout(config_.panels, static_cast<float>(width), static_cast<float>(height));
+  const PanelContext context{*snapshot_, *nodeStates_};
+  using Panel = void (*)(const PanelContext&, UiState&);
+  const std::pair<PanelId, Panel> panels[] = {
+      {PanelId::kControls, controlsPanel}, {PanelId::kInspector, inspectorPanel},
+      {PanelId::kViewport, viewportPanel}, {PanelId::kCandidates, candidatesPanel},
+      {PanelId::kTree, treePanel},         {PanelId::kSolver, solverPanel},
+      {PanelId::kLog, logPanel},
+  };
+  for (const auto& [id, draw] : panels) {
+    const Rect& r = rects[static_cast<int>(id)];
+    if (r.empty()) continue;
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+    draw(context, ui_);
+  }
+  helpWindow(ui_);
+}
+
+void Workbench::frame(const FrameInput& in) {
+  ImGuiIO& io = ImGui::GetIO();
+  Stopwatch clock;
+  times_ = FrameTimes{};
+  takeSnapshot();
+  pollInspection(config_.headless);
+  times_.snapshot = clock.seconds() * 1e3;
+  clock.reset();
+  renderViews();
+  times_.views = clock.seconds() * 1e3;
+  clock.reset();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  if (in.platformNewFrame) {
+    in.platformNewFrame();
+  } else {
+    io.DisplaySize = ImVec2(static_cast<float>(in.width), static_cast<float>(in.height));
+    io.DisplayFramebufferScale = ImVec2(1, 1);
+    io.DeltaTime = static_cast<float>(config_.frameSeconds);
+    applyInput();
+  }
+  ui_.time += io.DeltaTime;
+  ImGui::NewFrame();
+  handleShortcuts();
+  drawPanels(in.width, in.height);
+  ImGui::Render();
+  times_.panels = clock.seconds() * 1e3;
+  times_.vertices = ImGui::GetDrawData()->TotalVtxCount;
+  clock.reset();
+  glViewport(0, 0, in.width, in.height);
+  // The panels draw no background (ImGuiWindowFlags_NoBackground): the clear paints it, which
+  // the software rasterizer does far faster than a textured, blended fill per window.
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glClearColor(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  times_.draw = clock.seconds() * 1e3;
+
+  std::vector<Command> commands;
+  commands.swap(ui_.commands);
+  commanded_ = !commands.empty();
+  for (const Command& c : commands) apply(c);
+  if ((screenshotRequested_ || exportRequested_) && in.grab) {
+    // The frame just drawn is the screenshot; files are written after the draw so the picture
+    // does not show the log line about itself.
+    try {
+      const render::Image shot = in.grab();
+      std::vector<std::string> files;
+      if (exportRequested_) {
+        files = exportAll(shot);
+      } else {
+        const std::string path = exportStem() + "-screenshot.png";
+        render::writePng(path, shot);
+        files.push_back(path);
+      }
+      for (const std::string& f : files) ui_.addLog(LogLevel::kInfo, "wrote " + f);
+    } catch (const std::exception& e) {
+      ui_.addLog(LogLevel::kError, std::string("export failed: ") + e.what());
+    }
+  }
+  screenshotRequested_ = exportRequested_ = false;
+}
+
+}  // namespace lgp::ui
