@@ -37,3 +37,7 @@ nothing_written() {
 contains() {  # contains FILE TEXT
   grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
 }
+
+json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}

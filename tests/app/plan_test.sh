@@ -5,10 +5,6 @@ source "$(dirname "$0")/cli_lib.sh" "$@"
 tower3=$src/assets/scenes/tower3.yaml
 fixtures=(bad.pddl scene.yaml)
 
-json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
-}
-
 case $case in
   plan_summary_and_json)
     expect 0 plan "$tower3" --seed 1 --json "$work/plan.json"

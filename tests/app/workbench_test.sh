@@ -2,24 +2,18 @@
 # CLI tests of `lgp-workbench`. Usage: workbench_test.sh WORKBENCH LGP SOURCE_DIR WORK_DIR CASE
 # Each case works in WORK_DIR/CASE. Exit 77 (ctest SKIP_RETURN_CODE) when EGL or xvfb-run is
 # missing here, with a message saying which.
-set -u
+# (harness: cli_lib.sh; its `expect` is redefined here to run lgp-workbench)
 wb=$1
-lgp=$2
-src=$3
-case=$5
-work=$4/$case
-rm -rf "$work" && mkdir -p "$work" || exit 1
+shift
+source "$(dirname "$0")/cli_lib.sh" "$@"
 tower6=$src/assets/scenes/tower6.yaml
 
-fail() {
-  echo "FAIL [$case]: $*"
-  exit 1
-}
 skip() {
   echo "SKIP [$case]: $*"
   exit 77
 }
-# expect CODE ARGS...: runs lgp-workbench ARGS; stdout/stderr in $work/out, $work/err.
+# expect CODE ARGS...: runs lgp-workbench ARGS; stdout/stderr in $work/out, $work/err. Skips
+# the case where no EGL context can be made.
 expect() {
   local want=$1
   shift
@@ -29,17 +23,6 @@ expect() {
     skip "no EGL context here: $(cat "$work/err")"
   fi
   [ "$got" -eq "$want" ] || fail "lgp-workbench $* exited $got, expected $want; stderr: $(cat "$work/err")"
-}
-contains() {  # contains FILE TEXT
-  grep -q -F -- "$2" "$1" || fail "$(basename "$1") lacks '$2':"$'\n'"$(cat "$1")"
-}
-only_output_left() {  # no file but out and err in $work
-  local left
-  left=$(cd "$work" && ls -A | grep -v -x -e out -e err)
-  [ -z "$left" ] || fail "after '$*' these files were left: $left"
-}
-json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
 }
 
 case $case in
@@ -84,14 +67,14 @@ case $case in
     expect 2 --headless "$work/bad.yaml" --snapshot "$work/x.png"
     contains "$work/err" "bad.yaml:"
     rm "$work/bad.yaml"
-    only_output_left "bad input"
+    nothing_written "bad input"
     ;;
   no_display_suggests_headless)
     env -u DISPLAY -u WAYLAND_DISPLAY "$wb" "$tower6" >"$work/out" 2>"$work/err"
     [ $? -eq 2 ] || fail "expected exit 2 without a display"
     contains "$work/err" "no display"
     contains "$work/err" "--headless"
-    only_output_left "no display"
+    nothing_written "no display"
     ;;
   export_runs_in_lgp_plan)
     # What the GUI saves, the CLI runs: the exported scene carries the options in effect.
