@@ -6,12 +6,15 @@
 #include <set>
 
 #include "lgp/levels/end_space.hpp"
+#include "lgp/levels/inspect.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/grounder.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
+#include "lgp/search/evaluation.hpp"
+#include "lgp/search/mcts.hpp"
 #include "lgp/search/rollout.hpp"
 #include "support/finite_difference.hpp"
 
@@ -79,6 +82,32 @@ TEST_F(Tower3, BoardOnTwoCylindersEndToEnd) {
   const Vec3 c1 = r.poses[board].inverse() * r.poses[bodyIndex(scene, "cyl1")].pos;
   EXPECT_NEAR(std::abs(c1.x()), 0.10, 2e-3);
   EXPECT_NEAR(std::abs(c1.y()), 0.20, 2e-3);
+}
+
+// The inspector's re-run of a final state: with the search's seed it reproduces the search's
+// evaluation (same optimum, trace on), and its per-term report agrees with the result.
+TEST_F(Tower3, InspectionReproducesTheSearchEvaluationAndReportsEveryTerm) {
+  logic::State s = problem->initialState();
+  s = act(s, "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)");
+  s = act(s, "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)");
+  s = act(s, "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)");
+  const uint64_t seed = search::evaluationSeed(7, s.hash());
+  const search::Evaluation e = search::level1Evaluator(
+      scene, *problem, search::searchEndSpaceSolverOptions())(s, seed);
+  const Level1Inspection in = inspectLevel1(scene, *problem, s, seed);
+  EXPECT_NEAR(in.result.score, e.score, 1e-9);
+  EXPECT_EQ(in.result.feasible, e.feasible);
+  EXPECT_FALSE(in.result.report.trace.empty());
+  ASSERT_EQ(in.terms.size(), in.result.terms.size());
+  double cost = 0, worst = 0;
+  for (const TermReport& t : in.terms) {
+    cost += t.contribution;
+    worst = std::max(worst, t.violation);
+    EXPECT_FALSE(t.label.empty());
+  }
+  EXPECT_NEAR(cost, in.result.cost, 1e-12);
+  EXPECT_NEAR(worst, std::max(in.result.maxEqViolation, in.result.maxIneqViolation), 1e-12);
+  EXPECT_EQ(termLabel(scene, in.terms.front().info), "support_area: cyl1 on build_table");
 }
 
 // The closed-form end-space Jacobian on what the search produces: random rollouts of generated
