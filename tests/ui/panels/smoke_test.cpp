@@ -157,6 +157,9 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
   const float azimuth = ui.camera.azimuth;
   drag(v.cx() - 60, v.cy(), v.cx() + 60, v.cy());
   EXPECT_NE(ui.camera.azimuth, azimuth);
+  // Home resets the camera to the view that fits the scene.
+  key(GLFW_KEY_HOME);
+  EXPECT_FLOAT_EQ(ui.camera.azimuth, azimuth);
   // Tree: the wheel zooms, the list view and the around-selection scope draw.
   const ItemRect t = ui.itemRects["tree.canvas"];
   const float zoom = ui.treeZoom;

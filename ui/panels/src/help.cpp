@@ -22,6 +22,7 @@ const Shortcut kShortcuts[] = {
     {"Viewport: left drag", "orbit the camera"},
     {"Viewport: right / middle drag", "pan"},
     {"Viewport: wheel", "zoom"},
+    {"Home", "reset the camera to the view that fits the scene"},
     {"Viewport: click / double-click", "pick a body / centre the camera on it"},
     {"Tree: drag / wheel", "pan / zoom the graph"},
     {"Tree: click a node", "select it (inspector, solver)"},

@@ -169,6 +169,8 @@ void Workbench::handleShortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false))
     ui_.request(Command::Kind::kStep, io.KeyShift ? 10 : 1);
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) ui_.request(Command::Kind::kReset);
+  // Home: the camera back to the default view that fits the shown scene (MuJoCo, RViz: reset).
+  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) ui_.cameraFrameRequested = true;
 }
 
 void Workbench::drawPanels(int width, int height) {
