@@ -107,6 +107,17 @@ struct Grounder::Impl {
 
   detail::StateIndex index;  // of the state being grounded
 
+  // applicableAfter's scratch.
+  struct Effect {
+    Atom atom;
+    bool add;
+    bool operator<(const Effect& o) const {
+      return atom < o.atom || (atom == o.atom && !add && o.add);
+    }
+  };
+  std::vector<Effect> effects;
+  std::vector<Atom> removed, added;
+
   // Per-action scratch.
   std::vector<std::uint64_t> cand;  // kMaxParameters bitsets
   std::vector<std::uint64_t> tmp;   // one bitset
@@ -561,6 +572,53 @@ void Grounder::applicable(const State& state, std::vector<GroundAction>& out) {
   for (size_t a = 0; a < impl_->actions.size(); ++a) {
     impl_->ground(static_cast<std::uint16_t>(a), out);
   }
+}
+
+void Grounder::applicableAfter(const State& next, const GroundAction& applied,
+                               std::vector<GroundAction>& out) {
+  Impl& im = *impl_;
+#ifndef NDEBUG
+  {
+    const State prev(std::vector<Atom>(im.index.atoms().begin(), im.index.atoms().end()));
+    assert(apply(im.problem, applied, prev) == next &&
+           "applicableAfter: next is not the successor of the last grounded state");
+  }
+#endif
+  // The effects as (atom, add) keys, deletes before adds of the same atom (PDDL: an atom both
+  // deleted and added holds afterwards), then per distinct atom whether it changed.
+  const Action& act = im.problem.domain().actions()[applied.action];
+  const size_t n = act.addEffects.size() + act.deleteEffects.size();
+  im.effects.resize(n);
+  Impl::Effect* e = im.effects.data();
+  auto key = [&](const AtomPattern& p) {
+    std::array<ObjectId, kMaxArity> args{};
+    for (int i = 0; i < p.arity; ++i) {
+      const Term& t = p.args[i];
+      args[i] = t.isVariable() ? applied.args[t.index] : static_cast<ObjectId>(t.index);
+    }
+    return Atom::make(p.predicate, std::span<const ObjectId>(args.data(), p.arity));
+  };
+  size_t k = 0;
+  for (const AtomPattern& p : act.deleteEffects) e[k++] = {key(p), false};
+  for (const AtomPattern& p : act.addEffects) e[k++] = {key(p), true};
+  for (size_t i = 1; i < n; ++i) {  // a handful: insertion sort
+    const Impl::Effect c = e[i];
+    size_t j = i;
+    for (; j > 0 && c < e[j - 1]; --j) e[j] = e[j - 1];
+    e[j] = c;
+  }
+  im.removed.clear();
+  im.added.clear();
+  for (size_t i = 0; i < n;) {
+    size_t j = i + 1;
+    while (j < n && e[j].atom == e[i].atom) ++j;
+    const bool after = e[j - 1].add;  // the last of the group: an add if there is one
+    if (im.index.holds(e[i].atom) != after) (after ? im.added : im.removed).push_back(e[i].atom);
+    i = j;
+  }
+  im.index.update(next, im.removed, im.added);
+  out.clear();
+  for (size_t a = 0; a < im.actions.size(); ++a) im.ground(static_cast<std::uint16_t>(a), out);
 }
 
 std::vector<GroundAction> ground(const Problem& problem, const State& state) {

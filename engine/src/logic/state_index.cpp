@@ -100,7 +100,20 @@ void StateIndex::reset(const State& s) {
   for (; i < n; ++i) erase(atoms_[i]);
   for (; j < m; ++j) insert(next[j]);
   atoms_.assign(next.begin(), next.end());
+  finishReset();
+}
 
+void StateIndex::update(const State& s, std::span<const Atom> removed,
+                        std::span<const Atom> added) {
+  for (Atom a : removed) erase(a);
+  for (Atom a : added) insert(a);
+  const std::span<const Atom> next = s.atoms();
+  atoms_.assign(next.begin(), next.end());
+  finishReset();
+}
+
+void StateIndex::finishReset() {
+  const size_t m = atoms_.size();
   std::uint32_t begin = 0;
   for (int p = 0; p < numPredicates_; ++p) {
     predBegin_[p] = begin;

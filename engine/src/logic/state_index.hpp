@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "lgp/logic/atom.hpp"
@@ -53,6 +54,12 @@ class StateIndex {
 
   /// Indexes (a copy of) `s`, updating from the previously indexed state.
   void reset(const State& s);
+  /// Indexes (a copy of) `s`, given exactly what changed since the previously indexed state:
+  /// `removed` held there and not in `s`, `added` holds in `s` and did not before (distinct
+  /// atoms each). O(changes) index updates plus a copy of the atoms instead of a merge.
+  void update(const State& s, std::span<const Atom> removed, std::span<const Atom> added);
+  /// The atoms of the indexed state (sorted).
+  std::span<const Atom> atoms() const { return atoms_; }
 
   int words() const { return words_; }  // 64-bit words per object bitset
   /// Whether `p` is kept as a bit relation (arity 2, not lazy): row() is valid for it.
@@ -177,6 +184,7 @@ class StateIndex {
   }
   void insert(Atom a);
   void erase(Atom a);
+  void finishReset();  // after atoms_ and count_ hold the new state
   // Atoms of `p` are sorted by their first argument: a table of where each object's run starts.
   Range firstArgRange(PredicateId p, ObjectId v) {
     if (firstStamp_[p] != stamp_) buildFirst(p);

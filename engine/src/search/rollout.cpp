@@ -9,22 +9,31 @@ int rollout(logic::State& state, int maxSteps, Rng& rng, RolloutWorkspace& ws,
   const logic::Problem& problem = ws.grounder.problem();
   int steps = 0;
   bool none = false;
+  // The grounder last saw another rollout's end: the first step grounds from scratch (a diff
+  // of the states); every later state is the last one plus an action's effects.
+  logic::GroundAction last{};
+  auto ground = [&] {
+    if (steps == 0) {
+      ws.grounder.applicable(state, ws.applicable);
+    } else {
+      ws.grounder.applicableAfter(state, last, ws.applicable);
+    }
+  };
   while (steps < maxSteps) {
-    ws.grounder.applicable(state, ws.applicable);
+    ground();
     if (ws.applicable.empty()) {
       none = true;
       break;
     }
-    const logic::GroundAction& a =
-        ws.applicable[static_cast<size_t>(rng.integer(static_cast<int>(ws.applicable.size())))];
-    logic::apply(problem, a, state, ws.scratch);
+    last = ws.applicable[static_cast<size_t>(rng.integer(static_cast<int>(ws.applicable.size())))];
+    logic::apply(problem, last, state, ws.scratch);
     std::swap(state, ws.scratch);
-    actions.push_back(a);
+    actions.push_back(last);
     ++steps;
   }
   if (terminal) {
     if (!none) {  // stopped by the step limit: is the end state terminal anyway?
-      ws.grounder.applicable(state, ws.applicable);
+      ground();
       none = ws.applicable.empty();
     }
     *terminal = none;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <set>
 
 #include "lgp/core/rng.hpp"
@@ -184,6 +185,75 @@ TEST(GrounderIncrementalIndex, OtherDomainsMatchAFreshGrounder) {
         std::swap(s, next);
       }
     }
+  }
+}
+
+// applicableAfter(next, a) updates the index from a's effects instead of comparing states. On
+// long random action sequences (and after jumps, which go through applicable()) it returns
+// exactly what applicable(next) of another reused grounder and of a fresh one return, in order.
+void walkApplicableAfter(const Problem& p, Rng& rng, int steps, double jump, const State& start,
+                         const std::function<State()>& jumpTo, const std::string& what,
+                         int* nonEmpty) {
+  Grounder after(p), reused(p);
+  std::vector<GroundAction> got, want, fresh;
+  State s = start, next;
+  after.applicable(s, got);
+  for (int step = 0; step < steps; ++step) {
+    const std::string where = what + " step " + std::to_string(step);
+    reused.applicable(s, want);
+    ASSERT_EQ(got, want) << where << "\nstate: " << toString(p, s);
+    if (step % 16 == 0) {
+      Grounder(p).applicable(s, fresh);
+      ASSERT_EQ(got, fresh) << where << "\nstate: " << toString(p, s);
+    }
+    *nonEmpty += !got.empty();
+    if (got.empty() || rng.bernoulli(jump)) {
+      s = got.empty() && rng.bernoulli(0.5) ? start : jumpTo();
+      after.applicable(s, got);
+      continue;
+    }
+    const GroundAction a = got[rng.integer(static_cast<int>(got.size()))];
+    apply(p, a, s, next);
+    std::swap(s, next);
+    after.applicableAfter(s, a, got);
+  }
+}
+
+TEST(GrounderApplicableAfter, TowerActionSequencesMatchApplicable) {
+  Rng rng(21);
+  int nonEmpty = 0;
+  for (int problem = 0; problem < 12; ++problem) {
+    // up to 100 objects: more than one word per object bitset
+    const int n = problem < 8 ? 4 + rng.integer(30) : 65 + rng.integer(36);
+    const Problem p = test::makeTowerProblem(test::randomTowerObjects(n, rng));
+    walkApplicableAfter(
+        p, rng, 400, 0.01, p.initialState(),
+        [&] { return test::randomState(p, rng, {{"supports", 0.1}}); },
+        "tower problem " + std::to_string(problem), &nonEmpty);
+  }
+  EXPECT_GT(nonEmpty, 3000);  // the comparison is not vacuous
+}
+
+TEST(GrounderApplicableAfter, OtherDomainsActionSequencesMatchApplicable) {
+  // features.pddl has a ternary predicate (indexed per state) beside unary and binary ones;
+  // random start states give effects that delete absent atoms and add present ones.
+  Rng rng(22);
+  for (const char* file : {"features.pddl", "blocks.pddl", "move-blocks.pddl"}) {
+    const auto d = std::make_shared<const Domain>(loadDomain(test::dataPath(file)));
+    const auto& types = d->types();
+    int nonEmpty = 0;
+    for (int problem = 0; problem < 6; ++problem) {
+      Problem p(d);
+      const int n = 3 + rng.integer(problem < 4 ? 7 : 70);
+      for (int i = 0; i < n; ++i) {
+        p.addObject(test::numbered("o", i),
+                    static_cast<TypeId>(rng.integer(static_cast<int>(types.size()))));
+      }
+      walkApplicableAfter(
+          p, rng, 300, 0.02, test::randomState(p, rng), [&] { return test::randomState(p, rng); },
+          std::string(file) + " problem " + std::to_string(problem), &nonEmpty);
+    }
+    EXPECT_GT(nonEmpty, 300) << file;
   }
 }
 

@@ -23,7 +23,8 @@
 //
 // A Grounder owns preallocated scratch: make one per thread and reuse it for every state. Its
 // index of the state is updated from the atoms that differ from the state grounded before, so
-// successive states that differ by a few atoms (a rollout, a child node) are the cheap case.
+// successive states that differ by a few atoms (a rollout, a child node) are the cheap case;
+// applicableAfter() takes the difference from the action applied, without comparing states.
 
 #include <cstdint>
 #include <memory>
@@ -55,6 +56,13 @@ class Grounder {
   /// Replaces `out` with every applicable ground action, grouped by schema in Domain order.
   /// No duplicates; within one schema the order is deterministic but unspecified.
   void applicable(const State& state, std::vector<GroundAction>& out);
+
+  /// The same for `next`, which the caller guarantees to be apply(problem(), applied, prev)
+  /// where `prev` is the state this Grounder grounded last (applicable or applicableAfter):
+  /// the index is then updated from `applied`'s effects, O(effects), instead of by comparing
+  /// the two states' atoms. The rollout form; debug builds assert the guarantee.
+  void applicableAfter(const State& next, const GroundAction& applied,
+                       std::vector<GroundAction>& out);
 
   const Problem& problem() const;
 
