@@ -15,13 +15,20 @@ fail() {
   exit 1
 }
 
-# expect CODE ARGS...: runs lgp ARGS, keeps stdout and stderr in $work/out and $work/err.
+# expect CODE ARGS...: runs $program (default: lgp) ARGS, keeps stdout and stderr in $work/out
+# and $work/err. On an unexpected exit code a script's `unexpected_exit CODE` runs first (it may
+# skip the case), then the case fails.
+program=$lgp
+unexpected_exit() { :; }
 expect() {
   local want=$1
   shift
-  "$lgp" "$@" >"$work/out" 2>"$work/err"
+  "$program" "$@" >"$work/out" 2>"$work/err"
   local got=$?
-  [ "$got" -eq "$want" ] || fail "lgp $* exited $got, expected $want; stderr: $(cat "$work/err")"
+  if [ "$got" -ne "$want" ]; then
+    unexpected_exit "$got"
+    fail "$(basename "$program") $* exited $got, expected $want; stderr: $(cat "$work/err")"
+  fi
 }
 
 # nothing_written: no file but the captured output and the fixtures is left in $work (no output

@@ -2,7 +2,7 @@
 # CLI tests of `lgp-workbench`. Usage: workbench_test.sh WORKBENCH LGP SOURCE_DIR WORK_DIR CASE
 # Each case works in WORK_DIR/CASE. Exit 77 (ctest SKIP_RETURN_CODE) when EGL or xvfb-run is
 # missing here, with a message saying which.
-# (harness: cli_lib.sh; its `expect` is redefined here to run lgp-workbench)
+# (harness: cli_lib.sh)
 wb=$1
 shift
 source "$(dirname "$0")/cli_lib.sh" "$@"
@@ -12,17 +12,11 @@ skip() {
   echo "SKIP [$case]: $*"
   exit 77
 }
-# expect CODE ARGS...: runs lgp-workbench ARGS; stdout/stderr in $work/out, $work/err. Skips
-# the case where no EGL context can be made.
-expect() {
-  local want=$1
-  shift
-  "$wb" "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  if [ "$got" -ne "$want" ] && grep -q "EGL) unavailable" "$work/err"; then
-    skip "no EGL context here: $(cat "$work/err")"
-  fi
-  [ "$got" -eq "$want" ] || fail "lgp-workbench $* exited $got, expected $want; stderr: $(cat "$work/err")"
+# The lib's expect runs lgp-workbench; a case skips where no EGL context can be made.
+program=$wb
+unexpected_exit() {
+  grep -q "EGL) unavailable" "$work/err" && skip "no EGL context here: $(cat "$work/err")"
+  return 0
 }
 
 case $case in

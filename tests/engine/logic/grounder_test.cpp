@@ -346,6 +346,17 @@ TEST(GroundAction, ParseErrorsNameLineColumnAndWhy) {
 
 // Independent counts of the tower's applicable actions, from the rules as a user reads them:
 // levels never run out here (there are more levels than objects).
+// How many of `actions` each tower action schema has (every schema listed, zeros included).
+std::map<std::string, int> actionCounts(const Problem& p, const std::vector<GroundAction>& actions) {
+  std::map<std::string, int> counts;
+  for (const auto& name : {"place-pillar-on-table", "place-pillar-on-board", "place-board-on-1",
+                           "place-board-on-2", "place-cup-on-board", "place-cup-on-block"}) {
+    counts[name] = 0;
+  }
+  for (const auto& a : actions) ++counts[p.domain().actions()[a.action].name];
+  return counts;
+}
+
 std::map<std::string, int> expectedTowerCounts(const Problem& p, const State& s) {
   const Domain& d = p.domain();
   auto is = [&](const char* pred, ObjectId o) {
@@ -397,13 +408,7 @@ TEST(Grounder, HundredObjectRolloutsMatchTheRuleCounts) {
     int steps = 0, maxActions = 0;
     for (; steps < 200; ++steps) {
       g.applicable(s, actions);
-      std::map<std::string, int> counts;
-      for (const auto& name : {"place-pillar-on-table", "place-pillar-on-board", "place-board-on-1",
-                               "place-board-on-2", "place-cup-on-board", "place-cup-on-block"}) {
-        counts[name] = 0;
-      }
-      for (const auto& a : actions) ++counts[p.domain().actions()[a.action].name];
-      ASSERT_EQ(counts, expectedTowerCounts(p, s)) << "seed " << seed << " step " << steps;
+      ASSERT_EQ(actionCounts(p, actions), expectedTowerCounts(p, s)) << "seed " << seed << " step " << steps;
       ASSERT_EQ(std::set<GroundAction>(actions.begin(), actions.end()).size(), actions.size());
       for (const auto& a : actions) ASSERT_TRUE(isApplicable(p, s, a)) << toString(p, a);
       maxActions = std::max(maxActions, static_cast<int>(actions.size()));
@@ -430,13 +435,7 @@ TEST(Grounder, ProblemsBeyondTheBitIndexLimitMatchTheRuleCounts) {
   State s = p.initialState(), next;
   for (int steps = 0; steps < 25; ++steps) {
     g.applicable(s, actions);
-    std::map<std::string, int> counts;
-    for (const auto& name : {"place-pillar-on-table", "place-pillar-on-board", "place-board-on-1",
-                             "place-board-on-2", "place-cup-on-board", "place-cup-on-block"}) {
-      counts[name] = 0;
-    }
-    for (const auto& a : actions) ++counts[p.domain().actions()[a.action].name];
-    ASSERT_EQ(counts, expectedTowerCounts(p, s)) << "step " << steps;
+    ASSERT_EQ(actionCounts(p, actions), expectedTowerCounts(p, s)) << "step " << steps;
     ASSERT_EQ(std::set<GroundAction>(actions.begin(), actions.end()).size(), actions.size());
     for (const auto& a : actions) ASSERT_TRUE(isApplicable(p, s, a)) << toString(p, a);
     ASSERT_FALSE(actions.empty());
