@@ -17,6 +17,7 @@
 #include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
+#include "lgp/core/stats.hpp"
 #include "lgp/core/file.hpp"
 #include "lgp/core/rng.hpp"
 #include "lgp/core/timer.hpp"
@@ -71,13 +72,6 @@ struct Sample {
   int iterations = 0;
   std::string termination;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t k = v.size() / 2;
-  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
-}
 
 double maxOf(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());

@@ -14,6 +14,7 @@
 #include "bench.hpp"
 #include "bench_ipopt.hpp"
 #include "lgp/core/error.hpp"
+#include "lgp/core/stats.hpp"
 #include "lgp/core/file.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/optim/solver.hpp"
@@ -52,12 +53,6 @@ struct Run {
   bool ok = false;  // converged (ours) / succeeded (IPOPT)
   json extra;       // solver-specific numbers for the JSON
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t k = v.size() / 2;
-  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;

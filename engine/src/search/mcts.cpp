@@ -12,6 +12,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "lgp/core/stats.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
@@ -26,16 +27,6 @@ namespace {
 // evaluated state.
 constexpr uint64_t kIterationStream = 1;
 constexpr uint64_t kEvaluationStream = 2;
-
-double medianOf(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t k = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  if (v.size() % 2) return v[k];
-  const double upper = v[k];
-  const double lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k));
-  return 0.5 * (lower + upper);
-}
 
 }  // namespace
 
@@ -199,11 +190,11 @@ Counters Mcts::counters() const {
   c.cacheEntries = static_cast<int>(cache_.size());
   c.exhausted = tree_.root().exhausted && options_.mode == Mode::kMcts;
   c.seconds = impl_->secondsBefore + (impl_->runClock ? impl_->runClock->seconds() : 0.0);
-  c.level1MedianSeconds = medianOf(impl_->level1Times);
+  c.level1MedianSeconds = median(impl_->level1Times);
   c.level1MaxSeconds = impl_->level1Times.empty() ? 0.0
                                                   : *std::max_element(impl_->level1Times.begin(),
                                                                       impl_->level1Times.end());
-  c.rolloutMedianSeconds = medianOf(impl_->rolloutTimes);
+  c.rolloutMedianSeconds = median(impl_->rolloutTimes);
   c.rolloutMaxSeconds = impl_->rolloutTimes.empty() ? 0.0
                                                     : *std::max_element(impl_->rolloutTimes.begin(),
                                                                         impl_->rolloutTimes.end());

@@ -8,6 +8,7 @@
 #include "lgp/core/file.hpp"
 #include "lgp/core/pose.hpp"
 #include "lgp/core/rng.hpp"
+#include "lgp/core/stats.hpp"
 
 namespace lgp {
 namespace {
@@ -80,6 +81,23 @@ TEST(File, AtomicWriteLeavesNoTemporaryAndFailsCleanly) {
   EXPECT_THROW(writeFileAtomic((dir / "missing" / "x.txt").string(), "x"), InputError);
   EXPECT_THROW(readFile((dir / "nope").string()), InputError);
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lgp
+
+namespace lgp {
+namespace {
+
+// The one median the benchmarks and the search's counters share: odd and even counts, unsorted
+// input with repeats, and the empty sample.
+TEST(Median, OddEvenUnsortedAndEmpty) {
+  EXPECT_EQ(median({}), 0.0);
+  EXPECT_EQ(median({4.0}), 4.0);
+  EXPECT_EQ(median({5.0, 1.0, 3.0}), 3.0);
+  EXPECT_EQ(median({8.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_EQ(median({2.0, 2.0, 9.0, 2.0, 7.0, 1.0}), 2.0);
+  EXPECT_EQ(median({10.0, 40.0, 20.0, 30.0, 50.0, 60.0}), 35.0);
 }
 
 }  // namespace
