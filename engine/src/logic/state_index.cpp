@@ -19,6 +19,7 @@ StateIndex::StateIndex(const std::vector<int>& arities, int numObjects, int bitL
                : n > 2 || numObjects > bitLimit ? Mode::Lazy
                : n == 1                         ? Mode::Unary
                                                 : Mode::Binary;
+    anyLazy_ = anyLazy_ || mode_[p] == Mode::Lazy;
     if (mode_[p] == Mode::Binary) {
       for (int pos = 0; pos < 2; ++pos) {
         rowBase_[slot(static_cast<PredicateId>(p), pos)] = rows;
@@ -44,6 +45,7 @@ void StateIndex::insert(Atom a) {
   const PredicateId p = a.predicate();
   assert(p < numPredicates_ && "the state holds a predicate of another domain");
   ++count_[p];
+  hash_ += atomHash(a);
   const Mode m = mode_[p];
   if (m == Mode::Nullary || m == Mode::Lazy) return;
   const int arity = m == Mode::Unary ? 1 : 2;
@@ -65,6 +67,7 @@ void StateIndex::insert(Atom a) {
 void StateIndex::erase(Atom a) {
   const PredicateId p = a.predicate();
   --count_[p];
+  hash_ -= atomHash(a);
   const Mode m = mode_[p];
   if (m == Mode::Nullary || m == Mode::Lazy) return;
   const int arity = m == Mode::Unary ? 1 : 2;
@@ -83,6 +86,7 @@ void StateIndex::erase(Atom a) {
 }
 
 void StateIndex::reset(const State& s) {
+  if (stale_) rebuildAtoms();
   // Both sequences are sorted: one merge finds the atoms that left and the ones that came.
   const std::span<const Atom> next = s.atoms();
   size_t i = 0, j = 0;
@@ -103,13 +107,81 @@ void StateIndex::reset(const State& s) {
   finishReset();
 }
 
-void StateIndex::update(const State& s, std::span<const Atom> removed,
-                        std::span<const Atom> added) {
+void StateIndex::change(std::span<const Atom> removed, std::span<const Atom> added) {
   for (Atom a : removed) erase(a);
   for (Atom a : added) insert(a);
-  const std::span<const Atom> next = s.atoms();
-  atoms_.assign(next.begin(), next.end());
+  if (!anyLazy_) {
+    stale_ = true;
+    return;
+  }
+  if (stale_) rebuildAtoms();  // not reached: stale_ is only ever set without lazy predicates
+  // One merge: the old atoms less `removed`, with `added` (all three sorted).
+  merged_.resize(atoms_.size() - removed.size() + added.size());
+  Atom* o = merged_.data();
+  const Atom* r = removed.data();
+  const Atom* const rEnd = r + removed.size();
+  const Atom* n = added.data();
+  const Atom* const nEnd = n + added.size();
+  for (const Atom a : atoms_) {
+    if (r != rEnd && *r == a) {
+      ++r;
+      continue;
+    }
+    while (n != nEnd && *n < a) *o++ = *n++;
+    *o++ = a;
+  }
+  while (n != nEnd) *o++ = *n++;
+  assert(r == rEnd && o == merged_.data() + merged_.size());
+  atoms_.swap(merged_);
   finishReset();
+}
+
+void StateIndex::rebuildAtoms() {
+  // Key order: by predicate, then the first argument, then the second: the projection on
+  // position 0 and each of its rows, ascending.
+  atoms_.clear();
+  for (int p = 0; p < numPredicates_; ++p) {
+    const PredicateId id = static_cast<PredicateId>(p);
+    switch (mode_[p]) {
+      case Mode::Nullary:
+        if (count_[p] > 0) atoms_.push_back(Atom::make(id, {}));
+        break;
+      case Mode::Unary:
+      case Mode::Binary: {
+        const std::uint64_t* first = proj_.data() + slot(id, 0) * words_;
+        for (int w = 0; w < words_; ++w) {
+          for (std::uint64_t b = first[w]; b; b &= b - 1) {
+            const ObjectId x = static_cast<ObjectId>(w * 64 + std::countr_zero(b));
+            if (mode_[p] == Mode::Unary) {
+              atoms_.push_back(Atom::make(id, {x}));
+              continue;
+            }
+            const std::uint64_t* row = rows_.data() + rowBase_[slot(id, 0)] + size_t{x} * words_;
+            for (int v = 0; v < words_; ++v) {
+              for (std::uint64_t c = row[v]; c; c &= c - 1) {
+                const ObjectId y = static_cast<ObjectId>(v * 64 + std::countr_zero(c));
+                atoms_.push_back(Atom::make(id, {x, y}));
+              }
+            }
+          }
+        }
+        break;
+      }
+      case Mode::Lazy:
+        assert(false && "rebuildAtoms: a lazy predicate's atoms are only in atoms_");
+        break;
+    }
+  }
+  stale_ = false;
+  finishReset();
+}
+
+void StateIndex::copyState(State& out) {
+  const std::span<const Atom> a = atoms();
+  std::vector<Atom>& dst = StateBuilder::atoms(out);
+  dst.assign(a.begin(), a.end());
+  StateBuilder::setHash(out, hash_);
+  assert(out == State(std::vector<Atom>(a.begin(), a.end())));
 }
 
 void StateIndex::finishReset() {
@@ -160,7 +232,7 @@ void StateIndex::buildProjection(PredicateId p, int pos) {
     bits[v / 64] |= std::uint64_t{1} << (v % 64);
   }
   std::uint32_t n = 0;
-  for (int w = 0; w < words_; ++w) n += static_cast<std::uint32_t>(std::popcount(bits[w]));
+  for (int w = 0; w < words_; ++w) n += static_cast<std::uint32_t>(popcount64(bits[w]));
   projCount_[s] = n;
 }
 

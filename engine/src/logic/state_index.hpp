@@ -30,6 +30,19 @@
 
 namespace lgp::logic::detail {
 
+/// Set bits of a word. Without -mpopcnt (the Debian baseline) std::popcount is a libgcc call;
+/// the bit-parallel sum inlines to a dozen instructions.
+inline int popcount64(std::uint64_t x) {
+#if defined(__POPCNT__)
+  return std::popcount(x);
+#else
+  x -= (x >> 1) & 0x5555555555555555ULL;
+  x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<int>((x * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
 class StateIndex {
  public:
   /// Problems with more objects index every predicate lazily (bit rows would be large).
@@ -54,12 +67,20 @@ class StateIndex {
 
   /// Indexes (a copy of) `s`, updating from the previously indexed state.
   void reset(const State& s);
-  /// Indexes (a copy of) `s`, given exactly what changed since the previously indexed state:
-  /// `removed` held there and not in `s`, `added` holds in `s` and did not before (distinct
-  /// atoms each). O(changes) index updates plus a copy of the atoms instead of a merge.
-  void update(const State& s, std::span<const Atom> removed, std::span<const Atom> added);
+  /// Indexes the successor of the indexed state: `removed` held and goes, `added` did not hold
+  /// and comes (distinct; sorted when mergesAtoms()). O(changes) updates of the bit relations; the
+  /// sorted atoms are merged only when some predicate is indexed lazily from them, and otherwise
+  /// rebuilt from the bit relations when asked for (atoms(), copyState(), the next reset()).
+  void change(std::span<const Atom> removed, std::span<const Atom> added);
+  /// Whether change() merges the sorted atoms (then `removed` and `added` must be sorted).
+  bool mergesAtoms() const { return anyLazy_; }
   /// The atoms of the indexed state (sorted).
-  std::span<const Atom> atoms() const { return atoms_; }
+  std::span<const Atom> atoms() {
+    if (stale_) rebuildAtoms();
+    return atoms_;
+  }
+  /// The indexed state.
+  void copyState(State& out);
 
   int words() const { return words_; }  // 64-bit words per object bitset
   /// Whether `p` is kept as a bit relation (arity 2, not lazy): row() is valid for it.
@@ -124,6 +145,9 @@ class StateIndex {
     return std::binary_search(b, e, a);
   }
 
+  /// Whether projection(p, ...) and row(p, ...) point to the same bits for every state (p is
+  /// not lazy): the grounder compiles those pointers in.
+  bool stableProjection(PredicateId p) const { return mode_[p] != Mode::Lazy; }
   /// Objects at argument `pos` of the atoms of `p` (`words()` words).
   const std::uint64_t* projection(PredicateId p, int pos) {
     const size_t s = slot(p, pos);
@@ -184,7 +208,8 @@ class StateIndex {
   }
   void insert(Atom a);
   void erase(Atom a);
-  void finishReset();  // after atoms_ and count_ hold the new state
+  void finishReset();   // after atoms_ and count_ hold the new state
+  void rebuildAtoms();  // atoms_ from the bit relations (no predicate is lazy)
   // Atoms of `p` are sorted by their first argument: a table of where each object's run starts.
   Range firstArgRange(PredicateId p, ObjectId v) {
     if (firstStamp_[p] != stamp_) buildFirst(p);
@@ -202,7 +227,11 @@ class StateIndex {
   int numObjects_ = 0;
   int words_ = 1;
   std::vector<Mode> mode_;                // per predicate
-  std::vector<Atom> atoms_;               // the indexed state
+  std::vector<Atom> atoms_;               // the indexed state (unless stale_)
+  std::vector<Atom> merged_;              // change(): the next atoms_ when merging
+  bool anyLazy_ = false;                  // some predicate is indexed lazily from atoms_
+  bool stale_ = false;                    // atoms_ lags behind the bit relations
+  std::uint64_t hash_ = 0;                // State::hash() of the indexed state
   std::vector<std::uint32_t> count_;      // per predicate: its atoms
   std::vector<std::uint32_t> predBegin_;  // numPredicates + 1: where each one's atoms start
   std::vector<std::uint64_t> proj_;       // per slot: `words_` words

@@ -1,42 +1,49 @@
 #include "lgp/search/rollout.hpp"
 
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace lgp::search {
 
 int rollout(logic::State& state, int maxSteps, Rng& rng, RolloutWorkspace& ws,
             std::vector<logic::GroundAction>& actions, bool* terminal) {
-  const logic::Problem& problem = ws.grounder.problem();
   int steps = 0;
   bool none = false;
   // The grounder last saw another rollout's end: the first step grounds from scratch (a diff
   // of the states); every later state is the last one plus an action's effects.
   logic::GroundAction last{};
-  auto ground = [&] {
-    if (steps == 0) {
-      ws.grounder.applicable(state, ws.applicable);
-    } else {
-      ws.grounder.applicableAfter(state, last, ws.applicable);
-    }
+  // Counting and then taking the k-th action draws exactly what indexing the list of
+  // applicable actions would, without listing them.
+  auto count = [&] {
+    return steps == 0 ? ws.grounder.countApplicable(state) : ws.grounder.countApplicableAfter(last);
   };
   while (steps < maxSteps) {
-    ground();
-    if (ws.applicable.empty()) {
+    const std::size_t n = count();
+    if (n == 0) {
       none = true;
       break;
     }
-    last = ws.applicable[static_cast<size_t>(rng.integer(static_cast<int>(ws.applicable.size())))];
-    logic::apply(problem, last, state, ws.scratch);
-    std::swap(state, ws.scratch);
+    if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      throw std::overflow_error("rollout: more applicable actions than an int counts");
+    }
+    last = ws.grounder.applicableAt(static_cast<size_t>(rng.integer(static_cast<int>(n))));
     actions.push_back(last);
     ++steps;
   }
-  if (terminal) {
-    if (!none) {  // stopped by the step limit: is the end state terminal anyway?
-      ground();
-      none = ws.applicable.empty();
-    }
-    *terminal = none;
+  // Stopped by the step limit, the grounder has not seen the last action yet.
+  bool behind = !none && steps > 0;
+  if (terminal && !none) {  // is the end state terminal anyway?
+    none = count() == 0;
+    behind = false;
+  }
+  if (terminal) *terminal = none;
+  // The grounder applied the actions to its index: the end state is built once.
+  if (behind) {
+    ws.grounder.currentState(ws.scratch);
+    logic::apply(ws.grounder.problem(), last, ws.scratch, state);
+  } else if (steps > 0) {
+    ws.grounder.currentState(state);
   }
   return steps;
 }

@@ -215,7 +215,12 @@ void walkApplicableAfter(const Problem& p, Rng& rng, int steps, double jump, con
     const GroundAction a = got[rng.integer(static_cast<int>(got.size()))];
     apply(p, a, s, next);
     std::swap(s, next);
-    after.applicableAfter(s, a, got);
+    after.applicableAfter(a, got);
+    {
+      State built;
+      after.currentState(built);
+      ASSERT_EQ(built, s) << where;
+    }
   }
 }
 
@@ -228,7 +233,9 @@ TEST(GrounderApplicableAfter, TowerActionSequencesMatchApplicable) {
     const Problem p = test::makeTowerProblem(test::randomTowerObjects(n, rng));
     walkApplicableAfter(
         p, rng, 400, 0.01, p.initialState(),
-        [&] { return test::randomState(p, rng, {{"supports", 0.1}}); },
+        [&] {
+          return test::randomState(p, rng, {{"supports", 0.1}});
+        },
         "tower problem " + std::to_string(problem), &nonEmpty);
   }
   EXPECT_GT(nonEmpty, 3000);  // the comparison is not vacuous
@@ -257,33 +264,47 @@ TEST(GrounderApplicableAfter, OtherDomainsActionSequencesMatchApplicable) {
   }
 }
 
-// Problems with <= 64 objects match binary join literals a word at a time (GrounderOptions::
-// oneWordPaths). On the same states that path returns exactly what the general atom walk
-// returns, in the same order.
-void expectOneWordMatchesGeneral(const Problem& p, Grounder& fast, Grounder& general,
+// Schemas joined over bit relations only take the bit join (GrounderOptions::bitJoins). On the
+// same states it returns exactly the actions of the general atom walk (in its own order), and
+// countApplicable/applicableAt index that list without building it.
+void expectBitJoinMatchesGeneral(const Problem& p, Grounder& fast, Grounder& general,
                                  const State& s, const std::string& what) {
   std::vector<GroundAction> a, b;
   fast.applicable(s, a);
   general.applicable(s, b);
+  for (size_t k = 1; k < a.size(); ++k) EXPECT_LE(a[k - 1].action, a[k].action) << what;
+  ASSERT_EQ(fast.countApplicable(s), a.size()) << what << "\nstate: " << toString(p, s);
+  // Every k of a short list; about 200 spread over a long one (at() walks a schema per call).
+  const size_t stride = std::max<size_t>(1, a.size() / 200);
+  auto at = [&](size_t k) {
+    ASSERT_EQ(fast.applicableAt(k), a[k]) << what << " k " << k << "\nstate: " << toString(p, s);
+  };
+  for (size_t k = 0; k < a.size(); k += stride) at(k);
+  if (!a.empty()) at(a.size() - 1);
+  ASSERT_EQ(general.countApplicable(s), b.size()) << what;
+  for (size_t k = 0; k < b.size(); k += stride) ASSERT_EQ(general.applicableAt(k), b[k]) << what;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
   EXPECT_EQ(a, b) << what << "\nstate: " << toString(p, s);
 }
 
-TEST(GrounderOneWordPaths, TowerStatesMatchTheGeneralWalkInOrder) {
+TEST(GrounderBitJoin, TowerStatesMatchTheGeneralWalk) {
   Rng rng(64);
   int nonEmpty = 0;
-  for (int problem = 0; problem < 10; ++problem) {
-    // 2-28 movables; with tables and levels at most 64 objects in all (one word).
-    const Problem p = test::makeTowerProblem(test::randomTowerObjects(2 + rng.integer(27), rng));
-    ASSERT_LE(p.numObjects(), 64);
-    Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+  for (int problem = 0; problem < 12; ++problem) {
+    // 2-28 movables (one word per bitset with tables and levels), then 40-60 (two words).
+    const int movables = problem < 9 ? 2 + rng.integer(27) : 40 + rng.integer(21);
+    const Problem p = test::makeTowerProblem(test::randomTowerObjects(movables, rng));
+    ASSERT_EQ(p.numObjects() <= 64, problem < 9);
+    Grounder fast(p), general(p, GrounderOptions{.bitJoins = false});
     std::vector<GroundAction> actions;
     State s = p.initialState(), next;
     for (int step = 0; step < 50; ++step) {
       const std::string what =
           "problem " + std::to_string(problem) + " step " + std::to_string(step);
-      expectOneWordMatchesGeneral(p, fast, general, s, what);
+      expectBitJoinMatchesGeneral(p, fast, general, s, what);
       for (double density : {0.05, 0.1, 0.3}) {
-        expectOneWordMatchesGeneral(p, fast, general,
+        expectBitJoinMatchesGeneral(p, fast, general,
                                     test::randomState(p, rng, {{"supports", density}}), what);
       }
       fast.applicable(s, actions);
@@ -299,30 +320,31 @@ TEST(GrounderOneWordPaths, TowerStatesMatchTheGeneralWalkInOrder) {
   EXPECT_GT(nonEmpty, 200);  // the comparison is not vacuous
 }
 
-TEST(GrounderOneWordPaths, OtherDomainsAndEdgeSizesMatchTheGeneralWalk) {
-  // Mixed arities (features.pddl has a ternary predicate), 1 and 64 objects (the edge of a word).
+TEST(GrounderBitJoin, OtherDomainsAndEdgeSizesMatchTheGeneralWalk) {
+  // Mixed arities (features.pddl has a ternary predicate: its schemas take the general walk),
+  // 1, 64 and 65 objects (the edges of a word).
   Rng rng(65);
   for (const char* file : {"features.pddl", "blocks.pddl", "move-blocks.pddl"}) {
     const auto d = std::make_shared<const Domain>(loadDomain(test::dataPath(file)));
     const auto& types = d->types();
-    for (int n : {1, 3, 9, 40, 63, 64}) {
+    for (int n : {1, 3, 9, 40, 63, 64, 65, 130}) {
       Problem p(d);
       for (int i = 0; i < n; ++i) {
         p.addObject(test::numbered("o", i),
                     static_cast<TypeId>(rng.integer(static_cast<int>(types.size()))));
       }
-      Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+      Grounder fast(p), general(p, GrounderOptions{.bitJoins = false});
       for (int k = 0; k < 30; ++k) {
-        expectOneWordMatchesGeneral(p, fast, general, test::randomState(p, rng),
+        expectBitJoinMatchesGeneral(p, fast, general, test::randomState(p, rng),
                                     std::string(file) + " " + std::to_string(n) + " objects");
       }
     }
   }
 }
 
-TEST(GrounderOneWordPaths, RepeatedVariablesAndConstantsMatchBruteForce) {
-  // (r ?x ?x) takes the general walk, (r c ?y) and (r ?y c) are one-variable filters, and
-  // (r ?x ?y) (r ?y ?z) chains a free-free step into a one-bound step.
+TEST(GrounderBitJoin, RepeatedVariablesAndConstantsMatchBruteForce) {
+  // (r ?x ?x), (r c ?y) and (r ?y c) are one-variable filters; (r ?x ?y) (s ?y ?z) chains two
+  // masks; (not (= ?x ?z)) and (not (s ?z ?x)) are negative masks.
   const auto d = std::make_shared<const Domain>(parseDomain(R"(
     (define (domain edges)
       (:requirements :strips :typing :negative-preconditions :equality)
@@ -338,16 +360,17 @@ TEST(GrounderOneWordPaths, RepeatedVariablesAndConstantsMatchBruteForce) {
       (:action fromc :parameters (?y - node ?z - node)
         :precondition (and (r c ?y) (s ?z ?y) (r ?y c) (not (m ?z)))
         :effect (and (m ?y) (not (m ?y)) (m ?z))))
-  )", "edges.pddl"));
+  )",
+                                                            "edges.pddl"));
   Rng rng(66);
   for (int n : {2, 5, 12, 30}) {
     Problem p(d);
     for (int i = 0; i < n; ++i) p.addObject(test::numbered("v", i), "node");
-    Grounder fast(p), general(p, GrounderOptions{.oneWordPaths = false});
+    Grounder fast(p), general(p, GrounderOptions{.bitJoins = false});
     for (int k = 0; k < 40; ++k) {
       const State s = test::randomState(p, rng);
       const std::string what = std::to_string(n) + " nodes, state " + std::to_string(k);
-      expectOneWordMatchesGeneral(p, fast, general, s, what);
+      expectBitJoinMatchesGeneral(p, fast, general, s, what);
       expectSameActions(p, s, fast, what);
     }
   }

@@ -94,6 +94,58 @@ TEST(Rollout, ReachesATerminalStateAndRespectsTheStepLimit) {
   EXPECT_FALSE(terminal);
 }
 
+// rollout() counts the applicable actions and takes the k-th without listing them, and builds
+// only the end state: it must make exactly the draws of the list form below, on one and on
+// several words per object bitset, ending by terminal states and by the step limit.
+TEST(Rollout, DrawsWhatIndexingTheApplicableListWould) {
+  for (int objects : {6, 12, 25, 60, 90}) {
+    scene::GeneratorOptions g;
+    g.objects = objects;
+    g.seed = static_cast<uint64_t>(500 + objects);
+    g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+    const scene::Scene sc = scene::generateTowerProblem(g);
+    const auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
+    const logic::Problem problem = levels::towerProblem(sc, domain);
+    RolloutWorkspace ws(problem);
+    logic::Grounder listed(problem);
+    std::vector<logic::GroundAction> list;
+    for (int r = 0; r < 24; ++r) {
+      const int limit = r % 3 == 0 ? 1 + r % 5 : 1000;
+      const bool askTerminal = r % 2 == 0;
+      const std::string what = std::to_string(objects) + " objects, rollout " + std::to_string(r);
+      // The list form.
+      Rng want(deriveSeed(g.seed, 0, static_cast<uint64_t>(r)));
+      logic::State ws1 = problem.initialState();
+      std::vector<logic::GroundAction> wantActs;
+      bool wantTerminal = false;
+      while (true) {
+        listed.applicable(ws1, list);
+        if (list.empty()) {
+          wantTerminal = true;
+          break;
+        }
+        if (static_cast<int>(wantActs.size()) == limit) break;
+        const logic::GroundAction a = list[want.integer(static_cast<int>(list.size()))];
+        ws1 = logic::apply(problem, a, ws1);
+        wantActs.push_back(a);
+      }
+      // rollout().
+      Rng got(deriveSeed(g.seed, 0, static_cast<uint64_t>(r)));
+      logic::State s = problem.initialState();
+      std::vector<logic::GroundAction> acts;
+      bool terminal = !wantTerminal;
+      const int steps = rollout(s, limit, got, ws, acts, askTerminal ? &terminal : nullptr);
+      ASSERT_EQ(acts, wantActs) << what;
+      EXPECT_EQ(steps, static_cast<int>(acts.size())) << what;
+      EXPECT_EQ(s, ws1) << what;
+      if (askTerminal) {
+        EXPECT_EQ(terminal, wantTerminal) << what;
+      }
+      EXPECT_EQ(got.integer(1000000), want.integer(1000000)) << what << ": the same draws";
+    }
+  }
+}
+
 TEST(Rollout, DerivedSeedsDiffer) {
   std::set<uint64_t> seeds;
   for (uint64_t stream = 0; stream < 3; ++stream)
