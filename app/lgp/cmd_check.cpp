@@ -3,9 +3,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "lgp/kin/model.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/logic/grounder.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::app {
@@ -36,11 +40,19 @@ std::string objectiveText(const scene::Objective& o) {
 }
 
 int check(const std::string& path) {
+  // Everything is read and checked before anything is printed.
   const scene::Scene s = scene::loadScene(path);
   const kin::Model model = scene::buildKinematics(s);
+  const auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
+  const logic::Problem problem = levels::towerProblem(s, domain);
+  std::vector<logic::GroundAction> initial;
+  logic::Grounder(problem).applicable(problem.initialState(), initial);
 
   std::printf("scene      %s (%s)\n", s.name.c_str(), path.c_str());
-  std::printf("domain     %s\n", s.domain.c_str());
+  std::printf("domain     %s (%zu actions, %zu predicates)\n", s.domain.c_str(),
+              domain->actions().size(), domain->predicates().size());
+  std::printf("logic      %d problem objects, %zu initial facts, %zu actions applicable\n",
+              problem.numObjects(), problem.initialState().size(), initial.size());
   std::printf("objective  %s\n", objectiveText(s.objective).c_str());
 
   std::printf("tables     %zu\n", s.tables.size());

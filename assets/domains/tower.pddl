@@ -5,8 +5,8 @@
 ; The problem (objects and initial facts) is derived from the scene:
 ;   every table, board, cylinder, block and cup is an object of its kind;
 ;   (supports T O) for each object O resting on T initially; (build-site T) for the build table;
-;   (free P) for every pillar nothing rests on; levels l0 .. lN with (next li li+1) and
-;   (depth BUILD l0).
+;   (free P) for every pillar nothing rests on; levels lvl0 .. lvlN with (next lvli lvli+1) and
+;   (depth BUILD lvl0).
 ; An object is placed at most once (done). Placing it makes it movable (paper 4.1): in the final
 ; state, movable + supports X Y gives Y a (x, y, phi) joint on X's top face.
 ; Only a clear object is picked up: every action requires that nothing rests on the object it

@@ -67,7 +67,8 @@ EOF2
   check_summary)
     expect 0 check "$src/assets/scenes/tower3.yaml"
     contains "$work/out" "scene      tower3"
-    contains "$work/out" "domain     $domain"
+    contains "$work/out" "domain     $domain (6 actions, 7 predicates)"
+    contains "$work/out" "logic      "
     contains "$work/out" "objective  tower: support_precision 10, spread_weight 0.3"
     contains "$work/out" "build_table  0.6 x 0.6 x 0.05 m, top at z = 0.6  [build site]"
     contains "$work/out" "cylinder    2  cyl1, cyl2"
@@ -89,6 +90,13 @@ EOF2
     contains "$work/err" "$scenes/malformed_yaml.yaml:20:7: malformed YAML"
     expect 2 check "$scenes/missing_domain.yaml"
     contains "$work/err" "'domain': the domain file"
+    # The domain is parsed too: a typo in it is reported with its position, and nothing else.
+    mkdir -p "$work/bad/scenes" "$work/bad/domains"
+    cp "$src/assets/scenes/tower3.yaml" "$work/bad/scenes/"
+    sed 's/(free ?p1)/(fre ?p1)/' "$domain" >"$work/bad/domains/tower.pddl"
+    expect 2 check "$work/bad/scenes/tower3.yaml"
+    contains "$work/err" "tower.pddl:61:65: 'action place-board-on-2: precondition': unknown predicate 'fre'"
+    [ ! -s "$work/out" ] || fail "lgp check printed a summary before the domain error"
     expect 2 check "$work/does_not_exist.yaml"
     contains "$work/err" "does_not_exist.yaml: the scene file does not exist"
     expect 2 check

@@ -55,7 +55,7 @@ std::uint32_t Grounder::Impl::estimate(const CompiledAction& a, size_t j,
   return best;
 }
 
-// Step 3: a greedy order, cheapest step first, with each check placed after the step that
+// Step 4: a greedy order, cheapest step first, with each check placed after the step that
 // binds its last variable.
 void Grounder::Impl::plan(const CompiledAction& a) {
   prepareEstimates(a);

@@ -166,7 +166,8 @@ class DomainReader {
       }
       const std::string& name = p.items[0].text;
       const std::string field = "predicate " + name;
-      if (name == "=" || name == "not" || name == "and") {
+      if (name == "=" || name == "not" || name == "and" || name == "or" || name == "exists" ||
+          name == "forall" || name == "imply" || name == "when") {
         fail(p.items[0], field, "'" + name + "' is reserved and cannot be a predicate");
       }
       if (domain_.findPredicate(name)) {
@@ -288,8 +289,10 @@ class DomainReader {
   }
 
   // An atom (p t1 .. tn): known predicate, right arity, declared terms of compatible types.
+  // `add`: an add effect, whose variables must have the predicate's types or narrower ones
+  // (a wider one would assert ill-typed atoms, e.g. (free ?x) of a table).
   AtomPattern readAtom(const SExpr& e, const Action& a, const std::string& field,
-                       std::vector<Quantified>* quantified = nullptr) const {
+                       std::vector<Quantified>* quantified = nullptr, bool add = false) const {
     const SExpr& head = e.items[0];
     if (!isName(head)) fail(head, field, "expected a predicate name, got " + describe(head));
     auto pid = domain_.findPredicate(head.text);
@@ -312,14 +315,16 @@ class DomainReader {
       const TypeId have = t.kind == Term::Kind::Variable ? a.parameterTypes[t.index]
                           : t.kind == Term::Kind::Any    ? t.index
                                                          : domain_.constants()[t.index].type;
-      // A variable of a supertype may still match; disjoint types never can.
-      const bool ok = domain_.isSubtype(have, want) ||
-                      (t.kind != Term::Kind::Constant && domain_.isSubtype(want, have));
+      // In a test, a variable of a supertype may still match; disjoint types never can.
+      const bool narrower = domain_.isSubtype(have, want);
+      const bool ok = narrower || (!add && t.kind != Term::Kind::Constant &&
+                                   domain_.isSubtype(want, have));
       if (!ok) {
         fail(arg, field,
              "'" + arg.text + "' is a " + domain_.types()[have].name + ", but argument " +
                  std::to_string(i + 1) + " of '" + p.name + "' must be a " +
-                 domain_.types()[want].name);
+                 domain_.types()[want].name +
+                 (add && domain_.isSubtype(want, have) ? " (an add effect asserts it)" : ""));
       }
     }
     return at;
@@ -438,7 +443,7 @@ class DomainReader {
       return;
     }
     if (head.isSymbol("=")) fail(head, field, "'=' cannot be an effect");
-    AtomPattern at = readAtom(e, a, field);
+    AtomPattern at = readAtom(e, a, field, nullptr, /*add=*/!negated);
     (negated ? a.deleteEffects : a.addEffects).push_back(at);
   }
 

@@ -61,8 +61,8 @@ class StateIndex {
     std::uint32_t size() const { return last - first; }
   };
 
-  /// `bitLimit`: the most objects for which predicates of arity <= 2 are bit relations (tests
-  /// lower it to exercise the lazy form).
+  /// `bitLimit`: the most objects for which predicates of arity <= 2 are bit relations (the
+  /// lazy form above it is exercised by grounder tests on problems of more than 1024 objects).
   StateIndex(const std::vector<int>& arities, int numObjects, int bitLimit = kMaxBitObjects);
 
   /// Indexes (a copy of) `s`, updating from the previously indexed state.

@@ -228,6 +228,20 @@ TEST(DomainParserErrors, NegatedExistentials) {
             "(an effect is a conjunction of atoms and negated atoms)");
 }
 
+TEST(DomainParserErrors, AddEffectsMustBeWellTyped) {
+  // A test may name a variable of a wider type (it just never matches the others); an add effect
+  // may not: (free ?x) with ?x an object would assert (free table). Deleting it is harmless.
+  EXPECT_EQ(domainError(kHead + "  (:action a :parameters (?x) :precondition (free ?x) "
+                                ":effect (not (free ?x))))"),
+            "(no error)");
+  EXPECT_EQ(domainError(kHead + "  (:action a :parameters (?x) :precondition () "
+                                ":effect (free ?x)))"),
+            "bad.pddl:4:62: 'action a: effect': '?x' is a object, but argument 1 of 'free' must "
+            "be a pillar (an add effect asserts it)");
+  EXPECT_EQ(domainError("(define (domain d) (:predicates (or ?x)))"),
+            "bad.pddl:1:34: 'predicate or': 'or' is reserved and cannot be a predicate");
+}
+
 TEST(DomainParserErrors, UnknownTypeTypeClashAndDuplicates) {
   EXPECT_EQ(
       domainError(kHead + "  (:action a :parameters (?x - thing) :precondition () :effect ()))"),

@@ -16,7 +16,7 @@
 // constructs a domain uses are not cross-checked against the flags it declares.
 // Names are case-insensitive, as in PDDL: they are stored lower-case. Comments run from ';' to
 // the end of the line. Every error is an lgp::InputError naming file, line, column and the
-// field, e.g. "tower.pddl:41:20: 'action place-board-on-2: precondition': unknown predicate 'fre'".
+// field, e.g. "tower.pddl:61:65: 'action place-board-on-2: precondition': unknown predicate 'fre'".
 
 #include <array>
 #include <cstdint>
