@@ -14,15 +14,13 @@ using detail::BitComponent;
 using detail::BitLevel;
 using detail::BitMask;
 
-// --- the bit join ----------------------------------------------------------------------------
-//
-// Variable at a time, as a worst-case optimal join over bitsets: each level binds one
-// parameter to the bits of its candidates masked by the rows of its literals with parameters
-// bound above it. Per component and state, the order that starts at the parameter with the
-// fewest candidates (after filter()); the rest of it was fixed by compileBitJoin. Components
-// follow each other, so a walk over all of them lists the product of their bindings in
-// lexicographic order: count() multiplies the components' counts and at() finds the k-th
-// binding by mixed-radix digits, without listing the others.
+// Variable at a time, like a generic join, over bitsets: each level binds one parameter to the
+// bits of its candidates masked by the rows of its literals with parameters bound above it.
+// Per component and state, the order that starts at the parameter with the fewest candidates
+// (after filter()); the rest of it was fixed by compileBitJoin. Components follow each other, so
+// a walk over all of them lists the product of their bindings in lexicographic order:
+// countBitJoin multiplies the components' counts and nthBitJoin finds the k-th binding by
+// mixed-radix digits, without listing the others.
 
 template <int W>
 [[gnu::always_inline]] inline void Grounder::Impl::chooseOrders(const CompiledAction& a, Plan& p) {
@@ -114,9 +112,9 @@ void Grounder::Impl::descendBits(const Plan& p, size_t c, size_t k) {
   }
 }
 
-// The bindings of levels k.. of order `o` (the rest of one component).
+// The bindings of levels k.. of order `o` (the rest of one component). `record` (the top level
+// only): the count below each value that passes, in order, for nthBits.
 template <int W>
-// `record` (the top level only): the count below each value that passes, in order.
 std::uint64_t Grounder::Impl::countBits(const BitOrder& o, size_t k, int base,
                                         std::uint64_t* record) {
   const std::uint64_t* m = levelValues<W>(o, k, base);
@@ -132,8 +130,9 @@ std::uint64_t Grounder::Impl::countBits(const BitOrder& o, size_t k, int base,
     for (std::uint64_t bits = m[w]; bits; bits &= bits - 1) {
       bind[L.var] = static_cast<ObjectId>(w * 64 + std::countr_zero(bits));
       if (!passes(o, L)) continue;
-      std::uint64_t below = 1;
+      std::uint64_t below;
       if (k + 1 == size) {
+        below = 1;
       } else if (nextIsPopcount) {
         const std::uint64_t* next = levelValues<W>(o, k + 1, base);
         below = next ? bitCount<W>(next) : 0;
@@ -148,8 +147,7 @@ std::uint64_t Grounder::Impl::countBits(const BitOrder& o, size_t k, int base,
 }
 
 // Binds levels k.. of order `o` to their i-th binding (i < countBits(o, k, base)), in the
-// order of descendBits.
-// `recorded` (the top level only): what countBits recorded there.
+// order of descendBits. `recorded` (the top level only): what countBits recorded there.
 template <int W>
 void Grounder::Impl::nthBits(const BitOrder& o, size_t k, int base, std::uint64_t i,
                              const std::uint64_t* recorded) {

@@ -109,12 +109,83 @@ void compileFilter(CompiledAction& c, const std::vector<std::uint64_t>& typeBits
   }
 }
 
+namespace {
+
+using Adjacency = std::array<std::uint16_t, kMaxParameters>;  // per parameter: a bitmask
+
+std::uint16_t reach(std::uint16_t from, const Adjacency& adj) {
+  std::uint16_t r = 0;
+  for (std::uint16_t m = from; m; m &= m - 1) r |= adj[std::countr_zero(m)];
+  return r;
+}
+
+// The order of component `comp` that starts at `first`: always a parameter with a positive
+// literal to a bound one if there is one, else one with any literal to a bound one, the lowest
+// first; each mask at the level of its later parameter, by kind, each test at its last one's.
+BitOrder compileOrder(const CompiledAction& c, const StateIndex& index, std::uint16_t comp,
+                      int first, const std::vector<BitLiteral>& lits,
+                      const std::vector<std::uint8_t>& checks, const Adjacency& holds,
+                      const Adjacency& linked) {
+  BitOrder o;
+  std::array<int, kMaxParameters> levelOf{};
+  std::uint16_t bound = 0;
+  for (int var = first; var >= 0;) {
+    levelOf[var] = static_cast<int>(o.levels.size());
+    BitLevel L;
+    L.var = static_cast<std::int8_t>(var);
+    o.levels.push_back(L);
+    bound |= static_cast<std::uint16_t>(1u << var);
+    const std::uint16_t rest = comp & ~bound;
+    std::uint16_t pool = rest & reach(bound, holds);
+    if (!pool) pool = rest & reach(bound, linked);
+    if (!pool) pool = rest;
+    var = pool ? std::countr_zero(pool) : -1;
+  }
+  for (size_t k = 0; k < o.levels.size(); ++k) {
+    BitLevel& L = o.levels[k];
+    L.maskBegin = static_cast<std::uint8_t>(o.masks.size());
+    for (const BitLiteral::Kind kind : {BitLiteral::Kind::Holds, BitLiteral::Kind::NotHolds,
+                                        BitLiteral::Kind::Equal, BitLiteral::Kind::NotEqual}) {
+      const auto at = static_cast<std::uint8_t>(o.masks.size());
+      if (kind == BitLiteral::Kind::NotHolds) L.notHolds = at;
+      if (kind == BitLiteral::Kind::Equal) L.equal = at;
+      if (kind == BitLiteral::Kind::NotEqual) L.notEqual = at;
+      for (const BitLiteral& b : lits) {
+        if (b.kind != kind || !(comp >> b.var[0] & 1u)) continue;
+        const int l0 = levelOf[b.var[0]], l1 = levelOf[b.var[1]];
+        if (static_cast<size_t>(std::max(l0, l1)) != k) continue;
+        BitMask m;
+        const int otherPos = l0 < l1 ? 0 : 1;
+        m.other = b.var[otherPos];
+        if (kind == BitLiteral::Kind::Holds || kind == BitLiteral::Kind::NotHolds) {
+          m.rows = index.row(b.predicate, otherPos, 0);
+        }
+        o.masks.push_back(m);
+      }
+    }
+    L.maskEnd = static_cast<std::uint8_t>(o.masks.size());
+    L.checkBegin = static_cast<std::uint8_t>(o.checks.size());
+    for (std::uint8_t i : checks) {
+      const std::uint16_t vm = c.multi[i].varMask;
+      if (!(vm & comp)) continue;
+      int last = 0;
+      for (std::uint16_t m = vm; m; m &= m - 1) {
+        last = std::max(last, levelOf[std::countr_zero(m)]);
+      }
+      if (static_cast<size_t>(last) == k) o.checks.push_back(i);
+    }
+    L.checkEnd = static_cast<std::uint8_t>(o.checks.size());
+  }
+  return o;
+}
+
+}  // namespace
+
 // Whether `c` can take the bit join: every join literal a bit relation (binary, not lazy).
 // Its join and multi literals over two parameters become masks; any other multi literal
 // (a negated atom of higher arity, a negated existential) a test once its parameters are bound.
-// Per component and first parameter, the order of the rest is fixed here: always a parameter
-// with a positive literal to a bound one (its row is selective) if there is one, else one with
-// any literal to a bound one, the lowest first; so per state only the first is chosen.
+// Per component and first parameter, the order of the rest is fixed here (compileOrder), so per
+// state only the first is chosen.
 void compileBitJoin(CompiledAction& c, const StateIndex& index) {
   for (const CompiledLiteral& l : c.join) {
     if (l.arity != 2 || !index.isBinary(l.predicate)) return;
@@ -142,7 +213,7 @@ void compileBitJoin(CompiledAction& c, const StateIndex& index) {
   }
   c.bitJoin = true;
   const int n = c.numParameters;
-  std::array<std::uint16_t, kMaxParameters> holds{}, linked{};
+  Adjacency holds{}, linked{};
   for (const BitLiteral& b : lits) {
     const auto m = static_cast<std::uint16_t>(1u << b.var[0] | 1u << b.var[1]);
     for (int k = 0; k < 2; ++k) {
@@ -156,11 +227,6 @@ void compileBitJoin(CompiledAction& c, const StateIndex& index) {
       if (m >> v & 1u) linked[v] |= m;
     }
   }
-  auto reach = [&](std::uint16_t from, const std::array<std::uint16_t, kMaxParameters>& adj) {
-    std::uint16_t r = 0;
-    for (std::uint16_t m = from; m; m &= m - 1) r |= adj[std::countr_zero(m)];
-    return r;
-  };
   std::uint16_t seen = 0;
   std::uint8_t levelBase = 0;
   for (int v = 0; v < n; ++v) {
@@ -179,57 +245,7 @@ void compileBitJoin(CompiledAction& c, const StateIndex& index) {
       bc.vars.push_back(static_cast<std::int8_t>(std::countr_zero(m)));
     }
     for (const std::int8_t first : bc.vars) {
-      BitOrder o;
-      std::array<int, kMaxParameters> levelOf{};
-      std::uint16_t bound = 0;
-      for (int var = first; var >= 0;) {
-        levelOf[var] = static_cast<int>(o.levels.size());
-        BitLevel L;
-        L.var = static_cast<std::int8_t>(var);
-        o.levels.push_back(L);
-        bound |= static_cast<std::uint16_t>(1u << var);
-        const std::uint16_t rest = comp & ~bound;
-        std::uint16_t pool = rest & reach(bound, holds);
-        if (!pool) pool = rest & reach(bound, linked);
-        if (!pool) pool = rest;
-        var = pool ? std::countr_zero(pool) : -1;
-      }
-      for (size_t k = 0; k < o.levels.size(); ++k) {
-        BitLevel& L = o.levels[k];
-        L.maskBegin = static_cast<std::uint8_t>(o.masks.size());
-        for (const BitLiteral::Kind kind : {BitLiteral::Kind::Holds, BitLiteral::Kind::NotHolds,
-                                            BitLiteral::Kind::Equal, BitLiteral::Kind::NotEqual}) {
-          const auto at = static_cast<std::uint8_t>(o.masks.size());
-          if (kind == BitLiteral::Kind::NotHolds) L.notHolds = at;
-          if (kind == BitLiteral::Kind::Equal) L.equal = at;
-          if (kind == BitLiteral::Kind::NotEqual) L.notEqual = at;
-          for (const BitLiteral& b : lits) {
-            if (b.kind != kind || !(comp >> b.var[0] & 1u)) continue;
-            const int l0 = levelOf[b.var[0]], l1 = levelOf[b.var[1]];
-            if (static_cast<size_t>(std::max(l0, l1)) != k) continue;
-            BitMask m;
-            const int otherPos = l0 < l1 ? 0 : 1;
-            m.other = b.var[otherPos];
-            if (kind == BitLiteral::Kind::Holds || kind == BitLiteral::Kind::NotHolds) {
-              m.rows = index.row(b.predicate, otherPos, 0);
-            }
-            o.masks.push_back(m);
-          }
-        }
-        L.maskEnd = static_cast<std::uint8_t>(o.masks.size());
-        L.checkBegin = static_cast<std::uint8_t>(o.checks.size());
-        for (std::uint8_t i : checks) {
-          const std::uint16_t vm = c.multi[i].varMask;
-          if (!(vm & comp)) continue;
-          int last = 0;
-          for (std::uint16_t m = vm; m; m &= m - 1) {
-            last = std::max(last, levelOf[std::countr_zero(m)]);
-          }
-          if (static_cast<size_t>(last) == k) o.checks.push_back(i);
-        }
-        L.checkEnd = static_cast<std::uint8_t>(o.checks.size());
-      }
-      bc.orders.push_back(std::move(o));
+      bc.orders.push_back(compileOrder(c, index, comp, first, lits, checks, holds, linked));
     }
     c.components.push_back(std::move(bc));
   }
