@@ -5,7 +5,8 @@ target_include_directories(lgp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(lgp_engine
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE fcl assimp::assimp yaml-cpp nlohmann_json::nlohmann_json)
-set_target_properties(lgp_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Linked into executables only (PIE by default on Debian): no -fPIC, which would make every
+# function interposable and stop GCC inlining across the engine's own functions.
 
 # Each module lists its own sources (target_sources into lgp_engine).
 foreach(module core geom kin collision scene optim levels logic search planner io)

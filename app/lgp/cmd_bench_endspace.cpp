@@ -17,9 +17,9 @@
 #include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
-#include "lgp/core/stats.hpp"
 #include "lgp/core/file.hpp"
 #include "lgp/core/rng.hpp"
+#include "lgp/core/stats.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/symbolic.hpp"
@@ -75,23 +75,6 @@ struct Sample {
 
 double maxOf(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "";
-}
-
-std::string ms(double s) {
-  char b[32];
-  if (s < 1e-3)
-    std::snprintf(b, sizeof b, "%.1f us", s * 1e6);
-  else
-    std::snprintf(b, sizeof b, "%.2f ms", s * 1e3);
-  return b;
 }
 
 int benchEndspace(const EndspaceArgs& a) {
@@ -175,11 +158,11 @@ int benchEndspace(const EndspaceArgs& a) {
     const bool rMet = rRatio >= kRolloutTarget, eMet = eRatio >= kEndSpaceTarget;
     met = met && rMet && eMet;
     std::printf("| %s | %zu | %zu | %s | %s | %s | %.0fx%s | %s | %s | %s | %.1fx%s | %d/%zu |\n",
-                b.name, problems.size(), rollout.size(), ms(rMed).c_str(),
-                ms(maxOf(rollout)).c_str(), ms(b.paperRollout).c_str(), rRatio,
-                rMet ? "" : " (missed)", ms(eMed).c_str(), ms(maxOf(endspace)).c_str(),
-                ms(b.paperEndSpace).c_str(), eRatio, eMet ? "" : " (missed)", feasible,
-                endspace.size());
+                b.name, problems.size(), rollout.size(), benchTime(rMed).c_str(),
+                benchTime(maxOf(rollout)).c_str(), benchTime(b.paperRollout).c_str(), rRatio,
+                rMet ? "" : " (missed)", benchTime(eMed).c_str(),
+                benchTime(maxOf(endspace)).c_str(), benchTime(b.paperEndSpace).c_str(), eRatio,
+                eMet ? "" : " (missed)", feasible, endspace.size());
     buckets.push_back({{"bucket", b.name},
                        {"min_objects", b.lo},
                        {"max_objects", std::min(b.hi, 100)},

@@ -14,8 +14,8 @@
 #include "bench.hpp"
 #include "bench_ipopt.hpp"
 #include "lgp/core/error.hpp"
-#include "lgp/core/stats.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/core/stats.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/optim/solver.hpp"
 #include "lgp/optim/test_problems.hpp"
@@ -125,14 +125,6 @@ json runJson(const Run& r) {
   if (r.evaluations > 0) j["evaluations"] = r.evaluations;
   j.update(r.extra);
   return j;
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "";
 }
 
 int benchNlp(const NlpArgs& a) {

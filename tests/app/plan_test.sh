@@ -99,6 +99,20 @@ EOF2
     expect 2 bench endspace --domain "$work/missing.pddl" --json "$work/bench.json"
     nothing_written "bad bench flags"
     ;;
+  bench_rollout_smoke)
+    # not a timing test: one row per object count, the JSON, bad flags refused
+    expect 0 bench rollout --min-objects 10 --max-objects 20 --step 10 --seeds 1 --rollouts 3 \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/rollout.json"
+    contains "$work/out" "| 10 | 1 | 3 | 10 |"
+    contains "$work/out" "| 20 | 1 | 3 | 20 |"
+    [ "$(json_get "$work/rollout.json" 'd["benchmark"], len(d["rows"]), d["rows"][1]["rollouts"]')" = \
+      "rollout 2 3" ] || fail "bench JSON: $(head -c 400 "$work/rollout.json")"
+    rm "$work/rollout.json"
+    expect 2 bench rollout --rollouts 0 --json "$work/rollout.json"
+    expect 2 bench rollout --step 0 --json "$work/rollout.json"
+    expect 2 bench rollout --domain "$work/missing.pddl" --json "$work/rollout.json"
+    nothing_written "bad rollout bench flags"
+    ;;
   *)
     fail "unknown case"
     ;;
