@@ -3,9 +3,13 @@
 // own file (cmd_bench_nlp.cpp: `lgp bench nlp`, cmd_bench_endspace.cpp: `lgp bench endspace`,
 // cmd_bench_rollout.cpp: `lgp bench rollout`).
 
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "lgp/logic/domain.hpp"
+#include "lgp/scene/scene.hpp"
 
 namespace lgp::app {
 
@@ -17,5 +21,25 @@ void registerBenchRollout(CLI::App& bench, Runner& run);   // lgp bench rollout
 std::string cpuModel();
 /// A duration for a table: "12.3 us" below a millisecond, else "4.56 ms".
 std::string benchTime(double seconds);
+
+/// The random tower problems that `lgp bench endspace` and `lgp bench rollout` share: object
+/// counts min..max by step, `seeds` problems each (generator seed 1000 n + k), rollouts of at
+/// most `maxDepth` actions, the tower domain.
+struct TowerProblemSet {
+  int minObjects = 10;
+  int maxObjects = 100;
+  int stepObjects = 5;
+  int seeds = 2;
+  int maxDepth = 100;
+  std::string domain;  // empty: assets/domains/tower.pddl
+
+  /// --min-objects, --max-objects, --step, --seeds, --max-depth, --domain.
+  void addOptions(CLI::App& cmd);
+  /// Throws InputError naming the first bad flag; loads the domain (the path made absolute).
+  std::shared_ptr<const logic::Domain> validateAndLoadDomain();
+  /// Problem k (0 <= k < seeds) of n objects.
+  scene::Scene generate(int n, int k) const;
+  static std::uint64_t seedOf(int n, int k) { return static_cast<std::uint64_t>(1000 * n + k); }
+};
 
 }  // namespace lgp::app

@@ -1,9 +1,13 @@
 // `lgp bench <benchmark>`: the group of benchmarks; each one lives in its own cmd_bench_*.cpp.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "assets.hpp"
 #include "bench.hpp"
+#include "lgp/core/error.hpp"
+#include "lgp/scene/generator.hpp"
 
 namespace lgp::app {
 
@@ -31,6 +35,34 @@ std::string benchTime(double s) {
   else
     std::snprintf(b, sizeof b, "%.2f ms", s * 1e3);
   return b;
+}
+
+void TowerProblemSet::addOptions(CLI::App& cmd) {
+  cmd.add_option("--min-objects", minObjects, "Smallest problem (default 10)");
+  cmd.add_option("--max-objects", maxObjects, "Largest problem (default 100)");
+  cmd.add_option("--step", stepObjects, "Object-count step (default 5)");
+  cmd.add_option("--seeds", seeds, "Random problems per object count (default 2)");
+  cmd.add_option("--max-depth", maxDepth, "Actions per rollout at most (default 100)");
+  cmd.add_option("--domain", domain, "The tower domain (default: assets/domains/tower.pddl)");
+}
+
+std::shared_ptr<const logic::Domain> TowerProblemSet::validateAndLoadDomain() {
+  if (minObjects < 1 || maxObjects > 1000 || minObjects > maxObjects)
+    throw InputError("--min-objects/--max-objects", "1 <= min <= max <= 1000 expected");
+  if (stepObjects < 1) throw InputError("--step", "a positive step is expected");
+  if (seeds < 1 || seeds > 1000) throw InputError("--seeds", "1..1000 expected");
+  if (maxDepth < 1) throw InputError("--max-depth", "a positive integer is expected");
+  if (domain.empty())
+    domain = std::filesystem::absolute(findTowerDomain()).lexically_normal().string();
+  return std::make_shared<const logic::Domain>(logic::loadDomain(domain));
+}
+
+scene::Scene TowerProblemSet::generate(int n, int k) const {
+  scene::GeneratorOptions g;
+  g.objects = n;
+  g.seed = seedOf(n, k);
+  g.domain = domain;
+  return scene::generateTowerProblem(g);
 }
 
 }  // namespace lgp::app

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
@@ -24,14 +22,12 @@
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
-#include "lgp/scene/generator.hpp"
 #include "lgp/search/evaluation.hpp"
 #include "lgp/search/rollout.hpp"
 
 namespace lgp::app {
 namespace {
 
-namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 // The 2015 system's medians (its own data files; a 2.8 GHz dual-core laptop), per bucket, and
@@ -50,13 +46,8 @@ constexpr double kEndSpaceTarget = 10.0;
 constexpr double kRolloutTarget = 100.0;
 
 struct EndspaceArgs {
-  int minObjects = 10;
-  int maxObjects = 100;
-  int stepObjects = 5;
-  int seeds = 2;
+  TowerProblemSet set;
   int rollouts = 5;
-  int maxDepth = 100;
-  std::string domain;
   std::string json;
   bool check = false;
 };
@@ -77,46 +68,38 @@ double maxOf(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
-int benchEndspace(const EndspaceArgs& a) {
-  if (a.minObjects < 1 || a.maxObjects > 1000 || a.minObjects > a.maxObjects)
-    throw InputError("--min-objects/--max-objects", "1 <= min <= max <= 1000 expected");
-  if (a.stepObjects < 1) throw InputError("--step", "a positive step is expected");
-  if (a.seeds < 1 || a.seeds > 1000) throw InputError("--seeds", "1..1000 expected");
+int benchEndspace(EndspaceArgs& a) {
   if (a.rollouts < 1 || a.rollouts > 10000) throw InputError("--rollouts", "1..10000 expected");
-  if (a.maxDepth < 1) throw InputError("--max-depth", "a positive integer is expected");
-  const std::string domainPath =
-      a.domain.empty() ? fs::absolute(findTowerDomain()).lexically_normal().string() : a.domain;
-  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(domainPath));
+  TowerProblemSet& set = a.set;
+  const auto domain = set.validateAndLoadDomain();
   const optim::Options solver = search::searchEndSpaceSolverOptions();
 
   std::printf("lgp bench endspace: %d..%d objects (step %d) x %d seeds x %d rollouts; %s\n",
-              a.minObjects, a.maxObjects, a.stepObjects, a.seeds, a.rollouts, cpuModel().c_str());
+              set.minObjects, set.maxObjects, set.stepObjects, set.seeds, a.rollouts,
+              cpuModel().c_str());
   std::fflush(stdout);
   std::vector<Sample> samples;
-  for (int n = a.minObjects; n <= a.maxObjects; n += a.stepObjects) {
-    for (int k = 0; k < a.seeds; ++k) {
-      scene::GeneratorOptions g;
-      g.objects = n;
-      g.seed = static_cast<uint64_t>(1000 * n + k);
-      g.domain = domainPath;
-      const scene::Scene sc = scene::generateTowerProblem(g);
+  for (int n = set.minObjects; n <= set.maxObjects; n += set.stepObjects) {
+    for (int k = 0; k < set.seeds; ++k) {
+      const scene::Scene sc = set.generate(n, k);
+      const std::uint64_t seed = TowerProblemSet::seedOf(n, k);
       const logic::Problem problem = levels::towerProblem(sc, domain);
       search::RolloutWorkspace ws(problem);
       std::vector<logic::GroundAction> actions;
       for (int r = 0; r < a.rollouts; ++r) {
         Sample s;
         s.objects = n;
-        s.seed = g.seed;
-        Rng rng(search::deriveSeed(g.seed, 0, static_cast<uint64_t>(r)));
+        s.seed = seed;
+        Rng rng(search::deriveSeed(seed, 0, static_cast<uint64_t>(r)));
         logic::State state = problem.initialState();
         actions.clear();
         Stopwatch clock;
-        s.steps = search::rollout(state, a.maxDepth, rng, ws, actions);
+        s.steps = search::rollout(state, set.maxDepth, rng, ws, actions);
         s.rolloutSeconds = clock.seconds();
 
         clock.reset();
         const levels::Structure st = levels::structureFromState(sc, problem, state);
-        Rng solveRng(search::deriveSeed(g.seed, 1, static_cast<uint64_t>(r)));
+        Rng solveRng(search::deriveSeed(seed, 1, static_cast<uint64_t>(r)));
         const levels::EndSpaceResult res = levels::solveEndSpace(sc, st, solver, solveRng);
         s.endSpaceSeconds = clock.seconds();
         s.dimension = static_cast<int>(res.x.size());
@@ -201,15 +184,16 @@ int benchEndspace(const EndspaceArgs& a) {
                      {"level1_feasible", s.feasible},
                      {"level1_iterations", s.iterations},
                      {"level1_termination", s.termination}});
-    json j = {{"benchmark", "endspace"},
-              {"cpu", cpuModel()},
-              {"objects", {{"min", a.minObjects}, {"max", a.maxObjects}, {"step", a.stepObjects}}},
-              {"seeds", a.seeds},
-              {"rollouts_per_problem", a.rollouts},
-              {"max_depth", a.maxDepth},
-              {"targets_met", met},
-              {"buckets", buckets},
-              {"samples", raw}};
+    json j = {
+        {"benchmark", "endspace"},
+        {"cpu", cpuModel()},
+        {"objects", {{"min", set.minObjects}, {"max", set.maxObjects}, {"step", set.stepObjects}}},
+        {"seeds", set.seeds},
+        {"rollouts_per_problem", a.rollouts},
+        {"max_depth", set.maxDepth},
+        {"targets_met", met},
+        {"buckets", buckets},
+        {"samples", raw}};
     writeFileAtomic(a.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", a.json.c_str());
   }
@@ -224,14 +208,9 @@ void registerBenchEndspace(CLI::App& bench, Runner& run) {
       "Figure 3(a): one symbolic rollout and one level-1 optimization on random "
       "problems of 10 to 100 objects, vs the 2015 system");
   auto a = std::make_shared<EndspaceArgs>();
-  cmd->add_option("--min-objects", a->minObjects, "Smallest problem (default 10)");
-  cmd->add_option("--max-objects", a->maxObjects, "Largest problem (default 100)");
-  cmd->add_option("--step", a->stepObjects, "Object-count step (default 5)");
-  cmd->add_option("--seeds", a->seeds, "Random problems per object count (default 2)");
+  a->set.addOptions(*cmd);
   cmd->add_option("--rollouts", a->rollouts,
                   "Rollouts (each followed by its level-1 solve) per problem (default 5)");
-  cmd->add_option("--max-depth", a->maxDepth, "Actions per rollout at most (default 100)");
-  cmd->add_option("--domain", a->domain, "The tower domain (default: assets/domains/tower.pddl)");
   cmd->add_flag("--check", a->check, "Exit 1 when a target is missed");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return benchEndspace(*a); }; });
