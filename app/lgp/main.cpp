@@ -5,8 +5,10 @@
 
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
+#include "lgp/core/memory.hpp"
 
 int main(int argc, char** argv) {
+  lgp::keepFreedMemory();  // level-1 solves reuse their buffers instead of faulting them in anew
   CLI::App app{"lgp: Logic-Geometric Programming planner (Toussaint, IJCAI 2015)", "lgp"};
   app.require_subcommand(1);
   lgp::app::Runner run;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lgp/core/error.hpp"
+#include "lgp/core/memory.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
@@ -154,6 +155,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lgp::keepFreedMemory();  // level-1 solves reuse their buffers instead of faulting them in anew
   CLI::App app{"lgp-workbench: the LGP planner workbench (interactive, or --headless snapshots)",
                "lgp-workbench"};
   Args a;

@@ -134,37 +134,48 @@ void GramAssembler::setLayout(Layout layout) {
   // e is the smaller one (column e of the band holds rows e, e + 1, ...).
   row_start_.assign(m + 1, 0);
   segments_.clear();
+  // Two passes over the same plan: count the segments, then write them into storage reserved
+  // once (a plan of large Jacobians runs to megabytes; growing it by doubling cost copies and
+  // page faults on every solve).
   std::vector<std::pair<int, int>> runs;  // [begin, end) entry offsets within the row
-  for (int r = 0; r < m; ++r) {
-    if (use_row_[r]) {
-      const int* cols = inner + outer[r];
-      const int len = outer[r + 1] - outer[r];
-      runs.clear();
-      for (int k = 0; k < len; ++k) {
-        if (k == 0 || cols[k] != cols[k - 1] + 1)
-          runs.emplace_back(k, k + 1);
-        else
-          runs.back().second = k + 1;
-      }
-      for (int e = 0; e < len; ++e) {
-        for (const auto& [begin, end] : runs) {
-          int first, last;  // entries [first, last) paired with e
-          if (layout_ == Layout::kCompressedUpper) {
-            first = begin;
-            last = std::min(end, e + 1);
-          } else {
-            first = std::max(begin, e);
-            last = end;
+  auto plan = [&](auto&& segment) {
+    for (int r = 0; r < m; ++r) {
+      if (use_row_[r]) {
+        const int* cols = inner + outer[r];
+        const int len = outer[r + 1] - outer[r];
+        runs.clear();
+        for (int k = 0; k < len; ++k) {
+          if (k == 0 || cols[k] != cols[k - 1] + 1)
+            runs.emplace_back(k, k + 1);
+          else
+            runs.back().second = k + 1;
+        }
+        for (int e = 0; e < len; ++e) {
+          for (const auto& [begin, end] : runs) {
+            int first, last;  // entries [first, last) paired with e
+            if (layout_ == Layout::kCompressedUpper) {
+              first = begin;
+              last = std::min(end, e + 1);
+            } else {
+              first = std::max(begin, e);
+              last = end;
+            }
+            if (first < last) segment(r, e, first, last, cols);
           }
-          if (first >= last) continue;
-          const int pos = layout_ == Layout::kCompressedUpper ? position(cols[first], cols[e])
-                                                              : position(cols[e], cols[first]);
-          segments_.push_back({e, first, last - first, pos});
         }
       }
     }
+  };
+  size_t count = 0;
+  plan([&](int, int, int, int, const int*) { ++count; });
+  segments_.reserve(count);
+  plan([&](int r, int e, int first, int last, const int* cols) {
+    const int pos = layout_ == Layout::kCompressedUpper ? position(cols[first], cols[e])
+                                                        : position(cols[e], cols[first]);
+    segments_.push_back({e, first, last - first, pos});
     row_start_[r + 1] = static_cast<int>(segments_.size());
-  }
+  });
+  for (int r = 0; r < m; ++r) row_start_[r + 1] = std::max(row_start_[r + 1], row_start_[r]);
 
   extra_plan_.clear();
   if (has_extra_) {

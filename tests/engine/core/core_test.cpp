@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/core/memory.hpp"
 #include "lgp/core/pose.hpp"
 #include "lgp/core/rng.hpp"
 #include "lgp/core/stats.hpp"
@@ -101,4 +103,16 @@ TEST(Median, OddEvenUnsortedAndEmpty) {
 }
 
 }  // namespace
+// The allocator settings are within glibc's limits (mallopt refuses an M_MMAP_THRESHOLD above
+// 32 MiB on 64-bit systems, silently to a caller that ignores its result).
+TEST(Memory, KeepFreedMemoryIsAccepted) {
+#if defined(__GLIBC__)
+  EXPECT_TRUE(keepFreedMemory());
+#else
+  EXPECT_FALSE(keepFreedMemory());
+#endif
+  std::vector<double> big(4 << 20, 1.0);  // 32 MiB: still works either way
+  EXPECT_EQ(big.back(), 1.0);
+}
+
 }  // namespace lgp
