@@ -8,6 +8,9 @@ objective:
   centring_weight_single: 1
   centring_weight_several: 0.1
   support_reward: 0.2
+  formulation: stable
+  stability_margin: 0.01
+  clearance: 0.002
   depth_reward: 10
 tables:
   - name: table

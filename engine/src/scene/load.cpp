@@ -81,11 +81,15 @@ const std::vector<std::string> kObjectiveKeys = {"type",
                                                  "support_reward",
                                                  "depth_reward",
                                                  "height_reward",
-                                                 "cup"};
+                                                 "cup",
+                                                 "formulation",
+                                                 "stability_margin",
+                                                 "clearance"};
 const std::vector<std::string> kTableKeys = {"name", "size", "position",
                                              "yaw",  "quat", "build_site"};
 const std::vector<std::string> kObjectKeys = {"name",     "kind", "size", "radius", "height",
-                                              "position", "yaw",  "quat", "on",     "mesh"};
+                                              "position", "yaw",  "quat", "on",     "mesh",
+                                              "density"};
 const std::vector<std::string> kRobotKeys = {"links"};
 const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
                                             "position", "yaw",    "quat",  "shapes"};
@@ -348,6 +352,21 @@ class Parser {
     read("centring_weight_single", &o.centringWeightSingle);
     read("centring_weight_several", &o.centringWeightSeveral);
     read("support_reward", &o.supportReward);
+    if (const Value* e = m.get("formulation")) {
+      const std::string f = text(*e);
+      if (f == "stable")
+        o.formulation = Formulation::Stable;
+      else if (f == "paper")
+        o.formulation = Formulation::Paper;
+      else {
+        const std::string close = detail::closestMatch(f, {"stable", "paper"});
+        fail(*e, "unknown formulation '" + f + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                     "; expected stable or paper");
+      }
+    }
+    read("stability_margin", &o.stabilityMargin);
+    read("clearance", &o.clearance);
     if (o.type == ObjectiveType::Tower) {
       read("depth_reward", &o.depthReward);
       forbid(m, "height_reward", "it belongs to objective type cup_height");
@@ -397,6 +416,11 @@ class Parser {
     if (const Value* e = m.get("mesh")) {
       if (o.kind != ObjectKind::Cup) fail(*e, "only cups have a mesh");
       o.mesh = meshFile(*e, &o.meshData);
+    }
+    if (const Value* e = m.get("density")) {
+      o.density = number(*e);
+      if (!(o.density > 0) || !std::isfinite(o.density))
+        fail(*e, "the density must be a positive number (kg/m^3)");
     }
     o.pose = pose(m, true);
     o.on = text(need(m, "on", "the table or object it rests on"));

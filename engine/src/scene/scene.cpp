@@ -39,6 +39,14 @@ const char* objectiveTypeName(ObjectiveType type) {
   return "?";
 }
 
+const char* formulationName(Formulation f) {
+  return f == Formulation::Paper ? "paper" : "stable";
+}
+
+double defaultDensity(ObjectKind kind) { return kind == ObjectKind::Cup ? 400.0 : 600.0; }
+
+double Object::mass() const { return effectiveDensity() * primitiveShape().volume(); }
+
 geom::Shape Object::primitiveShape() const {
   if (isRound()) return geom::Shape::cylinder(size.x(), size.y());
   return geom::Shape::box(size.x(), size.y(), size.z());
@@ -106,14 +114,16 @@ bool operator==(const Table& a, const Table& b) {
 
 bool operator==(const Object& a, const Object& b) {
   return a.name == b.name && a.kind == b.kind && a.size == b.size && samePose(a.pose, b.pose) &&
-         a.on == b.on && a.mesh == b.mesh;
+         a.on == b.on && a.mesh == b.mesh && a.density == b.density;
 }
 
 bool operator==(const Objective& a, const Objective& b) {
   return a.type == b.type && a.supportPrecision == b.supportPrecision &&
          a.spreadWeight == b.spreadWeight && a.centringWeightSingle == b.centringWeightSingle &&
          a.centringWeightSeveral == b.centringWeightSeveral && a.supportReward == b.supportReward &&
-         a.depthReward == b.depthReward && a.heightReward == b.heightReward && a.cup == b.cup;
+         a.depthReward == b.depthReward && a.heightReward == b.heightReward && a.cup == b.cup &&
+         a.formulation == b.formulation && a.stabilityMargin == b.stabilityMargin &&
+         a.clearance == b.clearance;
 }
 
 bool operator==(const LinkShape& a, const LinkShape& b) {

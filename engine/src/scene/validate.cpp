@@ -190,6 +190,14 @@ class Validator {
     check(o.supportReward, "support_reward", false);
     check(o.depthReward, "depth_reward", false);
     check(o.heightReward, "height_reward", false);
+    check(o.stabilityMargin, "stability_margin", false);
+    check(o.clearance, "clearance", false);
+    if (o.stabilityMargin > 0.1)
+      fail("objective.stability_margin",
+           "must be at most 0.1 m (a margin wider than the pieces leaves no support region), got " +
+               num(o.stabilityMargin));
+    if (o.clearance > 0.05)
+      fail("objective.clearance", "must be at most 0.05 m, got " + num(o.clearance));
   }
 
   void tables() {
@@ -232,6 +240,8 @@ class Validator {
                                    " must be smaller than its length and width");
       }
       if (!o.mesh.empty() && o.kind != ObjectKind::Cup) fail(f + ".mesh", "only cups have a mesh");
+      if (o.density < 0 || !std::isfinite(o.density))
+        fail(f + ".density", "must be a positive number (kg/m^3), got " + num(o.density));
       pose(o.pose, f, true, "objects");
     }
     // References and cycles after every name is known (names are unique by now).

@@ -91,6 +91,7 @@ class Writer {
         out_ << "    size: " << list(o.size) << "\n";
       }
       if (!o.mesh.empty()) out_ << "    mesh: " << str(path(o.mesh)) << "\n";
+      if (o.density > 0) out_ << "    density: " << num(o.density) << "\n";
       pose(o.pose, "    ", true);
       out_ << "    on: " << str(o.on) << "\n";
     }
@@ -125,6 +126,9 @@ class Writer {
     out_ << "  centring_weight_single: " << num(o.centringWeightSingle) << "\n";
     out_ << "  centring_weight_several: " << num(o.centringWeightSeveral) << "\n";
     out_ << "  support_reward: " << num(o.supportReward) << "\n";
+    out_ << "  formulation: " << formulationName(o.formulation) << "\n";
+    out_ << "  stability_margin: " << num(o.stabilityMargin) << "\n";
+    out_ << "  clearance: " << num(o.clearance) << "\n";
     if (o.type == ObjectiveType::Tower)
       out_ << "  depth_reward: " << num(o.depthReward) << "\n";
     else

@@ -98,6 +98,10 @@ const BadCase kCases[] = {
     {"bad_limits", 39, 16, "robot.links[0].limits.upper",
      "expected a list of 3 numbers (one per coordinate of the trans3 joint), got 2 numbers"},
     {"bad_planner", 55, 13, "planner.rollouts", "expected a positive integer, got '0'"},
+    {"bad_density", 18, 14, "objects[0].density",
+     "the density must be a positive number (kg/m^3)"},
+    {"bad_formulation", 6, 16, "objective.formulation",
+     "unknown formulation 'papr' (did you mean 'paper'?); expected stable or paper"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, BadScene, ::testing::ValuesIn(kCases),

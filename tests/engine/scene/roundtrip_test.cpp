@@ -133,6 +133,35 @@ TEST(WriteScene, EqualityNoticesEachChange) {
   t = s;
   t.objective.cup = "";
   EXPECT_FALSE(t == s);
+  t = s;
+  t.objects[0].density = 700;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.objective.formulation = Formulation::Paper;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.objective.stabilityMargin = 0.02;
+  EXPECT_FALSE(t == s);
+}
+
+TEST(WriteScene, DensityAndFormulationRoundTrip) {
+  Scene s = everything();
+  s.objects[0].density = 750.5;
+  s.objective.formulation = Formulation::Paper;
+  s.objective.stabilityMargin = 0.015;
+  s.objective.clearance = 0.001;
+  const std::string path = fixture("everything");
+  const std::string text = writeScene(s, path);
+  EXPECT_CONTAINS(text, "\n    density: 750.5\n");
+  EXPECT_CONTAINS(text, "\n  formulation: paper\n");
+  const Scene back = parseScene(text, path);
+  EXPECT_TRUE(back == s) << text;
+  // Without `density` an object gets its kind's default: wood, or a cup's effective density.
+  EXPECT_EQ(back.objects[1].density, 0.0);
+  EXPECT_EQ(back.objects[1].effectiveDensity(), defaultDensity(back.objects[1].kind));
+  EXPECT_NEAR(s.objects[0].mass(), 750.5 * s.objects[0].primitiveShape().volume(), 1e-12);
+  EXPECT_EQ(defaultDensity(ObjectKind::Board), 600.0);
+  EXPECT_EQ(defaultDensity(ObjectKind::Cup), 400.0);
 }
 
 }  // namespace

@@ -30,6 +30,11 @@ const char* objectKindName(ObjectKind kind);
 /// True and sets *kind if `name` is one of the names above.
 bool parseObjectKind(const std::string& name, ObjectKind* kind);
 
+/// The density an object of this kind gets when its scene entry names none, kg/m^3: wood (600)
+/// for blocks, cylinders and boards; 400 for a cup (a ceramic cup of about 0.2 kg in the volume of
+/// its 4 cm x 10 cm cylinder).
+double defaultDensity(ObjectKind kind);
+
 /// A box table standing on the floor, fixed in the world.
 struct Table {
   std::string name;
@@ -53,13 +58,30 @@ struct Object {
   // (absolute after loadScene); `meshData` its loaded triangles (null until loaded).
   std::string mesh;
   std::shared_ptr<const geom::TriangleMesh> meshData;
+  // Mass density, kg/m^3: mass = density x the volume of primitiveShape() (a cup: of its
+  // cylinder, so a cup's default is the effective density of a thin-walled cup). 0: the kind's
+  // default (defaultDensity), which is what a scene entry without `density` gets.
+  double density = 0;
 
   bool isRound() const { return kind == ObjectKind::Cylinder || kind == ObjectKind::Cup; }
   double radius() const { return size.x(); }                         // Cylinder, Cup
   double height() const { return isRound() ? size.y() : size.z(); }  // z extent, every kind
   /// The primitive shape used for support geometry (Cup: its cylinder).
   geom::Shape primitiveShape() const;
+  /// The density in effect (the kind's default when `density` is 0), kg/m^3.
+  double effectiveDensity() const { return density > 0 ? density : defaultDensity(kind); }
+  /// effectiveDensity() x volume of primitiveShape(), kg.
+  double mass() const;
 };
+
+
+/// Which NLP level 1 solves (docs/end-space.md).
+enum class Formulation {
+  Stable,  // the paper's psi plus static stability and non-penetration with a clearance
+  Paper,   // the paper's psi alone (appendix A): the 2015 experiment's NLP
+};
+/// "stable", "paper".
+const char* formulationName(Formulation f);
 
 enum class ObjectiveType {
   Tower,      // the paper's: a high, stable construction (reward by depth levels)
@@ -81,6 +103,12 @@ struct Objective {
   double depthReward = 10.0;           // Tower: reward per level of the highest object
   double heightReward = 50.0;          // CupHeight: reward per metre of the cup's height
   std::string cup;                     // CupHeight: the cup object; empty: the scene's only cup
+  Formulation formulation = Formulation::Stable;
+  // Stable: the centre of mass of every placed object with its load keeps this distance inside
+  // its support region (metres, >= 0; docs/end-space.md says how it was chosen).
+  double stabilityMargin = 0.01;
+  // Stable: bodies at overlapping heights keep at least this footprint distance (metres, >= 0).
+  double clearance = 0.002;
 };
 
 /// One shape attached to a robot link.
