@@ -7,7 +7,9 @@ namespace lgp::levels::detail {
 
 PlanarChain::PlanarChain(std::vector<int> parent, std::vector<int> dof, std::vector<double> dz,
                          const std::vector<Pose>& fixed, std::vector<int> order)
-    : parent_(std::move(parent)), dof_(std::move(dof)), order_(std::move(order)),
+    : parent_(std::move(parent)),
+      dof_(std::move(dof)),
+      order_(std::move(order)),
       dz_(std::move(dz)) {
   const int n = numBodies();
   p_.assign(n, Vec2::Zero());

@@ -55,7 +55,8 @@ Structure initialStructure(const scene::Scene& scene) {
   s.placed.assign(n, 0);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const int on = bodyIndex(scene, scene.objects[i].on);
-    if (on < 0) throw std::invalid_argument("initialStructure: unknown support " + scene.objects[i].on);
+    if (on < 0)
+      throw std::invalid_argument("initialStructure: unknown support " + scene.objects[i].on);
     s.supporters[s.numTables + i].push_back(on);
   }
   return s;
@@ -87,7 +88,8 @@ void validateStructure(const scene::Scene& scene, const Structure& s) {
     if (b < nt && (!s.supporters[b].empty() || s.placed[b]))
       throw std::invalid_argument("structure: table '" + bodyName(scene, b) + "' cannot be placed");
     if (b >= nt && s.supporters[b].empty())
-      throw std::invalid_argument("structure: object '" + bodyName(scene, b) + "' rests on nothing");
+      throw std::invalid_argument("structure: object '" + bodyName(scene, b) +
+                                  "' rests on nothing");
     for (int p : s.supporters[b])
       if (p < 0 || p >= n || p == b)
         throw std::invalid_argument("structure: bad supporter of '" + bodyName(scene, b) + "'");

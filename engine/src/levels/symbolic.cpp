@@ -20,10 +20,14 @@ void requirePredicate(const logic::Domain& d, const char* name) {
 
 const char* typeOf(scene::ObjectKind k) {
   switch (k) {
-    case scene::ObjectKind::Block: return "block";
-    case scene::ObjectKind::Cylinder: return "cylinder";
-    case scene::ObjectKind::Board: return "board";
-    case scene::ObjectKind::Cup: return "cup";
+    case scene::ObjectKind::Block:
+      return "block";
+    case scene::ObjectKind::Cylinder:
+      return "cylinder";
+    case scene::ObjectKind::Board:
+      return "board";
+    case scene::ObjectKind::Cup:
+      return "cup";
   }
   return "object";
 }
@@ -32,7 +36,8 @@ std::string levelName(int i) { return "lvl" + std::to_string(i); }
 
 }  // namespace
 
-logic::Problem towerProblem(const scene::Scene& scene, std::shared_ptr<const logic::Domain> domain) {
+logic::Problem towerProblem(const scene::Scene& scene,
+                            std::shared_ptr<const logic::Domain> domain) {
   const logic::Domain& d = *domain;
   for (const char* t : {"table", "board", "cylinder", "block", "cup", "level"}) requireType(d, t);
   for (const char* p : {"supports", "build-site", "depth", "next", "free", "movable"})

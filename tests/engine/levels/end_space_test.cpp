@@ -1,51 +1,19 @@
 // Level 1: the effective end space of small structures, its Jacobian, and known optima.
+#include "lgp/levels/end_space.hpp"
+
 #include <gtest/gtest.h>
 
-#include "lgp/levels/end_space.hpp"
+#include "levels_fixtures.hpp"
 #include "lgp/optim/solver.hpp"
 #include "support/finite_difference.hpp"
 
 namespace lgp::levels {
 namespace {
 
+using fixtures::object;
+using fixtures::place;
+using fixtures::towerScene;
 using scene::ObjectKind;
-
-scene::Object object(const std::string& name, ObjectKind kind, const Vec3& size, const Vec3& pos,
-                     const std::string& on) {
-  scene::Object o;
-  o.name = name;
-  o.kind = kind;
-  o.size = size;
-  o.pose = Pose::translation(pos);
-  o.on = on;
-  return o;
-}
-
-// A large table (top at z = 0.6) holding the objects and a 0.6 x 0.6 build table (top 0.6).
-scene::Scene towerScene(const std::vector<scene::Object>& objects) {
-  scene::Scene s;
-  s.name = "test";
-  scene::Table big;
-  big.name = "table";
-  big.size = Vec3(2.0, 1.0, 0.05);
-  big.pose = Pose::translation(Vec3(0, 0, 0.575));
-  scene::Table site;
-  site.name = "build";
-  site.size = Vec3(0.6, 0.6, 0.05);
-  site.pose = Pose::translation(Vec3(0, 1.2, 0.575));
-  site.buildSite = true;
-  s.tables = {big, site};
-  s.objects = objects;
-  return s;
-}
-
-void place(const scene::Scene& sc, Structure& s, const std::string& obj,
-           std::vector<std::string> on) {
-  const int b = bodyIndex(sc, obj);
-  s.supporters[b].clear();
-  for (const auto& n : on) s.supporters[b].push_back(bodyIndex(sc, n));
-  s.placed[b] = 1;
-}
 
 // cyl1, cyl2 (r 0.05, h 0.2) and a 0.3 x 0.5 board.
 scene::Scene boardOnTwoCylinders(Structure* st) {
@@ -66,7 +34,7 @@ TEST(EndSpace, TermsOfBoardOnTwoCylinders) {
   const scene::Scene sc = boardOnTwoCylinders(&st);
   EndSpaceProblem p(sc, st);
   EXPECT_EQ(p.dimension(), 9);
-  int count[6] = {0, 0, 0, 0, 0, 0};
+  int count[7] = {0, 0, 0, 0, 0, 0, 0};
   for (const TermInfo& t : p.terms()) count[static_cast<int>(t.kind)]++;
   EXPECT_EQ(count[static_cast<int>(TermKind::kSupportArea)], 4 + 4 + 4 + 4);  // round inners
   EXPECT_EQ(count[static_cast<int>(TermKind::kEqualHeight)], 1);
@@ -74,6 +42,9 @@ TEST(EndSpace, TermsOfBoardOnTwoCylinders) {
   EXPECT_EQ(count[static_cast<int>(TermKind::kCentring)], 3);  // the board; not on the table
   EXPECT_EQ(count[static_cast<int>(TermKind::kLoadCentring)], 0);
   EXPECT_EQ(count[static_cast<int>(TermKind::kNonPenetration)], 1);  // the two cylinders
+  // the board's load over the hull of the two cylinder tops; each cylinder carries its share at
+  // its own top centre, over its own footprint: constant rows, left out
+  EXPECT_EQ(count[static_cast<int>(TermKind::kStability)], 16);
 }
 
 TEST(EndSpace, JacobianMatchesFiniteDifferencesDenseAndSparse) {

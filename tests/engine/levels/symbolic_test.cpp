@@ -1,5 +1,7 @@
 // The scene-to-logic bridge of the tower domain, end to end on the shipped 3-object scene:
 // symbolic actions from the initial state, the structure of the final state, its level-1 optimum.
+#include "lgp/levels/symbolic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/inspect.hpp"
-#include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/grounder.hpp"
@@ -50,9 +51,9 @@ TEST_F(Tower3, InitialFactsAndActions) {
   EXPECT_NE(std::find(facts.begin(), facts.end(), "(supports table board1)"), facts.end());
   EXPECT_NE(std::find(facts.begin(), facts.end(), "(free cyl2)"), facts.end());
   // only pillars can go onto the (empty) build table
-  EXPECT_EQ(applicable(s0), (std::set<std::string>{
-                                "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)",
-                                "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)"}));
+  EXPECT_EQ(applicable(s0),
+            (std::set<std::string>{"(place-pillar-on-table cyl1 table build_table lvl0 lvl1)",
+                                   "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)"}));
   const Structure st = structureFromState(scene, *problem, s0);
   EXPECT_EQ(st.supporters, initialStructure(scene).supporters);
   EXPECT_EQ(std::count(st.placed.begin(), st.placed.end(), 1), 0);
@@ -62,11 +63,11 @@ TEST_F(Tower3, BoardOnTwoCylindersEndToEnd) {
   logic::State s = problem->initialState();
   s = act(s, "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)");
   s = act(s, "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)");
-  EXPECT_EQ(applicable(s), (std::set<std::string>{
-                               "(place-board-on-1 board1 table cyl1 lvl1 lvl2)",
-                               "(place-board-on-1 board1 table cyl2 lvl1 lvl2)",
-                               "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)",
-                               "(place-board-on-2 board1 table cyl2 cyl1 lvl1 lvl2)"}));
+  EXPECT_EQ(applicable(s),
+            (std::set<std::string>{"(place-board-on-1 board1 table cyl1 lvl1 lvl2)",
+                                   "(place-board-on-1 board1 table cyl2 lvl1 lvl2)",
+                                   "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)",
+                                   "(place-board-on-2 board1 table cyl2 cyl1 lvl1 lvl2)"}));
   s = act(s, "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)");
   EXPECT_TRUE(applicable(s).empty());  // nothing is left to place
   const Structure st = structureFromState(scene, *problem, s);
@@ -92,8 +93,8 @@ TEST_F(Tower3, InspectionReproducesTheSearchEvaluationAndReportsEveryTerm) {
   s = act(s, "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)");
   s = act(s, "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)");
   const uint64_t seed = search::evaluationSeed(7, s.hash());
-  const search::Evaluation e = search::level1Evaluator(
-      scene, *problem, search::searchEndSpaceSolverOptions())(s, seed);
+  const search::Evaluation e =
+      search::level1Evaluator(scene, *problem, search::searchEndSpaceSolverOptions())(s, seed);
   const Level1Inspection in = inspectLevel1(scene, *problem, s, seed);
   EXPECT_NEAR(in.result.score, e.score, 1e-9);
   EXPECT_EQ(in.result.feasible, e.feasible);

@@ -121,7 +121,16 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
   }
   EXPECT_GT(clicked, 0) << "no node of the tree was on screen";
 
-  // Re-run level 1 for the selection, then scrub the solver trace from its end to its start.
+  // Select the best candidate (its thumbnail selects its deepest node: a real structure, not a
+  // first placement that starts at its optimum), re-run level 1 for it, then scrub the solver
+  // trace from its end to its start.
+  ASSERT_TRUE(ui.itemRects.count("candidate.0"));
+  {
+    const ItemRect c = ui.itemRects["candidate.0"];
+    wb_->queueInput(clickAt(c.cx(), c.cy()));
+    drain();
+    EXPECT_EQ(ui.selectedNode, wb_->snapshot().candidates.front().candidate.node);
+  }
   ASSERT_TRUE(ui.itemRects.count("inspector.rerun"));
   const ItemRect rerun = ui.itemRects["inspector.rerun"];
   wb_->queueInput(clickAt(rerun.cx(), rerun.cy()));

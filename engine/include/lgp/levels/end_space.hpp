@@ -1,15 +1,17 @@
 #pragma once
 // Level 1 of the paper (section 4.1): optimization over the effective end space. From the final
 // structure, every placed object gets a transXYPhi joint on its first supporter's top face, a
-// second supporter adds an equality on the heights, unmoved objects stay fixed; the tower
-// objective psi (appendix A) supplies the terms. See docs/end-space.md for the mapping and each
-// term.
+// second supporter adds an equality on the heights, unmoved objects stay fixed; the scene's
+// objective (levels::Objective: psi of appendix A, with static stability and non-penetration in
+// the stable formulation) supplies the terms and the reward. See docs/end-space.md for the
+// mapping and each term.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "lgp/core/rng.hpp"
+#include "lgp/levels/objective.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/optim/options.hpp"
 #include "lgp/optim/problem.hpp"
@@ -24,7 +26,10 @@ enum class TermKind : std::uint8_t {
   kSpread,          // sos: 0.3 (1 - d), d a supporter's distance to the supporters' centre
   kCentring,        // sos: weight * (object centre - supporters' centre), 3 terms
   kLoadCentring,    // sos: weight * (centroid of the object and all above - supporters' centre)
-  kNonPenetration,  // ineq: -10 * footprint distance of two bodies at overlapping heights
+  kNonPenetration,  // ineq: -10 * (footprint distance - clearance) of two bodies at overlapping
+                    // heights
+  kStability,       // ineq: the load's centre of mass inside the shrunk hull of the object's
+                    // contact patches (x10)
 };
 const char* termKindName(TermKind kind);
 
@@ -36,11 +41,14 @@ struct TermInfo {
 };
 
 struct EndSpaceOptions {
-  double noise = 0.1;            // std. dev. of the N(0, noise) start (metres / radians)
-  bool nonPenetration = true;    // add the non-penetration inequalities
-  double penetrationScale = 10;  // scale of the non-penetration inequalities
-  double nearMargin = 0.05;      // non-round pairs whose bounding circles are farther apart
-                                 // than this use the circle gap (a lower bound, metres)
+  double noise = 0.1;  // std. dev. of the N(0, noise) start (metres / radians)
+  // Add the non-penetration / stability inequalities where the scene's formulation has them
+  // (false drops them whatever the formulation says).
+  bool nonPenetration = true;
+  bool stability = true;
+  double penetrationScale = 10;        // scale of the non-penetration inequalities
+  double nearMargin = 0.05;            // non-round pairs whose bounding circles are farther apart
+                                       // than this use the circle gap (a lower bound, metres)
   double feasibilityTolerance = 1e-3;  // max violation (units of the scaled terms) to count as
                                        // feasible
   bool IsValid(std::string* why) const;
@@ -64,6 +72,7 @@ class EndSpaceProblem : public optim::Problem {
   void evaluateSparse(const VecX& x, VecX& phi, optim::SparseJacobian* J) override;
 
   const std::vector<TermInfo>& terms() const { return info_; }
+  const Objective& objective() const { return *objective_; }
   /// A start point: every placed object at its supporter's centre plus N(0, noise).
   VecX initialGuess(Rng& rng) const;
   /// World pose of every body's centre at x.
@@ -76,6 +85,7 @@ class EndSpaceProblem : public optim::Problem {
  private:
   void evaluateRows(const VecX& x);
   const scene::Scene& scene_;
+  std::unique_ptr<const Objective> objective_;
   Structure structure_;
   EndSpaceOptions options_;
   int nq_ = 0;
@@ -83,32 +93,19 @@ class EndSpaceProblem : public optim::Problem {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The reward of a structure (appendix A): r = depthReward * h + supportReward * sum n^2 over
-/// the objects in the construction (h: depth of the highest piece, n: number of supporters);
-/// cup_height: heightReward * (height of the cup's bottom above the build table), 0 if the cup
-/// is not in the construction.
-struct Reward {
-  double reward = 0;  // r
-  int depth = 0;      // h, levels
-  double height = 0;  // world z of the highest top face in the construction above the build
-                      // table's top, metres
-};
-Reward evaluateReward(const scene::Scene& scene, const Structure& s,
-                      const std::vector<Pose>& poses);
-
 /// Result of one level-1 evaluation.
 struct EndSpaceResult {
-  VecX x;                    // the joint values
-  std::vector<Pose> poses;   // world pose of every body
-  double cost = 0;           // f: the sum of squared sos terms
-  double reward = 0;         // r
-  double score = 0;          // r - f
+  VecX x;                   // the joint values
+  std::vector<Pose> poses;  // world pose of every body
+  double cost = 0;          // f: the sum of squared sos terms
+  double reward = 0;        // r
+  double score = 0;         // r - f
   int depth = 0;
   double height = 0;
-  bool feasible = false;     // constraints within EndSpaceOptions::feasibilityTolerance
+  bool feasible = false;  // constraints within EndSpaceOptions::feasibilityTolerance
   double maxEqViolation = 0;
   double maxIneqViolation = 0;
-  VecX termValues;           // phi at x, in the order of EndSpaceProblem::terms()
+  VecX termValues;  // phi at x, in the order of EndSpaceProblem::terms()
   std::vector<TermInfo> terms;
   optim::Report report;
 };
