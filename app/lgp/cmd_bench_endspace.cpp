@@ -1,7 +1,10 @@
 // `lgp bench endspace`: the paper's Figure 3(a) on random tower problems of 10 to 100 objects
 // (scene::generateTowerProblem): the time of one purely symbolic random rollout and of one
 // level-1 (end-space) optimization of its final state, median and max per object-count bucket,
-// side by side with the 2015 system's medians; a table and JSON (--json).
+// side by side with the 2015 system's medians; a table and JSON (--json). Each final state is
+// solved twice from the same start: with the scene's stable formulation (the default: psi plus
+// static stability and non-penetration with a clearance) and with the paper's psi alone
+// (`formulation: paper`), and the table says how the solves of each ended.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -48,8 +51,17 @@ constexpr double kRolloutTarget = 100.0;
 struct EndspaceArgs {
   TowerProblemSet set;
   int rollouts = 5;
+  bool stableOnly = false;  // skip the paper's NLP (e.g. to count the stable one's instructions)
   std::string json;
   bool check = false;
+};
+
+// One level-1 solve.
+struct Solve {
+  double seconds = 0;
+  bool feasible = false;
+  int iterations = 0;
+  optim::Termination termination = optim::Termination::kConverged;
 };
 
 struct Sample {
@@ -57,11 +69,29 @@ struct Sample {
   uint64_t seed = 0;
   int steps = 0;
   double rolloutSeconds = 0;
-  double endSpaceSeconds = 0;
   int dimension = 0;
-  bool feasible = false;
-  int iterations = 0;
-  std::string termination;
+  Solve stable, paper;
+};
+
+// How the solves of a bucket ended: feasible, infeasible (the solver's verdict, or converged
+// with a violation above the feasibility tolerance), at an iteration or evaluation limit.
+struct Ends {
+  int feasible = 0, infeasible = 0, limit = 0;
+  void add(const Solve& s) {
+    if (s.feasible)
+      ++feasible;
+    else if (s.termination == optim::Termination::kMaxIterations)
+      ++limit;
+    else
+      ++infeasible;
+  }
+  std::string text() const {
+    return std::to_string(feasible) + " / " + std::to_string(infeasible) + " / " +
+           std::to_string(limit);
+  }
+  json toJson() const {
+    return {{"feasible", feasible}, {"infeasible", infeasible}, {"limit", limit}};
+  }
 };
 
 double maxOf(const std::vector<double>& v) {
@@ -81,7 +111,10 @@ int benchEndspace(EndspaceArgs& a) {
   std::vector<Sample> samples;
   for (int n = set.minObjects; n <= set.maxObjects; n += set.stepObjects) {
     for (int k = 0; k < set.seeds; ++k) {
-      const scene::Scene sc = set.generate(n, k);
+      scene::Scene sc = set.generate(n, k);
+      scene::Scene paperScene = sc;
+      sc.objective.formulation = scene::Formulation::Stable;
+      paperScene.objective.formulation = scene::Formulation::Paper;
       const std::uint64_t seed = TowerProblemSet::seedOf(n, k);
       const logic::Problem problem = levels::towerProblem(sc, domain);
       search::RolloutWorkspace ws(problem);
@@ -97,15 +130,20 @@ int benchEndspace(EndspaceArgs& a) {
         s.steps = search::rollout(state, set.maxDepth, rng, ws, actions);
         s.rolloutSeconds = clock.seconds();
 
-        clock.reset();
-        const levels::Structure st = levels::structureFromState(sc, problem, state);
-        Rng solveRng(search::deriveSeed(seed, 1, static_cast<uint64_t>(r)));
-        const levels::EndSpaceResult res = levels::solveEndSpace(sc, st, solver, solveRng);
-        s.endSpaceSeconds = clock.seconds();
-        s.dimension = static_cast<int>(res.x.size());
-        s.feasible = res.feasible;
-        s.iterations = res.report.iterations;
-        s.termination = std::string(optim::terminationName(res.report.termination));
+        // Both formulations from the same start (the same seed), the stable one first.
+        for (const scene::Scene* scene : {&sc, &paperScene}) {
+          if (a.stableOnly && scene == &paperScene) break;
+          clock.reset();
+          const levels::Structure st = levels::structureFromState(*scene, problem, state);
+          Rng solveRng(search::deriveSeed(seed, 1, static_cast<uint64_t>(r)));
+          const levels::EndSpaceResult res = levels::solveEndSpace(*scene, st, solver, solveRng);
+          Solve& out = scene == &sc ? s.stable : s.paper;
+          out.seconds = clock.seconds();
+          out.feasible = res.feasible;
+          out.iterations = res.report.iterations;
+          out.termination = res.report.termination;
+          s.dimension = static_cast<int>(res.x.size());
+        }
         samples.push_back(s);
       }
     }
@@ -117,35 +155,42 @@ int benchEndspace(EndspaceArgs& a) {
   std::printf(
       "\n| objects | problems | samples | rollout median | rollout max | 2015 median | "
       "speed-up (>= %gx) | level 1 median | level 1 max | 2015 median | speed-up "
-      "(>= %gx) | feasible |\n",
+      "(>= %gx) | ends: feasible / infeasible / limit | paper's NLP median | stable / paper | "
+      "paper's ends |\n",
       kRolloutTarget, kEndSpaceTarget);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   json buckets = json::array();
   bool met = true;
   for (const Bucket& b : kBuckets) {
-    std::vector<double> rollout, endspace;
+    std::vector<double> rollout, endspace, paper;
     std::set<std::pair<int, uint64_t>> problems;
-    int feasible = 0, steps = 0, dims = 0;
+    int steps = 0, dims = 0;
+    Ends ends, paperEnds;
     for (const Sample& s : samples) {
       if (s.objects < b.lo || s.objects > b.hi) continue;
       rollout.push_back(s.rolloutSeconds);
-      endspace.push_back(s.endSpaceSeconds);
+      endspace.push_back(s.stable.seconds);
+      paper.push_back(s.paper.seconds);
       problems.insert({s.objects, s.seed});
-      feasible += s.feasible;
+      ends.add(s.stable);
+      paperEnds.add(s.paper);
       steps = std::max(steps, s.steps);
       dims = std::max(dims, s.dimension);
     }
     if (rollout.empty()) continue;
-    const double rMed = median(rollout), eMed = median(endspace);
+    const double rMed = median(rollout), eMed = median(endspace), pMed = median(paper);
     const double rRatio = b.paperRollout / rMed, eRatio = b.paperEndSpace / eMed;
     const bool rMet = rRatio >= kRolloutTarget, eMet = eRatio >= kEndSpaceTarget;
     met = met && rMet && eMet;
-    std::printf("| %s | %zu | %zu | %s | %s | %s | %.0fx%s | %s | %s | %s | %.1fx%s | %d/%zu |\n",
-                b.name, problems.size(), rollout.size(), benchTime(rMed).c_str(),
-                benchTime(maxOf(rollout)).c_str(), benchTime(b.paperRollout).c_str(), rRatio,
-                rMet ? "" : " (missed)", benchTime(eMed).c_str(),
-                benchTime(maxOf(endspace)).c_str(), benchTime(b.paperEndSpace).c_str(), eRatio,
-                eMet ? "" : " (missed)", feasible, endspace.size());
+    std::printf(
+        "| %s | %zu | %zu | %s | %s | %s | %.0fx%s | %s | %s | %s | %.1fx%s | %s | %s | %.2f | %s "
+        "|\n",
+        b.name, problems.size(), rollout.size(), benchTime(rMed).c_str(),
+        benchTime(maxOf(rollout)).c_str(), benchTime(b.paperRollout).c_str(), rRatio,
+        rMet ? "" : " (missed)", benchTime(eMed).c_str(), benchTime(maxOf(endspace)).c_str(),
+        benchTime(b.paperEndSpace).c_str(), eRatio, eMet ? "" : " (missed)", ends.text().c_str(),
+        a.stableOnly ? "-" : benchTime(pMed).c_str(), a.stableOnly ? 0.0 : eMed / pMed,
+        a.stableOnly ? "-" : paperEnds.text().c_str());
     buckets.push_back({{"bucket", b.name},
                        {"min_objects", b.lo},
                        {"max_objects", std::min(b.hi, 100)},
@@ -163,7 +208,12 @@ int benchEndspace(EndspaceArgs& a) {
                         {{"median_seconds", eMed},
                          {"max_seconds", maxOf(endspace)},
                          {"max_dimension", dims},
-                         {"feasible", feasible},
+                         {"feasible", ends.feasible},
+                         {"ends", ends.toJson()},
+                         {"paper_nlp",
+                          {{"median_seconds", pMed},
+                           {"max_seconds", maxOf(paper)},
+                           {"ends", paperEnds.toJson()}}},
                          {"paper_median_seconds", b.paperEndSpace},
                          {"speedup", eRatio},
                          {"target_speedup", kEndSpaceTarget},
@@ -179,11 +229,15 @@ int benchEndspace(EndspaceArgs& a) {
                      {"seed", s.seed},
                      {"rollout_steps", s.steps},
                      {"rollout_seconds", s.rolloutSeconds},
-                     {"level1_seconds", s.endSpaceSeconds},
+                     {"level1_seconds", s.stable.seconds},
                      {"level1_dimension", s.dimension},
-                     {"level1_feasible", s.feasible},
-                     {"level1_iterations", s.iterations},
-                     {"level1_termination", s.termination}});
+                     {"level1_feasible", s.stable.feasible},
+                     {"level1_iterations", s.stable.iterations},
+                     {"level1_termination", optim::terminationName(s.stable.termination)},
+                     {"paper_nlp_seconds", s.paper.seconds},
+                     {"paper_nlp_feasible", s.paper.feasible},
+                     {"paper_nlp_iterations", s.paper.iterations},
+                     {"paper_nlp_termination", optim::terminationName(s.paper.termination)}});
     json j = {
         {"benchmark", "endspace"},
         {"cpu", cpuModel()},
@@ -211,6 +265,8 @@ void registerBenchEndspace(CLI::App& bench, Runner& run) {
   a->set.addOptions(*cmd);
   cmd->add_option("--rollouts", a->rollouts,
                   "Rollouts (each followed by its level-1 solve) per problem (default 5)");
+  cmd->add_flag("--stable-only", a->stableOnly,
+                "Solve with the stable formulation only, not also with the paper's NLP");
   cmd->add_flag("--check", a->check, "Exit 1 when a target is missed");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return benchEndspace(*a); }; });

@@ -94,6 +94,7 @@ class RowSet {
   void rewind() { next_ = 0; }
 
   int rows() const { return static_cast<int>(values_.size()); }
+  int columnsCount() const { return static_cast<int>(slot_.size()); }  // the variables
   int used() const { return next_; }
   double value(int r) const { return values_[r]; }
   const std::vector<int>& rowStart() const { return rowStart_; }  // size rows + 1

@@ -101,6 +101,41 @@ void TermWriter::emitLoad(const StabilityTerm& t, int frame, const Vec2& a, doub
     emit(t.load[i].body, frame, scratch_.w[i], a, coef * t.load[i].weight / t.totalWeight);
 }
 
+// The load centre's Jacobian (both rows) into scratch dg, for terms with several rows over it:
+// each row then costs one pass over the columns instead of one over the load's chains.
+void TermWriter::loadJacobian(const StabilityTerm& t, int frame) {
+  auto& dg = scratch_.dg;
+  auto& mark = scratch_.dgMark;
+  if (dg.size() < static_cast<size_t>(R.columnsCount())) {
+    dg.assign(R.columnsCount(), Vec2::Zero());
+    mark.assign(R.columnsCount(), 0);
+  }
+  for (size_t i = 0; i < t.load.size(); ++i) {
+    const double f = t.load[i].weight / t.totalWeight;
+    for (int axis = 0; axis < 2; ++axis)
+      emitTo(t.load[i].body, frame, scratch_.w[i], Vec2::Unit(axis), f, [&](int col, double d) {
+        if (!mark[col]) {
+          mark[col] = 1;
+          scratch_.dgCols.push_back(col);
+        }
+        dg[col][axis] += d;
+      });
+  }
+}
+
+// row += coef * a^T dg (after loadJacobian).
+void TermWriter::emitLoadJacobian(const Vec2& a, double coef) {
+  for (int col : scratch_.dgCols) R.add(col, coef * a.dot(scratch_.dg[col]));
+}
+
+void TermWriter::clearLoadJacobian() {
+  for (int col : scratch_.dgCols) {
+    scratch_.dg[col].setZero();
+    scratch_.dgMark[col] = 0;
+  }
+  scratch_.dgCols.clear();
+}
+
 void TermWriter::stability(const StabilityTerm& t) {
   const double scale = P.supportPrecision;
   if (t.patches.size() == 1) {
@@ -112,11 +147,13 @@ void TermWriter::stability(const StabilityTerm& t) {
       begin(scale * (g.squaredNorm() - p.radius * p.radius) / (2 * p.radius));
       emitLoad(t, p.owner, g / p.radius, scale);
     } else {
+      loadJacobian(t, p.owner);
       for (int axis = 0; axis < 2; ++axis)
         for (double sign : {1.0, -1.0}) {
           begin(scale * (sign * g[axis] - p.half[axis]));
-          emitLoad(t, p.owner, sign * Vec2::Unit(axis), scale);
+          emitLoadJacobian(sign * Vec2::Unit(axis), scale);
         }
+      clearLoadJacobian();
     }
     return;
   }
@@ -149,6 +186,7 @@ void TermWriter::stability(const StabilityTerm& t) {
     }
     if (np > 4 * 7) break;  // more than 8 supporters: the first ones bound the hull (a subset)
   }
+  loadJacobian(t, frame);
   for (int j = 0; j < kHullDirections; ++j) {
     const double angle = 2 * M_PI * j / kHullDirections;
     const Vec2 nrm(std::cos(angle), std::sin(angle));
@@ -159,13 +197,14 @@ void TermWriter::stability(const StabilityTerm& t) {
       if (v > support) support = v, best = i;
     }
     begin(scale * (nrm.dot(g) - support));
-    emitLoad(t, frame, nrm, scale);
+    emitLoadJacobian(nrm, scale);
     // The pattern is recorded once: it must hold the columns of every point that can be the
     // maximum.
     if (R.recording())
       for (int i = 0; i < np; ++i) emit(pts[i].owner, frame, pts[i].w, nrm, 0.0);
     emit(pts[best].owner, frame, pts[best].w, nrm, -scale);
   }
+  clearLoadJacobian();
 }
 
 }  // namespace lgp::levels::detail

@@ -79,9 +79,13 @@ struct TermPlan {
   std::vector<PairTerm> pairs;
 };
 
-/// Scratch of a TermWriter (supporter points), kept across evaluations to avoid allocation.
+/// Scratch of a TermWriter (supporter points, a load centre's Jacobian), kept across
+/// evaluations to avoid allocation.
 struct TermScratch {
   std::vector<Vec2> l, w;
+  std::vector<Vec2> dg;      // per column: d(load centre)/dq (dense, zero between uses)
+  std::vector<char> dgMark;  // per column: listed in dgCols
+  std::vector<int> dgCols;   // the columns written into dg
 };
 
 class TermWriter {
@@ -122,9 +126,12 @@ class TermWriter {
   // row += coef * a^T d(rel(B, ., H)) / dq for the point at world w: B's chain moves the point,
   // H's chain moves the frame (the opposite sign); joints above both cancel.
   void emit(int B, int H, const Vec2& w, const Vec2& a, double coef) {
+    emitTo(B, H, w, a, coef, [this](int col, double d) { R.add(col, d); });
+  }
+  template <class F>
+  void emitTo(int B, int H, const Vec2& w, const Vec2& a, double coef, F&& add) const {
     const int stop = K.commonAncestor(B, H);
     const Vec2 aw = coef * K.rotate(H, a);
-    auto add = [this](int col, double d) { R.add(col, d); };
     K.chainGradient(B, stop, w, aw, add);
     K.chainGradient(H, stop, w, -aw, add);
   }
@@ -136,6 +143,9 @@ class TermWriter {
   double centringWeight(int b) const;
   Vec2 loadCentre(const StabilityTerm& t, int frame);
   void emitLoad(const StabilityTerm& t, int frame, const Vec2& a, double coef);
+  void loadJacobian(const StabilityTerm& t, int frame);
+  void emitLoadJacobian(const Vec2& a, double coef);
+  void clearLoadJacobian();
   void boxBox(const PairTerm& pt, double scale);
 
   const PlanarChain& K;
