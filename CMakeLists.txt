@@ -34,8 +34,13 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Optional reference solver for `lgp bench nlp` (Debian coinor-libipopt-dev).
 find_package(PkgConfig REQUIRED)
+# Bullet for the physics verifier (engine/physics, Debian libbullet-dev), the double-precision
+# build: pkg-config's bullet-float64 carries -DBT_USE_DOUBLE_PRECISION with the -float64 libraries
+# (Debian's BulletConfig-float64.cmake gives relative paths only).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# Optional reference solver for `lgp bench nlp` (Debian coinor-libipopt-dev).
 pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
 
 add_subdirectory(engine)

@@ -43,6 +43,7 @@ std::vector<Body> bodiesAt(const scene::Scene& scene, const std::vector<Pose>& p
     b.size = s.size;
     b.mesh = o.mesh;
     b.pose = poses.empty() ? o.pose : poses[out.size()];
+    b.mass = o.mass();
     out.push_back(std::move(b));
   }
   return out;

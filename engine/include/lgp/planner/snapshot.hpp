@@ -33,6 +33,7 @@ struct Body {
   Vec3 size = Vec3::Zero();  // Box: full extents (sx, sy, sz); Cylinder: (radius, height, 0); m
   std::string mesh;          // cups drawn as a mesh: the file, else ""
   Pose pose;                 // world pose of the shape's centre, metres
+  double mass = 0.0;         // kg (scene::Object::mass()); 0 for a table (fixed in the world)
 };
 
 /// Every body of the scene (tables, then objects, in scene order) at `poses` (the same order,

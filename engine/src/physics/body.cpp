@@ -1,0 +1,51 @@
+#include "lgp/physics/body.hpp"
+
+#include <cassert>
+#include <map>
+
+#include "lgp/core/error.hpp"
+
+namespace lgp::physics {
+
+std::vector<Body> bodiesFromScene(const scene::Scene& scene, const std::vector<Pose>& poses) {
+  const size_t n = scene.tables.size() + scene.objects.size();
+  assert(poses.empty() || poses.size() == n);
+  std::vector<Body> out;
+  out.reserve(n);
+  for (const scene::Table& t : scene.tables) {
+    const Pose pose = poses.empty() ? t.pose : poses[out.size()];
+    out.push_back({t.name, geom::Shape::box(t.size.x(), t.size.y(), t.size.z()), pose, 0.0});
+  }
+  for (const scene::Object& o : scene.objects) {
+    const Pose pose = poses.empty() ? o.pose : poses[out.size()];
+    const geom::Shape shape = o.meshData ? geom::Shape::fromMesh(o.meshData) : o.primitiveShape();
+    out.push_back({o.name, shape, pose, o.mass()});
+  }
+  return out;
+}
+
+std::vector<Body> bodiesFromViews(const std::vector<planner::Body>& views) {
+  // A plan lists one file per cup; load each once.
+  std::map<std::string, std::shared_ptr<const geom::TriangleMesh>> meshes;
+  std::vector<Body> out;
+  out.reserve(views.size());
+  for (const planner::Body& v : views) {
+    Body b;
+    b.name = v.name;
+    b.pose = v.pose;
+    b.mass = v.kind == "table" ? 0.0 : v.mass;
+    if (!v.mesh.empty()) {
+      auto& m = meshes[v.mesh];
+      if (!m) m = geom::loadMesh(v.mesh);
+      b.shape = geom::Shape::fromMesh(m);
+    } else if (v.shape == geom::ShapeType::Cylinder) {
+      b.shape = geom::Shape::cylinder(v.size.x(), v.size.y());
+    } else {
+      b.shape = geom::Shape::box(v.size.x(), v.size.y(), v.size.z());
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace lgp::physics

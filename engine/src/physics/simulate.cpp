@@ -1,0 +1,315 @@
+// The physics verifier on Bullet 3.24, double precision (libBullet*-float64: the poses and
+// contacts of a tower are computed in doubles, so a millimetre in the end configuration is not
+// lost to float rounding at a table 1.3 m from the origin). The only file that includes Bullet.
+#include "lgp/physics/simulate.hpp"
+
+#include <LinearMath/btConvexHullComputer.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "lgp/core/timer.hpp"
+
+static_assert(sizeof(btScalar) == sizeof(double),
+              "simulate.cpp must be compiled with BT_USE_DOUBLE_PRECISION (bullet-float64)");
+
+namespace lgp::physics {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Convex-convex pairs that are not box-box (a board on a cylinder, a cylinder on a board, the
+// cup's hull) get one contact point per step from GJK; a face resting on a face then collects
+// its manifold over several steps and rocks meanwhile. Bullet's perturbation adds points in the
+// same step: 3 iterations while a manifold has fewer than 3 points. Measured on the 12-level
+// column (480 Hz): the largest excursion 0.88 mm with it, 1.13 mm without.
+constexpr int kMultipointIterations = 3;
+constexpr int kMultipointThreshold = 3;
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// Checks one body; empty when it can be simulated.
+std::string badBody(const Body& b, size_t i) {
+  const std::string who = "body " + std::to_string(i) + " '" + b.name + "': ";
+  if (!(b.mass >= 0) || !std::isfinite(b.mass)) return who + "mass must be >= 0 kg";
+  if (!finite(b.pose.pos) || !b.pose.rot.coeffs().allFinite() || b.pose.rot.norm() < 1e-9)
+    return who + "the pose must be finite with a non-zero quaternion";
+  const Vec3& s = b.shape.size;
+  switch (b.shape.type) {
+    case geom::ShapeType::Box:
+      if (!(s.minCoeff() > 0) || !finite(s)) return who + "a box needs three positive extents";
+      break;
+    case geom::ShapeType::Cylinder:
+    case geom::ShapeType::Capsule:
+      if (!(s.x() > 0 && s.y() > 0) || !finite(s))
+        return who + "a cylinder or capsule needs a positive radius and height";
+      break;
+    case geom::ShapeType::Sphere:
+      if (!(s.x() > 0) || !std::isfinite(s.x())) return who + "a sphere needs a positive radius";
+      break;
+    case geom::ShapeType::Mesh:
+      if (!b.shape.mesh || b.shape.mesh->vertices.size() < 4)
+        return who + "a mesh needs at least 4 vertices";
+      break;
+  }
+  return "";
+}
+
+btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+btTransform bt(const Pose& p) {
+  const Quat q = p.rot.normalized();
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(p.pos));
+}
+
+Pose pose(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  const btVector3& o = t.getOrigin();
+  return Pose(Vec3(o.x(), o.y(), o.z()), Quat(q.w(), q.x(), q.y(), q.z()));
+}
+
+// Bullet's convex shapes keep a collision margin: a rounded shell of that radius. btBoxShape
+// puts it inside the extents it is given (the outer surface is the real box, its edges rounded
+// by the margin); a convex hull adds it outside its points. So a hull's points are first moved
+// inward by the margin (btConvexHullComputer's shrink moves every face inward), and every shape
+// ends with its true outer surface.
+std::unique_ptr<btCollisionShape> hullShape(const std::vector<Vec3>& points, double margin) {
+  btConvexHullComputer hull;
+  const double shrunk = hull.compute(points.front().data(), static_cast<int>(sizeof(Vec3)),
+                                     static_cast<int>(points.size()), margin, 0.5 * margin);
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
+  shape->recalcLocalAabb();
+  // A hull too thin to shrink by the whole margin was shrunk less: the margin follows.
+  shape->setMargin(shrunk > 0 ? shrunk : margin);
+  return shape;
+}
+
+// A cylinder is simulated as a prism of kCylinderSides sides whose faces touch the cylinder
+// (its edges stick out by r (1 / cos(pi / 64) - 1) = 0.06 mm at r = 0.05). Measured against
+// btCylinderShapeZ (same margin and solver): the critical offset of a board on one cylinder
+// was 49.8 mm with the prism and 48.63 mm with btCylinderShapeZ (static prediction 50 mm),
+// and the 12-level column drifted alike (0.9 vs 1.1 mm at most).
+constexpr int kCylinderSides = 64;
+
+std::unique_ptr<btCollisionShape> cylinderShape(double radius, double height, double margin) {
+  std::vector<Vec3> points;
+  const double r = radius / std::cos(kPi / kCylinderSides);
+  for (int i = 0; i < kCylinderSides; ++i) {
+    const double a = 2 * kPi * (i + 0.5) / kCylinderSides;
+    points.emplace_back(r * std::cos(a), r * std::sin(a), -0.5 * height);
+    points.emplace_back(r * std::cos(a), r * std::sin(a), 0.5 * height);
+  }
+  return hullShape(points, margin);
+}
+
+std::unique_ptr<btCollisionShape> makeShape(const geom::Shape& s, double margin) {
+  switch (s.type) {
+    case geom::ShapeType::Box: {
+      auto box = std::make_unique<btBoxShape>(bt(0.5 * s.size));
+      box->setMargin(margin);  // keeps the outer extents (btBoxShape::setMargin)
+      return box;
+    }
+    case geom::ShapeType::Cylinder:
+      return cylinderShape(s.size.x(), s.size.y(), margin);
+    case geom::ShapeType::Sphere:
+      return std::make_unique<btSphereShape>(s.size.x());  // the margin is the radius
+    case geom::ShapeType::Capsule:
+      return std::make_unique<btCapsuleShapeZ>(s.size.x(), s.size.y());
+    case geom::ShapeType::Mesh:
+      return hullShape(s.mesh->vertices, margin);
+  }
+  return nullptr;
+}
+
+// The angle between the z axes of two orientations, degrees.
+double tiltDegrees(const Quat& a, const Quat& b) {
+  const Vec3 za = a * Vec3::UnitZ();
+  const Vec3 zb = b * Vec3::UnitZ();
+  return std::atan2(za.cross(zb).norm(), za.dot(zb)) * 180.0 / kPi;
+}
+
+// *m = max(*m, v), where a NaN (an exploded body) once seen stays.
+void keepMax(double v, double* m) {
+  if (std::isnan(*m)) return;
+  if (!(v <= *m)) *m = v;
+}
+
+// One Bullet world. Members are declared in construction order: the collision configuration
+// must have its multipoint settings before the dispatcher reads its algorithms.
+struct World {
+  explicit World(const Options& o) : dispatcher(&configure(config)) {
+    world = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+    world->setGravity(btVector3(0, 0, -o.gravity));
+    btContactSolverInfo& info = world->getSolverInfo();
+    info.m_numIterations = o.solverIterations;
+    info.m_restitution = o.restitution;
+    // Two friction directions per contact, kept from step to step: with one, a board resting
+    // on one cylinder crept sideways at 0.08 mm/s (0.25 mm in 3 s); with two it stays within
+    // 0.01 mm, and the 12-level column's largest excursion fell from 9.2 to 3.4 mm (240 Hz).
+    info.m_solverMode |=
+        SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+    // Level-1 end configurations put a body's bottom exactly on its supporter's top and may
+    // overlap by a fraction of a millimetre. Penetrations shallower than Bullet's
+    // m_splitImpulsePenetrationThreshold (-0.04 m, kept) are resolved by Baumgarte velocity
+    // (erp 0.2), deeper ones by the split (position-only) impulse. Measured on the 12-level
+    // column at 240 Hz: sending every penetration through the split impulse (threshold 0) left
+    // the column 9.1 mm off at the end, Baumgarte 0.5 mm; a board placed 0.5 mm into its
+    // cylinder is pushed out by 0.5 mm and stays (test OverlapIsPushedApartWithoutKick).
+    info.m_splitImpulse = 1;
+  }
+  ~World() {
+    for (auto& b : bodies) world->removeRigidBody(b.get());
+  }
+  static btDefaultCollisionConfiguration& configure(btDefaultCollisionConfiguration& c) {
+    c.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
+    c.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
+    return c;
+  }
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;  // the input bodies, then the floor
+};
+
+btRigidBody* addBody(World& w, std::unique_ptr<btCollisionShape> shape, double mass,
+                     const btTransform& start, const Options& o) {
+  btVector3 inertia(0, 0, 0);
+  if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape.get(), inertia);
+  info.m_startWorldTransform = start;
+  // Bullet multiplies the two bodies' coefficients of a contact: each body gets the square
+  // root, so every contact has exactly Options::friction and Options::restitution.
+  info.m_friction = std::sqrt(o.friction);
+  info.m_restitution = std::sqrt(o.restitution);
+  info.m_rollingFriction = 0;  // upright towers rest on flat faces: nothing rolls until it fell
+  auto body = std::make_unique<btRigidBody>(info);
+  // Bullet puts a body to sleep after 2 s below 0.8 m/s and 1 rad/s. Nothing sleeps here, so
+  // the verdict is the dynamics' and not the sleep heuristic's: a stack that creeps is seen
+  // creeping. (On the calibration it made no difference: the critical offset measured 49.8
+  // mm with sleeping, 49.8 mm without.)
+  if (mass > 0) body->setActivationState(DISABLE_DEACTIVATION);
+  btRigidBody* raw = body.get();
+  w.world->addRigidBody(raw);
+  w.shapes.push_back(std::move(shape));
+  w.bodies.push_back(std::move(body));
+  return raw;
+}
+
+std::string mm(double metres) {
+  char b[48];
+  if (metres < 1.0)
+    std::snprintf(b, sizeof b, "%.1f mm", metres * 1e3);
+  else
+    std::snprintf(b, sizeof b, "%.2f m", metres);
+  return b;
+}
+
+void finish(const std::vector<Body>& bodies, const Options& o, Report* r) {
+  int moved = 0, free = 0;
+  double worst = -1;
+  for (size_t i = 0; i < r->bodies.size(); ++i) {
+    BodyResult& b = r->bodies[i];
+    if (b.isStatic) continue;
+    ++free;
+    b.moved = !(b.displacement <= o.maxDisplacement) || !(b.tiltDegrees <= o.maxTiltDegrees);
+    moved += b.moved;
+    const double score =
+        std::max(b.displacement / o.maxDisplacement, b.tiltDegrees / o.maxTiltDegrees);
+    if (!(score <= worst)) {  // NaN (an exploded body) is the worst of all
+      worst = std::isnan(score) ? INFINITY : score;
+      r->worstBody = static_cast<int>(i);
+    }
+  }
+  r->verdict = moved == 0 ? Verdict::kStands : Verdict::kFalls;
+  char b[256];
+  if (r->worstBody < 0) {
+    std::snprintf(b, sizeof b, "stands: no free body");
+  } else {
+    const BodyResult& w = r->bodies[static_cast<size_t>(r->worstBody)];
+    std::snprintf(b, sizeof b, "%s: %d of %d free bodies moved; %s '%s' moved %s, tilted %.1f deg",
+                  verdictName(r->verdict), moved, free, moved ? "worst" : "most",
+                  bodies[static_cast<size_t>(r->worstBody)].name.c_str(),
+                  mm(w.displacement).c_str(), w.tiltDegrees);
+  }
+  r->message = b;
+}
+
+}  // namespace
+
+Report simulate(const std::vector<Body>& bodies, const Options& options) {
+  Stopwatch clock;
+  Report r;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    r.message = "invalid options: " + why;
+    return r;
+  }
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    why = badBody(bodies[i], i);
+    if (!why.empty()) {
+      r.message = "invalid body: " + why;
+      return r;
+    }
+  }
+
+  World w(options);
+  std::vector<btRigidBody*> rigid;
+  rigid.reserve(bodies.size());
+  for (const Body& b : bodies)
+    rigid.push_back(addBody(w, makeShape(b.shape, options.margin), b.mass, bt(b.pose), options));
+  if (options.floor) {
+    auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+    plane->setMargin(options.margin);
+    addBody(w, std::move(plane), 0.0, btTransform::getIdentity(), options);
+  }
+
+  const size_t n = bodies.size();
+  std::vector<Pose> start(n);
+  r.bodies.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    start[i] = pose(rigid[i]->getWorldTransform());
+    r.bodies[i].name = bodies[i].name;
+    r.bodies[i].isStatic = bodies[i].isStatic();
+  }
+  const int steps = std::max(1, static_cast<int>(std::lround(options.seconds / options.timeStep)));
+  const int stride =
+      options.recordHz > 0
+          ? std::max(1, static_cast<int>(std::lround(1.0 / (options.recordHz * options.timeStep))))
+          : steps;
+  std::vector<Pose> now(n);
+  auto record = [&](int step) {
+    r.times.push_back(step * options.timeStep);
+    r.trajectory.push_back(now);
+  };
+  now = start;
+  record(0);
+  for (int step = 1; step <= steps; ++step) {
+    // maxSubSteps = 0: exactly one step of timeStep (no interpolation, no accumulated time).
+    w.world->stepSimulation(options.timeStep, 0);
+    for (size_t i = 0; i < n; ++i) {
+      now[i] = pose(rigid[i]->getWorldTransform());
+      BodyResult& b = r.bodies[i];
+      b.displacement = (now[i].pos - start[i].pos).norm();
+      b.tiltDegrees = tiltDegrees(start[i].rot, now[i].rot);
+      keepMax(b.displacement, &b.maxDisplacement);
+      keepMax(b.tiltDegrees, &b.maxTiltDegrees);
+    }
+    if (step % stride == 0 || step == steps) record(step);
+  }
+  r.steps = steps;
+  r.simulatedSeconds = steps * options.timeStep;
+  finish(bodies, options, &r);
+  r.seconds = clock.seconds();
+  return r;
+}
+
+}  // namespace lgp::physics
