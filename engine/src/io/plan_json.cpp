@@ -30,11 +30,11 @@ json bodiesJson(const std::vector<planner::Body>& bodies) {
   json out = json::array();
   for (const planner::Body& b : bodies) {
     const Quat q = b.pose.rot.normalized();
-    out.push_back({{"name", b.name},
-                   {"kind", b.kind},
-                   {"shape", shapeJson(b)},
-                   {"position", vec3(b.pose.pos)},
-                   {"quaternion", json::array({q.w(), q.x(), q.y(), q.z()})}});
+    json o = {{"name", b.name}, {"kind", b.kind}, {"shape", shapeJson(b)}};
+    if (b.kind != "table") o["mass"] = b.mass;  // kg; tables are fixed in the world
+    o["position"] = vec3(b.pose.pos);
+    o["quaternion"] = json::array({q.w(), q.x(), q.y(), q.z()});
+    out.push_back(std::move(o));
   }
   return out;
 }
