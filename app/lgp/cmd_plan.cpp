@@ -20,6 +20,7 @@
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
 #include "lgp/search/worker_pool.hpp"
+#include "verification.hpp"
 
 namespace lgp::app {
 namespace {
@@ -38,6 +39,7 @@ struct PlanArgs {
   int top = search::Options().topK;
   bool noCache = false;
   bool quiet = false;
+  bool verify = false;  // simulate the best end configuration (docs/verify.md)
   // which flags were given (the rest come from the scene's planner block)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* secondsFlag = nullptr;
@@ -184,11 +186,13 @@ int plan(const PlanArgs& a) {
       std::printf("  %2zu. %s\n", i + 1, best->actionTexts[i].c_str());
     if (best->actionTexts.empty()) std::printf("  (no action)\n");
   }
+  std::string doc = a.json.empty() ? "" : io::planJson(s, io::PlanRun{a.scene, options}, report);
+  const int verified = a.verify ? verifyBest(s, best, a.json.empty() ? nullptr : &doc) : 0;
   if (!a.json.empty()) {
-    writeFileAtomic(a.json, io::planJson(s, io::PlanRun{a.scene, options}, report));
+    writeFileAtomic(a.json, doc);
     std::printf("wrote %s\n", a.json.c_str());
   }
-  return best && best->evaluation.feasible ? 0 : 1;
+  return best && best->evaluation.feasible && verified == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -214,6 +218,9 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--top", a->top, "Candidates to keep and write (default 10)");
   cmd->add_flag("--no-cache", a->noCache, "Solve every final state, even ones seen before");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->add_flag("--verify", a->verify,
+                "Simulate the best end configuration (rigid-body physics, docs/verify.md), add "
+                "`verification` to the JSON; exit 1 when it falls");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
 }

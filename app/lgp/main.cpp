@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   lgp::app::registerGenCommand(app, run);
   lgp::app::registerBenchCommand(app, run);
   lgp::app::registerPlanCommand(app, run);
+  lgp::app::registerVerifyCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

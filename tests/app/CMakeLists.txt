@@ -23,6 +23,14 @@ foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plan_work ${case})
 endforeach()
 
+# `lgp verify` and `lgp plan --verify` (verify_test.sh, one ctest entry per case).
+foreach(case verify_plan_stands verify_board_off_cylinder_falls verify_bad_input
+             plan_verify_adds_verification)
+  add_test(NAME lgp_cli_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.sh $<TARGET_FILE:lgp>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/verify_work ${case})
+endforeach()
+
 # `lgp-workbench` (workbench_test.sh, one ctest entry per case): headless snapshots, bad input,
 # no display, exports that `lgp plan` runs, and the real GLFW window under xvfb-run. Cases skip
 # (exit 77) where EGL or xvfb-run is missing.

@@ -19,7 +19,7 @@ case $case in
     [ "$(json_get "$work/plan.json" 'all(k in d["search"] for k in ["iterations", "rollouts", "nodes", "cache_hits", "seconds"]) and all(k in d["levels"]["1"] for k in ["evaluations", "median_seconds", "max_seconds"])')" = \
       True ] || fail "search or levels fields missing: $(json_get "$work/plan.json" 'd["search"], d["levels"]')"
     [ "$(json_get "$work/plan.json" 'sorted(d["best"]["objects"][2].keys())')" = \
-      "['kind', 'name', 'position', 'quaternion', 'shape']" ] || fail "object fields"
+      "['kind', 'mass', 'name', 'position', 'quaternion', 'shape']" ] || fail "object fields"
     ;;
   plan_flags_override_scene)
     expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --json "$work/p.json"
