@@ -44,10 +44,10 @@ int verify(const VerifyArgs& a) {
 
   int fixed = 0;
   for (const physics::Body& b : bodies) fixed += b.isStatic();
-  std::printf("lgp verify %s: %s, %s (%zu actions), %d tables, %zu objects\n", a.plan.c_str(),
+  std::printf("lgp verify %s: %s, %s (%zu actions), %d table%s, %zu objects\n", a.plan.c_str(),
               doc.sceneName.empty() ? "(no scene name)" : doc.sceneName.c_str(),
               a.candidate < 0 ? "best" : ("candidate " + std::to_string(a.candidate)).c_str(),
-              c->actions.size(), fixed, bodies.size() - fixed);
+              c->actions.size(), fixed, fixed == 1 ? "" : "s", bodies.size() - fixed);
   printVerification(r, bodies, options);
   if (!a.json.empty()) {
     writeFileAtomic(a.json, io::withVerification(doc.text, r, options, std::max(0, a.candidate)));

@@ -41,10 +41,12 @@ case $case in
   verify_board_off_cylinder_falls)
     hand_made "$work/off.json" 0.09
     expect 1 verify "$work/off.json" --json "$work/v.json"
-    contains "$work/out" "verdict    falls: 1 of 2 free bodies moved; worst 'board'"
+    # the board tips off (and may drag its cylinder along): the worst is the board
+    grep -q -E "^verdict    falls: [12] of 2 free bodies moved; worst 'board' moved" "$work/out" ||
+      fail "verdict: $(cat "$work/out")"
     grep -q -E '^  board +moved .* MOVED$' "$work/out" || fail "board not marked MOVED: $(cat "$work/out")"
-    [ "$(json_get "$work/v.json" 'd["verification"]["stands"], d["verification"]["worst"], [o["moved"] for o in d["verification"]["objects"]]')" = \
-      "False board [False, True]" ] || fail "verification: $(json_get "$work/v.json" 'd["verification"]')"
+    [ "$(json_get "$work/v.json" 'd["verification"]["stands"], d["verification"]["worst"], [o["name"] for o in d["verification"]["objects"]], d["verification"]["objects"][1]["moved"]')" = \
+      "False board ['cyl', 'board'] True" ] || fail "verification: $(json_get "$work/v.json" 'd["verification"]')"
     # the same board over the cylinder's rim, 1 cm inside it, stands
     hand_made "$work/on.json" 0.04
     expect 0 verify "$work/on.json"

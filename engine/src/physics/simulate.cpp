@@ -180,10 +180,24 @@ struct World {
   std::vector<std::unique_ptr<btRigidBody>> bodies;  // the input bodies, then the floor
 };
 
+// Principal moments of inertia about the centre, kg m^2. Bullet's are exact for boxes; for a
+// convex hull it takes the bounding box's, so the cylinder's prism gets the cylinder's own
+// (the box's would be 5 % too large about x and y, 33 % about z). The cup's hull keeps
+// Bullet's bounding-box moments.
+btVector3 inertia(const geom::Shape& s, const btCollisionShape& shape, double mass) {
+  btVector3 i(0, 0, 0);
+  if (mass <= 0) return i;
+  if (s.type == geom::ShapeType::Cylinder) {
+    const double r = s.size.x(), h = s.size.y();
+    const double side = mass * (3 * r * r + h * h) / 12;
+    return btVector3(side, side, 0.5 * mass * r * r);
+  }
+  shape.calculateLocalInertia(mass, i);
+  return i;
+}
+
 btRigidBody* addBody(World& w, std::unique_ptr<btCollisionShape> shape, double mass,
-                     const btTransform& start, const Options& o) {
-  btVector3 inertia(0, 0, 0);
-  if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+                     const btVector3& inertia, const btTransform& start, const Options& o) {
   btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape.get(), inertia);
   info.m_startWorldTransform = start;
   // Bullet multiplies the two bodies' coefficients of a contact: each body gets the square
@@ -264,12 +278,15 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
   World w(options);
   std::vector<btRigidBody*> rigid;
   rigid.reserve(bodies.size());
-  for (const Body& b : bodies)
-    rigid.push_back(addBody(w, makeShape(b.shape, options.margin), b.mass, bt(b.pose), options));
+  for (const Body& b : bodies) {
+    std::unique_ptr<btCollisionShape> shape = makeShape(b.shape, options.margin);
+    const btVector3 moments = inertia(b.shape, *shape, b.mass);
+    rigid.push_back(addBody(w, std::move(shape), b.mass, moments, bt(b.pose), options));
+  }
   if (options.floor) {
     auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
     plane->setMargin(options.margin);
-    addBody(w, std::move(plane), 0.0, btTransform::getIdentity(), options);
+    addBody(w, std::move(plane), 0.0, btVector3(0, 0, 0), btTransform::getIdentity(), options);
   }
 
   const size_t n = bodies.size();
