@@ -1,6 +1,6 @@
-// `lgp plan SCENE.yaml`: search for the best action sequence of a tower scene (MCTS or random
-// rollouts, level-1 evaluation of every final state), print a summary, optionally write the plan
-// as JSON (docs/plan-json.md). Flags default to the scene's `planner:` block.
+// `lgp plan SCENE.yaml`: search for the best action sequence of a tower scene (guided MCTS, UCT
+// or random rollouts, level-1 evaluation of every final state), print a summary, optionally write
+// the plan as JSON (docs/plan-json.md). Flags default to the scene's `planner:` block.
 #include <unistd.h>
 
 #include <charconv>
@@ -27,7 +27,7 @@ namespace {
 struct PlanArgs {
   std::string scene;
   std::string json;
-  std::string mode = "mcts";
+  std::string mode = search::modeName(search::Options().mode);
   std::string seed;  // parsed here: CLI11 reads "-3" as a huge unsigned number
   int rollouts = 0;
   double seconds = 0;
@@ -36,7 +36,12 @@ struct PlanArgs {
   double exploration = search::Options().exploration;
   double rolloutStop = search::Options().rolloutStop;
   int top = search::Options().topK;
+  int patience = search::Options().patience;
+  double widening = search::Options().widening;
+  double stackingEpsilon = search::Options().stackingEpsilon;
   bool noCache = false;
+  bool noSimplify = false;
+  bool noBoundStop = false;
   bool quiet = false;
   // which flags were given (the rest come from the scene's planner block)
   CLI::Option* rolloutsFlag = nullptr;
@@ -46,9 +51,13 @@ struct PlanArgs {
 };
 
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
-  search::Options o = search::optionsFromScene(s.planner);
+  search::Options o = search::optionsFromScene(s);
   if (!search::parseMode(a.mode, &o.mode))
-    throw InputError("--mode", "mcts or random expected, got '" + a.mode + "'");
+    throw InputError("--mode", "guided, mcts or random expected, got '" + a.mode + "'");
+  if (a.noBoundStop) {
+    o.stopDepth = 0;
+    o.stopReward = search::Options().stopReward;
+  }
   if (a.rolloutsFlag->count()) o.rollouts = a.rollouts;
   if (a.secondsFlag->count()) o.seconds = a.seconds;
   if (!a.seed.empty()) {
@@ -62,7 +71,11 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   o.exploration = a.exploration;
   o.rolloutStop = a.rolloutStop;
   o.topK = a.top;
+  o.patience = a.patience;
+  o.widening = a.widening;
+  o.stackingEpsilon = a.stackingEpsilon;
   o.cache = !a.noCache;
+  o.simplify = !a.noSimplify;
   if (o.rollouts <= 0)
     throw InputError("--rollouts",
                      "a positive integer is expected, got " + std::to_string(o.rollouts));
@@ -78,6 +91,11 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   if (!(o.rolloutStop >= 0 && o.rolloutStop < 1))
     throw InputError("--rollout-stop", "a probability in [0, 1) is expected");
   if (o.topK <= 0) throw InputError("--top", "a positive integer is expected");
+  if (o.patience < 0) throw InputError("--patience", "an integer >= 0 is expected");
+  if (!(o.widening >= 0) || !std::isfinite(o.widening))
+    throw InputError("--widening", "a finite number >= 0 is expected");
+  if (!(o.stackingEpsilon >= 0 && o.stackingEpsilon <= 1))
+    throw InputError("--stacking-epsilon", "a probability in [0, 1] is expected");
   std::string why;
   if (!o.IsValid(&why)) throw InputError("options", why);
   return o;
@@ -206,12 +224,24 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
                                    "Level-1 evaluation threads; 0: all cores (scene default)");
   a->maxDepthFlag =
       cmd->add_option("--max-depth", a->maxDepth, "Actions per sequence at most (scene default)");
-  cmd->add_option("--mode", a->mode, "mcts (default) or random (the 2015 experiment's rollouts)");
+  cmd->add_option("--mode", a->mode,
+                  "guided (default: stacking rollouts, widening, pruning), mcts (UCT with "
+                  "uniform rollouts) or random (the 2015 experiment's rollouts)");
   cmd->add_option("--exploration", a->exploration, "UCT exploration constant (default 1.414)");
   cmd->add_option("--rollout-stop", a->rolloutStop,
                   "MCTS: chance of ending a rollout before each action (default 0.1; 0: full "
                   "rollouts as the paper)");
   cmd->add_option("--top", a->top, "Candidates to keep and write (default 10)");
+  cmd->add_option("--patience", a->patience,
+                  "Guided: stop after this many iterations without a better plan (0: never)");
+  cmd->add_option("--widening", a->widening,
+                  "Guided: a node has at most 1 + widening sqrt(visits) children (default 1)");
+  cmd->add_option("--stacking-epsilon", a->stackingEpsilon,
+                  "Guided: chance of a uniformly random rollout action (default 0.1)");
+  cmd->add_flag("--no-bound-stop", a->noBoundStop,
+                "Do not stop when the plan reaches the bound of the scene's pieces");
+  cmd->add_flag("--no-simplify", a->noSimplify,
+                "Keep the best plan as found (no dropping of redundant actions)");
   cmd->add_flag("--no-cache", a->noCache, "Solve every final state, even ones seen before");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");

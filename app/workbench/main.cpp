@@ -136,7 +136,7 @@ int run(const Args& a) {
   }
   lgp::scene::Scene s = lgp::scene::loadScene(scenePath);
   lgp::planner::Options po;
-  po.search = lgp::search::optionsFromScene(s.planner);
+  po.search = lgp::search::optionsFromScene(s);
   if (!a.seed.empty()) po.search.seed = parseSeed(a.seed);
   if (a.threads > 0) po.search.threads = a.threads;
   if (a.rolloutsFlag->count()) po.search.rollouts = a.rollouts;

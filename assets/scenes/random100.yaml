@@ -589,7 +589,7 @@ robot:
       position: [0, 0, 1.6]
       limits:
         lower: [-1.59, -1.58, -0.8]
-        upper: [2.59, 1.58, 0.6]
+        upper: [2.59, 1.58, 9.13]
       shapes:
         - type: box
           size: [0.2, 0.2, 0.1]

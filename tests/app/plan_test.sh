@@ -8,7 +8,7 @@ fixtures=(bad.pddl scene.yaml)
 case $case in
   plan_summary_and_json)
     expect 0 plan "$tower3" --seed 1 --json "$work/plan.json"
-    contains "$work/out" "lgp plan tower3: mcts search, seed 1, 1 thread"
+    contains "$work/out" "lgp plan tower3: guided search, seed 1, 1 thread"
     contains "$work/out" "best       feasible: r = 30.6"
     contains "$work/out" "(place-board-on-1 board1 table cyl"
     contains "$work/out" "wrote $work/plan.json"
@@ -81,7 +81,7 @@ case $case in
 --no-such-flag
 EOF2
     expect 2 plan "$tower3" --mode uct
-    contains "$work/err" "'--mode': mcts or random expected, got 'uct'"
+    contains "$work/err" "'--mode': guided, mcts or random expected, got 'uct'"
     expect 2 plan "$tower3" --json "$work/no/such/dir/plan.json"
     nothing_written "unwritable output"
     ;;

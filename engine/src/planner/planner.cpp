@@ -203,24 +203,18 @@ void Planner::runOnce() {
   const search::StopReason r = mcts_->run(stepRemaining_ > 0 ? stepRemaining_ : -1, progress);
   if (stepRemaining_ > 0) {
     stepRemaining_ -= mcts_->iterations() - before;
-    if (stepRemaining_ <= 0 && r != search::StopReason::kRollouts &&
-        r != search::StopReason::kSeconds && r != search::StopReason::kExhausted) {
+    if (stepRemaining_ <= 0 && !search::endsSearch(r)) {
       stepRemaining_ = 0;
       state_ = RunState::kPaused;
       message_ = "paused after the step";
       return;
     }
   }
-  switch (r) {
-    case search::StopReason::kRollouts:
-    case search::StopReason::kSeconds:
-    case search::StopReason::kExhausted:
-      state_ = RunState::kFinished;
-      stepRemaining_ = 0;
-      message_ = mcts_->report().message;
-      break;
-    default:  // kStopped by a command (applied next), or kIterations of a step still going
-      break;
+  // Otherwise kStopped by a command (applied next), or kIterations of a step still going.
+  if (search::endsSearch(r)) {
+    state_ = RunState::kFinished;
+    stepRemaining_ = 0;
+    message_ = mcts_->report().message;
   }
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "lgp/core/rng.hpp"
@@ -18,6 +19,12 @@ constexpr double kJitter = 0.015;         // < kGap / 2: neighbours keep >= 1 cm
 constexpr double kMargin = 0.05;          // from the outermost cells to the table edge
 constexpr double kSiteSize = 0.6;         // the build site's top, square
 constexpr double kSiteDistance = 0.4;     // between the tables' edges
+// The carriage flies this high above the table tops; its trans3 limits are relative to it.
+constexpr double kCarriageHeight = 1.0;
+// From the carriage to the bottom of the gripper with the arm hanging straight down (paperRobot:
+// joints 0.05, 0.3 and 0.3 below each other, the gripper's bottom 0.17 below the last one).
+constexpr double kArmReach = 0.82;
+constexpr double kReachMargin = 0.1;  // above the held piece's bottom over the tower's top
 
 // Rounded by division, so that the result is the double nearest to the decimal and the writer
 // prints it short ("0.1234", not "0.12340000000000001").
@@ -58,6 +65,30 @@ Packing pack(const std::vector<Vec2>& cells, double rowWidth) {
   }
   p.depth = p.rows.back().y0 + p.rows.back().depth;
   return p;
+}
+
+// The tallest construction the pieces allow, metres above the build table: a column of
+// alternating pillars and boards (pillars stand on the table and on boards, boards on pillars)
+// with the tallest pillars and the thickest boards, the cup on top. search::rewardBound counts
+// the same column.
+double tallestTower(const std::vector<Object>& objects) {
+  std::vector<double> pillars, boards;
+  double cup = 0;
+  for (const Object& o : objects) {
+    if (o.kind == ObjectKind::Board)
+      boards.push_back(o.height());
+    else if (o.kind == ObjectKind::Cup)
+      cup = o.height();
+    else
+      pillars.push_back(o.height());
+  }
+  std::sort(pillars.begin(), pillars.end(), std::greater<>());
+  std::sort(boards.begin(), boards.end(), std::greater<>());
+  const size_t p = std::min(pillars.size(), boards.size() + 1);
+  const size_t b = std::min(boards.size(), pillars.size());
+  return std::accumulate(pillars.begin(), pillars.begin() + static_cast<std::ptrdiff_t>(p), 0.0) +
+         std::accumulate(boards.begin(), boards.begin() + static_cast<std::ptrdiff_t>(b), 0.0) +
+         cup;
 }
 
 }  // namespace
@@ -183,11 +214,18 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   site.pose.pos = Vec3(siteX, 0, kTableTop - kTableThickness / 2);
   s.tables = {big, site};
 
-  // The carriage flies 1 m above the table tops and can reach over both tables.
-  const Vec3 base(0, 0, kTableTop + 1.0);
+  // The carriage flies 1 m above the table tops and can reach over both tables, and high
+  // enough to hold the tallest piece above the tallest tower the pieces allow.
+  const Vec3 base(0, 0, kTableTop + kCarriageHeight);
   const double reachY = cm(std::max(big.size.y(), kSiteSize) / 2 + 0.2);
+  double tallestPiece = 0;
+  for (const Object& o : s.objects) tallestPiece = std::max(tallestPiece, o.height());
+  const double reachZ = std::max(0.6, std::ceil((tallestTower(s.objects) + tallestPiece +
+                                                 kArmReach + kReachMargin - kCarriageHeight) *
+                                                100) /
+                                          100);
   s.robot = paperRobot(base, Vec3(cm(-big.size.x() / 2 - 0.2), -reachY, -0.8),
-                       Vec3(cm(siteX + kSiteSize / 2 + 0.2), reachY, 0.6));
+                       Vec3(cm(siteX + kSiteSize / 2 + 0.2), reachY, reachZ));
   return s;
 }
 

@@ -16,7 +16,9 @@
 #include "lgp/core/timer.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/search/bound.hpp"
 #include "lgp/search/rollout.hpp"
+#include "lgp/search/stacking.hpp"
 #include "lgp/search/worker_pool.hpp"
 
 namespace lgp::search {
@@ -30,13 +32,25 @@ constexpr uint64_t kEvaluationStream = 2;
 
 }  // namespace
 
-const char* modeName(Mode mode) { return mode == Mode::kMcts ? "mcts" : "random"; }
+const char* modeName(Mode mode) {
+  switch (mode) {
+    case Mode::kMcts:
+      return "mcts";
+    case Mode::kRandom:
+      return "random";
+    case Mode::kGuided:
+      return "guided";
+  }
+  return "mcts";
+}
 
 bool parseMode(const std::string& name, Mode* mode) {
   if (name == "mcts") {
     *mode = Mode::kMcts;
   } else if (name == "random") {
     *mode = Mode::kRandom;
+  } else if (name == "guided") {
+    *mode = Mode::kGuided;
   } else {
     return false;
   }
@@ -57,8 +71,17 @@ const char* stopReasonName(StopReason r) {
       return "exhausted";
     case StopReason::kStopped:
       return "stopped";
+    case StopReason::kBound:
+      return "bound";
+    case StopReason::kStalled:
+      return "stalled";
   }
   return "none";
+}
+
+bool endsSearch(StopReason r) {
+  return r == StopReason::kRollouts || r == StopReason::kSeconds || r == StopReason::kExhausted ||
+         r == StopReason::kBound || r == StopReason::kStalled;
 }
 
 bool Options::IsValid(std::string* why) const {
@@ -66,7 +89,8 @@ bool Options::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (mode != Mode::kMcts && mode != Mode::kRandom) return fail("mode must be mcts or random");
+  if (mode != Mode::kMcts && mode != Mode::kRandom && mode != Mode::kGuided)
+    return fail("mode must be guided, mcts or random");
   if (rollouts <= 0) return fail("rollouts must be > 0, got " + std::to_string(rollouts));
   if (!(seconds > 0)) return fail("seconds must be > 0, got " + std::to_string(seconds));
   if (threads < 1 || threads > 256)
@@ -83,6 +107,16 @@ bool Options::IsValid(std::string* why) const {
   if (cacheCapacity <= 0)
     return fail("cacheCapacity must be > 0, got " + std::to_string(cacheCapacity));
   if (maxNodes <= 0) return fail("maxNodes must be > 0, got " + std::to_string(maxNodes));
+  if (!(stackingEpsilon >= 0 && stackingEpsilon <= 1))
+    return fail("stackingEpsilon must be in [0, 1], got " + std::to_string(stackingEpsilon));
+  if (!(widening >= 0) || !std::isfinite(widening))
+    return fail("widening must be finite and >= 0, got " + std::to_string(widening));
+  if (patience < 0) return fail("patience must be >= 0, got " + std::to_string(patience));
+  if (stopDepth < 0) return fail("stopDepth must be >= 0, got " + std::to_string(stopDepth));
+  if (std::isnan(stopReward)) return fail("stopReward must be a number or +inf");
+  if (!(simplifyTolerance >= 0) || !std::isfinite(simplifyTolerance))
+    return fail("simplifyTolerance must be finite and >= 0, got " +
+                std::to_string(simplifyTolerance));
   return true;
 }
 
@@ -93,38 +127,64 @@ uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash) {
 bool betterCandidate(const Candidate& a, const Candidate& b) {
   if (a.evaluation.feasible != b.evaluation.feasible) return a.evaluation.feasible;
   if (a.evaluation.score != b.evaluation.score) return a.evaluation.score > b.evaluation.score;
+  if (a.actions.size() != b.actions.size()) return a.actions.size() < b.actions.size();
   return a.iteration < b.iteration;
 }
 
-// One iteration between its submission (selection, expansion, rollout) and its backup.
+// One iteration between its submission (selection, expansion, rollout) and its backup, or one
+// evaluation of the simplification.
 struct Mcts::Job {
+  bool simplification = false;
   int iteration = 0;
   std::vector<int> path;  // tree nodes from the root to the deepest node of the sequence
   std::vector<logic::GroundAction> actions;  // the whole sequence: tree part, then rollout
+  int rolloutSteps = 0;                      // actions of the sequence beyond the tree
   logic::State finalState;
-  int slot = -1;          // cache slot (-1: not cached)
-  bool cacheHit = false;  // the slot was made by an earlier iteration
+  std::uint64_t target = 0;  // simplification: State::hash() of the sequence it shortens
+  int slot = -1;             // cache slot (-1: not cached)
+  bool cacheHit = false;     // the slot was made by an earlier job
   bool inlineResult = false;
   Evaluation result;               // computed inline (threads == 1)
   std::future<Evaluation> future;  // computed on the pool
 };
 
+// The simplification of one candidate: the sequence so far, and the next action to try without.
+struct Simplification {
+  bool active = false;
+  bool inFlight = false;
+  std::vector<logic::GroundAction> actions;
+  std::uint64_t hash = 0;  // of the final state of `actions`
+  Evaluation evaluation;
+  int iteration = 0;
+  int next = -1;  // index of the next action to drop; < 0: done
+};
+
 struct Mcts::Impl {
-  explicit Impl(const logic::Problem& problem) : ws(problem), root(problem.initialState()) {}
+  explicit Impl(const logic::Problem& problem)
+      : ws(problem), root(problem.initialState()), policy(problem) {}
   RolloutWorkspace ws;
   logic::State root;
+  StackingPolicy policy;             // guided mode
   std::unique_ptr<WorkerPool> pool;  // threads > 1 only
   std::deque<Job> pending;
+  int pendingSearch = 0;             // search jobs among them
   std::vector<double> level1Times;   // per solve
   std::vector<double> rolloutTimes;  // per iteration
   double vmin = std::numeric_limits<double>::infinity();
   double vmax = -std::numeric_limits<double>::infinity();
   double secondsBefore = 0.0;  // of earlier run() calls
   const Stopwatch* runClock = nullptr;
+  int sinceImprovement = 0;  // iterations in a row that did not improve the best
+  bool boundReached = false;
+  Simplification simplification;
+  std::unordered_set<std::uint64_t> superseded;  // states replaced by a shorter sequence
 
   // Scratch of the tree policy.
   std::vector<logic::GroundAction> applicable;
   logic::State next;
+  std::vector<int> ties;
+
+  double now() const { return secondsBefore + (runClock ? runClock->seconds() : 0.0); }
 };
 
 Mcts::Mcts(const logic::Problem& problem, Evaluator evaluator, const Options& options)
@@ -159,6 +219,9 @@ void Mcts::setOptions(const Options& options) {
   options_.exploration = options.exploration;
   options_.infeasiblePenalty = options.infeasiblePenalty;
   options_.topK = options.topK;
+  options_.patience = options.patience;
+  options_.stopDepth = options.stopDepth;
+  options_.stopReward = options.stopReward;
   if (options.threads != options_.threads) {
     options_.threads = options.threads;
     impl_->pool.reset();
@@ -166,6 +229,12 @@ void Mcts::setOptions(const Options& options) {
   }
   if (static_cast<int>(candidates_.size()) > options_.topK)
     candidates_.resize(static_cast<size_t>(options_.topK));
+  // A raised bound or patience lets the search go on.
+  const Candidate* b = candidates_.empty() ? nullptr : &candidates_.front();
+  impl_->boundReached = b && b->evaluation.feasible &&
+                        ((options_.stopDepth > 0 && b->evaluation.depth >= options_.stopDepth) ||
+                         b->evaluation.reward >= options_.stopReward);
+  if (options_.patience == 0) impl_->sinceImprovement = 0;
 }
 
 void Mcts::reset() {
@@ -188,8 +257,8 @@ Counters Mcts::counters() const {
   Counters c = counters_;
   c.nodes = tree_.size();
   c.cacheEntries = static_cast<int>(cache_.size());
-  c.exhausted = tree_.root().exhausted && options_.mode == Mode::kMcts;
-  c.seconds = impl_->secondsBefore + (impl_->runClock ? impl_->runClock->seconds() : 0.0);
+  c.exhausted = tree_.root().exhausted && options_.mode != Mode::kRandom;
+  c.seconds = impl_->now();
   c.level1MedianSeconds = median(impl_->level1Times);
   c.level1MaxSeconds = impl_->level1Times.empty() ? 0.0
                                                   : *std::max_element(impl_->level1Times.begin(),
@@ -202,9 +271,7 @@ Counters Mcts::counters() const {
 }
 
 bool Mcts::finished() const {
-  return counters_.iterations >= options_.rollouts ||
-         (options_.mode == Mode::kMcts && tree_.root().exhausted) ||
-         impl_->secondsBefore >= options_.seconds;
+  return budgetReason(0, -1, impl_->secondsBefore) != StopReason::kNone;
 }
 
 Report Mcts::report() const {
@@ -223,201 +290,307 @@ Report Mcts::report() const {
   return r;
 }
 
+// ---- One iteration ---------------------------------------------------------------------------
+
 void Mcts::submitIteration(Job& job) {
   Impl& s = *impl_;
   Stopwatch clock;
   Rng rng(deriveSeed(options_.seed, kIterationStream, static_cast<uint64_t>(job.iteration)));
   logic::State state = s.root;
   job.path.assign(1, 0);
-
-  // Expansion of a node: its distinct successor states, one action each, in grounding order.
-  auto expand = [&](int id, const logic::State& st) {
-    Node& n = tree_.node(id);
-    n.expanded = true;
-    n.untried.clear();
-    if (n.depth >= options_.maxDepth) {
-      n.terminal = true;
-      return;
-    }
-    s.ws.grounder.applicable(st, s.applicable);
-    std::unordered_set<logic::State> seen;
-    for (const logic::GroundAction& a : s.applicable) {
-      logic::apply(problem_, a, st, s.next);
-      if (seen.insert(s.next).second) n.untried.push_back(a);
-    }
-    n.terminal = n.untried.empty();
-  };
-
-  if (options_.mode == Mode::kMcts) {
-    int id = 0;
-    for (;;) {
-      if (!tree_.node(id).expanded) expand(id, state);
-      Node& n = tree_.node(id);
-      if (n.terminal) break;
-      if (!n.untried.empty() && tree_.size() < options_.maxNodes) {
-        const size_t k = static_cast<size_t>(rng.integer(static_cast<int>(n.untried.size())));
-        const logic::GroundAction a = n.untried[k];
-        n.untried[k] = n.untried.back();
-        n.untried.pop_back();
-        logic::apply(problem_, a, state, s.next);
-        std::swap(state, s.next);
-        const int child = tree_.addChild(id, a, logic::toString(problem_, a), state.hash());
-        expand(child, state);
-        job.path.push_back(child);
-        id = child;
-        break;
-      }
-      // UCT over the children that can still teach something. Values are normalized by the
-      // range seen so far; pending rollouts count as visits worth the worst value (virtual
-      // loss), so that concurrent iterations spread over the tree.
-      const double range = s.vmax > s.vmin ? s.vmax - s.vmin : 0.0;
-      const double parentVisits = std::max(1, n.visits + n.inFlight);
-      const double logN = std::log(parentVisits);
-      int bestChild = -1;
-      double bestUct = -std::numeric_limits<double>::infinity();
-      for (int c : n.children) {
-        const Node& ch = tree_.node(c);
-        if (ch.exhausted) continue;
-        const int visits = ch.visits + ch.inFlight;
-        double uct;
-        if (visits == 0) {
-          uct = std::numeric_limits<double>::infinity();
-        } else {
-          const double mean =
-              (ch.valueSum + ch.inFlight * (std::isfinite(s.vmin) ? s.vmin : 0.0)) / visits;
-          const double q = range > 0 ? (mean - s.vmin) / range : 0.5;
-          uct = q + options_.exploration * std::sqrt(logN / visits);
-        }
-        if (uct > bestUct) {
-          bestUct = uct;
-          bestChild = c;
-        }
-      }
-      if (bestChild < 0) break;  // the node limit stops growth here: roll out from this node
-      logic::apply(problem_, tree_.node(bestChild).action, state, s.next);
-      std::swap(state, s.next);
-      job.path.push_back(bestChild);
-      id = bestChild;
-    }
-    job.actions = tree_.actions(id);
-    Node& leaf = tree_.node(id);
-    if (leaf.terminal) {
-      // Its value is fixed: mark it and every ancestor whose successors are all exhausted.
-      leaf.exhausted = true;
-      for (int p = leaf.parent; p >= 0; p = tree_.node(p).parent) {
-        Node& pn = tree_.node(p);
-        if (!pn.expanded || !pn.untried.empty()) break;
-        const bool all = std::all_of(pn.children.begin(), pn.children.end(),
-                                     [&](int c) { return tree_.node(c).exhausted; });
-        if (!all) break;
-        pn.exhausted = true;
-      }
-    } else {
-      int limit = options_.maxDepth - leaf.depth;
-      // A geometric rollout length: stop before each action with probability rolloutStop.
-      if (options_.rolloutStop > 0) {
-        int len = 0;
-        while (len < limit && !(rng.uniform() < options_.rolloutStop)) ++len;
-        limit = len;
-      }
-      const int steps = rollout(state, limit, rng, s.ws, job.actions);
-      counters_.rolloutSteps += steps;
-    }
+  if (options_.mode == Mode::kRandom) {
+    randomIteration(job, state, rng);
   } else {
-    const int steps = rollout(state, options_.maxDepth, rng, s.ws, job.actions);
-    counters_.rolloutSteps += steps;
-    // Record the sequence in the tree, merging prefixes that reach the same states.
-    logic::State replay = s.root;
-    int id = 0;
-    for (const logic::GroundAction& a : job.actions) {
-      logic::apply(problem_, a, replay, s.next);
-      std::swap(replay, s.next);
-      int child = tree_.findChild(id, replay.hash());
-      if (child < 0) {
-        if (tree_.size() >= options_.maxNodes) break;
-        child = tree_.addChild(id, a, logic::toString(problem_, a), replay.hash());
-      }
-      job.path.push_back(child);
-      id = child;
-    }
+    const int leaf = treePolicy(job, state, rng);
+    defaultPolicy(job, leaf, state, rng);
   }
   ++counters_.rollouts;
   job.finalState = std::move(state);
+  s.rolloutTimes.push_back(clock.seconds());
+  counters_.rolloutSeconds += s.rolloutTimes.back();
+  for (int id : job.path) ++tree_.node(id).inFlight;
+  dispatch(job);
+}
 
+// A node's successors: its distinct successor states, one action each, in grounding order.
+void Mcts::expandNode(int id, const logic::State& st) {
+  Impl& s = *impl_;
+  Node& n = tree_.node(id);
+  n.expanded = true;
+  n.untried.clear();
+  if (n.depth >= options_.maxDepth) {
+    n.terminal = true;
+    return;
+  }
+  s.ws.grounder.applicable(st, s.applicable);
+  std::unordered_set<logic::State> seen;
+  for (const logic::GroundAction& a : s.applicable) {
+    logic::apply(problem_, a, st, s.next);
+    if (seen.insert(s.next).second) n.untried.push_back(a);
+  }
+  n.terminal = n.untried.empty();
+}
+
+// MCTS: a uniformly random untried successor. Guided: one of those placing an object highest.
+int Mcts::pickUntried(const Node& n, Rng& rng) const {
+  if (options_.mode != Mode::kGuided) return rng.integer(static_cast<int>(n.untried.size()));
+  std::vector<int>& ties = impl_->ties;
+  ties.clear();
+  int highest = std::numeric_limits<int>::min();
+  for (int i = 0; i < static_cast<int>(n.untried.size()); ++i) {
+    const int p = impl_->policy.priority(n.untried[static_cast<size_t>(i)]);
+    if (p > highest) {
+      highest = p;
+      ties.clear();
+    }
+    if (p == highest) ties.push_back(i);
+  }
+  return ties[static_cast<size_t>(rng.integer(static_cast<int>(ties.size())))];
+}
+
+// UCT over the children that can still teach something. Values are normalized by the range seen
+// so far; pending rollouts count as visits worth the worst value (virtual loss), so that
+// concurrent iterations spread over the tree. -1 when every child is exhausted.
+int Mcts::selectChild(const Node& n) const {
+  const Impl& s = *impl_;
+  const double range = s.vmax > s.vmin ? s.vmax - s.vmin : 0.0;
+  const double parentVisits = std::max(1, n.visits + n.inFlight);
+  const double logN = std::log(parentVisits);
+  int bestChild = -1;
+  double bestUct = -std::numeric_limits<double>::infinity();
+  for (int c : n.children) {
+    const Node& ch = tree_.node(c);
+    if (ch.exhausted) continue;
+    const int visits = ch.visits + ch.inFlight;
+    double uct;
+    if (visits == 0) {
+      uct = std::numeric_limits<double>::infinity();
+    } else {
+      const double mean =
+          (ch.valueSum + ch.inFlight * (std::isfinite(s.vmin) ? s.vmin : 0.0)) / visits;
+      const double q = range > 0 ? (mean - s.vmin) / range : 0.5;
+      uct = q + options_.exploration * std::sqrt(logN / visits);
+    }
+    if (uct > bestUct) {
+      bestUct = uct;
+      bestChild = c;
+    }
+  }
+  return bestChild;
+}
+
+// Selection and expansion: from the root down to a new child (or a terminal node, or a node the
+// node limit keeps from growing). Returns that node; `state` is its state.
+int Mcts::treePolicy(Job& job, logic::State& state, Rng& rng) {
+  Impl& s = *impl_;
+  int id = 0;
+  for (;;) {
+    if (!tree_.node(id).expanded) expandNode(id, state);
+    Node& n = tree_.node(id);
+    if (n.terminal || n.exhausted) break;
+    // Progressive widening (guided): a new child only when the visits allow one more.
+    const bool widen =
+        options_.mode != Mode::kGuided ||
+        static_cast<double>(n.children.size()) < 1.0 + options_.widening * std::sqrt(n.visits);
+    const bool canGrow = !n.untried.empty() && tree_.size() < options_.maxNodes;
+    const int bestChild = canGrow && widen ? -1 : selectChild(n);
+    if (canGrow && (widen || bestChild < 0)) {
+      const size_t k = static_cast<size_t>(pickUntried(n, rng));
+      const logic::GroundAction a = n.untried[k];
+      n.untried[k] = n.untried.back();
+      n.untried.pop_back();
+      logic::apply(problem_, a, state, s.next);
+      std::swap(state, s.next);
+      const int child = tree_.addChild(id, a, logic::toString(problem_, a), state.hash());
+      expandNode(child, state);
+      job.path.push_back(child);
+      return child;
+    }
+    if (bestChild < 0) break;  // the node limit stops growth here: roll out from this node
+    logic::apply(problem_, tree_.node(bestChild).action, state, s.next);
+    std::swap(state, s.next);
+    job.path.push_back(bestChild);
+    id = bestChild;
+  }
+  return id;
+}
+
+// Marks a node exhausted and every ancestor whose successors are now all exhausted.
+void Mcts::closeNode(int id) {
+  tree_.node(id).exhausted = true;
+  for (int p = tree_.node(id).parent; p >= 0; p = tree_.node(p).parent) {
+    Node& pn = tree_.node(p);
+    if (!pn.expanded || !pn.untried.empty() || pn.exhausted) break;
+    const bool all = std::all_of(pn.children.begin(), pn.children.end(),
+                                 [&](int c) { return tree_.node(c).exhausted; });
+    if (!all) break;
+    pn.exhausted = true;
+  }
+}
+
+// The rollout beyond the tree: uniform (MCTS, geometric length) or stacking (guided).
+void Mcts::defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng) {
+  Impl& s = *impl_;
+  job.actions = tree_.actions(leaf);
+  const Node& n = tree_.node(leaf);
+  if (n.terminal) {
+    closeNode(leaf);  // its value is fixed
+    return;
+  }
+  if (n.exhausted) return;  // a pruned node reached through the node limit: evaluate it alone
+  int limit = options_.maxDepth - n.depth;
+  if (options_.mode == Mode::kGuided) {
+    job.rolloutSteps =
+        stackingRollout(state, limit, options_.stackingEpsilon, s.policy, rng, s.ws, job.actions);
+  } else {
+    // A geometric rollout length: stop before each action with probability rolloutStop.
+    if (options_.rolloutStop > 0) {
+      int len = 0;
+      while (len < limit && !(rng.uniform() < options_.rolloutStop)) ++len;
+      limit = len;
+    }
+    job.rolloutSteps = rollout(state, limit, rng, s.ws, job.actions);
+  }
+  counters_.rolloutSteps += job.rolloutSteps;
+}
+
+// Random mode: a rollout from the root, its sequence recorded in the tree (prefixes reaching the
+// same states share nodes).
+void Mcts::randomIteration(Job& job, logic::State& state, Rng& rng) {
+  Impl& s = *impl_;
+  job.rolloutSteps = rollout(state, options_.maxDepth, rng, s.ws, job.actions);
+  counters_.rolloutSteps += job.rolloutSteps;
+  logic::State replay = s.root;
+  int id = 0;
+  for (const logic::GroundAction& a : job.actions) {
+    logic::apply(problem_, a, replay, s.next);
+    std::swap(replay, s.next);
+    int child = tree_.findChild(id, replay.hash());
+    if (child < 0) {
+      if (tree_.size() >= options_.maxNodes) break;
+      child = tree_.addChild(id, a, logic::toString(problem_, a), replay.hash());
+    }
+    job.path.push_back(child);
+    id = child;
+  }
+}
+
+// The evaluation of a job's final state: from the cache, inline or on the pool.
+void Mcts::dispatch(Job& job) {
+  Impl& s = *impl_;
+  // The simplification reads the cache but does not fill it: the cache holds the states the
+  // search itself reached (Counters::cacheEntries = evaluations).
   if (options_.cache) {
     job.slot = cache_.find(job.finalState);
     if (job.slot >= 0) {
       job.cacheHit = true;
-      ++counters_.cacheHits;
-    } else {
+      if (!job.simplification) ++counters_.cacheHits;
+    } else if (!job.simplification) {
       job.slot = cache_.insertPending(job.finalState);
     }
   }
-  s.rolloutTimes.push_back(clock.seconds());
-  counters_.rolloutSeconds += s.rolloutTimes.back();
-  for (int id : job.path) ++tree_.node(id).inFlight;
-  if (!job.cacheHit) {
-    const uint64_t seed = evaluationSeed(options_.seed, job.finalState.hash());
-    if (s.pool) {
-      job.future =
-          s.pool->submit([this, st = job.finalState, seed] { return evaluator_(st, seed); });
-    } else {
-      job.result = evaluator_(job.finalState, seed);
-      job.inlineResult = true;
-    }
+  if (job.cacheHit) return;
+  const uint64_t seed = evaluationSeed(options_.seed, job.finalState.hash());
+  if (s.pool) {
+    job.future = s.pool->submit([this, st = job.finalState, seed] { return evaluator_(st, seed); });
+  } else {
+    job.result = evaluator_(job.finalState, seed);
+    job.inlineResult = true;
   }
 }
 
-void Mcts::backup(Job& job) {
-  Impl& s = *impl_;
-  Evaluation e;
-  if (job.cacheHit) {
-    // The iteration that made the slot was submitted earlier and backups run in submission
-    // order, so the slot is ready.
-    assert(cache_.ready(job.slot));
-    e = cache_.evaluation(job.slot);
-  } else {
-    e = job.inlineResult ? std::move(job.result) : job.future.get();
-    ++counters_.evaluations;
-    if (e.feasible) ++counters_.feasibleEvaluations;
-    counters_.level1Seconds += e.seconds;
-    s.level1Times.push_back(e.seconds);
-    if (job.slot >= 0) cache_.fulfil(job.slot, e);
-  }
-  const double value = e.score - (e.feasible ? 0.0 : options_.infeasiblePenalty);
-  s.vmin = std::min(s.vmin, value);
-  s.vmax = std::max(s.vmax, value);
-  for (int id : job.path) {
-    Node& n = tree_.node(id);
-    --n.inFlight;
-    ++n.visits;
-    n.valueSum += value;
-    LevelStats& l1 = n.levels[0];
-    ++l1.evaluations;
-    if (value > n.best) {
-      n.best = value;
-      l1.feasible = e.feasible;
-      l1.cost = e.cost;
-      l1.reward = e.reward;
-      l1.violation = e.maxViolation();
-      l1.seconds = e.seconds;
-    }
-  }
-  ++counters_.iterations;
+// ---- Simplification --------------------------------------------------------------------------
 
-  // Top-K distinct final states.
+// The next shortened sequence of the candidate being simplified that is still applicable, as a
+// job; false when every action has been tried.
+bool Mcts::submitSimplification(Job& job) {
+  Simplification& sim = impl_->simplification;
+  if (!options_.simplify || !sim.active || sim.inFlight) return false;
+  logic::State& state = impl_->next;
+  while (sim.next >= 0) {
+    const int drop = sim.next--;
+    state = impl_->root;
+    bool applicable = true;
+    job.actions.clear();
+    for (int i = 0; i < static_cast<int>(sim.actions.size()) && applicable; ++i) {
+      if (i == drop) continue;
+      const logic::GroundAction& a = sim.actions[static_cast<size_t>(i)];
+      applicable = logic::isApplicable(problem_, state, a);
+      if (applicable) {
+        state = logic::apply(problem_, a, state);
+        job.actions.push_back(a);
+      }
+    }
+    if (!applicable) continue;
+    job.simplification = true;
+    job.iteration = sim.iteration;
+    job.target = sim.hash;
+    job.finalState = state;
+    sim.inFlight = true;
+    ++counters_.simplifications;
+    dispatch(job);
+    return true;
+  }
+  sim.active = false;
+  return false;
+}
+
+// A shortened sequence that is not worse (feasible where the original is, a score lower by at
+// most simplifyTolerance) replaces the original among the candidates, and the simplification
+// starts over on it.
+void Mcts::backupSimplification(Job& job, Evaluation e) {
+  Impl& s = *impl_;
+  Simplification& sim = s.simplification;
+  sim.inFlight = false;
+  if (job.target != sim.hash) return;  // the best changed meanwhile: a stale result
+  const bool notWorse = (e.feasible && !sim.evaluation.feasible) ||
+                        (e.feasible == sim.evaluation.feasible &&
+                         e.score >= sim.evaluation.score - options_.simplifyTolerance);
+  if (!notWorse) return;
+  const std::uint64_t h = job.finalState.hash();
+  s.superseded.insert(sim.hash);
+  const std::uint64_t old = sim.hash;
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [old](const Candidate& c) { return c.stateHash == old; }),
+                    candidates_.end());
+  sim.actions = job.actions;
+  sim.hash = h;
+  sim.evaluation = e;
+  sim.next = static_cast<int>(sim.actions.size()) - 1;
+  offerCandidate(job, std::move(e), -1);
+}
+
+// Starts simplifying the best candidate when it is new.
+void Mcts::followBest() {
+  Simplification& sim = impl_->simplification;
+  if (!options_.simplify || candidates_.empty()) return;
+  const Candidate& b = candidates_.front();
+  if (b.stateHash == sim.hash && (sim.active || !sim.actions.empty())) return;
+  sim.active = true;
+  sim.actions = b.actions;
+  sim.hash = b.stateHash;
+  sim.evaluation = b.evaluation;
+  sim.iteration = b.iteration;
+  sim.next = static_cast<int>(b.actions.size()) - 1;
+}
+
+// ---- Backup ----------------------------------------------------------------------------------
+
+// Inserts a distinct final state into the top K; true when it is there afterwards.
+bool Mcts::offerCandidate(const Job& job, Evaluation e, int node) {
   const uint64_t h = job.finalState.hash();
+  if (impl_->superseded.count(h)) return false;
   const bool known = std::any_of(candidates_.begin(), candidates_.end(),
                                  [h](const Candidate& c) { return c.stateHash == h; });
-  if (known) return;
+  if (known) return false;
   Candidate c;
   c.stateHash = h;
   c.evaluation = std::move(e);
   c.iteration = job.iteration;
-  c.node = job.path.back();
-  const bool full = static_cast<int>(candidates_.size()) >= options_.topK;
-  if (full && !betterCandidate(c, candidates_.back())) return;
+  c.node = node;
   c.actions = job.actions;
+  const bool full = static_cast<int>(candidates_.size()) >= options_.topK;
+  if (full && !betterCandidate(c, candidates_.back())) return false;
   c.actionTexts.reserve(c.actions.size());
   for (const logic::GroundAction& a : c.actions)
     c.actionTexts.push_back(logic::toString(problem_, a));
@@ -425,6 +598,100 @@ void Mcts::backup(Job& job) {
   if (full) candidates_.pop_back();
   const auto at = std::upper_bound(candidates_.begin(), candidates_.end(), c, betterCandidate);
   candidates_.insert(at, std::move(c));
+  return true;
+}
+
+void Mcts::backup(Job& job) {
+  Impl& s = *impl_;
+  Evaluation e;
+  if (job.cacheHit) {
+    // The job that made the slot was submitted earlier and backups run in submission order, so
+    // the slot is ready.
+    assert(cache_.ready(job.slot));
+    e = cache_.evaluation(job.slot);
+  } else {
+    e = job.inlineResult ? std::move(job.result) : job.future.get();
+    if (!job.simplification) {
+      ++counters_.evaluations;
+      if (e.feasible) ++counters_.feasibleEvaluations;
+    }
+    counters_.level1Seconds += e.seconds;
+    s.level1Times.push_back(e.seconds);
+    if (job.slot >= 0) cache_.fulfil(job.slot, e);
+  }
+  if (job.simplification) {
+    backupSimplification(job, std::move(e));
+  } else {
+    const double value = e.score - (e.feasible ? 0.0 : options_.infeasiblePenalty);
+    s.vmin = std::min(s.vmin, value);
+    s.vmax = std::max(s.vmax, value);
+    for (int id : job.path) {
+      Node& n = tree_.node(id);
+      --n.inFlight;
+      ++n.visits;
+      n.valueSum += value;
+      LevelStats& l1 = n.levels[0];
+      ++l1.evaluations;
+      if (value > n.best) {
+        n.best = value;
+        l1.feasible = e.feasible;
+        l1.cost = e.cost;
+        l1.reward = e.reward;
+        l1.violation = e.maxViolation();
+        l1.seconds = e.seconds;
+      }
+    }
+    ++counters_.iterations;
+    // Guided: extensions of an infeasible structure were measured to stay infeasible, so a tree
+    // node whose own state is infeasible is never extended.
+    const int leaf = job.path.back();
+    if (options_.mode == Mode::kGuided && job.rolloutSteps == 0 && !e.feasible && leaf != 0 &&
+        !tree_.node(leaf).exhausted) {
+      tree_.node(leaf).untried.clear();
+      closeNode(leaf);
+      ++counters_.pruned;
+    }
+    const Candidate* before = candidates_.empty() ? nullptr : &candidates_.front();
+    const std::uint64_t beforeHash = before ? before->stateHash : 0;
+    const bool beforeFeasible = before && before->evaluation.feasible;
+    const double beforeScore = before ? before->evaluation.score : 0.0;
+    offerCandidate(job, std::move(e), leaf);
+    const Candidate& best = candidates_.front();
+    const bool improved =
+        best.stateHash != beforeHash &&
+        (!before || (best.evaluation.feasible && !beforeFeasible) ||
+         (best.evaluation.feasible == beforeFeasible && best.evaluation.score > beforeScore));
+    s.sinceImprovement = improved ? 0 : s.sinceImprovement + 1;
+    if (improved) {
+      counters_.bestSeconds = s.now();
+      counters_.bestIteration = job.iteration;
+    }
+  }
+  if (!candidates_.empty()) {
+    const Candidate& best = candidates_.front();
+    if (best.evaluation.feasible && counters_.firstFeasibleSeconds < 0)
+      counters_.firstFeasibleSeconds = s.now();
+    s.boundReached = best.evaluation.feasible &&
+                     ((options_.stopDepth > 0 && best.evaluation.depth >= options_.stopDepth) ||
+                      best.evaluation.reward >= options_.stopReward);
+  }
+  followBest();
+}
+
+// Why the search must not start another iteration, or kNone. `submitted`: iterations this run()
+// has started; `iterations`: the most it may start (< 0: no limit); `elapsed`: seconds of all
+// run() calls.
+StopReason Mcts::budgetReason(int submitted, int iterations, double elapsed) const {
+  const Impl& s = *impl_;
+  if (iterations >= 0 && submitted >= iterations) return StopReason::kIterations;
+  if (counters_.iterations + s.pendingSearch >= options_.rollouts) return StopReason::kRollouts;
+  if (elapsed >= options_.seconds) return StopReason::kSeconds;
+  if (options_.mode != Mode::kRandom && tree_.root().exhausted) return StopReason::kExhausted;
+  if (s.boundReached) return StopReason::kBound;
+  if (options_.mode == Mode::kGuided && options_.patience > 0 &&
+      s.sinceImprovement >= options_.patience)
+    return StopReason::kStalled;
+  return StopReason::kNone;
 }
 
 StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
@@ -440,25 +707,27 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
   };
   try {
     for (;;) {
-      while (reason == StopReason::kNone && s.pending.size() < window) {
-        if (iterations >= 0 && submitted >= iterations) {
-          reason = StopReason::kIterations;
-        } else if (counters_.iterations + static_cast<int>(s.pending.size()) >= options_.rollouts) {
-          reason = StopReason::kRollouts;
-        } else if (s.secondsBefore + clock.seconds() >= options_.seconds) {
-          reason = StopReason::kSeconds;
-        } else if (options_.mode == Mode::kMcts && tree_.root().exhausted) {
-          reason = StopReason::kExhausted;
-        } else {
+      while (s.pending.size() < window) {
+        // The simplification goes first; a pause leaves it to the next run(), so that a run
+        // split into several calls does the same work in the same order.
+        if (reason == StopReason::kNone || endsSearch(reason)) {
           s.pending.emplace_back();
-          s.pending.back().iteration =
-              counters_.iterations + static_cast<int>(s.pending.size()) - 1;
-          submitIteration(s.pending.back());
-          ++submitted;
+          if (submitSimplification(s.pending.back())) continue;
+          s.pending.pop_back();
         }
+        if (reason == StopReason::kNone)
+          reason = budgetReason(submitted, iterations, s.secondsBefore + clock.seconds());
+        if (reason != StopReason::kNone) break;
+        s.pending.emplace_back();
+        s.pending.back().iteration = counters_.iterations + s.pendingSearch;
+        ++s.pendingSearch;
+        submitIteration(s.pending.back());
+        ++submitted;
       }
       if (s.pending.empty()) break;
-      backup(s.pending.front());
+      Job& job = s.pending.front();
+      if (!job.simplification) --s.pendingSearch;
+      backup(job);
       s.pending.pop_front();
       if (progress && !progress(*this) && reason == StopReason::kNone)
         reason = StopReason::kStopped;
@@ -467,13 +736,15 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
     for (Job& j : s.pending)
       if (j.future.valid()) j.future.wait();
     s.pending.clear();
+    s.pendingSearch = 0;
+    s.simplification.inFlight = false;
     finish();
     throw;
   }
   // A budget reached exactly as the iterations asked for ran out names the budget.
   if (reason == StopReason::kIterations || reason == StopReason::kStopped) {
-    if (counters_.iterations >= options_.rollouts) reason = StopReason::kRollouts;
-    if (options_.mode == Mode::kMcts && tree_.root().exhausted) reason = StopReason::kExhausted;
+    const StopReason budget = budgetReason(0, -1, -std::numeric_limits<double>::infinity());
+    if (budget != StopReason::kNone) reason = budget;
   }
   finish();
   lastStop_ = reason;
@@ -487,6 +758,23 @@ Options optionsFromScene(const scene::PlannerOptions& planner) {
   o.seed = planner.seed;
   o.threads = planner.threads;
   o.maxDepth = planner.maxDepth;
+  return o;
+}
+
+void fitToScene(Options& o, const scene::Scene& scene) {
+  const RewardBound b = rewardBound(scene);
+  o.stopDepth = 0;
+  o.stopReward = std::numeric_limits<double>::infinity();
+  if (scene.objective.type == scene::ObjectiveType::CupHeight) {
+    if (b.reward > 0) o.stopReward = b.reward - 1e-6;
+  } else {
+    o.stopDepth = b.depth;
+  }
+}
+
+Options optionsFromScene(const scene::Scene& scene) {
+  Options o = optionsFromScene(scene.planner);
+  fitToScene(o, scene);
   return o;
 }
 

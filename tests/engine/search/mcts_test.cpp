@@ -485,6 +485,7 @@ TEST(RolloutStop, FindsFeasibleStructuresWhereFullRolloutsCannot) {
   const Evaluator eval = level1Evaluator(sc, problem, searchEndSpaceSolverOptions());
   auto run = [&](double stop) {
     Options o;
+    o.mode = Mode::kMcts;
     o.rollouts = 40;
     o.seed = 3;
     o.rolloutStop = stop;

@@ -65,11 +65,13 @@ void searchSection(const planner::Snapshot& s, UiState& ui) {
 
 void optionsSection(UiState& ui) {
   search::Options& o = ui.options;
-  int mode = o.mode == search::Mode::kMcts ? 0 : 1;
+  // The combo's order: guided (the default), mcts, random.
+  constexpr search::Mode kModes[] = {search::Mode::kGuided, search::Mode::kMcts,
+                                     search::Mode::kRandom};
+  int mode = static_cast<int>(std::find(std::begin(kModes), std::end(kModes), o.mode) -
+                              std::begin(kModes));
   ImGui::SetNextItemWidth(120);
-  if (ImGui::Combo("mode", &mode, "mcts\0random\0")) {
-    o.mode = mode == 0 ? search::Mode::kMcts : search::Mode::kRandom;
-  }
+  if (ImGui::Combo("mode", &mode, "guided\0mcts\0random\0")) o.mode = kModes[mode];
   ImGui::SetNextItemWidth(120);
   ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
   ImGui::SetNextItemWidth(120);

@@ -59,7 +59,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
 
   // One thread, the seed, exactly N iterations, no time budget: the same tree every run.
   planner::Options po;
-  po.search = search::optionsFromScene(scene.planner);
+  po.search = search::optionsFromScene(scene);
   if (o.seed) po.search.seed = *o.seed;
   po.search.threads = 1;
   po.search.rollouts = std::max(1, o.rollouts);
@@ -127,7 +127,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
                     int frames, int threads) {
   render::HeadlessContext context;
   planner::Options po;
-  po.search = search::optionsFromScene(scene.planner);
+  po.search = search::optionsFromScene(scene);
   po.search.threads = threads;
   po.search.rollouts = 1000000;
   po.search.seconds = 3600;

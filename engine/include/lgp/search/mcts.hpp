@@ -2,15 +2,24 @@
 // Monte Carlo tree search over action sequences (paper 4.3), and the 2015 experiment's mode of
 // pure random rollouts that keeps the best. One iteration:
 //
+//   guided: selection (UCT; progressive widening: a node gets a new child only every so many
+//           visits, its most promising successor first: the one placing an object highest) ->
+//           stacking rollout (search/stacking.hpp) until the construction cannot grow higher ->
+//           level-1 evaluation (cached by state) -> backup; a tree node whose own state is
+//           infeasible is pruned (never extended);
 //   MCTS:   selection (UCT over normalized values) -> expansion of one untried successor ->
 //           symbolic rollout to a terminal state or the depth limit -> level-1 evaluation of the
 //           final state (cached by state) -> backup of the value along the path;
 //   random: a symbolic rollout from the root -> evaluation -> its path recorded in the tree and
 //           backed up.
 //
+// Whenever the best candidate changes, the search simplifies it before its next iteration: it
+// drops one action at a time (where the rest stays applicable), re-evaluates, and keeps the
+// shorter sequence when it is not worse (docs/search.md).
+//
 // The value of an evaluation is its score r - f, less Options::infeasiblePenalty when the end
 // configuration is infeasible. Candidates (distinct final states) are ranked feasible first, then
-// by score.
+// by score, then by fewer actions.
 //
 // Threads: the search itself runs on the caller's thread; with threads > 1 the evaluations run on
 // a WorkerPool while the caller keeps selecting (virtual loss spreads the pending rollouts), and
@@ -23,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,14 +48,15 @@
 namespace lgp::search {
 
 enum class Mode : std::uint8_t {
-  kMcts,    // UCT tree search
+  kMcts,    // UCT tree search with uniform random rollouts (paper 4.3)
   kRandom,  // pure random rollouts from the root, keep the best (the 2015 experiment)
+  kGuided,  // UCT with progressive widening, stacking rollouts and pruning (the default)
 };
-const char* modeName(Mode mode);                      // "mcts", "random"
+const char* modeName(Mode mode);                      // "mcts", "random", "guided"
 bool parseMode(const std::string& name, Mode* mode);  // true and sets *mode for those names
 
 struct Options {
-  Mode mode = Mode::kMcts;
+  Mode mode = Mode::kGuided;
   int rollouts = 100;     // iterations in total (each one rollout + evaluation), > 0
   double seconds = 60.0;  // wall-clock budget of the search (all run() calls), s, > 0 or inf
   uint64_t seed = 0;      // the one seed every random choice derives from
@@ -63,6 +74,25 @@ struct Options {
   bool cache = true;                        // reuse evaluations of equal final states
   int cacheCapacity = 100000;               // final states the cache holds at most, > 0
   int maxNodes = 1000000;  // tree nodes at most, > 0; beyond it the tree stops growing
+
+  /// Guided only: chance that a step of the stacking rollout takes a uniformly random action
+  /// instead of one placing an object on the top, in [0, 1].
+  double stackingEpsilon = 0.1;
+  /// Guided only: a node may have 1 + widening sqrt(visits) children (progressive widening),
+  /// >= 0; the others wait in its untried list, the highest-placing first.
+  double widening = 1.0;
+  /// Guided only: stop (StopReason::kStalled) after this many iterations in a row that did not
+  /// improve the best candidate; 0: never.
+  int patience = 0;
+  /// Stop (StopReason::kBound) once a feasible candidate reaches this depth (levels; 0: never)
+  /// or this reward (+inf: never): the bound of the scene's pieces (search/bound.hpp), which
+  /// fitToScene sets.
+  int stopDepth = 0;
+  double stopReward = std::numeric_limits<double>::infinity();
+  /// Simplify the best candidate: drop actions whose removal keeps the sequence applicable and
+  /// does not lower the score by more than simplifyTolerance (score units, >= 0).
+  bool simplify = true;
+  double simplifyTolerance = 1e-3;
 
   /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
   bool IsValid(std::string* why) const;
@@ -82,7 +112,8 @@ struct Candidate {
 /// The seed the search passes to the Evaluator for a final state with this State::hash().
 uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash);
 
-/// Ranking of candidates: feasible first, then higher score, then earlier iteration.
+/// Ranking of candidates: feasible first, then higher score, then fewer actions, then earlier
+/// iteration.
 bool betterCandidate(const Candidate& a, const Candidate& b);
 
 enum class StopReason : std::uint8_t {
@@ -92,8 +123,13 @@ enum class StopReason : std::uint8_t {
   kSeconds,     // Options::seconds elapsed
   kExhausted,   // MCTS: every action sequence has been expanded and evaluated
   kStopped,     // the caller's stop predicate returned true
+  kBound,       // a feasible candidate reached Options::stopDepth or stopReward
+  kStalled,     // guided: Options::patience iterations without a better candidate
 };
 const char* stopReasonName(StopReason r);  // "iterations", "rollouts", "seconds", ...
+/// True for the reasons that end the search (a budget, exhaustion, the bound, a stall), false
+/// for a pause (kIterations, kStopped, kNone): run() simplifies the best before it returns one.
+bool endsSearch(StopReason r);
 
 /// Counters and timings of a search so far (plain values, cheap to copy).
 struct Counters {
@@ -112,7 +148,13 @@ struct Counters {
   double level1MaxSeconds = 0.0;
   double rolloutMedianSeconds = 0.0;  // per rollout (selection + expansion + rollout)
   double rolloutMaxSeconds = 0.0;
-  bool exhausted = false;  // the MCTS tree covers the whole action space
+  bool exhausted = false;   // the MCTS tree covers the whole action space
+  int simplifications = 0;  // shortened sequences evaluated by the simplification (not counted
+                            // in iterations, rollouts, evaluations and cache hits)
+  int pruned = 0;           // guided: tree nodes closed because their own state is infeasible
+  double firstFeasibleSeconds = -1;  // run() time when the first feasible candidate came, s
+  double bestSeconds = -1;           // run() time when the best candidate came, s (-1: none)
+  int bestIteration = -1;            // the iteration whose backup made the current best
 };
 
 /// What a run did.
@@ -168,8 +210,23 @@ class Mcts {
  private:
   struct Job;
   struct Impl;
+  // One search iteration: tree policy and rollout (or a random rollout), then the evaluation.
   void submitIteration(Job& job);
+  int treePolicy(Job& job, logic::State& state, Rng& rng);
+  void expandNode(int id, const logic::State& state);
+  int pickUntried(const Node& node, Rng& rng) const;
+  int selectChild(const Node& node) const;
+  void closeNode(int id);
+  void defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng);
+  void randomIteration(Job& job, logic::State& state, Rng& rng);
+  void dispatch(Job& job);
+  // The simplification of the best candidate (docs/search.md).
+  bool submitSimplification(Job& job);
+  void backupSimplification(Job& job, Evaluation e);
+  void followBest();
   void backup(Job& job);
+  bool offerCandidate(const Job& job, Evaluation e, int node);
+  StopReason budgetReason(int submitted, int iterations, double elapsed) const;
 
   const logic::Problem& problem_;
   Evaluator evaluator_;
@@ -186,6 +243,12 @@ class Mcts {
 /// The search options a scene's `planner:` block asks for (rollouts, seconds, seed, threads,
 /// max depth); the other fields keep their defaults.
 Options optionsFromScene(const scene::PlannerOptions& planner);
+/// Fits the options to the scene's objective: the stop at the bound of its pieces
+/// (search::rewardBound: tower, stopDepth = its depth; cup_height, stopReward = its reward less
+/// 1e-6, none where the cup has no seat).
+void fitToScene(Options& options, const scene::Scene& scene);
+/// The default search of a scene: its planner block as above, and fitToScene.
+Options optionsFromScene(const scene::Scene& scene);
 
 /// Convenience: a whole search of a tower scene with the level-1 evaluator: builds the domain
 /// and logic problem of the scene, runs until a budget is spent. Throws InputError for a bad

@@ -20,6 +20,7 @@ struct RolloutWorkspace {
   logic::Grounder grounder;
   std::vector<logic::GroundAction> applicable;
   logic::State scratch;
+  std::vector<int> picks;  // the stacking rollout's best actions of one step
 };
 
 /// Rolls `state` forward in place by at most `maxSteps` random actions, each drawn uniformly

@@ -1,0 +1,78 @@
+#include "lgp/search/bound.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <vector>
+
+namespace lgp::search {
+
+RewardBound rewardBound(const scene::Scene& scene) {
+  RewardBound b;
+  std::vector<double> pillarHeights, blockHeights, boardHeights;  // tallest first, below
+  for (const scene::Object& o : scene.objects) {
+    switch (o.kind) {
+      case scene::ObjectKind::Cylinder:
+        pillarHeights.push_back(o.height());
+        break;
+      case scene::ObjectKind::Block:
+        pillarHeights.push_back(o.height());
+        blockHeights.push_back(o.height());
+        break;
+      case scene::ObjectKind::Board:
+        boardHeights.push_back(o.height());
+        break;
+      case scene::ObjectKind::Cup:
+        b.cup = true;
+        break;
+    }
+  }
+  b.pillars = static_cast<int>(pillarHeights.size());
+  b.blocks = static_cast<int>(blockHeights.size());
+  b.boards = static_cast<int>(boardHeights.size());
+  for (auto* v : {&pillarHeights, &blockHeights, &boardHeights})
+    std::sort(v->begin(), v->end(), std::greater<>());
+
+  // A column of L pieces alternates pillar (odd positions from the table) and board (even).
+  const int longest = std::min(b.pillars, b.boards) * 2 + (b.pillars > b.boards ? 1 : 0);
+  b.depth = longest;
+  if (b.cup) {
+    // The cup goes on the column's top board (L even) or top block (L odd, a block on top).
+    for (int len = longest; len >= 1; --len) {
+      if (len % 2 == 0 || b.blocks > 0) {
+        b.depth = std::max(b.depth, len + 1);
+        break;
+      }
+    }
+  }
+
+  // The cup's highest seat: k pillars under k boards, or k pillars, the top one a block, under
+  // k - 1 boards; the tallest pieces of each kind.
+  std::vector<double> pillarSum(pillarHeights.size() + 1, 0.0), boardSum(boardHeights.size() + 1);
+  for (size_t i = 0; i < pillarHeights.size(); ++i)
+    pillarSum[i + 1] = pillarSum[i] + pillarHeights[i];
+  for (size_t i = 0; i < boardHeights.size(); ++i) boardSum[i + 1] = boardSum[i] + boardHeights[i];
+  if (b.cup) {
+    for (int k = 1; k <= b.pillars; ++k) {
+      if (k <= b.boards) b.height = std::max(b.height, pillarSum[k] + boardSum[k]);
+      if (b.blocks > 0 && k - 1 <= b.boards) {
+        // The k tallest pillars hold a block when the k-th tallest is no taller than the
+        // tallest block; otherwise the tallest block replaces the k-th pillar.
+        const double pillars = pillarHeights[k - 1] <= blockHeights[0]
+                                   ? pillarSum[k]
+                                   : pillarSum[k - 1] + blockHeights[0];
+        b.height = std::max(b.height, pillars + boardSum[k - 1]);
+      }
+    }
+  }
+
+  const scene::Objective& o = scene.objective;
+  if (o.type == scene::ObjectiveType::CupHeight) {
+    b.reward = o.heightReward * b.height;
+  } else {
+    b.reward = o.depthReward * b.depth +
+               o.supportReward * (b.pillars + 4.0 * b.boards + (b.cup ? 1.0 : 0.0));
+  }
+  return b;
+}
+
+}  // namespace lgp::search
