@@ -1,7 +1,7 @@
 #pragma once
 // `lgp bench ...`: cmd_bench.cpp creates the group; each benchmark registers itself from its
 // own file (cmd_bench_nlp.cpp: `lgp bench nlp`, cmd_bench_endspace.cpp: `lgp bench endspace`,
-// cmd_bench_rollout.cpp: `lgp bench rollout`).
+// cmd_bench_rollout.cpp: `lgp bench rollout`, cmd_bench_quality.cpp: `lgp bench quality`).
 
 #include <cstdint>
 #include <memory>
@@ -16,6 +16,7 @@ namespace lgp::app {
 void registerBenchNlp(CLI::App& bench, Runner& run);       // lgp bench nlp
 void registerBenchEndspace(CLI::App& bench, Runner& run);  // lgp bench endspace
 void registerBenchRollout(CLI::App& bench, Runner& run);   // lgp bench rollout
+void registerBenchQuality(CLI::App& bench, Runner& run);   // lgp bench quality
 
 /// The CPU's model name from /proc/cpuinfo ("" where there is none), for benchmark headers.
 std::string cpuModel();

@@ -18,6 +18,7 @@ void registerBenchCommand(CLI::App& app, Runner& run) {
   registerBenchNlp(*bench, run);
   registerBenchEndspace(*bench, run);
   registerBenchRollout(*bench, run);
+  registerBenchQuality(*bench, run);
 }
 
 std::string cpuModel() {
