@@ -22,13 +22,14 @@ case $case in
       "['kind', 'name', 'position', 'quaternion', 'shape']" ] || fail "object fields"
     ;;
   plan_flags_override_scene)
-    expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --json "$work/p.json"
+    expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --no-bound-stop \
+      --json "$work/p.json"
     [ "$(json_get "$work/p.json" 'd["search"]["iterations"], d["options"]["threads"], d["options"]["mode"], d["search"]["stop"]')" = \
       "7 2 random rollouts" ] || fail "flags not applied: $(json_get "$work/p.json" 'd["options"]')"
     # defaults come from the scene's planner block: rollouts 100, seed 0, threads 1
     sed -e 's/^  rollouts: 100/  rollouts: 4/' -e 's/^  seed: 0/  seed: 9/' "$tower3" \
       | sed -e "s#^domain: .*#domain: $src/assets/domains/tower.pddl#" >"$work/scene.yaml"
-    expect 0 plan "$work/scene.yaml" --mode random --json "$work/d.json"
+    expect 0 plan "$work/scene.yaml" --mode random --no-bound-stop --json "$work/d.json"
     [ "$(json_get "$work/d.json" 'd["search"]["iterations"], d["seed"], d["options"]["threads"]')" = \
       "4 9 1" ] || fail "scene defaults not used: $(json_get "$work/d.json" 'd["options"]')"
     ;;
