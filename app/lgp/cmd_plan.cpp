@@ -57,6 +57,7 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   if (!search::parseMode(a.mode, &o.mode))
     throw InputError("--mode", "guided, mcts or random expected, got '" + a.mode + "'");
   if (a.noBoundStop) {
+    o.boundStop = false;
     o.stopDepth = 0;
     o.stopReward = search::Options().stopReward;
   }

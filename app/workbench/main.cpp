@@ -26,6 +26,8 @@ struct Args {
   std::string size = "1280x720";
   int rollouts = 200;
   std::string seed;
+  std::string mode;  // empty: the default search mode
+  bool noBoundStop = false;
   std::string select = "best";
   std::string panel = "all";
   int frames = 3;
@@ -68,6 +70,13 @@ void parseSize(const std::string& text, int* w, int* h) {
   };
   if (x == std::string::npos || !number(0, x, w) || !number(x + 1, text.size(), h))
     throw lgp::InputError("--size", "WxH expected (e.g. 1280x720), got '" + text + "'");
+}
+
+lgp::search::Mode parseModeFlag(const std::string& text) {
+  lgp::search::Mode m;
+  if (!lgp::search::parseMode(text, &m))
+    throw lgp::InputError("--mode", "guided, mcts or random expected, got '" + text + "'");
+  return m;
 }
 
 std::uint64_t parseSeed(const std::string& text) {
@@ -119,6 +128,8 @@ int run(const Args& a) {
     h.height = height;
     h.rollouts = a.rollouts;
     if (!a.seed.empty()) h.seed = parseSeed(a.seed);
+    if (!a.mode.empty()) h.mode = parseModeFlag(a.mode);
+    h.boundStop = !a.noBoundStop;
     h.select = a.select;
     h.panels = panels;
     h.frames = a.frames;
@@ -138,6 +149,8 @@ int run(const Args& a) {
   lgp::planner::Options po;
   po.search = lgp::search::optionsFromScene(s);
   if (!a.seed.empty()) po.search.seed = parseSeed(a.seed);
+  if (!a.mode.empty()) po.search.mode = parseModeFlag(a.mode);
+  po.search.boundStop = !a.noBoundStop;
   if (a.threads > 0) po.search.threads = a.threads;
   if (a.rolloutsFlag->count()) po.search.rollouts = a.rollouts;
   std::string why;
@@ -167,6 +180,9 @@ int main(int argc, char** argv) {
       app.add_option("--rollouts", a.rollouts,
                      "Headless: iterations run before drawing (default 200); window: budget");
   app.add_option("--seed", a.seed, "Search seed (default: the scene's)");
+  app.add_option("--mode", a.mode, "Search mode: guided (default), mcts or random");
+  app.add_flag("--no-bound-stop", a.noBoundStop,
+               "Do not stop when the plan reaches the bound of the scene's pieces");
   app.add_option("--select", a.select, "Headless: best (default), none, or a node id to select");
   app.add_option("--panel", a.panel, "Headless: all (default), viewport, tree or candidates");
   a.framesFlag = app.add_option("--frames", a.frames,

@@ -21,20 +21,28 @@ unexpected_exit() {
 
 case $case in
   headless_snapshot_reproducible)
-    expect 0 --headless "$tower6" --snapshot "$work/a.png" --rollouts 60 --seed 3 --size 640x360
+    # UCT without the stop at the bound keeps growing its tree; the default (guided) stops at
+    # tower6's bound
+    expect 0 --headless "$tower6" --snapshot "$work/a.png" --rollouts 60 --seed 3 --size 640x360 --mode mcts --no-bound-stop
     contains "$work/out" "wrote $work/a.png (640x360, 60 iterations"
-    expect 0 --headless "$tower6" --snapshot "$work/b.png" --rollouts 60 --seed 3 --size 640x360
+    expect 0 --headless "$tower6" --snapshot "$work/b.png" --rollouts 60 --seed 3 --size 640x360 --mode mcts --no-bound-stop
     cmp -s "$work/a.png" "$work/b.png" || fail "the same flags gave different PNGs"
     [ "$(head -c 8 "$work/a.png" | od -An -c | tr -d ' ')" = '211PNG\r\n032\n' ] || fail "not a PNG"
-    expect 0 --headless "$tower6" --snapshot "$work/c.png" --rollouts 60 --seed 4 --size 640x360
+    expect 0 --headless "$tower6" --snapshot "$work/c.png" --rollouts 60 --seed 4 --size 640x360 --mode mcts --no-bound-stop
     ! cmp -s "$work/a.png" "$work/c.png" || fail "another seed gave the same picture"
     ;;
   headless_panels_and_select)
     for p in viewport tree candidates; do
       expect 0 --headless "$tower6" --snapshot "$work/$p.png" --panel $p --size 320x240 --rollouts 20
     done
-    expect 0 --headless "$tower6" --snapshot "$work/n.png" --select 3 --rollouts 20 --frames 5
+    expect 0 --headless "$tower6" --snapshot "$work/n.png" --select 3 --rollouts 20 --frames 5 --mode mcts --no-bound-stop
     contains "$work/out" "20 iterations, 21 nodes"
+    # the default mode (guided) builds tower6's deepest tower (depth 5: r = 51.2) in its first
+    # iteration and stops there, at the bound of the pieces
+    expect 0 --headless "$tower6" --snapshot "$work/g.png" --rollouts 20
+    contains "$work/out" "(1280x720, 1 iterations, 2 nodes, best r - f 51"
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --mode greedy
+    contains "$work/err" "'--mode': guided, mcts or random expected, got 'greedy'"
     ;;
   headless_bad_input)
     expect 2 --headless "$tower6" --snapshot "$work/x.png" --size 10x10
@@ -76,13 +84,16 @@ case $case in
     contains "$work/out" "wrote $work/tower6-scene.yaml"
     "$lgp" plan "$work/tower6-scene.yaml" -q --json "$work/cli.json" >"$work/plan.out" 2>&1 ||
       fail "lgp plan of the exported scene failed: $(cat "$work/plan.out")"
-    [ "$(json_get "$work/cli.json" 'd["search"]["iterations"], d["seed"], d["options"]["threads"]')" = \
+    [ "$(json_get "$work/cli.json" 'd["options"]["rollouts"], d["seed"], d["options"]["threads"]')" = \
       "40 7 1" ] || fail "exported options not used: $(json_get "$work/cli.json" 'd["options"]')"
+    [ "$(json_get "$work/cli.json" 'd["search"]["iterations"]')" = \
+      "$(json_get "$work/tower6-plan.json" 'd["search"]["iterations"]')" ] ||
+      fail "the CLI ran another number of iterations than the workbench"
     [ "$(json_get "$work/cli.json" 'd["best"]["actions"]')" = \
       "$(json_get "$work/tower6-plan.json" 'd["best"]["actions"]')" ] ||
       fail "the CLI found another plan than the workbench"
-    [ "$(json_get "$work/tower6-tree.json" 'd["format"], len(d["nodes"])')" = "lgp-snapshot 41" ] ||
-      fail "tree JSON"
+    [ "$(json_get "$work/tower6-tree.json" 'd["format"], len(d["nodes"])')" = \
+      "lgp-snapshot $(json_get "$work/tower6-plan.json" 'd["search"]["nodes"]')" ] || fail "tree JSON"
     ;;
   xvfb_window)
     command -v xvfb-run >/dev/null || skip "xvfb-run is not installed (apt-get install xvfb xauth)"

@@ -765,6 +765,7 @@ void fitToScene(Options& o, const scene::Scene& scene) {
   const RewardBound b = rewardBound(scene);
   o.stopDepth = 0;
   o.stopReward = std::numeric_limits<double>::infinity();
+  if (!o.boundStop) return;
   if (scene.objective.type == scene::ObjectiveType::CupHeight) {
     if (b.reward > 0) o.stopReward = b.reward - 1e-6;
   } else {

@@ -21,6 +21,7 @@ struct Tower3Plan : ::testing::Test {
     scene = scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml");
     options.seed = 1;
     options.rollouts = 30;
+    options.mode = search::Mode::kMcts;
     report = search::planScene(scene, options);
     doc = json::parse(planJson(scene, PlanRun{"assets/scenes/tower3.yaml", options}, report));
   }

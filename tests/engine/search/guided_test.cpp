@@ -243,10 +243,12 @@ TEST(Guided, PrunesInfeasibleNodes) {
   ASSERT_NE(mcts.report().best(), nullptr);
   EXPECT_TRUE(mcts.report().best()->evaluation.feasible);
   EXPECT_EQ(mcts.report().best()->evaluation.depth, 2);
-  for (const Node& n : mcts.tree().nodes())
+  for (const Node& n : mcts.tree().nodes()) {
     if (n.depth > 0 && n.levels[0].evaluations > 0 && n.children.empty() && n.visits > 0 &&
-        !n.levels[0].feasible && n.best < 0)
+        !n.levels[0].feasible && n.best < 0) {
       EXPECT_TRUE(n.exhausted);
+    }
+  }
 }
 
 TEST(Guided, SameSeedIsBitIdenticalAcrossSplitRuns) {

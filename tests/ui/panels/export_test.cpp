@@ -35,6 +35,8 @@ TEST_F(WorkbenchExport, WritesSceneWithOptionsPlanAndTree) {
   o.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml";
   o.rollouts = 7;
   o.seed = 4;
+  o.mode = search::Mode::kMcts;  // runs all 7 (the default stops at tower3's bound)
+  o.boundStop = false;
   o.width = 320;
   o.height = 240;
   o.exportDir = dir_.string();

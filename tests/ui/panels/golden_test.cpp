@@ -25,6 +25,8 @@ class WorkbenchGolden : public ::testing::Test {
     o.height = h;
     o.rollouts = 50;
     o.seed = 1;
+    o.mode = search::Mode::kMcts;  // fifty iterations of UCT: a tree worth drawing
+    o.boundStop = false;
     o.panels = panels;
     return o;
   }

@@ -25,6 +25,8 @@ class WorkbenchSmoke : public ::testing::Test {
     o.search.threads = 1;
     o.search.rollouts = 400;
     o.search.seed = 2;
+    o.search.mode = search::Mode::kMcts;  // a tree that keeps growing while the UI steps it
+    o.search.boundStop = false;
     WorkbenchConfig config;
     config.headless = true;
     const std::string path = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";

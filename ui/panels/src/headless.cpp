@@ -61,6 +61,8 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   planner::Options po;
   po.search = search::optionsFromScene(scene);
   if (o.seed) po.search.seed = *o.seed;
+  if (o.mode) po.search.mode = *o.mode;
+  po.search.boundStop = o.boundStop;
   po.search.threads = 1;
   po.search.rollouts = std::max(1, o.rollouts);
   po.search.seconds = std::numeric_limits<double>::infinity();

@@ -86,7 +86,8 @@ struct Options {
   int patience = 0;
   /// Stop (StopReason::kBound) once a feasible candidate reaches this depth (levels; 0: never)
   /// or this reward (+inf: never): the bound of the scene's pieces (search/bound.hpp), which
-  /// fitToScene sets.
+  /// fitToScene sets unless boundStop is false.
+  bool boundStop = true;
   int stopDepth = 0;
   double stopReward = std::numeric_limits<double>::infinity();
   /// Simplify the best candidate: drop actions whose removal keeps the sequence applicable and

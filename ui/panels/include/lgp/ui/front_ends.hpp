@@ -11,6 +11,7 @@
 #include "lgp/planner/planner.hpp"
 #include "lgp/render/image.hpp"
 #include "lgp/scene/scene.hpp"
+#include "lgp/search/mcts.hpp"
 #include "lgp/ui/layout.hpp"
 
 namespace lgp::ui {
@@ -21,6 +22,8 @@ struct HeadlessOptions {
   int width = 1280, height = 720;     // pixels
   int rollouts = 200;                 // iterations advanced before drawing, >= 0 (one thread)
   std::optional<std::uint64_t> seed;  // else the scene's planner seed
+  std::optional<search::Mode> mode;   // else the default (guided)
+  bool boundStop = true;              // stop when the plan reaches the bound of the pieces
   std::string select = "best";        // "best", "none" or a node id: selected and re-run on level 1
   PanelSet panels = PanelSet::kAll;
   int frames = 3;         // frames drawn (>= 3: ImGui settles focus on frame 1)
