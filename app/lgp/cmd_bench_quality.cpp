@@ -2,9 +2,10 @@
 // part 4). For every object count and seed it generates `lgp gen --objects N --seed S` and runs
 // each mode (the default `guided`, UCT `mcts`, the paper's `random`) on it with the same
 // budgets, one thread: best reward, depth, the bound of the pieces (search::rewardBound),
-// actions, time to the first feasible plan and to the final best. Medians per object count and
-// mode; --check exits 1 when the guided search misses the depth targets (median depth >= 90 %
-// of the bound up to 30 objects, >= 75 % above).
+// actions, time to the first feasible plan and to the final best, and whether the best plan's end
+// configuration stands in the physics verifier (engine/physics: Bullet, docs/verify.md). Medians
+// per object count and mode; --check exits 1 when the guided search misses a target: median depth
+// >= 90 % of the bound up to 30 objects, >= 75 % above, and >= 95 % of its plans standing.
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -22,6 +23,7 @@
 #include "lgp/core/timer.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/physics/simulate.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/search/bound.hpp"
 #include "lgp/search/mcts.hpp"
@@ -34,9 +36,11 @@ using json = nlohmann::ordered_json;
 // The depth targets of the issue: fraction of the bound the median depth must reach.
 double depthTarget(int objects) { return objects <= 30 ? 0.9 : 0.75; }
 
-/// The hook for the physics verifier: whether the best plan's end configuration stands
-/// (nullopt: not checked). Unset, the table prints "-" in its column; `lgp bench quality`
-/// fills it once a verifier is linked.
+// The stand-rate target of the issue: the share of the guided search's plans that stand.
+constexpr double kStandTarget = 0.95;
+
+/// Whether the best plan's end configuration stands (nullopt: not checked, "-" in the table):
+/// the physics verifier with its default options, unless --no-verify.
 using StandCheck =
     std::function<std::optional<bool>(const scene::Scene&, const search::Candidate& best)>;
 
@@ -50,7 +54,10 @@ struct QualityArgs {
   std::string domain;
   std::string json;
   bool check = false;
-  StandCheck stands;  // optional; see StandCheck
+  bool noVerify = false;
+  double margin = -1;     // >= 0: the objective's stability_margin instead of the default
+  double clearance = -1;  // >= 0: the objective's clearance instead of the default
+  StandCheck stands;      // optional; see StandCheck
 };
 
 struct Run {
@@ -131,7 +138,9 @@ int benchQuality(QualityArgs& a) {
       g.objects = n;
       g.seed = static_cast<uint64_t>(a.firstSeed + k);
       g.domain = set.domain;
-      const scene::Scene sc = scene::generateTowerProblem(g);
+      scene::Scene sc = scene::generateTowerProblem(g);
+      if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
+      if (a.clearance >= 0) sc.objective.clearance = a.clearance;
       const logic::Problem problem = levels::towerProblem(sc, domain);
       for (search::Mode mode : modes) {
         // What `lgp plan SCENE --mode M --seconds S` does.
@@ -181,6 +190,7 @@ int benchQuality(QualityArgs& a) {
       "reward | reward bound | actions | first feasible | best found | time | stands |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool met = true;
+  int guidedChecked = 0, guidedStanding = 0;  // the stand rate over all of the guided plans
   json rows = json::array();
   for (int n : counts) {
     for (search::Mode mode : modes) {
@@ -206,6 +216,10 @@ int benchQuality(QualityArgs& a) {
       }
       const std::string stands =
           standsChecked ? std::to_string(standing) + "/" + std::to_string(standsChecked) : "-";
+      if (mode == search::Mode::kGuided) {
+        guidedChecked += standsChecked;
+        guidedStanding += standing;
+      }
       const bool ok = mode != search::Mode::kGuided || share >= depthTarget(n) - 1e-12;
       met = met && ok;
       std::printf(
@@ -245,14 +259,26 @@ int benchQuality(QualityArgs& a) {
       "\ndepth targets of the guided search (>= 90%% of the bound up to 30 objects, "
       ">= 75%% above): %s\n",
       met ? "met" : "MISSED");
+  if (guidedChecked > 0) {
+    const double rate = static_cast<double>(guidedStanding) / guidedChecked;
+    const bool standMet = rate >= kStandTarget - 1e-12;
+    std::printf("stand rate of the guided search's plans (>= %.0f%%): %d/%d = %.1f%%: %s\n",
+                100 * kStandTarget, guidedStanding, guidedChecked, 100 * rate,
+                standMet ? "met" : "MISSED");
+    met = met && standMet;
+  }
   if (!a.json.empty()) {
-    json j = {{"benchmark", "quality"},
-              {"cpu", cpuModel()},
-              {"seeds", a.seeds},
-              {"first_seed", a.firstSeed},
-              {"seconds", a.seconds},
-              {"rollouts", a.rollouts},
-              {"rows", rows}};
+    json j = {
+        {"benchmark", "quality"},
+        {"cpu", cpuModel()},
+        {"seeds", a.seeds},
+        {"first_seed", a.firstSeed},
+        {"seconds", a.seconds},
+        {"rollouts", a.rollouts},
+        {"verified", !a.noVerify},
+        {"guided_stand_rate",
+         guidedChecked ? json(static_cast<double>(guidedStanding) / guidedChecked) : json(nullptr)},
+        {"rows", rows}};
     writeFileAtomic(a.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", a.json.c_str());
   }
@@ -277,8 +303,24 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
                   "Iteration budget per run (default 0: the scene's, as lgp plan)");
   cmd->add_option("--domain", a->domain, "The tower domain (default: assets/domains/tower.pddl)");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
-  cmd->add_flag("--check", a->check, "Exit 1 when the guided search misses a depth target");
-  cmd->callback([&run, a] { run = [a] { return benchQuality(*a); }; });
+  cmd->add_flag("--check", a->check,
+                "Exit 1 when the guided search misses a target (depth, stand rate)");
+  cmd->add_option("--stability-margin", a->margin,
+                  "The objective's stability_margin in metres (default: the scene format's)")
+      ->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--clearance", a->clearance,
+                  "The objective's clearance in metres (default: the scene format's)")
+      ->check(CLI::Range(0.0, 0.05));
+  cmd->add_flag("--no-verify", a->noVerify,
+                "Do not simulate the best plans (the stand-rate column stays empty)");
+  cmd->callback([&run, a] {
+    if (!a->noVerify)
+      a->stands = [](const scene::Scene& sc, const search::Candidate& best) -> std::optional<bool> {
+        if (best.evaluation.poses.empty()) return std::nullopt;
+        return physics::simulate(physics::bodiesFromScene(sc, best.evaluation.poses)).stands();
+      };
+    run = [a] { return benchQuality(*a); };
+  });
 }
 
 }  // namespace lgp::app

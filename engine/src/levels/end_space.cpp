@@ -176,7 +176,12 @@ EndSpaceProblem::~EndSpaceProblem() = default;
 std::vector<optim::TermType> EndSpaceProblem::termTypes() const { return impl_->types; }
 
 optim::JacobianFormat EndSpaceProblem::jacobianFormat() const {
-  return nq_ <= 60 ? optim::JacobianFormat::kDense : optim::JacobianFormat::kSparse;
+  // Sparse at every size: the rows are local to the towers, and a dense Jacobian costs a memset
+  // of m x n and a dense m x n^2 product per evaluation. Measured with callgrind (2026-12-18):
+  // the <20-object bucket of `lgp bench endspace` took 555M instructions with dense Jacobians up
+  // to n = 60 and 265M sparse; 150 UCT iterations on a 12-object problem 1776M against 932M, with
+  // the same plan; a dense path below n = 12 saved nothing (936M).
+  return optim::JacobianFormat::kSparse;
 }
 
 VecX EndSpaceProblem::initialGuess(Rng& rng) const {

@@ -17,7 +17,13 @@
 
 namespace lgp::levels::detail {
 
+bool StabilityTerm::capsule() const {
+  return patches.size() == 2 && patches[0].round && patches[1].round &&
+         std::abs(patches[0].radius - patches[1].radius) < 1e-12;
+}
+
 int StabilityTerm::rows() const {
+  if (capsule()) return 1;
   if (patches.size() >= 2) return kHullDirections;
   return patches[0].round ? 1 : 4;
 }
@@ -143,9 +149,11 @@ void TermWriter::stability(const StabilityTerm& t) {
     const Patch& p = t.patches[0];
     const Vec2 g = loadCentre(t, p.owner);
     if (p.round) {
-      // (|g|^2 - r^2) / (2 r): smooth everywhere, |g| - r to first order at the rim
-      begin(scale * (g.squaredNorm() - p.radius * p.radius) / (2 * p.radius));
-      emitLoad(t, p.owner, g / p.radius, scale);
+      // |g| - r: kinked only at the patch centre, deep inside the feasible side (the row is
+      // inactive there), and as well scaled as the support-area rows wherever the load is
+      const double d = g.norm();
+      begin(scale * (d - p.radius));
+      emitLoad(t, p.owner, d > 1e-12 ? Vec2(g / d) : Vec2::Zero(), scale);
     } else {
       loadJacobian(t, p.owner);
       for (int axis = 0; axis < 2; ++axis)
@@ -155,6 +163,30 @@ void TermWriter::stability(const StabilityTerm& t) {
         }
       clearLoadJacobian();
     }
+    return;
+  }
+  if (t.capsule()) {
+    // Two equal discs (a board on two cylinders): their hull is a capsule, the points within
+    // rho of the segment between the centres a, b. Row: |g - p| - rho, p the nearest point of
+    // the segment; its derivative: u . (dg - (1 - s) da - s db), u = (g - p) / |g - p| (the
+    // term in ds vanishes: u is normal to the segment where s is inside (0, 1)).
+    const int frame = t.body;
+    const Vec2 g = loadCentre(t, frame);
+    const Patch &pa = t.patches[0], &pb = t.patches[1];
+    Vec2 wa, wb;
+    const Vec2 a = rel(pa.owner, Vec2::Zero(), frame, &wa);
+    const Vec2 b = rel(pb.owner, Vec2::Zero(), frame, &wb);
+    const Vec2 e = b - a;
+    const double len2 = e.squaredNorm();
+    const double along = len2 > 1e-18 ? std::clamp((g - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 v = g - (a + along * e);
+    const double d = v.norm();
+    const Vec2 u = d > 1e-12 ? Vec2(v / d) : Vec2::Zero();
+    begin(scale * (d - pa.radius));
+    emitLoad(t, frame, u, scale);
+    // Both centres' columns in the pattern, whatever the weights at the first evaluation.
+    emit(pa.owner, frame, wa, R.recording() ? Vec2::Ones() : u, -scale * (1 - along));
+    emit(pb.owner, frame, wb, R.recording() ? Vec2::Ones() : u, -scale * along);
     return;
   }
   // Several patches: in Y's frame, the hull's support function at kHullDirections normals,

@@ -46,13 +46,15 @@ struct Patch {
 /// Static stability of one placed body: the centre of mass of its load (itself, what it carries
 /// entirely, shares of what it carries with others) lies in the convex hull of its contact
 /// patches, shrunk by the margin. Rows: one for a single round patch (in the patch owner's
-/// frame), four for a single box patch (ditto), kHullDirections for several patches (in the
-/// body's frame).
+/// frame), four for a single box patch (ditto), one for two round patches of one radius (a
+/// capsule) and kHullDirections for other sets of patches (in the body's frame).
 struct StabilityTerm {
   int body;
   std::vector<LoadPoint> load;
   double totalWeight;
   std::vector<Patch> patches;
+  /// Two round patches of one radius: one row, the distance to the segment between them.
+  bool capsule() const;
   int rows() const;
 };
 

@@ -42,9 +42,9 @@ TEST(EndSpace, TermsOfBoardOnTwoCylinders) {
   EXPECT_EQ(count[static_cast<int>(TermKind::kCentring)], 3);  // the board; not on the table
   EXPECT_EQ(count[static_cast<int>(TermKind::kLoadCentring)], 0);
   EXPECT_EQ(count[static_cast<int>(TermKind::kNonPenetration)], 1);  // the two cylinders
-  // the board's load over the hull of the two cylinder tops; each cylinder carries its share at
-  // its own top centre, over its own footprint: constant rows, left out
-  EXPECT_EQ(count[static_cast<int>(TermKind::kStability)], 16);
+  // the board's load over the hull of the two cylinder tops, a capsule (one row); each cylinder
+  // carries its share at its own top centre, over its own footprint: constant rows, left out
+  EXPECT_EQ(count[static_cast<int>(TermKind::kStability)], 1);
 }
 
 TEST(EndSpace, JacobianMatchesFiniteDifferencesDenseAndSparse) {

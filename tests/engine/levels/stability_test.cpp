@@ -129,7 +129,7 @@ TEST(Stability, BridgeSharesItsLoadAndRowsStayLocal) {
   Structure st;
   const scene::Scene sc = bridgeScene(&st);
   EndSpaceProblem p(sc, st);
-  expectJacobianMatches(p, 3);
+  expectJacobianMatches(p, 3);  // the bridge on two cylinders: the capsule row
   // cylC 3 cm off boardA's centre, everything else centred: boardA's load, in cylA's frame,
   // is boardA at 0 and cylC plus half the bridge at 0.03.
   const int boardA = bodyIndex(sc, "boardA"), cylC = bodyIndex(sc, "cylC");
@@ -142,7 +142,7 @@ TEST(Stability, BridgeSharesItsLoadAndRowsStayLocal) {
   const double r = 0.05 - 0.01;  // the cylinder's top shrunk by the margin
   const std::vector<double> rows = rowsOf(p, x, TermKind::kStability, boardA);
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_NEAR(rows[0], 10 * (g * g - r * r) / (2 * r), 1e-12);
+  EXPECT_NEAR(rows[0], 10 * (g - r), 1e-12);
   // The rows about tower A never touch tower B's joints.
   VecX phi;
   MatX J;
@@ -186,6 +186,38 @@ TEST(Stability, HoldsWhereThePapersNlpLetsTheBoardTip) {
       EXPECT_GE(offset(r), 0.03);  // moved only as far as needed
     }
   }
+}
+
+// A board on two cylinders 0.2 m apart: its load (the board alone) must lie within the shrunk
+// radius (0.04) of the segment between the cylinder tops.
+TEST(Stability, CapsuleOfTwoCylinders) {
+  const scene::Scene sc = towerScene({
+      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(-0.3, 0, 0.7), "table"),
+      object("board1", ObjectKind::Board, Vec3(0.4, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
+  });
+  Structure st = initialStructure(sc);
+  place(sc, st, "cyl1", {"build"});
+  place(sc, st, "cyl2", {"build"});
+  place(sc, st, "board1", {"cyl1", "cyl2"});
+  EndSpaceProblem p(sc, st);
+  const int board = bodyIndex(sc, "board1");
+  VecX x = VecX::Zero(p.dimension());
+  x[p.bodyVariable(bodyIndex(sc, "cyl2"))] = 0.2;  // cyl2 0.2 m along x from cyl1
+  for (double side : {0.03, 0.07}) {
+    // the board's centre 0.1 m along the axis (between the two) and `side` beside it
+    x[p.bodyVariable(board)] = 0.1;
+    x[p.bodyVariable(board) + 1] = side;
+    const std::vector<double> rows = rowsOf(p, x, TermKind::kStability, board);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_NEAR(rows[0], 10 * (side - 0.04), 1e-12) << side;
+  }
+  // beyond an end: the distance to that cylinder's centre
+  x[p.bodyVariable(board)] = 0.25;
+  x[p.bodyVariable(board) + 1] = 0.03;
+  EXPECT_NEAR(rowsOf(p, x, TermKind::kStability, board)[0], 10 * (std::hypot(0.05, 0.03) - 0.04),
+              1e-12);
+  expectJacobianMatches(p, 4);
 }
 
 TEST(Stability, PaperFormulationHasNeitherStabilityNorNonPenetration) {

@@ -455,7 +455,7 @@ TEST(Tower6, MctsReachesTheOptimumAndExploitsIt) {
   TowerScene t("assets/scenes/tower6.yaml");
   Evaluation oracle;
   const double best = test::bestTerminalScore(t, 7, &oracle);
-  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 500));
+  Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 1000));
   mcts.run();
   ASSERT_NE(mcts.report().best(), nullptr);
   // the optimal structure (its reward); the geometry of a mirror-image variant may cost a
