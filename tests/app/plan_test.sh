@@ -92,13 +92,30 @@ EOF2
       --domain "$src/assets/domains/tower.pddl" --json "$work/bench.json"
     contains "$work/out" "| <20 | 1 | 1 |"
     contains "$work/out" "| 20-39 | 1 | 1 |"
+    contains "$work/out" "| ends: feasible / infeasible / limit | paper's NLP median | stable / paper |"
     [ "$(json_get "$work/bench.json" 'd["benchmark"], len(d["buckets"]), len(d["samples"])')" = \
       "endspace 2 2" ] || fail "bench JSON: $(head -c 400 "$work/bench.json")"
+    [ "$(json_get "$work/bench.json" 'sorted(d["buckets"][0]["level1"]["paper_nlp"]["ends"].keys())')" = \
+      "['feasible', 'infeasible', 'limit']" ] || fail "bench JSON ends: $(head -c 600 "$work/bench.json")"
     rm "$work/bench.json"
     expect 2 bench endspace --seeds 0 --json "$work/bench.json"
     expect 2 bench endspace --min-objects 50 --max-objects 20 --json "$work/bench.json"
     expect 2 bench endspace --domain "$work/missing.pddl" --json "$work/bench.json"
     nothing_written "bad bench flags"
+    ;;
+  bench_quality_smoke)
+    # not a timing test: the guided search reaches the bound of 8 objects (depth 7) and its plan
+    # stands in the verifier; the paper's random rollouts run beside it; --check passes
+    expect 0 bench quality --objects 8 --seeds 1 --modes guided,random --seconds 5 --check \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/quality.json"
+    contains "$work/out" "| 8 | guided | 1 | 1 | 7.0 | 7 | 100% |"
+    contains "$work/out" "stand rate of the guided search's plans (>= 95%): 1/1 = 100.0%: met"
+    [ "$(json_get "$work/quality.json" 'd["benchmark"], len(d["rows"]), d["rows"][0]["runs"][0]["stands"]')" = \
+      "quality 2 True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
+    rm "$work/quality.json"
+    expect 2 bench quality --modes guided,fast --json "$work/quality.json"
+    expect 2 bench quality --stability-margin 0.5 --json "$work/quality.json"
+    [ ! -e "$work/quality.json" ] || fail "a refused run wrote its JSON"
     ;;
   bench_rollout_smoke)
     # not a timing test: one row per object count, the JSON, bad flags refused

@@ -29,8 +29,12 @@ struct Options {
   // 49.8 mm at 0.5 mm; static prediction 50 mm).
   double margin = 0.001;
   // Sequential-impulse iterations per step (Bullet: 10), >= 1. At 10 the 12-level column
-  // collapsed (240 Hz); 50 holds it; 100 and 200 changed its excursion by less than 1 mm.
-  int solverIterations = 50;
+  // collapsed (240 Hz); 50 holds it; 100 and 200 changed its excursion by less than 1 mm. Tall
+  // stacks need more: a 41-level column (5.1 m, generated 50-object problem seed 101) with every
+  // piece on its supporter's axis drifted 24.6 mm at the top in 3 s with 50 (a "fall" by the
+  // 2 cm rule), 3.9 mm with 150; level 1's plan of it 4.8 mm (86 mm with 50). 150 costs about
+  // 1.3x the wall time of 50.
+  int solverIterations = 150;
   // A static plane at world z = 0 (the floor the tables stand on) catches what falls, so that
   // a fallen piece ends at rest in the replay. Off: pieces fall for `seconds`.
   bool floor = true;
