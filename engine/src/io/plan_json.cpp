@@ -116,6 +116,7 @@ std::string planJson(const scene::Scene& scene, const PlanRun& run, const search
             {"scene", run.scenePath},
             {"scene_name", scene.name},
             {"objective", scene::objectiveTypeName(scene.objective.type)},
+            {"formulation", scene::formulationName(scene.objective.formulation)},
             {"seed", run.options.seed},
             {"options", optionsJson(run.options)},
             {"search", searchJson(report.counters, report.stop, report.message)},

@@ -34,6 +34,7 @@ struct Tower3Plan : ::testing::Test {
 TEST_F(Tower3Plan, TopLevelFields) {
   EXPECT_EQ(doc["scene"], "assets/scenes/tower3.yaml");
   EXPECT_EQ(doc["objective"], "tower");
+  EXPECT_EQ(doc["formulation"], "stable");
   EXPECT_EQ(doc["seed"], 1);
   EXPECT_EQ(doc["options"]["mode"], "mcts");
   EXPECT_EQ(doc["options"]["rollouts"], 30);

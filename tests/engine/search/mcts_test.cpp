@@ -2,6 +2,8 @@
 // reproduces a run bit for bit, the cache is used, threads and failing evaluators behave.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -489,6 +491,7 @@ TEST(RolloutStop, FindsFeasibleStructuresWhereFullRolloutsCannot) {
     o.rollouts = 40;
     o.seed = 3;
     o.rolloutStop = stop;
+    o.seconds = std::numeric_limits<double>::infinity();  // 40 iterations, however slow (TSan)
     Mcts mcts(problem, eval, o);
     mcts.run();
     return std::make_pair(mcts.report().counters, mcts.report().best()->evaluation);
