@@ -154,21 +154,10 @@ std::string ms(double seconds) {
   return b;
 }
 
-// Fails before the search when the JSON could not be written afterwards.
-void checkOutputDirectory(const std::string& file) {
-  if (file.empty()) return;
-  std::filesystem::path dir = std::filesystem::path(file).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
-    throw InputError("--json", "the directory '" + dir.string() + "' of '" + file +
-                                   "' does not exist or is not writable");
-}
-
 int plan(const PlanArgs& a) {
   const scene::Scene s = scene::loadScene(a.scene);
   const search::Options options = searchOptions(a, s);
-  checkOutputDirectory(a.json);
+  checkOutputDirectory(a.json, "--json");  // before the search, not after it
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
 

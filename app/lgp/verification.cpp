@@ -43,16 +43,6 @@ physics::Options VerifyFlags::options(const std::string& p) const {
   return o;
 }
 
-void checkOutputDirectory(const std::string& file, const std::string& flag) {
-  if (file.empty()) return;
-  std::filesystem::path dir = std::filesystem::path(file).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
-    throw InputError(flag, "the directory '" + dir.string() + "' of '" + file +
-                               "' does not exist or is not writable");
-}
-
 namespace {
 
 std::string length(double metres) {

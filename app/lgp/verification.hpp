@@ -28,9 +28,6 @@ struct VerifyFlags {
   physics::Options options(const std::string& prefix) const;
 };
 
-/// Throws InputError (field `flag`) when `file`'s directory does not exist or is not writable,
-/// so that a run fails before its work rather than after it. "" passes.
-void checkOutputDirectory(const std::string& file, const std::string& flag);
 
 /// Prints one line per free body (displacement, tilt, MOVED) and the verdict line.
 void printVerification(const physics::Report& report, const std::vector<physics::Body>& bodies,

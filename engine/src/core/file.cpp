@@ -1,15 +1,26 @@
 #include "lgp/core/file.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
-#include <filesystem>
-#include <unistd.h>
 
 #include "lgp/core/error.hpp"
 
 namespace lgp {
+
+void checkOutputDirectory(const std::string& file, const std::string& flag) {
+  if (file.empty()) return;
+  std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
+    throw InputError(flag, "the directory '" + dir.string() + "' of '" + file +
+                               "' does not exist or is not writable");
+}
 
 void writeFileAtomic(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;

@@ -62,26 +62,8 @@ TEST(EndSpace, JacobianMatchesFiniteDifferencesDenseAndSparse) {
   place(sc, st, "blk2", {"board1"});
   place(sc, st, "cyl3", {"board1"});
   EndSpaceProblem p(sc, st);
-  Rng rng(4);
-  for (int trial = 0; trial < 5; ++trial) {
-    // near and far: the exact (FCL) and the bounding-circle branch of non-penetration
-    VecX x = p.initialGuess(rng) * (trial < 3 ? 1.0 : 4.0);
-    VecX phi;
-    MatX J;
-    p.evaluate(x, phi, &J);
-    auto f = [&](const VecX& y) {
-      VecX v;
-      p.evaluate(y, v, nullptr);
-      return v;
-    };
-    EXPECT_TRUE(test::jacobianNear(J, test::numericJacobian(f, x, 1e-7), 1e-4)) << trial;
-    VecX phiS;
-    optim::SparseJacobian JS;
-    p.evaluateSparse(x, phiS, &JS);
-    p.evaluateSparse(x, phiS, &JS);  // second call: values written into the kept pattern
-    EXPECT_TRUE(phiS.isApprox(phi));
-    EXPECT_TRUE(MatX(JS).isApprox(J, 1e-12)) << trial;
-  }
+  // near and far: the exact and the bounding-circle branch of non-penetration
+  fixtures::expectJacobianMatches(p, 4, 5);
 }
 
 TEST(EndSpace, BoardOnTwoCylindersSpreadsThemToTheBoardEnds) {

@@ -4,8 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "lgp/core/rng.hpp"
+#include "lgp/levels/end_space.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/scene/scene.hpp"
+#include "support/finite_difference.hpp"
 
 namespace lgp::levels::fixtures {
 
@@ -44,6 +47,31 @@ inline void place(const scene::Scene& sc, Structure& s, const std::string& obj,
   s.supporters[b].clear();
   for (const auto& n : on) s.supporters[b].push_back(bodyIndex(sc, n));
   s.placed[b] = 1;
+}
+
+// The problem's Jacobian against central differences at `trials` random points (half of them
+// spread 4x wider), dense and sparse, the sparse one twice (values written into the kept
+// pattern).
+inline void expectJacobianMatches(EndSpaceProblem& p, int seed, int trials = 6) {
+  Rng rng(seed);
+  for (int trial = 0; trial < trials; ++trial) {
+    const VecX x = p.initialGuess(rng) * (trial < trials / 2 ? 1.0 : 4.0);
+    VecX phi;
+    MatX J;
+    p.evaluate(x, phi, &J);
+    auto f = [&](const VecX& y) {
+      VecX v;
+      p.evaluate(y, v, nullptr);
+      return v;
+    };
+    EXPECT_TRUE(lgp::test::jacobianNear(J, lgp::test::numericJacobian(f, x, 1e-7), 1e-4)) << trial;
+    VecX phiS;
+    optim::SparseJacobian JS;
+    p.evaluateSparse(x, phiS, &JS);
+    p.evaluateSparse(x, phiS, &JS);
+    EXPECT_TRUE(phiS.isApprox(phi)) << trial;
+    EXPECT_TRUE(MatX(JS).isApprox(J, 1e-12)) << trial;
+  }
 }
 
 }  // namespace lgp::levels::fixtures

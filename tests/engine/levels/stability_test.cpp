@@ -13,6 +13,7 @@
 namespace lgp::levels {
 namespace {
 
+using fixtures::expectJacobianMatches;
 using fixtures::object;
 using fixtures::place;
 using fixtures::towerScene;
@@ -34,26 +35,6 @@ std::vector<double> rowsOf(EndSpaceProblem& p, const VecX& x, TermKind k, int bo
   for (size_t i = 0; i < p.terms().size(); ++i)
     if (p.terms()[i].kind == k && p.terms()[i].body == body) out.push_back(phi[i]);
   return out;
-}
-
-void expectJacobianMatches(EndSpaceProblem& p, int seed) {
-  Rng rng(seed);
-  for (int trial = 0; trial < 6; ++trial) {
-    const VecX x = p.initialGuess(rng) * (trial < 3 ? 1.0 : 3.0);
-    VecX phi;
-    MatX J;
-    p.evaluate(x, phi, &J);
-    auto f = [&](const VecX& y) {
-      VecX v;
-      p.evaluate(y, v, nullptr);
-      return v;
-    };
-    EXPECT_TRUE(test::jacobianNear(J, test::numericJacobian(f, x, 1e-7), 1e-4)) << trial;
-    VecX phiS;
-    optim::SparseJacobian JS;
-    p.evaluateSparse(x, phiS, &JS);
-    EXPECT_TRUE(MatX(JS).isApprox(J, 1e-12)) << trial;
-  }
 }
 
 // A board on one cylinder carrying a block: one round patch (the cylinder's top).

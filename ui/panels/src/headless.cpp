@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
@@ -21,15 +22,6 @@
 
 namespace lgp::ui {
 namespace {
-
-void checkWritableDirectory(const std::string& file, const std::string& flag) {
-  std::filesystem::path dir = std::filesystem::path(file).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
-    throw InputError(flag, "the directory '" + dir.string() + "' of '" + file +
-                               "' does not exist or is not writable");
-}
 
 int parseSelect(const std::string& text) {
   if (text == "best") return -2;
@@ -52,7 +44,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   if (o.rollouts < 0) throw InputError("--rollouts", "a non-negative integer is expected");
   if (o.frames < 3) throw InputError("--frames", "at least 3 frames are needed");
   const int select = parseSelect(o.select);
-  if (!o.snapshot.empty()) checkWritableDirectory(o.snapshot, "--snapshot");
+  if (!o.snapshot.empty()) checkOutputDirectory(o.snapshot, "--snapshot");
   if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
     throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
   scene::Scene scene = scene::loadScene(o.scenePath);
