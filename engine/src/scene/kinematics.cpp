@@ -32,6 +32,28 @@ geom::Shape objectShape(const Object& o) {
 
 }  // namespace
 
+EndEffector defaultEndEffector(const std::vector<RobotLink>& links) {
+  EndEffector e;
+  if (links.empty()) return e;
+  const RobotLink& last = links.back();
+  e.link = last.name;
+  // The lowest point of the link's shapes along its z axis: each shape's bounding box in its
+  // own frame, turned into the link frame (extent along z = sum_j |R(2, j)| h_j).
+  double lowest = 0.0;
+  for (const LinkShape& s : last.shapes) {
+    const Vec3 h = linkShape(s).halfExtents();
+    const Mat3 R = s.local.rotationMatrix();
+    const double extent = R.row(2).cwiseAbs().dot(h);
+    lowest = std::min(lowest, s.local.pos.z() - extent);
+  }
+  e.point = Vec3(0, 0, lowest);
+  return e;
+}
+
+EndEffector Scene::effector() const {
+  return endEffector.link.empty() ? defaultEndEffector(robot) : endEffector;
+}
+
 kin::Model buildKinematics(const Scene& scene) {
   kin::Model model;
   std::unordered_map<std::string, int> frameOf;

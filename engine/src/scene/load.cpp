@@ -90,7 +90,8 @@ const std::vector<std::string> kTableKeys = {"name", "size", "position",
 const std::vector<std::string> kObjectKeys = {"name",     "kind", "size", "radius", "height",
                                               "position", "yaw",  "quat", "on",     "mesh",
                                               "density"};
-const std::vector<std::string> kRobotKeys = {"links"};
+const std::vector<std::string> kRobotKeys = {"links", "end_effector"};
+const std::vector<std::string> kEffectorKeys = {"link", "point"};
 const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
                                             "position", "yaw",    "quat",  "shapes"};
 const std::vector<std::string> kLimitKeys = {"lower", "upper"};
@@ -130,7 +131,10 @@ class Parser {
       s.tables.push_back(table(v));
     for (const Value& v : sequence(need(m, "objects", "a list of objects")))
       s.objects.push_back(object(v));
-    if (const Value* v = m.get("robot")) s.robot = robot(*v);
+    if (const Value* v = m.get("robot")) {
+      s.robot = robot(*v);
+      s.endEffector = endEffector(*v);
+    }
     if (const Value* v = m.get("planner")) s.planner = planner(*v);
     detail::validate(s, where_);
     return s;
@@ -433,6 +437,17 @@ class Parser {
     for (const Value& l : sequence(need(m, "links", "the list of links, parents first")))
       links.push_back(link(l));
     return links;
+  }
+
+  EndEffector endEffector(const Value& v) {
+    const Map m = map(v, kRobotKeys, "the robot: a map");
+    EndEffector e;
+    if (const Value* ev = m.get("end_effector")) {
+      const Map em = map(*ev, kEffectorKeys, "end_effector: a map");
+      e.link = text(need(em, "link", "the robot link that holds the end effector"));
+      e.point = vec3(need(em, "point", "the grasp point [x, y, z] in the link frame"), "[x, y, z]");
+    }
+    return e;
   }
 
   RobotLink link(const Value& v) {

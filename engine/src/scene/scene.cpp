@@ -144,7 +144,8 @@ bool operator==(const PlannerOptions& a, const PlannerOptions& b) {
 bool operator==(const Scene& a, const Scene& b) {
   return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
          a.tables == b.tables && a.objects == b.objects && a.robot == b.robot &&
-         a.planner == b.planner;
+         a.endEffector.link == b.endEffector.link &&
+         a.endEffector.point == b.endEffector.point && a.planner == b.planner;
 }
 
 std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, const Vec3& upper) {

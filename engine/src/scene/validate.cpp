@@ -394,6 +394,20 @@ class Validator {
       for (size_t k = 0; k < l.shapes.size(); ++k)
         shape(l.shapes[k], f + ".shapes[" + std::to_string(k) + "]");
     }
+    const EndEffector& e = scene_.endEffector;
+    if (e.link.empty()) return;
+    if (index.find(e.link) == index.end()) {
+      std::vector<std::string> candidates;
+      for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
+      const std::string close = closestMatch(e.link, candidates);
+      fail("robot.end_effector.link",
+           scene_.robot.empty()
+               ? "an end effector needs a robot: the scene has no links"
+               : "no link named '" + e.link + "'" +
+                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+    }
+    if (!e.point.allFinite())
+      fail("robot.end_effector.point", "the point must be three finite numbers");
   }
 
   void shape(const LinkShape& s, const std::string& f) {

@@ -98,6 +98,9 @@ class Writer {
     if (!s.robot.empty()) {
       out_ << "robot:\n  links:\n";
       for (const RobotLink& l : s.robot) link(l);
+      if (!s.endEffector.link.empty())
+        out_ << "  end_effector:\n    link: " << str(s.endEffector.link)
+             << "\n    point: " << list(s.endEffector.point) << "\n";
     }
     const PlannerOptions& p = s.planner;
     out_ << "planner:\n";

@@ -208,6 +208,45 @@ TEST(LoadScene, RobotParentsComeFirstAndLimitsAreOrdered) {
   EXPECT_CONTAINS(e.message(), "'table' is a table or object, not a robot link");
 }
 
+TEST(LoadScene, EndEffectorDefaultsToTheLowestPointOfTheLastLink) {
+  // The paper's robot: the bottom face of the gripper box, 0.17 m below the hand's joint.
+  const Scene tower = loadScene(shippedScene("tower3"));
+  EXPECT_TRUE(tower.endEffector.link.empty());
+  const EndEffector e = tower.effector();
+  EXPECT_EQ(e.link, "hand");
+  EXPECT_NEAR(e.point.z(), -0.17, 1e-12);
+  EXPECT_NEAR(e.point.head<2>().norm(), 0.0, 1e-12);
+  // The fixture's last link: a sphere of radius 0.05 at the origin and a mesh 0.2 below.
+  const Scene fx = loadScene(fixture("valid"));
+  EXPECT_EQ(fx.effector().link, "arm");
+  EXPECT_LT(fx.effector().point.z(), -0.2);
+}
+
+TEST(LoadScene, EndEffectorIsReadAndValidated) {
+  const std::string text = readFile(fixture("valid"));
+  const std::string with = replaceLine(
+      text, 53, "          position: [0, 0, -0.2]\n  end_effector:\n    link: base\n    point: [0, 0, -0.05]");
+  const Scene s = parseScene(with, fixture("inline"));
+  EXPECT_EQ(s.endEffector.link, "base");
+  EXPECT_EQ(s.effector().point, Vec3(0, 0, -0.05));
+  EXPECT_TRUE(parseScene(writeScene(s, fixture("inline")), fixture("inline")) == s);
+  InputError e = expectInputError([&] {
+    parseScene(replaceLine(text, 53,
+                           "          position: [0, 0, -0.2]\n  end_effector:\n    link: bse\n"
+                           "    point: [0, 0, 0]"),
+               fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "robot.end_effector.link");
+  EXPECT_CONTAINS(e.message(), "no link named 'bse' (did you mean 'base'?)");
+  e = expectInputError([&] {
+    parseScene(replaceLine(text, 53,
+                           "          position: [0, 0, -0.2]\n  end_effector:\n    link: arm\n"
+                           "    point: [0, 0]"),
+               fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "robot.end_effector.point");
+}
+
 TEST(LoadScene, PlannerOptionsAreValidated) {
   EXPECT_EQ(variantError(55, "  rollouts: 2.5").message(),
             "expected a positive integer, got '2.5'");

@@ -133,6 +133,19 @@ struct RobotLink {
   std::vector<LinkShape> shapes;
 };
 
+/// Where the robot takes hold of an object: a point fixed in one of its links. Levels 2 and 3
+/// hang the manipulation frame there (docs/komo.md); level 1 derives its reach bound from it
+/// (docs/end-space.md). The paper's robot: the bottom face of the hand's gripper box.
+struct EndEffector {
+  std::string link;           // a robot link; empty: the default (Scene::effector)
+  Vec3 point = Vec3::Zero();  // in the link frame, metres
+};
+
+/// The default end effector of a chain: its last link, at the lowest point of that link's shapes
+/// straight below the link origin (along its -z; the point (0, 0, min z of the shapes' extents)).
+/// Empty link when there are no links.
+EndEffector defaultEndEffector(const std::vector<RobotLink>& links);
+
 /// Options of `lgp plan` stored with the scene, so that a saved scene runs unchanged.
 struct PlannerOptions {
   int rollouts = 100;     // random rollouts (> 0)
@@ -151,6 +164,7 @@ struct Scene {
   std::vector<Table> tables;
   std::vector<Object> objects;
   std::vector<RobotLink> robot;  // in order, parents first; empty: no robot
+  EndEffector endEffector;       // as written in the file; empty link: defaultEndEffector(robot)
   PlannerOptions planner;
 
   /// The table marked as build site (the scene must be valid).
@@ -160,6 +174,8 @@ struct Scene {
   const Object* findObject(const std::string& name) const;
   /// The objects of one kind, in scene order.
   std::vector<const Object*> objectsOfKind(ObjectKind kind) const;
+  /// The end effector in effect: endEffector, or defaultEndEffector(robot) when it names no link.
+  EndEffector effector() const;
   /// Number of configuration coordinates of the robot (the paper's robot: 15).
   int robotCoordinates() const;
 };
