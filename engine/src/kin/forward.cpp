@@ -42,7 +42,7 @@ void forward(const Model& model, Data& d, const VecX& q) {
   assert(q.size() == model.nq());
   if (static_cast<int>(d.pose.size()) != model.numFrames() || d.dofAngular.cols() != model.nq())
     d = Data(model);
-  for (int i = 0; i < model.numFrames(); ++i) {
+  for (const int i : model.topologicalOrder()) {
     const Frame& f = model.frame(i);
     const Pose pre = f.parent >= 0 ? d.pose[f.parent] * f.origin : f.origin;
     const int k = f.joint.qIndex;

@@ -1,5 +1,6 @@
 #include "lgp/kin/model.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -69,6 +70,7 @@ int Model::addFrame(Frame frame) {
     coordFrame_.push_back(numFrames());
   }
   nq_ += dim;
+  order_.push_back(numFrames());
   dofs_.push_back(std::move(dofs));
   frames_.push_back(std::move(frame));
   return numFrames() - 1;
@@ -175,6 +177,47 @@ SwitchResult reparent(const Model& model, const VecX& q, int frame, int newParen
     out.model.addFrame(std::move(f));
   }
   out.q = Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(values.size()));
+  return out;
+}
+
+Model reattach(const Model& model, int frame, int newParent, const Pose& origin) {
+  const int n = model.numFrames();
+  if (frame < 0 || frame >= n) throw std::invalid_argument("kin::reattach: bad frame index");
+  if (newParent < -1 || newParent >= n) throw std::invalid_argument("kin::reattach: bad parent");
+  if (model.frame(frame).joint.type != JointType::Fixed)
+    throw std::invalid_argument("kin::reattach: frame '" + model.frame(frame).name +
+                                "' has a joint with coordinates; only fixed frames switch");
+  if (newParent >= 0 && model.isAncestor(frame, newParent))
+    throw std::invalid_argument("kin::reattach: new parent '" + model.frame(newParent).name +
+                                "' lies in the subtree of '" + model.frame(frame).name + "'");
+  Model out = model;
+  out.frames_[frame].parent = newParent;
+  out.frames_[frame].origin = origin;
+  out.frames_[frame].origin.rot.normalize();
+  // Depth-first from the roots, children in index order: the stable topological order.
+  std::vector<std::vector<int>> children(n);
+  std::vector<int> roots;
+  for (int i = 0; i < n; ++i) {
+    const int p = out.frames_[i].parent;
+    (p >= 0 ? children[p] : roots).push_back(i);
+  }
+  out.order_.clear();
+  std::vector<int> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    out.order_.push_back(i);
+    for (auto c = children[i].rbegin(); c != children[i].rend(); ++c) stack.push_back(*c);
+  }
+  // A frame's coordinates: its ancestors' and its own, ascending (coordinates of a frame that
+  // now hangs below a later frame can be smaller than its parent's).
+  for (int i : out.order_) {
+    const Frame& f = out.frames_[i];
+    std::vector<int> dofs = f.parent >= 0 ? out.dofs_[f.parent] : std::vector<int>();
+    for (int k = 0; k < jointDim(f.joint.type); ++k) dofs.push_back(f.joint.qIndex + k);
+    std::sort(dofs.begin(), dofs.end());
+    out.dofs_[i] = std::move(dofs);
+  }
   return out;
 }
 

@@ -84,11 +84,18 @@ class Model {
   VecX upperLimits() const;
   /// True if frame a is b or an ancestor of b.
   bool isAncestor(int a, int b) const;
+  /// The frames in an order in which every parent precedes its children; forward kinematics
+  /// runs in it. 0, 1, ..., n - 1 for a model built by addFrame; a switch by `reattach` can put a
+  /// frame under a frame with a larger index (an object under the robot's hand).
+  const std::vector<int>& topologicalOrder() const { return order_; }
   /// Total number of attached shapes.
   int numShapes() const;
 
  private:
+  friend Model reattach(const Model& model, int frame, int newParent, const Pose& origin);
+
   std::vector<Frame> frames_;
+  std::vector<int> order_;
   std::vector<std::vector<int>> dofs_;
   std::vector<int> coordFrame_;
   int nq_ = 0;
@@ -108,6 +115,13 @@ struct SwitchResult {
 /// from q. Throws std::invalid_argument if newParent is inside frame's subtree.
 SwitchResult reparent(const Model& model, const VecX& q, int frame, int newParent,
                       const Joint& joint, const Pose& origin, const VecX& jointValue = VecX());
+
+/// Kinematic switch that keeps every frame index and the configuration layout (KOMO's phases,
+/// docs/komo.md): `frame`, which must have a Fixed joint (no coordinates), is attached to
+/// `newParent` (-1: the world) with `origin` (newParent-frame pose of the frame); its subtree
+/// moves with it. Throws std::invalid_argument for a bad index, a joint with coordinates, or a
+/// new parent inside frame's subtree.
+Model reattach(const Model& model, int frame, int newParent, const Pose& origin);
 
 /// Kinematic switch that keeps the frame's world pose at configuration q: the origin is chosen so
 /// that with the new joint at its neutral value the frame stays where it was (e.g. grasping:
