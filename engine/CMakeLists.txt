@@ -11,6 +11,6 @@ target_link_libraries(lgp_engine
 # function interposable and stop GCC inlining across the engine's own functions.
 
 # Each module lists its own sources (target_sources into lgp_engine).
-foreach(module core geom kin collision scene optim levels logic search planner io physics)
+foreach(module core geom kin collision scene optim komo levels logic search planner io physics)
   add_subdirectory(src/${module})
 endforeach()

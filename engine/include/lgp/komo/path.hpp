@@ -1,0 +1,121 @@
+#pragma once
+// A KOMO path (docs/komo.md): T time slices x_0 .. x_{T-1} in R^nq with k = 2 and a fixed dt,
+// the prefix x_{-2} = x_{-1} = the initial configuration (constants), a list of phases and the
+// terms. Building a path is plain data; komo::PathProblem (problem.hpp) turns it into an
+// optim::Problem and komo::solve (solve.hpp) solves it.
+//
+//   komo::Path path(model0, 60, 0.1, q0);              // phase 0 from slice 0
+//   path.addPhase(20, model1);                          // a kinematic switch at slice 20
+//   path.addTerm(komo::acceleration(), optim::TermType::kSos, 1.0, 0, 59);
+//   path.addTerm(komo::position(hand, Vec3::Zero(), goal), optim::TermType::kEq, 1e2, 59, 59);
+//
+// Phases: every phase model has the same frames (names, shapes, order, ids) and the same
+// configuration layout (nq and every joint's qIndex and type) as phase 0; only frames with a
+// Fixed joint may change parent and origin between phases (kin::reattach makes such models):
+// that is a kinematic switch. Frame and shape ids are therefore the same in every phase, and
+// one collision::Model (built from phase 0) serves them all.
+
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "lgp/collision/collision.hpp"
+#include "lgp/kin/model.hpp"
+#include "lgp/komo/feature.hpp"
+#include "lgp/optim/problem.hpp"
+
+namespace lgp::komo {
+
+/// Per-phase collision pair rules, by frame pairs (frame ids of the path's models).
+class PairRules {
+ public:
+  /// Never count shapes of frame a against shapes of frame b in this phase (the hand and the
+  /// object it holds).
+  void exclude(int frameA, int frameB);
+  /// Use `margin` (metres, >= 0) for this pair instead of the feature's (0 for a pair that
+  /// must touch, e.g. the hand and the object at the pick).
+  void setMargin(int frameA, int frameB, double margin);
+
+  bool excluded(int frameA, int frameB) const;
+  /// The override for this pair, or `fallback` when it has none.
+  double margin(int frameA, int frameB, double fallback) const;
+  bool empty() const { return excluded_.empty() && margins_.empty(); }
+
+ private:
+  static uint64_t key(int a, int b);
+  std::unordered_map<uint64_t, char> excluded_;
+  std::unordered_map<uint64_t, double> margins_;
+};
+
+/// One term: a feature on an inclusive slice range, of one type, times a scale (precision).
+struct Term {
+  FeaturePtr feature;
+  optim::TermType type = optim::TermType::kSos;
+  double scale = 1.0;  // phi and its Jacobian are multiplied by this
+  int first = 0;       // first slice, 0 <= first <= last <= T - 1
+  int last = 0;        // last slice (inclusive)
+};
+
+class Path {
+ public:
+  /// Phase 0 is `model` from slice 0 on. slices >= 1, dt > 0 (seconds), initial of size nq:
+  /// the configuration of the prefix slices -2 and -1. Throws std::invalid_argument otherwise.
+  Path(std::shared_ptr<const kin::Model> model, int slices, double dt, VecX initial);
+
+  int slices() const { return T_; }
+  double dt() const { return dt_; }
+  int nq() const { return models_.front()->nq(); }
+  /// Number of variables, slices() * nq(); slice t occupies x[t * nq, (t + 1) * nq).
+  int dimension() const { return T_ * nq(); }
+  const VecX& initial() const { return initial_; }
+
+  /// Starts a new phase at slice `first` (greater than the previous phase's first, < T) with
+  /// `model`, which must match phase 0 as described above (names, shapes, joints, layout; only
+  /// Fixed frames may differ in parent and origin). Throws std::invalid_argument naming the
+  /// first mismatch. Returns the phase index.
+  int addPhase(int first, std::shared_ptr<const kin::Model> model);
+  int numPhases() const { return static_cast<int>(models_.size()); }
+  /// First slice of phase p.
+  int phaseBegin(int p) const { return begin_[p]; }
+  /// Phase of slice t (t < 0: phase 0, the prefix).
+  int phaseOf(int t) const;
+  const kin::Model& model(int phase) const { return *models_[phase]; }
+  const std::shared_ptr<const kin::Model>& modelPtr(int phase) const { return models_[phase]; }
+  /// Kinematics of slice t (t < 0: phase 0).
+  const kin::Model& modelAt(int t) const { return *models_[phaseOf(t)]; }
+
+  /// The collision model every phase shares. Default (when a collision feature is used and
+  /// none was set): built from phase 0 with collision::Model::excludeAdjacentFrames(). A
+  /// given model must have been built from a model with phase 0's shapes (checked: shape
+  /// count and frames).
+  void setCollisionModel(std::shared_ptr<const collision::Model> model);
+  /// The collision model (built on first use when none was set).
+  const collision::Model& collisionModel() const;
+  std::shared_ptr<const collision::Model> collisionModelPtr() const;
+  /// The pair rules of phase p (empty by default).
+  PairRules& pairRules(int phase) { return rules_[phase]; }
+  const PairRules& pairRules(int phase) const { return rules_[phase]; }
+
+  /// Adds a term on slices first..last (inclusive, 0 <= first <= last < T). scale must be
+  /// finite and non-zero. Throws std::invalid_argument otherwise.
+  void addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last);
+  const std::vector<Term>& terms() const { return terms_; }
+
+  /// Joint limits of the models (kin::Model lower/upper) as box bounds of the problem:
+  /// on by default.
+  void setJointLimits(bool on) { jointLimits_ = on; }
+  bool jointLimits() const { return jointLimits_; }
+
+ private:
+  int T_;
+  double dt_;
+  VecX initial_;
+  std::vector<std::shared_ptr<const kin::Model>> models_;
+  std::vector<int> begin_;
+  std::vector<PairRules> rules_;
+  std::vector<Term> terms_;
+  mutable std::shared_ptr<const collision::Model> collision_;
+  bool jointLimits_ = true;
+};
+
+}  // namespace lgp::komo
