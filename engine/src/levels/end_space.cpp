@@ -27,6 +27,8 @@ const char* termKindName(TermKind kind) {
       return "non_penetration";
     case TermKind::kStability:
       return "stability";
+    case TermKind::kReach:
+      return "reach";
   }
   return "?";
 }
@@ -164,6 +166,15 @@ EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& str
         addInfo(TermKind::kNonPenetration, T::kIneq, a, b, 1);
       }
   }
+  if (options_.reach) {
+    plan.reach = reachOf(scene);
+    if (plan.reach.bounded)
+      for (int b = S.numTables; b < n; ++b)
+        if (S.placed[b]) {
+          plan.reached.push_back(b);
+          addInfo(TermKind::kReach, T::kIneq, b, -1, 1);
+        }
+  }
   I.m = static_cast<int>(I.types.size());
   // The sparsity pattern is structural: record it once.
   I.rows.startPattern(nq_);
@@ -214,6 +225,7 @@ void EndSpaceProblem::evaluateRows(const VecX& x) {
   for (size_t i = 0; i < T.loaded.size(); ++i) w.loadCentring(T.loaded[i], T.loads[i]);
   for (const detail::StabilityTerm& t : T.stability) w.stability(t);
   for (const detail::PairTerm& p : T.pairs) w.nonPenetration(p);
+  for (int b : T.reached) w.reach(b, T.reach);
   if (I.rows.used() != I.m) throw std::logic_error("EndSpaceProblem: term count mismatch");
 }
 

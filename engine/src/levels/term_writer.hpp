@@ -79,6 +79,8 @@ struct TermPlan {
   std::vector<int> loaded;              // centred bodies with something above them
   std::vector<StabilityTerm> stability;
   std::vector<PairTerm> pairs;
+  Reach reach;               // of the scene's robot
+  std::vector<int> reached;  // placed bodies with a reach row (when reach.bounded)
 };
 
 /// Scratch of a TermWriter (supporter points, a load centre's Jacobian), kept across
@@ -113,6 +115,8 @@ class TermWriter {
   void stability(const StabilityTerm& t);
   // non_penetration.cpp
   void nonPenetration(const PairTerm& pt);
+  // reach_term.cpp
+  void reach(int b, const Reach& r);
 
  private:
   void begin(double value) {

@@ -12,6 +12,7 @@
 
 #include "lgp/core/rng.hpp"
 #include "lgp/levels/objective.hpp"
+#include "lgp/levels/reach.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/optim/options.hpp"
 #include "lgp/optim/problem.hpp"
@@ -30,6 +31,7 @@ enum class TermKind : std::uint8_t {
                     // heights
   kStability,       // ineq: the load's centre of mass inside the shrunk hull of the object's
                     // contact patches (x10)
+  kReach,           // ineq: the placed object's top face within the robot's reach (levels/reach.hpp)
 };
 const char* termKindName(TermKind kind);
 
@@ -46,6 +48,9 @@ struct EndSpaceOptions {
   // (false drops them whatever the formulation says).
   bool nonPenetration = true;
   bool stability = true;
+  // Keep every placed object's top face within the robot's reach (levels::reachOf; no rows when
+  // the scene has no robot or its reach is unbounded).
+  bool reach = true;
   double penetrationScale = 10;        // scale of the non-penetration inequalities
   double nearMargin = 0.05;            // non-round pairs whose bounding circles are farther apart
                                        // than this use the circle gap (a lower bound, metres)
