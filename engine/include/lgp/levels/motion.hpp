@@ -1,0 +1,118 @@
+#pragma once
+// Levels 2 and 3 of the paper (section 4.2): the robot's motion that builds what level 1 proposes.
+// Given an action sequence and its level-1 end configuration, level 2 optimizes the keyframes
+// (one slice per pick and per place, all jointly), level 3 the full path (stepsPerPhase slices
+// per pick and per place, initialized from level 2), both as KOMO paths (docs/komo.md) over
+//
+//   x_t = (robot configuration, manipulation joint, parking joints),
+//
+// the manipulation joint being the paper's free 6-DoF joint between the end effector and a
+// virtual manipulation frame. The constraints (docs/komo.md, "Levels 2 and 3"): a pick makes the
+// held object a fixed child of the manipulation frame, whose pose then equals the object's
+// (grasp equality) with the end-effector point on the object's top face and their z axes
+// aligned (the graspable region, linear in the manipulation joint's coordinates: the compliant
+// gripper of the paper); while held, the manipulation joint does not move (rigid grasp); the
+// last place of an object puts it at its level-1 pose; an earlier place (the object moves again
+// later) parks it on its supporter through a transXYPhi parking joint that stays constant; no
+// collisions within a margin; zero velocity and acceleration at every pick and place (level 3);
+// control costs: squared accelerations (level 3) or squared keyframe differences (level 2), and
+// a weak homing prior on the arm.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "lgp/core/pose.hpp"
+#include "lgp/levels/structure.hpp"
+#include "lgp/logic/ground_action.hpp"
+#include "lgp/logic/problem.hpp"
+#include "lgp/scene/scene.hpp"
+
+namespace lgp::levels {
+
+/// One manipulation of an action sequence: the object an action moves and where it rests after.
+struct Manipulation {
+  int action = 0;          // index of the action in the sequence
+  std::string actionText;  // logic::toString of it
+  int body = -1;           // the moved object (Structure numbering: tables first)
+  std::vector<int> from;   // its supporters before the action
+  std::vector<int> to;     // after it (to[0]: the body it is placed on)
+  bool last = false;       // the object's last manipulation: it ends at its level-1 pose
+};
+
+/// The manipulations of `actions` applied in turn from the problem's initial state: for each
+/// action, the one object whose supporters change (levels::structureFromState before and after).
+/// Throws lgp::InputError-free std::invalid_argument when an action moves no object or several
+/// (the tower domain's actions move exactly one), or is not applicable.
+std::vector<Manipulation> manipulations(const scene::Scene& scene, const logic::Problem& problem,
+                                        const std::vector<logic::GroundAction>& actions);
+
+struct MotionOptions {
+  int stepsPerPhase = 20;      // level 3: slices per pick and per place (the paper's 20)
+  double dt = 0.1;             // seconds per slice (level 3; zero velocity at keyframes makes
+                               // the phases' durations independent, paper 4.2)
+  double margin = 0.01;        // robot links against tables and objects, metres
+  double heldMargin = 0.001;   // the held object against everything else, metres (below level
+                               // 1's clearance of 2 mm between neighbours)
+  double homingWeight = 0.1;   // the weak prior on the arm's joints (sos scale)
+  double tolerance = 1e-3;     // largest constraint violation of a feasible motion (metres,
+                               // radians)
+  double gripInset = 0.3;      // the end-effector point stays this fraction of the top face's
+                               // half size inside its edge
+  int maxEvaluations = 400;    // of the solver, per level
+  bool collisions = true;      // add the non-collision rows
+  std::atomic<bool>* cancel = nullptr;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// A phase of a motion: reaching for an object (held = -1) or carrying it (held = the body).
+struct MotionPhase {
+  int manipulation = 0;  // index into the manipulations
+  std::string action;    // its action text
+  bool carry = false;    // false: reaching to pick; true: carrying to the place
+  int held = -1;         // body held during the phase, -1 while reaching
+  int first = 0, last = 0;  // slices (inclusive); the keyframe (pick or place) is `last`
+};
+
+/// The result of level 2 or level 3.
+struct MotionResult {
+  int level = 2;
+  bool feasible = false;
+  std::string reason;          // why it is infeasible (the worst term and its slice) or failed
+  std::string termination;     // optim::terminationName
+  double cost = 0;             // the sum of the sos terms at the end
+  double maxEqViolation = 0;   // metres / radians, unscaled
+  double maxIneqViolation = 0;
+  double seconds = 0;          // build + solve
+  int iterations = 0;          // Newton iterations
+  int evaluations = 0;
+  double kinematicsSeconds = 0, collisionSeconds = 0, featureSeconds = 0, linearSeconds = 0;
+  int variables = 0;
+  int slices = 0;
+  double dt = 0;
+  std::vector<MotionPhase> phases;
+  std::vector<int> keyframes;  // slice of each pick and place, in order
+  // Per slice: the robot's configuration (scene robot coordinates), the world pose of every
+  // body (tables then objects, scene order) and of the manipulation frame.
+  std::vector<VecX> robot;
+  std::vector<std::vector<Pose>> bodies;
+  std::vector<Pose> manipulationFrame;
+  std::vector<Pose> endEffector;  // the end-effector point's frame (its link turned there)
+  VecX x;  // the solution, slice after slice (for warm starts and level 3's initialization)
+};
+
+/// Level 2: the keyframes of `manipulations` ending in `endPoses` (level 1's poses of every body,
+/// Structure numbering).
+MotionResult solveKeyframes(const scene::Scene& scene,
+                            const std::vector<Manipulation>& manipulations,
+                            const std::vector<Pose>& endPoses,
+                            const MotionOptions& options = MotionOptions());
+
+/// Level 3: the full path, initialized by interpolating `keyframes` (a level-2 result of the same
+/// manipulations; it need not be feasible).
+MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+                       const std::vector<Pose>& endPoses, const MotionResult& keyframes,
+                       const MotionOptions& options = MotionOptions());
+
+}  // namespace lgp::levels

@@ -1,0 +1,606 @@
+// Levels 2 and 3 (docs/komo.md, "Levels 2 and 3"): the KOMO path of an action sequence.
+#include "lgp/levels/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "footprint.hpp"
+#include "lgp/core/timer.hpp"
+#include "lgp/kin/data.hpp"
+#include "lgp/komo/path.hpp"
+#include "lgp/komo/problem.hpp"
+#include "lgp/komo/solve.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/optim/report.hpp"
+
+namespace lgp::levels {
+
+bool MotionOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (stepsPerPhase < 2) return fail("stepsPerPhase must be >= 2");
+  if (!(dt > 0) || !std::isfinite(dt)) return fail("dt must be positive");
+  if (!(margin >= 0) || !(heldMargin >= 0)) return fail("margins must be >= 0");
+  if (!(homingWeight >= 0)) return fail("homingWeight must be >= 0");
+  if (!(tolerance > 0)) return fail("tolerance must be positive");
+  if (!(gripInset >= 0 && gripInset < 1)) return fail("gripInset must be in [0, 1)");
+  if (maxEvaluations < 1) return fail("maxEvaluations must be >= 1");
+  return true;
+}
+
+std::vector<Manipulation> manipulations(const scene::Scene& scene, const logic::Problem& problem,
+                                        const std::vector<logic::GroundAction>& actions) {
+  std::vector<Manipulation> out;
+  logic::State state = problem.initialState();
+  Structure before = structureFromState(scene, problem, state);
+  for (size_t i = 0; i < actions.size(); ++i) {
+    if (!logic::isApplicable(problem, state, actions[i]))
+      throw std::invalid_argument("manipulations: action " + std::to_string(i) + " (" +
+                                  logic::toString(problem, actions[i]) + ") is not applicable");
+    state = logic::apply(problem, actions[i], state);
+    Structure after = structureFromState(scene, problem, state);
+    int moved = -1;
+    for (int b = before.numTables; b < after.numBodies(); ++b)
+      if (after.supporters[b] != before.supporters[b]) {
+        if (moved >= 0)
+          throw std::invalid_argument("manipulations: action " + std::to_string(i) +
+                                      " moves more than one object");
+        moved = b;
+      }
+    if (moved < 0)
+      throw std::invalid_argument("manipulations: action " + std::to_string(i) + " (" +
+                                  logic::toString(problem, actions[i]) + ") moves no object");
+    Manipulation m;
+    m.action = static_cast<int>(i);
+    m.actionText = logic::toString(problem, actions[i]);
+    m.body = moved;
+    m.from = before.supporters[moved];
+    m.to = after.supporters[moved];
+    out.push_back(std::move(m));
+    before = std::move(after);
+  }
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].last = true;
+    for (size_t j = i + 1; j < out.size(); ++j)
+      if (out[j].body == out[i].body) out[i].last = false;
+  }
+  return out;
+}
+
+namespace {
+
+using optim::TermType;
+
+// The kinematic world of a motion: the scene's kinematics (tables, objects, robot), the
+// manipulation frame under the end effector with its free joint, and a parking frame with a
+// transXYPhi joint for every place that is not an object's last.
+struct World {
+  std::shared_ptr<const kin::Model> base;
+  int nqRobot = 0;
+  int eeFrame = -1;
+  int graspFrame = -1;
+  int graspQ = -1;               // first coordinate of the manipulation joint (x, y, z, quat)
+  std::vector<int> bodyFrame;    // per body (Structure numbering)
+  std::vector<int> robotFrames;  // frames of the robot's links
+  std::vector<int> parkFrame;    // per manipulation: its parking frame, or -1
+  std::vector<int> parkQ;        // per manipulation: the parking joint's first coordinate
+  std::vector<detail::BodyGeometry> geo;
+  std::vector<int> armCoords;    // robot coordinates of rotating joints (the homing prior)
+  std::vector<int> robotCoords;  // 0 .. nqRobot - 1
+  std::vector<int> graspCoords;  // graspQ .. graspQ + 6
+};
+
+World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& manips) {
+  World w;
+  if (scene.robot.empty()) throw std::invalid_argument("levels 2 and 3 need a robot");
+  kin::Model model = scene::buildKinematics(scene);
+  const scene::EndEffector ee = scene.effector();
+  w.eeFrame = model.findFrame(ee.link);
+  for (const scene::RobotLink& l : scene.robot) w.robotFrames.push_back(model.findFrame(l.name));
+  w.nqRobot = model.nq();
+  for (int k = 0; k < w.nqRobot; ++k) {
+    const kin::JointType t = model.frame(model.frameOfCoordinate(k)).joint.type;
+    if (t == kin::JointType::Hinge || t == kin::JointType::Ball) w.armCoords.push_back(k);
+    w.robotCoords.push_back(k);
+  }
+  // Names no scene can use (scene names start with a letter).
+  kin::Frame grasp;
+  grasp.name = "@manipulation";
+  grasp.parent = w.eeFrame;
+  grasp.origin = Pose::translation(ee.point);
+  grasp.joint.type = kin::JointType::Free;
+  w.graspFrame = model.addFrame(grasp);
+  w.graspQ = model.frame(w.graspFrame).joint.qIndex;
+  for (int k = 0; k < 7; ++k) w.graspCoords.push_back(w.graspQ + k);
+
+  const int n = static_cast<int>(scene.tables.size() + scene.objects.size());
+  w.geo.resize(n);
+  w.bodyFrame.resize(n);
+  for (int b = 0; b < n; ++b) {
+    w.geo[b] = detail::geometryOf(scene, b);
+    w.bodyFrame[b] = model.findFrame(bodyName(scene, b));
+  }
+  w.parkFrame.assign(manips.size(), -1);
+  w.parkQ.assign(manips.size(), -1);
+  for (size_t i = 0; i < manips.size(); ++i) {
+    if (manips[i].last) continue;
+    const int s = manips[i].to[0];
+    kin::Frame park;
+    park.name = "@park" + std::to_string(i);
+    park.parent = w.bodyFrame[s];
+    park.origin = Pose::translation(Vec3(0, 0, w.geo[s].top + w.geo[manips[i].body].bottom));
+    park.joint.type = kin::JointType::TransXYPhi;
+    w.parkFrame[i] = model.addFrame(park);
+    w.parkQ[i] = model.frame(w.parkFrame[i]).joint.qIndex;
+  }
+  w.base = std::make_shared<const kin::Model>(std::move(model));
+  return w;
+}
+
+// The slice layout: keyframe j (pick of manipulation j / 2 when j is even, its place when odd)
+// at slice key[j]; T slices.
+struct Layout {
+  int T = 0;
+  std::vector<int> key;
+  int pick(int k) const { return key[2 * k]; }
+  int place(int k) const { return key[2 * k + 1]; }
+};
+
+Layout layoutOf(int manipulations, int stepsPerKeyframe) {
+  Layout L;
+  L.T = 2 * manipulations * stepsPerKeyframe;
+  for (int j = 0; j < 2 * manipulations; ++j) L.key.push_back((j + 1) * stepsPerKeyframe - 1);
+  return L;
+}
+
+// The pose an object has before manipulation k picks it: where the scene put it, or its parking
+// frame (an earlier manipulation parked it).
+int previousManipulation(const std::vector<Manipulation>& manips, int k) {
+  for (int j = k - 1; j >= 0; --j)
+    if (manips[j].body == manips[k].body) return j;
+  return -1;
+}
+
+class MotionBuilder {
+ public:
+  MotionBuilder(const scene::Scene& scene, const std::vector<Manipulation>& manips,
+                const std::vector<Pose>& endPoses, const MotionOptions& options, int level)
+      : scene_(scene),
+        manips_(manips),
+        end_(endPoses),
+        opt_(options),
+        level_(level),
+        w_(buildWorld(scene, manips)) {
+    const int K = static_cast<int>(manips.size());
+    L_ = layoutOf(K, level == 2 ? 1 : options.stepsPerPhase);
+    if (static_cast<int>(endPoses.size()) != static_cast<int>(w_.bodyFrame.size()))
+      throw std::invalid_argument("levels 2/3: endPoses must hold a pose per body");
+    buildPhases(level == 2 ? 1.0 : options.dt);
+    auto cm = std::make_shared<collision::Model>(*w_.base);
+    // Links touch their parent links at the joint; bodies are never excluded: an object must
+    // not pass through the table it stood on.
+    for (int f : w_.robotFrames) {
+      const int p = w_.base->frame(f).parent;
+      if (p >= 0) cm->excludeFramePair(f, p);
+    }
+    path_->setCollisionModel(cm);
+    buildTerms();
+  }
+
+  const komo::Path& path() const { return *path_; }
+  const Layout& layout() const { return L_; }
+  const World& world() const { return w_; }
+
+  // A start for level 2: each keyframe with the arm at home and the carriage over the spot, the
+  // manipulation joint at the grasp of the object held.
+  VecX keyframeStart() const {
+    const int nq = path_->nq();
+    VecX x(path_->dimension());
+    kin::Data data(*w_.base);
+    const VecX q0 = w_.base->neutralConfiguration();
+    kin::forward(*w_.base, data, q0);
+    const Vec3 ee0 = data.pose[w_.graspFrame].pos;
+    const kin::Frame& root = w_.base->frame(w_.robotFrames[0]);
+    const bool stage = root.joint.type == kin::JointType::Trans3;
+    const VecX lo = w_.base->lowerLimits(), hi = w_.base->upperLimits();
+    for (int t = 0; t < L_.T; ++t) {
+      VecX q = q0;
+      const int k = static_cast<int>(std::find_if(L_.key.begin(), L_.key.end(),
+                                                  [&](int s) { return s >= t; }) -
+                                     L_.key.begin()) / 2;
+      const int kk = std::min(k, static_cast<int>(manips_.size()) - 1);
+      const Manipulation& m = manips_[kk];
+      const bool placing = t > L_.pick(kk);
+      const Pose target = placing ? placePose(kk) : pickPose(kk);
+      const detail::BodyGeometry& g = w_.geo[m.body];
+      const Vec3 top = target.pos + Vec3(0, 0, g.top);
+      if (stage) {
+        const int qi = root.joint.qIndex;
+        const Vec3 d = root.origin.rotationMatrix().transpose() * (top - ee0);
+        for (int a = 0; a < 3; ++a) q[qi + a] = std::clamp(d[a], lo[qi + a], hi[qi + a]);
+      }
+      q.segment<3>(w_.graspQ) = Vec3(0, 0, -g.top);
+      q.segment<4>(w_.graspQ + 3) << 1, 0, 0, 0;
+      x.segment(t * nq, nq) = q;
+    }
+    return x;
+  }
+
+  // Where manipulation k's place puts the object (a parked place: over its supporter's centre).
+  Pose placePose(int k) const {
+    const Manipulation& m = manips_[k];
+    if (m.last) return end_[m.body];
+    const int s = m.to[0];
+    const Pose sp = supporterPose(s, k);
+    return sp * Pose::translation(Vec3(0, 0, w_.geo[s].top + w_.geo[m.body].bottom));
+  }
+  // Where the object is when manipulation k picks it.
+  Pose pickPose(int k) const {
+    const int j = previousManipulation(manips_, k);
+    if (j >= 0) return placePose(j);
+    return initialPose(manips_[k].body);
+  }
+
+ private:
+  Pose initialPose(int b) const {
+    return b < static_cast<int>(scene_.tables.size())
+               ? scene_.tables[b].pose
+               : scene_.objects[b - scene_.tables.size()].pose;
+  }
+  // A supporter's pose at manipulation k: its last place before k, else where the scene put it.
+  Pose supporterPose(int s, int k) const {
+    for (int j = k - 1; j >= 0; --j)
+      if (manips_[j].body == s) return placePose(j);
+    return initialPose(s);
+  }
+
+  void buildPhases(double dt) {
+    // Switches: manipulation k's object becomes a child of the manipulation frame at its pick
+    // slice, and a child of the world at its level-1 pose (last place) or of its parking frame
+    // on the slice after its place.
+    std::map<int, std::vector<std::pair<int, int>>> events;  // slice -> (manipulation, 0 attach
+                                                              // / 1 release)
+    const int K = static_cast<int>(manips_.size());
+    for (int k = 0; k < K; ++k) {
+      events[L_.pick(k)].push_back({k, 0});
+      if (L_.place(k) + 1 < L_.T) events[L_.place(k) + 1].push_back({k, 1});
+    }
+    std::shared_ptr<const kin::Model> model = w_.base;
+    const VecX q0 = w_.base->neutralConfiguration();
+    if (events.empty() || events.begin()->first > 0)
+      path_ = std::make_unique<komo::Path>(model, L_.T, dt, q0);
+    for (const auto& [slice, list] : events) {
+      kin::Model next = *model;
+      for (const auto& [k, kind] : list) {
+        const int f = w_.bodyFrame[manips_[k].body];
+        if (kind == 0) {
+          next = kin::reattach(next, f, w_.graspFrame, Pose());
+        } else if (manips_[k].last) {
+          next = kin::reattach(next, f, -1, end_[manips_[k].body]);
+        } else {
+          next = kin::reattach(next, f, w_.parkFrame[k], Pose());
+        }
+      }
+      model = std::make_shared<const kin::Model>(std::move(next));
+      // Level 2 picks at slice 0: the path starts in that phase (the prefix is only the robot's
+      // start configuration, which the kinematics of the objects do not touch).
+      if (slice == 0) {
+        path_ = std::make_unique<komo::Path>(model, L_.T, dt, q0);
+      } else {
+        path_->addPhase(slice, model);
+      }
+    }
+    // Pair rules per phase: while manipulation k holds its object, the end-effector link does
+    // not count against it (they touch by construction), the object touches its old and new
+    // supporters (margin 0: no penetration) and keeps heldMargin from everything else.
+    for (int p = 0; p < path_->numPhases(); ++p) {
+      const int first = path_->phaseBegin(p);
+      komo::PairRules& rules = path_->pairRules(p);
+      for (int k = 0; k < K; ++k) {
+        const Manipulation& m = manips_[k];
+        const int obj = w_.bodyFrame[m.body];
+        const bool holding = first >= L_.pick(k) && first <= L_.place(k);
+        const bool reaching = first <= L_.pick(k) && (k == 0 || first > L_.place(k - 1));
+        if (holding) {
+          rules.exclude(w_.eeFrame, obj);
+          for (int b = 0; b < static_cast<int>(w_.bodyFrame.size()); ++b)
+            if (b != m.body) rules.setMargin(obj, w_.bodyFrame[b], opt_.heldMargin);
+          for (int s : m.from) rules.setMargin(obj, w_.bodyFrame[s], 0.0);
+          for (int s : m.to) rules.setMargin(obj, w_.bodyFrame[s], 0.0);
+          for (int f : w_.robotFrames)
+            if (f != w_.eeFrame) rules.setMargin(obj, f, opt_.heldMargin);
+        }
+        if (reaching) rules.setMargin(w_.eeFrame, obj, 0.0);
+      }
+    }
+  }
+
+  void add(komo::FeaturePtr f, TermType type, double scale, int first, int last) {
+    path_->addTerm(std::move(f), type, scale, first, last);
+  }
+
+  void buildTerms() {
+    const int T = L_.T;
+    const int K = static_cast<int>(manips_.size());
+    // Control costs.
+    if (level_ == 2) {
+      add(komo::coordinateChange(w_.robotCoords), TermType::kSos, 1.0, 0, T - 1);
+    } else {
+      // Scaled by dt^2: the squared second differences themselves, so that the cost does not
+      // grow as 1/dt^4 against the constraints (whose precision is 1).
+      add(komo::acceleration(), TermType::kSos, opt_.dt * opt_.dt, 0, T - 1);
+    }
+    if (opt_.homingWeight > 0 && !w_.armCoords.empty()) {
+      const VecX q0 = w_.base->neutralConfiguration();
+      VecX home(w_.armCoords.size());
+      for (size_t i = 0; i < w_.armCoords.size(); ++i) home[i] = q0[w_.armCoords[i]];
+      add(komo::homing(w_.armCoords, home), TermType::kSos, opt_.homingWeight, 0, T - 1);
+    }
+    add(komo::quaternionNorm(), TermType::kEq, 1.0, 0, T - 1);
+    // Parking joints are constant over the whole path (their value is the parked pose).
+    std::vector<int> parkCoords;
+    for (int q : w_.parkQ)
+      if (q >= 0)
+        for (int a = 0; a < 3; ++a) parkCoords.push_back(q + a);
+    if (!parkCoords.empty() && T > 1)
+      add(komo::coordinateChange(parkCoords), TermType::kEq, 1.0, 1, T - 1);
+
+    for (int k = 0; k < K; ++k) {
+      const Manipulation& m = manips_[k];
+      const detail::BodyGeometry& g = w_.geo[m.body];
+      const int tp = L_.pick(k), tq = L_.place(k);
+      // The grasp: the manipulation frame where the object is.
+      const int j = previousManipulation(manips_, k);
+      if (j >= 0) {
+        add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, 1.0, tp,
+            tp);
+      } else {
+        add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, 1.0, tp, tp);
+      }
+      // The graspable region: the end-effector point on the top face, inset; z axes aligned.
+      const double r = (1 - opt_.gripInset) * std::min(g.supportHalf().x(), g.supportHalf().y());
+      {
+        MatX A(4, 2);
+        A << 1, 0, -1, 0, 0, 1, 0, -1;
+        VecX b = VecX::Constant(4, r);
+        add(komo::linear({w_.graspQ, w_.graspQ + 1}, A, b), TermType::kIneq, 1.0, tp, tp);
+        MatX E = MatX::Identity(3, 3);
+        VecX e(3);
+        e << -g.top, 0, 0;
+        add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, 1.0,
+            tp, tp);
+      }
+      // Rigid while held.
+      if (tq > tp) add(komo::coordinateChange(w_.graspCoords), TermType::kEq, 1.0, tp + 1, tq);
+      // The place.
+      if (m.last) {
+        add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, 1.0, tq, tq);
+      } else {
+        add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, 1.0, tq,
+            tq);
+        const int s = m.to[0];
+        const Vec2 room = (w_.geo[s].supportHalf() - w_.geo[m.body].half).cwiseMax(0.0);
+        MatX A(4, 2);
+        A << 1, 0, -1, 0, 0, 1, 0, -1;
+        VecX b(4);
+        b << room.x(), room.x(), room.y(), room.y();
+        add(komo::linear({w_.parkQ[k], w_.parkQ[k] + 1}, A, b), TermType::kIneq, 1.0, tq, tq);
+      }
+      // At rest at the pick and the place (level 3).
+      if (level_ == 3)
+        for (int t : {tp, tq}) {
+          add(komo::velocity(w_.robotCoords), TermType::kEq, opt_.dt, t, t);
+          add(komo::acceleration(w_.robotCoords), TermType::kEq, opt_.dt * opt_.dt, t, t);
+        }
+    }
+    if (opt_.collisions) add(komo::collision(opt_.margin), TermType::kIneq, 1.0, 0, T - 1);
+  }
+
+  const scene::Scene& scene_;
+  const std::vector<Manipulation>& manips_;
+  const std::vector<Pose>& end_;
+  MotionOptions opt_;
+  int level_;
+  World w_;
+  Layout L_;
+  std::unique_ptr<komo::Path> path_;
+};
+
+komo::Options solverOptions(const MotionOptions& o) {
+  komo::Options k;
+  optim::Options& s = k.solver;
+  s.constraint_tolerance = o.tolerance * 0.1;
+  s.gradient_tolerance = 1e-3;
+  s.step_tolerance = 1e-7;
+  s.cost_tolerance = 1e-5;
+  s.max_evaluations = o.maxEvaluations;
+  s.max_iterations = o.maxEvaluations;
+  s.record_trace = false;
+  s.cancel = o.cancel;
+  return k;
+}
+
+// The worst constraint row at x: its term, slice and value.
+std::string worstConstraint(const komo::Path& path, const VecX& x, double* worst) {
+  komo::PathProblem problem(path);
+  VecX phi;
+  problem.evaluateSparse(x, phi, nullptr);
+  const std::vector<TermType> types = problem.termTypes();
+  *worst = 0;
+  std::string what;
+  for (size_t i = 0; i < path.terms().size(); ++i) {
+    const komo::Term& term = path.terms()[i];
+    if (term.type == TermType::kSos || term.type == TermType::kF) continue;
+    for (int t = term.first; t <= term.last; ++t) {
+      const auto [a, b] = problem.rows(static_cast<int>(i), t);
+      for (int r = a; r < b; ++r) {
+        const double v = term.type == TermType::kEq ? std::abs(phi[r]) : std::max(0.0, phi[r]);
+        const double u = v / std::abs(term.scale);
+        if (u > *worst) {
+          *worst = u;
+          what = term.feature->name() + " at slice " + std::to_string(t);
+        }
+      }
+    }
+  }
+  return what;
+}
+
+MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& manips,
+                    const MotionOptions& opt, int level, VecX x, const komo::Report& rep,
+                    double seconds) {
+  const komo::Path& path = B.path();
+  const World& w = B.world();
+  const Layout& L = B.layout();
+  MotionResult r;
+  r.level = level;
+  r.termination = optim::terminationName(rep.solver.termination);
+  r.seconds = seconds;
+  r.iterations = rep.solver.iterations;
+  r.evaluations = rep.solver.evaluations;
+  r.kinematicsSeconds = rep.timing.kinematics;
+  r.collisionSeconds = rep.timing.collision;
+  r.featureSeconds = rep.timing.features;
+  r.linearSeconds = rep.solver.seconds_linear;
+  r.variables = rep.variables;
+  r.slices = path.slices();
+  r.dt = path.dt();
+  r.keyframes = L.key;
+  for (const komo::TermValue& t : rep.terms) r.cost += t.cost;
+  if (rep.terms.size() != path.terms().size()) {
+    r.feasible = false;
+    r.reason = "the solver did not run: " + rep.solver.message;
+    r.x = std::move(x);
+    return r;
+  }
+  if (!x.allFinite()) {
+    r.feasible = false;
+    r.reason = "the solver produced non-finite values (" + r.termination + ")";
+    r.x = std::move(x);
+    return r;
+  }
+  for (size_t i = 0; i < path.terms().size(); ++i) {
+    const komo::Term& term = path.terms()[i];
+    const double v = rep.terms[i].violation / std::abs(term.scale);
+    if (term.type == TermType::kEq) r.maxEqViolation = std::max(r.maxEqViolation, v);
+    if (term.type == TermType::kIneq) r.maxIneqViolation = std::max(r.maxIneqViolation, v);
+  }
+  const bool cancelled = rep.solver.termination == optim::Termination::kCancelled;
+  r.feasible = !cancelled && r.maxEqViolation <= opt.tolerance &&
+               r.maxIneqViolation <= opt.tolerance;
+  if (!r.feasible) {
+    double worst = 0;
+    const std::string what = worstConstraint(path, x, &worst);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", worst);
+    r.reason = cancelled ? std::string("cancelled")
+                         : what + " violated by " + buf + " (tolerance " +
+                               std::to_string(opt.tolerance) + ")";
+  }
+  // The trajectory.
+  std::vector<int> frames = w.bodyFrame;
+  frames.push_back(w.eeFrame);
+  frames.push_back(w.graspFrame);
+  const auto poses = komo::framePoses(path, x, frames);
+  const Pose eePoint = Pose::translation(w.base->frame(w.graspFrame).origin.pos);
+  const int nq = path.nq();
+  r.robot.resize(path.slices());
+  r.bodies.resize(path.slices());
+  r.manipulationFrame.resize(path.slices());
+  r.endEffector.resize(path.slices());
+  for (int t = 0; t < path.slices(); ++t) {
+    r.robot[t] = x.segment(t * nq, w.nqRobot);
+    r.bodies[t].assign(poses[t].begin(), poses[t].end() - 2);
+    r.endEffector[t] = poses[t][poses[t].size() - 2] * eePoint;
+    r.manipulationFrame[t] = poses[t].back();
+  }
+  int start = 0;
+  for (size_t k = 0; k < manips.size(); ++k) {
+    MotionPhase reach{static_cast<int>(k), manips[k].actionText, false, -1, start,
+                      L.pick(static_cast<int>(k))};
+    MotionPhase carry{static_cast<int>(k), manips[k].actionText, true, manips[k].body,
+                      std::min(L.pick(static_cast<int>(k)) + 1, L.place(static_cast<int>(k))),
+                      L.place(static_cast<int>(k))};
+    r.phases.push_back(reach);
+    r.phases.push_back(carry);
+    start = L.place(static_cast<int>(k)) + 1;
+  }
+  r.x = std::move(x);
+  return r;
+}
+
+MotionResult empty(int level) {
+  MotionResult r;
+  r.level = level;
+  r.feasible = true;
+  r.termination = "converged";
+  return r;
+}
+
+}  // namespace
+
+MotionResult solveKeyframes(const scene::Scene& scene,
+                            const std::vector<Manipulation>& manipulations,
+                            const std::vector<Pose>& endPoses, const MotionOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("MotionOptions: " + why);
+  if (manipulations.empty()) return empty(2);
+  Stopwatch watch;
+  MotionBuilder B(scene, manipulations, endPoses, options, 2);
+  VecX x = B.keyframeStart();
+  komo::Report rep;
+  komo::solve(B.path(), solverOptions(options), x, &rep);
+  return finish(B, manipulations, options, 2, std::move(x), rep, watch.seconds());
+}
+
+MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+                       const std::vector<Pose>& endPoses, const MotionResult& keyframes,
+                       const MotionOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("MotionOptions: " + why);
+  if (manipulations.empty()) return empty(3);
+  Stopwatch watch;
+  MotionBuilder B(scene, manipulations, endPoses, options, 3);
+  const komo::Path& path = B.path();
+  const int nq = path.nq();
+  const int K2 = 2 * static_cast<int>(manipulations.size());
+  if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
+    throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
+                                "manipulations");
+  // Keyframes from level 2, and between each pair a via point lifted over what lies between
+  // (the carriage's height raised by 0.3 m, within its limits) so that the interpolation does
+  // not start through the tower.
+  std::vector<komo::Keyframe> keys;
+  const World& w = B.world();
+  const kin::Frame& root = w.base->frame(w.robotFrames[0]);
+  const bool stage = root.joint.type == kin::JointType::Trans3;
+  const VecX hi = w.base->upperLimits();
+  VecX prev = path.initial();
+  const int S = options.stepsPerPhase;
+  for (int j = 0; j < K2; ++j) {
+    const VecX q = keyframes.x.segment(j * nq, nq);
+    VecX mid = (prev + q) / 2;
+    if (stage) {
+      const int zi = root.joint.qIndex + 2;
+      mid[zi] = std::min(std::max(prev[zi], q[zi]) + 0.3, hi[zi]);
+    }
+    // The manipulation joint keeps the grasp while carrying (the second half of a carry).
+    if (j % 2 == 1) mid.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
+    keys.push_back({B.layout().key[j] - S / 2, mid});
+    keys.push_back({B.layout().key[j], q});
+    prev = q;
+  }
+  VecX x = komo::interpolate(path, keys);
+  komo::Report rep;
+  komo::solve(path, solverOptions(options), x, &rep);
+  return finish(B, manipulations, options, 3, std::move(x), rep, watch.seconds());
+}
+
+}  // namespace lgp::levels
