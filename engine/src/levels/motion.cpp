@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -77,6 +78,8 @@ std::vector<Manipulation> manipulations(const scene::Scene& scene, const logic::
 namespace {
 
 using optim::TermType;
+
+constexpr double kPrecision = 1e2;
 
 // The kinematic world of a motion: the scene's kinematics (tables, objects, robot), the
 // manipulation frame under the end effector with its free joint, and a parking frame with a
@@ -168,6 +171,32 @@ int previousManipulation(const std::vector<Manipulation>& manips, int k) {
   return -1;
 }
 
+// The collision rows less a slack: sum_p max(0, margin_p - d_p) - slack <= 0. The accumulated
+// hinge alone is never negative, so "<= 0" would hold only with equality, on a kink, and the
+// augmented Lagrangian would chase it with a multiplier that never settles (measured: every
+// second Newton step rejected). With the slack the constraint is inactive while no pair is
+// within its margin and has a gradient where it is active: a pair may eat 0.1 mm into its
+// margin (1 cm for the robot, 1 mm for a held object), which is what "within the margin" means.
+class SlackedFeature final : public komo::Feature {
+ public:
+  SlackedFeature(komo::FeaturePtr inner, double slack) : inner_(std::move(inner)), slack_(slack) {}
+  std::string name() const override { return inner_->name(); }
+  int order() const override { return inner_->order(); }
+  void pattern(const komo::SliceView& v, komo::Pattern& p) const override { inner_->pattern(v, p); }
+  void evaluate(const komo::SliceView& v, const komo::Pattern& p, double* phi,
+                double* jac) const override {
+    inner_->evaluate(v, p, phi, jac);
+    for (int r = 0; r < p.rows(); ++r) phi[r] -= slack_;
+  }
+  bool usesCollision() const override { return inner_->usesCollision(); }
+
+ private:
+  komo::FeaturePtr inner_;
+  double slack_;
+};
+
+constexpr double kCollisionSlack = 1e-4;  // metres
+
 class MotionBuilder {
  public:
   MotionBuilder(const scene::Scene& scene, const std::vector<Manipulation>& manips,
@@ -195,6 +224,7 @@ class MotionBuilder {
   }
 
   const komo::Path& path() const { return *path_; }
+  std::shared_ptr<const komo::Path> sharedPath() const { return path_; }
   const Layout& layout() const { return L_; }
   const World& world() const { return w_; }
 
@@ -275,7 +305,7 @@ class MotionBuilder {
     std::shared_ptr<const kin::Model> model = w_.base;
     const VecX q0 = w_.base->neutralConfiguration();
     if (events.empty() || events.begin()->first > 0)
-      path_ = std::make_unique<komo::Path>(model, L_.T, dt, q0);
+      path_ = std::make_shared<komo::Path>(model, L_.T, dt, q0);
     for (const auto& [slice, list] : events) {
       kin::Model next = *model;
       for (const auto& [k, kind] : list) {
@@ -292,7 +322,7 @@ class MotionBuilder {
       // Level 2 picks at slice 0: the path starts in that phase (the prefix is only the robot's
       // start configuration, which the kinematics of the objects do not touch).
       if (slice == 0) {
-        path_ = std::make_unique<komo::Path>(model, L_.T, dt, q0);
+        path_ = std::make_shared<komo::Path>(model, L_.T, dt, q0);
       } else {
         path_->addPhase(slice, model);
       }
@@ -300,14 +330,24 @@ class MotionBuilder {
     // Pair rules per phase: while manipulation k holds its object, the end-effector link does
     // not count against it (they touch by construction), the object touches its old and new
     // supporters (margin 0: no penetration) and keeps heldMargin from everything else.
+    const Structure initial = initialStructure(scene_);
     for (int p = 0; p < path_->numPhases(); ++p) {
       const int first = path_->phaseBegin(p);
       komo::PairRules& rules = path_->pairRules(p);
+      // What rests on what during the phase touches it (a parked object on its supporter, and
+      // anything placed on a parked object): margin 0, no penetration.
+      std::vector<std::vector<int>> on = initial.supporters;
+      for (int k = 0; k < K; ++k)
+        if (L_.place(k) < first) on[manips_[k].body] = manips_[k].to;
+      for (int b = 0; b < static_cast<int>(on.size()); ++b)
+        for (int s : on[b]) rules.setMargin(w_.bodyFrame[b], w_.bodyFrame[s], 0.0);
       for (int k = 0; k < K; ++k) {
         const Manipulation& m = manips_[k];
         const int obj = w_.bodyFrame[m.body];
         const bool holding = first >= L_.pick(k) && first <= L_.place(k);
         const bool reaching = first <= L_.pick(k) && (k == 0 || first > L_.place(k - 1));
+        // Just released: the end effector leaves the object's top from contact.
+        const bool released = first == L_.place(k) + 1;
         if (holding) {
           rules.exclude(w_.eeFrame, obj);
           for (int b = 0; b < static_cast<int>(w_.bodyFrame.size()); ++b)
@@ -317,7 +357,7 @@ class MotionBuilder {
           for (int f : w_.robotFrames)
             if (f != w_.eeFrame) rules.setMargin(obj, f, opt_.heldMargin);
         }
-        if (reaching) rules.setMargin(w_.eeFrame, obj, 0.0);
+        if (reaching || released) rules.setMargin(w_.eeFrame, obj, 0.0);
       }
     }
   }
@@ -327,6 +367,9 @@ class MotionBuilder {
   }
 
   void buildTerms() {
+    // The precision of every constraint (rai's 1e2): the augmented Lagrangian starts with the
+    // constraints weighted like the costs instead of far below them.
+    const double P = kPrecision;
     const int T = L_.T;
     const int K = static_cast<int>(manips_.size());
     // Control costs.
@@ -343,14 +386,14 @@ class MotionBuilder {
       for (size_t i = 0; i < w_.armCoords.size(); ++i) home[i] = q0[w_.armCoords[i]];
       add(komo::homing(w_.armCoords, home), TermType::kSos, opt_.homingWeight, 0, T - 1);
     }
-    add(komo::quaternionNorm(), TermType::kEq, 1.0, 0, T - 1);
+    add(komo::quaternionNorm(), TermType::kEq, P, 0, T - 1);
     // Parking joints are constant over the whole path (their value is the parked pose).
     std::vector<int> parkCoords;
     for (int q : w_.parkQ)
       if (q >= 0)
         for (int a = 0; a < 3; ++a) parkCoords.push_back(q + a);
     if (!parkCoords.empty() && T > 1)
-      add(komo::coordinateChange(parkCoords), TermType::kEq, 1.0, 1, T - 1);
+      add(komo::coordinateChange(parkCoords), TermType::kEq, P, 1, T - 1);
 
     for (int k = 0; k < K; ++k) {
       const Manipulation& m = manips_[k];
@@ -359,10 +402,10 @@ class MotionBuilder {
       // The grasp: the manipulation frame where the object is.
       const int j = previousManipulation(manips_, k);
       if (j >= 0) {
-        add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, 1.0, tp,
+        add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, P, tp,
             tp);
       } else {
-        add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, 1.0, tp, tp);
+        add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, P, tp, tp);
       }
       // The graspable region: the end-effector point on the top face, inset; z axes aligned.
       const double r = (1 - opt_.gripInset) * std::min(g.supportHalf().x(), g.supportHalf().y());
@@ -370,20 +413,24 @@ class MotionBuilder {
         MatX A(4, 2);
         A << 1, 0, -1, 0, 0, 1, 0, -1;
         VecX b = VecX::Constant(4, r);
-        add(komo::linear({w_.graspQ, w_.graspQ + 1}, A, b), TermType::kIneq, 1.0, tp, tp);
+        add(komo::linear({w_.graspQ, w_.graspQ + 1}, A, b), TermType::kIneq, P, tp, tp);
         MatX E = MatX::Identity(3, 3);
         VecX e(3);
         e << -g.top, 0, 0;
-        add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, 1.0,
+        add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, P,
             tp, tp);
       }
+      // A grasp near the top's centre, unturned, is preferred (the region leaves it free, and
+      // a free direction of the Newton matrix costs the solver dozens of damped steps).
+      add(komo::homing({w_.graspQ, w_.graspQ + 1, w_.graspQ + 6}, VecX::Zero(3)), TermType::kSos,
+          1.0, tp, tp);
       // Rigid while held.
-      if (tq > tp) add(komo::coordinateChange(w_.graspCoords), TermType::kEq, 1.0, tp + 1, tq);
+      if (tq > tp) add(komo::coordinateChange(w_.graspCoords), TermType::kEq, P, tp + 1, tq);
       // The place.
       if (m.last) {
-        add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, 1.0, tq, tq);
+        add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, P, tq, tq);
       } else {
-        add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, 1.0, tq,
+        add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, P, tq,
             tq);
         const int s = m.to[0];
         const Vec2 room = (w_.geo[s].supportHalf() - w_.geo[m.body].half).cwiseMax(0.0);
@@ -391,16 +438,18 @@ class MotionBuilder {
         A << 1, 0, -1, 0, 0, 1, 0, -1;
         VecX b(4);
         b << room.x(), room.x(), room.y(), room.y();
-        add(komo::linear({w_.parkQ[k], w_.parkQ[k] + 1}, A, b), TermType::kIneq, 1.0, tq, tq);
+        add(komo::linear({w_.parkQ[k], w_.parkQ[k] + 1}, A, b), TermType::kIneq, P, tq, tq);
       }
       // At rest at the pick and the place (level 3).
       if (level_ == 3)
         for (int t : {tp, tq}) {
-          add(komo::velocity(w_.robotCoords), TermType::kEq, opt_.dt, t, t);
-          add(komo::acceleration(w_.robotCoords), TermType::kEq, opt_.dt * opt_.dt, t, t);
+          add(komo::velocity(w_.robotCoords), TermType::kEq, P * opt_.dt, t, t);
+          add(komo::acceleration(w_.robotCoords), TermType::kEq, P * opt_.dt * opt_.dt, t, t);
         }
     }
-    if (opt_.collisions) add(komo::collision(opt_.margin), TermType::kIneq, 1.0, 0, T - 1);
+    if (opt_.collisions)
+      add(std::make_shared<SlackedFeature>(komo::collision(opt_.margin), kCollisionSlack),
+          TermType::kIneq, P, 0, T - 1);
   }
 
   const scene::Scene& scene_;
@@ -410,16 +459,26 @@ class MotionBuilder {
   int level_;
   World w_;
   Layout L_;
-  std::unique_ptr<komo::Path> path_;
+  std::shared_ptr<komo::Path> path_;
 };
 
 komo::Options solverOptions(const MotionOptions& o) {
   komo::Options k;
   optim::Options& s = k.solver;
-  s.constraint_tolerance = o.tolerance * 0.1;
+  // A hundredth of the feasibility tolerance per row: the in-hand rigidity and the parking
+  // joints are chains of per-slice equalities whose errors add up over a phase.
+  s.constraint_tolerance = o.tolerance * 0.01 * kPrecision;
   s.gradient_tolerance = 1e-3;
   s.step_tolerance = 1e-7;
-  s.cost_tolerance = 1e-5;
+  // Measured on tower12 (8 actions; keyframes and the 320-slice path): a step that lowers the
+  // merit by less than 1e-3 of it ends an inner loop (3 in a row), and the Levenberg-Marquardt
+  // damping starts at 1e-3 instead of 1. With damping 1 the smooth, low-frequency modes of a
+  // long path (second differences: eigenvalues ~1e-3) see gradient descent and the path took
+  // 400 evaluations (the cap) to a cost of 1.25; with 1e-3, 67 evaluations to 0.40. Keyframes:
+  // 73 evaluations instead of 168 at the same cost (+0.02%). A tighter stall tolerance (1e-4)
+  // bought 14% less cost for twice the time.
+  s.cost_tolerance = 1e-3;
+  s.damping = 1e-3;
   s.max_evaluations = o.maxEvaluations;
   s.max_iterations = o.maxEvaluations;
   s.record_trace = false;
@@ -427,8 +486,38 @@ komo::Options solverOptions(const MotionOptions& o) {
   return k;
 }
 
+// The pair that eats most into its margin at slice t of x: "a / b at d m (margin m)".
+std::string worstPair(const komo::Path& path, const VecX& x, int t, double margin) {
+  const kin::Model& model = path.modelAt(t);
+  kin::Data data(model);
+  const int nq = path.nq();
+  kin::forward(model, data, x.segment(t * nq, nq));
+  const collision::Model& cm = path.collisionModel();
+  collision::Data cd(cm);
+  collision::update(cm, cd, model, data);
+  const komo::PairRules& rules = path.pairRules(path.phaseOf(t));
+  double worst = 0;
+  std::string what;
+  for (int a = 0; a < cm.numShapes(); ++a)
+    for (int b = a + 1; b < cm.numShapes(); ++b) {
+      const int fa = cm.frameOf(a), fb = cm.frameOf(b);
+      if (!cm.isPairAllowed(a, b) || rules.excluded(fa, fb)) continue;
+      collision::DistanceResult d;
+      collision::signedDistance(cm, cd, a, b, &d);
+      const double m = rules.margin(fa, fb, margin);
+      if (m - d.distance > worst) {
+        worst = m - d.distance;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s / %s at %.4f m (margin %.4f m)",
+                      model.frame(fa).name.c_str(), model.frame(fb).name.c_str(), d.distance, m);
+        what = buf;
+      }
+    }
+  return what;
+}
+
 // The worst constraint row at x: its term, slice and value.
-std::string worstConstraint(const komo::Path& path, const VecX& x, double* worst) {
+std::string worstConstraint(const komo::Path& path, const VecX& x, double margin, double* worst) {
   komo::PathProblem problem(path);
   VecX phi;
   problem.evaluateSparse(x, phi, nullptr);
@@ -446,6 +535,7 @@ std::string worstConstraint(const komo::Path& path, const VecX& x, double* worst
         if (u > *worst) {
           *worst = u;
           what = term.feature->name() + " at slice " + std::to_string(t);
+          if (term.feature->usesCollision()) what += ": " + worstPair(path, x, t, margin);
         }
       }
     }
@@ -465,6 +555,8 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   r.seconds = seconds;
   r.iterations = rep.solver.iterations;
   r.evaluations = rep.solver.evaluations;
+  r.outerIterations = rep.solver.outer_iterations;
+  r.solverSummary = rep.solver.summary();
   r.kinematicsSeconds = rep.timing.kinematics;
   r.collisionSeconds = rep.timing.collision;
   r.featureSeconds = rep.timing.features;
@@ -497,7 +589,7 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
                r.maxIneqViolation <= opt.tolerance;
   if (!r.feasible) {
     double worst = 0;
-    const std::string what = worstConstraint(path, x, &worst);
+    const std::string what = worstConstraint(path, x, opt.margin, &worst);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3g", worst);
     r.reason = cancelled ? std::string("cancelled")
@@ -544,7 +636,62 @@ MotionResult empty(int level) {
   return r;
 }
 
+// Level 3's start: keyframes from level 2, and between each pair a via point lifted over what
+// lies between (the carriage's height raised by 0.3 m, within its limits) so that the
+// interpolation does not start through the tower.
+VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const MotionOptions& options) {
+  const komo::Path& path = B.path();
+  const int nq = path.nq();
+  const int K2 = static_cast<int>(B.layout().key.size());
+  if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
+    throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
+                                "manipulations");
+  std::vector<komo::Keyframe> keys;
+  const World& w = B.world();
+  const kin::Frame& root = w.base->frame(w.robotFrames[0]);
+  const bool stage = root.joint.type == kin::JointType::Trans3;
+  const VecX hi = w.base->upperLimits();
+  VecX prev = path.initial();
+  const int S = options.stepsPerPhase;
+  for (int j = 0; j < K2; ++j) {
+    const VecX q = keyframes.x.segment(j * nq, nq);
+    VecX mid = (prev + q) / 2;
+    if (stage) {
+      const int zi = root.joint.qIndex + 2;
+      mid[zi] = std::min(std::max(prev[zi], q[zi]) + 0.3, hi[zi]);
+    }
+    // The manipulation joint keeps the grasp while carrying (the second half of a carry).
+    if (j % 2 == 1) mid.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
+    keys.push_back({B.layout().key[j] - S / 2, mid});
+    keys.push_back({B.layout().key[j], q});
+    prev = q;
+  }
+  VecX x = komo::interpolate(path, keys);
+  // Parking joints are constant over the path: their level-2 value everywhere (interpolating
+  // from the start configuration would slide a parked object over its supporter).
+  for (int q : w.parkQ)
+    if (q >= 0)
+      for (int t = 0; t < path.slices(); ++t)
+        x.segment<3>(t * nq + q) = keyframes.x.segment<3>(q);
+  return x;
+}
+
 }  // namespace
+
+MotionPath buildMotionPath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+                           const std::vector<Pose>& endPoses, const MotionOptions& options,
+                           int level, const MotionResult* keyframes) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("MotionOptions: " + why);
+  if (manipulations.empty()) throw std::invalid_argument("buildMotionPath: no manipulations");
+  if (level != 2 && level != 3) throw std::invalid_argument("buildMotionPath: level 2 or 3");
+  if (level == 3 && !keyframes) throw std::invalid_argument("buildMotionPath: level 3 needs keyframes");
+  MotionBuilder B(scene, manipulations, endPoses, options, level);
+  MotionPath out;
+  out.start = level == 2 ? B.keyframeStart() : pathStart(B, *keyframes, options);
+  out.path = B.sharedPath();
+  return out;
+}
 
 MotionResult solveKeyframes(const scene::Scene& scene,
                             const std::vector<Manipulation>& manipulations,
@@ -574,30 +721,7 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
   if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
     throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
                                 "manipulations");
-  // Keyframes from level 2, and between each pair a via point lifted over what lies between
-  // (the carriage's height raised by 0.3 m, within its limits) so that the interpolation does
-  // not start through the tower.
-  std::vector<komo::Keyframe> keys;
-  const World& w = B.world();
-  const kin::Frame& root = w.base->frame(w.robotFrames[0]);
-  const bool stage = root.joint.type == kin::JointType::Trans3;
-  const VecX hi = w.base->upperLimits();
-  VecX prev = path.initial();
-  const int S = options.stepsPerPhase;
-  for (int j = 0; j < K2; ++j) {
-    const VecX q = keyframes.x.segment(j * nq, nq);
-    VecX mid = (prev + q) / 2;
-    if (stage) {
-      const int zi = root.joint.qIndex + 2;
-      mid[zi] = std::min(std::max(prev[zi], q[zi]) + 0.3, hi[zi]);
-    }
-    // The manipulation joint keeps the grasp while carrying (the second half of a carry).
-    if (j % 2 == 1) mid.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
-    keys.push_back({B.layout().key[j] - S / 2, mid});
-    keys.push_back({B.layout().key[j], q});
-    prev = q;
-  }
-  VecX x = komo::interpolate(path, keys);
+  VecX x = pathStart(B, keyframes, options);
   komo::Report rep;
   komo::solve(path, solverOptions(options), x, &rep);
   return finish(B, manipulations, options, 3, std::move(x), rep, watch.seconds());

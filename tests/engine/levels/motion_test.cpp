@@ -8,12 +8,14 @@
 #include <memory>
 
 #include "lgp/kin/features.hpp"
+#include "lgp/komo/problem.hpp"
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/motion.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/scene/scene.hpp"
+#include "support/finite_difference.hpp"
 
 namespace lgp::levels {
 namespace {
@@ -143,6 +145,131 @@ TEST(Keyframes, AnUnreachablePlaceIsInfeasible) {
   const MotionResult r = solveKeyframes(p->scene, p->manips, p->level1.poses);
   EXPECT_FALSE(r.feasible);
   EXPECT_FALSE(r.reason.empty());
+}
+
+}  // namespace
+}  // namespace lgp::levels
+
+namespace lgp::levels {
+namespace {
+
+const std::vector<std::string> kTower12 = {
+    "(place-pillar-on-table cyl3 table build_table lvl0 lvl1)",
+    "(place-board-on-1 board4 table cyl3 lvl1 lvl2)",
+    "(place-pillar-on-board cyl2 table board4 lvl2 lvl3)",
+    "(place-board-on-1 board2 table cyl2 lvl3 lvl4)",
+    "(place-pillar-on-board cyl4 table board2 lvl4 lvl5)",
+    "(place-board-on-1 board1 table cyl4 lvl5 lvl6)",
+    "(place-pillar-on-board block1 table board1 lvl6 lvl7)",
+    "(place-cup-on-block cup board3 block1 lvl7 lvl8)",
+};
+
+TEST(Path, Tower12BuildsTheTower) {
+  const auto p = plan("tower12", kTower12);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult r = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  EXPECT_TRUE(r.feasible) << r.reason << " (" << r.termination << ")";
+  expectBuildsTheTower(*p, r, o.dt);
+}
+
+}  // namespace
+}  // namespace lgp::levels
+
+namespace lgp::levels {
+namespace {
+
+// cyl1 to the build table and back to a spot on the large table: its first place is not its
+// last, so it parks on the build table (a parking joint) and is picked from there again.
+std::vector<Manipulation> parkAndReturn(const Planned& p, std::vector<Pose>* end) {
+  const int cyl = bodyIndex(p.scene, "cyl1");
+  const int table = bodyIndex(p.scene, "table"), site = bodyIndex(p.scene, "build_table");
+  std::vector<Manipulation> m(2);
+  m[0] = {0, "(park cyl1)", cyl, {table}, {site}, false};
+  m[1] = {1, "(return cyl1)", cyl, {site}, {table}, true};
+  *end = p.level1.poses;
+  (*end)[cyl] = p.scene.objects[cyl - 2].pose;  // where it started: free again once picked
+  return m;
+}
+
+TEST(Keyframes, AParkedObjectIsPickedAgainFromWhereItWasParked) {
+  const auto p = plan("tower3", kTower3);
+  std::vector<Pose> end;
+  const std::vector<Manipulation> m = parkAndReturn(*p, &end);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, m, end, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const int cyl = m[0].body;
+  // Placed on the build table's top (0.6), upright, and picked again from there.
+  const Pose placed = k.bodies[1][cyl];
+  EXPECT_NEAR(placed.pos.z(), 0.6 + 0.1, 1e-4);
+  EXPECT_LT((placed.rot * Vec3::UnitZ() - Vec3::UnitZ()).norm(), 1e-3);
+  EXPECT_LT(distance(k.bodies[2][cyl], placed), 1e-3);
+  const MotionResult r = solvePath(p->scene, m, end, k, o);
+  EXPECT_TRUE(r.feasible) << r.reason;
+  EXPECT_LT(distance(r.bodies.back()[cyl], end[cyl]), 1e-3);
+  // Where the path parks it, it stays until it is picked again.
+  const int put = r.keyframes[1], picked = r.keyframes[2];
+  EXPECT_NEAR(r.bodies[put + 1][cyl].pos.z(), 0.6 + 0.1, 1e-6);
+  for (int t = put + 1; t < picked; ++t)
+    EXPECT_LT(distance(r.bodies[t][cyl], r.bodies[put + 1][cyl]), 1e-3) << t;
+}
+
+// The Jacobian of the whole level-2 and level-3 problems against central differences, across
+// every switch (picks, places, a park and a re-pick), at a perturbed start.
+TEST(MotionPath, JacobianMatchesFiniteDifferences) {
+  const auto p = plan("tower3", kTower3);
+  std::vector<Pose> end;
+  const std::vector<Manipulation> parked = parkAndReturn(*p, &end);
+  MotionOptions o;
+  o.stepsPerPhase = 3;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  for (int level : {2, 3})
+    for (int variant = 0; variant < 2; ++variant) {
+      const MotionPath mp =
+          variant == 0 ? buildMotionPath(p->scene, p->manips, p->level1.poses, o, level, &k)
+                       : buildMotionPath(p->scene, parked, end, o, level,
+                                         &static_cast<const MotionResult&>(
+                                             solveKeyframes(p->scene, parked, end, o)));
+      komo::PathProblem prob(*mp.path);
+      Rng rng(3 + level);
+      VecX x = mp.start;
+      for (int i = 0; i < x.size(); ++i) x[i] += rng.normal(0, 0.02);
+      VecX phi;
+      optim::SparseJacobian J;
+      prob.evaluateSparse(x, phi, &J);
+      auto f = [&](const VecX& y) {
+        VecX v;
+        prob.evaluateSparse(y, v, nullptr);
+        return v;
+      };
+      EXPECT_TRUE(lgp::test::jacobianNear(MatX(J), lgp::test::numericJacobian(f, x, 1e-6), 1e-4))
+          << "level " << level << " variant " << variant;
+    }
+}
+
+// No row of the level-3 problem couples slices more than k = 2 apart: the Newton matrix stays
+// banded (docs/komo.md).
+TEST(MotionPath, Level3RowsSpanAtMostThreeSlices) {
+  const auto p = plan("tower12", kTower12);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  const MotionPath mp = buildMotionPath(p->scene, p->manips, p->level1.poses, o, 3, &k);
+  komo::PathProblem prob(*mp.path);
+  const optim::SparseJacobian& J = prob.pattern();
+  const int nq = mp.path->nq();
+  int widest = 0;
+  for (int r = 0; r < J.outerSize(); ++r) {
+    int lo = 1 << 30, hi = -1;
+    for (optim::SparseJacobian::InnerIterator it(J, r); it; ++it) {
+      lo = std::min(lo, static_cast<int>(it.col()) / nq);
+      hi = std::max(hi, static_cast<int>(it.col()) / nq);
+    }
+    if (hi >= 0) widest = std::max(widest, hi - lo);
+  }
+  EXPECT_LE(widest, 2);
+  EXPECT_EQ(mp.path->slices(), 8 * 2 * o.stepsPerPhase);
 }
 
 }  // namespace

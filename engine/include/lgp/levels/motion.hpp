@@ -19,10 +19,12 @@
 // a weak homing prior on the arm.
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "lgp/core/pose.hpp"
+#include "lgp/komo/path.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/problem.hpp"
@@ -87,6 +89,8 @@ struct MotionResult {
   double seconds = 0;          // build + solve
   int iterations = 0;          // Newton iterations
   int evaluations = 0;
+  int outerIterations = 0;     // augmented-Lagrangian updates
+  std::string solverSummary;   // optim::Report::summary of the solve
   double kinematicsSeconds = 0, collisionSeconds = 0, featureSeconds = 0, linearSeconds = 0;
   int variables = 0;
   int slices = 0;
@@ -114,5 +118,16 @@ MotionResult solveKeyframes(const scene::Scene& scene,
 MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
                        const std::vector<Pose>& endPoses, const MotionResult& keyframes,
                        const MotionOptions& options = MotionOptions());
+
+/// The KOMO path of level 2 (level = 2) or 3 (keyframes: a level-2 result) and its start, as
+/// solveKeyframes / solvePath build them: for tests (finite differences of the whole problem,
+/// bandwidth) and benchmarks.
+struct MotionPath {
+  std::shared_ptr<const komo::Path> path;
+  VecX start;
+};
+MotionPath buildMotionPath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+                           const std::vector<Pose>& endPoses, const MotionOptions& options,
+                           int level, const MotionResult* keyframes = nullptr);
 
 }  // namespace lgp::levels
