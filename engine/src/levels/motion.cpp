@@ -75,6 +75,37 @@ std::vector<Manipulation> manipulations(const scene::Scene& scene, const logic::
   return out;
 }
 
+std::vector<logic::GroundAction> bottomUpOrder(const scene::Scene& scene,
+                                               const logic::Problem& problem,
+                                               const std::vector<logic::GroundAction>& actions) {
+  const std::vector<Manipulation> m = manipulations(scene, problem, actions);
+  logic::State s = problem.initialState();
+  for (const logic::GroundAction& a : actions) s = logic::apply(problem, a, s);
+  const std::vector<int> depth =
+      constructionDepths(scene, structureFromState(scene, problem, s));
+  std::vector<int> order(actions.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  // Objects outside the construction (depth -1) sort as if at the deepest level: they go last
+  // among the construction's pieces only if they were there already; keep them in place by
+  // giving them the depth of the action before them.
+  std::vector<int> key(actions.size());
+  int previous = 0;
+  for (size_t i = 0; i < actions.size(); ++i) {
+    const int d = depth[m[i].body];
+    key[i] = d >= 0 ? d : previous;
+    previous = key[i];
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  std::vector<logic::GroundAction> out;
+  logic::State t = problem.initialState();
+  for (int i : order) {
+    if (!logic::isApplicable(problem, t, actions[i])) return actions;
+    t = logic::apply(problem, actions[i], t);
+    out.push_back(actions[i]);
+  }
+  return out;
+}
+
 namespace {
 
 using optim::TermType;
@@ -531,7 +562,7 @@ std::string worstConstraint(const komo::Path& path, const VecX& x, double margin
       const auto [a, b] = problem.rows(static_cast<int>(i), t);
       for (int r = a; r < b; ++r) {
         const double v = term.type == TermType::kEq ? std::abs(phi[r]) : std::max(0.0, phi[r]);
-        const double u = v / std::abs(term.scale);
+        const double u = v / kPrecision;
         if (u > *worst) {
           *worst = u;
           what = term.feature->name() + " at slice " + std::to_string(t);
@@ -580,7 +611,9 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   }
   for (size_t i = 0; i < path.terms().size(); ++i) {
     const komo::Term& term = path.terms()[i];
-    const double v = rep.terms[i].violation / std::abs(term.scale);
+    // In metres / radians of the configuration: the precision divided out (velocity and
+    // acceleration rows are differences per slice, so their dt factors stay).
+    const double v = rep.terms[i].violation / kPrecision;
     if (term.type == TermType::kEq) r.maxEqViolation = std::max(r.maxEqViolation, v);
     if (term.type == TermType::kIneq) r.maxIneqViolation = std::max(r.maxIneqViolation, v);
   }

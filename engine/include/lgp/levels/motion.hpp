@@ -49,6 +49,18 @@ struct Manipulation {
 std::vector<Manipulation> manipulations(const scene::Scene& scene, const logic::Problem& problem,
                                         const std::vector<logic::GroundAction>& actions);
 
+/// The same final state built bottom-up: the actions stably sorted by the construction depth of
+/// the object each one places (levels::constructionDepths of the final structure; objects not
+/// in the construction keep their place in the order), if that order is applicable from the
+/// initial state; otherwise the actions unchanged. A search may extend a low level after higher
+/// ones (a pillar put on a wide board under a board already resting above it), which a robot
+/// reaching from above cannot do; level 1 sees only the final state, so any order of the same
+/// actions that reaches it is as good for level 1, and bottom-up is the one levels 2 and 3
+/// can build.
+std::vector<logic::GroundAction> bottomUpOrder(const scene::Scene& scene,
+                                               const logic::Problem& problem,
+                                               const std::vector<logic::GroundAction>& actions);
+
 struct MotionOptions {
   int stepsPerPhase = 20;      // level 3: slices per pick and per place (the paper's 20)
   double dt = 0.1;             // seconds per slice (level 3; zero velocity at keyframes makes
