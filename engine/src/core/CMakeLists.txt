@@ -1,1 +1,1 @@
-target_sources(lgp_engine PRIVATE error.cpp rng.cpp file.cpp memory.cpp stats.cpp)
+target_sources(lgp_engine PRIVATE error.cpp rng.cpp file.cpp memory.cpp stats.cpp trajectory.cpp)
