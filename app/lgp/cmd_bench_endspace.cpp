@@ -25,7 +25,7 @@
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
-#include "lgp/search/evaluation.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/search/rollout.hpp"
 
 namespace lgp::app {
@@ -102,7 +102,7 @@ int benchEndspace(EndspaceArgs& a) {
   if (a.rollouts < 1 || a.rollouts > 10000) throw InputError("--rollouts", "1..10000 expected");
   TowerProblemSet& set = a.set;
   const auto domain = set.validateAndLoadDomain();
-  const optim::Options solver = search::searchEndSpaceSolverOptions();
+  const optim::Options solver = planner::searchEndSpaceSolverOptions();
 
   std::printf("lgp bench endspace: %d..%d objects (step %d) x %d seeds x %d rollouts; %s\n",
               set.minObjects, set.maxObjects, set.stepObjects, set.seeds, a.rollouts,

@@ -1,7 +1,7 @@
 // `lgp bench quality`: the plans the planner modes find on generated tower problems (issue #10,
 // part 4). For every object count and seed it generates `lgp gen --objects N --seed S` and runs
 // each mode (the default `guided`, UCT `mcts`, the paper's `random`) on it with the same
-// budgets, one thread: best reward, depth, the bound of the pieces (search::rewardBound),
+// budgets, one thread: best reward, depth, the bound of the pieces (levels::rewardBound),
 // actions, time to the first feasible plan and to the final best, and whether the best plan's end
 // configuration stands in the physics verifier (engine/physics: Bullet, docs/verify.md). Medians
 // per object count and mode; --check exits 1 when the guided search misses a target: median depth
@@ -21,11 +21,12 @@
 #include "lgp/core/file.hpp"
 #include "lgp/core/stats.hpp"
 #include "lgp/core/timer.hpp"
+#include "lgp/levels/bound.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/physics/simulate.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/generator.hpp"
-#include "lgp/search/bound.hpp"
 #include "lgp/search/mcts.hpp"
 
 namespace lgp::app {
@@ -64,7 +65,7 @@ struct Run {
   int objects = 0;
   uint64_t seed = 0;
   search::Mode mode{};
-  search::RewardBound bound;
+  levels::RewardBound bound;
   bool found = false, feasible = false;
   double reward = 0, score = 0;
   int depth = 0, actions = 0, iterations = 0, simplifications = 0;
@@ -144,12 +145,12 @@ int benchQuality(QualityArgs& a) {
       const logic::Problem problem = levels::towerProblem(sc, domain);
       for (search::Mode mode : modes) {
         // What `lgp plan SCENE --mode M --seconds S` does.
-        search::Options o = search::optionsFromScene(sc);
+        search::Options o = planner::searchOptionsFromScene(sc);
         o.mode = mode;
         o.seconds = a.seconds;
         if (a.rollouts > 0) o.rollouts = a.rollouts;
         search::Mcts mcts(
-            problem, search::level1Evaluator(sc, problem, search::searchEndSpaceSolverOptions()),
+            problem, planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()),
             o);
         Stopwatch clock;
         mcts.run();
@@ -158,7 +159,7 @@ int benchQuality(QualityArgs& a) {
         r.objects = n;
         r.seed = g.seed;
         r.mode = mode;
-        r.bound = search::rewardBound(sc);
+        r.bound = levels::rewardBound(sc);
         r.seconds = clock.seconds();
         r.iterations = rep.counters.iterations;
         r.simplifications = rep.counters.simplifications;
@@ -167,11 +168,12 @@ int benchQuality(QualityArgs& a) {
         r.stop = search::stopReasonName(rep.stop);
         if (const search::Candidate* b = rep.best()) {
           r.found = true;
-          r.feasible = b->evaluation.feasible;
+          const search::Level1Result& e = b->levels.level1;
+          r.feasible = e.feasible();
           // An infeasible plan counts as depth 0: it does not stand.
-          r.depth = r.feasible ? b->evaluation.depth : 0;
-          r.reward = r.feasible ? b->evaluation.reward : 0;
-          r.score = b->evaluation.score;
+          r.depth = r.feasible ? e.depth : 0;
+          r.reward = r.feasible ? e.reward : 0;
+          r.score = e.score;
           r.actions = static_cast<int>(b->actions.size());
           if (a.stands) r.stands = a.stands(sc, *b);
         }
@@ -316,8 +318,9 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
   cmd->callback([&run, a] {
     if (!a->noVerify)
       a->stands = [](const scene::Scene& sc, const search::Candidate& best) -> std::optional<bool> {
-        if (best.evaluation.poses.empty()) return std::nullopt;
-        return physics::simulate(physics::bodiesFromScene(sc, best.evaluation.poses)).stands();
+        const std::vector<Pose>& poses = best.levels.level1.poses;
+        if (poses.empty()) return std::nullopt;
+        return physics::simulate(physics::bodiesFromScene(sc, poses)).stands();
       };
     run = [a] { return benchQuality(*a); };
   });

@@ -17,6 +17,7 @@
 #include "lgp/io/plan_json.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
 #include "lgp/search/worker_pool.hpp"
@@ -53,7 +54,7 @@ struct PlanArgs {
 };
 
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
-  search::Options o = search::optionsFromScene(s);
+  search::Options o = planner::searchOptionsFromScene(s);
   if (!search::parseMode(a.mode, &o.mode))
     throw InputError("--mode", "guided, mcts or random expected, got '" + a.mode + "'");
   if (a.noBoundStop) {
@@ -134,8 +135,8 @@ class ProgressBar {
     std::string best = "-";
     if (!m.candidates().empty()) {
       char b[64];
-      const auto& e = m.candidates().front().evaluation;
-      std::snprintf(b, sizeof b, "%.3f%s", e.score, e.feasible ? "" : " (infeasible)");
+      const search::Level1Result& e = m.candidates().front().levels.level1;
+      std::snprintf(b, sizeof b, "%.3f%s", e.score, e.feasible() ? "" : " (infeasible)");
       best = b;
     }
     std::fprintf(stderr, "\r[%s] %d/%d rollouts, %d nodes, best %s, %.1f s   ", bar, m.iterations(),
@@ -161,8 +162,9 @@ int plan(const PlanArgs& a) {
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
 
-  search::Mcts mcts(
-      problem, search::level1Evaluator(s, problem, search::searchEndSpaceSolverOptions()), options);
+  search::Mcts mcts(problem,
+                    planner::level1Evaluator(s, problem, planner::searchEndSpaceSolverOptions()),
+                    options);
   ProgressBar bar(options);
   if (a.quiet) {
     mcts.run();
@@ -179,16 +181,16 @@ int plan(const PlanArgs& a) {
   std::printf("search     %d iterations (stopped: %s), %d nodes, %lld cache hits, %.3f s\n",
               c.iterations, search::stopReasonName(report.stop), c.nodes,
               static_cast<long long>(c.cacheHits), c.seconds);
-  std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", c.evaluations,
-              c.feasibleEvaluations, ms(c.level1MedianSeconds).c_str(),
-              ms(c.level1MaxSeconds).c_str());
+  const search::LevelCounters& l1 = c.levels[0];
+  std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", l1.evaluations,
+              l1.feasible, ms(l1.medianSeconds).c_str(), ms(l1.maxSeconds).c_str());
   const search::Candidate* best = report.best();
   if (!best) {
     std::printf("best       none (nothing was evaluated)\n");
   } else {
-    const search::Evaluation& e = best->evaluation;
+    const search::Level1Result& e = best->levels.level1;
     std::printf("best       %s: r = %.4g, f = %.4g, score r - f = %.4g, depth %d, height %.3f m\n",
-                e.feasible ? "feasible" : "INFEASIBLE", e.reward, e.cost, e.score, e.depth,
+                e.feasible() ? "feasible" : "INFEASIBLE", e.reward, e.cost, e.score, e.depth,
                 e.height);
     for (size_t i = 0; i < best->actionTexts.size(); ++i)
       std::printf("  %2zu. %s\n", i + 1, best->actionTexts[i].c_str());
@@ -200,7 +202,7 @@ int plan(const PlanArgs& a) {
     writeFileAtomic(a.json, doc);
     std::printf("wrote %s\n", a.json.c_str());
   }
-  return best && best->evaluation.feasible && verified == 0 ? 0 : 1;
+  return best && best->levels.level1.feasible() && verified == 0 ? 0 : 1;
 }
 
 }  // namespace

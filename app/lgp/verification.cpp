@@ -80,7 +80,8 @@ int verifyBest(const scene::Scene& scene, const search::Candidate* best,
     return 1;
   }
   const physics::Options options;
-  const std::vector<physics::Body> bodies = physics::bodiesFromScene(scene, best->evaluation.poses);
+  const std::vector<physics::Body> bodies =
+      physics::bodiesFromScene(scene, best->levels.level1.poses);
   const physics::Report r = physics::simulate(bodies, options);
   if (r.verdict == physics::Verdict::kInvalidInput)
     throw std::logic_error("the end configuration cannot be simulated: " + r.message);

@@ -11,6 +11,7 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/memory.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
@@ -147,7 +148,7 @@ int run(const Args& a) {
   }
   lgp::scene::Scene s = lgp::scene::loadScene(scenePath);
   lgp::planner::Options po;
-  po.search = lgp::search::optionsFromScene(s);
+  po.search = lgp::planner::searchOptionsFromScene(s);
   if (!a.seed.empty()) po.search.seed = parseSeed(a.seed);
   if (!a.mode.empty()) po.search.mode = parseModeFlag(a.mode);
   po.search.boundStop = !a.noBoundStop;

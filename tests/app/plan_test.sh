@@ -12,10 +12,10 @@ case $case in
     contains "$work/out" "best       feasible: r = 30.6"
     contains "$work/out" "(place-board-on-1 board1 table cyl"
     contains "$work/out" "wrote $work/plan.json"
-    [ "$(json_get "$work/plan.json" 'd["objective"], d["seed"], d["best"]["feasible"]')" = \
-      "tower 1 True" ] || fail "unexpected JSON header: $(head -c 300 "$work/plan.json")"
+    [ "$(json_get "$work/plan.json" 'd["version"], d["objective"], d["seed"], d["best"]["levels"]["1"]["status"], d["best"]["levels"]["2"]["status"]')" = \
+      "2 tower 1 feasible not requested" ] || fail "unexpected JSON header: $(head -c 300 "$work/plan.json")"
     [ "$(json_get "$work/plan.json" 'len(d["best"]["objects"])')" = 5 ] || fail "objects"
-    [ "$(json_get "$work/plan.json" 'round(d["best"]["reward"], 6)')" = 30.6 ] || fail "reward"
+    [ "$(json_get "$work/plan.json" 'round(d["best"]["levels"]["1"]["reward"], 6)')" = 30.6 ] || fail "reward"
     [ "$(json_get "$work/plan.json" 'all(k in d["search"] for k in ["iterations", "rollouts", "nodes", "cache_hits", "seconds"]) and all(k in d["levels"]["1"] for k in ["evaluations", "median_seconds", "max_seconds"])')" = \
       True ] || fail "search or levels fields missing: $(json_get "$work/plan.json" 'd["search"], d["levels"]')"
     [ "$(json_get "$work/plan.json" 'sorted(d["best"]["objects"][2].keys())')" = \
@@ -37,8 +37,8 @@ case $case in
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/a.json"
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/b.json"
     strip='json.dumps([d["best"], d["candidates"], d["search"]["nodes"], d["search"]["cache_hits"]])'
-    a=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c.pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/a.json")
-    b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c.pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/b.json")
+    a=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels']['1'].pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/a.json")
+    b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels']['1'].pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/b.json")
     [ "$a" = "$b" ] || fail "the same seed gave different plans"
     ;;
   plan_bad_input)

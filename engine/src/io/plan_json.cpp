@@ -15,7 +15,7 @@ json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json vec3(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-json shapeJson(const planner::Body& b) {
+json shapeJson(const planner::BodyModel& b) {
   json s;
   if (b.shape == geom::ShapeType::Cylinder) {
     s = {{"type", "cylinder"}, {"radius", b.size.x()}, {"height", b.size.y()}};
@@ -26,17 +26,50 @@ json shapeJson(const planner::Body& b) {
   return s;
 }
 
-json bodiesJson(const std::vector<planner::Body>& bodies) {
+json quaternion(const Quat& rot) {
+  const Quat q = rot.normalized();
+  return json::array({q.w(), q.x(), q.y(), q.z()});
+}
+
+// The bodies of the model at `poses` (one per body).
+json bodiesJson(const planner::SceneModel& model, const std::vector<Pose>& poses) {
   json out = json::array();
-  for (const planner::Body& b : bodies) {
-    const Quat q = b.pose.rot.normalized();
+  for (size_t i = 0; i < model.bodies.size(); ++i) {
+    const planner::BodyModel& b = model.bodies[i];
     json o = {{"name", b.name}, {"kind", b.kind}, {"shape", shapeJson(b)}};
     if (b.kind != "table") o["mass"] = b.mass;  // kg; tables are fixed in the world
-    o["position"] = vec3(b.pose.pos);
-    o["quaternion"] = json::array({q.w(), q.x(), q.y(), q.z()});
+    o["position"] = vec3(poses[i].pos);
+    o["quaternion"] = quaternion(poses[i].rot);
     out.push_back(std::move(o));
   }
   return out;
+}
+
+// A pose as 7 numbers: position (x, y, z), quaternion (w, x, y, z): a trajectory has one per
+// body and slice, and named fields would triple the document.
+json pose7(const Pose& p) {
+  const Quat q = p.rot.normalized();
+  return json::array({p.pos.x(), p.pos.y(), p.pos.z(), q.w(), q.x(), q.y(), q.z()});
+}
+
+json trajectoryJson(const Trajectory& t) {
+  json phases = json::array();
+  for (const TrajectoryPhase& p : t.phases)
+    phases.push_back({{"action", p.action},
+                      {"first_slice", p.firstSlice},
+                      {"last_slice", p.lastSlice},
+                      {"held_body", p.heldBody}});
+  json slices = json::array();
+  for (const TrajectorySlice& s : t.slices) {
+    json bodies = json::array();
+    for (const Pose& p : s.bodies) bodies.push_back(pose7(p));
+    slices.push_back(
+        {{"time", s.time},
+         {"robot", std::vector<double>(s.robot.data(), s.robot.data() + s.robot.size())},
+         {"bodies", std::move(bodies)},
+         {"manipulation_frame", pose7(s.manipulationFrame)}});
+  }
+  return {{"dt", t.dt}, {"phases", std::move(phases)}, {"slices", std::move(slices)}};
 }
 
 json optionsJson(const search::Options& o) {
@@ -60,20 +93,27 @@ json searchJson(const search::Counters& c, search::StopReason stop, const std::s
           {"nodes", c.nodes},
           {"cache_hits", c.cacheHits},
           {"cache_entries", c.cacheEntries},
-          {"evaluations", c.evaluations},
-          {"feasible_evaluations", c.feasibleEvaluations},
+          {"evaluations", c.levels[0].evaluations},
+          {"feasible_evaluations", c.levels[0].feasible},
           {"seconds", c.seconds},
           {"stop", search::stopReasonName(stop)},
           {"exhausted", c.exhausted},
           {"message", message}};
 }
 
+// Timings per level: "1" always, "2" and "3" once they have run.
 json levelsJson(const search::Counters& c) {
-  return {{"1",
-           {{"evaluations", c.evaluations},
-            {"median_seconds", c.level1MedianSeconds},
-            {"max_seconds", c.level1MaxSeconds},
-            {"total_seconds", c.level1Seconds}}}};
+  json out = json::object();
+  for (int l = 1; l <= search::kNumLevels; ++l) {
+    const search::LevelCounters& n = c.levels[static_cast<size_t>(l - 1)];
+    if (l > 1 && n.evaluations == 0) continue;
+    out[std::to_string(l)] = {{"evaluations", n.evaluations},
+                              {"feasible", n.feasible},
+                              {"median_seconds", n.medianSeconds},
+                              {"max_seconds", n.maxSeconds},
+                              {"total_seconds", n.seconds}};
+  }
+  return out;
 }
 
 json rolloutTimesJson(const search::Counters& c) {
@@ -83,24 +123,39 @@ json rolloutTimesJson(const search::Counters& c) {
           {"total_seconds", c.rolloutSeconds}};
 }
 
-json candidateJson(const search::Candidate& c, const std::vector<planner::Body>& bodies) {
-  const search::Evaluation& e = c.evaluation;
-  return {{"actions", c.actionTexts},
-          {"reward", e.reward},
-          {"cost", e.cost},
-          {"score", e.score},
-          {"depth", e.depth},
-          {"height", e.height},
-          {"feasible", e.feasible},
-          {"max_eq_violation", e.maxEqViolation},
-          {"max_ineq_violation", e.maxIneqViolation},
-          {"solver",
-           {{"termination", e.termination},
-            {"iterations", e.solverIterations},
-            {"seconds", e.seconds}}},
-          {"iteration", c.iteration},
-          {"facts", c.facts},
-          {"objects", bodiesJson(bodies)}};
+// One level of a candidate: its status; once it has run, its solve; level 1 adds r, score,
+// depth and height.
+json levelJson(const search::LevelResult& r, const search::Level1Result* level1) {
+  json o = {{"status", search::levelStatusName(r.status)}};
+  if (!r.solved()) return o;
+  o["reason"] = r.reason;
+  if (level1) o["reward"] = level1->reward;
+  o["cost"] = r.cost;
+  if (level1) {
+    o["score"] = level1->score;
+    o["depth"] = level1->depth;
+    o["height"] = level1->height;
+  }
+  o["max_eq_violation"] = r.maxEqViolation;
+  o["max_ineq_violation"] = r.maxIneqViolation;
+  o["solver"] = {
+      {"termination", r.termination}, {"iterations", r.solverIterations}, {"seconds", r.seconds}};
+  return o;
+}
+
+json candidateJson(const search::Candidate& c, const planner::SceneModel& model,
+                   const std::vector<Pose>& poses) {
+  const search::LevelResults& l = c.levels;
+  json j = {{"actions", c.actionTexts},
+            {"iteration", c.iteration},
+            {"facts", c.facts},
+            {"levels",
+             {{"1", levelJson(l.level1, &l.level1)},
+              {"2", levelJson(l.level2, nullptr)},
+              {"3", levelJson(l.level3, nullptr)}}},
+            {"objects", bodiesJson(model, poses)}};
+  if (c.trajectory) j["trajectory"] = trajectoryJson(*c.trajectory);
+  return j;
 }
 
 std::string dump(const json& j) { return j.dump(2) + "\n"; }
@@ -108,11 +163,14 @@ std::string dump(const json& j) { return j.dump(2) + "\n"; }
 }  // namespace
 
 std::string planJson(const scene::Scene& scene, const PlanRun& run, const search::Report& report) {
+  const std::shared_ptr<const planner::SceneModel> model = planner::sceneModel(scene);
   json candidates = json::array();
-  for (const search::Candidate& c : report.candidates)
-    candidates.push_back(candidateJson(c, planner::bodiesAt(scene, c.evaluation.poses)));
+  for (const search::Candidate& c : report.candidates) {
+    const std::vector<Pose>& poses = c.levels.level1.poses;
+    candidates.push_back(candidateJson(c, *model, poses.empty() ? model->initialPoses : poses));
+  }
   json j = {{"format", "lgp-plan"},
-            {"version", 1},
+            {"version", kPlanFormatVersion},
             {"scene", run.scenePath},
             {"scene_name", scene.name},
             {"objective", scene::objectiveTypeName(scene.objective.type)},
@@ -154,9 +212,9 @@ std::string snapshotJson(const planner::Snapshot& s) {
   }
   json candidates = json::array();
   for (const planner::CandidateView& c : s.candidates)
-    candidates.push_back(candidateJson(c.candidate, c.bodies));
+    candidates.push_back(candidateJson(c.candidate, *s.model, c.poses));
   json j = {{"format", "lgp-snapshot"},
-            {"version", 1},
+            {"version", kSnapshotFormatVersion},
             {"snapshot", s.version},
             {"scene_name", s.sceneName},
             {"state", planner::runStateName(s.state)},
@@ -169,7 +227,7 @@ std::string snapshotJson(const planner::Snapshot& s) {
             {"candidates", candidates},
             {"total_nodes", s.totalNodes},
             {"nodes", nodes},
-            {"initial_objects", bodiesJson(s.initialBodies)}};
+            {"initial_objects", bodiesJson(*s.model, s.model->initialPoses)}};
   return dump(j);
 }
 

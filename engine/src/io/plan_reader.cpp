@@ -5,6 +5,7 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/io/plan_json.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::io {
@@ -15,7 +16,7 @@ using json = nlohmann::json;
 // Every error names the file and the field path, e.g. "best.objects[3].position".
 class Reader {
  public:
-  explicit Reader(const std::string& path) : path_(path) {}
+  Reader(const std::string& path, int version) : path_(path), version_(version) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw InputError(path_, 0, 0, field, what);
@@ -104,6 +105,150 @@ class Reader {
     return b;
   }
 
+  // An optional number of the right kind: absent keeps *out.
+  void optionalNumber(const json& obj, const std::string& field, const char* key,
+                      double* out) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return;
+    if (!it->is_number() || !std::isfinite(it->get<double>()))
+      fail(join(field, key), "expected a number");
+    *out = it->get<double>();
+  }
+  void optionalInt(const json& obj, const std::string& field, const char* key, int* out) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return;
+    if (!it->is_number_integer()) fail(join(field, key), "expected an integer");
+    *out = it->get<int>();
+  }
+  void optionalString(const json& obj, const std::string& field, const char* key,
+                      std::string* out) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return;
+    if (!it->is_string()) fail(join(field, key), "expected a string");
+    *out = it->get<std::string>();
+  }
+
+  // The fields a level shares (version 2: inside levels["N"]; version 1: the candidate itself,
+  // with the status from "feasible").
+  void levelFields(const json& o, const std::string& field, search::LevelResult* r) const {
+    optionalString(o, field, "reason", &r->reason);
+    optionalNumber(o, field, "cost", &r->cost);
+    optionalNumber(o, field, "max_eq_violation", &r->maxEqViolation);
+    optionalNumber(o, field, "max_ineq_violation", &r->maxIneqViolation);
+    if (const auto s = o.find("solver"); s != o.end()) {
+      const std::string sf = join(field, "solver");
+      if (!s->is_object()) fail(sf, "expected an object");
+      optionalString(*s, sf, "termination", &r->termination);
+      optionalInt(*s, sf, "iterations", &r->solverIterations);
+      optionalNumber(*s, sf, "seconds", &r->seconds);
+    }
+  }
+  void level1Fields(const json& o, const std::string& field, search::Level1Result* r) const {
+    levelFields(o, field, r);
+    optionalNumber(o, field, "reward", &r->reward);
+    optionalNumber(o, field, "score", &r->score);
+    optionalInt(o, field, "depth", &r->depth);
+    optionalNumber(o, field, "height", &r->height);
+  }
+
+  void levels(const json& c, const std::string& field, search::LevelResults* out) const {
+    if (version_ == 1) {
+      // Flat level-1 fields; a document without them (a hand-made one) has no level results.
+      const auto f = c.find("feasible");
+      if (f == c.end()) return;
+      if (!f->is_boolean()) fail(join(field, "feasible"), "expected true or false");
+      out->level1.status =
+          f->get<bool>() ? search::LevelStatus::kFeasible : search::LevelStatus::kInfeasible;
+      level1Fields(c, field, &out->level1);
+      return;
+    }
+    const auto l = c.find("levels");
+    if (l == c.end()) return;
+    const std::string lf = join(field, "levels");
+    if (!l->is_object()) fail(lf, "expected an object with \"1\", \"2\", \"3\"");
+    for (const auto& [key, v] : l->items()) {
+      const std::string vf = lf + "." + key;
+      if (key != "1" && key != "2" && key != "3") fail(vf, "expected a level 1, 2 or 3");
+      if (!v.is_object()) fail(vf, "expected an object with a status");
+      const int level = key[0] - '0';
+      search::LevelResult& r = out->at(level);
+      const std::string status = string(v, vf, "status");
+      if (!search::parseLevelStatus(status, &r.status))
+        fail(join(vf, "status"),
+             "expected not requested, pending, running, feasible, infeasible or failed, got '" +
+                 status + "'");
+      if (level == 1)
+        level1Fields(v, vf, &out->level1);
+      else
+        levelFields(v, vf, &r);
+    }
+  }
+
+  // 7 finite numbers: position, quaternion (w, x, y, z) not all 0.
+  Pose pose7(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 7) fail(field, "expected 7 numbers (x, y, z, qw, qx, qy, qz)");
+    double x[7];
+    for (size_t i = 0; i < 7; ++i) {
+      if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+        fail(field, "expected 7 numbers (x, y, z, qw, qx, qy, qz)");
+      x[i] = v[i].get<double>();
+    }
+    const Quat q(x[3], x[4], x[5], x[6]);
+    if (!(q.norm() > 1e-9)) fail(field, "expected a non-zero quaternion");
+    return Pose(Vec3(x[0], x[1], x[2]), q.normalized());
+  }
+
+  Trajectory trajectory(const json& t, const std::string& field, int bodies) const {
+    if (!t.is_object()) fail(field, "expected an object with dt, phases and slices");
+    Trajectory out;
+    out.dt = positive(t, field, "dt");
+    const std::string pf = join(field, "phases");
+    const json& phases = member(t, field, "phases", "an array of phases");
+    if (!phases.is_array()) fail(pf, "expected an array of phases");
+    for (size_t i = 0; i < phases.size(); ++i) {
+      const std::string f = index(pf, i);
+      const json& p = phases[i];
+      if (!p.is_object()) fail(f, "expected an object");
+      TrajectoryPhase ph;
+      ph.action = string(p, f, "action");
+      member(p, f, "first_slice", "an integer");
+      member(p, f, "last_slice", "an integer");
+      member(p, f, "held_body", "an integer (-1: none)");
+      optionalInt(p, f, "first_slice", &ph.firstSlice);
+      optionalInt(p, f, "last_slice", &ph.lastSlice);
+      optionalInt(p, f, "held_body", &ph.heldBody);
+      out.phases.push_back(std::move(ph));
+    }
+    const std::string sf = join(field, "slices");
+    const json& slices = member(t, field, "slices", "an array of slices");
+    if (!slices.is_array()) fail(sf, "expected an array of slices");
+    for (size_t i = 0; i < slices.size(); ++i) {
+      const std::string f = index(sf, i);
+      const json& s = slices[i];
+      if (!s.is_object()) fail(f, "expected an object");
+      TrajectorySlice sl;
+      member(s, f, "time", "a number");
+      optionalNumber(s, f, "time", &sl.time);
+      const json& q = member(s, f, "robot", "an array of numbers");
+      if (!q.is_array()) fail(join(f, "robot"), "expected an array of numbers");
+      sl.robot.resize(static_cast<Eigen::Index>(q.size()));
+      for (size_t k = 0; k < q.size(); ++k) {
+        if (!q[k].is_number()) fail(index(join(f, "robot"), k), "expected a number");
+        sl.robot[static_cast<Eigen::Index>(k)] = q[k].get<double>();
+      }
+      const json& b = member(s, f, "bodies", "an array of poses");
+      if (!b.is_array()) fail(join(f, "bodies"), "expected an array of poses");
+      for (size_t k = 0; k < b.size(); ++k)
+        sl.bodies.push_back(pose7(b[k], index(join(f, "bodies"), k)));
+      sl.manipulationFrame =
+          pose7(member(s, f, "manipulation_frame", "7 numbers"), join(f, "manipulation_frame"));
+      out.slices.push_back(std::move(sl));
+    }
+    std::string why;
+    if (!out.IsValid(&why, bodies)) fail(field, why);
+    return out;
+  }
+
   PlanCandidate candidate(const json& c, const std::string& field) const {
     if (!c.is_object()) fail(field, "expected an object");
     PlanCandidate out;
@@ -119,6 +264,10 @@ class Reader {
       fail(join(field, "objects"), "expected a non-empty array of objects");
     for (size_t i = 0; i < objects.size(); ++i)
       out.objects.push_back(body(objects[i], index(join(field, "objects"), i)));
+    levels(c, field, &out.levels);
+    if (const auto t = c.find("trajectory"); t != c.end() && version_ >= 2)
+      out.trajectory =
+          trajectory(*t, join(field, "trajectory"), static_cast<int>(out.objects.size()));
     return out;
   }
 
@@ -131,6 +280,7 @@ class Reader {
 
  private:
   std::string path_;
+  int version_;
 };
 
 }  // namespace
@@ -152,14 +302,23 @@ PlanDocument parsePlan(const std::string& text, const std::string& path) {
     }
     throw InputError(path, line, column, "", "not valid JSON (" + std::string(e.what()) + ")");
   }
-  const Reader r(path);
-  if (!doc.is_object()) r.fail("", "expected a JSON object (an lgp-plan document)");
+  if (!doc.is_object())
+    throw InputError(path, 0, 0, "", "expected a JSON object (an lgp-plan document)");
   const auto format = doc.find("format");
   if (format == doc.end() || !format->is_string() || *format != "lgp-plan")
-    r.fail("format", "expected \"lgp-plan\" (a document written by `lgp plan --json`)");
+    throw InputError(path, 0, 0, "format",
+                     "expected \"lgp-plan\" (a document written by `lgp plan --json`)");
+  const auto version = doc.find("version");
+  if (version == doc.end() || !version->is_number_integer() || version->get<int>() < 1 ||
+      version->get<int>() > kPlanFormatVersion)
+    throw InputError(path, 0, 0, "version",
+                     "expected 1 or " + std::to_string(kPlanFormatVersion) +
+                         " (this build reads plan documents of those versions)");
+  const Reader r(path, version->get<int>());
 
   PlanDocument out;
   out.path = path;
+  out.version = version->get<int>();
   out.text = text;
   if (const auto n = doc.find("scene_name"); n != doc.end() && n->is_string())
     out.sceneName = n->get<std::string>();

@@ -1,3 +1,3 @@
 target_sources(lgp_engine PRIVATE
   structure.cpp planar_chain.cpp footprint.cpp objective.cpp end_space.cpp psi_terms.cpp
-  stability.cpp non_penetration.cpp symbolic.cpp inspect.cpp)
+  stability.cpp non_penetration.cpp symbolic.cpp inspect.cpp bound.cpp)

@@ -24,12 +24,6 @@ bool Options::IsValid(std::string* why) const {
   return true;
 }
 
-EvaluatorFactory level1EvaluatorFactory() {
-  return [](const scene::Scene& scene, const logic::Problem& problem) {
-    return search::level1Evaluator(scene, problem, search::searchEndSpaceSolverOptions());
-  };
-}
-
 namespace {
 
 void validate(const Options& o) {
@@ -49,7 +43,7 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   validate(options);
   problem_ = buildProblem(*scene_);
   evaluator_ = evaluator(*scene_, *problem_);
-  initialBodies_ = bodiesAt(*scene_);
+  model_ = sceneModel(*scene_);
   mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
   publish();  // the idle snapshot, before any reader can ask
   thread_ = std::thread([this] { loop(); });
@@ -224,7 +218,7 @@ void Planner::publish() {
   s->state = state_;
   s->message = message_;
   s->sceneName = scene_->name;
-  s->initialBodies = initialBodies_;
+  s->model = model_;
   if (state_ == RunState::kFailed && lastGood_) {
     // The search is unusable after an exception: show what it had found.
     s->options = lastGood_->options;
@@ -249,6 +243,8 @@ void Planner::publish() {
       t.parent = src.parent;
       t.depth = src.depth;
       t.action = src.actionText;
+      t.groundAction = src.action;
+      t.stateHash = src.stateHash;
       t.visits = src.visits;
       t.inFlight = src.inFlight;
       t.mean = src.mean();
@@ -260,8 +256,10 @@ void Planner::publish() {
       t.levels = src.levels;
       s->nodes.push_back(std::move(t));
     }
-    for (const search::Candidate& c : m.candidates())
-      s->candidates.push_back({c, bodiesAt(*scene_, c.evaluation.poses)});
+    for (const search::Candidate& c : m.candidates()) {
+      const std::vector<Pose>& poses = c.levels.level1.poses;
+      s->candidates.push_back({c, poses.empty() ? model_->initialPoses : poses});
+    }
   }
   std::shared_ptr<const Snapshot> published = std::move(s);
   if (state_ != RunState::kFailed) lastGood_ = published;

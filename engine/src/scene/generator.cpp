@@ -69,7 +69,7 @@ Packing pack(const std::vector<Vec2>& cells, double rowWidth) {
 
 // The tallest construction the pieces allow, metres above the build table: a column of
 // alternating pillars and boards (pillars stand on the table and on boards, boards on pillars)
-// with the tallest pillars and the thickest boards, the cup on top. search::rewardBound counts
+// with the tallest pillars and the thickest boards, the cup on top. levels::rewardBound counts
 // the same column.
 double tallestTower(const std::vector<Object>& objects) {
   std::vector<double> pillars, boards;

@@ -1,2 +1,4 @@
-target_sources(lgp_engine PRIVATE evaluation.cpp rollout.cpp tree.cpp evaluation_cache.cpp
-                                  worker_pool.cpp bound.cpp stacking.cpp mcts.cpp)
+# The search depends on logic and core alone: its library links nothing else (engine/CMakeLists.txt)
+# and tests/engine/search checks its includes (SearchIncludes.LogicAndCoreOnly).
+target_sources(lgp_search PRIVATE evaluation.cpp rollout.cpp tree.cpp evaluation_cache.cpp
+                                  worker_pool.cpp stacking.cpp mcts.cpp)

@@ -29,8 +29,8 @@ int EvaluationCache::insertPending(const logic::State& state) {
   return slot;
 }
 
-void EvaluationCache::fulfil(int slot, Evaluation evaluation) {
-  slots_[slot].evaluation = std::move(evaluation);
+void EvaluationCache::fulfil(int slot, Level1Result result) {
+  slots_[slot].result = std::move(result);
   slots_[slot].ready = true;
 }
 

@@ -14,9 +14,7 @@
 
 #include "lgp/core/stats.hpp"
 #include "lgp/core/timer.hpp"
-#include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
-#include "lgp/search/bound.hpp"
 #include "lgp/search/rollout.hpp"
 #include "lgp/search/stacking.hpp"
 #include "lgp/search/worker_pool.hpp"
@@ -125,8 +123,10 @@ uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash) {
 }
 
 bool betterCandidate(const Candidate& a, const Candidate& b) {
-  if (a.evaluation.feasible != b.evaluation.feasible) return a.evaluation.feasible;
-  if (a.evaluation.score != b.evaluation.score) return a.evaluation.score > b.evaluation.score;
+  const Level1Result& ea = a.levels.level1;
+  const Level1Result& eb = b.levels.level1;
+  if (ea.feasible() != eb.feasible()) return ea.feasible();
+  if (ea.score != eb.score) return ea.score > eb.score;
   if (a.actions.size() != b.actions.size()) return a.actions.size() < b.actions.size();
   return a.iteration < b.iteration;
 }
@@ -135,6 +135,7 @@ bool betterCandidate(const Candidate& a, const Candidate& b) {
 // evaluation of the simplification.
 struct Mcts::Job {
   bool simplification = false;
+  int level = 1;  // the level requested: the search evaluates level 1 only
   int iteration = 0;
   std::vector<int> path;  // tree nodes from the root to the deepest node of the sequence
   std::vector<logic::GroundAction> actions;  // the whole sequence: tree part, then rollout
@@ -144,8 +145,8 @@ struct Mcts::Job {
   int slot = -1;             // cache slot (-1: not cached)
   bool cacheHit = false;     // the slot was made by an earlier job
   bool inlineResult = false;
-  Evaluation result;               // computed inline (threads == 1)
-  std::future<Evaluation> future;  // computed on the pool
+  Level1Result result;               // computed inline (threads == 1)
+  std::future<Level1Result> future;  // computed on the pool
 };
 
 // The simplification of one candidate: the sequence so far, and the next action to try without.
@@ -154,7 +155,7 @@ struct Simplification {
   bool inFlight = false;
   std::vector<logic::GroundAction> actions;
   std::uint64_t hash = 0;  // of the final state of `actions`
-  Evaluation evaluation;
+  Level1Result evaluation;
   int iteration = 0;
   int next = -1;  // index of the next action to drop; < 0: done
 };
@@ -231,9 +232,9 @@ void Mcts::setOptions(const Options& options) {
     candidates_.resize(static_cast<size_t>(options_.topK));
   // A raised bound or patience lets the search go on.
   const Candidate* b = candidates_.empty() ? nullptr : &candidates_.front();
-  impl_->boundReached = b && b->evaluation.feasible &&
-                        ((options_.stopDepth > 0 && b->evaluation.depth >= options_.stopDepth) ||
-                         b->evaluation.reward >= options_.stopReward);
+  impl_->boundReached = b && b->levels.level1.feasible() &&
+                        ((options_.stopDepth > 0 && b->levels.level1.depth >= options_.stopDepth) ||
+                         b->levels.level1.reward >= options_.stopReward);
   if (options_.patience == 0) impl_->sinceImprovement = 0;
 }
 
@@ -259,10 +260,11 @@ Counters Mcts::counters() const {
   c.cacheEntries = static_cast<int>(cache_.size());
   c.exhausted = tree_.root().exhausted && options_.mode != Mode::kRandom;
   c.seconds = impl_->now();
-  c.level1MedianSeconds = median(impl_->level1Times);
-  c.level1MaxSeconds = impl_->level1Times.empty() ? 0.0
-                                                  : *std::max_element(impl_->level1Times.begin(),
-                                                                      impl_->level1Times.end());
+  LevelCounters& l1 = c.levels[0];
+  l1.medianSeconds = median(impl_->level1Times);
+  l1.maxSeconds = impl_->level1Times.empty()
+                      ? 0.0
+                      : *std::max_element(impl_->level1Times.begin(), impl_->level1Times.end());
   c.rolloutMedianSeconds = median(impl_->rolloutTimes);
   c.rolloutMaxSeconds = impl_->rolloutTimes.empty() ? 0.0
                                                     : *std::max_element(impl_->rolloutTimes.begin(),
@@ -281,9 +283,11 @@ Report Mcts::report() const {
   r.candidates = candidates_;
   std::ostringstream m;
   m << stopReasonName(lastStop_) << ": " << r.counters.iterations << " iterations, "
-    << r.counters.evaluations << " level-1 solves, " << r.counters.cacheHits << " cache hits";
+    << r.counters.levels[0].evaluations << " level-1 solves, " << r.counters.cacheHits
+    << " cache hits";
   if (const Candidate* b = r.best())
-    m << "; best score " << b->evaluation.score << (b->evaluation.feasible ? "" : " (infeasible)");
+    m << "; best score " << b->levels.level1.score
+      << (b->levels.level1.feasible() ? "" : " (infeasible)");
   else
     m << "; nothing evaluated";
   r.message = m.str();
@@ -490,13 +494,32 @@ void Mcts::dispatch(Job& job) {
     }
   }
   if (job.cacheHit) return;
-  const uint64_t seed = evaluationSeed(options_.seed, job.finalState.hash());
+  // A request owns its sequence, texts and state: it may run on a worker while the job's own
+  // copies are reused. Only solves pay for it (not cache hits), a small cost next to the NLP.
+  EvaluationRequest request;
+  request.level = job.level;
+  request.actions = job.actions;
+  request.actionTexts.reserve(job.actions.size());
+  for (const logic::GroundAction& a : job.actions)
+    request.actionTexts.push_back(logic::toString(problem_, a));
+  request.finalState = job.finalState;
+  request.seed = evaluationSeed(options_.seed, job.finalState.hash());
   if (s.pool) {
-    job.future = s.pool->submit([this, st = job.finalState, seed] { return evaluator_(st, seed); });
+    job.future = s.pool->submit([this, request = std::move(request)] { return evaluate(request); });
   } else {
-    job.result = evaluator_(job.finalState, seed);
+    job.result = evaluate(request);
     job.inlineResult = true;
   }
+}
+
+// The evaluator's answer, checked: a level-1 evaluator must solve what it is asked.
+Level1Result Mcts::evaluate(const EvaluationRequest& request) const {
+  Level1Result r = evaluator_(request);
+  if (!r.solved())
+    throw std::invalid_argument(std::string("search: the evaluator returned a level-") +
+                                std::to_string(request.level) + " result with status '" +
+                                levelStatusName(r.status) + "'");
+  return r;
 }
 
 // ---- Simplification --------------------------------------------------------------------------
@@ -538,13 +561,13 @@ bool Mcts::submitSimplification(Job& job) {
 // A shortened sequence that is not worse (feasible where the original is, a score lower by at
 // most simplifyTolerance) replaces the original among the candidates, and the simplification
 // starts over on it.
-void Mcts::backupSimplification(Job& job, Evaluation e) {
+void Mcts::backupSimplification(Job& job, Level1Result e) {
   Impl& s = *impl_;
   Simplification& sim = s.simplification;
   sim.inFlight = false;
   if (job.target != sim.hash) return;  // the best changed meanwhile: a stale result
-  const bool notWorse = (e.feasible && !sim.evaluation.feasible) ||
-                        (e.feasible == sim.evaluation.feasible &&
+  const bool notWorse = (e.feasible() && !sim.evaluation.feasible()) ||
+                        (e.feasible() == sim.evaluation.feasible() &&
                          e.score >= sim.evaluation.score - options_.simplifyTolerance);
   if (!notWorse) return;
   const std::uint64_t h = job.finalState.hash();
@@ -569,7 +592,7 @@ void Mcts::followBest() {
   sim.active = true;
   sim.actions = b.actions;
   sim.hash = b.stateHash;
-  sim.evaluation = b.evaluation;
+  sim.evaluation = b.levels.level1;
   sim.iteration = b.iteration;
   sim.next = static_cast<int>(b.actions.size()) - 1;
 }
@@ -577,7 +600,7 @@ void Mcts::followBest() {
 // ---- Backup ----------------------------------------------------------------------------------
 
 // Inserts a distinct final state into the top K; true when it is there afterwards.
-bool Mcts::offerCandidate(const Job& job, Evaluation e, int node) {
+bool Mcts::offerCandidate(const Job& job, Level1Result e, int node) {
   const uint64_t h = job.finalState.hash();
   if (impl_->superseded.count(h)) return false;
   const bool known = std::any_of(candidates_.begin(), candidates_.end(),
@@ -585,7 +608,7 @@ bool Mcts::offerCandidate(const Job& job, Evaluation e, int node) {
   if (known) return false;
   Candidate c;
   c.stateHash = h;
-  c.evaluation = std::move(e);
+  c.levels.level1 = std::move(e);
   c.iteration = job.iteration;
   c.node = node;
   c.actions = job.actions;
@@ -603,26 +626,28 @@ bool Mcts::offerCandidate(const Job& job, Evaluation e, int node) {
 
 void Mcts::backup(Job& job) {
   Impl& s = *impl_;
-  Evaluation e;
+  const size_t level = static_cast<size_t>(job.level - 1);  // the slot this result belongs in
+  Level1Result e;
   if (job.cacheHit) {
     // The job that made the slot was submitted earlier and backups run in submission order, so
     // the slot is ready.
     assert(cache_.ready(job.slot));
-    e = cache_.evaluation(job.slot);
+    e = cache_.result(job.slot);
   } else {
     e = job.inlineResult ? std::move(job.result) : job.future.get();
+    LevelCounters& counted = counters_.levels[level];
     if (!job.simplification) {
-      ++counters_.evaluations;
-      if (e.feasible) ++counters_.feasibleEvaluations;
+      ++counted.evaluations;
+      if (e.feasible()) ++counted.feasible;
     }
-    counters_.level1Seconds += e.seconds;
+    counted.seconds += e.seconds;
     s.level1Times.push_back(e.seconds);
     if (job.slot >= 0) cache_.fulfil(job.slot, e);
   }
   if (job.simplification) {
     backupSimplification(job, std::move(e));
   } else {
-    const double value = e.score - (e.feasible ? 0.0 : options_.infeasiblePenalty);
+    const double value = e.score - (e.feasible() ? 0.0 : options_.infeasiblePenalty);
     s.vmin = std::min(s.vmin, value);
     s.vmax = std::max(s.vmax, value);
     for (int id : job.path) {
@@ -630,22 +655,22 @@ void Mcts::backup(Job& job) {
       --n.inFlight;
       ++n.visits;
       n.valueSum += value;
-      LevelStats& l1 = n.levels[0];
-      ++l1.evaluations;
+      LevelStats& stats = n.levels[level];
+      ++stats.evaluations;
       if (value > n.best) {
         n.best = value;
-        l1.feasible = e.feasible;
-        l1.cost = e.cost;
-        l1.reward = e.reward;
-        l1.violation = e.maxViolation();
-        l1.seconds = e.seconds;
+        stats.feasible = e.feasible();
+        stats.cost = e.cost;
+        stats.reward = e.reward;
+        stats.violation = e.maxViolation();
+        stats.seconds = e.seconds;
       }
     }
     ++counters_.iterations;
     // Guided: extensions of an infeasible structure were measured to stay infeasible, so a tree
     // node whose own state is infeasible is never extended.
     const int leaf = job.path.back();
-    if (options_.mode == Mode::kGuided && job.rolloutSteps == 0 && !e.feasible && leaf != 0 &&
+    if (options_.mode == Mode::kGuided && job.rolloutSteps == 0 && !e.feasible() && leaf != 0 &&
         !tree_.node(leaf).exhausted) {
       tree_.node(leaf).untried.clear();
       closeNode(leaf);
@@ -653,14 +678,13 @@ void Mcts::backup(Job& job) {
     }
     const Candidate* before = candidates_.empty() ? nullptr : &candidates_.front();
     const std::uint64_t beforeHash = before ? before->stateHash : 0;
-    const bool beforeFeasible = before && before->evaluation.feasible;
-    const double beforeScore = before ? before->evaluation.score : 0.0;
+    const bool beforeFeasible = before && before->levels.level1.feasible();
+    const double beforeScore = before ? before->levels.level1.score : 0.0;
     offerCandidate(job, std::move(e), leaf);
-    const Candidate& best = candidates_.front();
-    const bool improved =
-        best.stateHash != beforeHash &&
-        (!before || (best.evaluation.feasible && !beforeFeasible) ||
-         (best.evaluation.feasible == beforeFeasible && best.evaluation.score > beforeScore));
+    const Level1Result& best = candidates_.front().levels.level1;
+    const bool improved = candidates_.front().stateHash != beforeHash &&
+                          (!before || (best.feasible() && !beforeFeasible) ||
+                           (best.feasible() == beforeFeasible && best.score > beforeScore));
     s.sinceImprovement = improved ? 0 : s.sinceImprovement + 1;
     if (improved) {
       counters_.bestSeconds = s.now();
@@ -668,12 +692,12 @@ void Mcts::backup(Job& job) {
     }
   }
   if (!candidates_.empty()) {
-    const Candidate& best = candidates_.front();
-    if (best.evaluation.feasible && counters_.firstFeasibleSeconds < 0)
+    const Level1Result& best = candidates_.front().levels.level1;
+    if (best.feasible() && counters_.firstFeasibleSeconds < 0)
       counters_.firstFeasibleSeconds = s.now();
-    s.boundReached = best.evaluation.feasible &&
-                     ((options_.stopDepth > 0 && best.evaluation.depth >= options_.stopDepth) ||
-                      best.evaluation.reward >= options_.stopReward);
+    s.boundReached =
+        best.feasible() && ((options_.stopDepth > 0 && best.depth >= options_.stopDepth) ||
+                            best.reward >= options_.stopReward);
   }
   followBest();
 }
@@ -749,43 +773,6 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
   finish();
   lastStop_ = reason;
   return reason;
-}
-
-Options optionsFromScene(const scene::PlannerOptions& planner) {
-  Options o;
-  o.rollouts = planner.rollouts;
-  o.seconds = planner.seconds;
-  o.seed = planner.seed;
-  o.threads = planner.threads;
-  o.maxDepth = planner.maxDepth;
-  return o;
-}
-
-void fitToScene(Options& o, const scene::Scene& scene) {
-  const RewardBound b = rewardBound(scene);
-  o.stopDepth = 0;
-  o.stopReward = std::numeric_limits<double>::infinity();
-  if (!o.boundStop) return;
-  if (scene.objective.type == scene::ObjectiveType::CupHeight) {
-    if (b.reward > 0) o.stopReward = b.reward - 1e-6;
-  } else {
-    o.stopDepth = b.depth;
-  }
-}
-
-Options optionsFromScene(const scene::Scene& scene) {
-  Options o = optionsFromScene(scene.planner);
-  fitToScene(o, scene);
-  return o;
-}
-
-Report planScene(const scene::Scene& scene, const Options& options,
-                 const ProgressCallback& progress) {
-  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(scene.domain));
-  const logic::Problem problem = levels::towerProblem(scene, domain);
-  Mcts mcts(problem, level1Evaluator(scene, problem, searchEndSpaceSolverOptions()), options);
-  mcts.run(-1, progress);
-  return mcts.report();
 }
 
 }  // namespace lgp::search

@@ -22,7 +22,7 @@ struct Tower3Plan : ::testing::Test {
     options.seed = 1;
     options.rollouts = 30;
     options.mode = search::Mode::kMcts;
-    report = search::planScene(scene, options);
+    report = planner::planScene(scene, options);
     doc = json::parse(planJson(scene, PlanRun{"assets/scenes/tower3.yaml", options}, report));
   }
   scene::Scene scene;
@@ -32,6 +32,8 @@ struct Tower3Plan : ::testing::Test {
 };
 
 TEST_F(Tower3Plan, TopLevelFields) {
+  EXPECT_EQ(doc["format"], "lgp-plan");
+  EXPECT_EQ(doc["version"], 2);
   EXPECT_EQ(doc["scene"], "assets/scenes/tower3.yaml");
   EXPECT_EQ(doc["objective"], "tower");
   EXPECT_EQ(doc["formulation"], "stable");
@@ -46,9 +48,11 @@ TEST_F(Tower3Plan, TopLevelFields) {
   EXPECT_EQ(s["cache_hits"], report.counters.cacheHits);
   EXPECT_EQ(s["stop"], "exhausted");
   const json& l1 = doc["levels"]["1"];
-  EXPECT_EQ(l1["evaluations"], report.counters.evaluations);
+  EXPECT_EQ(l1["evaluations"], report.counters.levels[0].evaluations);
   EXPECT_GT(l1["median_seconds"].get<double>(), 0.0);
   EXPECT_GE(l1["max_seconds"].get<double>(), l1["median_seconds"].get<double>());
+  EXPECT_EQ(l1["feasible"], report.counters.levels[0].feasible);
+  EXPECT_FALSE(doc["levels"].contains("2"));  // levels 2 and 3 did not run
   EXPECT_EQ(doc["candidates"].size(), report.candidates.size());
 }
 
@@ -57,12 +61,25 @@ TEST_F(Tower3Plan, BestPlanAndEndConfiguration) {
   const search::Candidate& c = *report.best();
   EXPECT_EQ(best["actions"].get<std::vector<std::string>>(), c.actionTexts);
   EXPECT_EQ(best["actions"][0].get<std::string>().rfind("(place-pillar-on-table ", 0), 0u);
-  EXPECT_DOUBLE_EQ(best["reward"].get<double>(), c.evaluation.reward);
-  EXPECT_DOUBLE_EQ(best["cost"].get<double>(), c.evaluation.cost);
-  EXPECT_DOUBLE_EQ(best["score"].get<double>(), c.evaluation.score);
-  EXPECT_EQ(best["feasible"], true);
-  EXPECT_EQ(best["depth"], 3);
-  EXPECT_NEAR(best["height"].get<double>(), 0.42, 1e-6);  // 0.2 + 0.02 + 0.2 above the table
+  // The results per level, nested: level 1 from the search, 2 and 3 not requested.
+  const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(
+      planJson(scene, PlanRun{"assets/scenes/tower3.yaml", options}, report));
+  std::vector<std::string> keys;  // in the documented order
+  for (const auto& [k, v] : ordered["best"].items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"actions", "iteration", "facts", "levels", "objects"}));
+  const json& l1 = best["levels"]["1"];
+  EXPECT_EQ(l1["status"], "feasible");
+  EXPECT_EQ(l1["reason"], "");
+  EXPECT_DOUBLE_EQ(l1["reward"].get<double>(), c.levels.level1.reward);
+  EXPECT_DOUBLE_EQ(l1["cost"].get<double>(), c.levels.level1.cost);
+  EXPECT_DOUBLE_EQ(l1["score"].get<double>(), c.levels.level1.score);
+  EXPECT_EQ(l1["depth"], 3);
+  EXPECT_NEAR(l1["height"].get<double>(), 0.42, 1e-6);  // 0.2 + 0.02 + 0.2 above the table
+  EXPECT_EQ(l1["solver"]["termination"], "converged");
+  EXPECT_EQ(l1["solver"]["iterations"], c.levels.level1.solverIterations);
+  EXPECT_EQ(best["levels"]["2"], json({{"status", "not requested"}}));
+  EXPECT_EQ(best["levels"]["3"], json({{"status", "not requested"}}));
+  EXPECT_FALSE(best.contains("trajectory"));  // the search computes none
   const json& objects = best["objects"];
   ASSERT_EQ(objects.size(), 5u);  // tables, then objects
   EXPECT_EQ(objects[0]["name"], "table");
@@ -83,7 +100,7 @@ TEST_F(Tower3Plan, BestPlanAndEndConfiguration) {
     ASSERT_EQ(p.size(), 3u);
     ASSERT_EQ(q.size(), 4u);
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-9);
-    const Pose& pose = c.evaluation.poses[i];
+    const Pose& pose = c.levels.level1.poses[i];
     EXPECT_NEAR(p[0], pose.pos.x(), 1e-12);
     EXPECT_NEAR(p[2], pose.pos.z(), 1e-12);
   }
@@ -114,6 +131,7 @@ TEST(SnapshotJson, TreeCandidatesAndState) {
   ASSERT_EQ(s->state, planner::RunState::kPaused) << s->message;
   const json doc = json::parse(snapshotJson(*s));
   EXPECT_EQ(doc["format"], "lgp-snapshot");
+  EXPECT_EQ(doc["version"], 2);
   EXPECT_EQ(doc["state"], "paused");
   EXPECT_EQ(doc["snapshot"], s->version);
   EXPECT_EQ(doc["search"]["iterations"], 4);

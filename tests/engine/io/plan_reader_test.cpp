@@ -24,7 +24,7 @@ struct Tower3Document : ::testing::Test {
     scene = scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml");
     options.seed = 1;
     options.rollouts = 30;
-    report = search::planScene(scene, options);
+    report = planner::planScene(scene, options);
     text = planJson(scene, PlanRun{"tower3.yaml", options}, report);
   }
   // The error message of parsing `doc` as "plan.json".
@@ -48,7 +48,8 @@ TEST_F(Tower3Document, ReadsBackWhatPlanJsonWrote) {
   ASSERT_TRUE(d.best.has_value());
   EXPECT_EQ(d.best->actions, report.best()->actionTexts);
   ASSERT_EQ(d.candidates.size(), report.candidates.size());
-  const std::vector<planner::Body> want = planner::bodiesAt(scene, report.best()->evaluation.poses);
+  const std::vector<planner::Body> want =
+      planner::bodiesAt(scene, report.best()->levels.level1.poses);
   ASSERT_EQ(d.best->objects.size(), want.size());
   for (size_t i = 0; i < want.size(); ++i) {
     const planner::Body& a = d.best->objects[i];
@@ -107,6 +108,145 @@ TEST_F(Tower3Document, ErrorsNameTheFileAndTheField) {
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
   EXPECT_THROW(readPlan("/nonexistent/plan.json"), InputError);
+}
+
+TEST_F(Tower3Document, ReadsBackTheLevelsOfEveryCandidate) {
+  const PlanDocument d = parsePlan(text, "plan.json");
+  EXPECT_EQ(d.version, 2);
+  ASSERT_EQ(d.candidates.size(), report.candidates.size());
+  for (size_t i = 0; i < d.candidates.size(); ++i) {
+    const search::LevelResults& got = d.candidates[i].levels;
+    const search::LevelResults& want = report.candidates[i].levels;
+    EXPECT_EQ(got.level1.status, want.level1.status) << i;
+    EXPECT_EQ(got.level1.reason, want.level1.reason) << i;
+    EXPECT_DOUBLE_EQ(got.level1.score, want.level1.score) << i;
+    EXPECT_DOUBLE_EQ(got.level1.reward, want.level1.reward) << i;
+    EXPECT_DOUBLE_EQ(got.level1.cost, want.level1.cost) << i;
+    EXPECT_EQ(got.level1.depth, want.level1.depth) << i;
+    EXPECT_EQ(got.level1.termination, want.level1.termination) << i;
+    EXPECT_EQ(got.level1.solverIterations, want.level1.solverIterations) << i;
+    EXPECT_EQ(got.level2.status, search::LevelStatus::kNotRequested) << i;
+    EXPECT_EQ(got.level3.status, search::LevelStatus::kNotRequested) << i;
+    EXPECT_FALSE(d.candidates[i].trajectory.has_value()) << i;
+  }
+}
+
+// A synthetic trajectory and level results of every status, written by planJson and read back.
+TEST_F(Tower3Document, RoundTripOfNestedLevelsAndATrajectory) {
+  search::Report withPath = report;
+  search::Candidate& best = withPath.candidates.front();
+  best.levels.level2.status = search::LevelStatus::kInfeasible;
+  best.levels.level2.reason = "keyframe 3 unreachable";
+  best.levels.level2.cost = 1.5;
+  best.levels.level2.maxEqViolation = 0.25;
+  best.levels.level2.termination = "infeasible";
+  best.levels.level2.solverIterations = 12;
+  best.levels.level3.status = search::LevelStatus::kPending;
+  const int n = static_cast<int>(scene.tables.size() + scene.objects.size());
+  Trajectory t;
+  t.dt = 0.1;
+  for (int k = 0; k < 4; ++k) {
+    TrajectorySlice s;
+    s.time = 0.1 * k;
+    s.robot = VecX::LinSpaced(15, 0.0, 0.01 * k);
+    for (int b = 0; b < n; ++b)
+      s.bodies.push_back(Pose::fromXYZYaw(Vec3(0.1 * b, 0.01 * k, 0.6), 0.1 * k));
+    s.manipulationFrame = Pose::fromXYZYaw(Vec3(0.5, 0, 1.0 - 0.1 * k), 0.2);
+    t.slices.push_back(std::move(s));
+  }
+  t.phases = {{"(pick cyl1)", 0, 1, -1}, {"(place cyl1)", 1, 3, 2}};
+  ASSERT_TRUE(t.IsValid(nullptr, n));
+  best.trajectory = t;
+
+  const std::string written = planJson(scene, PlanRun{"tower3.yaml", options}, withPath);
+  const PlanDocument d = parsePlan(written, "plan.json");
+  ASSERT_TRUE(d.best.has_value());
+  const search::LevelResults& l = d.best->levels;
+  EXPECT_EQ(l.level1.status, search::LevelStatus::kFeasible);
+  EXPECT_EQ(l.level2.status, search::LevelStatus::kInfeasible);
+  EXPECT_EQ(l.level2.reason, "keyframe 3 unreachable");
+  EXPECT_EQ(l.level2.cost, 1.5);
+  EXPECT_EQ(l.level2.maxEqViolation, 0.25);
+  EXPECT_EQ(l.level2.termination, "infeasible");
+  EXPECT_EQ(l.level2.solverIterations, 12);
+  EXPECT_EQ(l.level3.status, search::LevelStatus::kPending);
+  ASSERT_TRUE(d.best->trajectory.has_value());
+  const Trajectory& r = *d.best->trajectory;
+  EXPECT_EQ(r.dt, 0.1);
+  ASSERT_EQ(r.numSlices(), 4);
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_EQ(r.phases[1].action, "(place cyl1)");
+  EXPECT_EQ(r.phases[1].firstSlice, 1);
+  EXPECT_EQ(r.phases[1].lastSlice, 3);
+  EXPECT_EQ(r.phases[1].heldBody, 2);
+  EXPECT_EQ(r.phases[0].heldBody, -1);
+  for (int k = 0; k < 4; ++k) {
+    const TrajectorySlice& a = r.slices[static_cast<size_t>(k)];
+    const TrajectorySlice& b = t.slices[static_cast<size_t>(k)];
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.robot, b.robot);  // 17 significant digits: exact
+    ASSERT_EQ(a.bodies.size(), b.bodies.size());
+    for (size_t i = 0; i < a.bodies.size(); ++i)
+      EXPECT_TRUE(a.bodies[i].isApprox(b.bodies[i], 1e-15)) << k << " " << i;
+    EXPECT_TRUE(a.manipulationFrame.isApprox(b.manipulationFrame, 1e-15)) << k;
+  }
+  // The other candidates carry none, and the document says where it is.
+  EXPECT_FALSE(d.candidates[1].trajectory.has_value());
+  const json doc = json::parse(written);
+  EXPECT_EQ(doc["best"]["trajectory"]["slices"][2]["bodies"].size(), static_cast<size_t>(n));
+  EXPECT_EQ(doc["best"]["trajectory"]["slices"][2]["bodies"][0].size(), 7u);
+  EXPECT_EQ(doc["best"]["levels"]["3"], json({{"status", "pending"}}));
+
+  // An inconsistent trajectory or level is an error naming the field.
+  json bad = doc;
+  bad["best"]["trajectory"]["slices"][2]["time"] = 0.05;
+  EXPECT_EQ(error(bad),
+            "plan.json: 'best.trajectory': slice 2: time 0.050000 does not come after the "
+            "previous 0.100000");
+  bad = doc;
+  bad["best"]["trajectory"]["slices"][1]["bodies"].erase(0);
+  EXPECT_EQ(error(bad), "plan.json: 'best.trajectory': slice 1: 4 body poses, expected 5");
+  bad = doc;
+  bad["best"]["trajectory"]["phases"][1]["held_body"] = 9;
+  EXPECT_EQ(error(bad),
+            "plan.json: 'best.trajectory': phase 1: held body 9 is not -1 or a body index");
+  bad = doc;
+  bad["best"]["levels"]["2"]["status"] = "maybe";
+  EXPECT_EQ(error(bad),
+            "plan.json: 'best.levels.2.status': expected not requested, pending, running, "
+            "feasible, infeasible or failed, got 'maybe'");
+  bad = doc;
+  bad["version"] = 3;
+  EXPECT_NE(error(bad).find("'version': expected 1 or 2"), std::string::npos) << error(bad);
+}
+
+// Version 1 (flat level-1 fields, written before the levels were nested) is still read.
+TEST_F(Tower3Document, ReadsVersionOne) {
+  json v1 = json::parse(text);
+  ASSERT_GE(v1["candidates"].size(), 3u);
+  v1["version"] = 1;
+  for (json* c : {&v1["best"], &v1["candidates"][0], &v1["candidates"][1]}) {
+    const json l1 = (*c)["levels"]["1"];
+    c->erase("levels");
+    for (const char* k : {"reward", "cost", "score", "depth", "height", "max_eq_violation",
+                          "max_ineq_violation", "solver"})
+      (*c)[k] = l1[k];
+    (*c)["feasible"] = l1["status"] == "feasible";
+  }
+  v1["candidates"][1]["feasible"] = false;
+  const PlanDocument d = parsePlan(v1.dump(), "plan.json");
+  EXPECT_EQ(d.version, 1);
+  ASSERT_TRUE(d.best.has_value());
+  EXPECT_EQ(d.best->actions, report.best()->actionTexts);
+  EXPECT_EQ(d.best->levels.level1.status, search::LevelStatus::kFeasible);
+  EXPECT_DOUBLE_EQ(d.best->levels.level1.score, report.best()->levels.level1.score);
+  EXPECT_EQ(d.best->levels.level1.depth, report.best()->levels.level1.depth);
+  EXPECT_EQ(d.best->levels.level1.termination, "converged");
+  EXPECT_EQ(d.best->levels.level2.status, search::LevelStatus::kNotRequested);
+  EXPECT_EQ(d.candidates[1].levels.level1.status, search::LevelStatus::kInfeasible);
+  // a hand-written version-1 document with objects alone has no level results
+  EXPECT_EQ(d.candidates[2].levels.level1.status, search::LevelStatus::kNotRequested);
+  EXPECT_EQ(d.best->objects.size(), 5u);
 }
 
 TEST_F(Tower3Document, VerificationIsAddedAtTheEnd) {

@@ -1,1 +1,1 @@
-lgp_add_test(levels_test end_space_test.cpp stability_test.cpp symbolic_test.cpp)
+lgp_add_test(levels_test end_space_test.cpp stability_test.cpp symbolic_test.cpp bound_test.cpp)

@@ -12,6 +12,7 @@
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/grounder.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
@@ -93,11 +94,14 @@ TEST_F(Tower3, InspectionReproducesTheSearchEvaluationAndReportsEveryTerm) {
   s = act(s, "(place-pillar-on-table cyl2 table build_table lvl0 lvl1)");
   s = act(s, "(place-board-on-2 board1 table cyl1 cyl2 lvl1 lvl2)");
   const uint64_t seed = search::evaluationSeed(7, s.hash());
-  const search::Evaluation e =
-      search::level1Evaluator(scene, *problem, search::searchEndSpaceSolverOptions())(s, seed);
+  search::EvaluationRequest request;
+  request.finalState = s;
+  request.seed = seed;
+  const search::Level1Result e =
+      planner::level1Evaluator(scene, *problem, planner::searchEndSpaceSolverOptions())(request);
   const Level1Inspection in = inspectLevel1(scene, *problem, s, seed);
   EXPECT_NEAR(in.result.score, e.score, 1e-9);
-  EXPECT_EQ(in.result.feasible, e.feasible);
+  EXPECT_EQ(in.result.feasible, e.feasible());
   EXPECT_FALSE(in.result.report.trace.empty());
   ASSERT_EQ(in.terms.size(), in.result.terms.size());
   double cost = 0, worst = 0;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "lgp/core/error.hpp"
+#include "lgp/logic/ground_action.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::planner {
@@ -41,13 +42,14 @@ struct SyntheticEvaluator {
 
   EvaluatorFactory factory() const {
     return [*this](const scene::Scene&, const logic::Problem&) {
-      return [*this](const logic::State& s, uint64_t) {
+      return [*this](const search::EvaluationRequest& r) {
+        const logic::State& s = r.finalState;
         const int n = ++*calls;
         const int limit = failAfter->load();
         if (limit >= 0 && n > limit) throw std::runtime_error("evaluator failed on purpose");
         if (delay.count() > 0) std::this_thread::sleep_for(delay);
-        search::Evaluation e;
-        e.feasible = true;
+        search::Level1Result e;
+        e.status = search::LevelStatus::kFeasible;
         e.reward = e.score = static_cast<double>(s.size());
         return e;
       };
@@ -80,7 +82,9 @@ TEST(Planner, StartsIdleAndRunsToTheBudget) {
   ASSERT_NE(s, nullptr);
   EXPECT_EQ(s->state, RunState::kIdle);
   EXPECT_EQ(s->counters.iterations, 0);
-  EXPECT_EQ(s->initialBodies.size(), 5u);
+  ASSERT_NE(s->model, nullptr);
+  EXPECT_EQ(s->model->size(), 5u);
+  EXPECT_EQ(s->model->initialPoses.size(), 5u);
   EXPECT_EQ(s->sceneName, "tower3");
   p.start();
   s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
@@ -90,17 +94,63 @@ TEST(Planner, StartsIdleAndRunsToTheBudget) {
   expectConsistent(*s);
   ASSERT_FALSE(s->candidates.empty());
   const CandidateView& best = s->candidates.front();
-  EXPECT_TRUE(best.candidate.evaluation.feasible);
-  EXPECT_NEAR(best.candidate.evaluation.reward, 30.6, 1e-9);  // the level-1 evaluator
-  ASSERT_EQ(best.bodies.size(), 5u);
-  EXPECT_EQ(best.bodies[2].name, "cyl1");
-  EXPECT_EQ(best.bodies[2].shape, geom::ShapeType::Cylinder);
-  EXPECT_TRUE(best.bodies[2].pose.pos.isApprox(best.candidate.evaluation.poses[2].pos));
+  EXPECT_TRUE(best.candidate.levels.level1.feasible());
+  EXPECT_NEAR(best.candidate.levels.level1.reward, 30.6, 1e-9);  // the level-1 evaluator
+  ASSERT_EQ(best.poses.size(), 5u);
+  EXPECT_EQ(s->model->bodies[2].name, "cyl1");
+  EXPECT_EQ(s->model->bodies[2].shape, geom::ShapeType::Cylinder);
+  EXPECT_TRUE(best.poses[2].pos.isApprox(best.candidate.levels.level1.poses[2].pos));
   // start again: nothing left to do
   p.start();
   s = p.waitFor([&](const Snapshot& x) { return x.version > s->version; }, kTimeout);
   EXPECT_EQ(s->state, RunState::kFinished);
   EXPECT_EQ(s->counters.iterations, 40);
+}
+
+// The bodies are listed once per scene load (the model) and shared by every snapshot; each
+// configuration is a pose vector of the model's size.
+TEST(Planner, SnapshotsShareTheSceneModel) {
+  Planner p(tower3(), randomOptions(30));
+  const auto idle = p.snapshot();
+  p.step(10);
+  const auto s =
+      p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kPaused) << s->message;
+  ASSERT_NE(idle, s);
+  EXPECT_EQ(idle->model.get(), s->model.get());  // one model, not a copy per snapshot
+  const SceneModel& m = *s->model;
+  ASSERT_EQ(m.size(), 5);
+  EXPECT_EQ(m.numTables, 2);
+  EXPECT_EQ(m.bodies[0].kind, "table");
+  EXPECT_EQ(m.bodies[0].mass, 0.0);
+  EXPECT_EQ(m.bodies[4].name, "board1");
+  EXPECT_GT(m.bodies[4].mass, 0.0);
+  EXPECT_EQ(m.initialPoses[2].pos, p.scene().objects[0].pose.pos);
+  ASSERT_FALSE(s->candidates.empty());
+  for (const CandidateView& c : s->candidates) {
+    EXPECT_EQ(static_cast<int>(c.poses.size()), m.size());
+    EXPECT_EQ(c.poses.size(), c.candidate.levels.level1.poses.size());
+  }
+  // bodiesAt joins the model and a configuration
+  const std::vector<Body> b = bodiesAt(m, s->candidates.front().poses);
+  ASSERT_EQ(b.size(), 5u);
+  EXPECT_EQ(b[2].name, "cyl1");
+  EXPECT_TRUE(b[2].pose.isApprox(s->candidates.front().poses[2]));
+  // every tree node carries its action as a value and its state's hash
+  for (const TreeNode& n : s->nodes) {
+    if (n.parent < 0) continue;
+    EXPECT_EQ(logic::toString(p.problem(), n.groundAction), n.action);
+  }
+  // a synthetic evaluator gives no poses: the initial configuration stands in
+  SyntheticEvaluator ev;
+  Planner q(tower3(), randomOptions(5), ev.factory());
+  q.start();
+  const auto t =
+      q.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_FALSE(t->candidates.empty());
+  EXPECT_TRUE(t->candidates.front().candidate.levels.level1.poses.empty());
+  EXPECT_EQ(t->candidates.front().poses.size(), 5u);
+  EXPECT_NE(t->model.get(), s->model.get());  // another scene load, another model
 }
 
 TEST(Planner, StepRunsExactlyThatManyIterations) {

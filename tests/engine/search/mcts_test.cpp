@@ -2,11 +2,11 @@
 // reproduces a run bit for bit, the cache is used, threads and failing evaluators behave.
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -167,19 +167,19 @@ TEST(Tower3, ExhaustiveOracle) {
   const Evaluator eval = t.evaluator();
   bool sawBoardOnTwo = false;
   for (const logic::State& s : finals) {
-    const Evaluation e = eval(s, evaluationSeed(7, s.hash()));
+    const Level1Result e = eval(test::request(s, evaluationSeed(7, s.hash())));
     const auto st = levels::structureFromState(t.scene, *t.problem, s);
     const int board = levels::bodyIndex(t.scene, "board1");
     if (st.supporters[board].size() == 2) {
       sawBoardOnTwo = true;
-      EXPECT_TRUE(e.feasible);
+      EXPECT_TRUE(e.feasible());
       EXPECT_NEAR(e.reward, 21.2, 1e-9);
       EXPECT_EQ(e.depth, 2);
       EXPECT_LT(e.cost, 0.8);
     }
   }
   EXPECT_TRUE(sawBoardOnTwo);
-  Evaluation best;
+  Level1Result best;
   test::bestTerminalScore(t, 7, &best);
   EXPECT_EQ(best.depth, 3);
   EXPECT_NEAR(best.reward, 30 + 0.2 * 3, 1e-9);
@@ -187,7 +187,7 @@ TEST(Tower3, ExhaustiveOracle) {
 
 TEST(Tower3, MctsFindsTheBestStructure) {
   TowerScene t;
-  Evaluation oracle;
+  Level1Result oracle;
   const double best = test::bestTerminalScore(t, 7, &oracle);
   Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts));
   const StopReason stop = mcts.run();
@@ -197,15 +197,16 @@ TEST(Tower3, MctsFindsTheBestStructure) {
   EXPECT_EQ(stop, StopReason::kExhausted) << r.message;
   EXPECT_TRUE(r.counters.exhausted);
   EXPECT_LT(r.counters.iterations, 100);
-  EXPECT_TRUE(r.best()->evaluation.feasible);
-  EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best);
-  EXPECT_DOUBLE_EQ(r.best()->evaluation.reward, oracle.reward);
+  EXPECT_TRUE(r.best()->levels.level1.feasible());
+  EXPECT_DOUBLE_EQ(r.best()->levels.level1.score, best);
+  EXPECT_DOUBLE_EQ(r.best()->levels.level1.reward, oracle.reward);
   EXPECT_TRUE(hasAction(*r.best(), "(place-board-on-1 board1 table cyl"));
   EXPECT_TRUE(hasAction(*r.best(), "(place-pillar-on-board cyl"));
-  EXPECT_EQ(r.best()->evaluation.poses.size(), 5u);  // 2 tables + 3 objects
+  EXPECT_EQ(r.best()->levels.level1.poses.size(), 5u);  // 2 tables + 3 objects
   // the board-on-both-cylinders structure is among the candidates with r = 21.2
   const bool found = std::any_of(r.candidates.begin(), r.candidates.end(), [](const Candidate& c) {
-    return hasAction(c, "(place-board-on-2 board1") && std::abs(c.evaluation.reward - 21.2) < 1e-9;
+    return hasAction(c, "(place-board-on-2 board1") &&
+           std::abs(c.levels.level1.reward - 21.2) < 1e-9;
   });
   EXPECT_TRUE(found);
   // candidates are distinct final states, ranked
@@ -224,7 +225,7 @@ TEST(Tower3, RandomRolloutsFindTheBestStructure) {
   EXPECT_EQ(r.counters.iterations, 60);
   EXPECT_EQ(r.counters.rollouts, 60);
   ASSERT_NE(r.best(), nullptr);
-  EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best);
+  EXPECT_DOUBLE_EQ(r.best()->levels.level1.score, best);
   // the rollouts' sequences are recorded in the tree, sharing prefixes
   EXPECT_GT(r.counters.nodes, 4);
   EXPECT_EQ(search.tree().root().visits, 60);
@@ -241,9 +242,9 @@ TEST(Tower3, CacheHitsAreCounted) {
   search.run();
   const Counters c = search.counters();
   // every final state is solved once; the other iterations hit the cache
-  EXPECT_LE(static_cast<size_t>(c.evaluations), distinct);
-  EXPECT_EQ(c.evaluations, c.cacheEntries);
-  EXPECT_EQ(c.cacheHits, c.iterations - c.evaluations);
+  EXPECT_LE(static_cast<size_t>(c.levels[0].evaluations), distinct);
+  EXPECT_EQ(c.levels[0].evaluations, c.cacheEntries);
+  EXPECT_EQ(c.cacheHits, c.iterations - c.levels[0].evaluations);
   EXPECT_GT(c.cacheHits, 30);
 
   Options noCache = tower3Options(Mode::kRandom, 50);
@@ -251,12 +252,13 @@ TEST(Tower3, CacheHitsAreCounted) {
   Mcts uncached(*t.problem, t.evaluator(), noCache);
   uncached.run();
   EXPECT_EQ(uncached.counters().cacheHits, 0);
-  EXPECT_EQ(uncached.counters().evaluations, 50);
+  EXPECT_EQ(uncached.counters().levels[0].evaluations, 50);
   // a cache hit returns exactly what a new solve gives: the same results either way
   ASSERT_EQ(uncached.candidates().size(), search.candidates().size());
   for (size_t i = 0; i < search.candidates().size(); ++i) {
     EXPECT_EQ(uncached.candidates()[i].stateHash, search.candidates()[i].stateHash);
-    EXPECT_EQ(uncached.candidates()[i].evaluation.score, search.candidates()[i].evaluation.score);
+    EXPECT_EQ(uncached.candidates()[i].levels.level1.score,
+              search.candidates()[i].levels.level1.score);
   }
 }
 
@@ -277,12 +279,12 @@ void expectSameRun(const Mcts& a, const Mcts& b) {
     const Candidate& x = a.candidates()[i];
     const Candidate& y = b.candidates()[i];
     EXPECT_EQ(x.actionTexts, y.actionTexts);
-    EXPECT_EQ(x.evaluation.score, y.evaluation.score);
-    EXPECT_EQ(x.evaluation.cost, y.evaluation.cost);
-    ASSERT_EQ(x.evaluation.poses.size(), y.evaluation.poses.size());
-    for (size_t k = 0; k < x.evaluation.poses.size(); ++k) {
-      EXPECT_EQ(x.evaluation.poses[k].pos, y.evaluation.poses[k].pos);
-      EXPECT_EQ(x.evaluation.poses[k].rot.coeffs(), y.evaluation.poses[k].rot.coeffs());
+    EXPECT_EQ(x.levels.level1.score, y.levels.level1.score);
+    EXPECT_EQ(x.levels.level1.cost, y.levels.level1.cost);
+    ASSERT_EQ(x.levels.level1.poses.size(), y.levels.level1.poses.size());
+    for (size_t k = 0; k < x.levels.level1.poses.size(); ++k) {
+      EXPECT_EQ(x.levels.level1.poses[k].pos, y.levels.level1.poses[k].pos);
+      EXPECT_EQ(x.levels.level1.poses[k].rot.coeffs(), y.levels.level1.poses[k].rot.coeffs());
     }
   }
   EXPECT_EQ(a.counters().cacheHits, b.counters().cacheHits);
@@ -350,9 +352,9 @@ TEST(Tower3, ThreadsFindTheSameBest) {
     search.run();
     const Report r = search.report();
     ASSERT_NE(r.best(), nullptr) << modeName(mode);
-    EXPECT_DOUBLE_EQ(r.best()->evaluation.score, best) << modeName(mode);
+    EXPECT_DOUBLE_EQ(r.best()->levels.level1.score, best) << modeName(mode);
     EXPECT_EQ(search.tree().root().inFlight, 0);
-    EXPECT_EQ(r.counters.cacheHits + r.counters.evaluations, r.counters.iterations);
+    EXPECT_EQ(r.counters.cacheHits + r.counters.levels[0].evaluations, r.counters.iterations);
   }
 }
 
@@ -383,9 +385,9 @@ TEST(Tower3, SecondsBudgetStopsTheSearch) {
   Options o = tower3Options(Mode::kRandom, 1000000);
   o.seconds = 0.2;
   // an evaluator that takes 10 ms: the budget, not the rollouts, ends the run
-  Evaluator slow = [&](const logic::State& s, uint64_t seed) {
+  Evaluator slow = [&](const EvaluationRequest& r) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    return t.evaluator()(s, seed);
+    return t.evaluator()(r);
   };
   o.cache = false;
   Mcts search(*t.problem, slow, o);
@@ -399,10 +401,10 @@ TEST(Evaluator, ExceptionPropagatesFromTheSearchThreadAndThePool) {
   TowerScene t;
   for (int threads : {1, 2}) {
     std::atomic<int> calls{0};
-    Evaluator failing = [&](const logic::State&, uint64_t) -> Evaluation {
+    Evaluator failing = [&](const EvaluationRequest&) -> Level1Result {
       if (++calls >= 3) throw std::runtime_error("solver exploded");
-      Evaluation e;
-      e.feasible = true;
+      Level1Result e;
+      e.status = LevelStatus::kFeasible;
       return e;
     };
     Options o = tower3Options(Mode::kRandom, 50);
@@ -418,6 +420,125 @@ TEST(Evaluator, ExceptionPropagatesFromTheSearchThreadAndThePool) {
   }
 }
 
+// What the search asks: level 1 of the whole sequence (tree part and rollout), its final state
+// and the seed of that state, on the caller's thread and on the pool alike.
+TEST(Evaluator, RequestCarriesTheSequenceTheStateTheSeedAndTheLevel) {
+  TowerScene t;
+  for (int threads : {1, 2}) {
+    std::mutex mutex;
+    std::vector<EvaluationRequest> seen;
+    Evaluator recording = [&](const EvaluationRequest& r) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        seen.push_back(r);
+      }
+      Level1Result e;
+      e.status = LevelStatus::kFeasible;
+      e.score = e.reward = static_cast<double>(r.actions.size());
+      e.depth = static_cast<int>(r.actions.size());
+      return e;
+    };
+    for (Mode mode : {Mode::kGuided, Mode::kMcts, Mode::kRandom}) {
+      seen.clear();
+      Options o = tower3Options(mode, 20);
+      o.seed = 11;
+      o.threads = threads;
+      o.cache = false;
+      o.simplify = false;
+      Mcts search(*t.problem, recording, o);
+      search.run();
+      ASSERT_EQ(static_cast<int>(seen.size()), search.iterations()) << modeName(mode);
+      for (const EvaluationRequest& r : seen) {
+        EXPECT_EQ(r.level, 1);
+        logic::State s = t.problem->initialState();
+        ASSERT_EQ(r.actionTexts.size(), r.actions.size());
+        for (size_t i = 0; i < r.actions.size(); ++i) {
+          ASSERT_TRUE(logic::isApplicable(*t.problem, s, r.actions[i]));
+          s = logic::apply(*t.problem, r.actions[i], s);
+          EXPECT_EQ(r.actionTexts[i], logic::toString(*t.problem, r.actions[i]));
+        }
+        EXPECT_EQ(s, r.finalState);
+        EXPECT_EQ(r.seed, evaluationSeed(11, r.finalState.hash()));
+      }
+    }
+  }
+}
+
+// A level-1 result lands in the level-1 slots: the candidate's levels.level1, the tree nodes'
+// levels[0] and the counters' levels[0]; levels 2 and 3 stay not requested and empty.
+TEST(Evaluator, ResultsLandInTheLevelOneSlot) {
+  TowerScene t;
+  Evaluator synthetic = [&](const EvaluationRequest& r) {
+    Level1Result e;
+    e.status = r.actions.size() % 2 ? LevelStatus::kFeasible : LevelStatus::kInfeasible;
+    e.reason = e.feasible() ? "" : "even";
+    e.score = e.reward = static_cast<double>(r.actions.size());
+    e.cost = 0.5;
+    e.termination = "converged";
+    e.solverIterations = 7;
+    e.seconds = 1e-3;
+    return e;
+  };
+  Options o = tower3Options(Mode::kMcts, 30);
+  o.simplify = false;  // its solves count in the times, not in the evaluations
+  Mcts search(*t.problem, synthetic, o);
+  search.run();
+  const Report r = search.report();
+  ASSERT_FALSE(r.candidates.empty());
+  for (const Candidate& c : r.candidates) {
+    EXPECT_EQ(c.levels.level1.feasible(), c.actions.size() % 2 == 1);
+    EXPECT_EQ(c.levels.level1.reason, c.levels.level1.feasible() ? "" : "even");
+    EXPECT_EQ(c.levels.level1.score, static_cast<double>(c.actions.size()));
+    EXPECT_EQ(c.levels.level1.solverIterations, 7);
+    EXPECT_EQ(&c.levels.at(1), static_cast<const LevelResult*>(&c.levels.level1));
+    EXPECT_EQ(c.levels.level2.status, LevelStatus::kNotRequested);
+    EXPECT_EQ(c.levels.level3.status, LevelStatus::kNotRequested);
+    EXPECT_FALSE(c.trajectory.has_value());
+  }
+  const LevelCounters& l1 = r.counters.levels[0];
+  EXPECT_EQ(l1.evaluations, r.counters.iterations - static_cast<int>(r.counters.cacheHits));
+  EXPECT_GT(l1.feasible, 0);
+  EXPECT_LT(l1.feasible, l1.evaluations);
+  EXPECT_NEAR(l1.seconds, 1e-3 * l1.evaluations, 1e-12);
+  EXPECT_EQ(l1.medianSeconds, 1e-3);
+  for (int level : {1, 2}) {
+    EXPECT_EQ(r.counters.levels[level].evaluations, 0);
+    EXPECT_EQ(r.counters.levels[level].seconds, 0.0);
+  }
+  EXPECT_EQ(search.tree().root().levels[0].evaluations, r.counters.iterations);
+  for (const Node& n : search.tree().nodes()) {
+    EXPECT_EQ(n.levels[1].evaluations, 0);
+    EXPECT_EQ(n.levels[2].evaluations, 0);
+  }
+}
+
+// An evaluator that does not solve what it is asked is a programmer error.
+TEST(Evaluator, UnsolvedResultIsAnError) {
+  TowerScene t;
+  Evaluator lazy = [](const EvaluationRequest&) { return Level1Result(); };  // not requested
+  Mcts search(*t.problem, lazy, tower3Options(Mode::kMcts, 5));
+  try {
+    search.run();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "search: the evaluator returned a level-1 result with status 'not requested'");
+  }
+}
+
+TEST(LevelStatus, NamesParseBack) {
+  for (LevelStatus s : {LevelStatus::kNotRequested, LevelStatus::kPending, LevelStatus::kRunning,
+                        LevelStatus::kFeasible, LevelStatus::kInfeasible, LevelStatus::kFailed}) {
+    LevelStatus back = LevelStatus::kFailed;
+    ASSERT_TRUE(parseLevelStatus(levelStatusName(s), &back)) << levelStatusName(s);
+    EXPECT_EQ(back, s);
+  }
+  LevelStatus unchanged = LevelStatus::kPending;
+  EXPECT_FALSE(parseLevelStatus("done", &unchanged));
+  EXPECT_EQ(unchanged, LevelStatus::kPending);
+  EXPECT_STREQ(levelStatusName(LevelStatus::kNotRequested), "not requested");
+}
+
 // A synthetic evaluator on tower3 where the best end is a specific, rare sequence: MCTS must
 // steer towards it through backed-up values rather than stumble on it.
 TEST(Mcts, UsesBackedUpValues) {
@@ -425,9 +546,10 @@ TEST(Mcts, UsesBackedUpValues) {
   const auto board = *t.problem->findObject("board1");
   const auto onPred = *t.problem->domain().findPredicate("supports");
   const auto cyl1 = *t.problem->findObject("cyl1");
-  Evaluator synthetic = [&](const logic::State& s, uint64_t) {
-    Evaluation e;
-    e.feasible = true;
+  Evaluator synthetic = [&](const EvaluationRequest& r) {
+    const logic::State& s = r.finalState;
+    Level1Result e;
+    e.status = LevelStatus::kFeasible;
     // score 10 when board1 rests on cyl1 only, 1 otherwise
     const bool onCyl1 = s.holds(logic::Atom::make(onPred, {cyl1, board}));
     int supporters = 0;
@@ -440,7 +562,7 @@ TEST(Mcts, UsesBackedUpValues) {
   search.run();
   const Report r = search.report();
   ASSERT_NE(r.best(), nullptr);
-  EXPECT_EQ(r.best()->evaluation.score, 10.0);
+  EXPECT_EQ(r.best()->levels.level1.score, 10.0);
   EXPECT_TRUE(hasAction(*r.best(), "(place-board-on-1 board1 table cyl1"));
   // the root's mean lies between the worst and the best value, and its best is the best
   EXPECT_EQ(search.tree().root().best, 10.0);
@@ -455,19 +577,19 @@ TEST(Mcts, UsesBackedUpValues) {
 // and the optimum (the five-high tower, reward 51.8) needs about 400 iterations with seed 7.
 TEST(Tower6, MctsReachesTheOptimumAndExploitsIt) {
   TowerScene t("assets/scenes/tower6.yaml");
-  Evaluation oracle;
+  Level1Result oracle;
   const double best = test::bestTerminalScore(t, 7, &oracle);
   Mcts mcts(*t.problem, t.evaluator(), tower3Options(Mode::kMcts, 1000));
   mcts.run();
   ASSERT_NE(mcts.report().best(), nullptr);
   // the optimal structure (its reward); the geometry of a mirror-image variant may cost a
   // little more
-  EXPECT_DOUBLE_EQ(mcts.report().best()->evaluation.reward, oracle.reward);
-  EXPECT_GE(mcts.report().best()->evaluation.score, best - 0.1);
+  EXPECT_DOUBLE_EQ(mcts.report().best()->levels.level1.reward, oracle.reward);
+  EXPECT_GE(mcts.report().best()->levels.level1.score, best - 0.1);
   Mcts random(*t.problem, t.evaluator(), tower3Options(Mode::kRandom, 500));
   random.run();
   ASSERT_NE(random.report().best(), nullptr);
-  EXPECT_LE(random.report().best()->evaluation.score, best);
+  EXPECT_LE(random.report().best()->levels.level1.score, best);
   // the root's mean is the average value of all sampled sequences
   EXPECT_GT(mcts.tree().root().mean(), random.tree().root().mean());
 }
@@ -484,7 +606,8 @@ TEST(RolloutStop, FindsFeasibleStructuresWhereFullRolloutsCannot) {
   const scene::Scene sc = scene::generateTowerProblem(g);
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
   const logic::Problem problem = levels::towerProblem(sc, domain);
-  const Evaluator eval = level1Evaluator(sc, problem, searchEndSpaceSolverOptions());
+  const Evaluator eval =
+      planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions());
   auto run = [&](double stop) {
     Options o;
     o.mode = Mode::kMcts;
@@ -494,14 +617,14 @@ TEST(RolloutStop, FindsFeasibleStructuresWhereFullRolloutsCannot) {
     o.seconds = std::numeric_limits<double>::infinity();  // 40 iterations, however slow (TSan)
     Mcts mcts(problem, eval, o);
     mcts.run();
-    return std::make_pair(mcts.report().counters, mcts.report().best()->evaluation);
+    return std::make_pair(mcts.report().counters, mcts.report().best()->levels.level1);
   };
   const auto [fullCounters, fullBest] = run(0.0);
   const auto [shortCounters, shortBest] = run(0.1);
-  EXPECT_EQ(fullCounters.feasibleEvaluations, 0);
-  EXPECT_FALSE(fullBest.feasible);
-  EXPECT_GT(shortCounters.feasibleEvaluations, 10);
-  EXPECT_TRUE(shortBest.feasible);
+  EXPECT_EQ(fullCounters.levels[0].feasible, 0);
+  EXPECT_FALSE(fullBest.feasible());
+  EXPECT_GT(shortCounters.levels[0].feasible, 10);
+  EXPECT_TRUE(shortBest.feasible());
   EXPECT_GE(shortBest.depth, 3);
   EXPECT_LT(shortCounters.rolloutSteps * 3, fullCounters.rolloutSteps);
 }
@@ -519,11 +642,11 @@ TEST(EvaluationCache, KeysByCanonicalState) {
   ASSERT_EQ(slot, 0);
   EXPECT_FALSE(cache.ready(slot));
   EXPECT_EQ(cache.find(same), slot);
-  Evaluation e;
+  Level1Result e;
   e.score = 4.5;
   cache.fulfil(slot, e);
   EXPECT_TRUE(cache.ready(slot));
-  EXPECT_EQ(cache.evaluation(cache.find(same)).score, 4.5);
+  EXPECT_EQ(cache.result(cache.find(same)).score, 4.5);
   EXPECT_EQ(cache.hits(), 2);
   EXPECT_EQ(cache.misses(), 1);
   // capacity

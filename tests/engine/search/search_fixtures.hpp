@@ -13,6 +13,7 @@
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/grounder.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
 #include "lgp/search/mcts.hpp"
@@ -27,7 +28,7 @@ struct TowerScene {
         problem(std::make_unique<logic::Problem>(levels::towerProblem(scene, domain))) {}
 
   Evaluator evaluator() const {
-    return level1Evaluator(scene, *problem, searchEndSpaceSolverOptions());
+    return planner::level1Evaluator(scene, *problem, planner::searchEndSpaceSolverOptions());
   }
 
   /// Every distinct terminal state reachable from the initial state (depth-first).
@@ -51,13 +52,21 @@ struct TowerScene {
   std::unique_ptr<logic::Problem> problem;
 };
 
+/// A level-1 request for a final state alone (the level-1 evaluator reads nothing else).
+inline EvaluationRequest request(const logic::State& finalState, uint64_t seed) {
+  EvaluationRequest r;
+  r.finalState = finalState;
+  r.seed = seed;
+  return r;
+}
+
 /// The best value any terminal state reaches, evaluated with the search's seeds.
-inline double bestTerminalScore(const TowerScene& t, uint64_t seed, Evaluation* best = nullptr) {
+inline double bestTerminalScore(const TowerScene& t, uint64_t seed, Level1Result* best = nullptr) {
   const Evaluator eval = t.evaluator();
   double top = -1e300;
   for (const logic::State& s : t.terminalStates()) {
-    const Evaluation e = eval(s, evaluationSeed(seed, s.hash()));
-    if (e.feasible && e.score > top) {
+    const Level1Result e = eval(request(s, evaluationSeed(seed, s.hash())));
+    if (e.feasible() && e.score > top) {
       top = e.score;
       if (best) *best = e;
     }

@@ -27,6 +27,9 @@ TEST(NodeStates, ReplaysEveryNodeAndMarksCachedTerminals) {
     if (n.parent < 0) continue;
     const logic::GroundAction a = logic::parseGroundAction(p.problem(), n.action);
     EXPECT_EQ(states.state(n.id), logic::apply(p.problem(), a, states.state(n.parent))) << n.id;
+    // ... and the snapshot's structured action is the one its text names.
+    EXPECT_EQ(n.groundAction, a) << n.id;
+    EXPECT_EQ(states.state(n.id).hash(), n.stateHash) << n.id;
   }
   // tower3's 16 iterations reach 5 distinct final states with 11 cache hits; in the tree, the
   // terminal nodes that share a final state are the transpositions the cache served.

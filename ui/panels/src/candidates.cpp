@@ -32,7 +32,7 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
   const float side = static_cast<float>(ui.thumbnailSize);
   for (int i = 0; i < static_cast<int>(cands.size()); ++i) {
     const search::Candidate& cand = cands[i].candidate;
-    const search::Evaluation& e = cand.evaluation;
+    const search::Level1Result& e = cand.levels.level1;
     ImGui::PushID(i);
     if (i > 0) ImGui::SameLine();
     ImGui::BeginGroup();
@@ -70,8 +70,8 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
       ImGui::EndTooltip();
     }
     // Two short lines so the labels stay within the thumbnail's width.
-    ImGui::TextColored(e.feasible ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
-                       "#%d %.4g%s", i + 1, e.score, e.feasible ? "" : " inf");
+    ImGui::TextColored(e.feasible() ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
+                       "#%d %.4g%s", i + 1, e.score, e.feasible() ? "" : " inf");
     ImGui::TextDisabled("d%d f %.1e", e.depth, e.cost);
     bool g = ghost;
     if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;

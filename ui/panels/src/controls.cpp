@@ -13,9 +13,9 @@ namespace lgp::ui {
 
 std::string bestScoreText(const planner::Snapshot& s) {
   if (s.candidates.empty()) return "-";
-  const search::Evaluation& e = s.candidates.front().candidate.evaluation;
+  const search::Level1Result& e = s.candidates.front().candidate.levels.level1;
   char b[64];
-  std::snprintf(b, sizeof b, "%.4g%s", e.score, e.feasible ? "" : " (infeasible)");
+  std::snprintf(b, sizeof b, "%.4g%s", e.score, e.feasible() ? "" : " (infeasible)");
   return b;
 }
 
@@ -115,8 +115,9 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
   if (ui.showTimings) row("rollouts/s", "%.0f", ui.rolloutsPerSecond);
   row("nodes", "%d", s.totalNodes);
   row("cache hits", "%lld (%d states)", static_cast<long long>(c.cacheHits), c.cacheEntries);
-  row("level-1 solves", "%d (%d feasible)", c.evaluations, c.feasibleEvaluations);
-  if (ui.showTimings) row("median solve", "%.3g ms", c.level1MedianSeconds * 1e3);
+  const search::LevelCounters& l1 = c.levels[0];
+  row("level-1 solves", "%d (%d feasible)", l1.evaluations, l1.feasible);
+  if (ui.showTimings) row("median solve", "%.3g ms", l1.medianSeconds * 1e3);
   row("best r - f", "%s", bestScoreText(s).c_str());
   row("threads", "%d", s.options.threads);
   ImGui::EndTable();

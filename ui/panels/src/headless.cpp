@@ -51,7 +51,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
 
   // One thread, the seed, exactly N iterations, no time budget: the same tree every run.
   planner::Options po;
-  po.search = search::optionsFromScene(scene);
+  po.search = planner::searchOptionsFromScene(scene);
   if (o.seed) po.search.seed = *o.seed;
   if (o.mode) po.search.mode = *o.mode;
   po.search.boundStop = o.boundStop;
@@ -121,7 +121,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
                     int frames, int threads) {
   render::HeadlessContext context;
   planner::Options po;
-  po.search = search::optionsFromScene(scene);
+  po.search = planner::searchOptionsFromScene(scene);
   po.search.threads = threads;
   po.search.rollouts = 1000000;
   po.search.seconds = 3600;

@@ -1,7 +1,5 @@
 #include "lgp/ui/node_states.hpp"
 
-#include <exception>
-
 #include "lgp/logic/ground_action.hpp"
 
 namespace lgp::ui {
@@ -26,16 +24,8 @@ void NodeStates::update(const planner::Snapshot& s) {
   for (int i = size(); i < n; ++i) {
     const planner::TreeNode& node = s.nodes[i];
     logic::State st;
-    if (node.parent >= 0 && node.parent < i) {
-      try {
-        const logic::GroundAction a = logic::parseGroundAction(problem_, node.action);
-        st = logic::apply(problem_, a, states_[node.parent]);
-      } catch (const std::exception&) {
-        // The engine wrote the text from a ground action of this problem; a parse failure would
-        // be a bug there. Keep the parent's state rather than stop the UI.
-        st = states_[node.parent];
-      }
-    }
+    if (node.parent >= 0 && node.parent < i)
+      st = logic::apply(problem_, node.groundAction, states_[node.parent]);
     states_.push_back(std::move(st));
     duplicate_.push_back(0);
   }

@@ -1,5 +1,7 @@
 #include "lgp/ui/scene_draw.hpp"
 
+#include <algorithm>
+
 namespace lgp::ui {
 
 Eigen::Vector4f kindColour(const std::string& kind) {
@@ -15,7 +17,7 @@ Eigen::Vector4f kindColour(const std::string& kind) {
 
 namespace {
 
-render::DrawItem itemOf(const planner::Body& b, const MeshLookup& meshes) {
+render::DrawItem itemOf(const planner::BodyModel& b, const Pose& pose, const MeshLookup& meshes) {
   render::DrawItem it;
   const int mesh = (!b.mesh.empty() && meshes) ? meshes(b.mesh) : -1;
   if (mesh >= 0) {
@@ -29,33 +31,35 @@ render::DrawItem itemOf(const planner::Body& b, const MeshLookup& meshes) {
     it.primitive = render::Primitive::Box;
     it.size = b.size.cast<float>();
   }
-  it.position = b.pose.pos.cast<float>();
-  it.rotation = b.pose.rot.cast<float>();
+  it.position = pose.pos.cast<float>();
+  it.rotation = pose.rot.cast<float>();
   it.colour = kindColour(b.kind);
   return it;
 }
 
-bool samePose(const planner::Body& a, const planner::Body& b, double tol) {
-  return (a.pose.pos - b.pose.pos).norm() <= tol && a.pose.rot.angularDistance(b.pose.rot) <= tol;
+bool samePose(const Pose& a, const Pose& b, double tol) {
+  return (a.pos - b.pos).norm() <= tol && a.rot.angularDistance(b.rot) <= tol;
 }
 
 }  // namespace
 
-render::DrawList sceneDrawList(const std::vector<planner::Body>& bodies,
+render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vector<Pose>& poses,
                                const SceneDrawOptions& options, const MeshLookup& meshes) {
   render::DrawList list;
-  list.items.reserve(bodies.size() * (options.ghost ? 2 : 1));
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    render::DrawItem it = itemOf(bodies[i], meshes);
+  const std::vector<planner::BodyModel>& bodies = model.bodies;
+  const size_t n = std::min(bodies.size(), poses.size());
+  list.items.reserve(n * (options.ghost ? 2 : 1));
+  for (size_t i = 0; i < n; ++i) {
+    render::DrawItem it = itemOf(bodies[i], poses[i], meshes);
     it.id = static_cast<int>(i);
     if (static_cast<int>(i) == options.selectedBody) it.style = render::Style::Selected;
     list.items.push_back(it);
   }
   if (options.ghost) {
-    const std::vector<planner::Body>& g = *options.ghost;
-    for (size_t i = 0; i < g.size(); ++i) {
-      if (i < bodies.size() && samePose(bodies[i], g[i], options.ghostTolerance)) continue;
-      render::DrawItem it = itemOf(g[i], meshes);
+    const std::vector<Pose>& g = *options.ghost;
+    for (size_t i = 0; i < std::min(g.size(), bodies.size()); ++i) {
+      if (i < n && samePose(poses[i], g[i], options.ghostTolerance)) continue;
+      render::DrawItem it = itemOf(bodies[i], g[i], meshes);
       it.id = static_cast<int>(bodies.size() + i);
       it.style = render::Style::Ghost;
       list.items.push_back(it);

@@ -28,8 +28,8 @@ std::uint64_t newGeneration() {
 
 void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   // The search stops at the bound of this scene's pieces and rolls out for its objective.
-  search::fitToScene(options_.search, scene);
-  search::fitToScene(ui_.options, scene);
+  planner::fitToScene(options_.search, scene);
+  planner::fitToScene(ui_.options, scene);
   // Build the new planner first: a bad domain leaves the old one running.
   auto fresh = std::make_unique<planner::Planner>(scene, options_);
   if (planner_) {
@@ -115,7 +115,7 @@ void Workbench::apply(const Command& c) {
       }
       case K::kLoadScene: {
         scene::Scene s = scene::loadScene(ui_.scenePath);
-        options_.search = search::optionsFromScene(s);
+        options_.search = planner::searchOptionsFromScene(s);
         ui_.options = options_.search;
         replacePlanner(std::move(s), ui_.scenePath);
         break;

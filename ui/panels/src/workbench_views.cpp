@@ -22,14 +22,14 @@ std::string cameraKey(const render::Camera& c) {
 
 // The bodies a candidate moved (plus the build table), so its thumbnail frames the tower and not
 // the whole scene with its large table.
-render::DrawList movedOnly(const render::DrawList& all, const std::vector<planner::Body>& bodies,
-                           const std::vector<planner::Body>& initial) {
+render::DrawList movedOnly(const render::DrawList& all, const std::vector<Pose>& poses,
+                           const std::vector<Pose>& initial) {
   render::DrawList out;
   for (const render::DrawItem& it : all.items) {
     const int i = it.id;
-    if (i < 0 || i >= static_cast<int>(bodies.size())) continue;
-    const bool moved = i < static_cast<int>(initial.size()) &&
-                       (bodies[i].pose.pos - initial[i].pose.pos).norm() > 1e-4;
+    if (i < 0 || i >= static_cast<int>(poses.size())) continue;
+    const bool moved =
+        i < static_cast<int>(initial.size()) && (poses[i].pos - initial[i].pos).norm() > 1e-4;
     if (moved) out.items.push_back(it);
   }
   return out;
@@ -57,11 +57,11 @@ int Workbench::meshId(const std::string& file) {
   return id;
 }
 
-const std::vector<planner::Body>& Workbench::shownBodies() const {
+const std::vector<Pose>& Workbench::shownPoses() const {
   const planner::Snapshot& s = *snapshot_;
   if (ui_.selectedCandidate >= 0 && ui_.selectedCandidate < static_cast<int>(s.candidates.size()))
-    return s.candidates[ui_.selectedCandidate].bodies;
-  return s.initialBodies;
+    return s.candidates[ui_.selectedCandidate].poses;
+  return s.model->initialPoses;
 }
 
 void Workbench::renderViews() {
@@ -73,13 +73,14 @@ void Workbench::renderViews() {
   };
 
   // --- Viewport ----------------------------------------------------------------------------------
-  const std::vector<planner::Body>& bodies = shownBodies();
+  const planner::SceneModel& model = *s.model;
+  const std::vector<Pose>& poses = shownPoses();
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
-  if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].bodies;
-  viewportList_ = sceneDrawList(bodies, options, lookup);
+  if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].poses;
+  viewportList_ = sceneDrawList(model, poses, options, lookup);
   withMeshes(viewportList_);
   if (ui_.cameraFrameRequested && !viewportList_.items.empty()) {
     ui_.camera.frame(viewportList_);
@@ -92,12 +93,12 @@ void Workbench::renderViews() {
   if (ui_.viewportMouse[0] >= 0) {
     const render::Ray ray = ui_.camera.ray(ui_.viewportMouse[0], ui_.viewportMouse[1], w, h);
     const std::optional<render::Hit> hit = render::pick(viewportList_, ray);
-    const int n = static_cast<int>(bodies.size());
+    const int n = model.size();
     if (hit && hit->id >= 0) {
       const int body = hit->id < n ? hit->id : hit->id - n;
       if (body < n)
-        ui_.hoveredBody =
-            bodies[body].name + " (" + bodies[body].kind + ")" + (hit->id >= n ? ", ghost" : "");
+        ui_.hoveredBody = model.bodies[body].name + " (" + model.bodies[body].kind + ")" +
+                          (hit->id >= n ? ", ghost" : "");
       if (ui_.viewportClicked) ui_.selectedBody = body;
       if (ui_.viewportDoubleClicked) ui_.camera.centreOn(hit->point);
     } else if (ui_.viewportClicked) {
@@ -105,7 +106,7 @@ void Workbench::renderViews() {
     }
     if (ui_.viewportClicked || ui_.viewportDoubleClicked) {
       options.selectedBody = ui_.selectedBody;
-      viewportList_ = sceneDrawList(bodies, options, lookup);
+      viewportList_ = sceneDrawList(model, poses, options, lookup);
       withMeshes(viewportList_);
     }
   }
@@ -140,10 +141,10 @@ void Workbench::renderViews() {
     if (it != thumbnails_.end()) {
       fb = std::move(it->second);
     } else {
-      render::DrawList list = sceneDrawList(c.bodies, SceneDrawOptions{}, lookup);
+      render::DrawList list = sceneDrawList(model, c.poses, SceneDrawOptions{}, lookup);
       withMeshes(list);
       list.grid = false;
-      render::DrawList framed = movedOnly(list, c.bodies, s.initialBodies);
+      render::DrawList framed = movedOnly(list, c.poses, model.initialPoses);
       if (framed.items.empty()) framed = list;
       render::Camera cam;
       cam.frame(framed);

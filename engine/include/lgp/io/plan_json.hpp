@@ -10,6 +10,13 @@
 
 namespace lgp::io {
 
+/// The version of the `lgp-plan` document planJson writes. 2: per candidate, the results of
+/// every level nested under "levels" and an optional "trajectory" (1: flat level-1 fields);
+/// readPlan reads both.
+inline constexpr int kPlanFormatVersion = 2;
+/// The version of the `lgp-snapshot` document (2: candidates as in the plan document version 2).
+inline constexpr int kSnapshotFormatVersion = 2;
+
 /// What was asked of the search, recorded next to the result.
 struct PlanRun {
   std::string scenePath;    // as given on the command line
@@ -17,8 +24,9 @@ struct PlanRun {
 };
 
 /// The `lgp plan` document: scene, objective, seed, options, search counters, the best plan
-/// (actions, r, f, score, feasibility, the end configuration of every table and object), the
-/// other candidates, level-1 and rollout timings. `best` is null when nothing was evaluated.
+/// (actions, the result of each level: r, f, score, feasibility; the end configuration of every
+/// table and object; the trajectory when it has one), the other candidates, per-level and
+/// rollout timings. `best` is null when nothing was evaluated.
 std::string planJson(const scene::Scene& scene, const PlanRun& run, const search::Report& report);
 
 /// A planner snapshot: state, counters, candidates with their bodies and the flattened tree.

@@ -1,7 +1,7 @@
 #pragma once
 // Level 1 of one final symbolic state, re-run with everything the workbench's node inspector
 // shows: the structure, every term's value and violation, the solver's per-iteration trace and
-// timings. The search runs the same solve without a trace (search::searchEndSpaceSolverOptions);
+// timings. The search runs the same solve without a trace (planner::searchEndSpaceSolverOptions);
 // with the same seed the result is the same end configuration.
 
 #include <cstdint>

@@ -25,7 +25,7 @@ struct Body {
 };
 
 /// Every table and object of the scene at `poses` (tables first, then objects, in scene order,
-/// as search::Evaluation::poses; empty: the scene's initial poses). Tables are static boxes;
+/// as search::Level1Result::poses; empty: the scene's initial poses). Tables are static boxes;
 /// every object, placed or not, is a free body of mass Object::mass() with its real shape: box,
 /// cylinder, or a cup's mesh (its convex hull) where the cup has one, else its cylinder.
 std::vector<Body> bodiesFromScene(const scene::Scene& scene, const std::vector<Pose>& poses = {});

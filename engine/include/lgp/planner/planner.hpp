@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "lgp/logic/problem.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/planner/snapshot.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
@@ -41,13 +42,6 @@ struct Options {
   /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
   bool IsValid(std::string* why) const;
 };
-
-/// Makes the evaluator of final states for a scene and its logic problem (both outlive it).
-using EvaluatorFactory =
-    std::function<search::Evaluator(const scene::Scene&, const logic::Problem&)>;
-
-/// The level-1 evaluator (search::level1Evaluator with search::searchEndSpaceSolverOptions).
-EvaluatorFactory level1EvaluatorFactory();
 
 class Planner {
  public:
@@ -106,7 +100,7 @@ class Planner {
   std::unique_ptr<const scene::Scene> scene_;
   std::unique_ptr<const logic::Problem> problem_;
   search::Evaluator evaluator_;
-  std::vector<Body> initialBodies_;
+  std::shared_ptr<const SceneModel> model_;  // the scene's bodies, shared by every snapshot
 
   // Owned by the search thread once it runs.
   std::unique_ptr<search::Mcts> mcts_;

@@ -5,12 +5,15 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "lgp/core/pose.hpp"
 #include "lgp/geom/shape.hpp"
+#include "lgp/logic/ground_action.hpp"
 #include "lgp/scene/scene.hpp"
+#include "lgp/search/evaluation.hpp"
 #include "lgp/search/mcts.hpp"
 #include "lgp/search/tree.hpp"
 
@@ -25,19 +28,37 @@ enum class RunState : std::uint8_t {
 };
 const char* runStateName(RunState s);  // "idle", "running", "paused", "finished", "failed"
 
-/// A table or object of the scene at some pose, with what is needed to draw it.
-struct Body {
+/// What is constant about a table or object of the scene, with what is needed to draw it.
+struct BodyModel {
   std::string name;
   std::string kind;  // "table", or scene::objectKindName: "block", "cylinder", "board", "cup"
   geom::ShapeType shape = geom::ShapeType::Box;  // Box or Cylinder (a cup: its cylinder)
   Vec3 size = Vec3::Zero();  // Box: full extents (sx, sy, sz); Cylinder: (radius, height, 0); m
   std::string mesh;          // cups drawn as a mesh: the file, else ""
-  Pose pose;                 // world pose of the shape's centre, metres
   double mass = 0.0;         // kg (scene::Object::mass()); 0 for a table (fixed in the world)
 };
 
-/// Every body of the scene (tables, then objects, in scene order) at `poses` (the same order,
-/// as search::Evaluation::poses); empty `poses`: the scene's initial poses.
+/// The bodies of a scene, listed once (Model/Data: every configuration of a snapshot is a pose
+/// vector in this order). Built once per scene load and shared by every snapshot of it.
+struct SceneModel {
+  std::vector<BodyModel> bodies;   // tables, then objects, in scene order
+  std::vector<Pose> initialPoses;  // the scene's poses, the same order
+  int numTables = 0;               // bodies[0, numTables) are the tables
+
+  int size() const { return static_cast<int>(bodies.size()); }
+};
+
+/// The model of `scene`'s bodies.
+std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene);
+
+/// A body at a pose: a plan document's object (io::readPlan), the physics verifier's input.
+struct Body : BodyModel {
+  Pose pose;  // world pose of the shape's centre, metres
+};
+
+/// Every body of the model at `poses` (one per body; empty: the initial poses).
+std::vector<Body> bodiesAt(const SceneModel& model, const std::vector<Pose>& poses = {});
+/// The same for a scene (builds its model).
 std::vector<Body> bodiesAt(const scene::Scene& scene, const std::vector<Pose>& poses = {});
 
 /// One node of the search tree, flattened. Parents come before their children.
@@ -45,7 +66,10 @@ struct TreeNode {
   int id = 0;
   int parent = -1;
   int depth = 0;
-  std::string action;  // PDDL text of the action from the parent ("" at the root)
+  std::string action;                // PDDL text of the action from the parent ("" at the root)
+  logic::GroundAction groundAction;  // the same action as a value (unused at the root): the
+                                     // UI replays states with it instead of parsing the text
+  std::uint64_t stateHash = 0;       // State::hash() of the node's state
   int visits = 0;
   int inFlight = 0;
   double mean = 0.0;  // mean backed-up value (score, less the infeasibility penalty)
@@ -57,10 +81,11 @@ struct TreeNode {
   std::array<search::LevelStats, search::kNumLevels> levels{};
 };
 
-/// A top-K candidate and its end configuration.
+/// A top-K candidate and its end configuration (data of the snapshot's model).
 struct CandidateView {
-  search::Candidate candidate;  // actions, evaluation (r, f, score, feasible, poses), ...
-  std::vector<Body> bodies;     // bodiesAt(scene, candidate.evaluation.poses)
+  search::Candidate candidate;  // actions, results per level (r, f, score, poses), trajectory
+  std::vector<Pose> poses;      // the end configuration, one pose per model body: the level-1
+                                // poses, or the initial ones where the evaluator gave none
 };
 
 struct Snapshot {
@@ -73,7 +98,8 @@ struct Snapshot {
   int totalNodes = 1;                     // nodes in the tree
   std::vector<TreeNode> nodes;            // the first min(totalNodes, Options::snapshotNodes) nodes
   std::vector<CandidateView> candidates;  // best first
-  std::vector<Body> initialBodies;        // the scene at its initial poses
+  std::shared_ptr<const SceneModel> model;  // the scene's bodies (never null), shared by every
+                                            // snapshot of one scene load
   std::string sceneName;
 };
 

@@ -31,8 +31,9 @@ struct GeneratorOptions {
 /// them (top at z = 0.6 m); the build site is a 0.6 x 0.6 m table beside it. The robot is
 /// paperRobot() over both tables, its carriage 1 m above them, able to rise until the gripper
 /// holds the tallest piece 0.1 m above the tallest column the pieces allow (alternating
-/// pillars and boards, search::rewardBound); the planner seed is the generator's seed. Uses lgp::Rng only:
-/// the same options give the same scene, and writeScene the same bytes. Options must be valid.
+/// pillars and boards, levels::rewardBound); the planner seed is the generator's seed. Uses
+/// lgp::Rng only: the same options give the same scene, and writeScene the same bytes. Options must
+/// be valid.
 Scene generateTowerProblem(const GeneratorOptions& options);
 
 }  // namespace lgp::scene

@@ -1,65 +1,107 @@
 #pragma once
-// What the search learns about one final symbolic state: the level-1 result (paper 4.1) as plain
-// values, and the Evaluator seam through which the search obtains it.
+// What the search learns about one action sequence, as plain values: an EvaluationRequest (the
+// sequence, its final symbolic state, the seed and the geometric level), the result of one level
+// (LevelResult; level 1's end-space values in Level1Result) and the results of all three levels
+// of a candidate (LevelResults). The Evaluator is the seam through which the search obtains
+// level-1 results.
 //
-// The search never calls the levels module directly: it asks an Evaluator. level1Evaluator()
-// is the real one (structure of the state -> end-space NLP -> r, f, poses); tests inject
-// synthetic or failing evaluators through the same seam.
+// The search knows nothing of geometry: it depends on logic and core alone (a test checks the
+// includes). The real level-1 evaluator (structure of the state -> end-space NLP -> r, f,
+// poses) lives in the planner (planner/evaluators.hpp), which joins the scene, the levels and
+// the search; tests inject synthetic or failing evaluators through the same seam. The search
+// requests level 1 only; levels 2 (keyframes) and 3 (the full path) will be run by the planner
+// on the top-K candidates and written into their slots of LevelResults.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "lgp/core/pose.hpp"
-#include "lgp/levels/end_space.hpp"
-#include "lgp/logic/problem.hpp"
+#include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/state.hpp"
-#include "lgp/optim/options.hpp"
-#include "lgp/scene/scene.hpp"
 
 namespace lgp::search {
 
-/// One level-1 evaluation of a final state, as plain values.
-struct Evaluation {
-  bool feasible = false;          // constraints within the end space's feasibility tolerance
-  double reward = 0.0;            // r (appendix A)
-  double cost = 0.0;              // f: sum of squared sos terms at the optimum
-  double score = 0.0;             // r - f
-  int depth = 0;                  // depth of the highest piece, levels
-  double height = 0.0;            // highest top face above the build table's top, metres
+inline constexpr int kNumLevels = 3;  // level 1 (end space), 2 (keyframes), 3 (full path)
+
+/// Where one level of one action sequence stands.
+enum class LevelStatus : std::uint8_t {
+  kNotRequested,  // nobody asked for this level (levels 2 and 3 today)
+  kPending,       // asked for, waiting for a worker
+  kRunning,       // a worker is solving it
+  kFeasible,      // solved: every constraint within the level's feasibility tolerance
+  kInfeasible,    // solved, but a constraint is violated (LevelResult::reason says which)
+  kFailed,        // the solve broke down (NaN, invalid input; LevelResult::reason says why)
+};
+/// "not requested", "pending", "running", "feasible", "infeasible", "failed".
+const char* levelStatusName(LevelStatus s);
+/// True and sets *s for those names.
+bool parseLevelStatus(const std::string& name, LevelStatus* s);
+
+/// The result of one geometric level for one action sequence.
+struct LevelResult {
+  LevelStatus status = LevelStatus::kNotRequested;
+  std::string reason;             // kInfeasible, kFailed: one line saying why; else ""
+  double cost = 0.0;              // the level's objective at the optimum (level 1: f)
+  double seconds = 0.0;           // wall time of the evaluation (build + solve), seconds
+  int solverIterations = 0;       // Newton iterations of the NLP solve
+  std::string termination;        // optim::terminationName of the solve ("" when not solved)
   double maxEqViolation = 0.0;    // max |h| of the equalities (scaled units)
   double maxIneqViolation = 0.0;  // max(0, g) of the inequalities (scaled units)
-  double seconds = 0.0;           // wall time of this evaluation (build + solve), seconds
-  int solverIterations = 0;       // Newton iterations of the NLP solve
-  std::string termination;        // optim::terminationName of the solve
-  // World pose of every body's centre in the end configuration: the scene's tables, then its
-  // objects, in scene order (levels::Structure numbering). Empty for synthetic evaluators.
-  std::vector<Pose> poses;
 
+  bool feasible() const { return status == LevelStatus::kFeasible; }
+  /// Solved, feasible or not (a result the search can back up).
+  bool solved() const {
+    return status == LevelStatus::kFeasible || status == LevelStatus::kInfeasible ||
+           status == LevelStatus::kFailed;
+  }
   double maxViolation() const { return std::max(maxEqViolation, maxIneqViolation); }
 };
 
-/// Evaluates a final state. `seed` seeds the evaluation's own Rng (the NLP's start noise); the
-/// search derives it from the options' seed and the state, so the same state always gets the
-/// same seed. Must be safe to call from several threads at once when Options::threads > 1.
-/// May throw: the search passes the exception to its caller (the planner turns it into a failed
-/// state).
-using Evaluator = std::function<Evaluation(const logic::State& finalState, uint64_t seed)>;
+/// Level 1 (paper 4.1): the end configuration of the final state, and what the objective says
+/// of it.
+struct Level1Result : LevelResult {
+  double reward = 0.0;  // r (appendix A)
+  double score = 0.0;   // r - f
+  int depth = 0;        // depth of the highest piece, levels
+  double height = 0.0;  // highest top face above the build table's top, metres
+  // World pose of every body's centre in the end configuration: the scene's tables, then its
+  // objects, in scene order (levels::Structure numbering). Empty for synthetic evaluators.
+  std::vector<Pose> poses;
+};
 
-/// The level-1 evaluator of a tower scene: levels::structureFromState, then
-/// levels::solveEndSpace with these options (the solver's trace is only recorded if asked for).
-/// `scene` and `problem` must outlive the evaluator; calls from several threads are safe.
-Evaluator level1Evaluator(const scene::Scene& scene, const logic::Problem& problem,
-                          const optim::Options& solverOptions,
-                          const levels::EndSpaceOptions& endSpaceOptions = {});
+/// One result per level of a candidate action sequence. Level 1 keeps its end-space values;
+/// levels 2 and 3 are "not requested" until the planner runs them.
+struct LevelResults {
+  Level1Result level1;
+  LevelResult level2;  // keyframes
+  LevelResult level3;  // the full path
 
-/// The level-1 solver options the search uses by default: defaultEndSpaceSolverOptions()
-/// without the trace (a search makes thousands of solves and keeps none of their traces).
-optim::Options searchEndSpaceSolverOptions();
+  /// The result of `level` (1, 2 or 3); for level 1 its LevelResult part.
+  const LevelResult& at(int level) const;
+  LevelResult& at(int level);
+};
 
-/// One evaluation, converted from a level-1 result (`seconds` as measured by the caller).
-Evaluation fromEndSpaceResult(const levels::EndSpaceResult& result, double seconds);
+/// What an Evaluator is asked: evaluate this action sequence at this level.
+struct EvaluationRequest {
+  int level = 1;                             // 1, 2 or 3
+  std::vector<logic::GroundAction> actions;  // the sequence from the initial state
+  std::vector<std::string> actionTexts;      // logic::toString of each, PDDL style
+  logic::State finalState;                   // the state after the last action
+  std::uint64_t seed = 0;  // seeds the evaluation's own Rng (the NLP's start noise); the
+                           // search derives it from its seed and the final state's hash
+                           // (evaluationSeed), so the same state always gets the same seed
+};
+
+/// Evaluates a request of level 1 and returns its result (status feasible, infeasible or
+/// failed). Level 1 depends on the final state alone (the structure defines the end-space NLP),
+/// which is why the search caches its results by final state; the sequence is there for the
+/// levels that need it and for messages. Must be safe to call from several threads at once when
+/// Options::threads > 1. May throw: the search passes the exception to its caller (the planner
+/// turns it into a failed state).
+using Evaluator = std::function<Level1Result(const EvaluationRequest& request)>;
 
 }  // namespace lgp::search

@@ -1,8 +1,8 @@
 #pragma once
-// The cache of level-1 results, keyed by the canonical final symbolic state (State::hash() and
-// full equality of the sorted atoms): many action sequences reach the same structure (placing
-// two pillars in either order, the symmetric variants of place-board-on-2, ...), and the
-// structure alone defines the end-space NLP.
+// The cache of level-1 results (Level1Result), keyed by the canonical final symbolic state
+// (State::hash() and full equality of the sorted atoms): many action sequences reach the same
+// structure (placing two pillars in either order, the symmetric variants of place-board-on-2,
+// ...), and the structure alone defines the end-space NLP.
 //
 // An entry may be pending (its evaluation runs on the pool) or ready. The search thread owns the
 // cache: lookups and inserts happen only there, workers never touch it, so it takes no lock.
@@ -27,10 +27,10 @@ class EvaluationCache {
   /// A new pending slot for `state` (which must not be in the cache); -1 when the cache is full.
   int insertPending(const logic::State& state);
   /// Marks a slot ready with its evaluation.
-  void fulfil(int slot, Evaluation evaluation);
+  void fulfil(int slot, Level1Result result);
 
   bool ready(int slot) const { return slots_[slot].ready; }
-  const Evaluation& evaluation(int slot) const { return slots_[slot].evaluation; }
+  const Level1Result& result(int slot) const { return slots_[slot].result; }
 
   std::size_t size() const { return slots_.size(); }  // distinct states stored
   std::size_t capacity() const { return capacity_; }
@@ -41,7 +41,7 @@ class EvaluationCache {
  private:
   struct Slot {
     bool ready = false;
-    Evaluation evaluation;
+    Level1Result result;
   };
   std::size_t capacity_;
   std::unordered_map<logic::State, int> index_;  // std::hash<State> is State::hash()

@@ -28,16 +28,19 @@
 // Every random choice draws from an Rng seeded from (seed, iteration); the evaluation of a state
 // is seeded from (seed, state hash), so a cache hit returns exactly what a new solve would.
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lgp/core/rng.hpp"
+#include "lgp/core/trajectory.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/problem.hpp"
 #include "lgp/logic/state.hpp"
@@ -85,8 +88,8 @@ struct Options {
   /// improve the best candidate; 0: never.
   int patience = 0;
   /// Stop (StopReason::kBound) once a feasible candidate reaches this depth (levels; 0: never)
-  /// or this reward (+inf: never): the bound of the scene's pieces (search/bound.hpp), which
-  /// fitToScene sets unless boundStop is false.
+  /// or this reward (+inf: never): the bound of the scene's pieces (levels/bound.hpp), which
+  /// planner::fitToScene sets unless boundStop is false.
   bool boundStop = true;
   int stopDepth = 0;
   double stopReward = std::numeric_limits<double>::infinity();
@@ -105,9 +108,12 @@ struct Candidate {
   std::vector<std::string> actionTexts;  // logic::toString of each, PDDL style
   std::uint64_t stateHash = 0;           // State::hash() of the final state
   std::vector<std::string> facts;        // logic::facts of the final state
-  Evaluation evaluation;
-  int iteration = 0;  // 0-based iteration that first reached it
-  int node = -1;      // the deepest tree node of its sequence
+  LevelResults levels;                   // level 1 from the search; 2 and 3 not requested yet
+  int iteration = 0;                     // 0-based iteration that first reached it
+  int node = -1;                         // the deepest tree node of its sequence
+  // The robot's path that executes the sequence (level 3), once one is computed; the search
+  // never computes one.
+  std::optional<Trajectory> trajectory;
 };
 
 /// The seed the search passes to the Evaluator for a final state with this State::hash().
@@ -132,6 +138,16 @@ const char* stopReasonName(StopReason r);  // "iterations", "rollouts", "seconds
 /// for a pause (kIterations, kStopped, kNone): run() simplifies the best before it returns one.
 bool endsSearch(StopReason r);
 
+/// Evaluations of one geometric level and their times (solves actually run: cache hits and
+/// the simplification's solves excluded from the counts, included in the times).
+struct LevelCounters {
+  int evaluations = 0;         // solves run (level 1: iterations - cache hits)
+  int feasible = 0;            // of which feasible
+  double seconds = 0.0;        // sum of the solve times (on any thread), seconds
+  double medianSeconds = 0.0;  // per solve
+  double maxSeconds = 0.0;
+};
+
 /// Counters and timings of a search so far (plain values, cheap to copy).
 struct Counters {
   int iterations = 0;             // completed iterations (each backed up one evaluation)
@@ -140,13 +156,11 @@ struct Counters {
   int nodes = 1;                  // tree nodes
   std::int64_t cacheHits = 0;     // iterations whose final state was already cached (or pending)
   int cacheEntries = 0;           // distinct final states in the cache
-  int evaluations = 0;            // level-1 solves actually run (iterations - cache hits)
-  int feasibleEvaluations = 0;
-  double seconds = 0.0;         // wall time spent in run() calls, seconds
-  double rolloutSeconds = 0.0;  // of which in selection, expansion and symbolic rollouts
-  double level1Seconds = 0.0;   // sum of the level-1 solve times (on any thread)
-  double level1MedianSeconds = 0.0;
-  double level1MaxSeconds = 0.0;
+  // Per level (levels[0]: level 1, the only one the search runs; medians only through
+  // Mcts::counters()).
+  std::array<LevelCounters, kNumLevels> levels{};
+  double seconds = 0.0;               // wall time spent in run() calls, seconds
+  double rolloutSeconds = 0.0;        // of which in selection, expansion and symbolic rollouts
   double rolloutMedianSeconds = 0.0;  // per rollout (selection + expansion + rollout)
   double rolloutMaxSeconds = 0.0;
   bool exhausted = false;   // the MCTS tree covers the whole action space
@@ -175,7 +189,7 @@ using ProgressCallback = std::function<bool(const Mcts&)>;
 
 class Mcts {
  public:
-  /// `problem` must outlive the search. `evaluator` evaluates final states (see Evaluator).
+  /// `problem` must outlive the search. `evaluator` evaluates level-1 requests (see Evaluator).
   /// Throws std::invalid_argument when the options are not valid.
   Mcts(const logic::Problem& problem, Evaluator evaluator, const Options& options);
   ~Mcts();
@@ -221,12 +235,13 @@ class Mcts {
   void defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng);
   void randomIteration(Job& job, logic::State& state, Rng& rng);
   void dispatch(Job& job);
+  Level1Result evaluate(const EvaluationRequest& request) const;  // any thread
   // The simplification of the best candidate (docs/search.md).
   bool submitSimplification(Job& job);
-  void backupSimplification(Job& job, Evaluation e);
+  void backupSimplification(Job& job, Level1Result e);
   void followBest();
   void backup(Job& job);
-  bool offerCandidate(const Job& job, Evaluation e, int node);
+  bool offerCandidate(const Job& job, Level1Result e, int node);
   StopReason budgetReason(int submitted, int iterations, double elapsed) const;
 
   const logic::Problem& problem_;
@@ -240,21 +255,5 @@ class Mcts {
   StopReason lastStop_ = StopReason::kNone;
   std::unique_ptr<Impl> impl_;
 };
-
-/// The search options a scene's `planner:` block asks for (rollouts, seconds, seed, threads,
-/// max depth); the other fields keep their defaults.
-Options optionsFromScene(const scene::PlannerOptions& planner);
-/// Fits the options to the scene's objective: the stop at the bound of its pieces
-/// (search::rewardBound: tower, stopDepth = its depth; cup_height, stopReward = its reward less
-/// 1e-6, none where the cup has no seat).
-void fitToScene(Options& options, const scene::Scene& scene);
-/// The default search of a scene: its planner block as above, and fitToScene.
-Options optionsFromScene(const scene::Scene& scene);
-
-/// Convenience: a whole search of a tower scene with the level-1 evaluator: builds the domain
-/// and logic problem of the scene, runs until a budget is spent. Throws InputError for a bad
-/// domain; std::invalid_argument for bad options.
-Report planScene(const scene::Scene& scene, const Options& options,
-                 const ProgressCallback& progress = {});
 
 }  // namespace lgp::search

@@ -7,7 +7,7 @@
 // above its carrier's, so "higher" needs no geometry. The reward grows with the depth of the
 // highest piece (10 per level against 0.2 n^2 per object), and a random rollout that spreads the
 // pieces over several short towers wastes them: stacking on the top builds the alternating
-// column whose depth is the bound (search/bound.hpp).
+// column whose depth is the bound (levels/bound.hpp).
 
 #include <cstdint>
 #include <vector>

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lgp/logic/ground_action.hpp"
+#include "lgp/search/evaluation.hpp"
 
 namespace lgp::search {
 
@@ -26,8 +27,6 @@ struct LevelStats {
   double seconds = 0.0;    // wall time of the best one's solve, seconds (a cache hit reports
                            // the time of the solve that filled the cache)
 };
-
-inline constexpr int kNumLevels = 3;  // level 1 (end space), 2 (keyframes), 3 (full path)
 
 struct Node {
   int parent = -1;              // index of the parent; -1 for the root

@@ -1,7 +1,8 @@
 #pragma once
 // Per-node facts the snapshot does not carry, derived on the UI thread: each node's symbolic
-// state (replayed from the root by parsing the node's action text, incrementally: a snapshot
-// only adds nodes until the next reset) and whether its level-1 result came from the cache.
+// state (replayed from the root with the node's ground action, as the snapshot gives it,
+// incrementally: a snapshot only adds nodes until the next reset) and whether its level-1 result
+// came from the cache.
 
 #include <cstdint>
 #include <unordered_map>

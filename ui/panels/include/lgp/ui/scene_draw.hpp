@@ -1,6 +1,7 @@
 #pragma once
-// Snapshot bodies -> the renderer's DrawList: one item per table and object, coloured by kind,
-// the picked body highlighted, and optionally a second end configuration overlaid as ghosts.
+// Snapshot bodies -> the renderer's DrawList: one item per table and object of the snapshot's
+// model at one configuration (a pose per body), coloured by kind, the picked body highlighted,
+// and optionally a second configuration overlaid as ghosts.
 
 #include <functional>
 #include <string>
@@ -18,15 +19,16 @@ Eigen::Vector4f kindColour(const std::string& kind);
 using MeshLookup = std::function<int(const std::string& file)>;
 
 struct SceneDrawOptions {
-  int selectedBody = -1;  // index into bodies drawn Style::Selected, -1 none
-  // Bodies of a second configuration drawn as ghosts where they differ from `bodies` by more
-  // than ghostTolerance (metres, or that much rotation), so unmoved bodies do not z-fight.
-  const std::vector<planner::Body>* ghost = nullptr;
+  int selectedBody = -1;  // index into the model's bodies drawn Style::Selected, -1 none
+  // A second configuration (a pose per body) drawn as ghosts where it differs from `poses` by
+  // more than ghostTolerance (metres, or that much rotation), so unmoved bodies do not z-fight.
+  const std::vector<Pose>* ghost = nullptr;
   double ghostTolerance = 1e-3;
 };
 
-/// The draw list of `bodies`: item ids are body indices (ghost items: bodies.size() + index).
-render::DrawList sceneDrawList(const std::vector<planner::Body>& bodies,
+/// The draw list of the model's bodies at `poses` (one per body): item ids are body indices
+/// (ghost items: model.size() + index).
+render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vector<Pose>& poses,
                                const SceneDrawOptions& options, const MeshLookup& meshes);
 
 }  // namespace lgp::ui

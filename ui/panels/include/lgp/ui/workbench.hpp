@@ -118,7 +118,7 @@ class Workbench {
   void drawPanels(int width, int height);
   void applyInput();
   int meshId(const std::string& file);
-  const std::vector<planner::Body>& shownBodies() const;
+  const std::vector<Pose>& shownPoses() const;  // of the selected candidate, else initial
 
   WorkbenchConfig config_;
   scene::Scene scene_;

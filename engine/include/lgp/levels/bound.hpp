@@ -12,7 +12,7 @@
 
 #include "lgp/scene/scene.hpp"
 
-namespace lgp::search {
+namespace lgp::levels {
 
 struct RewardBound {
   int pillars = 0;  // cylinders and blocks of the scene
@@ -32,4 +32,4 @@ struct RewardBound {
 /// The bound of `scene`'s pieces under its objective (the scene must be valid).
 RewardBound rewardBound(const scene::Scene& scene);
 
-}  // namespace lgp::search
+}  // namespace lgp::levels

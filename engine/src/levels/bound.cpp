@@ -1,10 +1,10 @@
-#include "lgp/search/bound.hpp"
+#include "lgp/levels/bound.hpp"
 
 #include <algorithm>
 #include <functional>
 #include <vector>
 
-namespace lgp::search {
+namespace lgp::levels {
 
 RewardBound rewardBound(const scene::Scene& scene) {
   RewardBound b;
@@ -75,4 +75,4 @@ RewardBound rewardBound(const scene::Scene& scene) {
   return b;
 }
 
-}  // namespace lgp::search
+}  // namespace lgp::levels

@@ -1,0 +1,73 @@
+// The bound of the tower objectives that a scene's pieces allow (levels/bound.hpp): the
+// alternating column, the cup's highest seat, the rewards of both objectives.
+#include "lgp/levels/bound.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+
+#include "lgp/scene/generator.hpp"
+
+namespace lgp::levels {
+namespace {
+
+scene::Object piece(scene::ObjectKind kind, double height) {
+  scene::Object o;
+  o.kind = kind;
+  o.size = kind == scene::ObjectKind::Cylinder || kind == scene::ObjectKind::Cup
+               ? Vec3(0.05, height, 0)
+               : Vec3(0.1, 0.1, height);
+  return o;
+}
+
+scene::Scene generated(int objects, uint64_t seed) {
+  scene::GeneratorOptions g;
+  g.objects = objects;
+  g.seed = seed;
+  g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+  return scene::generateTowerProblem(g);
+}
+
+TEST(RewardBound, AlternatingColumnOfThePieces) {
+  using K = scene::ObjectKind;
+  scene::Scene s;
+  // 3 pillars (a cylinder of 0.2, blocks of 0.15 and 0.12), boards of 0.02 and 0.03, a cup
+  s.objects = {piece(K::Cylinder, 0.2), piece(K::Block, 0.15), piece(K::Block, 0.12),
+               piece(K::Board, 0.02),   piece(K::Board, 0.03), piece(K::Cup, 0.1)};
+  s.objective.type = scene::ObjectiveType::CupHeight;
+  RewardBound b = rewardBound(s);
+  EXPECT_EQ(b.pillars, 3);
+  EXPECT_EQ(b.boards, 2);
+  EXPECT_EQ(b.blocks, 2);
+  // pillar, board, pillar, board, block: 2 min(3, 2) + 1 = 5 levels, the cup on the block: 6
+  EXPECT_EQ(b.depth, 6);
+  // the cup on cyl 0.2 + board 0.03 + block 0.15 + board 0.02 + block 0.12 = 0.52 m
+  EXPECT_NEAR(b.height, 0.52, 1e-12);
+  EXPECT_NEAR(b.reward, 50 * 0.52, 1e-9);
+  // without blocks the cup needs a board on top: cylinders 0.2 and boards 0.02, 0.03
+  s.objects = {piece(K::Cylinder, 0.2), piece(K::Cylinder, 0.2), piece(K::Cylinder, 0.2),
+               piece(K::Board, 0.02),   piece(K::Board, 0.03),   piece(K::Cup, 0.1)};
+  b = rewardBound(s);
+  EXPECT_NEAR(b.height, 0.45, 1e-12);  // 2 x (0.2) + 0.02 + 0.03
+  EXPECT_EQ(b.depth, 5);               // c b c b cup (c b c b c leaves the cup no seat)
+  // tower objective: 10 x depth + 0.2 (pillars + 4 boards + cup)
+  s.objective.type = scene::ObjectiveType::Tower;
+  b = rewardBound(s);
+  EXPECT_NEAR(b.reward, 10 * 5 + 0.2 * (3 + 8 + 1), 1e-9);
+  // more boards than pillars: the column ends on a board, 2 P
+  s.objects = {piece(K::Cylinder, 0.2), piece(K::Board, 0.02), piece(K::Board, 0.02),
+               piece(K::Board, 0.02)};
+  EXPECT_EQ(rewardBound(s).depth, 2);
+  EXPECT_EQ(rewardBound(s).height, 0.0);  // no cup
+}
+
+// The generated problems of the issue: 60 % cylinders, the rest boards: 2 B + 1 levels.
+TEST(RewardBound, GeneratedProblems) {
+  for (const auto& [n, depth] : {std::pair{8, 7}, {12, 11}, {20, 17}, {30, 25}, {50, 41}}) {
+    EXPECT_EQ(rewardBound(generated(n, 100)).depth, depth) << n << " objects";
+  }
+}
+
+}  // namespace
+}  // namespace lgp::levels
