@@ -617,7 +617,8 @@ bool Mcts::offerCandidate(const Job& job, Level1Result e, int node) {
   c.actionTexts.reserve(c.actions.size());
   for (const logic::GroundAction& a : c.actions)
     c.actionTexts.push_back(logic::toString(problem_, a));
-  c.facts = logic::facts(problem_, job.finalState);
+  c.finalState = job.finalState;
+  c.facts = logic::facts(problem_, c.finalState);
   if (full) candidates_.pop_back();
   const auto at = std::upper_bound(candidates_.begin(), candidates_.end(), c, betterCandidate);
   candidates_.insert(at, std::move(c));

@@ -494,6 +494,11 @@ TEST(Evaluator, ResultsLandInTheLevelOneSlot) {
     EXPECT_EQ(c.levels.level2.status, LevelStatus::kNotRequested);
     EXPECT_EQ(c.levels.level3.status, LevelStatus::kNotRequested);
     EXPECT_FALSE(c.trajectory.has_value());
+    // the final state comes with the candidate (the workbench replays nothing)
+    logic::State replay = t.problem->initialState();
+    for (const logic::GroundAction& a : c.actions) replay = logic::apply(*t.problem, a, replay);
+    EXPECT_EQ(c.finalState, replay);
+    EXPECT_EQ(c.finalState.hash(), c.stateHash);
   }
   const LevelCounters& l1 = r.counters.levels[0];
   EXPECT_EQ(l1.evaluations, r.counters.iterations - static_cast<int>(r.counters.cacheHits));

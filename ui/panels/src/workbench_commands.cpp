@@ -169,9 +169,7 @@ void Workbench::startInspection() {
     const search::Candidate& cand = s.candidates[k].candidate;
     const std::vector<int> path = pathTo(s, cand.node);
     if (std::find(path.begin(), path.end(), id) == path.end()) continue;
-    logic::State st = problem.initialState();
-    for (const logic::GroundAction& a : cand.actions) st = logic::apply(problem, a, st);
-    state = std::move(st);
+    state = cand.finalState;
     base.source = "candidate #" + std::to_string(k + 1) + "'s final state (" +
                   std::to_string(cand.actions.size()) + " actions, through this node)";
     base.actions = cand.actionTexts;

@@ -107,7 +107,8 @@ struct Candidate {
   std::vector<logic::GroundAction> actions;
   std::vector<std::string> actionTexts;  // logic::toString of each, PDDL style
   std::uint64_t stateHash = 0;           // State::hash() of the final state
-  std::vector<std::string> facts;        // logic::facts of the final state
+  logic::State finalState;               // the state after the last action
+  std::vector<std::string> facts;        // logic::facts of it
   LevelResults levels;                   // level 1 from the search; 2 and 3 not requested yet
   int iteration = 0;                     // 0-based iteration that first reached it
   int node = -1;                         // the deepest tree node of its sequence
