@@ -3,6 +3,7 @@
 // the plan as JSON (docs/plan-json.md). Flags default to the scene's `planner:` block.
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/planner/refine.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
 #include "lgp/search/worker_pool.hpp"
@@ -46,6 +48,8 @@ struct PlanArgs {
   bool noBoundStop = false;
   bool quiet = false;
   bool verify = false;  // simulate the best end configuration (docs/verify.md)
+  int levels = 3;       // the levels a plan must pass
+  int refineTop = planner::RefineOptions().top;
   // which flags were given (the rest come from the scene's planner block)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* secondsFlag = nullptr;
@@ -155,9 +159,60 @@ std::string ms(double seconds) {
   return b;
 }
 
+// Levels 2 and 3 of the best level-1-feasible candidates, in rank order, until one passes every
+// requested level (the plan) or `top` have been tried. A line per level on stderr.
+int refineCandidates(const scene::Scene& s, const logic::Problem& problem, search::Report& report,
+                     const planner::RefineOptions& ro, bool quiet) {
+  if (ro.levels < 2) return report.candidates.empty() ? -1 : 0;
+  std::vector<std::vector<double>> times(2);
+  int tried = 0, plan = -1;
+  for (size_t i = 0; i < report.candidates.size() && tried < ro.top && plan < 0; ++i) {
+    search::Candidate& c = report.candidates[i];
+    if (!c.levels.level1.feasible()) continue;
+    ++tried;
+    const planner::Refinement r = planner::refine(
+        s, problem, c, ro, nullptr, [&](int level, const search::LevelResult& l) {
+          if (!quiet)
+            std::fprintf(stderr, "level %d    candidate %zu (%zu actions): %s in %.3f s%s%s\n",
+                         level, i + 1, c.actions.size(), search::levelStatusName(l.status),
+                         l.seconds, l.reason.empty() ? "" : ": ", l.reason.c_str());
+        });
+    c.levels.level2 = r.level2;
+    c.levels.level3 = r.level3;
+    c.trajectory = r.trajectory;
+    for (int level : {2, 3}) {
+      const search::LevelResult& l = c.levels.at(level);
+      if (!l.solved()) continue;
+      search::LevelCounters& n = report.counters.levels[static_cast<size_t>(level - 1)];
+      ++n.evaluations;
+      n.feasible += l.feasible();
+      n.seconds += l.seconds;
+      n.maxSeconds = std::max(n.maxSeconds, l.seconds);
+      times[static_cast<size_t>(level - 2)].push_back(l.seconds);
+    }
+    if (planner::bestPlan({c}, ro.levels) == 0) plan = static_cast<int>(i);
+  }
+  for (int level : {2, 3}) {
+    std::vector<double>& t = times[static_cast<size_t>(level - 2)];
+    if (t.empty()) continue;
+    std::sort(t.begin(), t.end());
+    report.counters.levels[static_cast<size_t>(level - 1)].medianSeconds =
+        t.size() % 2 ? t[t.size() / 2] : (t[t.size() / 2 - 1] + t[t.size() / 2]) / 2;
+  }
+  return plan;
+}
+
 int plan(const PlanArgs& a) {
   const scene::Scene s = scene::loadScene(a.scene);
   const search::Options options = searchOptions(a, s);
+  planner::RefineOptions refineOptions;
+  refineOptions.levels = a.levels;
+  refineOptions.top = a.refineTop;
+  if (a.levels < 1 || a.levels > 3)
+    throw InputError("--levels", "1, 2 or 3 expected, got " + std::to_string(a.levels));
+  if (a.refineTop < 1)
+    throw InputError("--refine-top", "a positive integer is expected, got " +
+                                         std::to_string(a.refineTop));
   checkOutputDirectory(a.json, "--json");  // before the search, not after it
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
@@ -172,7 +227,8 @@ int plan(const PlanArgs& a) {
     mcts.run(-1, [&bar](const search::Mcts& m) { return bar(m); });
     bar.finish(mcts);
   }
-  const search::Report report = mcts.report();
+  search::Report report = mcts.report();
+  const int planIndex = refineCandidates(s, problem, report, refineOptions, a.quiet);
   const search::Counters& c = report.counters;
 
   std::printf("lgp plan %s: %s search, seed %llu, %d thread%s\n", s.name.c_str(),
@@ -184,9 +240,24 @@ int plan(const PlanArgs& a) {
   const search::LevelCounters& l1 = c.levels[0];
   std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", l1.evaluations,
               l1.feasible, ms(l1.medianSeconds).c_str(), ms(l1.maxSeconds).c_str());
-  const search::Candidate* best = report.best();
+  for (int level : {2, 3}) {
+    const search::LevelCounters& n = c.levels[static_cast<size_t>(level - 1)];
+    if (n.evaluations > 0)
+      std::printf("level %d    %d solve%s (%d feasible), median %s, max %s\n", level,
+                  n.evaluations, n.evaluations == 1 ? "" : "s", n.feasible,
+                  ms(n.medianSeconds).c_str(), ms(n.maxSeconds).c_str());
+  }
+  const search::Candidate* best =
+      planIndex >= 0 ? &report.candidates[static_cast<size_t>(planIndex)] : nullptr;
   if (!best) {
-    std::printf("best       none (nothing was evaluated)\n");
+    if (report.candidates.empty())
+      std::printf("best       none (nothing was evaluated)\n");
+    else if (a.levels > 1 && report.candidates.front().levels.level1.feasible())
+      std::printf("best       none: no candidate passed level%s 1-%d (see the lines above)\n",
+                  a.levels > 1 ? "s" : "", a.levels);
+    else
+      std::printf("best       none feasible; the best found: score %.4g, INFEASIBLE at level 1\n",
+                  report.candidates.front().levels.level1.score);
   } else {
     const search::Level1Result& e = best->levels.level1;
     std::printf("best       %s: r = %.4g, f = %.4g, score r - f = %.4g, depth %d, height %.3f m\n",
@@ -195,8 +266,19 @@ int plan(const PlanArgs& a) {
     for (size_t i = 0; i < best->actionTexts.size(); ++i)
       std::printf("  %2zu. %s\n", i + 1, best->actionTexts[i].c_str());
     if (best->actionTexts.empty()) std::printf("  (no action)\n");
+    if (best->trajectory) {
+      const Trajectory& t = *best->trajectory;
+      std::printf("path       %d slices of %.3g s (%.1f s), %zu phases, cost %.4g\n", t.numSlices(),
+                  t.dt, t.numSlices() * t.dt, t.phases.size(), best->levels.level3.cost);
+    }
   }
-  std::string doc = a.json.empty() ? "" : io::planJson(s, io::PlanRun{a.scene, options}, report);
+  // With level 1 only, a plan infeasible at level 1 is still reported as best (as before);
+  // otherwise the best is the candidate that passed every level.
+  const int bestIndex = a.levels == 1 ? (report.candidates.empty() ? -1 : 0) : planIndex;
+  if (a.levels == 1 && !report.candidates.empty()) best = &report.candidates.front();
+  std::string doc =
+      a.json.empty() ? ""
+                     : io::planJson(s, io::PlanRun{a.scene, options, a.levels, bestIndex}, report);
   const int verified = a.verify ? verifyBest(s, best, a.json.empty() ? nullptr : &doc) : 0;
   if (!a.json.empty()) {
     writeFileAtomic(a.json, doc);
@@ -243,6 +325,11 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   cmd->add_flag("--verify", a->verify,
                 "Simulate the best end configuration (rigid-body physics, docs/verify.md), add "
                 "`verification` to the JSON; exit 1 when it falls");
+  cmd->add_option("--levels", a->levels,
+                  "Levels a plan must pass: 1 (end configuration), 2 (+ keyframes), 3 (+ the full "
+                  "path; default)");
+  cmd->add_option("--refine-top", a->refineTop,
+                  "Candidates (best first) that get levels 2 and 3 at most (default 3)");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
 }

@@ -271,7 +271,21 @@ ccd_real_t gjkDistance(const void* obj1, const void* obj2, const ccd_t* ccd, ccd
   return -CCD_ONE;
 }
 
-// libccd_extension::__ccdEPA with an expansion limit (kMaxEpaExpansions).
+// Whether every edge of the polytope has a face on both sides. FCL 0.7's expandPolytope walks
+// from face to face across edges (ComputeVisiblePatchRecursive) and dereferences the face on the
+// other side, which is null once a degenerate support point has left an edge with one face
+// (fcl issue #428: an assert in debug builds, a segfault in Debian's release build; met on
+// penetrating boxes of a KOMO path's start). EPA stops there and reports a failure, and the
+// caller falls back to its refinement by translated queries.
+bool closedPolytope(ccd_pt_t* polytope) {
+  ccd_pt_edge_t* e;
+  ccdListForEachEntry(&polytope->edges, e, ccd_pt_edge_t, list) {
+    if (!e->faces[0] || !e->faces[1]) return false;
+  }
+  return true;
+}
+
+// libccd_extension::__ccdEPA with an expansion limit (kMaxEpaExpansions) and the check above.
 int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* simplex,
         ccd_pt_t* polytope, ccd_pt_el_t** nearest) {
   *nearest = nullptr;
@@ -294,6 +308,7 @@ int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* sim
     if (expansion == kMaxEpaExpansions) break;
     ccd_support_t supp;
     if (ccdx::nextSupport(polytope, obj1, obj2, ccd, *nearest, &supp) != 0) break;
+    if (!closedPolytope(polytope)) return -2;
     if (ccdx::expandPolytope(polytope, *nearest, &supp) != 0) return -2;
   }
   return 0;

@@ -178,7 +178,13 @@ std::string planJson(const scene::Scene& scene, const PlanRun& run, const search
             {"seed", run.options.seed},
             {"options", optionsJson(run.options)},
             {"search", searchJson(report.counters, report.stop, report.message)},
-            {"best", candidates.empty() ? json(nullptr) : candidates.front()},
+            {"levels_requested", run.levels},
+            {"best_index", run.best >= 0 && run.best < static_cast<int>(candidates.size())
+                               ? json(run.best)
+                               : json(nullptr)},
+            {"best", run.best >= 0 && run.best < static_cast<int>(candidates.size())
+                         ? candidates[static_cast<size_t>(run.best)]
+                         : json(nullptr)},
             {"candidates", candidates},
             {"levels", levelsJson(report.counters)},
             {"rollout_times", rolloutTimesJson(report.counters)}};

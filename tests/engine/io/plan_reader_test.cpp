@@ -156,7 +156,7 @@ TEST_F(Tower3Document, RoundTripOfNestedLevelsAndATrajectory) {
   }
   t.phases = {{"(pick cyl1)", 0, 1, -1}, {"(place cyl1)", 1, 3, 2}};
   ASSERT_TRUE(t.IsValid(nullptr, n));
-  best.trajectory = t;
+  best.trajectory = std::make_shared<const Trajectory>(t);
 
   const std::string written = planJson(scene, PlanRun{"tower3.yaml", options}, withPath);
   const PlanDocument d = parsePlan(written, "plan.json");

@@ -493,7 +493,7 @@ TEST(Evaluator, ResultsLandInTheLevelOneSlot) {
     EXPECT_EQ(&c.levels.at(1), static_cast<const LevelResult*>(&c.levels.level1));
     EXPECT_EQ(c.levels.level2.status, LevelStatus::kNotRequested);
     EXPECT_EQ(c.levels.level3.status, LevelStatus::kNotRequested);
-    EXPECT_FALSE(c.trajectory.has_value());
+    EXPECT_FALSE(c.trajectory);
     // the final state comes with the candidate (the workbench replays nothing)
     logic::State replay = t.problem->initialState();
     for (const logic::GroundAction& a : c.actions) replay = logic::apply(*t.problem, a, replay);

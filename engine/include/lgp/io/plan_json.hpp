@@ -21,12 +21,17 @@ inline constexpr int kSnapshotFormatVersion = 2;
 struct PlanRun {
   std::string scenePath;    // as given on the command line
   search::Options options;  // the options the search ran with
+  int levels = 1;           // the levels a plan had to pass (1, 2 or 3)
+  // Index into report.candidates of the plan: the best candidate that passed every requested
+  // level; -1: none did (best is null). With levels = 1: the first candidate.
+  int best = 0;
 };
 
 /// The `lgp plan` document: scene, objective, seed, options, search counters, the best plan
 /// (actions, the result of each level: r, f, score, feasibility; the end configuration of every
 /// table and object; the trajectory when it has one), the other candidates, per-level and
-/// rollout timings. `best` is null when nothing was evaluated.
+/// rollout timings. `best` is candidates[run.best], null when nothing was evaluated or no
+/// candidate passed the requested levels.
 std::string planJson(const scene::Scene& scene, const PlanRun& run, const search::Report& report);
 
 /// A planner snapshot: state, counters, candidates with their bodies and the flattened tree.

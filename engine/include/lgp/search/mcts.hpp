@@ -114,7 +114,7 @@ struct Candidate {
   int node = -1;                         // the deepest tree node of its sequence
   // The robot's path that executes the sequence (level 3), once one is computed; the search
   // never computes one.
-  std::optional<Trajectory> trajectory;
+  std::shared_ptr<const Trajectory> trajectory;
 };
 
 /// The seed the search passes to the Evaluator for a final state with this State::hash().
