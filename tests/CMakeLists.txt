@@ -13,7 +13,7 @@ function(lgp_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(LGP_ALL_TEST_MODULES core geom kin collision scene optim levels logic search planner io
+set(LGP_ALL_TEST_MODULES core geom kin collision scene optim komo levels logic search planner io
     physics)
 set(LGP_TEST_MODULES "${LGP_ALL_TEST_MODULES};ui;app" CACHE STRING
     "Test suites to build (engine modules, ui for the renderer and panels, app for the CLI tests)")

@@ -19,8 +19,8 @@ std::vector<int> resolve(const std::vector<int>& coords, int nq) {
   }
   for (int k : coords)
     if (k < 0 || k >= nq)
-      throw std::invalid_argument("komo feature: coordinate " + std::to_string(k) +
-                                  " outside 0.." + std::to_string(nq - 1));
+      throw std::invalid_argument("komo feature: coordinate " + std::to_string(k) + " outside 0.." +
+                                  std::to_string(nq - 1));
   return coords;
 }
 

@@ -32,8 +32,7 @@ void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
     fail(where + "has " + std::to_string(m.numFrames()) + " frames, phase 0 has " +
          std::to_string(m0.numFrames()));
   if (m.nq() != m0.nq())
-    fail(where + "has nq = " + std::to_string(m.nq()) + ", phase 0 has " +
-         std::to_string(m0.nq()));
+    fail(where + "has nq = " + std::to_string(m.nq()) + ", phase 0 has " + std::to_string(m0.nq()));
   for (int i = 0; i < m.numFrames(); ++i) {
     const kin::Frame& a = m0.frame(i);
     const kin::Frame& b = m.frame(i);
@@ -116,7 +115,8 @@ void Path::setCollisionModel(std::shared_ptr<const collision::Model> model) {
   if (model->numShapes() != m0.numShapes()) fail("collision model has other shapes than phase 0");
   for (int s = 0; s < model->numShapes(); ++s) {
     const collision::ShapeId id = model->shapeId(s);
-    if (id.frame >= m0.numFrames() || id.shape >= static_cast<int>(m0.frame(id.frame).shapes.size()))
+    if (id.frame >= m0.numFrames() ||
+        id.shape >= static_cast<int>(m0.frame(id.frame).shapes.size()))
       fail("collision model has other shapes than phase 0");
   }
   collision_ = std::move(model);

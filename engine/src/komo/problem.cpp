@@ -18,9 +18,12 @@ namespace {
 
 double boundingRadius(const geom::Shape& s) {
   switch (s.type) {
-    case geom::ShapeType::Sphere: return s.size[0];
-    case geom::ShapeType::Capsule: return s.size[0] + 0.5 * s.size[1];
-    default: return s.halfExtents().norm();
+    case geom::ShapeType::Sphere:
+      return s.size[0];
+    case geom::ShapeType::Capsule:
+      return s.size[0] + 0.5 * s.size[1];
+    default:
+      return s.halfExtents().norm();
   }
 }
 
@@ -48,8 +51,8 @@ struct PathProblem::Impl {
 
   VecX prefixQ;
   kin::Data prefixData;
-  std::vector<VecX> q;           // per slice
-  std::vector<kin::Data> data;   // per slice, of its phase model
+  std::vector<VecX> q;          // per slice
+  std::vector<kin::Data> data;  // per slice, of its phase model
   std::shared_ptr<const collision::Model> collisionModel;
   collision::Data collisionData;
   std::vector<std::vector<CollisionPair>> collisionPairs;  // per phase
@@ -88,9 +91,9 @@ struct PathProblem::Impl {
           const int fa = cm.frameOf(a), fb = cm.frameOf(b);
           if (rules.excluded(fa, fb)) continue;
           if (km.dofsOf(fa) == km.dofsOf(fb)) continue;
-          collisionPairs[p].push_back(CollisionPair{a, b, fa, fb, rules.margin(fa, fb, -1.0),
-                                                    boundingRadius(cm.shape(a)) +
-                                                        boundingRadius(cm.shape(b))});
+          collisionPairs[p].push_back(
+              CollisionPair{a, b, fa, fb, rules.margin(fa, fb, -1.0),
+                            boundingRadius(cm.shape(a)) + boundingRadius(cm.shape(b))});
         }
     }
   }
@@ -143,8 +146,7 @@ struct PathProblem::Impl {
           for (int e = p.rowBegin(r); e < p.rowEnd(r); ++e) {
             const int j = p.cols()[e] / nq, k = p.cols()[e] % nq;
             if (j < 0 || j > order || k < 0 || k >= nq || p.cols()[e] <= previous)
-              throw std::invalid_argument("komo::PathProblem: feature '" +
-                                          term.feature->name() +
+              throw std::invalid_argument("komo::PathProblem: feature '" + term.feature->name() +
                                           "' gave a row pattern that is not ascending within "
                                           "its slices and coordinates");
             previous = p.cols()[e];
@@ -271,10 +273,18 @@ std::vector<TermValue> PathProblem::termValues(const VecX& x) {
     const int row0 = impl_->instances[tr.firstInstance].row;
     for (int r = row0; r < row0 + tr.rows; ++r) {
       switch (tm.type) {
-        case optim::TermType::kSos: v.cost += phi[r] * phi[r]; break;
-        case optim::TermType::kF: v.cost += phi[r]; break;
-        case optim::TermType::kEq: v.violation = std::max(v.violation, std::abs(phi[r])); break;
-        case optim::TermType::kIneq: v.violation = std::max(v.violation, phi[r]); break;
+        case optim::TermType::kSos:
+          v.cost += phi[r] * phi[r];
+          break;
+        case optim::TermType::kF:
+          v.cost += phi[r];
+          break;
+        case optim::TermType::kEq:
+          v.violation = std::max(v.violation, std::abs(phi[r]));
+          break;
+        case optim::TermType::kIneq:
+          v.violation = std::max(v.violation, phi[r]);
+          break;
       }
     }
     out.push_back(std::move(v));

@@ -11,6 +11,13 @@
 
 namespace lgp::komo {
 
+optim::Options defaultSolverOptions() {
+  optim::Options o;
+  o.constraint_tolerance = 1e-4;
+  o.cost_tolerance = 1e-5;
+  return o;
+}
+
 bool Options::IsValid(std::string* why) const { return solver.IsValid(why); }
 
 double Report::maxViolation() const {
@@ -37,10 +44,10 @@ void solve(const Path& path, const Options& options, VecX& x, Report* report) {
   std::string why;
   if (!options.IsValid(&why) || x.size() != path.dimension()) {
     r.solver.termination = optim::Termination::kInvalidInput;
-    r.solver.message = !why.empty() ? why
-                                    : "x has " + std::to_string(x.size()) +
-                                          " entries, the path needs " +
-                                          std::to_string(path.dimension());
+    r.solver.message = !why.empty()
+                           ? why
+                           : "x has " + std::to_string(x.size()) + " entries, the path needs " +
+                                 std::to_string(path.dimension());
     r.seconds = watch.seconds();
     return;
   }
@@ -64,8 +71,10 @@ void renormalizeQuaternions(const kin::Model& m, double* q) {
     if (k < 0) continue;
     Eigen::Map<Vec4> v(q + k);
     const double n = v.norm();
-    if (n > 1e-12) v /= n;
-    else v = Vec4(1, 0, 0, 0);
+    if (n > 1e-12)
+      v /= n;
+    else
+      v = Vec4(1, 0, 0, 0);
   }
 }
 
@@ -79,9 +88,8 @@ VecX interpolate(const Path& path, const std::vector<Keyframe>& keyframes) {
       throw std::invalid_argument("komo::interpolate: keyframe slices must ascend within 0.." +
                                   std::to_string(T - 1));
     if (k.q.size() != nq)
-      throw std::invalid_argument("komo::interpolate: keyframe has " +
-                                  std::to_string(k.q.size()) + " entries, nq is " +
-                                  std::to_string(nq));
+      throw std::invalid_argument("komo::interpolate: keyframe has " + std::to_string(k.q.size()) +
+                                  " entries, nq is " + std::to_string(nq));
     previousSlice = k.slice;
   }
   VecX x(static_cast<Eigen::Index>(T) * nq);

@@ -30,8 +30,8 @@ class PairRules;
 struct CollisionPair {
   int shapeA = -1, shapeB = -1;  // flat shape indices of the collision model, shapeA < shapeB
   int frameA = -1, frameB = -1;  // their frames
-  double margin = -1;  // the phase's override (metres), or negative: the feature's margin
-  double radii = 0;    // sum of both shapes' bounding-sphere radii about their centres, metres
+  double margin = -1;            // the phase's override (metres), or negative: the feature's margin
+  double radii = 0;  // sum of both shapes' bounding-sphere radii about their centres, metres
 };
 
 /// Scratch space a feature may use during evaluate (one per evaluating thread, reused: no
@@ -45,11 +45,11 @@ struct Scratch {
 /// What a feature sees at slice t. Index j = 0..order addresses slice t - order + j (j = order is
 /// slice t itself).
 struct SliceView {
-  int t = 0;      // the slice the term is evaluated at, 0..T-1
-  int order = 0;  // the feature's order
-  int nq = 0;     // configuration size (the same in every phase)
-  double dt = 0;  // seconds per slice
-  int phase = 0;  // phase of slice t
+  int t = 0;                                 // the slice the term is evaluated at, 0..T-1
+  int order = 0;                             // the feature's order
+  int nq = 0;                                // configuration size (the same in every phase)
+  double dt = 0;                             // seconds per slice
+  int phase = 0;                             // phase of slice t
   std::array<const double*, 3> q{};          // configuration of slice t-order+j (nq values)
   std::array<const kin::Model*, 3> model{};  // that slice's phase kinematics
   std::array<const kin::Data*, 3> data{};    // forward kinematics at q[j]

@@ -1,0 +1,175 @@
+// Every KOMO feature's Jacobian, through the whole path problem, against central finite
+// differences: one generic check run over a table of terms (each on every slice of a path with
+// two kinematic switches, so every term is also checked at the slices right after a switch and
+// at the slices that read the constant prefix).
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include "komo_fixtures.hpp"
+#include "lgp/core/rng.hpp"
+#include "lgp/komo/problem.hpp"
+#include "support/finite_difference.hpp"
+
+namespace lgp::komo {
+namespace {
+
+using fixtures::World;
+using optim::TermType;
+
+constexpr int kSlices = 12;
+const Pose kTarget(Vec3(0.1, 1.0, 0.65), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())));
+
+// Three phases: the box on the table (slices 0-3), held (4-7), placed on the build table (8-11).
+Path switchedPath(const World& w) {
+  Path path(w.model, kSlices, 0.1, w.q0);
+  path.addPhase(4, fixtures::heldModel(w, Pose(Vec3(0.01, -0.02, -0.05), Quat::Identity())));
+  path.addPhase(8, fixtures::placedModel(w, kTarget));
+  return path;
+}
+
+// A configuration per slice with the gripper near the box (penetrating some of the time), the
+// arm's quaternions and the manipulation joint perturbed.
+VecX nearBox(const World& w, Rng& rng) {
+  const int nq = w.model->nq();
+  VecX x(kSlices * nq);
+  for (int t = 0; t < kSlices; ++t) {
+    VecX q = w.q0;
+    q.head<3>() = Vec3(0.2, -0.2, -0.1);
+    for (int k = 0; k < nq; ++k) q[k] += rng.uniform(-0.05, 0.05);
+    x.segment(t * nq, nq) = q;
+  }
+  return x;
+}
+
+struct TermCase {
+  std::string name;
+  std::function<void(const World&, Path&)> add;  // adds the term(s) on all slices
+};
+
+std::vector<TermCase> termTable() {
+  const int last = kSlices - 1;
+  std::vector<TermCase> t;
+  t.push_back({"acceleration", [=](const World&, Path& p) {
+                 p.addTerm(acceleration(), TermType::kSos, 1.0, 0, last);
+               }});
+  t.push_back({"acceleration(subset)", [=](const World&, Path& p) {
+                 p.addTerm(acceleration({5, 0, 2}), TermType::kEq, 2.0, 0, last);
+               }});
+  t.push_back({"velocity", [=](const World&, Path& p) {
+                 p.addTerm(velocity(), TermType::kSos, 0.5, 0, last);
+               }});
+  t.push_back({"coordinateChange", [=](const World& w, Path& p) {
+                 p.addTerm(coordinateChange(w.manipCoords), TermType::kEq, 1.0, 0, last);
+               }});
+  t.push_back({"homing", [=](const World& w, Path& p) {
+                 VecX home(w.robotCoords.size());
+                 for (size_t i = 0; i < w.robotCoords.size(); ++i) home[i] = w.q0[w.robotCoords[i]];
+                 p.addTerm(homing(w.robotCoords, home), TermType::kSos, 0.1, 0, last);
+               }});
+  t.push_back({"linear", [=](const World& w, Path& p) {
+                 const std::vector<int> c = {w.manipCoords[2], w.manipCoords[0], w.manipCoords[1]};
+                 MatX A(2, 3);
+                 A << 1, 2, -1, 0.5, 0, 3;
+                 p.addTerm(linear(c, A, Vec2(0.1, -0.2)), TermType::kIneq, 1.0, 0, last);
+               }});
+  t.push_back({"quaternionNorm", [=](const World&, Path& p) {
+                 p.addTerm(quaternionNorm(), TermType::kSos, 1.0, 0, last);
+               }});
+  t.push_back({"position(hand)", [=](const World& w, Path& p) {
+                 p.addTerm(position(w.hand, Vec3(0.01, 0.02, -0.1), Vec3(0.3, 0.2, 0.8)),
+                           TermType::kEq, 10.0, 0, last);
+               }});
+  t.push_back({"position(box)", [=](const World& w, Path& p) {
+                 p.addTerm(position(w.box, Vec3(0.05, 0, 0.05), Vec3(0.3, 0.2, 0.8)), TermType::kEq,
+                           1.0, 0, last);
+               }});
+  t.push_back({"pose(hand)", [=](const World& w, Path& p) {
+                 p.addTerm(pose(w.hand, kTarget), TermType::kEq, 1.0, 0, last);
+               }});
+  t.push_back({"pose(box)", [=](const World& w, Path& p) {
+                 p.addTerm(pose(w.box, kTarget), TermType::kEq, 1.0, 0, last);
+               }});
+  t.push_back({"relativePose(manip,box)", [=](const World& w, Path& p) {
+                 p.addTerm(relativePose(w.manip, w.box, Pose(Vec3(0, 0, -0.05), kTarget.rot)),
+                           TermType::kEq, 1.0, 0, last);
+               }});
+  t.push_back({"relativePose(world,hand)", [=](const World& w, Path& p) {
+                 p.addTerm(relativePose(-1, w.hand, kTarget), TermType::kEq, 1.0, 0, last);
+               }});
+  t.push_back({"relativePose(hand,box)", [=](const World& w, Path& p) {
+                 p.addTerm(relativePose(w.hand, w.box, kTarget), TermType::kSos, 3.0, 0, last);
+               }});
+  t.push_back({"collision", [=](const World& w, Path& p) {
+                 p.pairRules(1).exclude(w.hand, w.box);
+                 p.pairRules(1).setMargin(w.box, w.table, 0.0);
+                 p.pairRules(2).setMargin(w.hand, w.box, 0.02);
+                 p.addTerm(collision(0.05), TermType::kIneq, 1.0, 0, last);
+               }});
+  return t;
+}
+
+::testing::AssertionResult jacobianMatches(PathProblem& problem, const VecX& x) {
+  VecX phi;
+  optim::SparseJacobian J;
+  problem.evaluateSparse(x, phi, &J);
+  auto f = [&](const VecX& y) {
+    VecX v;
+    problem.evaluateSparse(y, v, nullptr);
+    return v;
+  };
+  return test::jacobianNear(MatX(J), test::numericJacobian(f, x, 1e-6), 1e-5);
+}
+
+TEST(KomoFeatures, EveryTermMatchesFiniteDifferencesAcrossTwoSwitches) {
+  const World w = fixtures::paperWorld();
+  Rng rng(7);
+  int checked = 0;
+  for (const TermCase& c : termTable()) {
+    Path path = switchedPath(w);
+    c.add(w, path);
+    PathProblem problem(path);
+    ASSERT_GT(problem.pattern().rows(), 0) << c.name;
+    for (int trial = 0; trial < 3; ++trial) {
+      const VecX x = nearBox(w, rng);
+      EXPECT_TRUE(jacobianMatches(problem, x)) << c.name << " trial " << trial;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3 * static_cast<int>(termTable().size()));
+}
+
+// The collision row is only worth checking where pairs are within their margins: count them.
+TEST(KomoFeatures, CollisionRowsAreActiveInTheCheckedConfigurations) {
+  const World w = fixtures::paperWorld();
+  Path path = switchedPath(w);
+  path.addTerm(collision(0.05), TermType::kIneq, 1.0, 0, kSlices - 1);
+  PathProblem problem(path);
+  Rng rng(7);
+  VecX phi;
+  problem.evaluateSparse(nearBox(w, rng), phi, nullptr);
+  int active = 0;
+  for (int t = 0; t < kSlices; ++t) active += phi[t] > 0;
+  EXPECT_GE(active, kSlices / 2);
+}
+
+// After the grasp switch the box's position depends on the robot's and the manipulation
+// joint's coordinates of that slice; before it, on none.
+TEST(KomoFeatures, ObjectColumnsFollowTheSwitch) {
+  const World w = fixtures::paperWorld();
+  Path path = switchedPath(w);
+  path.addTerm(position(w.box, Vec3::Zero(), Vec3::Zero()), TermType::kEq, 1.0, 0, kSlices - 1);
+  PathProblem problem(path);
+  const optim::SparseJacobian& P = problem.pattern();
+  const int nq = w.model->nq();
+  for (int t = 0; t < kSlices; ++t) {
+    const auto [r0, r1] = problem.rows(0, t);
+    ASSERT_EQ(r1 - r0, 3);
+    const int entries = P.outerIndexPtr()[r0 + 1] - P.outerIndexPtr()[r0];
+    EXPECT_EQ(entries, t >= 4 && t < 8 ? nq : 0) << "slice " << t;
+  }
+}
+
+}  // namespace
+}  // namespace lgp::komo
