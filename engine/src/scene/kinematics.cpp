@@ -68,6 +68,14 @@ kin::Model buildKinematics(const Scene& scene) {
     worldPose[t.name] = t.pose;
   }
 
+  for (const Obstacle& o : scene.obstacles) {
+    kin::Frame f;
+    f.name = o.name;
+    f.origin = o.shape.local;
+    f.shapes.push_back({linkShape(o.shape), Pose()});
+    model.addFrame(std::move(f));
+  }
+
   // Objects in order of their depth in the support tree (stable: scene order within a level),
   // so that each one's supporter precedes it.
   const int n = static_cast<int>(scene.objects.size());

@@ -71,8 +71,8 @@ class Map {
   std::vector<std::pair<std::string, Value>> entries_;
 };
 
-const std::vector<std::string> kRootKeys = {"name",    "domain", "objective", "tables",
-                                            "objects", "robot",  "planner"};
+const std::vector<std::string> kRootKeys = {"name",    "domain",    "objective", "tables",
+                                            "objects", "obstacles", "robot",     "planner"};
 const std::vector<std::string> kObjectiveKeys = {"type",
                                                  "support_precision",
                                                  "spread_weight",
@@ -97,6 +97,8 @@ const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis
 const std::vector<std::string> kLimitKeys = {"lower", "upper"};
 const std::vector<std::string> kShapeKeys = {"type", "size",     "radius", "height", "length",
                                              "mesh", "position", "yaw",    "quat"};
+const std::vector<std::string> kObstacleKeys = {"name",   "type", "size",     "radius", "height",
+                                                "length", "mesh", "position", "yaw",    "quat"};
 const std::vector<std::string> kPlannerKeys = {"rollouts", "seed", "threads", "seconds",
                                                "max_depth"};
 
@@ -129,8 +131,10 @@ class Parser {
     if (const Value* v = m.get("objective")) s.objective = objective(*v);
     for (const Value& v : sequence(need(m, "tables", "a list of tables")))
       s.tables.push_back(table(v));
-    for (const Value& v : sequence(need(m, "objects", "a list of objects")))
-      s.objects.push_back(object(v));
+    if (const Value* v = m.get("objects"))
+      for (const Value& o : sequence(*v)) s.objects.push_back(object(o));
+    if (const Value* v = m.get("obstacles"))
+      for (const Value& o : sequence(*v)) s.obstacles.push_back(obstacle(o));
     if (const Value* v = m.get("robot")) {
       s.robot = robot(*v);
       s.endEffector = endEffector(*v);
@@ -500,7 +504,19 @@ class Parser {
   }
 
   LinkShape linkShape(const Value& v) {
-    const Map m = map(v, kShapeKeys, "a shape: a map");
+    return shapeFields(map(v, kShapeKeys, "a shape: a map"), false);
+  }
+
+  Obstacle obstacle(const Value& v) {
+    const Map m = map(v, kObstacleKeys, "an obstacle: a map");
+    Obstacle o;
+    o.name = text(need(m, "name", "the obstacle's name"));
+    o.shape = shapeFields(m, true);
+    return o;
+  }
+
+  // The fields of a shape (a link's, or an obstacle's with its required world position).
+  LinkShape shapeFields(const Map& m, bool positionRequired) {
     LinkShape s;
     const Value type = need(m, "type", "box, cylinder, sphere, capsule or mesh");
     const std::string t = text(type);
@@ -544,7 +560,7 @@ class Parser {
       for (size_t k = 0; k < wanted.size(); ++k)
         s.size[static_cast<int>(k)] = number(need(m, wanted[k], "in metres"));
     }
-    s.local = pose(m, false);
+    s.local = pose(m, positionRequired);
     return s;
   }
 

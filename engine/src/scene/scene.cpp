@@ -141,9 +141,14 @@ bool operator==(const PlannerOptions& a, const PlannerOptions& b) {
          a.seconds == b.seconds && a.maxDepth == b.maxDepth;
 }
 
+bool operator==(const Obstacle& a, const Obstacle& b) {
+  return a.name == b.name && a.shape == b.shape;
+}
+
 bool operator==(const Scene& a, const Scene& b) {
   return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
-         a.tables == b.tables && a.objects == b.objects && a.robot == b.robot &&
+         a.tables == b.tables && a.objects == b.objects && a.obstacles == b.obstacles &&
+         a.robot == b.robot &&
          a.endEffector.link == b.endEffector.link &&
          a.endEffector.point == b.endEffector.point && a.planner == b.planner;
 }

@@ -122,6 +122,7 @@ class Validator {
     tables();
     objects();
     supports();
+    obstacles();
     robot();
     objectiveCup();
     planner();
@@ -225,7 +226,6 @@ class Validator {
   }
 
   void objects() {
-    if (scene_.objects.empty()) fail("objects", "a scene needs at least one object");
     for (size_t i = 0; i < scene_.objects.size(); ++i) {
       const Object& o = scene_.objects[i];
       const std::string f = "objects[" + std::to_string(i) + "]";
@@ -408,6 +408,16 @@ class Validator {
     }
     if (!e.point.allFinite())
       fail("robot.end_effector.point", "the point must be three finite numbers");
+  }
+
+  // Obstacles: named like everything else, a valid shape, posed in the world (any rotation).
+  void obstacles() {
+    for (size_t i = 0; i < scene_.obstacles.size(); ++i) {
+      const Obstacle& o = scene_.obstacles[i];
+      const std::string f = "obstacles[" + std::to_string(i) + "]";
+      name(o.name, f + ".name", "an obstacle");
+      shape(o.shape, f);
+    }
   }
 
   void shape(const LinkShape& s, const std::string& f) {

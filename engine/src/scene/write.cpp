@@ -80,7 +80,7 @@ class Writer {
       pose(t.pose, "    ", true);
       if (t.buildSite) out_ << "    build_site: true\n";
     }
-    out_ << "objects:\n";
+    out_ << (s.objects.empty() ? "objects: []\n" : "objects:\n");
     for (const Object& o : s.objects) {
       out_ << "  - name: " << str(o.name) << "\n";
       out_ << "    kind: " << objectKindName(o.kind) << "\n";
@@ -94,6 +94,13 @@ class Writer {
       if (o.density > 0) out_ << "    density: " << num(o.density) << "\n";
       pose(o.pose, "    ", true);
       out_ << "    on: " << str(o.on) << "\n";
+    }
+    if (!s.obstacles.empty()) {
+      out_ << "obstacles:\n";
+      for (const Obstacle& o : s.obstacles) {
+        out_ << "  - name: " << str(o.name) << "\n";
+        shape(o.shape, "    ", "    ", true);
+      }
     }
     if (!s.robot.empty()) {
       out_ << "robot:\n  links:\n";
@@ -178,10 +185,15 @@ class Writer {
     }
     if (l.shapes.empty()) return;
     out_ << "      shapes:\n";
-    for (const LinkShape& s : l.shapes) {
-      out_ << "        - type: " << geom::shapeTypeName(s.type) << "\n";
-      const std::string in = "          ";
-      switch (s.type) {
+    for (const LinkShape& s : l.shapes) shape(s, "        - ", "          ", false);
+  }
+
+  // A shape's fields: the type line after `typePrefix` (it may open the list item), the others
+  // at indent `in`. Obstacles always write their position (the world pose is required).
+  void shape(const LinkShape& s, const std::string& typePrefix, const std::string& in,
+             bool positionRequired) {
+    out_ << typePrefix << "type: " << geom::shapeTypeName(s.type) << "\n";
+    switch (s.type) {
         case geom::ShapeType::Box:
           out_ << in << "size: " << list(s.size) << "\n";
           break;
@@ -199,9 +211,8 @@ class Writer {
         case geom::ShapeType::Mesh:
           out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
           break;
-      }
-      pose(s.local, in, false);
     }
+    pose(s.local, in, positionRequired);
   }
 
   fs::path base_;

@@ -247,6 +247,67 @@ TEST(LoadScene, EndEffectorIsReadAndValidated) {
   EXPECT_EQ(e.field(), "robot.end_effector.point");
 }
 
+// reach7.yaml: a motion scene without objects, with an obstacle fixed in the world, and the
+// 7-link chain of hinge joints turned by 45 degrees about z against each other.
+TEST(LoadScene, Reach7HasAnObstacleAndNoObjects) {
+  const Scene s = loadScene(shippedScene("reach7"));
+  EXPECT_TRUE(s.objects.empty());
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.obstacles[0].shape.type, geom::ShapeType::Sphere);
+  EXPECT_EQ(s.obstacles[0].shape.size.x(), 0.5);
+  EXPECT_EQ(s.obstacles[0].shape.local.pos, Vec3(1, -1.5, 0.8));
+  EXPECT_EQ(s.robotCoordinates(), 7);
+  EXPECT_EQ(s.effector().link, "link7");
+  EXPECT_EQ(s.effector().point, Vec3(0, 0, 0.3));
+  const kin::Model m = buildKinematics(s);
+  const int obstacle = m.findFrame("obstacle");
+  ASSERT_GE(obstacle, 0);
+  EXPECT_EQ(m.frame(obstacle).parent, -1);
+  EXPECT_TRUE(m.frame(obstacle).origin.isApprox(s.obstacles[0].shape.local));
+  EXPECT_TRUE(m.frame(m.findFrame("link3")).origin.rot.isApprox(
+      Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()))));
+  EXPECT_TRUE(parseScene(writeScene(s, fixture("inline")), fixture("inline")) == s);
+  EXPECT_CONTAINS(writeScene(s), "\nobjects: []\n");
+}
+
+TEST(LoadScene, ObstaclesAreValidatedWithTheirField) {
+  const std::string text = readFile(fixture("valid"));
+  auto withObstacle = [&](const std::string& entry) { return text + "obstacles:\n" + entry; };
+  const Scene s = parseScene(
+      withObstacle("  - name: rock\n    type: capsule\n    radius: 0.1\n    length: 0.3\n"
+                   "    position: [1, 2, 3]\n    yaw: 0.5\n"),
+      fixture("inline"));
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.obstacles[0].shape.size, Vec3(0.1, 0.3, 0));
+  InputError e = expectInputError([&] {
+    parseScene(withObstacle("  - name: rock\n    type: sphere\n    radius: -1\n"
+                            "    position: [1, 2, 3]\n"),
+               fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "obstacles[0].radius");
+  EXPECT_EQ(e.line(), 60);
+  EXPECT_CONTAINS(e.message(), "radius must be a positive number of metres");
+  e = expectInputError([&] {
+    parseScene(withObstacle("  - name: rock\n    type: sphere\n    radius: 1\n"), fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "obstacles[0].position");
+  EXPECT_CONTAINS(e.message(), "missing required field 'position'");
+  e = expectInputError([&] {
+    parseScene(withObstacle("  - name: site\n    type: sphere\n    radius: 1\n"
+                            "    position: [1, 2, 3]\n"),
+               fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "obstacles[0].name");
+  EXPECT_CONTAINS(e.message(), "duplicate name 'site'");
+  e = expectInputError([&] {
+    parseScene(withObstacle("  - name: rock\n    type: sphere\n    radius: 1\n"
+                            "    position: [1, 2, 3]\n    on: site\n"),
+               fixture("inline"));
+  });
+  EXPECT_EQ(e.field(), "obstacles[0].on");
+  EXPECT_CONTAINS(e.message(), "unknown field 'on'");
+}
+
 TEST(LoadScene, PlannerOptionsAreValidated) {
   EXPECT_EQ(variantError(55, "  rollouts: 2.5").message(),
             "expected a positive integer, got '2.5'");

@@ -97,6 +97,18 @@ Scene everything() {
   base2.joint = kin::JointType::TransXYPhi;
   base2.origin = Pose::translation(Vec3(-1, 0, 0));
   s.robot.push_back(base2);
+  Obstacle rock;
+  rock.name = "rock";
+  rock.shape.type = geom::ShapeType::Sphere;
+  rock.shape.size = Vec3(0.5, 0, 0);
+  rock.shape.local = Pose::translation(Vec3(1, -1.5, 0.8));
+  s.obstacles.push_back(rock);
+  Obstacle beam;
+  beam.name = "beam";
+  beam.shape.type = geom::ShapeType::Box;
+  beam.shape.size = Vec3(0.1, 2, 0.1);
+  beam.shape.local = Pose(Vec3(0, 0, 2), Quat(Eigen::AngleAxisd(0.3, Vec3(1, 0, 0))));
+  s.obstacles.push_back(beam);
   s.planner.seed = 18446744073709551615ull;
   s.planner.seconds = 0.1;
   s.planner.threads = 2;
@@ -141,6 +153,12 @@ TEST(WriteScene, EqualityNoticesEachChange) {
   EXPECT_FALSE(t == s);
   t = s;
   t.objective.stabilityMargin = 0.02;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.obstacles[1].shape.size.y() = 2.5;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.obstacles.pop_back();
   EXPECT_FALSE(t == s);
 }
 

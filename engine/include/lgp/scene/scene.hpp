@@ -133,6 +133,13 @@ struct RobotLink {
   std::vector<LinkShape> shapes;
 };
 
+/// A shape fixed in the world that is neither a table nor an object: something the robot must
+/// not collide with (the reaching benchmark's sphere). Not part of the logic problem.
+struct Obstacle {
+  std::string name;
+  LinkShape shape;  // shape.local: world pose of the shape centre
+};
+
 /// Where the robot takes hold of an object: a point fixed in one of its links. Levels 2 and 3
 /// hang the manipulation frame there (docs/komo.md); level 1 derives its reach bound from it
 /// (docs/end-space.md). The paper's robot: the bottom face of the hand's gripper box.
@@ -162,7 +169,8 @@ struct Scene {
   std::string domain;  // the logic domain (PDDL) file; absolute after loadScene
   Objective objective;
   std::vector<Table> tables;
-  std::vector<Object> objects;
+  std::vector<Object> objects;      // may be empty (a scene for motion only, e.g. reach7.yaml)
+  std::vector<Obstacle> obstacles;  // optional
   std::vector<RobotLink> robot;  // in order, parents first; empty: no robot
   EndEffector endEffector;       // as written in the file; empty link: defaultEndEffector(robot)
   PlannerOptions planner;
@@ -186,6 +194,7 @@ bool operator==(const Object& a, const Object& b);
 bool operator==(const Objective& a, const Objective& b);
 bool operator==(const LinkShape& a, const LinkShape& b);
 bool operator==(const RobotLink& a, const RobotLink& b);
+bool operator==(const Obstacle& a, const Obstacle& b);
 bool operator==(const PlannerOptions& a, const PlannerOptions& b);
 bool operator==(const Scene& a, const Scene& b);
 
@@ -209,7 +218,8 @@ void validateScene(const Scene& scene);
 /// directory; without, as stored.
 std::string writeScene(const Scene& scene, const std::string& outputPath = "");
 
-/// The kinematic model: every table a frame attached to the world at its pose (Fixed); every
+/// The kinematic model: every table a frame attached to the world at its pose (Fixed), then
+/// every obstacle likewise (its shape at the frame origin); every
 /// object a frame with a Fixed joint parented to the thing it rests on, origin = the pose
 /// relative to it (parents precede children); the robot links with their joints. Shapes are
 /// attached (cups with a mesh get the mesh). The robot's coordinates come first in q (objects
