@@ -11,4 +11,8 @@ namespace lgp::app {
 /// listing where it looked.
 std::string findTowerDomain();
 
+/// A shipped asset by its path below assets/ (e.g. "scenes/reach7.yaml"), searched like the
+/// tower domain. Throws InputError naming `field` and where it looked.
+std::string findAsset(const std::string& relative, const std::string& field);
+
 }  // namespace lgp::app

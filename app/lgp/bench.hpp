@@ -1,7 +1,8 @@
 #pragma once
 // `lgp bench ...`: cmd_bench.cpp creates the group; each benchmark registers itself from its
 // own file (cmd_bench_nlp.cpp: `lgp bench nlp`, cmd_bench_endspace.cpp: `lgp bench endspace`,
-// cmd_bench_rollout.cpp: `lgp bench rollout`, cmd_bench_quality.cpp: `lgp bench quality`).
+// cmd_bench_rollout.cpp: `lgp bench rollout`, cmd_bench_quality.cpp: `lgp bench quality`,
+// cmd_bench_reach.cpp: `lgp bench reach`).
 
 #include <cstdint>
 #include <memory>
@@ -17,6 +18,7 @@ void registerBenchNlp(CLI::App& bench, Runner& run);       // lgp bench nlp
 void registerBenchEndspace(CLI::App& bench, Runner& run);  // lgp bench endspace
 void registerBenchRollout(CLI::App& bench, Runner& run);   // lgp bench rollout
 void registerBenchQuality(CLI::App& bench, Runner& run);   // lgp bench quality
+void registerBenchReach(CLI::App& bench, Runner& run);     // lgp bench reach
 
 /// The CPU's model name from /proc/cpuinfo ("" where there is none), for benchmark headers.
 std::string cpuModel();

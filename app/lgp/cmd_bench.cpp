@@ -19,6 +19,7 @@ void registerBenchCommand(CLI::App& app, Runner& run) {
   registerBenchEndspace(*bench, run);
   registerBenchRollout(*bench, run);
   registerBenchQuality(*bench, run);
+  registerBenchReach(*bench, run);
 }
 
 std::string cpuModel() {

@@ -14,10 +14,10 @@ foreach(case gen_bad_flags gen_same_seed_same_bytes gen_reproduces_random100 che
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work ${case})
 endforeach()
 
-# `lgp plan`, `lgp bench endspace` and `lgp bench rollout` (plan_test.sh, one ctest entry per
-# case).
+# `lgp plan` and the smoke runs of `lgp bench endspace`, `rollout`, `quality` and `reach`
+# (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
-             bench_endspace_smoke bench_rollout_smoke bench_quality_smoke)
+             bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke)
   add_test(NAME lgp_cli_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.sh $<TARGET_FILE:lgp>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plan_work ${case})

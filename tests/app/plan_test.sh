@@ -103,6 +103,23 @@ EOF2
     expect 2 bench endspace --domain "$work/missing.pddl" --json "$work/bench.json"
     nothing_written "bad bench flags"
     ;;
+  bench_reach_smoke)
+    # not a timing test: small T, both rows reach the target (converged, residual < 1 mm) and
+    # the collision row stays clear of the obstacle; --check passes only on that; bad flags
+    # are refused with exit 2 and write nothing
+    expect 0 bench reach --slices 20 --repeat 1 --scene "$src/assets/scenes/reach7.yaml" \
+      --json "$work/reach.json"
+    contains "$work/out" "| T | collisions | median | target | evaluations | Newton iterations |"
+    contains "$work/out" "| 20 | no |"
+    contains "$work/out" "| 20 | yes |"
+    [ "$(json_get "$work/reach.json" 'd["benchmark"], len(d["rows"]), [r["termination"] for r in d["rows"]], all(r["residual_m"] < 1e-3 for r in d["rows"]), d["rows"][1]["closest_approach_m"] > 0, d["rows"][1]["seconds_collision"] > 0')" = \
+      "reach 2 ['converged', 'converged'] True True True" ] || fail "bench JSON: $(head -c 600 "$work/reach.json")"
+    rm "$work/reach.json"
+    expect 2 bench reach --slices 20,x --json "$work/reach.json"
+    expect 2 bench reach --repeat 0 --json "$work/reach.json"
+    expect 2 bench reach --scene "$work/missing.yaml" --json "$work/reach.json"
+    nothing_written "bad bench flags"
+    ;;
   bench_quality_smoke)
     # not a timing test: the guided search reaches the bound of 8 objects (depth 7) and its plan
     # stands in the verifier; the paper's random rollouts run beside it; --check passes
