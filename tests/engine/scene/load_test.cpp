@@ -258,7 +258,7 @@ TEST(LoadScene, Reach7HasAnObstacleAndNoObjects) {
   EXPECT_EQ(s.obstacles[0].shape.local.pos, Vec3(1, -1.5, 0.8));
   EXPECT_EQ(s.robotCoordinates(), 7);
   EXPECT_EQ(s.effector().link, "link7");
-  EXPECT_EQ(s.effector().point, Vec3(0, 0, 0.3));
+  EXPECT_EQ(s.effector().point, Vec3(0, 0, 0.5));
   const kin::Model m = buildKinematics(s);
   const int obstacle = m.findFrame("obstacle");
   ASSERT_GE(obstacle, 0);
