@@ -55,7 +55,7 @@ struct Row {
   bool collisions = false;
   std::vector<double> seconds;
   double median = 0;
-  komo::Report report;  // of the last repetition
+  komo::Report report;  // of the repetition with the median time
   double residual = 0;  // |end effector - target| at the last slice, metres
   double closest = 0;   // smallest signed distance robot-obstacle over all slices, metres
   double target = -1;   // the time target of this row (s), or -1 for none
@@ -143,12 +143,22 @@ Row runRow(const Setup& s, int T, bool collisions, int repeat) {
   row.collisions = collisions;
   const komo::Path path = reachPath(s, T, collisions);
   const komo::Options options;
+  // Every repetition solves from the same start; the row shows the repetition of median time
+  // (its counts are those of every repetition, its time split is that solve's).
+  std::vector<std::pair<double, komo::Report>> solves;
   VecX x;
   for (int rep = 0; rep <= repeat; ++rep) {  // repetition 0 warms caches, untimed
     x = komo::interpolate(path, {});
-    komo::solve(path, options, x, &row.report);
-    if (rep > 0) row.seconds.push_back(row.report.seconds);
+    komo::Report report;
+    komo::solve(path, options, x, &report);
+    if (rep > 0) {
+      row.seconds.push_back(report.seconds);
+      solves.emplace_back(report.seconds, std::move(report));
+    }
   }
+  std::sort(solves.begin(), solves.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  row.report = solves[solves.size() / 2].second;
   row.median = median(row.seconds);
   const auto poses = komo::framePoses(path, x, {s.effectorFrame});
   row.residual = (poses.back()[0] * s.effector.point - kTarget).norm();

@@ -122,17 +122,6 @@ void Path::setCollisionModel(std::shared_ptr<const collision::Model> model) {
   collision_ = std::move(model);
 }
 
-std::shared_ptr<const collision::Model> Path::collisionModelPtr() const {
-  if (!collision_) {
-    auto cm = std::make_shared<collision::Model>(*models_.front());
-    cm->excludeAdjacentFrames();
-    collision_ = std::move(cm);
-  }
-  return collision_;
-}
-
-const collision::Model& Path::collisionModel() const { return *collisionModelPtr(); }
-
 void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last) {
   if (!feature) fail("null feature");
   if (!(std::isfinite(scale) && scale != 0.0)) fail("term scale must be finite and non-zero");
@@ -143,6 +132,11 @@ void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int f
   if (order < 0 || order > 2)
     fail("feature '" + feature->name() + "' has order " + std::to_string(order) +
          " (k = 2: 0, 1 or 2)");
+  if (feature->usesCollision() && !collision_) {
+    auto cm = std::make_shared<collision::Model>(*models_.front());
+    cm->excludeAdjacentFrames();
+    collision_ = std::move(cm);
+  }
   terms_.push_back(Term{std::move(feature), type, scale, first, last});
 }
 

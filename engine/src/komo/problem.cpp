@@ -78,7 +78,7 @@ struct PathProblem::Impl {
   // excluded in the phase, and not rigidly attached to each other there (equal coordinate sets:
   // no moving joint lies between the two frames, so their distance is constant).
   void buildCollisionPairs() {
-    collisionModel = path.collisionModelPtr();
+    collisionModel = path.collisionModel();
     collisionData = collision::Data(*collisionModel);
     const collision::Model& cm = *collisionModel;
     collisionPairs.resize(path.numPhases());

@@ -84,14 +84,13 @@ class Path {
   /// Kinematics of slice t (t < 0: phase 0).
   const kin::Model& modelAt(int t) const { return *models_[phaseOf(t)]; }
 
-  /// The collision model every phase shares. Default (when a collision feature is used and
-  /// none was set): built from phase 0 with collision::Model::excludeAdjacentFrames(). A
-  /// given model must have been built from a model with phase 0's shapes (checked: shape
-  /// count and frames).
+  /// The collision model every phase shares. Default: built from phase 0 with
+  /// collision::Model::excludeAdjacentFrames() when the first term with a collision feature is
+  /// added and none was set. A given model must have been built from a model with phase 0's
+  /// shapes (checked: shape count and frames).
   void setCollisionModel(std::shared_ptr<const collision::Model> model);
-  /// The collision model (built on first use when none was set).
-  const collision::Model& collisionModel() const;
-  std::shared_ptr<const collision::Model> collisionModelPtr() const;
+  /// The collision model, or null when none was set and no collision term was added.
+  const std::shared_ptr<const collision::Model>& collisionModel() const { return collision_; }
   /// The pair rules of phase p (empty by default).
   PairRules& pairRules(int phase) { return rules_[phase]; }
   const PairRules& pairRules(int phase) const { return rules_[phase]; }
@@ -114,7 +113,7 @@ class Path {
   std::vector<int> begin_;
   std::vector<PairRules> rules_;
   std::vector<Term> terms_;
-  mutable std::shared_ptr<const collision::Model> collision_;
+  std::shared_ptr<const collision::Model> collision_;
   bool jointLimits_ = true;
 };
 
