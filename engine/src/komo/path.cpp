@@ -54,6 +54,24 @@ void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
 
 }  // namespace
 
+int addManipulationFrame(kin::Model& model, int frame, const Vec3& point, const std::string& name) {
+  if (frame < 0 || frame >= model.numFrames())
+    throw std::invalid_argument("komo::addManipulationFrame: frame outside the model");
+  kin::Frame f;
+  f.name = name;
+  f.parent = frame;
+  f.origin = Pose::translation(point);
+  f.joint.type = kin::JointType::Free;
+  return model.addFrame(std::move(f));
+}
+
+std::vector<int> coordinatesOf(const kin::Model& model, int frame) {
+  const kin::Joint& j = model.frame(frame).joint;
+  std::vector<int> out;
+  for (int k = 0; k < kin::jointDim(j.type); ++k) out.push_back(j.qIndex + k);
+  return out;
+}
+
 uint64_t PairRules::key(int a, int b) {
   if (a > b) std::swap(a, b);
   return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);

@@ -159,6 +159,25 @@ TEST(KomoPath, ReattachKeepsIdsAndMovesTheSubtree) {
   EXPECT_THROW(kin::reattach(held, w.box, w.box, Pose()), std::invalid_argument);
 }
 
+// The helper builds the same manipulation frame as the fixture's scene link.
+TEST(KomoPath, ManipulationFrameIsAFreeJointAtThePoint) {
+  const World w = fixtures::paperWorld();
+  kin::Model m = *w.model;
+  const int fromScene = m.findFrame("manip");
+  const int manip = addManipulationFrame(m, w.hand, m.frame(fromScene).origin.pos, "manip2");
+  EXPECT_EQ(manip, m.numFrames() - 1);
+  EXPECT_EQ(m.nq(), w.model->nq() + 7);
+  const std::vector<int> c = coordinatesOf(m, manip);
+  ASSERT_EQ(c.size(), 7u);
+  EXPECT_EQ(c.front(), w.model->nq());
+  EXPECT_EQ(coordinatesOf(m, fromScene), w.manipCoords);
+  EXPECT_TRUE(coordinatesOf(m, w.box).empty());
+  kin::Data d(m);
+  kin::forward(m, d, m.neutralConfiguration());
+  EXPECT_TRUE(d.pose[manip].isApprox(d.pose[fromScene], 1e-12));
+  EXPECT_THROW(addManipulationFrame(m, w.hand, Vec3::Zero(), "manip2"), std::invalid_argument);
+}
+
 TEST(KomoPath, InterpolationIsLinearWithUnitQuaternions) {
   const World w = fixtures::paperWorld();
   Path path(w.model, 10, 0.1, w.q0);

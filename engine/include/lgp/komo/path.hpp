@@ -16,6 +16,7 @@
 // one collision::Model (built from phase 0) serves them all.
 
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -25,6 +26,18 @@
 #include "lgp/optim/problem.hpp"
 
 namespace lgp::komo {
+
+/// The paper's virtual manipulation frame (section 4.2): appends to `model` a frame `name` with
+/// a Free joint (7 coordinates: translation, then quaternion) whose parent is `frame` at the
+/// point `point` (metres, in frame's coordinates; e.g. the robot's end effector), without shapes
+/// and without limits. Returns its index; its coordinates are coordinatesOf(model, index).
+/// Throws std::invalid_argument like kin::Model::addFrame.
+int addManipulationFrame(kin::Model& model, int frame, const Vec3& point,
+                         const std::string& name = "manip");
+
+/// The configuration coordinates of frame's own joint (qIndex .. qIndex + jointDim - 1; empty for
+/// a Fixed joint).
+std::vector<int> coordinatesOf(const kin::Model& model, int frame);
 
 /// Per-phase collision pair rules, by frame pairs (frame ids of the path's models).
 class PairRules {
