@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "komo_fixtures.hpp"
@@ -112,6 +113,26 @@ TEST(KomoPath, SizeGrowsLinearlyInTheNumberOfSlices) {
   EXPECT_EQ(rows[2] - rows[1], 2 * (rows[1] - rows[0]));
   EXPECT_EQ(band[0], band[1]);
   EXPECT_EQ(band[1], band[2]);
+}
+
+TEST(KomoPath, JointLimitsAreBoundsOfEverySlice) {
+  const World w = fixtures::paperWorld();
+  Path path(w.model, 4, 0.1, w.q0);
+  path.addTerm(acceleration(), TermType::kSos, 1.0, 0, 3);
+  PathProblem problem(path);
+  VecX lo, hi;
+  ASSERT_TRUE(problem.bounds(lo, hi));
+  const int nq = w.model->nq();
+  ASSERT_EQ(lo.size(), 4 * nq);
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_EQ(lo.segment(t * nq, nq), w.model->lowerLimits());
+    EXPECT_EQ(hi.segment(t * nq, nq), w.model->upperLimits());
+  }
+  EXPECT_EQ(hi[0], 1.0);  // the base's x limit, relative to its origin
+  EXPECT_TRUE(std::isinf(hi[3]));  // the arm's ball joints are unbounded
+  path.setJointLimits(false);
+  PathProblem unbounded(path);
+  EXPECT_FALSE(unbounded.bounds(lo, hi));
 }
 
 TEST(KomoPath, PhasesMustKeepFramesAndLayout) {

@@ -106,6 +106,15 @@ TEST(KomoSolve, UnreachableTargetIsReportedInfeasible) {
     EXPECT_EQ(report.solver.termination, optim::Termination::kInfeasible)
         << (locked ? "locked: " : "far: ") << report.summary();
     EXPECT_GT(report.maxViolation(), 0.1);
+    // The joint limits are bounds: the base ends at its limit, never beyond.
+    const VecX lo = w.model->lowerLimits(), hi = w.model->upperLimits();
+    const int nq = w.model->nq();
+    for (int t = 0; t < 10; ++t)
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_LE(x[t * nq + k], hi[k]);
+        EXPECT_GE(x[t * nq + k], lo[k]);
+      }
+    if (!locked) EXPECT_NEAR(x[9 * nq + 0], hi[0], 1e-9);
   }
 }
 
