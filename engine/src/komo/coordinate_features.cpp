@@ -88,8 +88,7 @@ class Linear final : public Feature {
   std::string name() const override { return name_; }
   int order() const override { return 0; }
   void pattern(const SliceView& v, Pattern& p) const override {
-    for (int k : coords_)
-      if (k >= v.nq) resolve(coords_, v.nq);  // throws
+    resolve(coords_, v.nq);  // throws for a coordinate outside the layout
     for (Eigen::Index r = 0; r < A_.rows(); ++r) {
       p.beginRow();
       for (int i : perm_) p.add(0, coords_[i]);
