@@ -107,7 +107,7 @@ EOF2
     # not a timing test: small T, both rows reach the target (converged, residual < 1 mm) and
     # the collision row stays clear of the obstacle; --check passes only on that; bad flags
     # are refused with exit 2 and write nothing
-    expect 0 bench reach --slices 20 --repeat 1 --scene "$src/assets/scenes/reach7.yaml" \
+    expect 0 bench reach --slices 20 --repeat 1 --check --scene "$src/assets/scenes/reach7.yaml" \
       --json "$work/reach.json"
     contains "$work/out" "| T | collisions | median | target | evaluations | Newton iterations |"
     contains "$work/out" "| 20 | no |"

@@ -6,6 +6,7 @@
 #include "kin_fixtures.hpp"
 #include "lgp/kin/data.hpp"
 #include "lgp/kin/features.hpp"
+#include "support/finite_difference.hpp"
 
 namespace lgp {
 namespace {
@@ -65,11 +66,14 @@ TEST(KinModel, LimitsDefaultToUnbounded) {
 
 TEST(KinForward, AnalyticPosesOfEachJoint) {
   kin::Model m;
-  const int base = m.addFrame(makeFrame("base", -1, kin::JointType::Trans3, Pose::translation(Vec3(0, 0, 1))));
-  kin::Frame hinge = makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(1, 0, 0)));
+  const int base =
+      m.addFrame(makeFrame("base", -1, kin::JointType::Trans3, Pose::translation(Vec3(0, 0, 1))));
+  kin::Frame hinge =
+      makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(1, 0, 0)));
   hinge.joint.axis = Vec3::UnitZ();
   const int h = m.addFrame(hinge);
-  const int tip = m.addFrame(makeFrame("tip", h, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
+  const int tip =
+      m.addFrame(makeFrame("tip", h, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
   const int obj = m.addFrame(makeFrame("obj", tip, kin::JointType::TransXYPhi));
   kin::Data d(m);
   VecX q(7);
@@ -104,7 +108,8 @@ TEST(KinSwitch, ReparentKeepPoseAttachesWithoutMoving) {
   const int a = m.addFrame(arm);
   m.addFrame(makeFrame("gripper", a, kin::JointType::Fixed, Pose::translation(Vec3(0.6, 0, 0))));
   const int table = m.addFrame(makeFrame("table", -1, kin::JointType::Fixed));
-  const int obj = m.addFrame(makeFrame("obj", table, kin::JointType::TransXYPhi, Pose::translation(Vec3(0, 0, 0.5))));
+  const int obj = m.addFrame(
+      makeFrame("obj", table, kin::JointType::TransXYPhi, Pose::translation(Vec3(0, 0, 0.5))));
   VecX q(4);
   q << 0.3, 0.6, 0.05, 0.2;
   kin::Data d(m);
@@ -156,6 +161,50 @@ TEST(KinSwitch, ReparentPutsObjectOnSupportAndRenumbersForParentOrder) {
   kin::Data d(s.model);
   kin::forward(s.model, d, s.q);
   EXPECT_TRUE(d.pose[1].pos.isApprox(Vec3(0.15, 0.15, 0.5)));
+}
+
+// reattach keeps every index: an object (index 0, with a block stacked on it) moves under the
+// free joint of a later chain. Poses equal those of the renumbering reparent, forward runs in the
+// new topological order, and the stacked block's Jacobian has the chain's columns and matches
+// finite differences.
+TEST(KinSwitch, ReattachKeepsIndicesAndRunsInTopologicalOrder) {
+  kin::Model m;
+  m.addFrame(makeFrame("object", -1, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
+  m.addFrame(makeFrame("stacked", 0, kin::JointType::Fixed, Pose::translation(Vec3(0, 0, 0.1))));
+  const int base = m.addFrame(makeFrame("base", -1, kin::JointType::Trans3));
+  kin::Frame hinge =
+      makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(0, 0, 1)));
+  hinge.joint.axis = Vec3::UnitX();
+  const int h = m.addFrame(hinge);
+  const int grip = m.addFrame(makeFrame("grip", h, kin::JointType::Free));
+  const Pose origin(Vec3(0.1, 0.2, -0.3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitY())));
+  const kin::Model r = kin::reattach(m, 0, grip, origin);
+  ASSERT_EQ(r.numFrames(), m.numFrames());
+  for (int i = 0; i < m.numFrames(); ++i) EXPECT_EQ(r.frame(i).name, m.frame(i).name);
+  EXPECT_EQ(r.nq(), m.nq());
+  EXPECT_EQ(r.frame(0).parent, grip);
+  EXPECT_TRUE(m.topologicalOrder() == std::vector<int>({0, 1, 2, 3, 4}));
+  EXPECT_TRUE(r.topologicalOrder() == std::vector<int>({2, 3, 4, 0, 1}));
+  EXPECT_EQ(r.dofsOf(1), r.dofsOf(grip));
+  const kin::SwitchResult ref =
+      kin::reparent(m, m.neutralConfiguration(), 0, grip, kin::Joint(), origin);
+  Rng rng(4);
+  const VecX q = test::randomConfiguration(r, rng);
+  kin::Data d(r), dr(ref.model);
+  kin::forward(r, d, q);
+  kin::forward(ref.model, dr, q);  // the same layout: only fixed frames moved
+  for (int i = 0; i < r.numFrames(); ++i)
+    EXPECT_TRUE(d.pose[i].isApprox(dr.pose[ref.frameMap[i]], 1e-12)) << r.frame(i).name;
+  kin::Jacobian J;
+  kin::position(r, d, 1, Vec3(0.05, 0, 0), &J);
+  auto f = [&](const VecX& x) -> VecX {
+    kin::Data fd(r);
+    kin::forward(r, fd, x);
+    return kin::position(r, fd, 1, Vec3(0.05, 0, 0));
+  };
+  EXPECT_TRUE(test::jacobianNear(J.dense(r.nq()), test::numericJacobian(f, q), 2e-6));
+  EXPECT_THROW(kin::reattach(m, base, -1, Pose()), std::invalid_argument);  // has coordinates
+  EXPECT_THROW(kin::reattach(r, 0, 1, Pose()), std::invalid_argument);      // its own child
 }
 
 TEST(KinSwitch, RejectsCycles) {
