@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "komo_fixtures.hpp"
 
@@ -88,6 +90,22 @@ TEST(KomoSolve, PickAndPlaceAcrossTwoSwitches) {
   const int nq = w.model->nq();
   for (int key : {kPick, kPlace})
     for (int k : w.robotCoords) EXPECT_NEAR(p.x[key * nq + k], p.x[(key - 1) * nq + k], 1e-5);
+}
+
+// A path, its models and its collision model are read-only during a solve: two threads solving
+// the same path at once get the serial result bit for bit (each solve has its own problem, kin
+// and collision data).
+TEST(KomoSolve, ConcurrentSolvesOfOnePathAgreeWithTheSerialOne) {
+  PickPlace p;
+  VecX serial = p.x;
+  Report report;
+  solve(p.path, Options(), serial, &report);
+  ASSERT_TRUE(report.converged()) << report.summary();
+  std::vector<VecX> xs(2, p.x);
+  std::vector<std::thread> threads;
+  for (VecX& x : xs) threads.emplace_back([&p, &x] { solve(p.path, Options(), x, nullptr); });
+  for (std::thread& t : threads) t.join();
+  for (const VecX& x : xs) EXPECT_TRUE(x == serial);
 }
 
 TEST(KomoSolve, UnreachableTargetIsReportedInfeasible) {
