@@ -37,9 +37,7 @@ struct CollisionPair {
 /// Scratch space a feature may use during evaluate (one per evaluating thread, reused: no
 /// allocation per slice once the buffers have grown).
 struct Scratch {
-  std::array<kin::Jacobian, 4> jac;
-  std::vector<collision::Proximity> proximities;
-  std::vector<double> values;
+  std::array<kin::Jacobian, 4> jac;  // compact Jacobians (the built-in features use 0..3)
 };
 
 /// What a feature sees at slice t. Index j = 0..order addresses slice t - order + j (j = order is
