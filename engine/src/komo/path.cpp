@@ -19,9 +19,16 @@ bool samePose(const Pose& a, const Pose& b) {
   return a.pos == b.pos && (a.rot.coeffs() == b.rot.coeffs() || a.rot.coeffs() == -b.rot.coeffs());
 }
 
+// Meshes are the same when shared or equal vertex for vertex (a scene loaded twice).
+bool sameMesh(const std::shared_ptr<const geom::TriangleMesh>& a,
+              const std::shared_ptr<const geom::TriangleMesh>& b) {
+  if (a == b) return true;
+  return a && b && a->vertices == b->vertices && a->triangles == b->triangles;
+}
+
 bool sameShape(const kin::ShapeInstance& a, const kin::ShapeInstance& b) {
   return a.shape.type == b.shape.type && a.shape.size == b.shape.size &&
-         a.shape.mesh == b.shape.mesh && samePose(a.local, b.local);
+         sameMesh(a.shape.mesh, b.shape.mesh) && samePose(a.local, b.local);
 }
 
 // The phase invariant: same frames, shapes, joints and layout; only Fixed frames may change
