@@ -194,23 +194,23 @@ class Writer {
              bool positionRequired) {
     out_ << typePrefix << "type: " << geom::shapeTypeName(s.type) << "\n";
     switch (s.type) {
-        case geom::ShapeType::Box:
-          out_ << in << "size: " << list(s.size) << "\n";
-          break;
-        case geom::ShapeType::Cylinder:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          out_ << in << "height: " << num(s.size.y()) << "\n";
-          break;
-        case geom::ShapeType::Sphere:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          break;
-        case geom::ShapeType::Capsule:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          out_ << in << "length: " << num(s.size.y()) << "\n";
-          break;
-        case geom::ShapeType::Mesh:
-          out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
-          break;
+      case geom::ShapeType::Box:
+        out_ << in << "size: " << list(s.size) << "\n";
+        break;
+      case geom::ShapeType::Cylinder:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        out_ << in << "height: " << num(s.size.y()) << "\n";
+        break;
+      case geom::ShapeType::Sphere:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        break;
+      case geom::ShapeType::Capsule:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        out_ << in << "length: " << num(s.size.y()) << "\n";
+        break;
+      case geom::ShapeType::Mesh:
+        out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
+        break;
     }
     pose(s.local, in, positionRequired);
   }

@@ -128,7 +128,7 @@ TEST(KomoPath, JointLimitsAreBoundsOfEverySlice) {
     EXPECT_EQ(lo.segment(t * nq, nq), w.model->lowerLimits());
     EXPECT_EQ(hi.segment(t * nq, nq), w.model->upperLimits());
   }
-  EXPECT_EQ(hi[0], 1.0);  // the base's x limit, relative to its origin
+  EXPECT_EQ(hi[0], 1.0);           // the base's x limit, relative to its origin
   EXPECT_TRUE(std::isinf(hi[3]));  // the arm's ball joints are unbounded
   path.setJointLimits(false);
   PathProblem unbounded(path);

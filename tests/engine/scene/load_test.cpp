@@ -264,8 +264,8 @@ TEST(LoadScene, Reach7HasAnObstacleAndNoObjects) {
   ASSERT_GE(obstacle, 0);
   EXPECT_EQ(m.frame(obstacle).parent, -1);
   EXPECT_TRUE(m.frame(obstacle).origin.isApprox(s.obstacles[0].shape.local));
-  EXPECT_TRUE(m.frame(m.findFrame("link3")).origin.rot.isApprox(
-      Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()))));
+  EXPECT_TRUE(m.frame(m.findFrame("link3"))
+                  .origin.rot.isApprox(Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()))));
   EXPECT_TRUE(parseScene(writeScene(s, fixture("inline")), fixture("inline")) == s);
   EXPECT_CONTAINS(writeScene(s), "\nobjects: []\n");
 }
@@ -288,7 +288,8 @@ TEST(LoadScene, ObstaclesAreValidatedWithTheirField) {
   EXPECT_EQ(e.line(), 60);
   EXPECT_CONTAINS(e.message(), "radius must be a positive number of metres");
   e = expectInputError([&] {
-    parseScene(withObstacle("  - name: rock\n    type: sphere\n    radius: 1\n"), fixture("inline"));
+    parseScene(withObstacle("  - name: rock\n    type: sphere\n    radius: 1\n"),
+               fixture("inline"));
   });
   EXPECT_EQ(e.field(), "obstacles[0].position");
   EXPECT_CONTAINS(e.message(), "missing required field 'position'");

@@ -171,8 +171,8 @@ struct Scene {
   std::vector<Table> tables;
   std::vector<Object> objects;      // may be empty (a scene for motion only, e.g. reach7.yaml)
   std::vector<Obstacle> obstacles;  // optional
-  std::vector<RobotLink> robot;  // in order, parents first; empty: no robot
-  EndEffector endEffector;       // as written in the file; empty link: defaultEndEffector(robot)
+  std::vector<RobotLink> robot;     // in order, parents first; empty: no robot
+  EndEffector endEffector;          // as written in the file; empty link: defaultEndEffector(robot)
   PlannerOptions planner;
 
   /// The table marked as build site (the scene must be valid).
