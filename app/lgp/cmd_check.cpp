@@ -74,6 +74,38 @@ int check(const std::string& path) {
     std::printf("  %-8s  %3zu  %s\n", scene::objectKindName(k), list.size(), names.c_str());
   }
 
+  // Obstacles only where a scene has them (the tower scenes' summaries stay as they were).
+  if (!s.obstacles.empty()) {
+    std::printf("obstacles  %zu\n", s.obstacles.size());
+    width = 0;
+    for (const auto& o : s.obstacles) width = std::max(width, o.name.size());
+    for (const auto& o : s.obstacles) {
+      const geom::ShapeType type = o.shape.type;
+      std::string size;
+      switch (type) {
+        case geom::ShapeType::Box:
+          size = sizeText(o.shape.size) + " m";
+          break;
+        case geom::ShapeType::Sphere:
+          size = "radius " + num(o.shape.size.x()) + " m";
+          break;
+        case geom::ShapeType::Cylinder:
+        case geom::ShapeType::Capsule:
+          size = "radius " + num(o.shape.size.x()) + " m, " +
+                 (type == geom::ShapeType::Cylinder ? "height " : "length ") +
+                 num(o.shape.size.y()) + " m";
+          break;
+        case geom::ShapeType::Mesh:
+          size = o.shape.mesh;
+          break;
+      }
+      const Vec3& p = o.shape.local.pos;
+      std::printf("  %-*s  %s, %s, centre at (%s, %s, %s)\n", static_cast<int>(width),
+                  o.name.c_str(), geom::shapeTypeName(type), size.c_str(), num(p.x()).c_str(),
+                  num(p.y()).c_str(), num(p.z()).c_str());
+    }
+  }
+
   if (s.robot.empty()) {
     std::printf("robot      none\n");
   } else {

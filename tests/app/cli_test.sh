@@ -80,6 +80,11 @@ EOF2
     expect 0 check "$src/assets/scenes/tower12.yaml"
     contains "$work/out" "objective  cup_height (cup 'cup'): "
     contains "$work/out" "cup         1  cup"
+    expect 0 check "$src/assets/scenes/reach7.yaml"
+    contains "$work/out" "objects    0"
+    contains "$work/out" "obstacles  1"
+    contains "$work/out" "  obstacle  sphere, radius 0.5 m, centre at (1, -1.5, 0.8)"
+    contains "$work/out" "robot      8 links, 7 coordinates"
     ;;
 
   check_bad_input)
