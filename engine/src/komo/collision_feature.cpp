@@ -32,10 +32,16 @@ class Collision final : public Feature {
     kin::Jacobian& J = v.scratch->jac[0];
     for (const CollisionPair& pair : *v.collisionPairs) {
       const double margin = pair.margin >= 0 ? pair.margin : margin_;
-      // The bounding spheres bound the distance from below: nothing to add when even they keep
-      // the margin.
-      const double centres = (cd.worldPose(pair.shapeA).pos - cd.worldPose(pair.shapeB).pos).norm();
-      if (centres - pair.radii >= margin) continue;
+      // Bounding volumes bound the distance from below: nothing to add when even they keep the
+      // margin. Spheres first (cheapest), then world AABBs, which are much tighter for the
+      // flat boxes of tables and boards.
+      const Pose& pa = cd.worldPose(pair.shapeA);
+      const Pose& pb = cd.worldPose(pair.shapeB);
+      const Vec3 gap = pa.pos - pb.pos;
+      if (gap.norm() - pair.radii >= margin) continue;
+      const Vec3 reach = pa.rotationMatrix().cwiseAbs() * pair.halfA +
+                         pb.rotationMatrix().cwiseAbs() * pair.halfB;
+      if ((gap.cwiseAbs() - reach).maxCoeff() >= margin) continue;
       const double dist = collision::signedDistance(cm, cd, pair.shapeA, pair.shapeB, &r);
       if (!(dist < margin)) {
         if (std::isnan(dist)) sum = dist;  // reported by the solver as a NaN term

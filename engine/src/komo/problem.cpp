@@ -91,9 +91,13 @@ struct PathProblem::Impl {
           const int fa = cm.frameOf(a), fb = cm.frameOf(b);
           if (rules.excluded(fa, fb)) continue;
           if (km.dofsOf(fa) == km.dofsOf(fb)) continue;
-          collisionPairs[p].push_back(
-              CollisionPair{a, b, fa, fb, rules.margin(fa, fb, -1.0),
-                            boundingRadius(cm.shape(a)) + boundingRadius(cm.shape(b))});
+          CollisionPair pair;
+          pair.shapeA = a, pair.shapeB = b, pair.frameA = fa, pair.frameB = fb;
+          pair.margin = rules.margin(fa, fb, -1.0);
+          pair.radii = boundingRadius(cm.shape(a)) + boundingRadius(cm.shape(b));
+          pair.halfA = cm.shape(a).halfExtents();
+          pair.halfB = cm.shape(b).halfExtents();
+          collisionPairs[p].push_back(pair);
         }
     }
   }

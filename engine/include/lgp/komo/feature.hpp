@@ -32,6 +32,8 @@ struct CollisionPair {
   int frameA = -1, frameB = -1;  // their frames
   double margin = -1;            // the phase's override (metres), or negative: the feature's margin
   double radii = 0;  // sum of both shapes' bounding-sphere radii about their centres, metres
+  Vec3 halfA = Vec3::Zero(), halfB = Vec3::Zero();  // half extents of each shape about its
+                                                    // centre, in the shape's frame, metres
 };
 
 /// Scratch space a feature may use during evaluate (one per evaluating thread, reused: no
