@@ -19,9 +19,16 @@ bool samePose(const Pose& a, const Pose& b) {
   return a.pos == b.pos && (a.rot.coeffs() == b.rot.coeffs() || a.rot.coeffs() == -b.rot.coeffs());
 }
 
+// Meshes are the same when shared or equal vertex for vertex (a scene loaded twice).
+bool sameMesh(const std::shared_ptr<const geom::TriangleMesh>& a,
+              const std::shared_ptr<const geom::TriangleMesh>& b) {
+  if (a == b) return true;
+  return a && b && a->vertices == b->vertices && a->triangles == b->triangles;
+}
+
 bool sameShape(const kin::ShapeInstance& a, const kin::ShapeInstance& b) {
   return a.shape.type == b.shape.type && a.shape.size == b.shape.size &&
-         a.shape.mesh == b.shape.mesh && samePose(a.local, b.local);
+         sameMesh(a.shape.mesh, b.shape.mesh) && samePose(a.local, b.local);
 }
 
 // The phase invariant: same frames, shapes, joints and layout; only Fixed frames may change
@@ -32,8 +39,7 @@ void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
     fail(where + "has " + std::to_string(m.numFrames()) + " frames, phase 0 has " +
          std::to_string(m0.numFrames()));
   if (m.nq() != m0.nq())
-    fail(where + "has nq = " + std::to_string(m.nq()) + ", phase 0 has " +
-         std::to_string(m0.nq()));
+    fail(where + "has nq = " + std::to_string(m.nq()) + ", phase 0 has " + std::to_string(m0.nq()));
   for (int i = 0; i < m.numFrames(); ++i) {
     const kin::Frame& a = m0.frame(i);
     const kin::Frame& b = m.frame(i);
@@ -54,6 +60,24 @@ void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
 }
 
 }  // namespace
+
+int addManipulationFrame(kin::Model& model, int frame, const Vec3& point, const std::string& name) {
+  if (frame < 0 || frame >= model.numFrames())
+    throw std::invalid_argument("komo::addManipulationFrame: frame outside the model");
+  kin::Frame f;
+  f.name = name;
+  f.parent = frame;
+  f.origin = Pose::translation(point);
+  f.joint.type = kin::JointType::Free;
+  return model.addFrame(std::move(f));
+}
+
+std::vector<int> coordinatesOf(const kin::Model& model, int frame) {
+  const kin::Joint& j = model.frame(frame).joint;
+  std::vector<int> out;
+  for (int k = 0; k < kin::jointDim(j.type); ++k) out.push_back(j.qIndex + k);
+  return out;
+}
 
 uint64_t PairRules::key(int a, int b) {
   if (a > b) std::swap(a, b);
@@ -116,22 +140,12 @@ void Path::setCollisionModel(std::shared_ptr<const collision::Model> model) {
   if (model->numShapes() != m0.numShapes()) fail("collision model has other shapes than phase 0");
   for (int s = 0; s < model->numShapes(); ++s) {
     const collision::ShapeId id = model->shapeId(s);
-    if (id.frame >= m0.numFrames() || id.shape >= static_cast<int>(m0.frame(id.frame).shapes.size()))
+    if (id.frame >= m0.numFrames() ||
+        id.shape >= static_cast<int>(m0.frame(id.frame).shapes.size()))
       fail("collision model has other shapes than phase 0");
   }
   collision_ = std::move(model);
 }
-
-std::shared_ptr<const collision::Model> Path::collisionModelPtr() const {
-  if (!collision_) {
-    auto cm = std::make_shared<collision::Model>(*models_.front());
-    cm->excludeAdjacentFrames();
-    collision_ = std::move(cm);
-  }
-  return collision_;
-}
-
-const collision::Model& Path::collisionModel() const { return *collisionModelPtr(); }
 
 void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last) {
   if (!feature) fail("null feature");
@@ -143,6 +157,11 @@ void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int f
   if (order < 0 || order > 2)
     fail("feature '" + feature->name() + "' has order " + std::to_string(order) +
          " (k = 2: 0, 1 or 2)");
+  if (feature->usesCollision() && !collision_) {
+    auto cm = std::make_shared<collision::Model>(*models_.front());
+    cm->excludeAdjacentFrames();
+    collision_ = std::move(cm);
+  }
   terms_.push_back(Term{std::move(feature), type, scale, first, last});
 }
 

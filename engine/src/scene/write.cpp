@@ -80,7 +80,7 @@ class Writer {
       pose(t.pose, "    ", true);
       if (t.buildSite) out_ << "    build_site: true\n";
     }
-    out_ << "objects:\n";
+    out_ << (s.objects.empty() ? "objects: []\n" : "objects:\n");
     for (const Object& o : s.objects) {
       out_ << "  - name: " << str(o.name) << "\n";
       out_ << "    kind: " << objectKindName(o.kind) << "\n";
@@ -94,6 +94,13 @@ class Writer {
       if (o.density > 0) out_ << "    density: " << num(o.density) << "\n";
       pose(o.pose, "    ", true);
       out_ << "    on: " << str(o.on) << "\n";
+    }
+    if (!s.obstacles.empty()) {
+      out_ << "obstacles:\n";
+      for (const Obstacle& o : s.obstacles) {
+        out_ << "  - name: " << str(o.name) << "\n";
+        shape(o.shape, "    ", "    ", true);
+      }
     }
     if (!s.robot.empty()) {
       out_ << "robot:\n  links:\n";
@@ -178,30 +185,34 @@ class Writer {
     }
     if (l.shapes.empty()) return;
     out_ << "      shapes:\n";
-    for (const LinkShape& s : l.shapes) {
-      out_ << "        - type: " << geom::shapeTypeName(s.type) << "\n";
-      const std::string in = "          ";
-      switch (s.type) {
-        case geom::ShapeType::Box:
-          out_ << in << "size: " << list(s.size) << "\n";
-          break;
-        case geom::ShapeType::Cylinder:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          out_ << in << "height: " << num(s.size.y()) << "\n";
-          break;
-        case geom::ShapeType::Sphere:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          break;
-        case geom::ShapeType::Capsule:
-          out_ << in << "radius: " << num(s.size.x()) << "\n";
-          out_ << in << "length: " << num(s.size.y()) << "\n";
-          break;
-        case geom::ShapeType::Mesh:
-          out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
-          break;
-      }
-      pose(s.local, in, false);
+    for (const LinkShape& s : l.shapes) shape(s, "        - ", "          ", false);
+  }
+
+  // A shape's fields: the type line after `typePrefix` (it may open the list item), the others
+  // at indent `in`. Obstacles always write their position (the world pose is required).
+  void shape(const LinkShape& s, const std::string& typePrefix, const std::string& in,
+             bool positionRequired) {
+    out_ << typePrefix << "type: " << geom::shapeTypeName(s.type) << "\n";
+    switch (s.type) {
+      case geom::ShapeType::Box:
+        out_ << in << "size: " << list(s.size) << "\n";
+        break;
+      case geom::ShapeType::Cylinder:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        out_ << in << "height: " << num(s.size.y()) << "\n";
+        break;
+      case geom::ShapeType::Sphere:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        break;
+      case geom::ShapeType::Capsule:
+        out_ << in << "radius: " << num(s.size.x()) << "\n";
+        out_ << in << "length: " << num(s.size.y()) << "\n";
+        break;
+      case geom::ShapeType::Mesh:
+        out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
+        break;
     }
+    pose(s.local, in, positionRequired);
   }
 
   fs::path base_;

@@ -16,6 +16,7 @@
 // one collision::Model (built from phase 0) serves them all.
 
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -25,6 +26,18 @@
 #include "lgp/optim/problem.hpp"
 
 namespace lgp::komo {
+
+/// The paper's virtual manipulation frame (section 4.2): appends to `model` a frame `name` with
+/// a Free joint (7 coordinates: translation, then quaternion) whose parent is `frame` at the
+/// point `point` (metres, in frame's coordinates; e.g. the robot's end effector), without shapes
+/// and without limits. Returns its index; its coordinates are coordinatesOf(model, index).
+/// Throws std::invalid_argument like kin::Model::addFrame.
+int addManipulationFrame(kin::Model& model, int frame, const Vec3& point,
+                         const std::string& name = "manip");
+
+/// The configuration coordinates of frame's own joint (qIndex .. qIndex + jointDim - 1; empty for
+/// a Fixed joint).
+std::vector<int> coordinatesOf(const kin::Model& model, int frame);
 
 /// Per-phase collision pair rules, by frame pairs (frame ids of the path's models).
 class PairRules {
@@ -84,14 +97,13 @@ class Path {
   /// Kinematics of slice t (t < 0: phase 0).
   const kin::Model& modelAt(int t) const { return *models_[phaseOf(t)]; }
 
-  /// The collision model every phase shares. Default (when a collision feature is used and
-  /// none was set): built from phase 0 with collision::Model::excludeAdjacentFrames(). A
-  /// given model must have been built from a model with phase 0's shapes (checked: shape
-  /// count and frames).
+  /// The collision model every phase shares. Default: built from phase 0 with
+  /// collision::Model::excludeAdjacentFrames() when the first term with a collision feature is
+  /// added and none was set. A given model must have been built from a model with phase 0's
+  /// shapes (checked: shape count and frames).
   void setCollisionModel(std::shared_ptr<const collision::Model> model);
-  /// The collision model (built on first use when none was set).
-  const collision::Model& collisionModel() const;
-  std::shared_ptr<const collision::Model> collisionModelPtr() const;
+  /// The collision model, or null when none was set and no collision term was added.
+  const std::shared_ptr<const collision::Model>& collisionModel() const { return collision_; }
   /// The pair rules of phase p (empty by default).
   PairRules& pairRules(int phase) { return rules_[phase]; }
   const PairRules& pairRules(int phase) const { return rules_[phase]; }
@@ -114,7 +126,7 @@ class Path {
   std::vector<int> begin_;
   std::vector<PairRules> rules_;
   std::vector<Term> terms_;
-  mutable std::shared_ptr<const collision::Model> collision_;
+  std::shared_ptr<const collision::Model> collision_;
   bool jointLimits_ = true;
 };
 
