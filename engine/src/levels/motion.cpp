@@ -523,7 +523,7 @@ std::string worstPair(const komo::Path& path, const VecX& x, int t, double margi
   kin::Data data(model);
   const int nq = path.nq();
   kin::forward(model, data, x.segment(t * nq, nq));
-  const collision::Model& cm = path.collisionModel();
+  const collision::Model& cm = *path.collisionModel();
   collision::Data cd(cm);
   collision::update(cm, cd, model, data);
   const komo::PairRules& rules = path.pairRules(path.phaseOf(t));
