@@ -12,8 +12,19 @@ case $case in
     contains "$work/out" "best       feasible: r = 30.6"
     contains "$work/out" "(place-board-on-1 board1 table cyl"
     contains "$work/out" "wrote $work/plan.json"
-    [ "$(json_get "$work/plan.json" 'd["version"], d["objective"], d["seed"], d["best"]["levels"]["1"]["status"], d["best"]["levels"]["2"]["status"]')" = \
-      "2 tower 1 feasible not requested" ] || fail "unexpected JSON header: $(head -c 300 "$work/plan.json")"
+    [ "$(json_get "$work/plan.json" 'd["version"], d["objective"], d["seed"], d["best"]["levels"]["1"]["status"], d["best"]["levels"]["2"]["status"], d["best"]["levels"]["3"]["status"], d["levels_requested"], d["best_index"]')" = \
+      "2 tower 1 feasible feasible feasible 3 0" ] || fail "unexpected JSON header: $(head -c 300 "$work/plan.json")"
+    # The full path: 3 actions, 20 slices per pick and per place, every body in every slice.
+    [ "$(json_get "$work/plan.json" 'len(d["best"]["trajectory"]["slices"]), len(d["best"]["trajectory"]["phases"]), len(d["best"]["trajectory"]["slices"][0]["bodies"])')" = \
+      "120 6 5" ] || fail "unexpected trajectory: $(json_get "$work/plan.json" 'd["best"]["trajectory"]["phases"]')"
+    contains "$work/err" "level 3    candidate 1 (3 actions): feasible"
+    contains "$work/out" "path       120 slices of 0.1 s"
+    # Level 1 only: no levels 2 and 3, no trajectory.
+    expect 0 plan "$tower3" --seed 1 --levels 1 --json "$work/l1.json"
+    [ "$(json_get "$work/l1.json" 'd["best"]["levels"]["2"]["status"], "trajectory" in d["best"]')" = \
+      "not requested False" ] || fail "--levels 1 ran more"
+    expect 2 plan "$tower3" --levels 4
+    contains "$work/err" "--levels"
     [ "$(json_get "$work/plan.json" 'len(d["best"]["objects"])')" = 5 ] || fail "objects"
     [ "$(json_get "$work/plan.json" 'round(d["best"]["levels"]["1"]["reward"], 6)')" = 30.6 ] || fail "reward"
     [ "$(json_get "$work/plan.json" 'all(k in d["search"] for k in ["iterations", "rollouts", "nodes", "cache_hits", "seconds"]) and all(k in d["levels"]["1"] for k in ["evaluations", "median_seconds", "max_seconds"])')" = \
@@ -37,8 +48,8 @@ case $case in
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/a.json"
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/b.json"
     strip='json.dumps([d["best"], d["candidates"], d["search"]["nodes"], d["search"]["cache_hits"]])'
-    a=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels']['1'].pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/a.json")
-    b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels']['1'].pop('solver') for c in [d['best']]+d['candidates']]; print($strip)" "$work/b.json")
+    a=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels'][l].pop('solver', None) for c in [d['best']]+d['candidates'] for l in '123']; print($strip)" "$work/a.json")
+    b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels'][l].pop('solver', None) for c in [d['best']]+d['candidates'] for l in '123']; print($strip)" "$work/b.json")
     [ "$a" = "$b" ] || fail "the same seed gave different plans"
     ;;
   plan_bad_input)
