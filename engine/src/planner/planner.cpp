@@ -21,6 +21,11 @@ bool Options::IsValid(std::string* why) const {
     if (why) *why = "snapshotNodes must be >= 1, got " + std::to_string(snapshotNodes);
     return false;
   }
+  std::string r;
+  if (!refine.IsValid(&r)) {
+    if (why) *why = "refine: " + r;
+    return false;
+  }
   return true;
 }
 
@@ -29,6 +34,14 @@ namespace {
 void validate(const Options& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("planner options: " + why);
+}
+
+// A candidate's identity for the refinement: its final state and the sequence that reaches it.
+std::uint64_t candidateKey(const search::Candidate& c) {
+  std::uint64_t h = c.stateHash;
+  for (const std::string& t : c.actionTexts)
+    h = (h ^ std::hash<std::string>{}(t)) * 1099511628211ull;
+  return h;
 }
 
 std::unique_ptr<const logic::Problem> buildProblem(const scene::Scene& scene) {
@@ -45,7 +58,9 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   evaluator_ = evaluator(*scene_, *problem_);
   model_ = sceneModel(*scene_);
   mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
+  refineOptions_ = options_.refine;
   publish();  // the idle snapshot, before any reader can ask
+  refiner_ = std::thread([this] { refineLoop(); });
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -57,6 +72,13 @@ Planner::~Planner() {
   interrupt_ = true;
   commandCv_.notify_all();
   thread_.join();
+  {
+    std::lock_guard<std::mutex> lock(refineMutex_);
+    refineQuit_ = true;
+    refineCancel_ = true;
+  }
+  refineCv_.notify_all();
+  refiner_.join();
 }
 
 void Planner::push(Command c) {
@@ -168,7 +190,13 @@ void Planner::apply(const Command& c) {
       stepRemaining_ = 0;
       message_ = "stopped";
       break;
-    case K::kReset:
+    case K::kReset: {
+      std::lock_guard<std::mutex> lock(refineMutex_);
+      ++refineGeneration_;
+      refineQueue_.clear();
+      refined_.clear();
+      refineCancel_ = true;  // the running refinement ends; its result is dropped
+    }
       mcts_->reset();
       state_ = RunState::kIdle;
       stepRemaining_ = 0;
@@ -179,8 +207,15 @@ void Planner::apply(const Command& c) {
       options_.publishSeconds = c.options.publishSeconds;
       options_.snapshotNodes = c.options.snapshotNodes;
       options_.search = c.options.search;
+      options_.refine = c.options.refine;
+      {
+        std::lock_guard<std::mutex> lock(refineMutex_);
+        refineOptions_ = c.options.refine;
+      }
       mcts_->setOptions(c.options.search);
       break;
+    case K::kRefined:
+      break;  // a refinement result: the loop publishes after the batch
   }
 }
 
@@ -260,6 +295,19 @@ void Planner::publish() {
       const std::vector<Pose>& poses = c.levels.level1.poses;
       s->candidates.push_back({c, poses.empty() ? model_->initialPoses : poses});
     }
+    s->refining = mergeRefinements(s->candidates);
+    {
+      std::lock_guard<std::mutex> lock(refineMutex_);
+      s->levels = refineOptions_.levels;
+    }
+    std::vector<search::Candidate> ranked;
+    for (const CandidateView& v : s->candidates) ranked.push_back(v.candidate);
+    s->plan = bestPlan(ranked, s->levels);
+  }
+  if (state_ == RunState::kFailed && lastGood_) {
+    s->levels = lastGood_->levels;
+    s->plan = lastGood_->plan;
+    s->refining = lastGood_->refining;
   }
   std::shared_ptr<const Snapshot> published = std::move(s);
   if (state_ != RunState::kFailed) lastGood_ = published;
@@ -268,6 +316,89 @@ void Planner::publish() {
     latest_ = published;
   }
   snapshotCv_.notify_all();
+}
+
+int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
+  std::lock_guard<std::mutex> lock(refineMutex_);
+  const RefineOptions& ro = refineOptions_;
+  if (ro.levels < 2) return 0;
+  int open = 0, feasible = 0;
+  for (CandidateView& view : candidates) {
+    search::Candidate& c = view.candidate;
+    if (!c.levels.level1.feasible()) continue;
+    const std::uint64_t key = candidateKey(c);
+    auto it = refined_.find(key);
+    if (it == refined_.end() && feasible < ro.top) {
+      it = refined_.emplace(key, Refined{}).first;
+      refineQueue_.push_back({key, refineGeneration_, c});
+      refineCv_.notify_one();
+    }
+    ++feasible;
+    if (it == refined_.end()) continue;
+    const Refined& r = it->second;
+    c.levels.level2 = r.result.level2;
+    c.levels.level3 = r.result.level3;
+    c.trajectory = r.result.trajectory;
+    if (!r.done) {
+      ++open;
+      using S = search::LevelStatus;
+      if (!c.levels.level2.solved()) {
+        c.levels.level2.status = r.running ? S::kRunning : S::kPending;
+        if (ro.levels >= 3) c.levels.level3.status = S::kPending;
+      } else if (ro.levels >= 3 && c.levels.level2.feasible() && !c.levels.level3.solved()) {
+        c.levels.level3.status = S::kRunning;
+      }
+    }
+  }
+  return open;
+}
+
+// The refinement thread: takes the queued candidates in order (best first at the time they were
+// queued) and runs levels 2 and 3; after each level it asks the search thread to publish.
+void Planner::refineLoop() {
+  for (;;) {
+    RefineJob job;
+    RefineOptions ro;
+    {
+      std::unique_lock<std::mutex> lock(refineMutex_);
+      refineCv_.wait(lock, [&] { return refineQuit_ || !refineQueue_.empty(); });
+      if (refineQuit_) return;
+      job = std::move(refineQueue_.front());
+      refineQueue_.erase(refineQueue_.begin());
+      auto it = refined_.find(job.key);
+      if (it == refined_.end() || job.generation != refineGeneration_) continue;
+      it->second.running = true;
+      refineCancel_ = false;
+      ro = refineOptions_;
+    }
+    push(Command(Command::Kind::kRefined));
+    auto store = [&](const Refinement& r, bool done) {
+      std::lock_guard<std::mutex> lock(refineMutex_);
+      if (job.generation != refineGeneration_) return;
+      auto it = refined_.find(job.key);
+      if (it == refined_.end()) return;
+      it->second.result = r;
+      it->second.done = done;
+      it->second.running = !done;
+    };
+    Refinement partial;
+    Refinement result;
+    try {
+      result = refine(*scene_, *problem_, job.candidate, ro, &refineCancel_,
+                      [&](int level, const search::LevelResult& l) {
+                        (level == 2 ? partial.level2 : partial.level3) = l;
+                        store(partial, false);
+                        push(Command(Command::Kind::kRefined));
+                      });
+    } catch (const std::exception& e) {
+      result = partial;
+      search::LevelResult& r = result.level2.solved() ? result.level3 : result.level2;
+      r.status = search::LevelStatus::kFailed;
+      r.reason = e.what();
+    }
+    store(result, true);
+    push(Command(Command::Kind::kRefined));
+  }
 }
 
 void Planner::fail(const std::string& message) {

@@ -349,3 +349,71 @@ TEST(Planner, ConcurrentCommandsAndReadersAreRaceFree) {
 
 }  // namespace
 }  // namespace lgp::planner
+
+namespace lgp::planner {
+namespace {
+
+// Levels 2 and 3 run on their own thread as the search goes on: the best candidate gets its
+// keyframes and its path, and becomes the plan with a trajectory.
+TEST(PlannerRefinement, TheBestCandidateGetsKeyframesAndAPath) {
+  Options o;
+  o.search.rollouts = 20;
+  o.search.seed = 1;
+  o.publishSeconds = 0.005;
+  Planner p(tower3(), o);
+  p.start();
+  auto s = p.waitFor(
+      [](const Snapshot& x) {
+        return isState(x, RunState::kFinished) && x.refining == 0 && x.plan >= 0;
+      },
+      kTimeout);
+  ASSERT_GE(s->plan, 0) << s->message;
+  EXPECT_EQ(s->levels, 3);
+  const search::Candidate& c = s->candidates[static_cast<size_t>(s->plan)].candidate;
+  EXPECT_TRUE(c.levels.level1.feasible());
+  EXPECT_TRUE(c.levels.level2.feasible()) << c.levels.level2.reason;
+  EXPECT_TRUE(c.levels.level3.feasible()) << c.levels.level3.reason;
+  ASSERT_TRUE(c.trajectory);
+  std::string why;
+  EXPECT_TRUE(c.trajectory->IsValid(&why, static_cast<int>(s->model->bodies.size()))) << why;
+  EXPECT_EQ(c.trajectory->numSlices(), 2 * 20 * static_cast<int>(c.actions.size()));
+  // Candidates beyond refine.top keep levels 2 and 3 not requested.
+  int refined = 0;
+  for (const CandidateView& v : s->candidates)
+    refined += v.candidate.levels.level2.status != search::LevelStatus::kNotRequested;
+  EXPECT_LE(refined, o.refine.top);
+}
+
+TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {
+  Options o;
+  o.search.rollouts = 10;
+  o.search.seed = 1;
+  o.publishSeconds = 0.005;
+  o.refine.levels = 1;
+  Planner p(tower3(), o);
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  EXPECT_EQ(s->refining, 0);
+  EXPECT_EQ(s->plan, 0);  // level 1 only: the best feasible candidate is the plan
+  for (const CandidateView& v : s->candidates)
+    EXPECT_EQ(v.candidate.levels.level2.status, search::LevelStatus::kNotRequested);
+  // Now with levels 2 and 3, reset in the middle of a refinement, then run again.
+  o.refine.levels = 3;
+  p.setOptions(o);
+  p.reset();
+  p.start();
+  p.reset();  // cancels whatever refinement had started
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kIdle); }, kTimeout);
+  EXPECT_TRUE(s->candidates.empty());
+  p.start();
+  s = p.waitFor(
+      [](const Snapshot& x) {
+        return isState(x, RunState::kFinished) && x.refining == 0 && x.plan >= 0;
+      },
+      kTimeout);
+  ASSERT_GE(s->plan, 0);
+  EXPECT_TRUE(s->candidates[static_cast<size_t>(s->plan)].candidate.trajectory);
+}
+
+}  // namespace
+}  // namespace lgp::planner

@@ -14,6 +14,13 @@
 // running and after every command, swapping a shared_ptr under a mutex held only for the swap.
 // An exception inside the search (a failing evaluator, a bad domain surprise, bad_alloc) never
 // escapes the thread: the state becomes failed with the exception's message; reset() recovers.
+//
+// Levels 2 and 3 run as an anytime refinement on a second thread: whenever the search thread
+// publishes, the best Options::refine.top candidates that are feasible at level 1 and not yet
+// refined are queued (status pending); the refinement thread solves their keyframes and paths
+// one after another, best first, and each result reaches the next snapshot (the refinement
+// thread asks the search thread to publish; neither waits for the other beyond a mutex held to
+// copy a few values). reset() cancels the running refinement and forgets every result.
 
 #include <atomic>
 #include <condition_variable>
@@ -22,10 +29,12 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "lgp/logic/problem.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/planner/refine.hpp"
 #include "lgp/planner/snapshot.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
@@ -38,6 +47,9 @@ struct Options {
   double publishSeconds = 0.05;  // least time between two snapshots while running, > 0
   int snapshotNodes = 20000;     // tree nodes copied into a snapshot at most (the first ones:
                                  // parents before children), >= 1
+  // Levels 2 and 3 of the best `refine.top` level-1-feasible candidates, on a thread of their
+  // own while the search goes on (refine.levels = 1: none).
+  RefineOptions refine;
 
   /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
   bool IsValid(std::string* why) const;
@@ -83,7 +95,7 @@ class Planner {
 
  private:
   struct Command {
-    enum class Kind { kStart, kPause, kStep, kStop, kReset, kOptions };
+    enum class Kind { kStart, kPause, kStep, kStop, kReset, kOptions, kRefined };
     explicit Command(Kind k) : kind(k) {}
     Kind kind;
     int iterations = 0;
@@ -95,6 +107,10 @@ class Planner {
   void runOnce();
   void publish();
   void fail(const std::string& message);
+  void refineLoop();
+  // Queues refinements of the candidates that need one and copies the results so far into
+  // them; returns the number of refinements queued or running. Search thread.
+  int mergeRefinements(std::vector<CandidateView>& candidates);
 
   // Constant after construction; shared read-only with the search thread.
   std::unique_ptr<const scene::Scene> scene_;
@@ -122,6 +138,28 @@ class Planner {
   mutable std::mutex snapshotMutex_;
   mutable std::condition_variable snapshotCv_;
   std::shared_ptr<const Snapshot> latest_;
+
+  // Refinement (levels 2 and 3): the search thread queues jobs and reads results, the
+  // refinement thread solves them; everything below under refineMutex_.
+  struct Refined {
+    Refinement result;
+    bool running = false;
+    bool done = false;
+  };
+  struct RefineJob {
+    std::uint64_t key = 0;
+    std::uint64_t generation = 0;
+    search::Candidate candidate;
+  };
+  mutable std::mutex refineMutex_;
+  std::condition_variable refineCv_;
+  std::vector<RefineJob> refineQueue_;
+  std::unordered_map<std::uint64_t, Refined> refined_;  // by candidate key
+  std::uint64_t refineGeneration_ = 0;                  // reset() starts a new one
+  RefineOptions refineOptions_;                         // in effect (the search thread sets it)
+  std::atomic<bool> refineCancel_{false};               // ends the running refinement
+  bool refineQuit_ = false;
+  std::thread refiner_;
 
   std::thread thread_;  // last: starts after everything above is built
 };

@@ -98,6 +98,12 @@ struct Snapshot {
   int totalNodes = 1;                     // nodes in the tree
   std::vector<TreeNode> nodes;            // the first min(totalNodes, Options::snapshotNodes) nodes
   std::vector<CandidateView> candidates;  // best first
+  // Levels 2 and 3 (the planner's refinement of its best candidates, refine.hpp): the levels a
+  // plan must pass, the candidate that is the plan (index into candidates: the best that passed
+  // every one of them; -1 none yet), and refinements queued or running.
+  int levels = 1;
+  int plan = -1;
+  int refining = 0;
   std::shared_ptr<const SceneModel> model;  // the scene's bodies (never null), shared by every
                                             // snapshot of one scene load
   std::string sceneName;
