@@ -19,6 +19,7 @@ void registerBenchEndspace(CLI::App& bench, Runner& run);  // lgp bench endspace
 void registerBenchRollout(CLI::App& bench, Runner& run);   // lgp bench rollout
 void registerBenchQuality(CLI::App& bench, Runner& run);   // lgp bench quality
 void registerBenchReach(CLI::App& bench, Runner& run);     // lgp bench reach
+void registerBenchPath(CLI::App& bench, Runner& run);      // lgp bench path
 
 /// The CPU's model name from /proc/cpuinfo ("" where there is none), for benchmark headers.
 std::string cpuModel();

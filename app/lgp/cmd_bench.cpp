@@ -20,6 +20,7 @@ void registerBenchCommand(CLI::App& app, Runner& run) {
   registerBenchRollout(*bench, run);
   registerBenchQuality(*bench, run);
   registerBenchReach(*bench, run);
+  registerBenchPath(*bench, run);
 }
 
 std::string cpuModel() {

@@ -274,3 +274,48 @@ TEST(MotionPath, Level3RowsSpanAtMostThreeSlices) {
 
 }  // namespace
 }  // namespace lgp::levels
+
+#include "lgp/planner/evaluators.hpp"
+#include "lgp/scene/generator.hpp"
+
+namespace lgp::levels {
+namespace {
+
+// Generated problems of 6 to 10 objects (boards, cylinders, blocks, a cup), planned by the
+// default search: the best plan's keyframes and path build the tower.
+class GeneratedTower : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(GeneratedTower, BestPlanIsBuiltByTheRobot) {
+  const auto [objects, seed] = GetParam();
+  scene::GeneratorOptions g;
+  g.objects = objects;
+  g.seed = static_cast<uint64_t>(seed);
+  g.blockFraction = 0.2;
+  g.cup = seed % 2 == 0;
+  g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+  auto p = std::make_unique<Planned>();
+  p->scene = scene::generateTowerProblem(g);
+  p->domain = std::make_shared<const logic::Domain>(logic::loadDomain(p->scene.domain));
+  p->problem = std::make_unique<logic::Problem>(towerProblem(p->scene, p->domain));
+  const search::Report report =
+      planner::planScene(p->scene, planner::searchOptionsFromScene(p->scene));
+  const search::Candidate* best = report.best();
+  ASSERT_TRUE(best && best->levels.level1.feasible());
+  p->actions = bottomUpOrder(p->scene, *p->problem, best->actions);
+  p->manips = manipulations(p->scene, *p->problem, p->actions);
+  p->level1.poses = best->levels.level1.poses;
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult r = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.slices, 2 * o.stepsPerPhase * static_cast<int>(p->manips.size()));
+  expectBuildsTheTower(*p, r, o.dt);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedTower,
+                         ::testing::Values(std::make_tuple(6, 11), std::make_tuple(8, 12),
+                                           std::make_tuple(10, 13)));
+
+}  // namespace
+}  // namespace lgp::levels
