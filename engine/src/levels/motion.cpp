@@ -533,6 +533,7 @@ std::string worstPair(const komo::Path& path, const VecX& x, int t, double margi
     for (int b = a + 1; b < cm.numShapes(); ++b) {
       const int fa = cm.frameOf(a), fb = cm.frameOf(b);
       if (!cm.isPairAllowed(a, b) || rules.excluded(fa, fb)) continue;
+      if (model.dofsOf(fa) == model.dofsOf(fb)) continue;  // rigidly attached: not counted
       collision::DistanceResult d;
       collision::signedDistance(cm, cd, a, b, &d);
       const double m = rules.margin(fa, fb, margin);
