@@ -135,7 +135,7 @@ int benchPath(PathArgs& a) {
     if (r.objects == kPathTargetObjects && r.ranPath) pathTimes.push_back(r.path.seconds);
   }
   const double keyMedian = median(keyTimes), pathMedian = median(pathTimes);
-  const bool keyMet = !keyTimes.empty() && keyMedian <= kKeyframeTarget;
+  const bool keyMet = keyTimes.empty() || keyMedian <= kKeyframeTarget;
   const bool pathMet = pathTimes.empty() || pathMedian <= kPathTarget;
   int keyFeasible = 0, pathFeasible = 0, paths = 0;
   for (const Row& r : rows) {
@@ -147,7 +147,8 @@ int benchPath(PathArgs& a) {
       "\nkeyframes: median %s over %zu problems of 10-29 objects (target <= %s: %s; 2015: median "
       "11-13 s, 1.0-66.6 s), %d of %zu feasible\n",
       benchTime(keyMedian).c_str(), keyTimes.size(), benchTime(kKeyframeTarget).c_str(),
-      keyMet ? "met" : "MISSED", keyFeasible, rows.size());
+      keyTimes.empty() ? "no problem of that size" : (keyMet ? "met" : "MISSED"), keyFeasible,
+      rows.size());
   std::printf(
       "path:      median %s over %zu problems of %d objects (target <= %s: %s; 2015: 8.2-9.5 s "
       "for 10-12 objects, 48.6 s for 25), %d of %d feasible\n",

@@ -17,7 +17,8 @@ endforeach()
 # `lgp plan` and the smoke runs of `lgp bench endspace`, `rollout`, `quality` and `reach`
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
-             bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke)
+             bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
+             bench_path_smoke)
   add_test(NAME lgp_cli_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.sh $<TARGET_FILE:lgp>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plan_work ${case})

@@ -131,6 +131,20 @@ EOF2
     expect 2 bench reach --scene "$work/missing.yaml" --json "$work/reach.json"
     nothing_written "bad bench flags"
     ;;
+  bench_path_smoke)
+    # not a timing test: two small problems get keyframes and a path, both feasible; the table
+    # and the JSON say so; bad flags exit 2 before any work and write nothing
+    expect 0 bench path --min-objects 5 --max-objects 6 --step 1 --seeds 1 \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
+    contains "$work/out" "| objects | seed | actions | keyframes |"
+    contains "$work/out" "keyframes: median"
+    [ "$(json_get "$work/path.json" 'd["benchmark"], len(d["rows"]), [r["keyframes"]["feasible"] for r in d["rows"]], [r["path"]["feasible"] for r in d["rows"]], [r["path"]["slices"] == 40 * r["actions"] for r in d["rows"]]')" = \
+      "path 2 [True, True] [True, True] [True, True]" ] || fail "bench path JSON: $(head -c 600 "$work/path.json")"
+    rm "$work/path.json"
+    expect 2 bench path --min-objects 0 --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
+    expect 2 bench path --domain "$src/assets/domains/tower.pddl" --json "$work/no/such/dir/p.json"
+    [ ! -e "$work/path.json" ] || fail "a refused bench wrote its JSON"
+    ;;
   bench_quality_smoke)
     # not a timing test: the guided search reaches the bound of 8 objects (depth 7) and its plan
     # stands in the verifier; the paper's random rollouts run beside it; --check passes
