@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job on the shipped default scene: plans it with `lgp plan` (MCTS over action
-# sequences, level-1 end-space optimization) and prints the best plan; then opens the workbench
+# The main job on the shipped default scene: plans it with `lgp plan` (guided search over action
+# sequences, level-1 end-space optimization, then the keyframes and the robot's full path of the
+# best plan: levels 2 and 3) and prints the plan; then opens the workbench
 # on the same scene when a display exists ($DISPLAY or $WAYLAND_DISPLAY), and otherwise renders
 # a headless workbench snapshot to build/workbench.png and prints where. Extra arguments go to
 # `lgp plan`. LGP_NO_WORKBENCH=1 skips the workbench step.
