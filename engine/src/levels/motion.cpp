@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "footprint.hpp"
+#include "lgp/core/rng.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/kin/data.hpp"
 #include "lgp/komo/path.hpp"
@@ -33,6 +34,7 @@ bool MotionOptions::IsValid(std::string* why) const {
   if (!(tolerance > 0)) return fail("tolerance must be positive");
   if (!(gripInset >= 0 && gripInset < 1)) return fail("gripInset must be in [0, 1)");
   if (maxEvaluations < 1) return fail("maxEvaluations must be >= 1");
+  if (restarts < 0) return fail("restarts must be >= 0");
   return true;
 }
 
@@ -735,10 +737,33 @@ MotionResult solveKeyframes(const scene::Scene& scene,
   if (manipulations.empty()) return empty(2);
   Stopwatch watch;
   MotionBuilder B(scene, manipulations, endPoses, options, 2);
-  VecX x = B.keyframeStart();
-  komo::Report rep;
-  komo::solve(B.path(), solverOptions(options), x, &rep);
-  return finish(B, manipulations, options, 2, std::move(x), rep, watch.seconds());
+  const VecX start = B.keyframeStart();
+  MotionResult best;
+  int evaluations = 0, iterations = 0;
+  for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+    VecX x = start;
+    if (attempt > 0) {
+      Rng rng(static_cast<uint64_t>(attempt));
+      const int nq = B.path().nq();
+      for (int t = 0; t < B.path().slices(); ++t)
+        for (int k : B.world().robotCoords) x[t * nq + k] += rng.normal(0.0, 0.1);
+    }
+    komo::Report rep;
+    komo::solve(B.path(), solverOptions(options), x, &rep);
+    MotionResult r = finish(B, manipulations, options, 2, std::move(x), rep, watch.seconds());
+    evaluations += r.evaluations;
+    iterations += r.iterations;
+    const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
+                        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
+                                               std::max(best.maxEqViolation, best.maxIneqViolation));
+    if (better) best = std::move(r);
+    if (best.feasible || r.termination == "cancelled") break;
+  }
+  // The counts of every attempt (the time is the whole call's).
+  best.evaluations = evaluations;
+  best.iterations = iterations;
+  best.seconds = watch.seconds();
+  return best;
 }
 
 MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,

@@ -73,7 +73,11 @@ struct MotionOptions {
                                // radians)
   double gripInset = 0.3;      // the end-effector point stays this fraction of the top face's
                                // half size inside its edge
-  int maxEvaluations = 400;    // of the solver, per level
+  int maxEvaluations = 400;    // of the solver, per level (per attempt)
+  // Level 2: further attempts from perturbed starts (the arm's joints and the carriage off the
+  // straight-down start by N(0, 0.1), seeded by the attempt) when a solve ends infeasible: the
+  // keyframe NLP is not convex (which way the arm bends, the hand's yaw among neighbours).
+  int restarts = 2;
   bool collisions = true;      // add the non-collision rows
   std::atomic<bool>* cancel = nullptr;
 
