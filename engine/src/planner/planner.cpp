@@ -195,6 +195,7 @@ void Planner::apply(const Command& c) {
       ++refineGeneration_;
       refineQueue_.clear();
       refined_.clear();
+      refineWanted_.clear();
       refineCancel_ = true;  // the running refinement ends; its result is dropped
     }
       mcts_->reset();
@@ -323,10 +324,12 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
   const RefineOptions& ro = refineOptions_;
   if (ro.levels < 2) return 0;
   int open = 0, feasible = 0;
+  refineWanted_.clear();
   for (CandidateView& view : candidates) {
     search::Candidate& c = view.candidate;
     if (!c.levels.level1.feasible()) continue;
     const std::uint64_t key = candidateKey(c);
+    if (feasible < ro.top) refineWanted_.insert(key);
     auto it = refined_.find(key);
     if (it == refined_.end() && feasible < ro.top) {
       it = refined_.emplace(key, Refined{}).first;
@@ -367,6 +370,11 @@ void Planner::refineLoop() {
       refineQueue_.erase(refineQueue_.begin());
       auto it = refined_.find(job.key);
       if (it == refined_.end() || job.generation != refineGeneration_) continue;
+      if (!refineWanted_.count(job.key)) {
+        // Fallen out of the best while it waited: forget it (queued again should it return).
+        refined_.erase(it);
+        continue;
+      }
       it->second.running = true;
       refineCancel_ = false;
       ro = refineOptions_;

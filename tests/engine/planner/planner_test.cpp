@@ -377,11 +377,13 @@ TEST(PlannerRefinement, TheBestCandidateGetsKeyframesAndAPath) {
   std::string why;
   EXPECT_TRUE(c.trajectory->IsValid(&why, static_cast<int>(s->model->bodies.size()))) << why;
   EXPECT_EQ(c.trajectory->numSlices(), 2 * 20 * static_cast<int>(c.actions.size()));
-  // Candidates beyond refine.top keep levels 2 and 3 not requested.
-  int refined = 0;
+  // Only level-1-feasible candidates are refined (each one that was among the best refine.top
+  // when a snapshot was published), and nothing is left pending.
   for (const CandidateView& v : s->candidates)
-    refined += v.candidate.levels.level2.status != search::LevelStatus::kNotRequested;
-  EXPECT_LE(refined, o.refine.top);
+    if (v.candidate.levels.level2.status != search::LevelStatus::kNotRequested) {
+      EXPECT_TRUE(v.candidate.levels.level1.feasible());
+      EXPECT_TRUE(v.candidate.levels.level2.solved());
+    }
 }
 
 TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {

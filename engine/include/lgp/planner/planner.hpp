@@ -30,6 +30,7 @@
 #include <string>
 #include <thread>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "lgp/logic/problem.hpp"
@@ -155,6 +156,7 @@ class Planner {
   std::condition_variable refineCv_;
   std::vector<RefineJob> refineQueue_;
   std::unordered_map<std::uint64_t, Refined> refined_;  // by candidate key
+  std::unordered_set<std::uint64_t> refineWanted_;      // keys among the best refine.top now
   std::uint64_t refineGeneration_ = 0;                  // reset() starts a new one
   RefineOptions refineOptions_;                         // in effect (the search thread sets it)
   std::atomic<bool> refineCancel_{false};               // ends the running refinement
