@@ -675,7 +675,8 @@ MotionResult empty(int level) {
 // Level 3's start: keyframes from level 2, and between each pair a via point lifted over what
 // lies between (the carriage's height raised by 0.3 m, within its limits) so that the
 // interpolation does not start through the tower.
-VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const MotionOptions& options) {
+VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const MotionOptions& options,
+               double lift = 0.3) {
   const komo::Path& path = B.path();
   const int nq = path.nq();
   const int K2 = static_cast<int>(B.layout().key.size());
@@ -694,7 +695,7 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
     VecX mid = (prev + q) / 2;
     if (stage) {
       const int zi = root.joint.qIndex + 2;
-      mid[zi] = std::min(std::max(prev[zi], q[zi]) + 0.3, hi[zi]);
+      mid[zi] = std::min(std::max(prev[zi], q[zi]) + lift, hi[zi]);
     }
     // The manipulation joint keeps the grasp while carrying (the second half of a carry).
     if (j % 2 == 1) mid.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
@@ -780,10 +781,27 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
   if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
     throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
                                 "manipulations");
-  VecX x = pathStart(B, keyframes, options);
-  komo::Report rep;
-  komo::solve(path, solverOptions(options), x, &rep);
-  return finish(B, manipulations, options, 3, std::move(x), rep, watch.seconds());
+  // A path that ends infeasible (the start's straight lines through a neighbour left the solver
+  // in a collision it could not climb out of) is tried again from a start lifted twice as high.
+  MotionResult best;
+  int evaluations = 0, iterations = 0;
+  for (int attempt = 0; attempt <= std::min(1, options.restarts); ++attempt) {
+    VecX x = pathStart(B, keyframes, options, attempt == 0 ? 0.3 : 0.6);
+    komo::Report rep;
+    komo::solve(path, solverOptions(options), x, &rep);
+    MotionResult r = finish(B, manipulations, options, 3, std::move(x), rep, watch.seconds());
+    evaluations += r.evaluations;
+    iterations += r.iterations;
+    const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
+                        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
+                                               std::max(best.maxEqViolation, best.maxIneqViolation));
+    if (better) best = std::move(r);
+    if (best.feasible || r.termination == "cancelled") break;
+  }
+  best.evaluations = evaluations;
+  best.iterations = iterations;
+  best.seconds = watch.seconds();
+  return best;
 }
 
 }  // namespace lgp::levels
