@@ -1,6 +1,9 @@
 #include "lgp/planner/snapshot.hpp"
 
 #include <cassert>
+#include <stdexcept>
+
+#include "lgp/kin/data.hpp"
 
 namespace lgp::planner {
 
@@ -45,7 +48,52 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
     m->bodies.push_back(std::move(b));
     m->initialPoses.push_back(o.pose);
   }
+  if (!scene.robot.empty()) {
+    // A chain of the robot's links alone, built as buildKinematics builds them (the robot's
+    // coordinates come first there, and tables and objects have none), so q is the scene's
+    // robot configuration.
+    auto kinematics = std::make_shared<kin::Model>();
+    std::vector<int> linkFrames;
+    for (const scene::RobotLink& link : scene.robot) {
+      kin::Frame f;
+      f.name = link.name;
+      f.parent = link.parent == "world" ? -1 : kinematics->findFrame(link.parent);
+      f.origin = link.origin;
+      f.joint.type = link.joint;
+      f.joint.axis = link.axis;
+      f.joint.lower = link.lower;
+      f.joint.upper = link.upper;
+      linkFrames.push_back(kinematics->addFrame(std::move(f)));
+      m->robot.links.push_back(link.name);
+      for (const scene::LinkShape& ls : link.shapes) {
+        RobotShape rs;
+        rs.link = static_cast<int>(m->robot.links.size()) - 1;
+        rs.shape = ls.type;
+        rs.size = ls.size;
+        rs.local = ls.local;
+        rs.mesh = ls.mesh;
+        m->robot.shapes.push_back(std::move(rs));
+      }
+    }
+    m->robot.home = kinematics->neutralConfiguration();
+    m->robot.kinematics = std::move(kinematics);
+  }
   return m;
+}
+
+std::vector<Pose> robotShapePoses(const SceneModel& model, const VecX& q) {
+  const RobotModel& robot = model.robot;
+  if (!robot.kinematics) return {};
+  const VecX& at = q.size() == 0 ? robot.home : q;
+  if (at.size() != robot.home.size())
+    throw std::invalid_argument("robotShapePoses: q has " + std::to_string(at.size()) +
+                                " coordinates, the robot " + std::to_string(robot.home.size()));
+  kin::Data data(*robot.kinematics);
+  kin::forward(*robot.kinematics, data, at);
+  std::vector<Pose> out;
+  out.reserve(robot.shapes.size());
+  for (const RobotShape& s : robot.shapes) out.push_back(data.pose[s.link] * s.local);
+  return out;
 }
 
 std::vector<Body> bodiesAt(const SceneModel& model, const std::vector<Pose>& poses) {

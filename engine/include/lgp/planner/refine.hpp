@@ -34,6 +34,9 @@ struct Refinement {
   std::vector<std::string> executedActions;
   // Level 3's path when it is feasible; null otherwise.
   std::shared_ptr<const Trajectory> trajectory;
+  // Levels 2 and 3 as the workbench shows them (motion_record.hpp), whenever the level was
+  // solved, feasible or not; null where it was not run or broke down before a path existed.
+  std::shared_ptr<const MotionRecord> motion2, motion3;
 };
 
 /// Runs level 2 and, if it is feasible and options.levels is 3, level 3 of `candidate` (which

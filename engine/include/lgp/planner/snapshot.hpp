@@ -11,6 +11,7 @@
 
 #include "lgp/core/pose.hpp"
 #include "lgp/geom/shape.hpp"
+#include "lgp/kin/model.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
@@ -38,18 +39,45 @@ struct BodyModel {
   double mass = 0.0;         // kg (scene::Object::mass()); 0 for a table (fixed in the world)
 };
 
+/// One shape of a robot link, to draw (the robot is drawn at a configuration q by
+/// robotShapePoses).
+struct RobotShape {
+  int link = 0;  // index into RobotModel::links
+  geom::ShapeType shape = geom::ShapeType::Box;  // Box, Cylinder, Sphere, Capsule or Mesh
+  Vec3 size = Vec3::Zero();  // as geom::Shape::size, metres
+  Pose local;                // the shape centre in its link's frame
+  std::string mesh;          // Mesh: the file
+};
+
+/// The scene's robot as the UI draws it: its links' shapes, its rest configuration and the
+/// chain that places the shapes at any configuration (immutable, shared by every snapshot).
+struct RobotModel {
+  std::vector<std::string> links;  // link names, parents first (scene order)
+  std::vector<RobotShape> shapes;
+  VecX home;  // the configuration the scene starts in (scene robot coordinates; size 0: no robot)
+  std::shared_ptr<const kin::Model> kinematics;  // the robot's chain alone (null: no robot)
+
+  int coordinates() const { return static_cast<int>(home.size()); }
+  bool empty() const { return shapes.empty(); }
+};
+
 /// The bodies of a scene, listed once (Model/Data: every configuration of a snapshot is a pose
 /// vector in this order). Built once per scene load and shared by every snapshot of it.
 struct SceneModel {
   std::vector<BodyModel> bodies;   // tables, then objects, in scene order
   std::vector<Pose> initialPoses;  // the scene's poses, the same order
   int numTables = 0;               // bodies[0, numTables) are the tables
+  RobotModel robot;                // the scene's robot (empty when the scene has none)
 
   int size() const { return static_cast<int>(bodies.size()); }
 };
 
-/// The model of `scene`'s bodies.
+/// The model of `scene`'s bodies and robot.
 std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene);
+
+/// World pose of every RobotModel::shapes entry with the robot at `q` (RobotModel::coordinates()
+/// entries; empty: home). Throws std::invalid_argument for a q of another size.
+std::vector<Pose> robotShapePoses(const SceneModel& model, const VecX& q = VecX());
 
 /// A body at a pose: a plan document's object (io::readPlan), the physics verifier's input.
 struct Body : BodyModel {

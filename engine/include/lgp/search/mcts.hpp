@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "lgp/core/rng.hpp"
+#include "lgp/core/motion_record.hpp"
 #include "lgp/core/trajectory.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/problem.hpp"
@@ -115,6 +116,9 @@ struct Candidate {
   // The robot's path that executes the sequence (level 3), once one is computed; the search
   // never computes one.
   std::shared_ptr<const Trajectory> trajectory;
+  // What levels 2 and 3 ended at, feasible or not (motions[0]: level 2's keyframes, motions[1]:
+  // level 3's path), for the workbench to animate, plot and explain; null until solved.
+  std::array<std::shared_ptr<const MotionRecord>, 2> motions;
 };
 
 /// The seed the search passes to the Evaluator for a final state with this State::hash().

@@ -78,6 +78,24 @@ struct ItemRect {
   float cy() const { return 0.5f * (y0 + y1); }
 };
 
+/// The timeline's state (issue 12): what plays, where, how. The Workbench builds the clip from
+/// the selected candidate (level 3's path, else level 2's keyframes) or from a physics replay
+/// and keeps `time` inside it.
+struct Playback {
+  double time = 0;        // seconds into the clip
+  bool playing = false;
+  float speed = 1.0f;     // 0.1 .. 4
+  bool loop = true;
+  bool showRobot = true;  // draw the robot in the viewport and the thumbnails
+  bool trails = false;    // the hand's and the moved objects' paths
+  bool follow = false;    // the camera follows the hand
+  bool markers = true;    // witness segments of the closest pairs at the current frame
+  bool physicsRequested = false;  // the panel asked for the physics replay of the candidate
+  bool showPhysics = false;       // the timeline plays the physics replay instead of the path
+  int violation = -1;             // selected row of the explain list, -1 none
+  std::vector<int> highlightBodies;  // model bodies highlighted in the viewport (explain)
+};
+
 struct UiState {
   // --- Selection -------------------------------------------------------------------------------
   int selectedNode = -1;         // tree node id, -1 none
@@ -121,6 +139,9 @@ struct UiState {
   std::array<float, 2> viewportMouse{-1, -1};  // mouse in viewport pixels, -1: not over it
   bool viewportClicked = false;                // a click (no drag) this frame: pick
   bool viewportDoubleClicked = false;          // centre the camera on the picked point
+
+  // --- Timeline --------------------------------------------------------------------------------
+  Playback playback;
 
   // --- Log -------------------------------------------------------------------------------------
   std::deque<LogEntry> log;  // oldest first, at most kMaxLog entries
