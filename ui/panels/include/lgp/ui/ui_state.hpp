@@ -16,6 +16,7 @@
 #include "lgp/render/camera.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
+#include "lgp/ui/clip.hpp"
 
 namespace lgp::ui {
 
@@ -142,6 +143,13 @@ struct UiState {
 
   // --- Timeline --------------------------------------------------------------------------------
   Playback playback;
+  // What the timeline plays this frame (the Workbench sets it before the panels run: the
+  // physics replay when playback.showPhysics and one exists, else the selected candidate's
+  // path or keyframes; null: nothing to play).
+  std::shared_ptr<const Clip> clip;
+  std::shared_ptr<const Clip> pathClip;     // the selected candidate's level 3 / level 2 clip
+  std::shared_ptr<const Clip> physicsClip;  // its physics replay, once made (null: none yet)
+  bool physicsPending = false;              // a physics replay is being simulated
 
   // --- Log -------------------------------------------------------------------------------------
   std::deque<LogEntry> log;  // oldest first, at most kMaxLog entries
