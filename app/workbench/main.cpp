@@ -2,7 +2,9 @@
 // rendered on an EGL surfaceless context (docs/workbench.md).
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -37,7 +39,8 @@ struct Args {
   bool run = false;
   int threads = 0;  // 0: the scene's
   int benchFrames = 0;
-  int objects = 0;  // > 0: generate a problem instead of loading SCENE
+  int objects = 0;   // > 0: generate a problem instead of loading SCENE
+  std::string time;  // headless: seconds into the best candidate's clip ("" none)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* framesFlag = nullptr;
 };
@@ -85,6 +88,16 @@ std::uint64_t parseSeed(const std::string& text) {
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
     throw lgp::InputError("--seed", "a non-negative integer is expected, got '" + text + "'");
+  return v;
+}
+
+// --time: seconds, a finite number >= 0 written whole ("2", "0.5", "1e1"; not "2s" or "nan").
+double parseTime(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+    throw lgp::InputError(
+        "--time", "a time in seconds (a finite number >= 0) is expected, got '" + text + "'");
   return v;
 }
 
@@ -136,9 +149,11 @@ int run(const Args& a) {
     h.frames = a.frames;
     h.exportDir = a.exportDir;
     h.timings = a.timings;
+    if (!a.time.empty()) h.time = parseTime(a.time);
     return lgp::ui::runHeadless(h);
   }
   if (!a.snapshot.empty()) throw lgp::InputError("--snapshot", "only with --headless");
+  if (!a.time.empty()) throw lgp::InputError("--time", "only with --headless");
   if (!lgp::ui::displayAvailable()) {
     std::cerr << "lgp-workbench: no display ($DISPLAY and $WAYLAND_DISPLAY are unset).\n"
                  "  For a picture of the workbench without a display run:\n"
@@ -196,6 +211,8 @@ int main(int argc, char** argv) {
   app.add_option("--bench-frames", a.benchFrames,
                  "Measure N frames of the full workbench headless while the search runs");
   app.add_option("--objects", a.objects, "With --bench-frames: a generated problem of N objects");
+  app.add_option("--time", a.time,
+                 "Headless: draw the best candidate's motion (level 3, else level 2) at T s");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -7,6 +7,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 
 add_library(lgp_ui STATIC
   src/candidates.cpp
+  src/clip.cpp
   src/controls.cpp
   src/headless.cpp
   src/help.cpp
@@ -16,6 +17,7 @@ add_library(lgp_ui STATIC
   src/node_states.cpp
   src/scene_draw.cpp
   src/solver.cpp
+  src/timeline.cpp
   src/tree.cpp
   src/tree_graph.cpp
   src/tree_list.cpp
@@ -23,6 +25,7 @@ add_library(lgp_ui STATIC
   src/window.cpp
   src/workbench.cpp
   src/workbench_commands.cpp
+  src/workbench_playback.cpp
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui

@@ -14,6 +14,7 @@
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
 #include "lgp/core/timer.hpp"
+#include "lgp/planner/evaluators.hpp"
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/front_ends.hpp"
@@ -44,6 +45,8 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   if (o.rollouts < 0) throw InputError("--rollouts", "a non-negative integer is expected");
   if (o.frames < 3) throw InputError("--frames", "at least 3 frames are needed");
   const int select = parseSelect(o.select);
+  if (o.time && !(std::isfinite(*o.time) && *o.time >= 0))
+    throw InputError("--time", "a time in seconds (a finite number >= 0) is expected");
   if (!o.snapshot.empty()) checkOutputDirectory(o.snapshot, "--snapshot");
   if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
     throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
@@ -58,6 +61,11 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   po.search.threads = 1;
   po.search.rollouts = std::max(1, o.rollouts);
   po.search.seconds = std::numeric_limits<double>::infinity();
+  // Levels 2 and 3 after the search, not during it: while it runs, which candidates get refined
+  // depends on how fast each thread is, and every refined candidate shows (its robot, its
+  // badges). Afterwards the planner refines the final top candidates, the same every run.
+  const planner::RefineOptions refine = po.refine;
+  po.refine.levels = 1;
 
   render::HeadlessContext context;
   WorkbenchConfig config;
@@ -74,6 +82,19 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     const auto s = wb.planner().waitFor(done, 1e9);
     if (s->state == planner::RunState::kFailed)
       throw std::runtime_error("the search failed: " + s->message);
+    if (refine.levels > 1) {
+      planner::Options later = po;
+      planner::fitToScene(later.search, wb.scene());  // as the Workbench gave them the planner
+      later.refine = refine;
+      wb.planner().setOptions(later);
+      auto refined = [&refine](const planner::Snapshot& x) {
+        return x.levels == refine.levels && x.refining == 0 &&
+               x.state != planner::RunState::kRunning;
+      };
+      const auto r = wb.planner().waitFor(refined, 1e9);
+      if (r->state == planner::RunState::kFailed)
+        throw std::runtime_error("the search failed: " + r->message);
+    }
   }
   render::Framebuffer target(o.width, o.height);
   const Workbench::FrameInput in{o.width, o.height, {}, [&target] { return target.read(); }};
@@ -94,22 +115,54 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     wb.finishInspection();
   }
   wb.ui().treeFitRequested = true;
-  for (int f = 1; f < o.frames; ++f) {
+  HeadlessResult r;
+  target.bind();
+  wb.frame(in);  // builds the selected candidate's clip
+  if (o.time) {
+    const std::shared_ptr<const Clip>& clip = wb.ui().pathClip;
+    const int best = wb.ui().selectedCandidate;
+    const search::LevelResults* levels =
+        best >= 0 ? &wb.snapshot().candidates[best].candidate.levels : nullptr;
+    const bool feasible = levels && (levels->level2.feasible() || levels->level3.feasible());
+    if (!clip || !feasible)
+      throw InputError("--time", "the best candidate has no feasible motion to draw (" +
+                                     motionStatusText(wb.snapshot(), best) + ")");
+    double t = *o.time;
+    if (t > clip->duration()) {
+      char line[160];
+      std::snprintf(line, sizeof line,
+                    "--time %g is past the end of the clip (%.3f s): drawing its end", t,
+                    clip->duration());
+      r.notes.push_back(line);
+      t = clip->duration();
+    }
+    if (clip->record && !clip->record->feasible)
+      r.notes.push_back(std::string("the clip is ") + clipSourceName(clip->source) +
+                        ", which is infeasible: " + motionStatusText(wb.snapshot(), best));
+    wb.ui().playback.time = t;
+    wb.ui().playback.playing = false;
+  }
+  for (int f = 2; f < o.frames; ++f) {
     target.bind();
     wb.frame(in);
   }
-  HeadlessResult r;
   r.image = target.read();
   if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
   r.iterations = wb.snapshot().counters.iterations;
   r.nodes = wb.snapshot().totalNodes;
   r.best = bestScoreText(wb.snapshot());
+  if (const std::shared_ptr<const Clip>& clip = wb.ui().clip) {
+    r.clipSource = clipSourceName(clip->source);
+    r.clipDuration = clip->duration();
+    for (int k : clip->keyframes) r.keyframeTimes.push_back(clip->times[k]);
+  }
   return r;
 }
 
 int runHeadless(const HeadlessOptions& o) {
   if (o.snapshot.empty()) throw InputError("--snapshot", "a PNG file to write is needed");
   const HeadlessResult r = renderHeadless(o);
+  for (const std::string& n : r.notes) std::fprintf(stderr, "lgp-workbench: note: %s\n", n.c_str());
   for (const std::string& f : r.exported) std::printf("wrote %s\n", f.c_str());
   render::writePng(o.snapshot, r.image);
   std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),
@@ -142,10 +195,45 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     wb.apply(Command{Command::Kind::kRerunLevel1});
     wb.finishInspection();
   }
-  // The same frames measured twice: while the search runs (it takes one core of the machine's
-  // CPUs, which the software rasterizer shares) and after pausing it.
-  for (const bool running : {true, false}) {
-    if (!running) {
+  // A candidate with a motion to play: the refinement runs beside the search; wait for its
+  // first level-2 or 3 result (drawing frames meanwhile, as the window would).
+  int playable = -1;
+  Stopwatch waited;
+  while (playable < 0 && waited.seconds() < 300) {
+    const planner::Snapshot& s = wb.snapshot();
+    for (int i = 0; i < static_cast<int>(s.candidates.size()) && playable < 0; ++i) {
+      const search::Candidate& c = s.candidates[i].candidate;
+      if (c.motions[1] || c.motions[0] || c.trajectory) playable = i;
+    }
+    if (playable < 0) {
+      target.bind();
+      wb.frame(in);
+    }
+  }
+  // The same frames measured three times: while the search runs (it takes one core of the
+  // machine's CPUs, which the software rasterizer shares), while it runs and a clip plays (the
+  // viewport renders every frame, trails and closest pairs on), and after pausing it.
+  enum class Pass { kRunning, kPlaying, kPaused };
+  for (const Pass pass : {Pass::kRunning, Pass::kPlaying, Pass::kPaused}) {
+    Playback& play = wb.ui().playback;
+    if (pass == Pass::kPlaying) {
+      if (playable < 0) {
+        std::printf("no candidate got a level-2 or 3 motion within %.0f s: no playback pass\n",
+                    waited.seconds());
+        continue;
+      }
+      wb.ui().selectedCandidate = playable;
+      wb.ui().candidateChosen = true;
+      target.bind();
+      wb.frame(in);  // builds the clip
+      play.playing = true;
+      play.loop = true;
+      play.trails = true;
+      play.markers = true;
+      play.time = 0;
+    }
+    if (pass == Pass::kPaused) {
+      play.playing = false;
       wb.planner().pause();
       wb.planner().waitFor(
           [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
@@ -172,9 +260,14 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     const auto at = [&ms](double q) {
       return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))];
     };
-    std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)\n", frames,
-                width, height, scene.objects.size(), running ? "running" : "paused",
-                s.counters.iterations, s.totalNodes);
+    const char* what = pass == Pass::kPaused ? "paused" : "running";
+    std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)", frames,
+                width, height, scene.objects.size(), what, s.counters.iterations, s.totalNodes);
+    if (pass == Pass::kPlaying && wb.ui().clip)
+      std::printf(", playing candidate #%d's %s (%d frames, %.1f s, trails and pairs on)",
+                  playable + 1, clipSourceName(wb.ui().clip->source), wb.ui().clip->numFrames(),
+                  wb.ui().clip->duration());
+    std::printf("\n");
     std::printf("  frame time ms: median %.2f, p95 %.2f, max %.2f\n", at(0.5), at(0.95), ms.back());
     std::printf(
         "  mean per frame ms: snapshot %.2f, offscreen views %.2f (%d renders), panels "

@@ -21,6 +21,8 @@ const char* panelTitle(PanelId id) {
       return "Solver";
     case PanelId::kLog:
       return "Log";
+    case PanelId::kTimeline:
+      return "Timeline";
     case PanelId::kCount:
       break;
   }
@@ -67,7 +69,12 @@ std::array<Rect, kNumPanels> computeLayout(PanelSet set, float width, float heig
   at(PanelId::kControls) = {0, 0, left, controlsH};
   at(PanelId::kInspector) = {0, controlsH, left, height - controlsH};
   const float stripH = std::clamp(std::round(0.30f * height), 150.f, 260.f);
-  at(PanelId::kViewport) = {left, 0, middle, height - stripH};
+  // The timeline: a title, a row of buttons, the scrub bar with its phase bands and a line of
+  // text; it does not grow with the display.
+  const float timelineH = 104.f;
+  const float viewportH = std::max(1.f, height - stripH - timelineH);
+  at(PanelId::kViewport) = {left, 0, middle, viewportH};
+  at(PanelId::kTimeline) = {left, viewportH, middle, height - stripH - viewportH};
   at(PanelId::kCandidates) = {left, height - stripH, middle, stripH};
   const float treeH = std::round(0.52f * height);
   const float solverH = std::round(0.24f * height);

@@ -15,7 +15,49 @@ Eigen::Vector4f kindColour(const std::string& kind) {
   return {0.7f, 0.7f, 0.7f, 1.f};
 }
 
+Eigen::Vector4f robotColour(int link) {
+  // Brushed-steel greys with a slight blue cast: no body kind is grey-blue, and both shades stay
+  // darker than the neutral grey of an unknown kind.
+  return link % 2 == 0 ? Eigen::Vector4f(0.42f, 0.45f, 0.50f, 1.f)
+                       : Eigen::Vector4f(0.30f, 0.32f, 0.36f, 1.f);
+}
+
+int robotItemId(const planner::SceneModel& model, int shape) { return 2 * model.size() + shape; }
+
+int robotShapeOfItem(const planner::SceneModel& model, int id) {
+  const int shape = id - 2 * model.size();
+  return shape >= 0 && shape < static_cast<int>(model.robot.shapes.size()) ? shape : -1;
+}
+
+Eigen::Vector4f contactColour(double distance, double margin) {
+  if (distance < margin) return {0.95f, 0.15f, 0.12f, 1.f};
+  if (distance < margin + 0.01) return {1.0f, 0.55f, 0.05f, 1.f};
+  return {0.25f, 0.85f, 0.30f, 1.f};
+}
+
 namespace {
+
+// Trail widths (pixels) and how much of the colour the untravelled rest keeps.
+constexpr float kTrailWidth = 2.5f, kTrailRestWidth = 1.5f, kTrailRestAlpha = 0.35f;
+const Eigen::Vector4f kHandTrail(1.0f, 0.85f, 0.25f, 1.f);
+
+// The whole path faint, the travelled part up to the sample bright.
+void addTrail(render::DrawList& list, const std::vector<Eigen::Vector3f>& points,
+              const Eigen::Vector3f& now, int frame, const Eigen::Vector4f& colour) {
+  if (points.size() < 2) return;
+  render::LineSet rest;
+  rest.points = points;
+  rest.colour = Eigen::Vector4f(colour.x(), colour.y(), colour.z(), kTrailRestAlpha);
+  rest.width = kTrailRestWidth;
+  list.lines.push_back(std::move(rest));
+  render::LineSet done;
+  const int upTo = std::clamp(frame, 0, static_cast<int>(points.size()) - 1);
+  done.points.assign(points.begin(), points.begin() + upTo + 1);
+  done.points.push_back(now);
+  done.colour = colour;
+  done.width = kTrailWidth;
+  list.lines.push_back(std::move(done));
+}
 
 render::DrawItem itemOf(const planner::BodyModel& b, const Pose& pose, const MeshLookup& meshes) {
   render::DrawItem it;
@@ -41,6 +83,40 @@ bool samePose(const Pose& a, const Pose& b, double tol) {
   return (a.pos - b.pos).norm() <= tol && a.rot.angularDistance(b.rot) <= tol;
 }
 
+render::DrawItem robotItemOf(const planner::RobotShape& s, const Pose& pose,
+                             const MeshLookup& meshes) {
+  render::DrawItem it;
+  const int mesh = (!s.mesh.empty() && meshes) ? meshes(s.mesh) : -1;
+  switch (s.shape) {
+    case geom::ShapeType::Cylinder:
+      it.primitive = render::Primitive::Cylinder;
+      it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), static_cast<float>(s.size.y()), 0);
+      break;
+    case geom::ShapeType::Sphere:
+      it.primitive = render::Primitive::Sphere;
+      it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), 0, 0);
+      break;
+    case geom::ShapeType::Capsule:
+      it.primitive = render::Primitive::Capsule;
+      it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), static_cast<float>(s.size.y()), 0);
+      break;
+    case geom::ShapeType::Mesh:
+      // A mesh that cannot be drawn shows as a small box at its centre rather than nothing.
+      it.primitive = mesh >= 0 ? render::Primitive::Mesh : render::Primitive::Box;
+      it.mesh = mesh;
+      it.size = mesh >= 0 ? Eigen::Vector3f::Ones() : Eigen::Vector3f::Constant(0.03f);
+      break;
+    case geom::ShapeType::Box:
+      it.primitive = render::Primitive::Box;
+      it.size = s.size.cast<float>();
+      break;
+  }
+  it.position = pose.pos.cast<float>();
+  it.rotation = pose.rot.cast<float>();
+  it.colour = robotColour(s.link);
+  return it;
+}
+
 }  // namespace
 
 render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vector<Pose>& poses,
@@ -48,7 +124,9 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
   render::DrawList list;
   const std::vector<planner::BodyModel>& bodies = model.bodies;
   const size_t n = std::min(bodies.size(), poses.size());
-  list.items.reserve(n * (options.ghost ? 2 : 1));
+  const std::vector<planner::RobotShape>& shapes = model.robot.shapes;
+  const bool robot = options.robot && options.robot->size() == shapes.size();
+  list.items.reserve(n * (options.ghost ? 2 : 1) + (robot ? shapes.size() : 0));
   for (size_t i = 0; i < n; ++i) {
     render::DrawItem it = itemOf(bodies[i], poses[i], meshes);
     it.id = static_cast<int>(i);
@@ -65,7 +143,56 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
       list.items.push_back(it);
     }
   }
+  if (robot) {
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      render::DrawItem it = robotItemOf(shapes[k], (*options.robot)[k], meshes);
+      it.id = robotItemId(model, static_cast<int>(k));
+      list.items.push_back(it);
+    }
+  }
   return list;
+}
+
+void addTrails(render::DrawList& list, const planner::SceneModel& model, const Clip& clip,
+               const ClipSample& sample) {
+  if (clip.empty()) return;
+  std::vector<Eigen::Vector3f> points;
+  if (static_cast<int>(clip.hand.size()) == clip.numFrames()) {
+    points.reserve(clip.hand.size());
+    for (const Pose& p : clip.hand) points.push_back(p.pos.cast<float>());
+    addTrail(list, points, sample.hand.pos.cast<float>(), sample.frame, kHandTrail);
+  }
+  for (int b : clip.movedBodies) {
+    if (b < 0 || b >= model.size() || b >= static_cast<int>(sample.bodies.size())) continue;
+    points.clear();
+    for (const std::vector<Pose>& frame : clip.bodies)
+      if (b < static_cast<int>(frame.size())) points.push_back(frame[b].pos.cast<float>());
+    if (static_cast<int>(points.size()) != clip.numFrames()) continue;
+    // The body's colour lightened, so its trail reads against the body itself.
+    const Eigen::Vector4f c = kindColour(model.bodies[b].kind);
+    const Eigen::Vector4f light(0.5f + 0.5f * c.x(), 0.5f + 0.5f * c.y(), 0.5f + 0.5f * c.z(), 1.f);
+    addTrail(list, points, sample.bodies[b].pos.cast<float>(), sample.frame, light);
+  }
+}
+
+void addContactMarkers(render::DrawList& list, const std::vector<ClosestPair>& pairs) {
+  constexpr float kCross = 0.008f;  // half length of the cross arms, metres
+  for (const ClosestPair& p : pairs) {
+    render::LineSet l;
+    l.strip = false;
+    l.onTop = true;
+    l.width = 3.f;
+    l.colour = contactColour(p.distance, p.margin);
+    const Eigen::Vector3f a = p.pointA.cast<float>(), b = p.pointB.cast<float>();
+    l.points = {a, b};
+    for (const Eigen::Vector3f& c : {a, b})
+      for (int axis = 0; axis < 3; ++axis) {
+        const Eigen::Vector3f d = kCross * Eigen::Vector3f::Unit(axis);
+        l.points.push_back(c - d);
+        l.points.push_back(c + d);
+      }
+    list.lines.push_back(std::move(l));
+  }
 }
 
 }  // namespace lgp::ui

@@ -57,7 +57,7 @@ Workbench::~Workbench() {
 
 bool Workbench::busy() const {
   return snapshot_->state == planner::RunState::kRunning || ui_.inspectionPending ||
-         !input_.empty() || !keysUp_.empty();
+         !input_.empty() || !keysUp_.empty() || ui_.playback.playing || snapshot_->refining > 0;
 }
 
 void Workbench::queueInput(const std::vector<InputEvent>& events) {
@@ -171,6 +171,32 @@ void Workbench::handleShortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) ui_.request(Command::Kind::kReset);
   // Home: the camera back to the default view that fits the shown scene (MuJoCo, RViz: reset).
   if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) ui_.cameraFrameRequested = true;
+
+  // Playback (the timeline's buttons): letters that the search's keys leave free, arrows and
+  // brackets (or Page Up / Page Down, for keyboards without brackets) for frames and keyframes.
+  Playback& p = ui_.playback;
+  if (ImGui::IsKeyPressed(GLFW_KEY_P, false)) togglePlayback(ui_);
+  if (ImGui::IsKeyPressed(GLFW_KEY_L, false)) p.loop = !p.loop;
+  if (ImGui::IsKeyPressed(GLFW_KEY_T, false)) p.trails = !p.trails;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) p.follow = !p.follow;
+  if (ImGui::IsKeyPressed(GLFW_KEY_B, false)) p.showRobot = !p.showRobot;
+  if (ImGui::IsKeyPressed(GLFW_KEY_M, false)) p.markers = !p.markers;
+  if (ui_.clip && !ui_.clip->empty()) {
+    const Clip& clip = *ui_.clip;
+    auto seek = [&p](double t) {
+      p.playing = false;
+      p.time = t;
+    };
+    // Arrows repeat while held (a slow scrub); keyframe jumps do not.
+    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) seek(stepFrame(clip, p.time, -1));
+    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) seek(stepFrame(clip, p.time, +1));
+    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET, false) ||
+        ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP, false))
+      seek(jumpKeyframe(clip, p.time, -1));
+    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET, false) ||
+        ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN, false))
+      seek(jumpKeyframe(clip, p.time, +1));
+  }
 }
 
 void Workbench::drawPanels(int width, int height) {
@@ -179,10 +205,10 @@ void Workbench::drawPanels(int width, int height) {
   const PanelContext context{*snapshot_, *nodeStates_};
   using Panel = void (*)(const PanelContext&, UiState&);
   const std::pair<PanelId, Panel> panels[] = {
-      {PanelId::kControls, controlsPanel}, {PanelId::kInspector, inspectorPanel},
-      {PanelId::kViewport, viewportPanel}, {PanelId::kCandidates, candidatesPanel},
-      {PanelId::kTree, treePanel},         {PanelId::kSolver, solverPanel},
-      {PanelId::kLog, logPanel},
+      {PanelId::kControls, controlsPanel},     {PanelId::kInspector, inspectorPanel},
+      {PanelId::kViewport, viewportPanel},     {PanelId::kTimeline, timelinePanel},
+      {PanelId::kCandidates, candidatesPanel}, {PanelId::kTree, treePanel},
+      {PanelId::kSolver, solverPanel},         {PanelId::kLog, logPanel},
   };
   for (const auto& [id, draw] : panels) {
     const Rect& r = rects[static_cast<int>(id)];
@@ -199,6 +225,7 @@ void Workbench::frame(const FrameInput& in) {
   Stopwatch clock;
   times_ = FrameTimes{};
   takeSnapshot();
+  updateClip();
   pollInspection(config_.headless);
   times_.snapshot = clock.seconds() * 1e3;
   clock.reset();
@@ -236,6 +263,7 @@ void Workbench::frame(const FrameInput& in) {
   commands.swap(ui_.commands);
   commanded_ = !commands.empty();
   for (const Command& c : commands) apply(c);
+  advancePlayback(io.DeltaTime);
   if ((screenshotRequested_ || exportRequested_) && in.grab) {
     // The frame just drawn is the screenshot; files are written after the draw so the picture
     // does not show the log line about itself.

@@ -1,6 +1,11 @@
-// The workbench's offscreen views: the viewport (selected candidate, ghost overlay, picking)
-// and the candidate thumbnails. Each is re-rendered only when what it shows changed, so an idle
-// or merely searching workbench costs ImGui's frame and nothing more.
+// The workbench's offscreen views: the viewport (selected candidate or its clip's frame, the
+// robot, ghost overlay, trails, closest pairs, picking) and the candidate thumbnails. Each is
+// re-rendered only when what it shows changed, so an idle or merely searching workbench costs
+// ImGui's frame and nothing more.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -64,6 +69,23 @@ const std::vector<Pose>& Workbench::shownPoses() const {
   return s.model->initialPoses;
 }
 
+VecX Workbench::shownRobot() const {
+  const planner::Snapshot& s = *snapshot_;
+  if (ui_.selectedCandidate >= 0 && ui_.selectedCandidate < static_cast<int>(s.candidates.size()))
+    return endRobot(s.candidates[ui_.selectedCandidate]);
+  return VecX();
+}
+
+namespace {
+
+// The robot's shape poses at q (home when q is empty or of another size); empty without a robot.
+std::vector<Pose> robotAt(const planner::SceneModel& model, const VecX& q) {
+  if (model.robot.empty()) return {};
+  return planner::robotShapePoses(model, q.size() == model.robot.coordinates() ? q : VecX());
+}
+
+}  // namespace
+
 void Workbench::renderViews() {
   const planner::Snapshot& s = *snapshot_;
   const MeshLookup lookup = [this](const std::string& f) { return meshId(f); };
@@ -73,18 +95,55 @@ void Workbench::renderViews() {
   };
 
   // --- Viewport ----------------------------------------------------------------------------------
+  // A clip that plays, or waits before its end, shows its sample; at its end (where a selection
+  // puts it) and without one, the candidate's end configuration with the robot at its last
+  // keyframe (the initial configuration and home before any candidate).
   const planner::SceneModel& model = *s.model;
-  const std::vector<Pose>& poses = shownPoses();
+  const Playback& playback = ui_.playback;
+  const Clip* clip = ui_.clip && !ui_.clip->empty() ? ui_.clip.get() : nullptr;
+  const bool animating = clip && (playback.playing || playback.time < clip->duration());
+  ClipSample sample;
+  if (clip) sample = sampleClip(*clip, animating ? playback.time : clip->duration());
+  const bool sampledBodies = animating && static_cast<int>(sample.bodies.size()) == model.size();
+  const std::vector<Pose>& poses = sampledBodies ? sample.bodies : shownPoses();
+  std::vector<Pose> robotPoses;
+  if (playback.showRobot)
+    robotPoses = robotAt(model, animating && sample.robot.size() > 0 ? sample.robot : shownRobot());
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
+  options.robot = &robotPoses;
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
   if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].poses;
-  viewportList_ = sceneDrawList(model, poses, options, lookup);
-  withMeshes(viewportList_);
+  // The closest pairs of the frame shown (the record's slice of it).
+  const std::vector<ClosestPair>* pairs = nullptr;
+  if (clip && clip->record && playback.markers &&
+      sample.frame < static_cast<int>(clip->slice.size())) {
+    const int slice = clip->slice[sample.frame];
+    if (slice >= 0 && slice < static_cast<int>(clip->record->closest.size()))
+      pairs = &clip->record->closest[slice];
+  }
+  auto buildViewport = [&] {
+    viewportList_ = sceneDrawList(model, poses, options, lookup);
+    withMeshes(viewportList_);
+    if (clip && playback.trails) addTrails(viewportList_, model, *clip, sample);
+    if (pairs) addContactMarkers(viewportList_, *pairs);
+  };
+  buildViewport();
   if (ui_.cameraFrameRequested && !viewportList_.items.empty()) {
     ui_.camera.frame(viewportList_);
     ui_.cameraFrameRequested = false;
+  }
+  // Follow: the camera's target eases towards the hand (a time constant of a quarter second,
+  // so a grasp's small moves do not shake the view), then stays on it.
+  if (clip && playback.follow && static_cast<int>(clip->hand.size()) == clip->numFrames()) {
+    const Eigen::Vector3f goal = sample.hand.pos.cast<float>();
+    const Eigen::Vector3f d = goal - ui_.camera.target;
+    const float dt = std::max(ImGui::GetIO().DeltaTime, 0.f);
+    if (d.norm() < 1e-4f)
+      ui_.camera.target = goal;
+    else
+      ui_.camera.target += (1.f - std::exp(-dt / 0.25f)) * d;
   }
   // Picking uses last frame's mouse position and click, in viewport pixels.
   const int w = ui_.viewportWidth > 0 ? ui_.viewportWidth : viewport_->width();
@@ -94,7 +153,12 @@ void Workbench::renderViews() {
     const render::Ray ray = ui_.camera.ray(ui_.viewportMouse[0], ui_.viewportMouse[1], w, h);
     const std::optional<render::Hit> hit = render::pick(viewportList_, ray);
     const int n = model.size();
-    if (hit && hit->id >= 0) {
+    const int robotShape = hit && hit->id >= 0 ? robotShapeOfItem(model, hit->id) : -1;
+    if (robotShape >= 0) {
+      ui_.hoveredBody = model.robot.links[model.robot.shapes[robotShape].link] + " (robot)";
+      if (ui_.viewportClicked) ui_.selectedBody = -1;
+      if (ui_.viewportDoubleClicked) ui_.camera.centreOn(hit->point);
+    } else if (hit && hit->id >= 0) {
       const int body = hit->id < n ? hit->id : hit->id - n;
       if (body < n)
         ui_.hoveredBody = model.bodies[body].name + " (" + model.bodies[body].kind + ")" +
@@ -106,8 +170,7 @@ void Workbench::renderViews() {
     }
     if (ui_.viewportClicked || ui_.viewportDoubleClicked) {
       options.selectedBody = ui_.selectedBody;
-      viewportList_ = sceneDrawList(model, poses, options, lookup);
-      withMeshes(viewportList_);
+      buildViewport();
     }
   }
   ui_.viewportClicked = ui_.viewportDoubleClicked = false;
@@ -115,10 +178,16 @@ void Workbench::renderViews() {
     return k >= 0 && k < static_cast<int>(s.candidates.size()) ? s.candidates[k].candidate.stateHash
                                                                : 0ull;
   };
-  char key[160];
-  std::snprintf(key, sizeof key, "%llu %llu %d %d %d %d %d", hashOf(ui_.selectedCandidate),
-                ghost ? hashOf(ui_.ghostCandidate) : 0ull, ui_.selectedCandidate,
-                ghost ? ui_.ghostCandidate : -1, ui_.selectedBody, w, h);
+  // What is drawn: candidates, selection, size, the records that place the robot, the frame
+  // shown (its index and the fraction towards the next: a paused or stepped clip renders once),
+  // the playback's toggles, and the camera.
+  char key[320];
+  std::snprintf(key, sizeof key, "%llu %llu %d %d %d %d %d | %p %p %p %p %d %d %a | %d%d%d ",
+                hashOf(ui_.selectedCandidate), ghost ? hashOf(ui_.ghostCandidate) : 0ull,
+                ui_.selectedCandidate, ghost ? ui_.ghostCandidate : -1, ui_.selectedBody, w, h,
+                clipSource_.path, clipSource_.keyframes, clipSource_.trajectory,
+                static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
+                playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
   const std::string viewKey = std::string(key) + cameraKey(ui_.camera);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);
@@ -132,16 +201,22 @@ void Workbench::renderViews() {
   const int side = ui_.thumbnailSize;
   const std::size_t count = s.candidates.size();
   ui_.thumbnailTextures.assign(count, 0);
-  std::map<std::pair<std::uint64_t, int>, std::unique_ptr<render::Framebuffer>> kept;
+  std::map<ThumbnailKey, std::unique_ptr<render::Framebuffer>> kept;
   for (std::size_t i = 0; i < count; ++i) {
     const planner::CandidateView& c = s.candidates[i];
-    const std::pair<std::uint64_t, int> key{c.candidate.stateHash, side};
+    const ThumbnailKey key{c.candidate.stateHash,        side,
+                           c.candidate.motions[1].get(), c.candidate.motions[0].get(),
+                           c.candidate.trajectory.get(), playback.showRobot};
     auto it = thumbnails_.find(key);
     std::unique_ptr<render::Framebuffer> fb;
     if (it != thumbnails_.end()) {
       fb = std::move(it->second);
     } else {
-      render::DrawList list = sceneDrawList(model, c.poses, SceneDrawOptions{}, lookup);
+      std::vector<Pose> robot;
+      if (playback.showRobot) robot = robotAt(model, endRobot(c));
+      SceneDrawOptions thumb;
+      thumb.robot = &robot;
+      render::DrawList list = sceneDrawList(model, c.poses, thumb, lookup);
       withMeshes(list);
       list.grid = false;
       render::DrawList framed = movedOnly(list, c.poses, model.initialPoses);

@@ -108,6 +108,11 @@ struct Renderer::Impl {
       {{"grid.vert.glsl", "common.frag.glsl", "grid.frag.glsl"}, defines(false)},
       {{"grid.vert.glsl", "common.frag.glsl", "grid.frag.glsl"}, defines(true)}};
   ShaderProgram shadowProgram{"mesh.vert.glsl", "shadow.frag.glsl"};
+  ShaderProgram lineProgram{
+      {"line.vert.glsl", "line.geom.glsl", "common.frag.glsl", "line.frag.glsl"}, defines(false)};
+  // Lines: one stream buffer refilled per render (position, colour, width per vertex).
+  GLuint lineVao = 0, lineVbo = 0;
+  std::vector<float> lineVertices;
   // Indexed by Primitive (Box, Cylinder, Sphere, Capsule).
   std::vector<std::unique_ptr<GpuMesh>> primitives;
   std::vector<std::unique_ptr<GpuMesh>> meshes;
@@ -129,11 +134,69 @@ struct Renderer::Impl {
     quad.indices = {0, 1, 2, 0, 2, 3};
     groundQuad = std::make_unique<GpuMesh>(quad);
     createShadowMap();
+    createLineBuffer();
   }
 
   ~Impl() {
     glDeleteFramebuffers(1, &shadowFbo);
     glDeleteTextures(1, &shadowTexture);
+    glDeleteVertexArrays(1, &lineVao);
+    glDeleteBuffers(1, &lineVbo);
+  }
+
+  static constexpr int kLineFloats = 8;  // x y z, r g b a, width
+
+  void createLineBuffer() {
+    glGenVertexArrays(1, &lineVao);
+    glBindVertexArray(lineVao);
+    glGenBuffers(1, &lineVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo);
+    const auto stride = static_cast<GLsizei>(kLineFloats * sizeof(float));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(7 * sizeof(float)));
+    glBindVertexArray(0);
+  }
+
+  // Draws the line sets with onTop == top as segments; returns the draw calls made (0 or 1).
+  int drawLines(const DrawList& scene, bool top, const Eigen::Matrix4f& viewProj, int width,
+                int height) {
+    lineVertices.clear();
+    auto vertex = [&](const Eigen::Vector3f& p, const LineSet& l) {
+      lineVertices.insert(lineVertices.end(), {p.x(), p.y(), p.z(), l.colour.x(), l.colour.y(),
+                                               l.colour.z(), l.colour.w(), std::max(l.width, 1.f)});
+    };
+    for (const LineSet& l : scene.lines) {
+      if (l.onTop != top) continue;
+      const int n = static_cast<int>(l.points.size());
+      if (l.strip) {
+        for (int i = 0; i + 1 < n; ++i) {
+          vertex(l.points[i], l);
+          vertex(l.points[i + 1], l);
+        }
+      } else {
+        for (int i = 0; i + 1 < n; i += 2) {
+          vertex(l.points[i], l);
+          vertex(l.points[i + 1], l);
+        }
+      }
+    }
+    if (lineVertices.empty()) return 0;
+    lineProgram.use();
+    lineProgram.set("u_viewProj", viewProj);
+    glUniform2f(lineProgram.location("u_viewport"), static_cast<float>(width),
+                static_cast<float>(height));
+    glBindVertexArray(lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices.size() * sizeof(float)),
+                 lineVertices.data(), GL_STREAM_DRAW);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineVertices.size() / kLineFloats));
+    return 1;
   }
 
   void createShadowMap() {
@@ -365,6 +428,11 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     }
   }
 
+  // Lines over solids and ground, depth-tested, writing no depth (blended, alpha < 1 allowed).
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  stats_.drawCalls += r.drawLines(scene, false, viewProj, width, height);
+
   // Ghosts: far to near (stable on ties, so the order is deterministic), no depth write.
   if (!ghosts.empty()) {
     std::vector<float> depth(scene.items.size(), 0.f);
@@ -379,6 +447,11 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       drawItem(item, item.colour.w() < 1.f ? item.colour.w() : 0.35f);
     }
   }
+
+  // Markers that must show through everything: last, without the depth test.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  stats_.drawCalls += r.drawLines(scene, true, viewProj, width, height);
 }
 
 }  // namespace lgp::render

@@ -25,8 +25,9 @@ std::string infoLog(GLuint object, bool isProgram) {
 GLenum stageOf(std::string_view file) {
   if (file.ends_with(".vert.glsl")) return GL_VERTEX_SHADER;
   if (file.ends_with(".frag.glsl")) return GL_FRAGMENT_SHADER;
+  if (file.ends_with(".geom.glsl")) return GL_GEOMETRY_SHADER;
   throw std::runtime_error("shader '" + std::string(file) +
-                           "': name must end in .vert.glsl or .frag.glsl");
+                           "': name must end in .vert.glsl, .geom.glsl or .frag.glsl");
 }
 
 }  // namespace

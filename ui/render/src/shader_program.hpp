@@ -14,9 +14,9 @@ namespace lgp::render::detail {
 class ShaderProgram {
  public:
   /// Compiles and links the named embedded files; the stage of each comes from its name
-  /// (".vert.glsl" / ".frag.glsl"). Several files of one stage link together, which is how the
-  /// fragment shaders share common.frag.glsl. defines ("#define X 1\n" lines) go right after
-  /// each file's #version line. Throws std::runtime_error with the info log.
+  /// (".vert.glsl" / ".geom.glsl" / ".frag.glsl"). Several files of one stage link together,
+  /// which is how the fragment shaders share common.frag.glsl. defines ("#define X 1\n" lines)
+  /// go right after each file's #version line. Throws std::runtime_error with the info log.
   ShaderProgram(std::initializer_list<std::string_view> files, const std::string& defines = "");
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;

@@ -29,6 +29,10 @@ struct HeadlessOptions {
   int frames = 3;         // frames drawn (>= 3: ImGui settles focus on frame 1)
   std::string exportDir;  // non-empty: also write the Ctrl+E exports there
   bool timings = false;   // show measured times (then the PNG varies between runs)
+  // Draw the best candidate's clip (level 3's path, else level 2's keyframes) at this time,
+  // seconds from its start (finite, >= 0; past its end: its end, with a note). Needs a feasible
+  // level 2 or 3: without one it is an InputError naming why.
+  std::optional<double> time;
 };
 
 /// What a headless run drew.
@@ -37,10 +41,18 @@ struct HeadlessResult {
   std::vector<std::string> exported;  // files written by HeadlessOptions::exportDir
   int iterations = 0, nodes = 0;
   std::string best;  // r - f of the best candidate, "-" when none
+  // The selected candidate's clip when the frames were drawn (duration < 0: none): its source,
+  // duration and the times of its keyframes, seconds.
+  std::string clipSource;
+  double clipDuration = -1;
+  std::vector<double> keyframeTimes;
+  std::vector<std::string> notes;  // said on stderr by runHeadless ("--time 40 is past the end")
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as
-/// runHeadless; `snapshot` is only checked when not empty.
+/// runHeadless; `snapshot` is only checked when not empty. After the search's budget it waits
+/// for the planner's levels 2 and 3 of the top candidates (run after the search, not during it,
+/// so that the same candidates are refined every run and the same flags give the same bytes).
 HeadlessResult renderHeadless(const HeadlessOptions& options);
 
 /// Runs headless and writes the snapshot. Returns the process exit code (0). Throws

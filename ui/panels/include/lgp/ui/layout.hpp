@@ -8,7 +8,17 @@
 
 namespace lgp::ui {
 
-enum class PanelId { kControls, kInspector, kViewport, kCandidates, kTree, kSolver, kLog, kCount };
+enum class PanelId {
+  kControls,
+  kInspector,
+  kViewport,
+  kCandidates,
+  kTree,
+  kSolver,
+  kLog,
+  kTimeline,
+  kCount
+};
 inline constexpr int kNumPanels = static_cast<int>(PanelId::kCount);
 
 /// Window title of a panel ("Controls", "Search tree", ...).
@@ -25,8 +35,8 @@ enum class PanelSet { kAll, kViewport, kTree, kCandidates };
 bool parsePanelSet(const std::string& name, PanelSet* set);
 
 /// Window rectangles for a display of width x height pixels; panels not shown get empty rects.
-/// All panels: controls and inspector on the left, viewport above the candidates strip in the
-/// middle, tree, solver and log on the right.
+/// All panels: controls and inspector on the left, viewport, timeline strip and candidates strip
+/// in the middle, tree, solver and log on the right.
 std::array<Rect, kNumPanels> computeLayout(PanelSet set, float width, float height);
 
 }  // namespace lgp::ui

@@ -20,6 +20,7 @@ void treePanel(const PanelContext& c, UiState& ui);        // tree.cpp (graph) +
 void inspectorPanel(const PanelContext& c, UiState& ui);   // inspector.cpp
 void candidatesPanel(const PanelContext& c, UiState& ui);  // candidates.cpp
 void viewportPanel(const PanelContext& c, UiState& ui);    // viewport.cpp
+void timelinePanel(const PanelContext& c, UiState& ui);    // timeline.cpp
 void solverPanel(const PanelContext& c, UiState& ui);      // solver.cpp
 void logPanel(const PanelContext& c, UiState& ui);         // log.cpp
 void helpWindow(UiState& ui);                              // help.cpp
@@ -27,6 +28,13 @@ void helpWindow(UiState& ui);                              // help.cpp
 /// The list view of the tree (inside the tree panel's window), ImGuiListClipper over the nodes
 /// in depth-first order.
 void treeList(const PanelContext& c, UiState& ui);
+
+/// Why candidate `index` of the snapshot has no clip to play: what its levels 2 and 3 are doing
+/// ("Level 2 infeasible: collision at slice 3: ...", "Level 3 running", ...).
+std::string motionStatusText(const planner::Snapshot& s, int index);
+
+/// Play / pause ui.clip (P, the play button); playing from the clip's end starts it over.
+void togglePlayback(UiState& ui);
 
 /// The keyboard shortcuts (help window and docs/workbench.md list the same).
 struct Shortcut {

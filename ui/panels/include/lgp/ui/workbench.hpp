@@ -2,9 +2,10 @@
 // The workbench: owns the planner (background search thread), the renderer and its offscreen
 // views, the UI state, and runs one frame at a time on the main thread:
 //
-//   latest snapshot -> derived state (node states, touched path, log) -> offscreen renders
-//   (viewport, candidate thumbnails; only when their inputs changed) -> ImGui panels ->
-//   ImGui draw data into the bound framebuffer -> the panels' commands to the planner.
+//   latest snapshot -> derived state (node states, touched path, log, the selected candidate's
+//   clip) -> offscreen renders (viewport, candidate thumbnails; only when their inputs changed)
+//   -> ImGui panels -> ImGui draw data into the bound framebuffer -> the panels' commands to the
+//   planner -> the playback's time advanced.
 //
 // The same class runs in a GLFW window (window.cpp) and headless on an EGL context
 // (headless.cpp); headless frames use a fixed frame time and scripted input (InputEvent), and
@@ -16,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "lgp/planner/planner.hpp"
@@ -114,11 +116,17 @@ class Workbench {
   void pollInspection(bool wait);
   void startInspection();
   void renderViews();
+  // ui_.pathClip rebuilt when the selected candidate or its records change, ui_.clip chosen,
+  // the playback time kept inside it.
+  void updateClip();
+  // playback.time forward by dt * speed while playing; loops or stops at the clip's end.
+  void advancePlayback(double dt);
   void handleShortcuts();
   void drawPanels(int width, int height);
   void applyInput();
   int meshId(const std::string& file);
   const std::vector<Pose>& shownPoses() const;  // of the selected candidate, else initial
+  VecX shownRobot() const;  // its end configuration's robot (endRobot), empty: home
 
   WorkbenchConfig config_;
   scene::Scene scene_;
@@ -135,9 +143,24 @@ class Workbench {
   std::unique_ptr<render::Framebuffer> viewport_;
   std::string viewportKey_;
   render::DrawList viewportList_;
-  // Thumbnails by final-state hash and size: a candidate entering the top K renders once, the
-  // others keep theirs when the ranking shifts.
-  std::map<std::pair<std::uint64_t, int>, std::unique_ptr<render::Framebuffer>> thumbnails_;
+  // Thumbnails by final state, size and what places the robot (its records, whether it is
+  // drawn): a candidate entering the top K renders once, the others keep theirs when the ranking
+  // shifts, and render again when a level-2 or 3 result arrives.
+  using ThumbnailKey = std::tuple<std::uint64_t, int, const void*, const void*, const void*, bool>;
+  std::map<ThumbnailKey, std::unique_ptr<render::Framebuffer>> thumbnails_;
+  // What ui_.pathClip was built from: rebuilt only when this changes (pointers of the records,
+  // not their contents: a snapshot shares them until the refinement replaces them).
+  struct ClipSourceKey {
+    int candidate = -2;
+    std::uint64_t stateHash = 0;
+    const void* path = nullptr;
+    const void* keyframes = nullptr;
+    const void* trajectory = nullptr;
+    bool operator==(const ClipSourceKey&) const = default;
+  };
+  ClipSourceKey clipSource_;
+  std::shared_ptr<const Clip> playedClip_;  // ui_.clip of the previous frame
+  std::uint64_t playedHash_ = 0;            // the final state of its candidate
   std::map<std::string, int> meshIds_;
   std::vector<std::unique_ptr<render::MeshData>> meshes_;
 

@@ -54,8 +54,19 @@ struct Bounds {
 /// or nullptr to use the unit cube centred at the origin, scaled by size).
 Bounds localBounds(const DrawItem& item, const MeshData* mesh = nullptr);
 
+/// Lines drawn flat (unlit, unshadowed) after the solids and the ground, `width` pixels wide
+/// whatever the distance: trails, contact markers. Not picked, not part of bounds().
+struct LineSet {
+  std::vector<Eigen::Vector3f> points;  // world frame, metres
+  bool strip = true;  // true: consecutive points joined; false: pairs (0-1, 2-3, ...) as segments
+  Eigen::Vector4f colour = Eigen::Vector4f(1.f, 1.f, 1.f, 1.f);  // linear RGBA, 0..1
+  float width = 2.f;                                             // pixels, >= 1
+  bool onTop = false;  // drawn without the depth test (markers that must show through bodies)
+};
+
 struct DrawList {
   std::vector<DrawItem> items;
+  std::vector<LineSet> lines;
   /// Meshes referenced by Primitive::Mesh items, indexed by DrawItem::mesh, for bounds() and
   /// pick() on the CPU. May be left empty; meshes then count as their scaled unit cube. The
   /// GPU copy lives in the Renderer (addMesh), which must get the same meshes in the same order.

@@ -1,0 +1,237 @@
+// Timeline: plays ui.clip (the selected candidate's level-3 path or level-2 keyframes, or its
+// physics replay). Buttons and the speed on one row, the scrub bar with the plan's phases as
+// labelled bands and the keyframes as ticks, then where the playback is and what it plays.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "lgp/ui/panels.hpp"
+
+namespace lgp::ui {
+namespace {
+
+constexpr float kBarHeight = 24.f;  // pixels
+
+// Band colours: reaching (nothing held) and carrying, so the picks and places read as a rhythm.
+constexpr ImU32 kReach = IM_COL32(58, 78, 110, 255);
+constexpr ImU32 kCarry = IM_COL32(40, 112, 104, 255);
+constexpr ImU32 kBandEdge = IM_COL32(20, 22, 26, 255);
+constexpr ImU32 kPlayed = IM_COL32(255, 255, 255, 28);
+constexpr ImU32 kCursor = IM_COL32(255, 214, 90, 255);
+constexpr ImU32 kKeyTick = IM_COL32(235, 235, 235, 220);
+
+// Where a phase's band ends on the time axis: where the next frame starts (the phase holds its
+// last frame until then), the clip's end for the last frame.
+double bandEnd(const Clip& clip, int lastFrame) {
+  return clip.times[std::min(lastFrame + 1, clip.numFrames() - 1)];
+}
+
+std::string heldName(const planner::Snapshot& s, int body) {
+  if (body < 0 || body >= s.model->size()) return "";
+  return s.model->bodies[body].name;
+}
+
+}  // namespace
+
+std::string motionStatusText(const planner::Snapshot& s, int index) {
+  if (index < 0 || index >= static_cast<int>(s.candidates.size()))
+    return "No candidate shown: nothing to play.";
+  const search::LevelResults& l = s.candidates[index].candidate.levels;
+  using S = search::LevelStatus;
+  if (!l.level1.feasible()) return "Level 1 is infeasible: levels 2 and 3 do not run for it.";
+  if (l.level2.status == S::kNotRequested)
+    return "Not refined (only the best level-1-feasible candidates get levels 2 and 3).";
+  if (!l.level2.solved()) return std::string("Level 2 ") + search::levelStatusName(l.level2.status);
+  if (!l.level2.feasible())
+    return std::string("Level 2 ") + search::levelStatusName(l.level2.status) + ": " +
+           l.level2.reason;
+  if (!l.level3.solved()) return std::string("Level 3 ") + search::levelStatusName(l.level3.status);
+  return std::string("Level 3 ") + search::levelStatusName(l.level3.status) +
+         (l.level3.reason.empty() ? "" : ": " + l.level3.reason);
+}
+
+namespace {
+
+// The scrub bar: phases as bands, keyframes as ticks, the played part shaded, the cursor.
+void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
+  Playback& p = ui.playback;
+  const float width = std::max(8.f, ImGui::GetContentRegionAvail().x);
+  const ImVec2 a = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("scrub", ImVec2(width, kBarHeight));
+  ui.recordItem("timeline.scrub");
+  const ImVec2 b(a.x + width, a.y + kBarHeight);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(a, b, IM_COL32(34, 36, 42, 255));
+  if (!clip) {
+    dl->AddRect(a, b, kBandEdge);
+    return;
+  }
+  const double duration = clip->duration();
+  auto xOf = [&](double t) {
+    return a.x + static_cast<float>(duration > 0 ? t / duration : 0.0) * width;
+  };
+  if (ImGui::IsItemActive() && duration > 0) {
+    const float u = std::clamp((ImGui::GetIO().MousePos.x - a.x) / width, 0.f, 1.f);
+    p.time = u * duration;
+    p.playing = false;
+  }
+  int hovered = -1;
+  const float mouseX = ImGui::GetIO().MousePos.x;
+  for (int i = 0; i < static_cast<int>(clip->phases.size()); ++i) {
+    const ClipPhase& ph = clip->phases[i];
+    const float x0 = xOf(clip->times[ph.first]);
+    const float x1 = std::max(x0 + 1.f, xOf(bandEnd(*clip, ph.last)));
+    dl->AddRectFilled(ImVec2(x0, a.y), ImVec2(x1, b.y), ph.held >= 0 ? kCarry : kReach);
+    dl->AddLine(ImVec2(x0, a.y), ImVec2(x0, b.y), kBandEdge);
+    // The label where it fits, clipped to its band.
+    if (x1 - x0 > 24.f) {
+      dl->PushClipRect(ImVec2(x0 + 2, a.y), ImVec2(x1 - 2, b.y), true);
+      dl->AddText(ImVec2(x0 + 4, a.y + 0.5f * (kBarHeight - ImGui::GetFontSize())),
+                  IM_COL32(230, 232, 236, 255), ph.label.c_str());
+      dl->PopClipRect();
+    }
+    if (ImGui::IsItemHovered() && mouseX >= x0 && mouseX < x1) hovered = i;
+  }
+  const float played = xOf(std::clamp(p.time, 0.0, duration));
+  dl->AddRectFilled(a, ImVec2(played, b.y), kPlayed);
+  for (int k : clip->keyframes) {
+    if (k < 0 || k >= clip->numFrames()) continue;
+    const float x = xOf(clip->times[k]);
+    dl->AddTriangleFilled(ImVec2(x - 4, b.y), ImVec2(x + 4, b.y), ImVec2(x, b.y - 6), kKeyTick);
+  }
+  dl->AddLine(ImVec2(played, a.y - 2), ImVec2(played, b.y + 2), kCursor, 2.f);
+  dl->AddRect(a, b, kBandEdge);
+  if (hovered >= 0) {
+    const ClipPhase& ph = clip->phases[hovered];
+    ImGui::BeginTooltip();
+    ImGui::Text("phase %d: %s", hovered + 1, ph.label.c_str());
+    const std::string held = heldName(s, ph.held);
+    if (!held.empty())
+      ImGui::Text("carrying %s", held.c_str());
+    else
+      ImGui::TextUnformatted("reaching (nothing in the hand)");
+    ImGui::Text("%.2f - %.2f s, frames %d - %d", clip->times[ph.first], bandEnd(*clip, ph.last),
+                ph.first, ph.last);
+    ImGui::EndTooltip();
+  }
+}
+
+}  // namespace
+
+void togglePlayback(UiState& ui) {
+  Playback& p = ui.playback;
+  const Clip* clip = ui.clip.get();
+  if (!clip || clip->empty()) {
+    p.playing = false;
+    return;
+  }
+  if (!p.playing && p.time >= clip->duration()) p.time = 0;
+  p.playing = !p.playing;
+}
+
+void timelinePanel(const PanelContext& c, UiState& ui) {
+  if (!ImGui::Begin("Timeline", nullptr,
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoBackground |
+                        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    ImGui::End();
+    return;
+  }
+  const Clip* clip = ui.clip && !ui.clip->empty() ? ui.clip.get() : nullptr;
+  Playback& p = ui.playback;
+  auto seek = [&p](double t) {
+    p.playing = false;
+    p.time = t;
+  };
+
+  // --- Buttons ---------------------------------------------------------------------------------
+  ImGui::BeginDisabled(clip == nullptr);
+  if (ImGui::Button("|<") && clip) seek(jumpKeyframe(*clip, p.time, -1));
+  ui.recordItem("timeline.previousKeyframe");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("previous keyframe ([ or Page Up)");
+  ImGui::SameLine(0, 2);
+  if (ImGui::Button("<") && clip) seek(stepFrame(*clip, p.time, -1));
+  ui.recordItem("timeline.back");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one frame back (Left)");
+  ImGui::SameLine(0, 2);
+  if (ImGui::Button(p.playing ? "Pause" : "Play", ImVec2(48, 0))) togglePlayback(ui);
+  ui.recordItem("timeline.play");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("play / pause (P)");
+  ImGui::SameLine(0, 2);
+  if (ImGui::Button(">") && clip) seek(stepFrame(*clip, p.time, +1));
+  ui.recordItem("timeline.forward");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("one frame forward (Right)");
+  ImGui::SameLine(0, 2);
+  if (ImGui::Button(">|") && clip) seek(jumpKeyframe(*clip, p.time, +1));
+  ui.recordItem("timeline.nextKeyframe");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("next keyframe (] or Page Down)");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(84);
+  ImGui::SliderFloat("##speed", &p.speed, 0.1f, 4.f, "%.1fx", ImGuiSliderFlags_Logarithmic);
+  p.speed = std::clamp(p.speed, 0.1f, 4.f);
+  ui.recordItem("timeline.speed");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("playback speed (0.1x - 4x)");
+  // The toggles, as many on the row as fit; the rest wrap to the text line's right.
+  struct Toggle {
+    const char* label;
+    bool* value;
+    const char* name;
+    const char* tip;
+  };
+  const Toggle toggles[] = {
+      {"loop", &p.loop, "timeline.loop", "start over at the end (L)"},
+      {"robot", &p.showRobot, "timeline.robot", "draw the robot (B)"},
+      {"trails", &p.trails, "timeline.trails", "paths of the hand and the moved objects (T)"},
+      {"follow", &p.follow, "timeline.follow", "the camera follows the hand (F)"},
+      {"pairs", &p.markers, "timeline.markers",
+       "closest pairs of this frame: red below the margin, orange within 1 cm of it (M)"},
+  };
+  for (const Toggle& t : toggles) {
+    ImGui::SameLine();
+    ImGui::Checkbox(t.label, t.value);
+    ui.recordItem(t.name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
+  }
+
+  // --- Scrub bar -------------------------------------------------------------------------------
+  scrubBar(c.snapshot, ui, clip);
+
+  // --- Where it is, what it plays
+  // -----------------------------------------------------------------
+  if (clip) {
+    const ClipSample s = sampleClip(*clip, p.time);
+    const char* phase = s.phase >= 0 ? clip->phases[s.phase].label.c_str() : "-";
+    ImGui::Text("%6.2f / %.2f s  frame %d / %d  %s", std::clamp(p.time, 0.0, clip->duration()),
+                clip->duration(), s.frame, clip->numFrames() - 1, phase);
+    ImGui::SameLine();
+    const bool feasible = !clip->record || clip->record->feasible;
+    ImGui::TextColored(feasible ? ImVec4(0.6f, 0.8f, 1.f, 1.f) : ImVec4(1.f, 0.5f, 0.45f, 1.f),
+                       "%s%s", clipSourceName(clip->source), feasible ? "" : ", infeasible");
+    if (!clip->caption.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", clip->caption.c_str());
+    }
+  } else {
+    ImGui::TextDisabled("%s", motionStatusText(c.snapshot, ui.selectedCandidate).c_str());
+  }
+  if (ui.physicsClip && !ui.physicsClip->empty()) {
+    ImGui::SameLine();
+    bool physics = p.showPhysics;
+    if (ImGui::RadioButton("path", !physics)) physics = false;
+    ui.recordItem("timeline.path");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("physics", physics)) physics = true;
+    ui.recordItem("timeline.physics");
+    if (physics != p.showPhysics) {
+      p.showPhysics = physics;
+      p.time = 0;  // each starts from its beginning
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace lgp::ui
