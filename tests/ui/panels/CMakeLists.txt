@@ -2,6 +2,7 @@
 # golden, smoke and export tests skip with a message where no EGL context can be created.
 # Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
 lgp_add_test(panels_test
+  clip_test.cpp
   layout_test.cpp
   node_states_test.cpp
   scene_draw_test.cpp

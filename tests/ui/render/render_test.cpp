@@ -297,6 +297,44 @@ TEST_F(RenderTest, GridAndBackgroundAreOptional) {
   EXPECT_GT(test::compareImages(draw(s, Camera()), img, 8).differingFraction, 0.2);
 }
 
+TEST_F(RenderTest, LinesAreWideFlatAndDepthTestedUnlessOnTop) {
+  // A red line across the view at z = 0.2 behind a box (seen from above, the box at z = 0.5
+  // covers its middle): visible left and right of the box, hidden behind it; drawn on top, it
+  // shows over the box too. The colour is flat: pure red, whatever the light.
+  DrawList s;
+  s.grid = false;
+  s.shadows = false;
+  s.background = {0.f, 0.f, 0.f};
+  s.items.push_back(
+      make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1));
+  LineSet l;
+  l.points = {{-0.8f, 0, 0.2f}, {0.8f, 0, 0.2f}};
+  l.colour = {1.f, 0.f, 0.f, 1.f};
+  l.width = 5.f;
+  s.lines.push_back(l);
+  Camera cam;
+  cam.target = {0, 0, 0};
+  cam.distance = 3.f;
+  cam.elevation = 1.55f;
+  const Image img = draw(s, cam);
+  const Eigen::Vector3f side = cam.project({-0.5f, 0, 0.2f}, kW, kH);
+  const Eigen::Vector3f middle = cam.project({0, 0, 0.2f}, kW, kH);
+  const std::uint8_t* p = img.at(int(side.x()), int(side.y()));
+  EXPECT_EQ(p[0], 255);
+  EXPECT_EQ(p[1], 0);
+  // Five pixels wide: red two pixels above and below the centre, not six.
+  EXPECT_EQ(img.at(int(side.x()), int(side.y()) - 2)[0], 255);
+  EXPECT_EQ(img.at(int(side.x()), int(side.y()) + 6)[0], 0);
+  const std::uint8_t* hidden = img.at(int(middle.x()), int(middle.y()));
+  EXPECT_GT(hidden[1], 100) << "the box, not the line behind it";
+  s.lines[0].onTop = true;
+  const Image top = draw(s, cam);
+  EXPECT_EQ(top.at(int(middle.x()), int(middle.y()))[0], 255);
+  EXPECT_EQ(top.at(int(middle.x()), int(middle.y()))[1], 0);
+  // Lines are not part of the bounds that frame a camera.
+  EXPECT_FLOAT_EQ(s.bounds().max.x(), 0.15f);
+}
+
 TEST_F(RenderTest, UnknownMeshIdsAreSkipped) {
   DrawList s;
   DrawItem m;

@@ -29,6 +29,17 @@ double bandEnd(const Clip& clip, int lastFrame) {
   return clip.times[std::min(lastFrame + 1, clip.numFrames() - 1)];
 }
 
+// What a band says in its width: "carry cyl3" while an object is held, else "reach" and the
+// action's first argument (the object it goes for); the tooltip has the whole action.
+std::string shortLabel(const planner::Snapshot& s, const ClipPhase& ph) {
+  if (ph.held >= 0 && ph.held < s.model->size()) return "carry " + s.model->bodies[ph.held].name;
+  const std::string& a = ph.label;
+  const std::size_t from = a.find(' ');
+  if (from == std::string::npos) return a;
+  const std::size_t to = a.find_first_of(" )", from + 1);
+  return "reach " + a.substr(from + 1, to == std::string::npos ? std::string::npos : to - from - 1);
+}
+
 std::string heldName(const planner::Snapshot& s, int body) {
   if (body < 0 || body >= s.model->size()) return "";
   return s.model->bodies[body].name;
@@ -90,7 +101,7 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
     if (x1 - x0 > 24.f) {
       dl->PushClipRect(ImVec2(x0 + 2, a.y), ImVec2(x1 - 2, b.y), true);
       dl->AddText(ImVec2(x0 + 4, a.y + 0.5f * (kBarHeight - ImGui::GetFontSize())),
-                  IM_COL32(230, 232, 236, 255), ph.label.c_str());
+                  IM_COL32(230, 232, 236, 255), shortLabel(s, ph).c_str());
       dl->PopClipRect();
     }
     if (ImGui::IsItemHovered() && mouseX >= x0 && mouseX < x1) hovered = i;
@@ -204,17 +215,17 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
   // -----------------------------------------------------------------
   if (clip) {
     const ClipSample s = sampleClip(*clip, p.time);
-    const char* phase = s.phase >= 0 ? clip->phases[s.phase].label.c_str() : "-";
-    ImGui::Text("%6.2f / %.2f s  frame %d / %d  %s", std::clamp(p.time, 0.0, clip->duration()),
-                clip->duration(), s.frame, clip->numFrames() - 1, phase);
+    ImGui::Text("%.2f / %.2f s  frame %d / %d", std::clamp(p.time, 0.0, clip->duration()),
+                clip->duration(), s.frame, clip->numFrames() - 1);
     ImGui::SameLine();
     const bool feasible = !clip->record || clip->record->feasible;
     ImGui::TextColored(feasible ? ImVec4(0.6f, 0.8f, 1.f, 1.f) : ImVec4(1.f, 0.5f, 0.45f, 1.f),
                        "%s%s", clipSourceName(clip->source), feasible ? "" : ", infeasible");
-    if (!clip->caption.empty()) {
-      ImGui::SameLine();
+    ImGui::SameLine();
+    if (!clip->caption.empty())
       ImGui::TextDisabled("%s", clip->caption.c_str());
-    }
+    else if (s.phase >= 0)
+      ImGui::Text("%d. %s", s.phase + 1, clip->phases[s.phase].label.c_str());
   } else {
     ImGui::TextDisabled("%s", motionStatusText(c.snapshot, ui.selectedCandidate).c_str());
   }

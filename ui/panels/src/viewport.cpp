@@ -1,5 +1,6 @@
-// Viewport: the selected candidate's end configuration (or the scene's initial one), rendered
-// offscreen by the Workbench and shown as an image; mouse gestures drive the orbit camera.
+// Viewport: the selected candidate's end configuration (or the scene's initial one), or the
+// frame of its clip the timeline is at, rendered offscreen by the Workbench with the robot and
+// shown as an image; mouse gestures drive the orbit camera.
 #include <imgui.h>
 
 #include <algorithm>
@@ -72,9 +73,21 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
     std::snprintf(line, sizeof line, "%s: initial configuration", s.sceneName.c_str());
   }
   dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(235, 235, 235, 255), line);
+  float y = origin.y + 22;
   if (ui.ghostCandidate >= 0 && ui.ghostCandidate < static_cast<int>(s.candidates.size())) {
     std::snprintf(line, sizeof line, "ghost: candidate #%d", ui.ghostCandidate + 1);
-    dl->AddText(ImVec2(origin.x + 8, origin.y + 22), IM_COL32(140, 200, 255, 255), line);
+    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(140, 200, 255, 255), line);
+    y += 16;
+  }
+  // While a clip plays or waits before its end, what the picture is (the Workbench draws the
+  // clip's frame then, else the end configuration).
+  const Clip* clip = ui.clip && !ui.clip->empty() ? ui.clip.get() : nullptr;
+  if (clip && (ui.playback.playing || ui.playback.time < clip->duration())) {
+    const ClipSample sample = sampleClip(*clip, ui.playback.time);
+    std::snprintf(line, sizeof line, "%s at %.2f s%s%s", clipSourceName(clip->source),
+                  ui.playback.time, sample.phase >= 0 ? ": " : "",
+                  sample.phase >= 0 ? clip->phases[sample.phase].label.c_str() : "");
+    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(255, 214, 90, 255), line);
   }
   if (!ui.hoveredBody.empty())
     dl->AddText(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255),
