@@ -44,6 +44,34 @@ TEST_F(WorkbenchGolden, TreePanelAfterFiftyRollouts) {
   EXPECT_TRUE(test::matchesGolden(r.image, "workbench_tree.png"));
 }
 
+// tower6's best candidate's level-3 path (feasible for this seed): at its start (the scene's
+// initial configuration, the robot at home), at its first keyframe (the hand on the first object
+// it picks) and at its end.
+TEST_F(WorkbenchGolden, PathAtStartGraspAndEnd) {
+  HeadlessOptions o = options(PanelSet::kViewport, 320, 240);
+  o.time = 0.0;
+  const HeadlessResult start = renderHeadless(o);
+  ASSERT_EQ(start.clipSource, "path (level 3)");
+  ASSERT_GE(start.keyframeTimes.size(), 2u);
+  EXPECT_GT(start.clipDuration, start.keyframeTimes.back() - 1e-9);
+  EXPECT_TRUE(start.notes.empty());
+  EXPECT_TRUE(test::matchesGolden(start.image, "workbench_path_start.png"));
+  o.time = start.keyframeTimes.front();
+  const HeadlessResult grasp = renderHeadless(o);
+  EXPECT_TRUE(test::matchesGolden(grasp.image, "workbench_path_grasp.png"));
+  o.time = start.clipDuration;
+  const HeadlessResult end = renderHeadless(o);
+  EXPECT_TRUE(test::matchesGolden(end.image, "workbench_path_end.png"));
+  // Three different pictures; past the end is the end, with a note.
+  EXPECT_GT(test::compareImages(start.image, grasp.image, 8).differingFraction, 0.005);
+  EXPECT_GT(test::compareImages(grasp.image, end.image, 8).differingFraction, 0.005);
+  o.time = start.clipDuration + 50;
+  const HeadlessResult past = renderHeadless(o);
+  ASSERT_EQ(past.notes.size(), 1u);
+  EXPECT_NE(past.notes[0].find("past the end of the clip"), std::string::npos) << past.notes[0];
+  EXPECT_EQ(test::compareImages(past.image, end.image, 0).differingFraction, 0.0);
+}
+
 TEST_F(WorkbenchGolden, CandidatesStrip) {
   const HeadlessResult r = renderHeadless(options(PanelSet::kCandidates, 480, 200));
   EXPECT_TRUE(test::matchesGolden(r.image, "workbench_candidates.png"));

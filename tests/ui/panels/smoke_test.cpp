@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -162,6 +163,79 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
   wb_->queueInput(clickAt(g0.x0 + 8, g0.cy()));
   drain();
   EXPECT_EQ(ui.ghostCandidate, 0);
+
+  // Playback: the best candidate's motion (levels 2 and 3 run beside the search). A selection
+  // shows its end; P plays from the start, the arrows step frames, the brackets keyframes, a
+  // drag on the timeline scrubs.
+  {
+    const ItemRect c0 = ui.itemRects["candidate.0"];
+    wb_->queueInput(clickAt(c0.cx(), c0.cy()));
+    drain();
+    const auto s = wb_->planner().waitFor(
+        [](const planner::Snapshot& x) {
+          if (x.candidates.empty()) return false;
+          const search::Candidate& c = x.candidates.front().candidate;
+          return c.motions[1] || c.motions[0] || c.trajectory;
+        },
+        120);
+    ASSERT_FALSE(s->candidates.empty());
+    drain(2);
+    ASSERT_TRUE(ui.clip) << "no level-2 or 3 motion for the best candidate";
+    const Clip& clip = *ui.clip;
+    ASSERT_GT(clip.numFrames(), 2);
+    EXPECT_DOUBLE_EQ(ui.playback.time, clip.duration());
+    EXPECT_FALSE(ui.playback.playing);
+    key(GLFW_KEY_P);
+    EXPECT_TRUE(ui.playback.playing);
+    EXPECT_GT(ui.playback.time, 0.0);
+    EXPECT_LT(ui.playback.time, clip.duration());
+    key(GLFW_KEY_P);
+    EXPECT_FALSE(ui.playback.playing);
+    const double paused = ui.playback.time;
+    for (int i = 0; i < 3; ++i) frame();
+    EXPECT_EQ(ui.playback.time, paused);
+    key(GLFW_KEY_RIGHT);
+    EXPECT_GT(ui.playback.time, paused);
+    EXPECT_EQ(ui.playback.time, stepFrame(clip, paused, 1));
+    key(GLFW_KEY_LEFT);
+    key(GLFW_KEY_LEFT);
+    EXPECT_LT(ui.playback.time, paused);
+    ASSERT_FALSE(clip.keyframes.empty());
+    key(GLFW_KEY_RIGHT_BRACKET);
+    const double keyframe = ui.playback.time;
+    EXPECT_NE(std::find_if(clip.keyframes.begin(), clip.keyframes.end(),
+                           [&](int k) { return clip.times[k] == keyframe; }),
+              clip.keyframes.end());
+    key(GLFW_KEY_PAGE_DOWN);
+    EXPECT_GE(ui.playback.time, keyframe);
+    key(GLFW_KEY_LEFT_BRACKET);
+    EXPECT_LE(ui.playback.time, keyframe);
+    // Toggles: loop, trails, follow, robot, pairs; each key flips its flag.
+    const Playback before = ui.playback;
+    for (int k : {GLFW_KEY_L, GLFW_KEY_T, GLFW_KEY_F, GLFW_KEY_B, GLFW_KEY_M}) key(k);
+    EXPECT_NE(ui.playback.loop, before.loop);
+    EXPECT_NE(ui.playback.trails, before.trails);
+    EXPECT_NE(ui.playback.follow, before.follow);
+    EXPECT_NE(ui.playback.showRobot, before.showRobot);
+    EXPECT_NE(ui.playback.markers, before.markers);
+    key(GLFW_KEY_B);  // the robot back
+    EXPECT_TRUE(ui.playback.showRobot);
+    // A drag on the scrub bar from its start to its middle: time follows the mouse.
+    ASSERT_TRUE(ui.itemRects.count("timeline.scrub"));
+    const ItemRect bar = ui.itemRects["timeline.scrub"];
+    drag(bar.x0 + 1, bar.cy(), bar.cx(), bar.cy());
+    EXPECT_NEAR(ui.playback.time, 0.5 * clip.duration(), 0.02 * clip.duration());
+    // The play button plays (trails, follow and pairs on: the viewport renders every frame).
+    const double scrubbed = ui.playback.time;
+    const ItemRect play = ui.itemRects["timeline.play"];
+    wb_->queueInput(clickAt(play.cx(), play.cy()));
+    drain(5);
+    EXPECT_TRUE(ui.playback.playing);
+    EXPECT_NE(ui.playback.time, scrubbed);
+    EXPECT_GT(wb_->frameTimes().viewsRendered, 0);
+    key(GLFW_KEY_P);
+    EXPECT_FALSE(ui.playback.playing);
+  }
 
   // Viewport: a drag orbits, a click picks a body.
   const ItemRect v = ui.itemRects["viewport.image"];
