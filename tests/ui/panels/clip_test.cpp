@@ -282,12 +282,16 @@ TEST(SceneDrawPlayback, TrailsAndClosestPairs) {
   const Clip c = pathClip(v, 0, m.get());
   render::DrawList l;
   addTrails(l, *m, c, sampleClip(c, 0.25));
-  // The hand and the one moved body: each a faint whole path and a bright travelled part.
+  // The hand and the one moved body: each a faint whole path and a bright travelled part, less
+  // the points that repeat the one before (the start frame's hand is the first slice's; the
+  // body rests until slice 2).
   ASSERT_EQ(l.lines.size(), 4u);
-  EXPECT_EQ(l.lines[0].points.size(), 5u);
+  EXPECT_EQ(l.lines[0].points.size(), 4u);  // frames 0, 2, 3, 4
   EXPECT_LT(l.lines[0].colour.w(), 1.f);
-  EXPECT_EQ(l.lines[1].points.size(), 4u);  // frames 0, 1, 2 and the point at t = 0.25
+  EXPECT_EQ(l.lines[1].points.size(), 3u);  // frames 0, 2 and the point at t = 0.25
   EXPECT_EQ(l.lines[1].colour.w(), 1.f);
+  EXPECT_EQ(l.lines[2].points.size(), 3u);  // the body: frames 0, 3, 4
+  EXPECT_EQ(l.lines[3].points.size(), 2u);  // frame 0 and where it is at t = 0.25 (at rest)
 
   EXPECT_EQ(contactColour(-0.002, 0.01), contactColour(0.005, 0.01));  // red
   EXPECT_NE(contactColour(0.015, 0.01), contactColour(0.005, 0.01));   // orange

@@ -259,6 +259,30 @@ TEST_F(GoldenScene, ShadowMapIsReusedOnlyWhileCastersAndLightStay) {
   EXPECT_EQ(draw(scene_, goldenCamera()).rgba, first.rgba);
 }
 
+TEST_F(GoldenScene, MovingItemsKeepTheOthersShadowMap) {
+  // The box moves from frame to frame (an animation): the other casters' shadow map is kept,
+  // the box's shadow drawn again over a copy of it, and the picture is the one a fresh shadow
+  // map gives.
+  const Camera cam = goldenCamera();
+  DrawList a = scene_;
+  a.items[0].moving = true;
+  const Image imgA = draw(a, cam);
+  DrawList b = a;
+  b.items[0].position.x() += 0.08f;
+  const Image imgB = draw(b, cam);
+  EXPECT_FALSE(renderer_->lastStats().shadowMapReused);
+  EXPECT_TRUE(renderer_->lastStats().staticShadowReused);
+  EXPECT_GT(test::compareImages(imgB, imgA, 8).differingPixels, 50);
+  DrawList other = b;
+  other.items[1].position.y() += 0.01f;  // a kept caster moved: its map is drawn again
+  draw(other, cam);
+  EXPECT_FALSE(renderer_->lastStats().staticShadowReused);
+  EXPECT_EQ(draw(b, cam).rgba, imgB.rgba);
+  EXPECT_FALSE(renderer_->lastStats().staticShadowReused);
+  draw(b, cam);
+  EXPECT_TRUE(renderer_->lastStats().shadowMapReused);
+}
+
 TEST_F(RenderTest, ShadowDarkensTheGroundUnderAnObject) {
   // A box hovering at z = 0.5 with the light coming down at 45 degrees towards -x: its shadow
   // falls around (-0.5, 0, 0). Seen from straight above, the box hides none of it.
@@ -280,6 +304,43 @@ TEST_F(RenderTest, ShadowDarkensTheGroundUnderAnObject) {
   s.shadows = false;
   const Image flat = draw(s, cam);
   EXPECT_NEAR(meanLuminance(flat, int(shadow.x()), int(shadow.y())), litL, 0.05f * litL);
+}
+
+TEST_F(RenderTest, MovingShadowsFallOnTheCachedGround) {
+  // As ShadowDarkensTheGroundUnderAnObject, the box now moving (an animation): the ground comes
+  // from its cache, and the box's shadow is drawn again where it falls, and gone where it was.
+  DrawList s;
+  DrawItem box = make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1);
+  box.moving = true;
+  s.items.push_back(box);
+  s.items.push_back(
+      make(Primitive::Box, {0.1f, 0.1f, 0.1f}, {0.6f, 0.6f, 0.05f}, {0.8f, 0.8f, 0.8f, 1.f}, 2));
+  s.lightDirection = {-1.f, 0.f, -1.f};
+  Camera cam;
+  cam.target = {0, 0, 0};
+  cam.distance = 3.f;
+  cam.elevation = 1.55f;
+  const Image first = draw(s, cam);
+  const Eigen::Vector3f at0 = cam.project({-0.5f, 0, 0}, kW, kH);
+  const Eigen::Vector3f lit = cam.project({0.5f, -0.5f, 0}, kW, kH);
+  const float litL = meanLuminance(first, int(lit.x()), int(lit.y()));
+  EXPECT_LT(meanLuminance(first, int(at0.x()), int(at0.y())), 0.8f * litL);
+  s.items[0].position.x() += 0.4f;
+  const Image second = draw(s, cam);
+  EXPECT_TRUE(renderer_->lastStats().groundReused);
+  EXPECT_GT(renderer_->lastStats().groundRedrawnPixels, 0);
+  EXPECT_LT(renderer_->lastStats().groundRedrawnPixels, kW * kH / 2);
+  const Eigen::Vector3f at1 = cam.project({-0.1f, 0, 0}, kW, kH);
+  EXPECT_LT(meanLuminance(second, int(at1.x()), int(at1.y())), 0.8f * litL);
+  // The same frame with nothing moving (every pixel drawn as usual) looks the same: lit where
+  // the shadow was.
+  s.items[0].moving = false;
+  const Image still = draw(s, cam);
+  const float stillL = meanLuminance(still, int(at0.x()), int(at0.y()));
+  EXPECT_GT(stillL, 0.8f * litL);
+  EXPECT_NEAR(meanLuminance(second, int(at0.x()), int(at0.y())), stillL, 0.03f * stillL)
+      << "the old shadow stayed on the ground";
+  EXPECT_LT(test::compareImages(second, still, 8).differingFraction, 0.01);
 }
 
 TEST_F(RenderTest, GridAndBackgroundAreOptional) {

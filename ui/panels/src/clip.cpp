@@ -25,7 +25,10 @@ std::vector<int> quaternionBlocksOf(const kin::Model& m) {
   return out;
 }
 
+// Between two equal poses exactly that pose: a body at rest must not change in the last bit
+// from frame to frame (the renderer keeps what does not move by comparing poses).
 Pose interpolate(const Pose& a, const Pose& b, double u) {
+  if (a.pos == b.pos && a.rot.coeffs() == b.rot.coeffs()) return a;
   return Pose(a.pos + u * (b.pos - a.pos), a.rot.slerp(u, b.rot).normalized());
 }
 

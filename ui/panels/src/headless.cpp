@@ -1,6 +1,7 @@
 // Headless front end: EGL surfaceless context, the same Workbench with a fixed frame time, the
 // search advanced by exactly N iterations on one thread before the frames are drawn.
 #include <GL/gl.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,12 @@
 
 namespace lgp::ui {
 namespace {
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 int parseSelect(const std::string& text) {
   if (text == "best") return -2;
@@ -176,6 +183,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
   planner::Options po;
   po.search = planner::searchOptionsFromScene(scene);
   po.search.threads = threads;
+  po.search.boundStop = false;  // keep searching: the frames are measured while it runs
   po.search.rollouts = 1000000;
   po.search.seconds = 3600;
   WorkbenchConfig config;
@@ -197,56 +205,72 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
   }
   // A candidate with a motion to play: the refinement runs beside the search; wait for its
   // first level-2 or 3 result (drawing frames meanwhile, as the window would).
-  int playable = -1;
-  Stopwatch waited;
-  while (playable < 0 && waited.seconds() < 300) {
+  auto playableCandidate = [&wb] {
     const planner::Snapshot& s = wb.snapshot();
-    for (int i = 0; i < static_cast<int>(s.candidates.size()) && playable < 0; ++i) {
+    for (int i = 0; i < static_cast<int>(s.candidates.size()); ++i) {
       const search::Candidate& c = s.candidates[i].candidate;
-      if (c.motions[1] || c.motions[0] || c.trajectory) playable = i;
+      if (c.motions[1] || c.motions[0] || c.trajectory) return i;
     }
-    if (playable < 0) {
-      target.bind();
-      wb.frame(in);
-    }
+    return -1;
+  };
+  Stopwatch waited;
+  while (playableCandidate() < 0 && waited.seconds() < 300) {
+    target.bind();
+    wb.frame(in);
   }
   // The same frames measured three times: while the search runs (it takes one core of the
   // machine's CPUs, which the software rasterizer shares), while it runs and a clip plays (the
   // viewport renders every frame, trails and closest pairs on), and after pausing it.
   enum class Pass { kRunning, kPlaying, kPaused };
   for (const Pass pass : {Pass::kRunning, Pass::kPlaying, Pass::kPaused}) {
-    Playback& play = wb.ui().playback;
-    if (pass == Pass::kPlaying) {
-      if (playable < 0) {
-        std::printf("no candidate got a level-2 or 3 motion within %.0f s: no playback pass\n",
-                    waited.seconds());
-        continue;
-      }
+    // Plays the first candidate with a motion; again when the ranking pushed the one playing
+    // out of the top K (the search goes on).
+    int playable = -1, reselected = -1;
+    auto play = [&] {
+      playable = playableCandidate();
+      if (playable < 0) return false;
       wb.ui().selectedCandidate = playable;
       wb.ui().candidateChosen = true;
       target.bind();
       wb.frame(in);  // builds the clip
-      play.playing = true;
-      play.loop = true;
-      play.trails = true;
-      play.markers = true;
-      play.time = 0;
+      Playback& p = wb.ui().playback;
+      p.playing = p.loop = p.trails = p.markers = true;
+      p.time = 0;
+      ++reselected;
+      return true;
+    };
+    if (pass == Pass::kPlaying && !play()) {
+      std::printf("no candidate got a level-2 or 3 motion within %.0f s: no playback pass\n",
+                  waited.seconds());
+      continue;
     }
     if (pass == Pass::kPaused) {
-      play.playing = false;
+      wb.ui().playback.playing = false;
       wb.planner().pause();
       wb.planner().waitFor(
           [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
     }
-    std::vector<double> ms;
+    // Wall time per frame, and the CPU time of this thread (with LP_NUM_THREADS=0 llvmpipe
+    // rasterizes on it: everything the frame costs, whatever else loads the machine).
+    std::vector<double> ms, cpu;
     ms.reserve(frames);
+    cpu.reserve(frames);
     FrameTimes sum;
     for (int f = 0; f < frames; ++f) {
+      // Only frames that play count: when the one playing left the top K, the next candidate
+      // with a motion plays (waiting, with frames drawn, for the refinement to give one).
+      for (Stopwatch lost; pass == Pass::kPlaying && !wb.ui().playback.playing && !play() &&
+                           lost.seconds() < 300;) {
+        target.bind();
+        wb.frame(in);
+      }
       Stopwatch clock;
+      const double cpu0 = threadCpuSeconds();
       target.bind();
       wb.frame(in);
       glFinish();  // count the rasterization, not only its submission
       ms.push_back(clock.seconds() * 1e3);
+      cpu.push_back((threadCpuSeconds() - cpu0) * 1e3);
       const FrameTimes& t = wb.frameTimes();
       sum.snapshot += t.snapshot;
       sum.views += t.views;
@@ -257,18 +281,26 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     }
     const planner::Snapshot& s = wb.snapshot();
     std::sort(ms.begin(), ms.end());
-    const auto at = [&ms](double q) {
-      return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))];
+    std::sort(cpu.begin(), cpu.end());
+    const auto quantile = [](const std::vector<double>& v, double q) {
+      return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
     };
+    const auto at = [&](double q) { return quantile(ms, q); };
     const char* what = pass == Pass::kPaused ? "paused" : "running";
     std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)", frames,
                 width, height, scene.objects.size(), what, s.counters.iterations, s.totalNodes);
     if (pass == Pass::kPlaying && wb.ui().clip)
-      std::printf(", playing candidate #%d's %s (%d frames, %.1f s, trails and pairs on)",
+      std::printf(", playing candidate #%d's %s (%d frames, %.1f s, trails and pairs on%s)",
                   playable + 1, clipSourceName(wb.ui().clip->source), wb.ui().clip->numFrames(),
-                  wb.ui().clip->duration());
+                  wb.ui().clip->duration(),
+                  reselected > 0 ? (", another candidate " + std::to_string(reselected) +
+                                    " times as the ranking moved")
+                                       .c_str()
+                                 : "");
     std::printf("\n");
     std::printf("  frame time ms: median %.2f, p95 %.2f, max %.2f\n", at(0.5), at(0.95), ms.back());
+    std::printf("  UI thread CPU ms: median %.2f, p95 %.2f\n", quantile(cpu, 0.5),
+                quantile(cpu, 0.95));
     std::printf(
         "  mean per frame ms: snapshot %.2f, offscreen views %.2f (%d renders), panels "
         "%.2f, ImGui draw %.2f (+ glFinish), %d ImGui vertices\n",

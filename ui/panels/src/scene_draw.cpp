@@ -41,21 +41,33 @@ namespace {
 constexpr float kTrailWidth = 2.5f, kTrailRestWidth = 1.5f, kTrailRestAlpha = 0.35f;
 const Eigen::Vector4f kHandTrail(1.0f, 0.85f, 0.25f, 1.f);
 
-// The whole path faint, the travelled part up to the sample bright.
-void addTrail(render::DrawList& list, const std::vector<Eigen::Vector3f>& points,
-              const Eigen::Vector3f& now, int frame, const Eigen::Vector4f& colour) {
-  if (points.size() < 2) return;
-  render::LineSet rest;
-  rest.points = points;
+// A trail's points closer than this to the previous one are left out, metres: a body rests for
+// most of a plan (hundreds of equal points) and the hand creeps near its keyframes.
+constexpr double kTrailStep = 0.005;
+
+// The whole path faint, the travelled part up to `frame` bright and on to `now`. `path` has a
+// point per frame; consecutive points within kTrailStep of the last kept one are dropped.
+void addTrail(render::DrawList& list, const std::vector<Vec3>& path, const Vec3& now, int frame,
+              const Eigen::Vector4f& colour) {
+  if (path.size() < 2) return;
+  render::LineSet rest, done;
   rest.colour = Eigen::Vector4f(colour.x(), colour.y(), colour.z(), kTrailRestAlpha);
   rest.width = kTrailRestWidth;
-  list.lines.push_back(std::move(rest));
-  render::LineSet done;
-  const int upTo = std::clamp(frame, 0, static_cast<int>(points.size()) - 1);
-  done.points.assign(points.begin(), points.begin() + upTo + 1);
-  done.points.push_back(now);
   done.colour = colour;
   done.width = kTrailWidth;
+  const int upTo = std::clamp(frame, 0, static_cast<int>(path.size()) - 1);
+  Vec3 kept = path.front();
+  rest.points.push_back(kept.cast<float>());
+  for (int i = 1; i < static_cast<int>(path.size()); ++i) {
+    if (i == upTo + 1) done.points = rest.points;
+    if ((path[i] - kept).norm() < kTrailStep && i + 1 < static_cast<int>(path.size())) continue;
+    kept = path[i];
+    rest.points.push_back(kept.cast<float>());
+  }
+  if (done.points.empty()) done.points = rest.points;
+  done.points.push_back(now.cast<float>());
+  if (rest.points.size() < 2) return;  // it does not move
+  list.lines.push_back(std::move(rest));
   list.lines.push_back(std::move(done));
 }
 
@@ -156,22 +168,22 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
 void addTrails(render::DrawList& list, const planner::SceneModel& model, const Clip& clip,
                const ClipSample& sample) {
   if (clip.empty()) return;
-  std::vector<Eigen::Vector3f> points;
+  std::vector<Vec3> path;
+  path.reserve(clip.numFrames());
   if (static_cast<int>(clip.hand.size()) == clip.numFrames()) {
-    points.reserve(clip.hand.size());
-    for (const Pose& p : clip.hand) points.push_back(p.pos.cast<float>());
-    addTrail(list, points, sample.hand.pos.cast<float>(), sample.frame, kHandTrail);
+    for (const Pose& p : clip.hand) path.push_back(p.pos);
+    addTrail(list, path, sample.hand.pos, sample.frame, kHandTrail);
   }
   for (int b : clip.movedBodies) {
     if (b < 0 || b >= model.size() || b >= static_cast<int>(sample.bodies.size())) continue;
-    points.clear();
+    path.clear();
     for (const std::vector<Pose>& frame : clip.bodies)
-      if (b < static_cast<int>(frame.size())) points.push_back(frame[b].pos.cast<float>());
-    if (static_cast<int>(points.size()) != clip.numFrames()) continue;
+      if (b < static_cast<int>(frame.size())) path.push_back(frame[b].pos);
+    if (static_cast<int>(path.size()) != clip.numFrames()) continue;
     // The body's colour lightened, so its trail reads against the body itself.
     const Eigen::Vector4f c = kindColour(model.bodies[b].kind);
     const Eigen::Vector4f light(0.5f + 0.5f * c.x(), 0.5f + 0.5f * c.y(), 0.5f + 0.5f * c.z(), 1.f);
-    addTrail(list, points, sample.bodies[b].pos.cast<float>(), sample.frame, light);
+    addTrail(list, path, sample.bodies[b].pos, sample.frame, light);
   }
 }
 

@@ -94,8 +94,18 @@ void Workbench::takeSnapshot() {
     ui_.addLog(failed ? LogLevel::kError : LogLevel::kInfo, line);
     lastState_ = now.state;
   }
-  // Follow the best candidate until the user picks one; keep indices inside the snapshot.
+  // Follow the best candidate until the user picks one; a picked one (and the ghost) is followed
+  // by its final state when the ranking shifts (its clip keeps playing), its index kept when it
+  // left the top K; keep indices inside the snapshot.
   const int n = static_cast<int>(now.candidates.size());
+  auto follow = [&](int& index) {
+    if (!previous || index < 0 || index >= static_cast<int>(previous->candidates.size())) return;
+    const std::uint64_t hash = previous->candidates[index].candidate.stateHash;
+    for (int i = 0; i < n; ++i)
+      if (now.candidates[i].candidate.stateHash == hash) index = i;
+  };
+  if (ui_.candidateChosen) follow(ui_.selectedCandidate);
+  follow(ui_.ghostCandidate);
   if (!ui_.candidateChosen) ui_.selectedCandidate = n > 0 ? 0 : -1;
   if (ui_.selectedCandidate >= n) ui_.selectedCandidate = n - 1;
   if (ui_.ghostCandidate >= n) ui_.ghostCandidate = -1;

@@ -123,9 +123,25 @@ void Workbench::renderViews() {
     if (slice >= 0 && slice < static_cast<int>(clip->record->closest.size()))
       pairs = &clip->record->closest[slice];
   }
+  // What moves from frame to frame while the clip plays: the robot and what it holds (a physics
+  // replay: every body that moves in it). The renderer keeps what does not move (its shadow
+  // map, the ground) from one frame to the next.
+  std::vector<int> movingBodies;
+  const bool moving = animating && playback.playing;
+  if (moving) {
+    if (clip->source == ClipSource::kPhysics)
+      movingBodies = clip->movedBodies;
+    else if (sample.phase >= 0 && clip->phases[sample.phase].held >= 0)
+      movingBodies.push_back(clip->phases[sample.phase].held);
+  }
   auto buildViewport = [&] {
     viewportList_ = sceneDrawList(model, poses, options, lookup);
     withMeshes(viewportList_);
+    if (moving)
+      for (render::DrawItem& it : viewportList_.items)
+        it.moving =
+            robotShapeOfItem(model, it.id) >= 0 ||
+            std::find(movingBodies.begin(), movingBodies.end(), it.id) != movingBodies.end();
     if (clip && playback.trails) addTrails(viewportList_, model, *clip, sample);
     if (pairs) addContactMarkers(viewportList_, *pairs);
   };

@@ -108,9 +108,9 @@ struct Renderer::Impl {
       {{"grid.vert.glsl", "common.frag.glsl", "grid.frag.glsl"}, defines(false)},
       {{"grid.vert.glsl", "common.frag.glsl", "grid.frag.glsl"}, defines(true)}};
   ShaderProgram shadowProgram{"mesh.vert.glsl", "shadow.frag.glsl"};
-  ShaderProgram lineProgram{
-      {"line.vert.glsl", "line.geom.glsl", "common.frag.glsl", "line.frag.glsl"}, defines(false)};
-  // Lines: one stream buffer refilled per render (position, colour, width per vertex).
+  ShaderProgram lineProgram{{"line.vert.glsl", "common.frag.glsl", "line.frag.glsl"},
+                            defines(false)};
+  // Lines: one stream buffer refilled per render, six vertices (two triangles) a segment.
   GLuint lineVao = 0, lineVbo = 0;
   std::vector<float> lineVertices;
   // Indexed by Primitive (Box, Cylinder, Sphere, Capsule).
@@ -121,6 +121,20 @@ struct Renderer::Impl {
   // What the shadow map holds: the light matrix and every caster's shape and pose. Orbiting the
   // camera changes none of it, so the shadow pass is skipped while this stays equal.
   std::vector<float> shadowKey;
+  // With moving items: the shadow map of the others (kept while they and the light stay), and
+  // the light's box, which holds still while the moving items stay inside it.
+  GLuint staticShadowFbo = 0, staticShadowTexture = 0;
+  std::vector<float> staticShadowKey;
+  std::uint64_t staticShadowVersion = 0;  // grows with every redraw of the kept map
+  Bounds lightBox;
+  // With moving items: the ground (grid and the kept casters' shadows on it) as last drawn, for
+  // the view, size and kept shadow map in groundKey.
+  GLuint groundFbo = 0, groundTexture = 0;
+  int groundWidth = 0, groundHeight = 0;
+  std::vector<float> groundKey;
+  // glCopyImageSubData (GL 4.3 / ARB_copy_image) copies the kept shadow map as memory; a depth
+  // blit draws it instead (several times slower on llvmpipe).
+  bool copyImage = false;
 
   explicit Impl(const RendererOptions& o) : options(o) {
     options.shadowMapSize = std::max(options.shadowMapSize, 16);
@@ -133,18 +147,34 @@ struct Renderer::Impl {
       quad.vertices.push_back({{x, y, 0.f}, {0.f, 0.f, 1.f}, 0.f});
     quad.indices = {0, 1, 2, 0, 2, 3};
     groundQuad = std::make_unique<GpuMesh>(quad);
-    createShadowMap();
+    createShadowMap(shadowFbo, shadowTexture);
+    createShadowMap(staticShadowFbo, staticShadowTexture);
     createLineBuffer();
+    GLint major = 0, minor = 0, extensions = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    copyImage = major > 4 || (major == 4 && minor >= 3);
+    glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+    for (GLint i = 0; i < extensions && !copyImage; ++i) {
+      const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+      copyImage = e && std::string(e) == "GL_ARB_copy_image";
+    }
   }
 
   ~Impl() {
     glDeleteFramebuffers(1, &shadowFbo);
     glDeleteTextures(1, &shadowTexture);
+    glDeleteFramebuffers(1, &staticShadowFbo);
+    glDeleteTextures(1, &staticShadowTexture);
+    glDeleteFramebuffers(1, &groundFbo);
+    glDeleteTextures(1, &groundTexture);
     glDeleteVertexArrays(1, &lineVao);
     glDeleteBuffers(1, &lineVbo);
   }
 
-  static constexpr int kLineFloats = 8;  // x y z, r g b a, width
+  // Per vertex: this end (x y z), the other end (x y z), the corner (side, end), colour (r g b a)
+  // and width; see line.vert.glsl.
+  static constexpr int kLineFloats = 13;
 
   void createLineBuffer() {
     glGenVertexArrays(1, &lineVao);
@@ -152,39 +182,38 @@ struct Renderer::Impl {
     glGenBuffers(1, &lineVbo);
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo);
     const auto stride = static_cast<GLsizei>(kLineFloats * sizeof(float));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(7 * sizeof(float)));
+    const int sizes[5] = {3, 3, 2, 4, 1};
+    int offset = 0;
+    for (int a = 0; a < 5; ++a) {
+      glEnableVertexAttribArray(a);
+      glVertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<void*>(offset * sizeof(float)));
+      offset += sizes[a];
+    }
     glBindVertexArray(0);
   }
 
-  // Draws the line sets with onTop == top as segments; returns the draw calls made (0 or 1).
+  // Draws the line sets with onTop == top; returns the draw calls made (0 or 1).
   int drawLines(const DrawList& scene, bool top, const Eigen::Matrix4f& viewProj, int width,
                 int height) {
     lineVertices.clear();
-    auto vertex = [&](const Eigen::Vector3f& p, const LineSet& l) {
-      lineVertices.insert(lineVertices.end(), {p.x(), p.y(), p.z(), l.colour.x(), l.colour.y(),
-                                               l.colour.z(), l.colour.w(), std::max(l.width, 1.f)});
+    auto segment = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b, const LineSet& l) {
+      const float w = std::max(l.width, 1.f);
+      // (side, end) of the two triangles' corners: a-, a+, b+ and a-, b+, b-.
+      const float corners[6][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& c : corners) {
+        const Eigen::Vector3f& p = c[1] < 0 ? a : b;
+        const Eigen::Vector3f& q = c[1] < 0 ? b : a;
+        lineVertices.insert(lineVertices.end(),
+                            {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), c[0], c[1], l.colour.x(),
+                             l.colour.y(), l.colour.z(), l.colour.w(), w});
+      }
     };
     for (const LineSet& l : scene.lines) {
       if (l.onTop != top) continue;
       const int n = static_cast<int>(l.points.size());
-      if (l.strip) {
-        for (int i = 0; i + 1 < n; ++i) {
-          vertex(l.points[i], l);
-          vertex(l.points[i + 1], l);
-        }
-      } else {
-        for (int i = 0; i + 1 < n; i += 2) {
-          vertex(l.points[i], l);
-          vertex(l.points[i + 1], l);
-        }
-      }
+      const int step = l.strip ? 1 : 2;
+      for (int i = 0; i + 1 < n; i += step) segment(l.points[i], l.points[i + 1], l);
     }
     if (lineVertices.empty()) return 0;
     lineProgram.use();
@@ -195,11 +224,30 @@ struct Renderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices.size() * sizeof(float)),
                  lineVertices.data(), GL_STREAM_DRAW);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineVertices.size() / kLineFloats));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(lineVertices.size() / kLineFloats));
     return 1;
   }
 
-  void createShadowMap() {
+  // The ground cache at width x height (made or resized when needed; the caller restores the
+  // texture and framebuffer bindings).
+  void ensureGroundCache(int width, int height) {
+    if (groundFbo != 0 && groundWidth == width && groundHeight == height) return;
+    if (groundFbo == 0) {
+      glGenTextures(1, &groundTexture);
+      glGenFramebuffers(1, &groundFbo);
+    }
+    glBindTexture(GL_TEXTURE_2D, groundTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, groundFbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, groundTexture, 0);
+    groundWidth = width;
+    groundHeight = height;
+    groundKey.clear();
+  }
+
+  void createShadowMap(GLuint& shadowFbo, GLuint& shadowTexture) {
     GLint previousTexture = 0, previousFbo = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousTexture);
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
@@ -294,6 +342,8 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
   const bool shadows = scene.shadows && !solids.empty() && toLight.z() > 1e-3f;
   Eigen::Matrix4f lightViewProj = Eigen::Matrix4f::Identity();
   float shadowNormalOffset = 0.f;
+  const bool anyMoving =
+      std::any_of(solids.begin(), solids.end(), [&](int i) { return scene.items[i].moving; });
   if (shadows) {
     const Bounds casters = receivers;
     for (int corner = 0; corner < 8; ++corner) {
@@ -301,29 +351,55 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? casters.max[k] : casters.min[k];
       if (p.z() > 0.f) receivers.extend(p - (p.z() / toLight.z()) * toLight);  // onto z = 0
     }
+    if (anyMoving) {
+      // While items move, a light box that stays put as long as they stay inside it (grown by
+      // a tenth on each side when it must change) and is not much larger than needed: the
+      // shadow map of the others then stays valid from one frame to the next.
+      const Bounds& box = r.lightBox;
+      const bool inside = !box.empty() && (receivers.min.array() >= box.min.array()).all() &&
+                          (receivers.max.array() <= box.max.array()).all() &&
+                          box.extent().norm() <= 1.5f * receivers.extent().norm();
+      if (!inside) {
+        const Eigen::Vector3f grow = 0.1f * receivers.extent();
+        r.lightBox = receivers;
+        r.lightBox.min -= grow;
+        r.lightBox.max += grow;
+      }
+      receivers = r.lightBox;
+    }
     const Eigen::Vector3f centre = receivers.centre();
     const float radius = std::max(0.5f * receivers.extent().norm(), 0.05f);
     lightViewProj = ortho(radius, 0.f, 4.f * radius) *
                     lookAt(centre + 2.f * radius * toLight, centre, Eigen::Vector3f::UnitZ());
     shadowNormalOffset = 1.5f * 2.f * radius / static_cast<float>(r.options.shadowMapSize);
 
-    std::vector<float> key(lightViewProj.data(), lightViewProj.data() + 16);
-    key.reserve(16 + 12 * solids.size());
-    for (int i : solids) {
-      const DrawItem& item = scene.items[i];
+    // The shadow map's inputs: the light and every caster, the kept (not moving) ones first.
+    auto addCaster = [&](std::vector<float>& key, const DrawItem& item) {
       key.insert(key.end(), {static_cast<float>(item.primitive), static_cast<float>(item.mesh)});
       key.insert(key.end(), item.size.data(), item.size.data() + 3);
       key.insert(key.end(), item.position.data(), item.position.data() + 3);
       key.insert(key.end(), item.rotation.coeffs().data(), item.rotation.coeffs().data() + 4);
-    }
+    };
+    std::vector<float> staticKey(lightViewProj.data(), lightViewProj.data() + 16);
+    std::vector<float> movingKey;
+    staticKey.reserve(16 + 12 * solids.size());
+    for (int i : solids) addCaster(scene.items[i].moving ? movingKey : staticKey, scene.items[i]);
+    std::vector<float> key = staticKey;
+    key.push_back(static_cast<float>(movingKey.size()));  // moving or not is part of it
+    key.insert(key.end(), movingKey.begin(), movingKey.end());
     stats_.shadowMapReused = key == r.shadowKey;
     r.shadowKey = std::move(key);
+    if (anyMoving && !stats_.shadowMapReused) {
+      stats_.staticShadowReused = staticKey == r.staticShadowKey;
+      r.staticShadowKey = std::move(staticKey);
+    }
   }
-  if (shadows && !stats_.shadowMapReused) {
-    glBindFramebuffer(GL_FRAMEBUFFER, r.shadowFbo);
+  // Depth of the casters with `moving` == moving (all of them when all is set) into fbo.
+  auto shadowPass = [&](GLuint fbo, bool clear, bool all, bool moving) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, r.options.shadowMapSize, r.options.shadowMapSize);
     glDepthMask(GL_TRUE);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    if (clear) glClear(GL_DEPTH_BUFFER_BIT);
     glDisable(GL_CULL_FACE);  // open meshes cast shadows too
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.f, 4.f);  // slope-scaled bias against acne
@@ -331,6 +407,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     r.shadowProgram.set("u_viewProj", lightViewProj);
     for (int i : solids) {
       const DrawItem& item = scene.items[i];
+      if (!all && item.moving != moving) continue;
       const ItemTransform t = transformOf(item);
       r.shadowProgram.set("u_model", t.model);
       r.shadowProgram.set("u_scale", t.scale);
@@ -339,6 +416,29 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       ++stats_.drawCalls;
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
+  };
+  if (shadows && !stats_.shadowMapReused) {
+    if (!anyMoving) {
+      shadowPass(r.shadowFbo, true, true, false);
+    } else {
+      // The kept casters' map (drawn again only when they or the light changed), copied, and
+      // the moving casters drawn over the copy.
+      if (!stats_.staticShadowReused) {
+        shadowPass(r.staticShadowFbo, true, false, false);
+        ++r.staticShadowVersion;
+      }
+      const GLint n = r.options.shadowMapSize;
+      if (r.copyImage) {
+        glCopyImageSubData(r.staticShadowTexture, GL_TEXTURE_2D, 0, 0, 0, 0, r.shadowTexture,
+                           GL_TEXTURE_2D, 0, 0, 0, 0, n, n, 1);
+      } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, r.staticShadowFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.shadowFbo);
+        glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      }
+      ++stats_.drawCalls;
+      shadowPass(r.shadowFbo, false, false, true);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
   }
 
@@ -347,7 +447,6 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
   glClearColor(bg.x(), bg.y(), bg.z(), 1.f);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const Eigen::Matrix4f view = camera.view();
@@ -382,19 +481,12 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     r.meshFor(item)->draw();
     ++stats_.drawCalls;
   };
-
-  // Opaque pass.
-  setFrameUniforms(meshProgram);
-  meshProgram.set("u_eye", eye);
-  glCullFace(GL_BACK);
-  for (int i : solids) drawItem(scene.items[i], 1.f);
-
-  // Ground: tested against solids, blended into the background, writes no depth so ghosts
-  // below it are still drawn.
-  glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (scene.grid) {
+  // The ground, blended into the background, writing no depth (so ghosts below it are still
+  // drawn), with the shadow map bound to unit 1.
+  auto drawGround = [&] {
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
     const float fadeRadius = std::max(4.f, 4.f * camera.distance);
@@ -426,6 +518,113 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
           ++stats_.drawCalls;
         }
     }
+  };
+
+  if (scene.grid && anyMoving) {
+    // Items move: the ground is the costliest pixel work of a frame (its grid lines, the fade,
+    // the shadow lookups) and most of it does not change. It is drawn once, with the kept
+    // casters' shadows, into a cache that each frame starts from; only the rectangle where the
+    // moving items' shadows can fall on it is drawn again, with every shadow.
+    r.ensureGroundCache(width, height);  // binds its texture to unit 1
+    std::vector<float> key(viewProj.data(), viewProj.data() + 16);
+    key.insert(key.end(), lightViewProj.data(), lightViewProj.data() + 16);
+    key.insert(key.end(),
+               {static_cast<float>(width), static_cast<float>(height), bg.x(), bg.y(), bg.z(),
+                scene.gridStep, camera.distance, camera.target.x(), camera.target.y(),
+                shadows ? 1.f : 0.f, static_cast<float>(r.staticShadowVersion)});
+    key.insert(key.end(), receivers.min.data(), receivers.min.data() + 3);
+    key.insert(key.end(), receivers.max.data(), receivers.max.data() + 3);
+    stats_.groundReused = key == r.groundKey;
+    if (!stats_.groundReused) {
+      glBindFramebuffer(GL_FRAMEBUFFER, r.groundFbo);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_DEPTH_TEST);
+      glBindTexture(GL_TEXTURE_2D, r.staticShadowTexture);
+      drawGround();
+      glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
+      glEnable(GL_DEPTH_TEST);
+      r.groundKey = std::move(key);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.groundFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
+    glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    ++stats_.drawCalls;
+    if (shadows) {
+      // The moving casters' shadow on z = 0, grown by the lookups' blur, on screen.
+      Bounds moving;
+      for (int i : solids)
+        if (scene.items[i].moving) {
+          DrawList one;
+          one.items.push_back(scene.items[i]);
+          one.meshes = scene.meshes;
+          const Bounds b = one.bounds();
+          moving.extend(b.min);
+          moving.extend(b.max);
+        }
+      Bounds footprint;
+      for (int corner = 0; corner < 8; ++corner) {
+        Eigen::Vector3f p;
+        for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? moving.max[k] : moving.min[k];
+        footprint.extend(p.z() > 0.f ? Eigen::Vector3f(p - (p.z() / toLight.z()) * toLight)
+                                     : Eigen::Vector3f(p.x(), p.y(), 0.f));
+      }
+      const float grow = 0.02f + 4.f * shadowNormalOffset;
+      int x0 = width, y0 = height, x1 = 0, y1 = 0;
+      bool behind = false;
+      for (int corner = 0; corner < 4; ++corner) {
+        const Eigen::Vector4f p(corner & 1 ? footprint.max.x() + grow : footprint.min.x() - grow,
+                                corner & 2 ? footprint.max.y() + grow : footprint.min.y() - grow,
+                                0.f, 1.f);
+        const Eigen::Vector4f c = viewProj * p;
+        if (c.w() <= 1e-6f) {
+          behind = true;
+          break;
+        }
+        const float px = (0.5f * c.x() / c.w() + 0.5f) * static_cast<float>(width);
+        const float py = (0.5f * c.y() / c.w() + 0.5f) * static_cast<float>(height);
+        x0 = std::min(x0, static_cast<int>(std::floor(px)) - 2);
+        y0 = std::min(y0, static_cast<int>(std::floor(py)) - 2);
+        x1 = std::max(x1, static_cast<int>(std::ceil(px)) + 2);
+        y1 = std::max(y1, static_cast<int>(std::ceil(py)) + 2);
+      }
+      if (behind) x0 = y0 = 0, x1 = width, y1 = height;
+      x0 = std::clamp(x0, 0, width), x1 = std::clamp(x1, 0, width);
+      y0 = std::clamp(y0, 0, height), y1 = std::clamp(y1, 0, height);
+      if (x1 > x0 && y1 > y0) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x0, y0, x1 - x0, y1 - y0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        drawGround();
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_SCISSOR_TEST);
+        stats_.groundRedrawnPixels = (x1 - x0) * (y1 - y0);
+      }
+    }
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    // Opaque pass over the ground.
+    setFrameUniforms(meshProgram);
+    meshProgram.set("u_eye", eye);
+    glCullFace(GL_BACK);
+    for (int i : solids) drawItem(scene.items[i], 1.f);
+    glEnable(GL_BLEND);
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // Opaque pass.
+    setFrameUniforms(meshProgram);
+    meshProgram.set("u_eye", eye);
+    glCullFace(GL_BACK);
+    for (int i : solids) drawItem(scene.items[i], 1.f);
+    // Ground: tested against solids.
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    if (scene.grid) drawGround();
   }
 
   // Lines over solids and ground, depth-tested, writing no depth (blended, alpha < 1 allowed).

@@ -32,6 +32,9 @@ struct DrawItem {
   Eigen::Vector4f colour = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);  // linear RGBA, 0..1
   Style style = Style::Solid;
   int id = -1;  // caller's id, returned by pick(); not interpreted by the renderer
+  /// A hint: the item moves from one render to the next (an animation). The renderer keeps the
+  /// shadow map of the other items and draws only the moving ones' shadows again.
+  bool moving = false;
 
   /// Local-to-world transform (rotation then translation; size is not included).
   Eigen::Affine3f pose() const;

@@ -25,6 +25,13 @@ struct RenderStats {
   int ghostItems = 0;
   int skippedItems = 0;          // items with an unknown mesh id
   bool shadowMapReused = false;  // no caster or the light changed: the shadow pass was skipped
+  // Moving items (DrawItem::moving) present and the shadow map of the others was kept: only
+  // the moving casters were drawn into it (on a copy of the kept one).
+  bool staticShadowReused = false;
+  // Moving items present: the ground was taken from its cache (drawn before with the kept
+  // shadows), and this many pixels of it drawn again where the moving shadows fall.
+  bool groundReused = false;
+  int groundRedrawnPixels = 0;
 };
 
 class Renderer {
