@@ -306,15 +306,19 @@ TEST_F(RenderTest, ShadowDarkensTheGroundUnderAnObject) {
   EXPECT_NEAR(meanLuminance(flat, int(shadow.x()), int(shadow.y())), litL, 0.05f * litL);
 }
 
-TEST_F(RenderTest, MovingShadowsFallOnTheCachedGround) {
-  // As ShadowDarkensTheGroundUnderAnObject, the box now moving (an animation): the ground comes
-  // from its cache, and the box's shadow is drawn again where it falls, and gone where it was.
+TEST_F(RenderTest, MovingShadowsFallOnTheStillPicture) {
+  // As ShadowDarkensTheGroundUnderAnObject, the box now moving (an animation): the rest of the
+  // picture is drawn once and kept; the box's shadow is drawn again where it falls, and is gone
+  // where it was.
   DrawList s;
   DrawItem box = make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1);
   box.moving = true;
   s.items.push_back(box);
   s.items.push_back(
       make(Primitive::Box, {0.1f, 0.1f, 0.1f}, {0.6f, 0.6f, 0.05f}, {0.8f, 0.8f, 0.8f, 1.f}, 2));
+  // A thin slab where the box's shadow goes: a still item that must receive it.
+  s.items.push_back(
+      make(Primitive::Box, {0.5f, 0.5f, 0.02f}, {-0.1f, 0, 0.01f}, {0.8f, 0.8f, 0.8f, 1.f}, 3));
   s.lightDirection = {-1.f, 0.f, -1.f};
   Camera cam;
   cam.target = {0, 0, 0};
@@ -327,18 +331,22 @@ TEST_F(RenderTest, MovingShadowsFallOnTheCachedGround) {
   EXPECT_LT(meanLuminance(first, int(at0.x()), int(at0.y())), 0.8f * litL);
   s.items[0].position.x() += 0.4f;
   const Image second = draw(s, cam);
-  EXPECT_TRUE(renderer_->lastStats().groundReused);
-  EXPECT_GT(renderer_->lastStats().groundRedrawnPixels, 0);
-  EXPECT_LT(renderer_->lastStats().groundRedrawnPixels, kW * kH / 2);
-  const Eigen::Vector3f at1 = cam.project({-0.1f, 0, 0}, kW, kH);
-  EXPECT_LT(meanLuminance(second, int(at1.x()), int(at1.y())), 0.8f * litL);
-  // The same frame with nothing moving (every pixel drawn as usual) looks the same: lit where
-  // the shadow was.
+  EXPECT_TRUE(renderer_->lastStats().stillReused);
+  EXPECT_GT(renderer_->lastStats().stillRedrawnPixels, 0);
+  EXPECT_LT(renderer_->lastStats().stillRedrawnPixels, kW * kH / 2);
+  // The same frame with nothing moving (every pixel drawn as usual): the box's shadow on the
+  // slab where the box now is, none on the ground where it was, in both.
   s.items[0].moving = false;
   const Image still = draw(s, cam);
-  const float stillL = meanLuminance(still, int(at0.x()), int(at0.y()));
-  EXPECT_GT(stillL, 0.8f * litL);
-  EXPECT_NEAR(meanLuminance(second, int(at0.x()), int(at0.y())), stillL, 0.03f * stillL)
+  const Eigen::Vector3f onSlab = cam.project({-0.1f, 0, 0.02f}, kW, kH);
+  const Eigen::Vector3f slabLit = cam.project({-0.1f, 0.2f, 0.02f}, kW, kH);
+  const float slabL = meanLuminance(still, int(slabLit.x()), int(slabLit.y()));
+  const float shadowL = meanLuminance(still, int(onSlab.x()), int(onSlab.y()));
+  EXPECT_LT(shadowL, 0.8f * slabL);
+  EXPECT_NEAR(meanLuminance(second, int(onSlab.x()), int(onSlab.y())), shadowL, 0.03f * slabL);
+  const float groundL = meanLuminance(still, int(at0.x()), int(at0.y()));
+  EXPECT_GT(groundL, 0.8f * litL);
+  EXPECT_NEAR(meanLuminance(second, int(at0.x()), int(at0.y())), groundL, 0.03f * groundL)
       << "the old shadow stayed on the ground";
   EXPECT_LT(test::compareImages(second, still, 8).differingFraction, 0.01);
 }

@@ -239,10 +239,16 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
       ++reselected;
       return true;
     };
-    if (pass == Pass::kPlaying && !play()) {
-      std::printf("no candidate got a level-2 or 3 motion within %.0f s: no playback pass\n",
-                  waited.seconds());
-      continue;
+    if (pass == Pass::kPlaying) {
+      for (Stopwatch wait; !play() && wait.seconds() < 300;) {
+        target.bind();
+        wb.frame(in);
+      }
+      if (playable < 0) {
+        std::printf("no candidate got a level-2 or 3 motion within %.0f s: no playback pass\n",
+                    waited.seconds());
+        continue;
+      }
     }
     if (pass == Pass::kPaused) {
       wb.ui().playback.playing = false;

@@ -127,11 +127,12 @@ struct Renderer::Impl {
   std::vector<float> staticShadowKey;
   std::uint64_t staticShadowVersion = 0;  // grows with every redraw of the kept map
   Bounds lightBox;
-  // With moving items: the ground (grid and the kept casters' shadows on it) as last drawn, for
-  // the view, size and kept shadow map in groundKey.
-  GLuint groundFbo = 0, groundTexture = 0;
-  int groundWidth = 0, groundHeight = 0;
-  std::vector<float> groundKey;
+  // With moving items: the picture of everything else (the items that do not move and the
+  // ground, lit with the kept casters' shadows), colour and depth, for the view, size and
+  // inputs in stillKey.
+  GLuint stillFbo = 0, stillColour = 0, stillDepth = 0;
+  int stillWidth = 0, stillHeight = 0;
+  std::vector<float> stillKey;
   // glCopyImageSubData (GL 4.3 / ARB_copy_image) copies the kept shadow map as memory; a depth
   // blit draws it instead (several times slower on llvmpipe).
   bool copyImage = false;
@@ -166,8 +167,9 @@ struct Renderer::Impl {
     glDeleteTextures(1, &shadowTexture);
     glDeleteFramebuffers(1, &staticShadowFbo);
     glDeleteTextures(1, &staticShadowTexture);
-    glDeleteFramebuffers(1, &groundFbo);
-    glDeleteTextures(1, &groundTexture);
+    glDeleteFramebuffers(1, &stillFbo);
+    glDeleteTextures(1, &stillColour);
+    glDeleteRenderbuffers(1, &stillDepth);
     glDeleteVertexArrays(1, &lineVao);
     glDeleteBuffers(1, &lineVbo);
   }
@@ -228,23 +230,28 @@ struct Renderer::Impl {
     return 1;
   }
 
-  // The ground cache at width x height (made or resized when needed; the caller restores the
-  // texture and framebuffer bindings).
-  void ensureGroundCache(int width, int height) {
-    if (groundFbo != 0 && groundWidth == width && groundHeight == height) return;
-    if (groundFbo == 0) {
-      glGenTextures(1, &groundTexture);
-      glGenFramebuffers(1, &groundFbo);
+  // The still picture's buffers at width x height (made or resized when needed; the caller
+  // restores the texture, renderbuffer and framebuffer bindings). Its depth is the format of
+  // Framebuffer's, so the two blit into each other.
+  void ensureStillCache(int width, int height) {
+    if (stillFbo != 0 && stillWidth == width && stillHeight == height) return;
+    if (stillFbo == 0) {
+      glGenTextures(1, &stillColour);
+      glGenRenderbuffers(1, &stillDepth);
+      glGenFramebuffers(1, &stillFbo);
     }
-    glBindTexture(GL_TEXTURE_2D, groundTexture);
+    glBindTexture(GL_TEXTURE_2D, stillColour);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, groundFbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, groundTexture, 0);
-    groundWidth = width;
-    groundHeight = height;
-    groundKey.clear();
+    glBindRenderbuffer(GL_RENDERBUFFER, stillDepth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, stillFbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, stillColour, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, stillDepth);
+    stillWidth = width;
+    stillHeight = height;
+    stillKey.clear();
   }
 
   void createShadowMap(GLuint& shadowFbo, GLuint& shadowTexture) {
@@ -520,41 +527,71 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     }
   };
 
-  if (scene.grid && anyMoving) {
-    // Items move: the ground is the costliest pixel work of a frame (its grid lines, the fade,
-    // the shadow lookups) and most of it does not change. It is drawn once, with the kept
-    // casters' shadows, into a cache that each frame starts from; only the rectangle where the
-    // moving items' shadows can fall on it is drawn again, with every shadow.
-    r.ensureGroundCache(width, height);  // binds its texture to unit 1
+  // The still picture can be blitted into an offscreen target of the Framebuffer's formats.
+  bool stillTarget = false;
+  if (anyMoving && targetFbo != 0) {
+    GLint depthBits = 0, stencilBits = 0, redBits = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                          GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE, &redBits);
+    stillTarget = depthBits == 24 && stencilBits == 0 && redBits == 8;
+  }
+  if (stillTarget) {
+    // Items move (an animation): most of the picture does not change. Everything that does not
+    // move is drawn once, lit with the kept casters' shadows, into a still picture that each
+    // frame starts from; inside the screen rectangle where the moving items' shadows can fall
+    // (their bounds swept along the light to the ground) it is drawn again with every shadow,
+    // then the moving items over it. The pixels are those of a full render.
+    auto drawStill = [&](bool all) {
+      setFrameUniforms(meshProgram);
+      meshProgram.set("u_eye", eye);
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+      glCullFace(GL_BACK);
+      for (int i : solids)
+        if (all || !scene.items[i].moving) drawItem(scene.items[i], 1.f);
+      if (scene.grid) drawGround();
+    };
+    r.ensureStillCache(width, height);  // binds its colour to unit 1
+    glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
     std::vector<float> key(viewProj.data(), viewProj.data() + 16);
     key.insert(key.end(), lightViewProj.data(), lightViewProj.data() + 16);
     key.insert(key.end(),
                {static_cast<float>(width), static_cast<float>(height), bg.x(), bg.y(), bg.z(),
-                scene.gridStep, camera.distance, camera.target.x(), camera.target.y(),
-                shadows ? 1.f : 0.f, static_cast<float>(r.staticShadowVersion)});
+                scene.grid ? scene.gridStep : 0.f, camera.distance, camera.target.x(),
+                camera.target.y(), shadows ? 1.f : 0.f, static_cast<float>(r.staticShadowVersion)});
     key.insert(key.end(), receivers.min.data(), receivers.min.data() + 3);
     key.insert(key.end(), receivers.max.data(), receivers.max.data() + 3);
-    stats_.groundReused = key == r.groundKey;
-    if (!stats_.groundReused) {
-      glBindFramebuffer(GL_FRAMEBUFFER, r.groundFbo);
-      glClear(GL_COLOR_BUFFER_BIT);
-      glDisable(GL_DEPTH_TEST);
-      glBindTexture(GL_TEXTURE_2D, r.staticShadowTexture);
-      drawGround();
-      glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
-      glEnable(GL_DEPTH_TEST);
-      r.groundKey = std::move(key);
+    for (int i : solids) {
+      const DrawItem& item = scene.items[i];
+      if (item.moving) continue;
+      key.insert(key.end(), {static_cast<float>(item.primitive), static_cast<float>(item.mesh),
+                             static_cast<float>(item.style)});
+      key.insert(key.end(), item.size.data(), item.size.data() + 3);
+      key.insert(key.end(), item.position.data(), item.position.data() + 3);
+      key.insert(key.end(), item.rotation.coeffs().data(), item.rotation.coeffs().data() + 4);
+      key.insert(key.end(), item.colour.data(), item.colour.data() + 4);
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.groundFbo);
+    stats_.stillReused = key == r.stillKey;
+    if (!stats_.stillReused) {
+      glBindFramebuffer(GL_FRAMEBUFFER, r.stillFbo);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glBindTexture(GL_TEXTURE_2D, r.staticShadowTexture);
+      drawStill(false);
+      glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
+      r.stillKey = std::move(key);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.stillFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
-    glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
-    glDepthMask(GL_TRUE);
-    glClear(GL_DEPTH_BUFFER_BIT);
     ++stats_.drawCalls;
     if (shadows) {
-      // The moving casters' shadow on z = 0, grown by the lookups' blur, on screen.
+      // The moving casters' bounds and their shadow on the ground, grown by the lookups' blur.
       Bounds moving;
       for (int i : solids)
         if (scene.items[i].moving) {
@@ -565,21 +602,16 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
           moving.extend(b.min);
           moving.extend(b.max);
         }
-      Bounds footprint;
-      for (int corner = 0; corner < 8; ++corner) {
-        Eigen::Vector3f p;
-        for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? moving.max[k] : moving.min[k];
-        footprint.extend(p.z() > 0.f ? Eigen::Vector3f(p - (p.z() / toLight.z()) * toLight)
-                                     : Eigen::Vector3f(p.x(), p.y(), 0.f));
-      }
       const float grow = 0.02f + 4.f * shadowNormalOffset;
+      moving.min -= Eigen::Vector3f::Constant(grow);
+      moving.max += Eigen::Vector3f::Constant(grow);
       int x0 = width, y0 = height, x1 = 0, y1 = 0;
       bool behind = false;
-      for (int corner = 0; corner < 4; ++corner) {
-        const Eigen::Vector4f p(corner & 1 ? footprint.max.x() + grow : footprint.min.x() - grow,
-                                corner & 2 ? footprint.max.y() + grow : footprint.min.y() - grow,
-                                0.f, 1.f);
-        const Eigen::Vector4f c = viewProj * p;
+      for (int corner = 0; corner < 16 && !behind; ++corner) {
+        Eigen::Vector3f p;
+        for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? moving.max[k] : moving.min[k];
+        if (corner >= 8 && p.z() > 0.f) p -= (p.z() / toLight.z()) * toLight;  // onto z = 0
+        const Eigen::Vector4f c = viewProj * p.homogeneous();
         if (c.w() <= 1e-6f) {
           behind = true;
           break;
@@ -597,21 +629,21 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       if (x1 > x0 && y1 > y0) {
         glEnable(GL_SCISSOR_TEST);
         glScissor(x0, y0, x1 - x0, y1 - y0);
-        glClear(GL_COLOR_BUFFER_BIT);
-        glDisable(GL_DEPTH_TEST);
-        drawGround();
-        glEnable(GL_DEPTH_TEST);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        drawStill(false);
         glDisable(GL_SCISSOR_TEST);
-        stats_.groundRedrawnPixels = (x1 - x0) * (y1 - y0);
+        stats_.stillRedrawnPixels = (x1 - x0) * (y1 - y0);
       }
     }
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    // Opaque pass over the ground.
+    // The moving items over it.
     setFrameUniforms(meshProgram);
     meshProgram.set("u_eye", eye);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
     glCullFace(GL_BACK);
-    for (int i : solids) drawItem(scene.items[i], 1.f);
+    for (int i : solids)
+      if (scene.items[i].moving) drawItem(scene.items[i], 1.f);
     glEnable(GL_BLEND);
   } else {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

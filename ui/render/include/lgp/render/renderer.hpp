@@ -28,10 +28,11 @@ struct RenderStats {
   // Moving items (DrawItem::moving) present and the shadow map of the others was kept: only
   // the moving casters were drawn into it (on a copy of the kept one).
   bool staticShadowReused = false;
-  // Moving items present: the ground was taken from its cache (drawn before with the kept
-  // shadows), and this many pixels of it drawn again where the moving shadows fall.
-  bool groundReused = false;
-  int groundRedrawnPixels = 0;
+  // Moving items present (an offscreen target): the picture of the other items and the ground
+  // was taken as drawn before (with the kept shadows), and this many pixels of it drawn again
+  // where the moving items' shadows can fall.
+  bool stillReused = false;
+  int stillRedrawnPixels = 0;
 };
 
 class Renderer {
