@@ -37,6 +37,7 @@ struct Args {
   std::string exportDir;
   bool timings = false;
   bool run = false;
+  bool play = false;
   int threads = 0;  // 0: the scene's
   int benchFrames = 0;
   int objects = 0;   // > 0: generate a problem instead of loading SCENE
@@ -178,6 +179,7 @@ int run(const Args& a) {
   if (a.framesFlag->count()) w.frames = a.frames;
   w.exportLastFrame = !a.exportDir.empty();
   w.run = a.run;
+  w.play = a.play;
   return lgp::ui::runWindow(std::move(s), scenePath, po, w);
 }
 
@@ -206,6 +208,8 @@ int main(int argc, char** argv) {
   app.add_option("--export", a.exportDir,
                  "Directory for exports (Ctrl+E; headless: written after the snapshot)");
   app.add_flag("--run", a.run, "Window: start the search at once");
+  app.add_flag("--play", a.play,
+               "Window: play the shown candidate's motion (looping) as soon as it has one");
   app.add_flag("--timings", a.timings, "Headless: show measured times (the PNG then varies)");
   app.add_option("--threads", a.threads, "Evaluation threads (default: the scene's)");
   app.add_option("--bench-frames", a.benchFrames,

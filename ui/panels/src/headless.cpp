@@ -131,6 +131,8 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     const search::LevelResults* levels =
         best >= 0 ? &wb.snapshot().candidates[best].candidate.levels : nullptr;
     const bool feasible = levels && (levels->level2.feasible() || levels->level3.feasible());
+    if (best < 0)
+      throw InputError("--time", "there is no candidate to animate (the search found none)");
     if (!clip || !feasible)
       throw InputError("--time", "the best candidate has no feasible motion to draw (" +
                                      motionStatusText(wb.snapshot(), best) + ")");

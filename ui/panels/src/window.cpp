@@ -11,6 +11,7 @@
 #include <string>
 
 #include "lgp/ui/front_ends.hpp"
+#include "lgp/ui/panels.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
@@ -58,12 +59,14 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
   glfwMakeContextCurrent(win);
   glfwSwapInterval(1);
   int frames = 0;
+  char playback[160] = "";  // where the playback was when the window closed (tests read it)
   {
     WorkbenchConfig config;
     config.exportDir = window.exportDir;
     Workbench wb(std::move(scene), scenePath, options, config);
     ImGui_ImplGlfw_InitForOpenGL(win, true);
     if (window.run) wb.apply(Command{Command::Kind::kRun});
+    bool playStarted = false;
     double activeUntil = 0;  // keep polling this long after a frame that issued commands
     while (!glfwWindowShouldClose(win) && !wb.quitRequested() &&
            (window.frames <= 0 || frames < window.frames)) {
@@ -87,6 +90,13 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
       wb.frame(in);
       glfwSwapBuffers(win);
       ++frames;
+      // --play: as soon as the shown candidate has a motion (levels 2 and 3 run beside the
+      // search), play it from the start, looping.
+      if (window.play && !playStarted && wb.ui().clip) {
+        wb.ui().playback.loop = true;
+        togglePlayback(wb.ui());
+        playStarted = true;
+      }
       // A command (its log line, a new snapshot) or ImGui wanting another frame for an
       // animation keeps the loop awake for a second: the planner answers asynchronously.
       if (wb.commandedLastFrame() || wb.ui().log.size() != logBefore ||
@@ -96,11 +106,14 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
     }
     if (wb.snapshot().state == planner::RunState::kRunning)
       std::fprintf(stderr, "lgp-workbench: stopping the search\n");
+    if (const std::shared_ptr<const Clip>& clip = wb.ui().clip)
+      std::snprintf(playback, sizeof playback, ", playback at %.2f s of %.2f s (%s)",
+                    wb.ui().playback.time, clip->duration(), clipSourceName(clip->source));
     ImGui_ImplGlfw_Shutdown();
   }  // the Workbench (and its planner thread) ends here, with the context still current
   glfwDestroyWindow(win);
   glfwTerminate();
-  std::printf("lgp-workbench: closed after %d frames\n", frames);
+  std::printf("lgp-workbench: closed after %d frames%s\n", frames, playback);
   return 0;
 }
 

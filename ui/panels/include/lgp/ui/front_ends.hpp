@@ -72,6 +72,7 @@ struct WindowOptions {
   int frames = 0;                // > 0: close after this many frames (the xvfb test)
   bool exportLastFrame = false;  // with frames: export (Ctrl+E) on the last frame
   bool run = false;              // start the search at once
+  bool play = false;             // play the shown candidate's motion (looping) once it has one
 };
 
 /// True when a display server is reachable ($DISPLAY or $WAYLAND_DISPLAY set).
