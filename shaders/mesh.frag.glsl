@@ -1,12 +1,13 @@
 #version 330 core
 // Blinn-Phong with one shadowed key light, a sky/ground ambient and a weak camera fill.
-// Style 1 (ghost) keeps the colour's alpha; style 2 (selected) adds a tint and a bright rim.
+// Style 1 (ghost) keeps the colour's alpha; style 2 (selected) adds a tint and a bright rim;
+// style 3 (flagged) the same in red.
 
 in vec3 v_worldPos;
 in vec3 v_normal;
 
 uniform vec4 u_colour;     // linear RGBA
-uniform int u_style;       // 0 solid, 1 ghost, 2 selected
+uniform int u_style;       // 0 solid, 1 ghost, 2 selected, 3 flagged
 uniform vec3 u_eye;        // world, metres
 uniform vec3 u_toLight;    // unit vector towards the key light
 
@@ -19,6 +20,7 @@ const vec3 kKey = vec3(0.85, 0.83, 0.80);
 const vec3 kSky = vec3(0.30, 0.32, 0.36);
 const vec3 kGround = vec3(0.12, 0.11, 0.10);
 const vec3 kHighlight = vec3(1.0, 0.62, 0.12);
+const vec3 kFlag = vec3(1.0, 0.08, 0.06);
 
 void main() {
   vec3 N = normalize(v_normal);
@@ -37,6 +39,9 @@ void main() {
     // tint marks flat faces seen head-on.
     float rim = pow(1.0 - ndv, 2.0);
     c = mix(c, kHighlight, 0.3) + kHighlight * rim * 0.9;
+  } else if (u_style == 3) {
+    float rim = pow(1.0 - ndv, 2.0);
+    c = mix(c, kFlag, 0.55) + kFlag * rim * 1.2;
   }
   fragColour = vec4(linearToSrgb(c), u_style == 1 ? u_colour.a : 1.0);
 }

@@ -6,14 +6,19 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 
 add_library(lgp_ui STATIC
+  src/badge_draw.cpp
   src/candidates.cpp
+  src/clip_physics.cpp
   src/controls.cpp
+  src/explain.cpp
   src/headless.cpp
   src/help.cpp
   src/inspector.cpp
   src/layout.cpp
+  src/level_badges.cpp
   src/log.cpp
   src/node_states.cpp
+  src/plot.cpp
   src/scene_draw.cpp
   src/solver.cpp
   src/tree.cpp
@@ -23,6 +28,7 @@ add_library(lgp_ui STATIC
   src/window.cpp
   src/workbench.cpp
   src/workbench_commands.cpp
+  src/workbench_physics.cpp
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui

@@ -2,8 +2,12 @@
 # golden, smoke and export tests skip with a message where no EGL context can be created.
 # Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
 lgp_add_test(panels_test
+  clip_physics_test.cpp
+  explain_test.cpp
   layout_test.cpp
+  level_badges_test.cpp
   node_states_test.cpp
+  plot_test.cpp
   scene_draw_test.cpp
   tree_graph_test.cpp)
 target_link_libraries(panels_test PRIVATE lgp_ui)

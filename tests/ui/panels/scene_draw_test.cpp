@@ -61,5 +61,17 @@ TEST(SceneDraw, MeshesSelectionAndGhosts) {
   EXPECT_FLOAT_EQ(l.items[3].position.z(), 1.0f);
 }
 
+TEST(SceneDraw, HighlightedBodiesAreFlaggedOverTheSelection) {
+  SceneDrawOptions o;
+  o.selectedBody = 1;
+  o.highlight = {0, 1};  // an explain row's pair: the table and cyl1
+  const planner::SceneModel m = model();
+  const render::DrawList l = sceneDrawList(m, m.initialPoses, o, {});
+  ASSERT_EQ(l.items.size(), 3u);
+  EXPECT_EQ(l.items[0].style, render::Style::Flagged);
+  EXPECT_EQ(l.items[1].style, render::Style::Flagged);
+  EXPECT_EQ(l.items[2].style, render::Style::Solid);
+}
+
 }  // namespace
 }  // namespace lgp::ui

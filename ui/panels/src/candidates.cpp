@@ -1,11 +1,13 @@
 // Candidates: the top-K end configurations as rendered thumbnails with their scores, side by
-// side. Click shows one in the viewport (and selects its tree node); "ghost" overlays a second.
+// side, with the level badges (L1 L2 L3). Click shows one in the viewport (and selects its tree
+// node); "ghost" overlays a second.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 
+#include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -73,6 +75,8 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
     ImGui::TextColored(e.feasible() ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
                        "#%d %.4g%s", i + 1, e.score, e.feasible() ? "" : " inf");
     ImGui::TextDisabled("d%d f %.1e", e.depth, e.cost);
+    ImGui::SameLine();
+    levelBadgesItem(candidateLevelStatuses(cand));
     bool g = ghost;
     if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;
     ui.recordItem("ghost." + std::to_string(i));

@@ -1,6 +1,7 @@
 // Help (F1): every shortcut and gesture, the same table docs/workbench.md lists.
 #include <imgui.h>
 
+#include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -27,6 +28,9 @@ const Shortcut kShortcuts[] = {
     {"Tree: drag / wheel", "pan / zoom the graph"},
     {"Tree: click a node", "select it (inspector, solver)"},
     {"Candidates: click / ghost", "show in the viewport / overlay a second one"},
+    {"Solver: click / drag a plot", "jump the timeline to that frame (level 1: iteration)"},
+    {"Inspector: click a Why-infeasible row", "highlight its bodies, jump to its slice"},
+    {"Inspector: Simulate (physics)", "replay the end configuration under gravity"},
 };
 const int kNumShortcuts = static_cast<int>(sizeof kShortcuts / sizeof kShortcuts[0]);
 
@@ -49,6 +53,11 @@ void helpWindow(UiState& ui) {
       }
       ImGui::EndTable();
     }
+    ImGui::Separator();
+    levelBadgeLegend();
+    ImGui::TextDisabled("Tree nodes: level 1 from the evaluations through the node, levels 2 and");
+    ImGui::TextDisabled("3 from the candidates whose sequence passes through it.");
+    ImGui::Separator();
     ImGui::TextDisabled("F1 or the close button hides this window.");
   }
   ImGui::End();

@@ -1,15 +1,106 @@
-// Node inspector: the selected node's action sequence, its symbolic state, the level-1 numbers
-// backed up through it, and a re-run of level 1 with every constraint's violation and timings.
+// Node inspector: the selected node's action sequence (the playing clip's action marked), its
+// symbolic state, the level-1 numbers backed up through it, a re-run of level 1 with every
+// constraint's violation and timings, "Why infeasible" (the worst terms of every level that
+// failed, explain.hpp) and the physics replay of the selected candidate.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 
 #include "lgp/logic/problem.hpp"
+#include "lgp/ui/explain.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/plot.hpp"
 
 namespace lgp::ui {
 namespace {
+
+const ImVec4 kRed(1, 0.4f, 0.4f, 1), kGreen(0.4f, 0.9f, 0.4f, 1), kAmber(1, 0.75f, 0.3f, 1);
+const ImVec4 kPlaying(1, 0.85f, 0.35f, 1);
+
+// The action the playing clip is at (its phase at playback.time), "" when none.
+std::string playingAction(const UiState& ui) {
+  if (!ui.clip || ui.clip->empty()) return "";
+  const int f = frameAtTime(ui.clip->times, ui.playback.time);
+  for (const ClipPhase& ph : ui.clip->phases)
+    if (f >= ph.first && f <= ph.last) return ph.label;
+  return "";
+}
+
+// One action of a list, marked when the clip plays it.
+void actionLine(std::size_t number, const std::string& action, const std::string& playing) {
+  if (!playing.empty() && action == playing)
+    ImGui::TextColored(kPlaying, "%2zu. %s  <", number, action.c_str());
+  else
+    ImGui::Text("%2zu. %s", number, action.c_str());
+}
+
+// "Why infeasible": each failed level's reason, then its worst terms as two-line rows; a click
+// selects a row (highlight its bodies, jump the timeline to its slice).
+void explainSection(const planner::Snapshot& s, UiState& ui) {
+  const int k = ui.selectedCandidate;
+  const planner::CandidateView* cand =
+      k >= 0 && k < static_cast<int>(s.candidates.size()) ? &s.candidates[k] : nullptr;
+  const NodeInspection* in =
+      ui.inspection && ui.inspection->node == ui.selectedNode ? &*ui.inspection : nullptr;
+  const Explanation e = explain(cand, in);
+  if (cand) ImGui::TextDisabled("candidate #%d (in the viewport)%s", k + 1,
+                                in ? " and this node's re-run" : "");
+  if (e.levels.empty()) {
+    ImGui::TextDisabled(cand || in ? "Every level solved so far is feasible."
+                                   : "No candidate and no re-run to explain.");
+    return;
+  }
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  for (const ExplainLevel& l : e.levels) {
+    ImGui::PushID(l.level);
+    ImGui::TextColored(l.status == search::LevelStatus::kFailed ? ImVec4(0.9f, 0.5f, 0.9f, 1)
+                                                               : kRed,
+                       "Level %d %s:", l.level, search::levelStatusName(l.status));
+    ImGui::SameLine();
+    ImGui::TextWrapped("%s", l.reason.c_str());
+    if (l.count == 0 && l.level > 1) ImGui::TextDisabled("  (no terms recorded)");
+    for (int i = l.first; i < l.first + l.count; ++i) {
+      const ExplainRow& r = e.rows[i];
+      ImGui::PushID(i);
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      const bool selected = ui.playback.violation == i;
+      if (ImGui::Selectable("##row", selected, ImGuiSelectableFlags_AllowItemOverlap,
+                            ImVec2(0, 2 * line - ImGui::GetStyle().ItemSpacing.y)))
+        selectExplainRow(ui, e.rows, selected ? -1 : i);
+      ui.recordItem("explain.row." + std::to_string(i));
+      if (ImGui::IsItemHovered() && !r.label.empty()) ImGui::SetTooltip("%s", r.label.c_str());
+      ImGui::SetCursorScreenPos(at);
+      ImGui::Text("L%d %s %s%s%s", r.level, r.type.c_str(), r.term.c_str(),
+                  r.names.empty() ? "" : ": ", r.names.c_str());
+      char where[32] = "end configuration";
+      if (r.slice >= 0)
+        std::snprintf(where, sizeof where, "%s %d", r.level == 2 ? "keyframe" : "slice", r.slice);
+      ImGui::TextColored(selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1), "   %s: %s vs %s",
+                         where, r.valueText.c_str(), r.toleranceText.c_str());
+      ImGui::PopID();
+    }
+    ImGui::PopID();
+  }
+}
+
+void physicsLine(const planner::Snapshot& s, UiState& ui) {
+  const int k = ui.selectedCandidate;
+  const bool can = k >= 0 && k < static_cast<int>(s.candidates.size()) && !ui.physicsPending;
+  if (!can) ImGui::BeginDisabled();
+  if (ImGui::Button(ui.physicsPending ? "Simulating ..." : "Simulate (physics)"))
+    ui.request(Command::Kind::kSimulate);
+  ui.recordItem("inspector.simulate");
+  if (!can) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Let go of the shown candidate's end configuration under gravity for 3 s\n"
+                      "(the physics verifier) and replay it on the timeline.");
+  if (ui.physicsClip && ui.physicsClip->candidate == k) {
+    const Clip& c = *ui.physicsClip;
+    ImGui::SameLine();
+    ImGui::TextColored(c.caption == "stands" ? kGreen : kRed, "%s", c.caption.c_str());
+  }
+}
 
 void inspectionSection(const NodeInspection& in, UiState& ui) {
   if (!in.error.empty()) {
@@ -19,13 +110,12 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
   const levels::EndSpaceResult& r = in.level1.result;
   ImGui::TextWrapped("%s", in.source.c_str());
   if (ImGui::TreeNode("seq", "solved sequence (%zu actions)", in.actions.size())) {
-    for (std::size_t i = 0; i < in.actions.size(); ++i)
-      ImGui::Text("%2zu. %s", i + 1, in.actions[i].c_str());
+    const std::string playing = playingAction(ui);
+    for (std::size_t i = 0; i < in.actions.size(); ++i) actionLine(i + 1, in.actions[i], playing);
     ImGui::TreePop();
   }
   ImGui::Text("r %.4g   f %.4g   r - f %.4g", r.reward, r.cost, r.score);
-  ImGui::TextColored(r.feasible ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.4f, 0.4f, 1), "%s",
-                     r.feasible ? "feasible" : "INFEASIBLE");
+  ImGui::TextColored(r.feasible ? kGreen : kRed, "%s", r.feasible ? "feasible" : "INFEASIBLE");
   ImGui::SameLine();
   ImGui::Text("max eq %.2g, ineq %.2g", r.maxEqViolation, r.maxIneqViolation);
   ImGui::Text("%s, %d Newton iterations",
@@ -104,13 +194,19 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     ui.request(Command::Kind::kRerunLevel1);
   ui.recordItem("inspector.rerun");
   if (busy) ImGui::EndDisabled();
+  ImGui::SameLine();
+  physicsLine(s, ui);
 
   if (ImGui::CollapsingHeader("Actions from the root", ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::vector<int> path = pathTo(s, id);
+    const std::string playing = playingAction(ui);
+    if (!playing.empty())
+      ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
     if (path.size() <= 1) ImGui::TextDisabled("(none: the root)");
-    for (std::size_t i = 1; i < path.size(); ++i)
-      ImGui::Text("%2zu. %s", i, s.nodes[path[i]].action.c_str());
+    for (std::size_t i = 1; i < path.size(); ++i) actionLine(i, s.nodes[path[i]].action, playing);
   }
+  if (ImGui::CollapsingHeader("Why infeasible", ImGuiTreeNodeFlags_DefaultOpen))
+    explainSection(s, ui);
   if (ImGui::CollapsingHeader("Symbolic state", ImGuiTreeNodeFlags_DefaultOpen) &&
       id < c.nodeStates.size()) {
     const std::vector<std::string> facts =

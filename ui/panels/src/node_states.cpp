@@ -37,12 +37,14 @@ void NodeStates::update(const planner::Snapshot& s) {
     const bool dup = !inserted && it->second != i && states_[it->second] == states_[i];
     duplicate_[i] = static_cast<char>(kSettled | (dup ? kDuplicate : 0));
   }
+  levels_ = candidateStatusesByNode(s);
 }
 
 void NodeStates::clear() {
   states_.clear();
   duplicate_.clear();
   terminalByHash_.clear();
+  levels_.clear();
   lastIterations_ = 0;
 }
 

@@ -53,6 +53,9 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
     render::DrawItem it = itemOf(bodies[i], poses[i], meshes);
     it.id = static_cast<int>(i);
     if (static_cast<int>(i) == options.selectedBody) it.style = render::Style::Selected;
+    if (std::find(options.highlight.begin(), options.highlight.end(), static_cast<int>(i)) !=
+        options.highlight.end())
+      it.style = render::Style::Flagged;
     list.items.push_back(it);
   }
   if (options.ghost) {

@@ -1,62 +1,214 @@
-// Solver: the per-iteration cost and constraint-violation curves of the selected node's level-1
-// optimization (its re-run, which records the trace), with a slider to scrub the iterations.
+// Solver: the optimization curves of every level and the playing clip's per-slice numbers, in
+// tabs. Level 1: the selected node's re-run (its trace), per Newton iteration, with a slider and
+// a click on a plot to scrub the iterations. Levels 2 and 3: the selected candidate's keyframe
+// and path solves (MotionRecord::solverCost / solverViolation, every attempt in order). Path: the
+// clip the timeline plays, per slice: cost and constraint violation with the tolerance, a cursor
+// at the current frame, and a click or drag that moves the timeline there.
 #include <imgui.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "lgp/levels/motion.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/plot.hpp"
 
 namespace lgp::ui {
+namespace {
 
-void solverPanel(const PanelContext&, UiState& ui) {
-  if (!ImGui::Begin("Solver", nullptr,
-                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
-                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoBackground)) {
-    ImGui::End();
-    return;
-  }
+// Below these the log plots are flat: a converged cost or a satisfied constraint.
+constexpr double kCostFloor = 1e-12;
+constexpr double kViolationFloor = 1e-9;  // metres / radians: a nanometre
+const std::uint32_t kCostColour = IM_COL32(96, 176, 224, 255);
+const std::uint32_t kViolationColour = IM_COL32(240, 150, 70, 255);
+
+// Height of each of `plots` plots filling the rest of the panel less `lines` text lines.
+float plotHeight(int plots, int lines) {
+  const float rest = ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing();
+  return std::max(36.f, rest / plots - ImGui::GetStyle().ItemSpacing.y);
+}
+
+std::vector<double> logOf(const std::vector<double>& v, double floor) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = log10Floor(v[i], floor);
+  return out;
+}
+
+PlotSpec spec(std::string title, std::vector<double> values, std::uint32_t colour) {
+  PlotSpec p;
+  p.title = std::move(title);
+  p.values = std::move(values);
+  p.colour = colour;
+  return p;
+}
+
+std::string titled(const char* what, double value, const char* at) {
+  char b[128];
+  std::snprintf(b, sizeof b, "%s (%s %.3g)", what, at, value);
+  return b;
+}
+
+void levelOneTab(UiState& ui) {
   if (!ui.inspection || !ui.inspection->error.empty() || ui.inspection->node != ui.selectedNode) {
     ImGui::TextDisabled("Select a node and press \"Re-run level 1\" in the inspector:");
     ImGui::TextDisabled("its solve's cost and violation per iteration appear here.");
-    ImGui::End();
     return;
   }
   const std::vector<optim::IterationRecord>& trace = ui.inspection->level1.result.report.trace;
   if (trace.empty()) {
     ImGui::TextDisabled("The solve took no iterations (nothing placed).");
-    ImGui::End();
     return;
   }
   const int n = static_cast<int>(trace.size());
-  // log10 so the curves show the orders of magnitude the solver goes through.
-  std::vector<float> cost(n), violation(n);
+  std::vector<double> cost(n), violation(n);
   for (int i = 0; i < n; ++i) {
-    cost[i] = static_cast<float>(std::log10(std::max(1e-12, trace[i].cost)));
-    violation[i] = static_cast<float>(std::log10(
-        std::max(1e-12, std::max(trace[i].max_eq_violation, trace[i].max_ineq_violation))));
+    cost[i] = log10Floor(trace[i].cost, kCostFloor);
+    violation[i] = log10Floor(std::max(trace[i].max_eq_violation, trace[i].max_ineq_violation),
+                              kCostFloor);
   }
   int& k = ui.solverIteration;
   if (k < 0 || k >= n) k = n - 1;
-  const float h = std::max(
-      30.f, 0.5f * (ImGui::GetContentRegionAvail().y - 3 * ImGui::GetFrameHeightWithSpacing()));
-  const float w = ImGui::GetContentRegionAvail().x;
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "log10 cost: %.3g at %d", trace[k].cost, k);
-  ImGui::PlotLines("##cost", cost.data(), n, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(w, h));
-  std::snprintf(overlay, sizeof overlay, "log10 max violation: %.2g at %d",
-                std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation), k);
-  ImGui::PlotLines("##viol", violation.data(), n, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(w, h));
-  ImGui::SetNextItemWidth(w);
+  const float h = plotHeight(2, ui.showTimings ? 3 : 2);
+  const std::string at = "at " + std::to_string(k) + ":";
+  PlotSpec c = spec(titled("log10 cost", trace[k].cost, at.c_str()), cost, kCostColour);
+  c.cursor = k;
+  int hit = drawPlot("##l1cost", c, h);
+  PlotSpec v = spec(titled("log10 max violation",
+                           std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation),
+                           at.c_str()),
+                    violation, kViolationColour);
+  v.cursor = k;
+  v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);
+  v.referenceLabel = "tolerance";
+  const int hit2 = drawPlot("##l1viol", v, h);
+  if (hit < 0) hit = hit2;
+  if (hit >= 0) k = hit;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   ImGui::SliderInt("##iteration", &k, 0, n - 1, "iteration %d");
   ui.recordItem("solver.slider");
   const optim::IterationRecord& r = trace[k];
   ImGui::TextWrapped("outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g", r.outer, r.mu,
                      r.alpha, r.step, r.gradient);
   if (ui.showTimings) ImGui::Text("%.3f ms into the solve", r.seconds * 1e3);
+}
+
+const planner::CandidateView* selectedCandidate(const planner::Snapshot& s, const UiState& ui) {
+  const int k = ui.selectedCandidate;
+  return k >= 0 && k < static_cast<int>(s.candidates.size()) ? &s.candidates[k] : nullptr;
+}
+
+// Levels 2 and 3: the solver's curve of the selected candidate's record.
+void motionTab(const planner::Snapshot& s, const UiState& ui, int level) {
+  const planner::CandidateView* v = selectedCandidate(s, ui);
+  if (!v) {
+    ImGui::TextDisabled("No candidate selected.");
+    return;
+  }
+  const search::LevelResult& l = v->candidate.levels.at(level);
+  const std::shared_ptr<const MotionRecord>& r = v->candidate.motions[level - 2];
+  ImGui::Text("candidate #%d, level %d: %s", ui.selectedCandidate + 1, level,
+              search::levelStatusName(l.status));
+  if (l.solved() && !l.reason.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(hover)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", l.reason.c_str());
+  }
+  if (!r || r->solverCost.empty()) {
+    ImGui::TextDisabled(l.solved() ? "The solve left no per-iteration curve."
+                                   : "Not solved yet: the planner refines its best candidates.");
+    return;
+  }
+  const float h = plotHeight(2, 1);
+  const PlotSpec c = spec(titled("log10 cost", r->solverCost.back(), "final"),
+                          logOf(r->solverCost, kCostFloor), kCostColour);
+  drawPlot("##mcost", c, h);
+  const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
+  PlotSpec m = spec(titled("log10 max violation",
+                           r->solverViolation.empty() ? 0.0 : r->solverViolation.back(), "final"),
+                    logOf(r->solverViolation, kViolationFloor), kViolationColour);
+  m.reference = std::log10(tol);
+  m.referenceLabel = "tolerance";
+  drawPlot("##mviol", m, h);
+}
+
+// Path: the playing clip's record, per slice, synced to the timeline.
+void pathTab(UiState& ui) {
+  if (!ui.clip || ui.clip->empty()) {
+    ImGui::TextDisabled("Nothing plays: select a candidate with a level 2 or 3 result.");
+    return;
+  }
+  const Clip& clip = *ui.clip;
+  const int f = frameAtTime(clip.times, ui.playback.time);
+  ImGui::Text("%s, frame %d / %d, %.2f s", clipSourceName(clip.source), f, clip.numFrames() - 1,
+              f >= 0 ? clip.times[f] : 0.0);
+  const MotionRecord* r = clip.record.get();
+  if (!r || r->sliceCost.empty()) {
+    if (clip.source == ClipSource::kPhysics)
+      ImGui::TextDisabled("The physics replay has no costs: %s", clip.caption.c_str());
+    else
+      ImGui::TextDisabled("This clip has no per-slice record.");
+    return;
+  }
+  const int cursor = f < static_cast<int>(r->sliceCost.size()) ? f : -1;
+  const float h = plotHeight(2, 1);
+  PlotSpec c = spec(titled("log10 slice cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
+                    logOf(r->sliceCost, kCostFloor), kCostColour);
+  c.cursor = cursor;
+  int hit = drawPlot("##scost", c, h);
+  ui.recordItem("solver.path.cost");
+  const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
+  const bool onViolation = cursor >= 0 && cursor < static_cast<int>(r->sliceViolation.size());
+  PlotSpec v = spec(titled("log10 slice violation", onViolation ? r->sliceViolation[cursor] : 0.0,
+                           "here"),
+                    logOf(r->sliceViolation, kViolationFloor), kViolationColour);
+  v.cursor = onViolation ? cursor : -1;
+  v.reference = std::log10(tol);
+  v.referenceLabel = "tolerance";
+  const int hit2 = drawPlot("##sviol", v, h);
+  ui.recordItem("solver.path.violation");
+  if (hit < 0) hit = hit2;
+  if (hit >= 0 && hit < clip.numFrames()) {
+    ui.playback.time = clip.times[hit];
+    ui.playback.playing = false;
+  }
+}
+
+}  // namespace
+
+void solverPanel(const PanelContext& c, UiState& ui) {
+  if (!ImGui::Begin("Solver", nullptr,
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                        ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoBackground)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::BeginTabBar("levels")) {
+    const SolverTab request = ui.solverTabRequest;
+    ui.solverTabRequest = SolverTab::kNone;
+    auto tab = [&](const char* name, SolverTab t) {
+      return ImGui::BeginTabItem(name, nullptr,
+                                 request == t ? ImGuiTabItemFlags_SetSelected : 0);
+    };
+    if (tab("Level 1", SolverTab::kLevel1)) {
+      levelOneTab(ui);
+      ImGui::EndTabItem();
+    }
+    if (tab("Level 2", SolverTab::kLevel2)) {
+      motionTab(c.snapshot, ui, 2);
+      ImGui::EndTabItem();
+    }
+    if (tab("Level 3", SolverTab::kLevel3)) {
+      motionTab(c.snapshot, ui, 3);
+      ImGui::EndTabItem();
+    }
+    if (tab("Path", SolverTab::kPath)) {
+      pathTab(ui);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
   ImGui::End();
 }
 

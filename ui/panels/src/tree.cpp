@@ -9,6 +9,7 @@
 
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/tree_graph.hpp"
+#include "badge_draw.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -43,7 +44,7 @@ void toolbar(UiState& ui, const TreeGraph& g) {
   ImGui::TextDisabled("%zu shown", g.shown.size());
 }
 
-void tooltip(const planner::TreeNode& t, bool cached) {
+void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& levels) {
   ImGui::BeginTooltip();
   ImGui::Text("node %d, depth %d", t.id, t.depth);
   ImGui::TextUnformatted(t.action.empty() ? "(root)" : t.action.c_str());
@@ -55,6 +56,9 @@ void tooltip(const planner::TreeNode& t, bool cached) {
   if (l1.evaluations > 0)
     ImGui::Text("level 1: %d evals, best %s, r %.4g, f %.3g, viol %.2g", l1.evaluations,
                 l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
+  for (int l = 1; l < search::kNumLevels; ++l)
+    if (levels[l] != search::LevelStatus::kNotRequested)
+      ImGui::Text("level %d (candidates through it): %s", l + 1, search::levelStatusName(levels[l]));
   if (cached) ImGui::TextUnformatted("cached: its final state was evaluated before");
   ImGui::EndTooltip();
 }
@@ -149,16 +153,11 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
                         IM_COL32(80, 220, 240, 255));
     if (onPath[id]) dl->AddCircle(p, radius + 2, IM_COL32(255, 200, 60, 255), segments, 2.f);
     if (id == ui.selectedNode) dl->AddCircle(p, radius + 4, IM_COL32(255, 255, 255, 255), 0, 2.5f);
-    // Per-level badges under the node: one small square per evaluated level, green when its best
-    // evaluation was feasible.
-    if (z > 0.45f) {
-      for (int l = 0; l < search::kNumLevels; ++l) {
-        if (t.levels[l].evaluations == 0) continue;
-        const ImVec2 b0(p.x - radius + l * 6.f, p.y + radius + 2), b1(b0.x + 5, b0.y + 5);
-        dl->AddRectFilled(
-            b0, b1, t.levels[l].feasible ? IM_COL32(90, 200, 90, 255) : IM_COL32(220, 80, 80, 255));
-      }
-    }
+    // Per-level badges under the node, levels 1-3 left to right (badge_draw.hpp): level 1 from
+    // the node's evaluations, levels 2 and 3 from the candidates through it.
+    if (z > 0.45f)
+      drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f, c.nodeStates.levels(t),
+                      false);
     ui.nodesOnScreen[id] = NodeOnScreen{p.x, p.y, radius};
     const float dx = io.MousePos.x - p.x, dy = io.MousePos.y - p.y;
     if (hovered && dx * dx + dy * dy <= (radius + 2) * (radius + 2)) hoveredId = id;
@@ -167,7 +166,8 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
 
   ui.hoveredNode = hoveredId;
   if (hoveredId >= 0) {
-    tooltip(nodes[hoveredId], c.nodeStates.cached(nodes[hoveredId]));
+    tooltip(nodes[hoveredId], c.nodeStates.cached(nodes[hoveredId]),
+            c.nodeStates.levels(nodes[hoveredId]));
     // A click selects only when the mouse did not move (a drag pans).
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f)
       ui.selectedNode = hoveredId;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -41,7 +42,7 @@ void treeList(const PanelContext& c, UiState& ui) {
   ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
   ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
   ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, 55);
-  ImGui::TableSetupColumn("L1", ImGuiTableColumnFlags_WidthFixed, 30);
+  ImGui::TableSetupColumn("L1 L2 L3", ImGuiTableColumnFlags_WidthFixed, 56);
   ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableHeadersRow();
   ImGuiListClipper clipper;
@@ -68,10 +69,7 @@ void treeList(const PanelContext& c, UiState& ui) {
       ImGui::TableSetColumnIndex(4);
       if (t.visits > 0) ImGui::Text("%.3g", t.best);
       ImGui::TableSetColumnIndex(5);
-      if (t.levels[0].evaluations > 0)
-        ImGui::TextColored(
-            t.levels[0].feasible ? ImVec4(0.4f, 0.9f, 0.4f, 1) : ImVec4(1, 0.4f, 0.4f, 1),
-            t.levels[0].feasible ? "ok" : "inf");
+      levelBadgesItem(c.nodeStates.levels(t));
       ImGui::TableSetColumnIndex(6);
       ImGui::Text("%s%s", c.nodeStates.cached(t) ? "C" : "", t.exhausted ? "X" : "");
       ImGui::PopID();

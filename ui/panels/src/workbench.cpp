@@ -48,6 +48,7 @@ Workbench::~Workbench() {
   planner_.reset();  // stops the search thread cleanly
   for (std::future<void>& f : retiring_) f.wait();
   if (inspection_.valid()) inspection_.wait();
+  if (physics_.valid()) physics_.wait();
   thumbnails_.clear();
   viewport_.reset();
   renderer_.reset();
@@ -57,7 +58,7 @@ Workbench::~Workbench() {
 
 bool Workbench::busy() const {
   return snapshot_->state == planner::RunState::kRunning || ui_.inspectionPending ||
-         !input_.empty() || !keysUp_.empty();
+         ui_.physicsPending || !input_.empty() || !keysUp_.empty();
 }
 
 void Workbench::queueInput(const std::vector<InputEvent>& events) {
@@ -200,6 +201,8 @@ void Workbench::frame(const FrameInput& in) {
   times_ = FrameTimes{};
   takeSnapshot();
   pollInspection(config_.headless);
+  pollPhysics(config_.headless);
+  followSelection();
   times_.snapshot = clock.seconds() * 1e3;
   clock.reset();
   renderViews();

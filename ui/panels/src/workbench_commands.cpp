@@ -1,5 +1,5 @@
 // The workbench's commands: planner control, loading and generating problems, level-1 re-runs
-// and the exports.
+// and the exports (the physics replay: workbench_physics.cpp).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -39,6 +39,11 @@ void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   }
   if (inspection_.valid()) inspection_.wait();  // it holds copies only, but keep order simple
   inspection_ = {};
+  if (physics_.valid()) physics_.wait();  // the same
+  physics_ = {};
+  ui_.physicsPending = false;
+  ui_.physicsClip.reset();
+  ui_.playback.showPhysics = false;
   planner_ = std::move(fresh);
   scene_ = std::move(scene);
   scenePath_ = std::move(scenePath);
@@ -136,6 +141,9 @@ void Workbench::apply(const Command& c) {
       }
       case K::kRerunLevel1:
         startInspection();
+        break;
+      case K::kSimulate:
+        startPhysics();
         break;
       case K::kScreenshot:
         screenshotRequested_ = true;

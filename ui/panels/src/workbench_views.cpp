@@ -77,6 +77,7 @@ void Workbench::renderViews() {
   const std::vector<Pose>& poses = shownPoses();
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
+  options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
   if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].poses;
@@ -119,7 +120,8 @@ void Workbench::renderViews() {
   std::snprintf(key, sizeof key, "%llu %llu %d %d %d %d %d", hashOf(ui_.selectedCandidate),
                 ghost ? hashOf(ui_.ghostCandidate) : 0ull, ui_.selectedCandidate,
                 ghost ? ui_.ghostCandidate : -1, ui_.selectedBody, w, h);
-  const std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  for (int b : options.highlight) viewKey += " h" + std::to_string(b);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);
     renderer_->render(viewportList_, ui_.camera, *viewport_);

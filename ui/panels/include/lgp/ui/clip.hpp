@@ -15,6 +15,10 @@
 #include "lgp/core/types.hpp"
 #include "lgp/planner/snapshot.hpp"
 
+namespace lgp::physics {
+struct Report;
+}
+
 namespace lgp::ui {
 
 enum class ClipSource {
@@ -61,5 +65,14 @@ struct ClipSample {
   int phase = -1;          // index into phases, -1 outside every phase
 };
 ClipSample sampleClip(const Clip& clip, double t);
+
+/// The physics replay of a candidate's end configuration (clip_physics.cpp): one frame per
+/// trajectory sample of `report` (times, every body's pose), the robot held at `robot` in every
+/// frame (the candidate's last keyframe configuration; empty: no robot frames, drawn at home),
+/// one phase "physics: stands" / "physics: falls" over all frames, markedBody = the body that
+/// moved most (Report::worstBody), caption "stands" / "falls: cyl3 moved 4.1 cm". `candidate`
+/// is the Snapshot::candidates index it was made for. An invalid-input report gives an empty
+/// clip whose caption is the report's message.
+Clip physicsClip(const physics::Report& report, const VecX& robot, int candidate);
 
 }  // namespace lgp::ui

@@ -1,8 +1,8 @@
 #pragma once
 // Per-node facts the snapshot does not carry, derived on the UI thread: each node's symbolic
 // state (replayed from the root with the node's ground action, as the snapshot gives it,
-// incrementally: a snapshot only adds nodes until the next reset) and whether its level-1 result
-// came from the cache.
+// incrementally: a snapshot only adds nodes until the next reset), whether its level-1 result
+// came from the cache, and the per-level badges (level_badges.hpp) of each node.
 
 #include <cstdint>
 #include <unordered_map>
@@ -11,6 +11,7 @@
 #include "lgp/logic/problem.hpp"
 #include "lgp/logic/state.hpp"
 #include "lgp/planner/snapshot.hpp"
+#include "lgp/ui/level_badges.hpp"
 
 namespace lgp::ui {
 
@@ -32,6 +33,8 @@ class NodeStates {
   bool cached(const planner::TreeNode& n) const {
     return n.id >= 0 && n.id < size() && n.terminal && (n.visits > 1 || (duplicate_[n.id] & 1));
   }
+  /// The level badges of `n` (nodeLevelStatuses with the candidates of the last update).
+  LevelStatuses levels(const planner::TreeNode& n) const { return nodeLevelStatuses(n, levels_); }
   const logic::Problem& problem() const { return problem_; }
 
  private:
@@ -40,6 +43,9 @@ class NodeStates {
   std::vector<char> duplicate_;  // a terminal node whose state an earlier terminal node has
   std::unordered_map<std::uint64_t, int> terminalByHash_;  // first terminal node of a state
   int lastIterations_ = 0;
+  // Levels 2 and 3 through each node on a candidate's path, rebuilt with every update (cheap:
+  // candidates x depth).
+  std::unordered_map<int, LevelStatuses> levels_;
 };
 
 /// The node ids from the root to `id` within the snapshot's nodes (empty if id is not there).

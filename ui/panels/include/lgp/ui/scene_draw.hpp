@@ -1,7 +1,8 @@
 #pragma once
 // Snapshot bodies -> the renderer's DrawList: one item per table and object of the snapshot's
 // model at one configuration (a pose per body), coloured by kind, the picked body highlighted,
-// and optionally a second configuration overlaid as ghosts.
+// a set of flagged bodies in red (the explain list's, a body that fell), and optionally a second
+// configuration overlaid as ghosts.
 
 #include <functional>
 #include <string>
@@ -20,6 +21,7 @@ using MeshLookup = std::function<int(const std::string& file)>;
 
 struct SceneDrawOptions {
   int selectedBody = -1;  // index into the model's bodies drawn Style::Selected, -1 none
+  std::vector<int> highlight;  // model bodies drawn Style::Flagged (over the selection)
   // A second configuration (a pose per body) drawn as ghosts where it differs from `poses` by
   // more than ghostTolerance (metres, or that much rotation), so unmoved bodies do not z-fight.
   const std::vector<Pose>* ghost = nullptr;

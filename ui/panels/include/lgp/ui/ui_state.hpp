@@ -33,6 +33,7 @@ struct Command {
     kLoadScene,     // load UiState::scenePath, a new planner
     kGenerate,      // a random problem of UiState::generateObjects, generateSeed
     kRerunLevel1,   // re-run level 1 for the selected node (inspector)
+    kSimulate,      // physics replay of the selected candidate's end configuration
     kScreenshot,    // PNG of the whole window into the export directory
     kExport,        // plan JSON, tree JSON, scene file (+ screenshot) into the export directory
     kQuit,
@@ -69,8 +70,14 @@ struct NodeInspection {
   std::vector<std::string> actions;
   std::vector<std::string> facts;
   levels::Level1Inspection level1;
+  // The re-run's worst violated terms (levels::level1Violations), worst first; empty when it
+  // is feasible. Computed with the re-run, off the UI thread.
+  std::vector<Violation> violations;
   std::string error;  // non-empty when the re-run failed (the message)
 };
+
+/// The Solver panel's tabs.
+enum class SolverTab { kNone = -1, kLevel1, kLevel2, kLevel3, kPath };
 
 /// Screen rectangle of a named item in the last frame (window pixels).
 struct ItemRect {
@@ -131,6 +138,7 @@ struct UiState {
   std::optional<NodeInspection> inspection;
   bool inspectionPending = false;  // a re-run is on its way (the inspector shows it)
   int solverIteration = -1;        // scrubbed iteration of the trace, -1: the last
+  SolverTab solverTabRequest = SolverTab::kNone;  // the solver panel opens this tab next frame
   bool inspectorOnlyViolated = false;
 
   // --- Viewport ----------------------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "lgp/physics/report.hpp"
 #include "lgp/planner/planner.hpp"
 #include "lgp/render/draw_list.hpp"
 #include "lgp/render/framebuffer.hpp"
@@ -107,12 +108,17 @@ class Workbench {
   scene::Scene sceneWithOptions() const;
   /// Waits for a pending level-1 re-run (headless and tests).
   void finishInspection();
+  /// Waits for a pending physics replay (Command::kSimulate) and shows it (headless and tests).
+  void finishPhysics();
 
  private:
   void replacePlanner(scene::Scene scene, std::string scenePath);
   void takeSnapshot();
   void pollInspection(bool wait);
   void startInspection();
+  void startPhysics();              // workbench_physics.cpp
+  void pollPhysics(bool wait);
+  void followSelection();           // a new selection drops the physics clip and the explain row
   void renderViews();
   void handleShortcuts();
   void drawPanels(int width, int height);
@@ -143,6 +149,13 @@ class Workbench {
 
   UiState ui_;
   std::future<NodeInspection> inspection_;
+  std::future<physics::Report> physics_;  // the simulation of physicsFor_'s end configuration
+  struct PhysicsTarget {
+    int candidate = -1;         // Snapshot::candidates index when it was asked for
+    std::uint64_t hash = 0;     // its final state (the selection it belongs to)
+    VecX robot;                 // its last keyframe configuration (empty: home)
+  } physicsFor_;
+  std::uint64_t selectionKey_ = 0;  // selected candidate's hash and node, to see them change
   std::deque<InputEvent> input_;
   std::vector<int> keysUp_;  // scripted keys to release next frame
   bool screenshotRequested_ = false, exportRequested_ = false;

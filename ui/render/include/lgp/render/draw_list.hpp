@@ -17,8 +17,9 @@ struct MeshData {
 enum class Primitive { Box, Cylinder, Sphere, Capsule, Mesh };
 
 /// Solid: opaque, lit, shadowed. Ghost: translucent (colour alpha, default 0.35 when alpha is 1),
-/// no depth write, drawn after solids. Selected: opaque with a bright rim highlight.
-enum class Style { Solid, Ghost, Selected };
+/// no depth write, drawn after solids. Selected: opaque with a bright rim highlight. Flagged:
+/// opaque with a red tint and rim (the bodies of a violated constraint, a body that fell).
+enum class Style { Solid, Ghost, Selected, Flagged };
 
 struct DrawItem {
   Primitive primitive = Primitive::Box;

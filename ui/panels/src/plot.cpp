@@ -1,0 +1,123 @@
+#include "lgp/ui/plot.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace lgp::ui {
+
+float PlotAxis::xOf(int sample) const {
+  if (count <= 1) return 0.5f * (x0 + x1);
+  const int s = std::clamp(sample, 0, count - 1);
+  return x0 + (x1 - x0) * static_cast<float>(s) / static_cast<float>(count - 1);
+}
+
+int PlotAxis::sampleAt(float x) const {
+  if (count <= 0) return -1;
+  if (count == 1 || x1 <= x0) return 0;
+  const float u = (x - x0) / (x1 - x0) * static_cast<float>(count - 1);
+  return std::clamp(static_cast<int>(std::lround(u)), 0, count - 1);
+}
+
+float PlotRange::yOf(double v) const {
+  const double span = high - low;
+  const double u = span > 0 ? (v - low) / span : 0.5;
+  return std::clamp(yBottom - static_cast<float>(u) * (yBottom - yTop), yTop, yBottom);
+}
+
+PlotRange plotRange(const std::vector<double>& values, double reference, float yTop,
+                    float yBottom) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto take = [&](double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  };
+  for (double v : values) take(v);
+  take(reference);
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  if (hi - lo < 1e-12) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  const double pad = 0.05 * (hi - lo);
+  return PlotRange{lo - pad, hi + pad, yTop, yBottom};
+}
+
+int frameAtTime(const std::vector<double>& times, double t) {
+  if (times.empty()) return -1;
+  // upper_bound: the first frame after t; the one before it is the last at or before t.
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  return std::max(0, static_cast<int>(it - times.begin()) - 1);
+}
+
+double log10Floor(double v, double floor) { return std::log10(std::max(v, floor)); }
+
+int drawPlot(const char* id, const PlotSpec& spec, float height) {
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float width = std::max(16.f, ImGui::GetContentRegionAvail().x);
+  height = std::max(24.f, height);
+  ImGui::InvisibleButton(id, ImVec2(width, height));
+  const bool active = ImGui::IsItemActive();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 end(origin.x + width, origin.y + height);
+  dl->AddRectFilled(origin, end, ImGui::GetColorU32(ImGuiCol_FrameBg));
+
+  // The curve keeps clear of the title row at the top and of the axis labels at the left.
+  const float text = ImGui::GetTextLineHeight();
+  const float labelW = ImGui::CalcTextSize("-10.0").x + 6;
+  const PlotAxis axis{origin.x + labelW, end.x - 4, static_cast<int>(spec.values.size())};
+  const PlotRange range = plotRange(spec.values, spec.reference, origin.y + text + 4, end.y - 3);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", range.high);
+  dl->AddText(ImVec2(origin.x + 2, range.yTop - 2), IM_COL32(150, 150, 160, 255), buf);
+  std::snprintf(buf, sizeof buf, "%.1f", range.low);
+  dl->AddText(ImVec2(origin.x + 2, range.yBottom - text), IM_COL32(150, 150, 160, 255), buf);
+
+  dl->PushClipRect(origin, end, true);
+  if (std::isfinite(spec.reference)) {
+    // Dashed, so it does not read as a second curve.
+    const float y = range.yOf(spec.reference);
+    for (float x = axis.x0; x < axis.x1; x += 8)
+      dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, axis.x1), y), IM_COL32(230, 90, 90, 220));
+    if (!spec.referenceLabel.empty()) {
+      const ImVec2 s = ImGui::CalcTextSize(spec.referenceLabel.c_str());
+      dl->AddText(ImVec2(axis.x1 - s.x - 2, y - text - 1), IM_COL32(230, 110, 110, 255),
+                  spec.referenceLabel.c_str());
+    }
+  }
+  const int n = axis.count;
+  if (n == 1) {
+    dl->AddCircleFilled(ImVec2(axis.xOf(0), range.yOf(spec.values[0])), 2.5f, spec.colour);
+  } else if (n > 1) {
+    // At most two points per pixel column: a 1000-slice path in a 300-pixel plot would otherwise
+    // draw a thousand segments for nothing.
+    const int step = std::max(1, static_cast<int>(n / std::max(1.f, 2 * (axis.x1 - axis.x0))));
+    std::vector<ImVec2> points;
+    points.reserve(n / step + 2);
+    for (int i = 0; i < n; i += step)
+      if (std::isfinite(spec.values[i]))
+        points.emplace_back(axis.xOf(i), range.yOf(spec.values[i]));
+    if ((n - 1) % step != 0 && std::isfinite(spec.values[n - 1]))
+      points.emplace_back(axis.xOf(n - 1), range.yOf(spec.values[n - 1]));
+    if (points.size() >= 2)
+      dl->AddPolyline(points.data(), static_cast<int>(points.size()), spec.colour, 0, 1.5f);
+  }
+  if (spec.cursor >= 0 && spec.cursor < n) {
+    const float x = axis.xOf(spec.cursor);
+    dl->AddLine(ImVec2(x, origin.y + text + 2), ImVec2(x, end.y), IM_COL32(255, 255, 255, 200),
+                1.f);
+    if (std::isfinite(spec.values[spec.cursor]))
+      dl->AddCircleFilled(ImVec2(x, range.yOf(spec.values[spec.cursor])), 3.f,
+                          IM_COL32(255, 255, 255, 255));
+  }
+  dl->PopClipRect();
+  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255),
+              spec.title.c_str());
+  if (active && n > 0) return axis.sampleAt(ImGui::GetIO().MousePos.x);
+  return -1;
+}
+
+}  // namespace lgp::ui

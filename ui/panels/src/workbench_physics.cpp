@@ -1,0 +1,115 @@
+// The physics replay (Command::kSimulate): the physics verifier simulates the selected
+// candidate's end configuration under gravity on std::async, with copies of the scene and the
+// poses (the planner may be replaced meanwhile), on demand only, so the search is not slowed.
+// The finished report becomes ui.physicsClip, which the timeline plays with the body that moved
+// most highlighted. A new selection drops it, and the explain list's selected row.
+#include <chrono>
+#include <cstdio>
+#include <future>
+
+#include "lgp/physics/body.hpp"
+#include "lgp/physics/simulate.hpp"
+#include "lgp/ui/workbench.hpp"
+
+namespace lgp::ui {
+namespace {
+
+// The configuration the robot ends the plan in: the last keyframe of level 3's path, else of
+// level 2's keyframes; empty when neither was solved (the robot is drawn at home).
+VecX lastKeyframe(const search::Candidate& c, int coordinates) {
+  for (int k = 1; k >= 0; --k) {
+    const std::shared_ptr<const MotionRecord>& r = c.motions[k];
+    if (!r || r->trajectory.slices.empty()) continue;
+    const int n = r->trajectory.numSlices();
+    const int slice = !r->keyframes.empty() && r->keyframes.back() >= 0 && r->keyframes.back() < n
+                          ? r->keyframes.back()
+                          : n - 1;
+    const VecX& q = r->trajectory.slices[slice].robot;
+    // The trajectory's robot part may carry more than the robot's own coordinates.
+    if (coordinates > 0 && q.size() >= coordinates) return q.head(coordinates);
+    return q;
+  }
+  return VecX();
+}
+
+}  // namespace
+
+void Workbench::startPhysics() {
+  const planner::Snapshot& s = *snapshot_;
+  const int k = ui_.selectedCandidate;
+  if (k < 0 || k >= static_cast<int>(s.candidates.size()) || ui_.physicsPending) return;
+  const planner::CandidateView& view = s.candidates[k];
+  physicsFor_.candidate = k;
+  physicsFor_.hash = view.candidate.stateHash;
+  physicsFor_.robot = lastKeyframe(view.candidate, s.model->robot.coordinates());
+  ui_.physicsPending = true;
+  ui_.physicsClip.reset();
+  ui_.playback.showPhysics = false;
+  physics_ = std::async(std::launch::async, [scene = scene_, poses = view.poses]() {
+    try {
+      return physics::simulate(physics::bodiesFromScene(scene, poses));
+    } catch (const std::exception& e) {
+      // bodiesFromScene loads cup meshes; a missing one is a report, not a crash.
+      physics::Report r;
+      r.verdict = physics::Verdict::kInvalidInput;
+      r.message = e.what();
+      return r;
+    }
+  });
+}
+
+void Workbench::pollPhysics(bool wait) {
+  if (!physics_.valid()) return;
+  if (!wait && physics_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  const physics::Report report = physics_.get();
+  ui_.physicsPending = false;
+  const planner::Snapshot& s = *snapshot_;
+  const int k = ui_.selectedCandidate;
+  const bool current = k >= 0 && k < static_cast<int>(s.candidates.size()) &&
+                       s.candidates[k].candidate.stateHash == physicsFor_.hash;
+  char line[320];
+  std::snprintf(line, sizeof line, "physics replay of candidate #%d: %s", physicsFor_.candidate + 1,
+                report.message.c_str());
+  ui_.addLog(report.verdict == physics::Verdict::kStands ? LogLevel::kInfo : LogLevel::kWarning,
+             line);
+  if (!current) return;  // the user moved on while it ran
+  auto clip = std::make_shared<Clip>(physicsClip(report, physicsFor_.robot, k));
+  clip->key = physicsFor_.hash;
+  Playback& p = ui_.playback;
+  if (!clip->empty()) {
+    p.showPhysics = true;
+    p.time = 0;
+    p.playing = true;
+    p.violation = -1;
+    p.highlightBodies.clear();
+    // Only a body that fell is flagged: in a tower that stands the "worst" one barely moved.
+    if (clip->markedBody >= 0 && !report.stands()) p.highlightBodies.push_back(clip->markedBody);
+  }
+  ui_.physicsClip = std::move(clip);
+}
+
+void Workbench::finishPhysics() { pollPhysics(true); }
+
+void Workbench::followSelection() {
+  const planner::Snapshot& s = *snapshot_;
+  const int k = ui_.selectedCandidate;
+  const std::uint64_t hash =
+      k >= 0 && k < static_cast<int>(s.candidates.size()) ? s.candidates[k].candidate.stateHash : 0;
+  const std::uint64_t key = hash * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(
+                                                               ui_.selectedNode + 1);
+  Playback& p = ui_.playback;
+  if (ui_.physicsClip && ui_.physicsClip->key != hash) {
+    ui_.physicsClip.reset();
+    p.showPhysics = false;
+  }
+  if (key != selectionKey_) {
+    // The explain rows belong to the old selection.
+    p.violation = -1;
+    p.highlightBodies.clear();
+    selectionKey_ = key;
+  }
+  // The fallen body stays highlighted only while its replay is what plays.
+  if (!p.showPhysics && p.violation < 0 && !p.highlightBodies.empty()) p.highlightBodies.clear();
+}
+
+}  // namespace lgp::ui
