@@ -44,13 +44,15 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   const NodeInspection* in =
       ui.inspection && ui.inspection->node == ui.selectedNode ? &*ui.inspection : nullptr;
   const Explanation e = explain(cand, in);
-  if (cand) ImGui::TextDisabled("candidate #%d (in the viewport)%s", k + 1,
-                                in ? " and this node's re-run" : "");
-  if (e.levels.empty()) {
-    ImGui::TextDisabled(cand || in ? "Every level solved so far is feasible."
-                                   : "No candidate and no re-run to explain.");
-    return;
-  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  if (cand)
+    ImGui::TextWrapped("candidate #%d (in the viewport)%s", k + 1,
+                       in ? " and this node's level-1 re-run" : "");
+  if (e.levels.empty())
+    ImGui::TextWrapped("%s", cand || in ? "Every level solved so far is feasible."
+                                        : "No candidate and no re-run to explain.");
+  ImGui::PopStyleColor();
+  if (e.levels.empty()) return;
   const float line = ImGui::GetTextLineHeightWithSpacing();
   for (const ExplainLevel& l : e.levels) {
     ImGui::PushID(l.level);

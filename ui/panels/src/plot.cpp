@@ -65,17 +65,15 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
   const ImVec2 end(origin.x + width, origin.y + height);
   dl->AddRectFilled(origin, end, ImGui::GetColorU32(ImGuiCol_FrameBg));
 
-  // The curve keeps clear of the title row at the top and of the axis labels at the left.
+  // The curve keeps clear of the title row at the top; the value range is written at the right
+  // of that row, so short plots have no axis labels to collide.
   const float text = ImGui::GetTextLineHeight();
-  const float labelW = ImGui::CalcTextSize("-10.0").x + 6;
-  const PlotAxis axis{origin.x + labelW, end.x - 4, static_cast<int>(spec.values.size())};
-  const PlotRange range = plotRange(spec.values, spec.reference, origin.y + text + 4, end.y - 3);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", range.high);
-  dl->AddText(ImVec2(origin.x + 2, range.yTop - 2), IM_COL32(150, 150, 160, 255), buf);
-  std::snprintf(buf, sizeof buf, "%.1f", range.low);
-  dl->AddText(ImVec2(origin.x + 2, range.yBottom - text), IM_COL32(150, 150, 160, 255), buf);
-
+  const PlotAxis axis{origin.x + 4, end.x - 4, static_cast<int>(spec.values.size())};
+  const PlotRange range = plotRange(spec.values, spec.reference, origin.y + text + 5, end.y - 3);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.1f .. %.1f", range.low, range.high);
+  const float rangeW = ImGui::CalcTextSize(buf).x;
+  dl->AddText(ImVec2(end.x - rangeW - 4, origin.y + 2), IM_COL32(140, 140, 150, 255), buf);
   dl->PushClipRect(origin, end, true);
   if (std::isfinite(spec.reference)) {
     // Dashed, so it does not read as a second curve.
@@ -84,7 +82,9 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
       dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, axis.x1), y), IM_COL32(230, 90, 90, 220));
     if (!spec.referenceLabel.empty()) {
       const ImVec2 s = ImGui::CalcTextSize(spec.referenceLabel.c_str());
-      dl->AddText(ImVec2(axis.x1 - s.x - 2, y - text - 1), IM_COL32(230, 110, 110, 255),
+      // Above the line, or below it where the title row would cover it.
+      const float ly = y - text - 1 < range.yTop ? y + 1 : y - text - 1;
+      dl->AddText(ImVec2(axis.x1 - s.x - 2, ly), IM_COL32(230, 110, 110, 255),
                   spec.referenceLabel.c_str());
     }
   }
@@ -114,8 +114,10 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
                           IM_COL32(255, 255, 255, 255));
   }
   dl->PopClipRect();
+  dl->PushClipRect(origin, ImVec2(end.x - rangeW - 8, end.y), true);
   dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255),
               spec.title.c_str());
+  dl->PopClipRect();
   if (active && n > 0) return axis.sampleAt(ImGui::GetIO().MousePos.x);
   return -1;
 }

@@ -26,8 +26,9 @@ const std::uint32_t kViolationColour = IM_COL32(240, 150, 70, 255);
 
 // Height of each of `plots` plots filling the rest of the panel less `lines` text lines.
 float plotHeight(int plots, int lines) {
-  const float rest = ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing();
-  return std::max(36.f, rest / plots - ImGui::GetStyle().ItemSpacing.y);
+  const float rest =
+      ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing() - 2;
+  return std::max(40.f, rest / plots - ImGui::GetStyle().ItemSpacing.y);
 }
 
 std::vector<double> logOf(const std::vector<double>& v, double floor) {
@@ -141,7 +142,10 @@ void pathTab(UiState& ui) {
   }
   const Clip& clip = *ui.clip;
   const int f = frameAtTime(clip.times, ui.playback.time);
-  ImGui::Text("%s, frame %d / %d, %.2f s", clipSourceName(clip.source), f, clip.numFrames() - 1,
+  const char* source = clip.source == ClipSource::kPath        ? "path (level 3)"
+                       : clip.source == ClipSource::kKeyframes ? "keyframes (level 2)"
+                                                               : "physics replay";
+  ImGui::Text("%s, frame %d / %d, %.2f s", source, f, clip.numFrames() - 1,
               f >= 0 ? clip.times[f] : 0.0);
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {

@@ -1,0 +1,159 @@
+// The analysis panels headless (issue 12): the physics replay of the selected candidate through
+// the Simulate button, and a "Why infeasible" row selected with a scripted click. Assert what a
+// user sees: the verdict, the clip the timeline gets, the bodies highlighted, where it jumps.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lgp/render/context.hpp"
+#include "lgp/render/framebuffer.hpp"
+#include "lgp/ui/explain.hpp"
+#include "lgp/ui/workbench.hpp"
+
+namespace lgp::ui {
+namespace {
+
+class WorkbenchAnalysis : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string why;
+    if (!render::HeadlessContext::available(&why)) GTEST_SKIP() << "no EGL context: " << why;
+    context_ = std::make_unique<render::HeadlessContext>();
+    target_ = std::make_unique<render::Framebuffer>(kW, kH);
+  }
+  void TearDown() override {
+    wb_.reset();
+    target_.reset();
+    context_.reset();
+  }
+  // A finished search of `scene` (one thread, `rollouts` iterations), refinement included.
+  void plan(const std::string& scene, int rollouts, search::Mode mode, bool boundStop) {
+    planner::Options o;
+    o.search.threads = 1;
+    o.search.rollouts = rollouts;
+    o.search.seed = 1;
+    o.search.mode = mode;
+    o.search.boundStop = boundStop;
+    o.search.seconds = 1e9;
+    WorkbenchConfig config;
+    config.headless = true;
+    const std::string path = std::string(LGP_SOURCE_DIR) + "/assets/scenes/" + scene;
+    wb_ = std::make_unique<Workbench>(scene::loadScene(path), path, o, config);
+    wb_->planner().start();
+    const auto s = wb_->planner().waitFor(
+        [](const planner::Snapshot& x) {
+          return (x.state == planner::RunState::kFinished && x.refining == 0) ||
+                 x.state == planner::RunState::kFailed;
+        },
+        600);
+    ASSERT_EQ(s->state, planner::RunState::kFinished) << s->message;
+    for (int i = 0; i < 3; ++i) frame();
+  }
+  void frame() {
+    target_->bind();
+    wb_->frame(Workbench::FrameInput{kW, kH, {}, {}});
+  }
+  void click(const std::string& item) {
+    ASSERT_TRUE(wb_->ui().itemRects.count(item)) << item << " was not drawn";
+    const ItemRect r = wb_->ui().itemRects.at(item);
+    wb_->queueInput(clickAt(r.cx(), r.cy()));
+    for (int guard = 0; wb_->inputPending() && guard < 20; ++guard) frame();
+    frame();
+  }
+  bool logged(const std::string& text) const {
+    for (const LogEntry& e : wb_->ui().log)
+      if (e.text.find(text) != std::string::npos) return true;
+    return false;
+  }
+
+  static constexpr int kW = 1280, kH = 720;
+  std::unique_ptr<render::HeadlessContext> context_;
+  std::unique_ptr<Workbench> wb_;
+  std::unique_ptr<render::Framebuffer> target_;
+};
+
+TEST_F(WorkbenchAnalysis, SimulateReplaysTheEndConfigurationThatStands) {
+  plan("tower3.yaml", 30, search::Mode::kGuided, true);
+  UiState& ui = wb_->ui();
+  ASSERT_FALSE(wb_->snapshot().candidates.empty());
+  ASSERT_EQ(ui.selectedCandidate, 0);  // the best, followed until the user picks one
+  ui.selectedNode = wb_->snapshot().candidates[0].candidate.node;
+  frame();
+  click("inspector.simulate");  // the button queues Command::kSimulate
+  wb_->finishPhysics();
+  ASSERT_TRUE(ui.physicsClip);
+  const Clip& c = *ui.physicsClip;
+  EXPECT_EQ(c.source, ClipSource::kPhysics);
+  EXPECT_EQ(c.caption, "stands");
+  EXPECT_EQ(c.candidate, 0);
+  // 3 s at 60 samples per second, the start included; every body in every frame.
+  EXPECT_EQ(c.numFrames(), 181);
+  EXPECT_NEAR(c.duration(), 3.0, 1e-9);
+  EXPECT_EQ(c.bodies.front().size(), static_cast<std::size_t>(wb_->snapshot().model->size()));
+  ASSERT_EQ(c.phases.size(), 1u);
+  EXPECT_EQ(c.phases[0].label, "physics: stands");
+  // The robot stands where the plan left it: its last keyframe when levels 2/3 recorded one.
+  const search::Candidate& best = wb_->snapshot().candidates[0].candidate;
+  if (best.motions[0] || best.motions[1])
+    EXPECT_EQ(c.robot.size(), c.times.size());
+  else
+    EXPECT_TRUE(c.robot.empty());
+  EXPECT_TRUE(ui.playback.showPhysics);
+  EXPECT_TRUE(ui.playback.playing);
+  EXPECT_DOUBLE_EQ(ui.playback.time, 0.0);
+  EXPECT_TRUE(ui.playback.highlightBodies.empty());  // nothing fell
+  EXPECT_TRUE(logged("physics replay of candidate #1: stands")) << "verdict not logged";
+  for (int i = 0; i < 5; ++i) frame();
+  EXPECT_FALSE(wb_->busy());
+  // Another selection drops the replay.
+  ui.selectedCandidate = -1;
+  ui.candidateChosen = true;
+  frame();
+  EXPECT_FALSE(ui.physicsClip);
+  EXPECT_FALSE(ui.playback.showPhysics);
+}
+
+TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {
+  // MCTS without the bound stop explores structures level 1 cannot build.
+  plan("tower6.yaml", 60, search::Mode::kMcts, false);
+  UiState& ui = wb_->ui();
+  const planner::Snapshot& s = wb_->snapshot();
+  int infeasible = -1;
+  for (const planner::TreeNode& n : s.nodes)
+    if (n.levels[0].evaluations > 0 && !n.levels[0].feasible) {
+      infeasible = n.id;
+      break;
+    }
+  ASSERT_GE(infeasible, 0) << "no infeasible node in the tree";
+  ui.selectedNode = infeasible;
+  frame();
+  click("inspector.rerun");
+  wb_->finishInspection();
+  frame();
+  ASSERT_TRUE(ui.inspection);
+  ASSERT_FALSE(ui.inspection->level1.result.feasible);
+  ASSERT_FALSE(ui.inspection->violations.empty());
+  const std::vector<int> bodies = ui.inspection->violations.front().bodies;
+  ASSERT_FALSE(bodies.empty());
+  // The first row of the list is the re-run's worst term.
+  const int k = ui.selectedCandidate;
+  const planner::CandidateView* cand = k >= 0 ? &s.candidates[k] : nullptr;
+  const std::vector<ExplainRow> rows = explainRows(cand, &*ui.inspection);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front().level, 1);
+  ui.playback.time = 0.0;
+  click("explain.row.0");
+  EXPECT_EQ(ui.playback.violation, 0);
+  EXPECT_EQ(ui.playback.highlightBodies, bodies);
+  EXPECT_FALSE(ui.playback.playing);
+  // Level 1 solved the end configuration: the timeline is at the end of the candidate's path.
+  ASSERT_TRUE(ui.pathClip) << "the selected candidate has no clip";
+  EXPECT_DOUBLE_EQ(ui.playback.time, ui.pathClip->times.back());
+  // A second click on the row clears it.
+  click("explain.row.0");
+  EXPECT_EQ(ui.playback.violation, -1);
+  EXPECT_TRUE(ui.playback.highlightBodies.empty());
+}
+
+}  // namespace
+}  // namespace lgp::ui
