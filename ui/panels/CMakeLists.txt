@@ -8,6 +8,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 add_library(lgp_ui STATIC
   src/badge_draw.cpp
   src/candidates.cpp
+  src/clip.cpp
   src/clip_physics.cpp
   src/controls.cpp
   src/explain.cpp
@@ -21,6 +22,7 @@ add_library(lgp_ui STATIC
   src/plot.cpp
   src/scene_draw.cpp
   src/solver.cpp
+  src/timeline.cpp
   src/tree.cpp
   src/tree_graph.cpp
   src/tree_list.cpp
@@ -29,6 +31,7 @@ add_library(lgp_ui STATIC
   src/workbench.cpp
   src/workbench_commands.cpp
   src/workbench_physics.cpp
+  src/workbench_playback.cpp
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui

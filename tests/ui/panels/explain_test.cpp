@@ -141,6 +141,30 @@ TEST(Explain, SelectingARowHighlightsItsBodiesAndJumpsToItsSlice) {
   EXPECT_EQ(bare.playback.highlightBodies, (std::vector<int>{1}));
 }
 
+TEST(Explain, RowTimesFollowTheClipsSliceMap) {
+  // A clip that starts with a frame of the initial configuration: frame f + 1 shows slice f.
+  Clip c;
+  c.source = ClipSource::kPath;
+  c.slice.push_back(-1);
+  c.times.push_back(0);
+  for (int f = 0; f < 50; ++f) {
+    c.slice.push_back(f);
+    c.times.push_back(0.1 * (f + 1));
+  }
+  c.keyframes = {10, 20, 30, 40, 50};
+  ExplainRow row;
+  row.level = 3;
+  row.slice = 39;
+  EXPECT_DOUBLE_EQ(explainRowTime(c, row), c.times[40]);
+  EXPECT_EQ(frameOfSlice(c, 39), 40);
+  EXPECT_EQ(sliceOfFrame(c, 40), 39);
+  EXPECT_EQ(sliceOfFrame(c, 0), -1);  // the start frame shows no slice
+  EXPECT_EQ(frameOfSlice(c, 50), -1);
+  row.level = 2;
+  row.slice = 3;
+  EXPECT_DOUBLE_EQ(explainRowTime(c, row), c.times[40]);
+}
+
 TEST(Explain, RowTimesPerClipKind) {
   const std::shared_ptr<Clip> path = pathClip();
   ExplainRow keyframe;

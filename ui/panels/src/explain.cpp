@@ -129,15 +129,15 @@ double explainRowTime(const Clip& clip, const ExplainRow& row) {
   const int n = clip.numFrames();
   if (row.level == 1) return clip.times.back();  // level 1 solved the end configuration
   if (row.slice < 0) return -1;
+  int frame = -1;
   if (row.level == 3) {
-    if (clip.source != ClipSource::kPath || row.slice >= n) return -1;
-    return clip.times[row.slice];
+    if (clip.source == ClipSource::kPath) frame = frameOfSlice(clip, row.slice);
+  } else if (clip.source == ClipSource::kKeyframes) {
+    frame = frameOfSlice(clip, row.slice);  // level 2: slice j is keyframe j
+  } else if (row.slice < static_cast<int>(clip.keyframes.size())) {
+    frame = clip.keyframes[row.slice];  // the path's frame of keyframe j
   }
-  // Level 2: slice j is keyframe j.
-  if (clip.source == ClipSource::kKeyframes) return row.slice < n ? clip.times[row.slice] : -1;
-  if (row.slice >= static_cast<int>(clip.keyframes.size())) return -1;
-  const int f = clip.keyframes[row.slice];
-  return f >= 0 && f < n ? clip.times[f] : -1;
+  return frame >= 0 && frame < n ? clip.times[frame] : -1;
 }
 
 void selectExplainRow(UiState& ui, const std::vector<ExplainRow>& rows, int index) {

@@ -142,10 +142,7 @@ void pathTab(UiState& ui) {
   }
   const Clip& clip = *ui.clip;
   const int f = frameAtTime(clip.times, ui.playback.time);
-  const char* source = clip.source == ClipSource::kPath        ? "path (level 3)"
-                       : clip.source == ClipSource::kKeyframes ? "keyframes (level 2)"
-                                                               : "physics replay";
-  ImGui::Text("%s, frame %d / %d, %.2f s", source, f, clip.numFrames() - 1,
+  ImGui::Text("%s, frame %d / %d, %.2f s", clipSourceName(clip.source), f, clip.numFrames() - 1,
               f >= 0 ? clip.times[f] : 0.0);
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {
@@ -155,7 +152,10 @@ void pathTab(UiState& ui) {
       ImGui::TextDisabled("This clip has no per-slice record.");
     return;
   }
-  const int cursor = f < static_cast<int>(r->sliceCost.size()) ? f : -1;
+  // The plots run over the record's slices; the clip's frames map onto them (a start frame of
+  // the initial configuration has none, a keyframe clip repeats its last).
+  const int slice = sliceOfFrame(clip, f);
+  const int cursor = slice < static_cast<int>(r->sliceCost.size()) ? slice : -1;
   const float h = plotHeight(2, 1);
   PlotSpec c = spec(titled("log10 slice cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
                     logOf(r->sliceCost, kCostFloor), kCostColour);
@@ -173,8 +173,9 @@ void pathTab(UiState& ui) {
   const int hit2 = drawPlot("##sviol", v, h);
   ui.recordItem("solver.path.violation");
   if (hit < 0) hit = hit2;
-  if (hit >= 0 && hit < clip.numFrames()) {
-    ui.playback.time = clip.times[hit];
+  const int frame = frameOfSlice(clip, hit);
+  if (frame >= 0) {
+    ui.playback.time = clip.times[frame];
     ui.playback.playing = false;
   }
 }

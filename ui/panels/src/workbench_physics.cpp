@@ -12,27 +12,6 @@
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
-namespace {
-
-// The configuration the robot ends the plan in: the last keyframe of level 3's path, else of
-// level 2's keyframes; empty when neither was solved (the robot is drawn at home).
-VecX lastKeyframe(const search::Candidate& c, int coordinates) {
-  for (int k = 1; k >= 0; --k) {
-    const std::shared_ptr<const MotionRecord>& r = c.motions[k];
-    if (!r || r->trajectory.slices.empty()) continue;
-    const int n = r->trajectory.numSlices();
-    const int slice = !r->keyframes.empty() && r->keyframes.back() >= 0 && r->keyframes.back() < n
-                          ? r->keyframes.back()
-                          : n - 1;
-    const VecX& q = r->trajectory.slices[slice].robot;
-    // The trajectory's robot part may carry more than the robot's own coordinates.
-    if (coordinates > 0 && q.size() >= coordinates) return q.head(coordinates);
-    return q;
-  }
-  return VecX();
-}
-
-}  // namespace
 
 void Workbench::startPhysics() {
   const planner::Snapshot& s = *snapshot_;
@@ -41,7 +20,9 @@ void Workbench::startPhysics() {
   const planner::CandidateView& view = s.candidates[k];
   physicsFor_.candidate = k;
   physicsFor_.hash = view.candidate.stateHash;
-  physicsFor_.robot = lastKeyframe(view.candidate, s.model->robot.coordinates());
+  // The robot stands where the plan left it (the last keyframe of level 3 or 2), else at home.
+  physicsFor_.robot = endRobot(view);
+  if (physicsFor_.robot.size() != s.model->robot.coordinates()) physicsFor_.robot = VecX();
   ui_.physicsPending = true;
   ui_.physicsClip.reset();
   ui_.playback.showPhysics = false;
