@@ -8,6 +8,7 @@
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/explain.hpp"
+#include "lgp/ui/node_states.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
@@ -93,18 +94,20 @@ TEST_F(WorkbenchAnalysis, SimulateReplaysTheEndConfigurationThatStands) {
   ASSERT_EQ(c.phases.size(), 1u);
   EXPECT_EQ(c.phases[0].label, "physics: stands");
   // The robot stands where the plan left it: its last keyframe when levels 2/3 recorded one.
-  const search::Candidate& best = wb_->snapshot().candidates[0].candidate;
-  if (best.motions[0] || best.motions[1])
-    EXPECT_EQ(c.robot.size(), c.times.size());
-  else
-    EXPECT_TRUE(c.robot.empty());
+  // The robot stands where the plan left it (its last keyframe), in every frame.
+  const VecX end = endRobot(wb_->snapshot().candidates[0]);
+  ASSERT_EQ(end.size(), wb_->snapshot().model->robot.coordinates()) << "tower3 has a robot";
+  ASSERT_EQ(c.robot.size(), c.times.size());
+  EXPECT_EQ(c.robot.back(), end);
+  // It plays from the start (the frame after the command advanced it by one frame time).
   EXPECT_TRUE(ui.playback.showPhysics);
   EXPECT_TRUE(ui.playback.playing);
-  EXPECT_DOUBLE_EQ(ui.playback.time, 0.0);
+  EXPECT_LT(ui.playback.time, 0.1);
   EXPECT_TRUE(ui.playback.highlightBodies.empty());  // nothing fell
   EXPECT_TRUE(logged("physics replay of candidate #1: stands")) << "verdict not logged";
   for (int i = 0; i < 5; ++i) frame();
-  EXPECT_FALSE(wb_->busy());
+  EXPECT_FALSE(ui.physicsPending);
+  EXPECT_EQ(ui.clip, ui.physicsClip);  // the timeline plays the replay
   // Another selection drops the replay.
   ui.selectedCandidate = -1;
   ui.candidateChosen = true;
@@ -118,20 +121,25 @@ TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {
   plan("tower6.yaml", 60, search::Mode::kMcts, false);
   UiState& ui = wb_->ui();
   const planner::Snapshot& s = wb_->snapshot();
-  int infeasible = -1;
-  for (const planner::TreeNode& n : s.nodes)
-    if (n.levels[0].evaluations > 0 && !n.levels[0].feasible) {
-      infeasible = n.id;
-      break;
-    }
-  ASSERT_GE(infeasible, 0) << "no infeasible node in the tree";
-  ui.selectedNode = infeasible;
-  frame();
-  click("inspector.rerun");
-  wb_->finishInspection();
+  // A node whose best evaluation was infeasible and that no candidate passes through: its
+  // re-run solves the node's own final state, which may or may not be infeasible: try a few.
+  std::vector<char> onCandidate(s.nodes.size(), 0);
+  for (const planner::CandidateView& c : s.candidates)
+    for (int id : pathTo(s, c.candidate.node)) onCandidate[id] = 1;
+  int tried = 0;
+  for (const planner::TreeNode& n : s.nodes) {
+    if (onCandidate[n.id] || n.levels[0].evaluations == 0 || n.levels[0].feasible) continue;
+    ui.selectedNode = n.id;
+    wb_->apply(Command{Command::Kind::kRerunLevel1});
+    wb_->finishInspection();
+    ++tried;
+    if (!ui.inspection->level1.result.feasible || tried >= 40) break;
+  }
+  ASSERT_GT(tried, 0) << "no infeasible node off the candidates' paths";
   frame();
   ASSERT_TRUE(ui.inspection);
-  ASSERT_FALSE(ui.inspection->level1.result.feasible);
+  ASSERT_EQ(ui.inspection->node, ui.selectedNode);
+  ASSERT_FALSE(ui.inspection->level1.result.feasible) << "no infeasible re-run in " << tried;
   ASSERT_FALSE(ui.inspection->violations.empty());
   const std::vector<int> bodies = ui.inspection->violations.front().bodies;
   ASSERT_FALSE(bodies.empty());

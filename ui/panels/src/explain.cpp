@@ -94,9 +94,10 @@ Explanation explain(const planner::CandidateView* candidate, const NodeInspectio
     const levels::EndSpaceResult& r = inspection->level1.result;
     char reason[200];
     std::snprintf(reason, sizeof reason,
-                  "level-1 re-run of node %d: %s after %d iterations, max eq %.2g, ineq %.2g",
-                  inspection->node, std::string(optim::terminationName(r.report.termination)).c_str(),
-                  r.report.iterations, r.maxEqViolation, r.maxIneqViolation);
+                  "re-run of node %d: max eq violation %.2g, ineq %.2g (scaled; %s, %d iterations)",
+                  inspection->node, r.maxEqViolation, r.maxIneqViolation,
+                  std::string(optim::terminationName(r.report.termination)).c_str(),
+                  r.report.iterations);
     add(e, 1, search::LevelStatus::kInfeasible, reason, inspection->violations, maxRows);
   } else if (candidate && notFeasible(candidate->candidate.levels.level1.status)) {
     const search::LevelResult& l1 = candidate->candidate.levels.level1;

@@ -58,8 +58,7 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
     ImGui::PushID(l.level);
     ImGui::TextColored(l.status == search::LevelStatus::kFailed ? ImVec4(0.9f, 0.5f, 0.9f, 1)
                                                                : kRed,
-                       "Level %d %s:", l.level, search::levelStatusName(l.status));
-    ImGui::SameLine();
+                       "Level %d %s", l.level, search::levelStatusName(l.status));
     ImGui::TextWrapped("%s", l.reason.c_str());
     if (l.count == 0 && l.level > 1) ImGui::TextDisabled("  (no terms recorded)");
     for (int i = l.first; i < l.first + l.count; ++i) {

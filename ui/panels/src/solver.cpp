@@ -27,7 +27,7 @@ const std::uint32_t kViolationColour = IM_COL32(240, 150, 70, 255);
 // Height of each of `plots` plots filling the rest of the panel less `lines` text lines.
 float plotHeight(int plots, int lines) {
   const float rest =
-      ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing() - 2;
+      ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing() - 8;
   return std::max(40.f, rest / plots - ImGui::GetStyle().ItemSpacing.y);
 }
 

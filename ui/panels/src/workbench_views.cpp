@@ -179,8 +179,18 @@ void Workbench::renderViews() {
     return k >= 0 && k < static_cast<int>(s.candidates.size()) ? s.candidates[k].candidate.stateHash
                                                                : 0ull;
   };
-  options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
-  options.robot = &robotPoses;
+  // What is drawn: candidates, selection, size, the records that place the robot, the frame
+  // shown (its index and the fraction towards the next: a paused or stepped clip renders once),
+  // the playback's toggles, the flagged bodies, and the camera.
+  char key[320];
+  std::snprintf(key, sizeof key, "%llu %llu %d %d %d %d %d | %p %p %p %p %d %d %a | %d%d%d ",
+                hashOf(ui_.selectedCandidate), ghost ? hashOf(ui_.ghostCandidate) : 0ull,
+                ui_.selectedCandidate, ghost ? ui_.ghostCandidate : -1, ui_.selectedBody, w, h,
+                clipSource_.path, clipSource_.keyframes, clipSource_.trajectory,
+                static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
+                playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
+  std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  for (int b : options.highlight) viewKey += " h" + std::to_string(b);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);
     renderer_->render(viewportList_, ui_.camera, *viewport_);
