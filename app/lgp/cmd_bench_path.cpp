@@ -63,7 +63,8 @@ json motionJson(const levels::MotionResult& m) {
           {"seconds_kinematics", m.kinematicsSeconds},
           {"seconds_collision", m.collisionSeconds},
           {"seconds_features", m.featureSeconds},
-          {"seconds_linear", m.linearSeconds}};
+          {"seconds_linear", m.linearSeconds},
+          {"seconds_record", m.recordSeconds}};
 }
 
 int benchPath(PathArgs& a) {
@@ -155,6 +156,20 @@ int benchPath(PathArgs& a) {
       benchTime(pathMedian).c_str(), pathTimes.size(), kPathTargetObjects,
       benchTime(kPathTarget).c_str(), pathTimes.empty() ? "no problem of that size" : (pathMet ? "met" : "MISSED"),
       pathFeasible, paths);
+  // What the workbench's record (levels::MotionResult::sliceCost .. closest) costs, included in
+  // the times above.
+  double keyRecord = 0, keySeconds = 0, pathRecord = 0, pathSeconds = 0;
+  for (const Row& r : rows) {
+    keyRecord += r.keyframes.recordSeconds;
+    keySeconds += r.keyframes.seconds;
+    if (!r.ranPath) continue;
+    pathRecord += r.path.recordSeconds;
+    pathSeconds += r.path.seconds;
+  }
+  std::printf("record:    keyframes %s of %s (%.1f%%), paths %s of %s (%.1f%%)\n",
+              benchTime(keyRecord).c_str(), benchTime(keySeconds).c_str(),
+              keySeconds > 0 ? 100 * keyRecord / keySeconds : 0.0, benchTime(pathRecord).c_str(),
+              benchTime(pathSeconds).c_str(), pathSeconds > 0 ? 100 * pathRecord / pathSeconds : 0.0);
   if (!a.json.empty()) {
     json j = {{"benchmark", "path"},
               {"cpu", cpuModel()},

@@ -171,7 +171,8 @@ int refineCandidates(const scene::Scene& s, const logic::Problem& problem, searc
     if (!c.levels.level1.feasible()) continue;
     ++tried;
     const planner::Refinement r = planner::refine(
-        s, problem, c, ro, nullptr, [&](int level, const search::LevelResult& l) {
+        s, problem, c, ro, nullptr, [&](int level, const planner::Refinement& sofar) {
+          const search::LevelResult& l = level == 2 ? sofar.level2 : sofar.level3;
           if (!quiet)
             std::fprintf(stderr, "level %d    candidate %zu (%zu actions): %s in %.3f s%s%s\n",
                          level, i + 1, c.actions.size(), search::levelStatusName(l.status),
@@ -180,6 +181,7 @@ int refineCandidates(const scene::Scene& s, const logic::Problem& problem, searc
     c.levels.level2 = r.level2;
     c.levels.level3 = r.level3;
     c.trajectory = r.trajectory;
+    c.motions = {r.motion2, r.motion3};
     for (int level : {2, 3}) {
       const search::LevelResult& l = c.levels.at(level);
       if (!l.solved()) continue;

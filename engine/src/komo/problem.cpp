@@ -296,6 +296,41 @@ std::vector<TermValue> PathProblem::termValues(const VecX& x) {
   return out;
 }
 
+std::vector<std::vector<NearPair>> PathProblem::nearPairs(const VecX& x, double margin,
+                                                          double within) {
+  Impl& I = *impl_;
+  std::vector<std::vector<NearPair>> out(static_cast<size_t>(I.T));
+  if (!I.collisionModel) return out;
+  I.kinematics(x);
+  const collision::Model& cm = *I.collisionModel;
+  collision::Data& cd = I.collisionData;
+  for (int t = 0; t < I.T; ++t) {
+    collision::update(cm, cd, I.path.modelAt(t), I.data[t]);
+    std::vector<NearPair>& near = out[static_cast<size_t>(t)];
+    for (const CollisionPair& pair : I.collisionPairs[I.path.phaseOf(t)]) {
+      const double m = pair.margin >= 0 ? pair.margin : margin;
+      const double reach = m + within;
+      // The collision feature's two bounds on the distance from below (collision_feature.cpp).
+      const Pose& pa = cd.worldPose(pair.shapeA);
+      const Pose& pb = cd.worldPose(pair.shapeB);
+      const Vec3 gap = pa.pos - pb.pos;
+      if (gap.norm() - pair.radii >= reach) continue;
+      const Vec3 extent = pa.rotationMatrix().cwiseAbs() * pair.halfA +
+                          pb.rotationMatrix().cwiseAbs() * pair.halfB;
+      if ((gap.cwiseAbs() - extent).maxCoeff() >= reach) continue;
+      NearPair n;
+      n.pair = pair;
+      n.margin = m;
+      const double d = collision::signedDistance(cm, cd, pair.shapeA, pair.shapeB, &n.result);
+      if (d < reach) near.push_back(n);
+    }
+    std::sort(near.begin(), near.end(), [](const NearPair& a, const NearPair& b) {
+      return a.result.distance - a.margin < b.result.distance - b.margin;
+    });
+  }
+  return out;
+}
+
 const Timing& PathProblem::timing() const { return impl_->timing; }
 void PathProblem::resetTiming() { impl_->timing = Timing(); }
 

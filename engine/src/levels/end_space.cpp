@@ -94,9 +94,24 @@ EndSpaceProblem::EndSpaceProblem(const scene::Scene& scene, const Structure& str
   I.chain->forward(zero.data());
 
   using T = optim::TermType;
+  // The scale each constraint's rows are written with (psi_terms.cpp, stability.cpp,
+  // non_penetration.cpp, reach_term.cpp).
+  auto scaleOf = [&](TermKind k) {
+    switch (k) {
+      case TermKind::kSupportArea:
+      case TermKind::kEqualHeight:
+      case TermKind::kStability:
+        return scene.objective.supportPrecision;
+      case TermKind::kNonPenetration:
+      case TermKind::kReach:
+        return options_.penetrationScale;
+      default:
+        return 1.0;
+    }
+  };
   auto addInfo = [&](TermKind k, T t, int body, int other, int count) {
     for (int i = 0; i < count; ++i) {
-      info_.push_back({k, t, body, other});
+      info_.push_back({k, t, body, other, scaleOf(k)});
       I.types.push_back(t);
     }
   };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include "lgp/core/rng.hpp"
 #include "lgp/core/timer.hpp"
@@ -31,6 +33,7 @@ Level1Inspection inspectLevel1(const scene::Scene& scene, const logic::Problem& 
   clock.reset();
   out.result = solveEndSpace(scene, out.structure, defaultEndSpaceSolverOptions(), rng, options);
   out.solveSeconds = clock.seconds();
+  out.feasibilityTolerance = options.feasibilityTolerance;
   const EndSpaceResult& r = out.result;
   out.terms.reserve(r.terms.size());
   for (size_t i = 0; i < r.terms.size(); ++i) {
@@ -54,6 +57,48 @@ Level1Inspection inspectLevel1(const scene::Scene& scene, const logic::Problem& 
     }
     out.terms.push_back(std::move(t));
   }
+  return out;
+}
+
+std::vector<Violation> level1Violations(const scene::Scene& scene,
+                                        const Level1Inspection& inspection, int max) {
+  const EndSpaceResult& r = inspection.result;
+  if (r.feasible) return {};  // as levels 2 and 3: nothing to explain
+  const double tol = inspection.feasibilityTolerance;
+  // One entry per term (kind, body, other): its largest row.
+  std::map<std::tuple<int, int, int>, Violation> byTerm;
+  for (size_t i = 0; i < r.terms.size() && static_cast<Eigen::Index>(i) < r.termValues.size();
+       ++i) {
+    const TermInfo& info = r.terms[i];
+    const double phi = r.termValues[static_cast<Eigen::Index>(i)];
+    double violation = 0;
+    if (info.type == optim::TermType::kEq) violation = std::abs(phi);
+    else if (info.type == optim::TermType::kIneq) violation = std::max(0.0, phi);
+    else continue;
+    if (!(violation > 0.01 * tol)) continue;
+    const auto key = std::make_tuple(static_cast<int>(info.kind), info.body, info.other);
+    auto it = byTerm.find(key);
+    const double value = violation / info.scale;
+    if (it != byTerm.end() && it->second.value >= value) continue;
+    Violation v;
+    v.term = termKindName(info.kind);
+    v.type = info.type == optim::TermType::kEq ? "eq" : "ineq";
+    v.label = termLabel(scene, info);
+    for (int b : {info.body, info.other})
+      if (b >= 0) {
+        v.names.push_back(bodyName(scene, b));
+        v.bodies.push_back(b);
+      }
+    v.slice = -1;
+    v.value = value;
+    v.tolerance = tol / info.scale;
+    byTerm[key] = std::move(v);
+  }
+  std::vector<Violation> out;
+  for (auto& [key, v] : byTerm) out.push_back(std::move(v));
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Violation& a, const Violation& b) { return a.value > b.value; });
+  if (static_cast<int>(out.size()) > max) out.resize(static_cast<size_t>(std::max(0, max)));
   return out;
 }
 

@@ -230,6 +230,18 @@ class SlackedFeature final : public komo::Feature {
 
 constexpr double kCollisionSlack = 1e-4;  // metres
 
+// What a term of the path stands for in the record's worst rows (its komo feature's name is a
+// formula with frame ids): a name for people and the bodies it concerns.
+struct TermTag {
+  TermTag() = default;
+  TermTag(std::string n, std::vector<int> b = {}, bool pose = false)
+      : name(std::move(n)), bodies(std::move(b)), poseRows(pose) {}
+  std::string name;                          // "grasp", "place pose", "collision", ...
+  std::vector<int> bodies;                   // Structure numbering, what the term is about
+  std::vector<std::vector<int>> rowBodies;   // per row, where rows concern different bodies
+  bool poseRows = false;                     // rows 0-2 a position (m), 3-5 a rotation (rad)
+};
+
 class MotionBuilder {
  public:
   MotionBuilder(const scene::Scene& scene, const std::vector<Manipulation>& manips,
@@ -260,6 +272,7 @@ class MotionBuilder {
   std::shared_ptr<const komo::Path> sharedPath() const { return path_; }
   const Layout& layout() const { return L_; }
   const World& world() const { return w_; }
+  const std::vector<TermTag>& tags() const { return tags_; }  // one per path term
 
   // A start for level 2: each keyframe with the arm at home and the carriage over the spot, the
   // manipulation joint at the grasp of the object held.
@@ -395,8 +408,10 @@ class MotionBuilder {
     }
   }
 
-  void add(komo::FeaturePtr f, TermType type, double scale, int first, int last) {
+  void add(komo::FeaturePtr f, TermType type, double scale, int first, int last,
+           TermTag tag = {}) {
     path_->addTerm(std::move(f), type, scale, first, last);
+    tags_.push_back(std::move(tag));
   }
 
   void buildTerms() {
@@ -407,26 +422,31 @@ class MotionBuilder {
     const int K = static_cast<int>(manips_.size());
     // Control costs.
     if (level_ == 2) {
-      add(komo::coordinateChange(w_.robotCoords), TermType::kSos, 1.0, 0, T - 1);
+      add(komo::coordinateChange(w_.robotCoords), TermType::kSos, 1.0, 0, T - 1, {"control"});
     } else {
       // Scaled by dt^2: the squared second differences themselves, so that the cost does not
       // grow as 1/dt^4 against the constraints (whose precision is 1).
-      add(komo::acceleration(), TermType::kSos, opt_.dt * opt_.dt, 0, T - 1);
+      add(komo::acceleration(), TermType::kSos, opt_.dt * opt_.dt, 0, T - 1, {"control"});
     }
     if (opt_.homingWeight > 0 && !w_.armCoords.empty()) {
       const VecX q0 = w_.base->neutralConfiguration();
       VecX home(w_.armCoords.size());
       for (size_t i = 0; i < w_.armCoords.size(); ++i) home[i] = q0[w_.armCoords[i]];
-      add(komo::homing(w_.armCoords, home), TermType::kSos, opt_.homingWeight, 0, T - 1);
+      add(komo::homing(w_.armCoords, home), TermType::kSos, opt_.homingWeight, 0, T - 1,
+          {"homing"});
     }
-    add(komo::quaternionNorm(), TermType::kEq, P, 0, T - 1);
+    add(komo::quaternionNorm(), TermType::kEq, P, 0, T - 1, {"quaternion norm"});
     // Parking joints are constant over the whole path (their value is the parked pose).
     std::vector<int> parkCoords;
-    for (int q : w_.parkQ)
-      if (q >= 0)
-        for (int a = 0; a < 3; ++a) parkCoords.push_back(q + a);
+    TermTag parked{"parked"};
+    for (int k = 0; k < K; ++k)
+      if (w_.parkQ[k] >= 0)
+        for (int a = 0; a < 3; ++a) {
+          parkCoords.push_back(w_.parkQ[k] + a);
+          parked.rowBodies.push_back({manips_[k].body, manips_[k].to[0]});
+        }
     if (!parkCoords.empty() && T > 1)
-      add(komo::coordinateChange(parkCoords), TermType::kEq, P, 1, T - 1);
+      add(komo::coordinateChange(parkCoords), TermType::kEq, P, 1, T - 1, std::move(parked));
 
     for (int k = 0; k < K; ++k) {
       const Manipulation& m = manips_[k];
@@ -436,9 +456,10 @@ class MotionBuilder {
       const int j = previousManipulation(manips_, k);
       if (j >= 0) {
         add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, P, tp,
-            tp);
+            tp, {"grasp", {m.body}, true});
       } else {
-        add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, P, tp, tp);
+        add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, P, tp, tp,
+            {"grasp", {m.body}, true});
       }
       // The graspable region: the end-effector point on the top face, inset; z axes aligned.
       const double r = (1 - opt_.gripInset) * std::min(g.supportHalf().x(), g.supportHalf().y());
@@ -446,43 +467,50 @@ class MotionBuilder {
         MatX A(4, 2);
         A << 1, 0, -1, 0, 0, 1, 0, -1;
         VecX b = VecX::Constant(4, r);
-        add(komo::linear({w_.graspQ, w_.graspQ + 1}, A, b), TermType::kIneq, P, tp, tp);
+        add(komo::linear({w_.graspQ, w_.graspQ + 1}, A, b), TermType::kIneq, P, tp, tp,
+            {"graspable region", {m.body}});
         MatX E = MatX::Identity(3, 3);
         VecX e(3);
         e << -g.top, 0, 0;
         add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, P,
-            tp, tp);
+            tp, tp, {"grasp on top", {m.body}});
       }
       // A grasp near the top's centre, unturned, is preferred (the region leaves it free, and
       // a free direction of the Newton matrix costs the solver dozens of damped steps).
       add(komo::homing({w_.graspQ, w_.graspQ + 1, w_.graspQ + 6}, VecX::Zero(3)), TermType::kSos,
-          1.0, tp, tp);
+          1.0, tp, tp, {"grasp prior", {m.body}});
       // Rigid while held.
-      if (tq > tp) add(komo::coordinateChange(w_.graspCoords), TermType::kEq, P, tp + 1, tq);
+      if (tq > tp)
+        add(komo::coordinateChange(w_.graspCoords), TermType::kEq, P, tp + 1, tq,
+            {"rigid grasp", {m.body}});
       // The place.
       if (m.last) {
-        add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, P, tq, tq);
+        add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, P, tq, tq,
+            {"place pose", {m.body}, true});
       } else {
         add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, P, tq,
-            tq);
+            tq, {"park pose", {m.body, m.to[0]}, true});
         const int s = m.to[0];
         const Vec2 room = (w_.geo[s].supportHalf() - w_.geo[m.body].half).cwiseMax(0.0);
         MatX A(4, 2);
         A << 1, 0, -1, 0, 0, 1, 0, -1;
         VecX b(4);
         b << room.x(), room.x(), room.y(), room.y();
-        add(komo::linear({w_.parkQ[k], w_.parkQ[k] + 1}, A, b), TermType::kIneq, P, tq, tq);
+        add(komo::linear({w_.parkQ[k], w_.parkQ[k] + 1}, A, b), TermType::kIneq, P, tq, tq,
+            {"park region", {m.body, m.to[0]}});
       }
       // At rest at the pick and the place (level 3).
       if (level_ == 3)
         for (int t : {tp, tq}) {
-          add(komo::velocity(w_.robotCoords), TermType::kEq, P * opt_.dt, t, t);
-          add(komo::acceleration(w_.robotCoords), TermType::kEq, P * opt_.dt * opt_.dt, t, t);
+          add(komo::velocity(w_.robotCoords), TermType::kEq, P * opt_.dt, t, t,
+              {"at rest (velocity)", {m.body}});
+          add(komo::acceleration(w_.robotCoords), TermType::kEq, P * opt_.dt * opt_.dt, t, t,
+              {"at rest (acceleration)", {m.body}});
         }
     }
     if (opt_.collisions)
       add(std::make_shared<SlackedFeature>(komo::collision(opt_.margin), kCollisionSlack),
-          TermType::kIneq, P, 0, T - 1);
+          TermType::kIneq, P, 0, T - 1, {"collision"});
   }
 
   const scene::Scene& scene_;
@@ -493,6 +521,7 @@ class MotionBuilder {
   World w_;
   Layout L_;
   std::shared_ptr<komo::Path> path_;
+  std::vector<TermTag> tags_;
 };
 
 komo::Options solverOptions(const MotionOptions& o) {
@@ -514,67 +543,181 @@ komo::Options solverOptions(const MotionOptions& o) {
   s.damping = 1e-3;
   s.max_evaluations = o.maxEvaluations;
   s.max_iterations = o.maxEvaluations;
-  s.record_trace = false;
+  // The record's solver curve (MotionResult::solverCost): one IterationRecord per Newton step.
+  s.record_trace = true;
   s.cancel = o.cancel;
   return k;
 }
 
-// The pair that eats most into its margin at slice t of x: "a / b at d m (margin m)".
-std::string worstPair(const komo::Path& path, const VecX& x, int t, double margin) {
-  const kin::Model& model = path.modelAt(t);
-  kin::Data data(model);
-  const int nq = path.nq();
-  kin::forward(model, data, x.segment(t * nq, nq));
-  const collision::Model& cm = *path.collisionModel();
-  collision::Data cd(cm);
-  collision::update(cm, cd, model, data);
-  const komo::PairRules& rules = path.pairRules(path.phaseOf(t));
-  double worst = 0;
-  std::string what;
-  for (int a = 0; a < cm.numShapes(); ++a)
-    for (int b = a + 1; b < cm.numShapes(); ++b) {
-      const int fa = cm.frameOf(a), fb = cm.frameOf(b);
-      if (!cm.isPairAllowed(a, b) || rules.excluded(fa, fb)) continue;
-      if (model.dofsOf(fa) == model.dofsOf(fb)) continue;  // rigidly attached: not counted
-      collision::DistanceResult d;
-      collision::signedDistance(cm, cd, a, b, &d);
-      const double m = rules.margin(fa, fb, margin);
-      if (m - d.distance > worst) {
-        worst = m - d.distance;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%s / %s at %.4f m (margin %.4f m)",
-                      model.frame(fa).name.c_str(), model.frame(fb).name.c_str(), d.distance, m);
-        what = buf;
-      }
-    }
-  return what;
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
 }
 
-// The worst constraint row at x: its term, slice and value.
-std::string worstConstraint(const komo::Path& path, const VecX& x, double margin, double* worst) {
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : " / ") + n;
+  return out;
+}
+
+// The record of a solved motion (MotionResult's sliceCost .. closest) and, when infeasible, the
+// reason: one evaluation of the path at the result and one pass of near pairs, each about what
+// one of the solver's ~100 evaluations costs.
+void explain(const MotionBuilder& B, const MotionOptions& opt, MotionResult& r) {
+  Stopwatch watch;
+  const komo::Path& path = B.path();
+  const World& w = B.world();
+  const std::vector<TermTag>& tags = B.tags();
+  const int T = path.slices();
   komo::PathProblem problem(path);
   VecX phi;
-  problem.evaluateSparse(x, phi, nullptr);
-  const std::vector<TermType> types = problem.termTypes();
-  *worst = 0;
-  std::string what;
+  problem.evaluateSparse(r.x, phi, nullptr);
+  const std::vector<std::vector<komo::NearPair>> near =
+      problem.nearPairs(r.x, opt.margin, MotionResult::kClosestWithin);
+
+  std::vector<int> bodyOf(static_cast<size_t>(w.base->numFrames()), -1);
+  for (size_t b = 0; b < w.bodyFrame.size(); ++b) bodyOf[w.bodyFrame[b]] = static_cast<int>(b);
+  auto frameName = [&](int f) { return w.base->frame(f).name; };
+
+  r.closest.assign(T, {});
+  for (int t = 0; t < T; ++t)
+    for (const komo::NearPair& n : near[t]) {
+      if (static_cast<int>(r.closest[t].size()) == MotionResult::kMaxClosest) break;
+      ClosestPair c;
+      c.a = frameName(n.pair.frameA);
+      c.b = frameName(n.pair.frameB);
+      c.bodyA = bodyOf[n.pair.frameA];
+      c.bodyB = bodyOf[n.pair.frameB];
+      c.pointA = n.result.pointA;
+      c.pointB = n.result.pointB;
+      c.distance = n.result.distance;
+      c.margin = n.margin;
+      r.closest[t].push_back(std::move(c));
+    }
+
+  // Per slice cost and violation; per (term, slice) its worst row (the one listed).
+  struct Row {
+    int term = 0, slice = 0, row = 0;  // row: within the term's rows at the slice
+    double value = 0;                  // unscaled
+  };
+  std::vector<Row> rows;
+  Row top{-1, -1, 0, 0.0};  // the worst row of all (the reason)
+  r.sliceCost.assign(T, 0.0);
+  r.sliceViolation.assign(T, 0.0);
   for (size_t i = 0; i < path.terms().size(); ++i) {
     const komo::Term& term = path.terms()[i];
-    if (term.type == TermType::kSos || term.type == TermType::kF) continue;
     for (int t = term.first; t <= term.last; ++t) {
-      const auto [a, b] = problem.rows(static_cast<int>(i), t);
-      for (int r = a; r < b; ++r) {
-        const double v = term.type == TermType::kEq ? std::abs(phi[r]) : std::max(0.0, phi[r]);
+      const auto [first, end] = problem.rows(static_cast<int>(i), t);
+      Row worst{static_cast<int>(i), t, 0, 0.0};
+      for (int k = first; k < end; ++k) {
+        if (term.type == TermType::kSos) r.sliceCost[t] += phi[k] * phi[k];
+        if (term.type != TermType::kEq && term.type != TermType::kIneq) continue;
+        // In metres / radians: the precision divided out, as for maxEqViolation.
+        const double v = term.type == TermType::kEq ? std::abs(phi[k]) : std::max(0.0, phi[k]);
         const double u = v / kPrecision;
-        if (u > *worst) {
-          *worst = u;
-          what = term.feature->name() + " at slice " + std::to_string(t);
-          if (term.feature->usesCollision()) what += ": " + worstPair(path, x, t, margin);
-        }
+        r.sliceViolation[t] = std::max(r.sliceViolation[t], u);
+        if (u > worst.value) worst.row = k - first, worst.value = u;
       }
+      if (worst.value > top.value) top = worst;
+      if (worst.value > 0.01 * opt.tolerance) rows.push_back(worst);
     }
   }
-  return what;
+
+  auto typeName = [](TermType t) { return t == TermType::kEq ? "eq" : "ineq"; };
+  auto namesOf = [&](const std::vector<int>& bodies) {
+    std::vector<std::string> names;
+    for (int b : bodies) names.push_back(frameName(w.bodyFrame[b]));
+    return names;
+  };
+  auto pairEntry = [&](const komo::NearPair& n, int t, double value) {
+    Violation v;
+    v.term = "collision";
+    v.type = "ineq";
+    v.names = {frameName(n.pair.frameA), frameName(n.pair.frameB)};
+    for (int f : {n.pair.frameA, n.pair.frameB})
+      if (bodyOf[f] >= 0) v.bodies.push_back(bodyOf[f]);
+    v.slice = t;
+    v.value = value;
+    v.tolerance = opt.tolerance;
+    const double d = n.result.distance;
+    v.label = "collision: " + joined(v.names) + " at slice " + std::to_string(t) + ", " +
+              (d >= 0 ? format("%.1f mm inside the %g mm margin", 1e3 * (n.margin - d),
+                               1e3 * n.margin)
+                      : format("%.1f mm deep (margin %g mm)", -1e3 * d, 1e3 * n.margin));
+    return v;
+  };
+  if (!r.feasible) {
+    const double listed = 0.01 * opt.tolerance;
+    for (const Row& row : rows) {
+      const komo::Term& term = path.terms()[row.term];
+      const TermTag& tag = tags[row.term];
+      if (term.feature->usesCollision()) {
+        // One entry per pair of frames that eats into its margin beyond the slack (the row is
+        // their sum): its deepest shape pair, the first in the near list.
+        const size_t before = r.worst.size();
+        for (const komo::NearPair& n : near[row.slice]) {
+          const double value = n.margin - n.result.distance - kCollisionSlack;
+          const bool listedAlready =
+              std::any_of(near[row.slice].data(), &n, [&](const komo::NearPair& m) {
+                return std::minmax(m.pair.frameA, m.pair.frameB) ==
+                       std::minmax(n.pair.frameA, n.pair.frameB);
+              });
+          if (value > listed && !listedAlready) r.worst.push_back(pairEntry(n, row.slice, value));
+        }
+        if (r.worst.size() == before && !near[row.slice].empty())
+          r.worst.push_back(pairEntry(near[row.slice].front(), row.slice, row.value));
+        continue;
+      }
+      Violation v;
+      v.term = tag.name;
+      v.type = typeName(term.type);
+      v.bodies = row.row < static_cast<int>(tag.rowBodies.size()) ? tag.rowBodies[row.row]
+                                                                  : tag.bodies;
+      v.names = namesOf(v.bodies);
+      v.slice = row.slice;
+      v.value = row.value;
+      v.tolerance = opt.tolerance;
+      v.label = tag.name + (v.names.empty() ? "" : ": " + joined(v.names)) + " at slice " +
+                std::to_string(row.slice) + ", ";
+      if (tag.poseRows && row.row < 3)
+        v.label += format("%.1f mm off", 1e3 * row.value);
+      else if (tag.poseRows)
+        v.label += format("%.3g rad off", row.value);
+      else
+        v.label += format("violated by %.3g (tolerance %g)", row.value, opt.tolerance);
+      r.worst.push_back(std::move(v));
+    }
+    std::stable_sort(r.worst.begin(), r.worst.end(),
+                     [](const Violation& a, const Violation& b) { return a.value > b.value; });
+    if (static_cast<int>(r.worst.size()) > MotionResult::kMaxWorst)
+      r.worst.resize(MotionResult::kMaxWorst);
+
+    // The reason: the worst row, and for a collision row the pair deepest into its margin.
+    std::string what;
+    if (top.term >= 0) {
+      const komo::Term& term = path.terms()[top.term];
+      const TermTag& tag = tags[top.term];
+      what = tag.name + " at slice " + std::to_string(top.slice);
+      if (term.feature->usesCollision() && !near[top.slice].empty()) {
+        const komo::NearPair& n = near[top.slice].front();
+        char buf[200];
+        std::snprintf(buf, sizeof buf, ": %s / %s at %.4f m (margin %.4f m)",
+                      frameName(n.pair.frameA).c_str(), frameName(n.pair.frameB).c_str(),
+                      n.result.distance, n.margin);
+        what += buf;
+      } else if (!term.feature->usesCollision()) {
+        const std::vector<std::string> names = namesOf(
+            top.row < static_cast<int>(tag.rowBodies.size()) ? tag.rowBodies[top.row] : tag.bodies);
+        if (!names.empty()) what += ": " + joined(names);
+      }
+    }
+    const bool cancelled = r.termination == optim::terminationName(optim::Termination::kCancelled);
+    r.reason = cancelled ? std::string("cancelled")
+                         : what + " violated by " + format("%.3g", top.value) + " (tolerance " +
+                               std::to_string(opt.tolerance) + ")";
+  }
+  r.recordSeconds = watch.seconds();
 }
 
 MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& manips,
@@ -600,6 +743,11 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   r.dt = path.dt();
   r.keyframes = L.key;
   for (const komo::TermValue& t : rep.terms) r.cost += t.cost;
+  for (const optim::IterationRecord& it : rep.solver.trace) {
+    r.solverCost.push_back(it.cost);
+    r.solverViolation.push_back(std::max(it.max_eq_violation, it.max_ineq_violation) /
+                                kPrecision);
+  }
   if (rep.terms.size() != path.terms().size()) {
     r.feasible = false;
     r.reason = "the solver did not run: " + rep.solver.message;
@@ -623,15 +771,9 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   const bool cancelled = rep.solver.termination == optim::Termination::kCancelled;
   r.feasible = !cancelled && r.maxEqViolation <= opt.tolerance &&
                r.maxIneqViolation <= opt.tolerance;
-  if (!r.feasible) {
-    double worst = 0;
-    const std::string what = worstConstraint(path, x, opt.margin, &worst);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", worst);
-    r.reason = cancelled ? std::string("cancelled")
-                         : what + " violated by " + buf + " (tolerance " +
-                               std::to_string(opt.tolerance) + ")";
-  }
+  // The reason, the worst rows and the per-slice record come from explain(), once for the kept
+  // attempt.
+  if (!r.feasible) r.reason = cancelled ? "cancelled" : "infeasible";
   // The trajectory.
   std::vector<int> frames = w.bodyFrame;
   frames.push_back(w.eeFrame);
@@ -741,6 +883,7 @@ MotionResult solveKeyframes(const scene::Scene& scene,
   const VecX start = B.keyframeStart();
   MotionResult best;
   int evaluations = 0, iterations = 0;
+  std::vector<double> curveCost, curveViolation;  // every attempt's, in order
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     VecX x = start;
     if (attempt > 0) {
@@ -754,15 +897,21 @@ MotionResult solveKeyframes(const scene::Scene& scene,
     MotionResult r = finish(B, manipulations, options, 2, std::move(x), rep, watch.seconds());
     evaluations += r.evaluations;
     iterations += r.iterations;
+    curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
+    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(),
+                          r.solverViolation.end());
     const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
                         (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
                                                std::max(best.maxEqViolation, best.maxIneqViolation));
     if (better) best = std::move(r);
     if (best.feasible || r.termination == "cancelled") break;
   }
-  // The counts of every attempt (the time is the whole call's).
+  // The counts and the solver curve of every attempt (the time is the whole call's).
   best.evaluations = evaluations;
   best.iterations = iterations;
+  best.solverCost = std::move(curveCost);
+  best.solverViolation = std::move(curveViolation);
+  if (static_cast<int>(best.bodies.size()) == best.slices) explain(B, options, best);
   best.seconds = watch.seconds();
   return best;
 }
@@ -785,6 +934,7 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
   // in a collision it could not climb out of) is tried again from a start lifted twice as high.
   MotionResult best;
   int evaluations = 0, iterations = 0;
+  std::vector<double> curveCost, curveViolation;  // every attempt's, in order
   for (int attempt = 0; attempt <= std::min(1, options.restarts); ++attempt) {
     VecX x = pathStart(B, keyframes, options, attempt == 0 ? 0.3 : 0.6);
     komo::Report rep;
@@ -792,6 +942,9 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
     MotionResult r = finish(B, manipulations, options, 3, std::move(x), rep, watch.seconds());
     evaluations += r.evaluations;
     iterations += r.iterations;
+    curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
+    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(),
+                          r.solverViolation.end());
     const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
                         (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
                                                std::max(best.maxEqViolation, best.maxIneqViolation));
@@ -800,6 +953,9 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
   }
   best.evaluations = evaluations;
   best.iterations = iterations;
+  best.solverCost = std::move(curveCost);
+  best.solverViolation = std::move(curveViolation);
+  if (static_cast<int>(best.bodies.size()) == best.slices) explain(B, options, best);
   best.seconds = watch.seconds();
   return best;
 }

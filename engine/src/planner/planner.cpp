@@ -342,6 +342,7 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
     c.levels.level2 = r.result.level2;
     c.levels.level3 = r.result.level3;
     c.trajectory = r.result.trajectory;
+    c.motions = {r.result.motion2, r.result.motion3};  // shared, immutable
     if (!r.done) {
       ++open;
       using S = search::LevelStatus;
@@ -392,9 +393,10 @@ void Planner::refineLoop() {
     Refinement partial;
     Refinement result;
     try {
+      // After each level: its result and record (level 2's is shown while level 3 runs).
       result = refine(*scene_, *problem_, job.candidate, ro, &refineCancel_,
-                      [&](int level, const search::LevelResult& l) {
-                        (level == 2 ? partial.level2 : partial.level3) = l;
+                      [&](int, const Refinement& sofar) {
+                        partial = sofar;
                         store(partial, false);
                         push(Command(Command::Kind::kRefined));
                       });

@@ -38,6 +38,21 @@ Trajectory toTrajectory(const levels::MotionResult& m) {
   return t;
 }
 
+MotionRecord motionRecord(const levels::MotionResult& m) {
+  MotionRecord r;
+  r.level = m.level;
+  r.feasible = m.feasible;
+  r.trajectory = toTrajectory(m);
+  r.keyframes = m.keyframes;
+  r.sliceCost = m.sliceCost;
+  r.sliceViolation = m.sliceViolation;
+  r.solverCost = m.solverCost;
+  r.solverViolation = m.solverViolation;
+  r.worst = m.worst;
+  r.closest = m.closest;
+  return r;
+}
+
 search::LevelResult levelResult(const levels::MotionResult& m) {
   search::LevelResult r;
   // The solve broke down (or was cancelled): failed; it ran but a constraint stays violated:
@@ -58,8 +73,7 @@ search::LevelResult levelResult(const levels::MotionResult& m) {
 
 Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
                   const search::Candidate& candidate, const RefineOptions& options,
-                  std::atomic<bool>* cancel,
-                  const std::function<void(int, const search::LevelResult&)>& onLevel) {
+                  std::atomic<bool>* cancel, const LevelCallback& onLevel) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("RefineOptions: " + why);
   Refinement out;
@@ -82,21 +96,29 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
       out.executedActions.push_back(logic::toString(problem, a));
     const std::vector<levels::Manipulation> manips =
         levels::manipulations(scene, problem, actions);
+    // A record wherever the solver ran to a path (feasible or not; not after a breakdown that
+    // left no path).
+    auto record = [](const levels::MotionResult& m) {
+      return m.sliceViolation.empty() ? nullptr
+                                      : std::make_shared<const MotionRecord>(motionRecord(m));
+    };
     const levels::MotionResult keyframes = levels::solveKeyframes(scene, manips, end, motion);
     out.level2 = levelResult(keyframes);
-    if (onLevel) onLevel(2, out.level2);
+    out.motion2 = record(keyframes);
+    if (onLevel) onLevel(2, out);
     if (options.levels < 3 || !keyframes.feasible) return out;
     const levels::MotionResult path = levels::solvePath(scene, manips, end, keyframes, motion);
     out.level3 = levelResult(path);
+    out.motion3 = record(path);
     if (path.feasible) out.trajectory = std::make_shared<const Trajectory>(toTrajectory(path));
-    if (onLevel) onLevel(3, out.level3);
+    if (onLevel) onLevel(3, out);
   } catch (const std::exception& e) {
     // A sequence the motion levels cannot read (an action that moves no object) or a broken
     // solve: the candidate is not a plan, and the planner goes on.
     search::LevelResult& r =
         out.level2.status == search::LevelStatus::kNotRequested ? out.level2 : out.level3;
     failWith(r, e.what());
-    if (onLevel) onLevel(&r == &out.level2 ? 2 : 3, r);
+    if (onLevel) onLevel(&r == &out.level2 ? 2 : 3, out);
   }
   return out;
 }

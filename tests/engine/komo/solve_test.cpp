@@ -132,7 +132,9 @@ TEST(KomoSolve, UnreachableTargetIsReportedInfeasible) {
         EXPECT_LE(x[t * nq + k], hi[k]);
         EXPECT_GE(x[t * nq + k], lo[k]);
       }
-    if (!locked) EXPECT_NEAR(x[9 * nq + 0], hi[0], 1e-9);
+    if (!locked) {
+      EXPECT_NEAR(x[9 * nq + 0], hi[0], 1e-9);
+    }
   }
 }
 

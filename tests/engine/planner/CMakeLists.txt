@@ -1,1 +1,1 @@
-lgp_add_test(planner_test planner_test.cpp evaluators_test.cpp)
+lgp_add_test(planner_test planner_test.cpp evaluators_test.cpp refine_test.cpp)

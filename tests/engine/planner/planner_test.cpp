@@ -386,6 +386,66 @@ TEST(PlannerRefinement, TheBestCandidateGetsKeyframesAndAPath) {
     }
 }
 
+// Every snapshot carries the motion records of what has been refined so far: level 2's as soon
+// as it is solved (also while level 3 runs), level 3's once it is; none for candidates not
+// refined (yet). Checked on every snapshot the test gets to see, then on the final one.
+TEST(PlannerRefinement, SnapshotsCarryTheMotionRecords) {
+  Options o;
+  o.search.rollouts = 20;
+  o.search.seed = 1;
+  o.publishSeconds = 0.005;
+  Planner p(tower3(), o);
+  p.start();
+  std::vector<std::string> broken;
+  auto check = [&](const Snapshot& x) {
+    using S = search::LevelStatus;
+    for (size_t i = 0; i < x.candidates.size(); ++i) {
+      const search::Candidate& c = x.candidates[i].candidate;
+      const S l2 = c.levels.level2.status, l3 = c.levels.level3.status;
+      const std::string where = "snapshot " + std::to_string(x.version) + " candidate " +
+                                std::to_string(i) + ": ";
+      // Solved: a record; not (yet) solved: none; failed (a breakdown): either.
+      auto expectRecord = [&](S l, bool has, const char* what) {
+        if ((l == S::kFeasible || l == S::kInfeasible) && !has)
+          broken.push_back(where + "no " + what);
+        if ((l == S::kNotRequested || l == S::kPending || l == S::kRunning) && has)
+          broken.push_back(where + "an early " + what);
+      };
+      expectRecord(l2, static_cast<bool>(c.motions[0]), "level-2 record");
+      expectRecord(l3, static_cast<bool>(c.motions[1]), "level-3 record");
+      if (l3 == S::kRunning && !c.motions[0]) broken.push_back(where + "no level 2 at level 3");
+      if (c.motions[0] && c.motions[0]->level != 2) broken.push_back(where + "motions[0] level");
+      if (c.motions[1] && c.motions[1]->level != 3) broken.push_back(where + "motions[1] level");
+    }
+  };
+  auto s = p.waitFor(
+      [&](const Snapshot& x) {
+        check(x);
+        return isState(x, RunState::kFinished) && x.refining == 0 && x.plan >= 0;
+      },
+      kTimeout);
+  ASSERT_GE(s->plan, 0) << s->message;
+  EXPECT_TRUE(broken.empty()) << broken.size() << " broken, first: "
+                              << (broken.empty() ? "" : broken.front());
+  const search::Candidate& c = s->candidates[static_cast<size_t>(s->plan)].candidate;
+  ASSERT_TRUE(c.motions[0] && c.motions[1]);
+  EXPECT_TRUE(c.motions[0]->feasible && c.motions[1]->feasible);
+  EXPECT_EQ(c.motions[0]->trajectory.numSlices(), 2 * static_cast<int>(c.actions.size()));
+  EXPECT_EQ(c.motions[1]->trajectory.numSlices(), c.trajectory->numSlices());
+  // The same immutable records in a later snapshot (shared, not copied).
+  p.step(1);
+  const auto later = p.waitFor([&](const Snapshot& x) { return x.version > s->version; }, kTimeout);
+  for (const CandidateView& v : later->candidates)
+    if (v.candidate.stateHash == c.stateHash && v.candidate.actionTexts == c.actionTexts) {
+      EXPECT_EQ(v.candidate.motions[1], c.motions[1]);
+    }
+  for (const CandidateView& v : s->candidates)
+    if (v.candidate.levels.level2.status == search::LevelStatus::kNotRequested) {
+      EXPECT_FALSE(v.candidate.motions[0]);
+      EXPECT_FALSE(v.candidate.motions[1]);
+    }
+}
+
 TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {
   Options o;
   o.search.rollouts = 10;
@@ -397,8 +457,10 @@ TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {
   auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
   EXPECT_EQ(s->refining, 0);
   EXPECT_EQ(s->plan, 0);  // level 1 only: the best feasible candidate is the plan
-  for (const CandidateView& v : s->candidates)
+  for (const CandidateView& v : s->candidates) {
     EXPECT_EQ(v.candidate.levels.level2.status, search::LevelStatus::kNotRequested);
+    EXPECT_FALSE(v.candidate.motions[0] || v.candidate.motions[1]);  // nothing refined
+  }
   // Now with levels 2 and 3, reset in the middle of a refinement, then run again.
   o.refine.levels = 3;
   p.setOptions(o);

@@ -30,6 +30,13 @@ struct TermValue {
   double violation = 0;     // eq: max |phi|, ineq: max(0, max phi), scaled; else 0
 };
 
+/// A counted collision pair at one slice, with its distance (PathProblem::nearPairs).
+struct NearPair {
+  CollisionPair pair;                // shapes and frames (pair.margin: the phase's override)
+  double margin = 0;                 // the margin its collision row keeps, metres
+  collision::DistanceResult result;  // signed distance (metres) and world witness points
+};
+
 class PathProblem final : public optim::Problem {
  public:
   /// Builds the pattern. The path (and its models) must outlive the problem and stay unchanged.
@@ -49,6 +56,15 @@ class PathProblem final : public optim::Problem {
   std::pair<int, int> rows(int term, int t) const;
   /// Per-term values at x (evaluates once; does not touch timing()).
   std::vector<TermValue> termValues(const VecX& x);
+
+  /// Per slice of x, the counted collision pairs of its phase (those collision features sum
+  /// over) whose signed distance is below their margin + `within` (metres, >= 0), the deepest
+  /// into its margin first (distance - margin ascending). `margin` (metres) is the margin of the
+  /// pairs the phase's rules leave at the feature's. Bounding spheres and world AABBs skip the
+  /// pairs that are farther for certain, as in an evaluation; about one evaluation's collision
+  /// work with a wider threshold. T empty vectors when the path has no collision term. Does not
+  /// touch timing().
+  std::vector<std::vector<NearPair>> nearPairs(const VecX& x, double margin, double within);
 
   const Timing& timing() const;
   void resetTiming();

@@ -40,6 +40,9 @@ struct TermInfo {
   optim::TermType type;
   int body = -1;   // the object the term is about
   int other = -1;  // the supporter or the other body, -1 if none
+  // The factor the row's phi carries (support_precision, penetrationScale; 1 for sos terms,
+  // whose weight is their meaning): phi / scale is in metres.
+  double scale = 1.0;
 };
 
 struct EndSpaceOptions {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lgp/core/motion_record.hpp"
 #include "lgp/levels/end_space.hpp"
 #include "lgp/levels/structure.hpp"
 #include "lgp/logic/problem.hpp"
@@ -31,6 +32,8 @@ struct Level1Inspection {
   std::vector<TermReport> terms;  // in the NLP's term order
   double buildSeconds = 0;        // structure + NLP construction, seconds
   double solveSeconds = 0;        // solver wall time, seconds
+  double feasibilityTolerance = EndSpaceOptions().feasibilityTolerance;  // of the re-run
+                                                                         // (scaled units)
 };
 
 /// Runs level 1 on `state` with defaultEndSpaceSolverOptions() (trace on) and the evaluation
@@ -41,5 +44,15 @@ Level1Inspection inspectLevel1(const scene::Scene& scene, const logic::Problem& 
 
 /// "support area: cyl1 on table", "non-penetration: cyl1 / cyl2", ... for one term.
 std::string termLabel(const scene::Scene& scene, const TermInfo& info);
+
+/// Level 1's explanation in the workbench's terms (core/motion_record.hpp): the violated
+/// constraints of `inspection.result`, largest first, at most `max`. A term of several rows (the
+/// 4 or 16 rows of a support area, the rows of a stability hull) appears once, with its largest
+/// row. term: termKindName; label: termLabel; names and bodies: the term's body and other body;
+/// slice -1; value: the violation with the term's scale divided out (metres), tolerance: the
+/// feasibility tolerance likewise. Empty when the result is feasible; otherwise rows within a
+/// hundredth of the tolerance are not listed (as for levels 2 and 3).
+std::vector<Violation> level1Violations(const scene::Scene& scene,
+                                        const Level1Inspection& inspection, int max = 20);
 
 }  // namespace lgp::levels

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "lgp/core/motion_record.hpp"
 #include "lgp/core/pose.hpp"
 #include "lgp/komo/path.hpp"
 #include "lgp/levels/structure.hpp"
@@ -120,6 +121,31 @@ struct MotionResult {
   std::vector<Pose> manipulationFrame;
   std::vector<Pose> endEffector;  // the end-effector point's frame (its link turned there)
   VecX x;  // the solution, slice after slice (for warm starts and level 3's initialization)
+
+  // What the solve leaves for the workbench (lgp::MotionRecord, core/motion_record.hpp, gives
+  // each field's meaning); empty where the solver did not run or produced non-finite values.
+  // Units: the precision divided out, as in maxEqViolation (metres, radians; velocity and
+  // acceleration rows in differences per slice).
+  std::vector<double> sliceCost;       // per slice: sum of the squared (scaled) sos terms on it
+  std::vector<double> sliceViolation;  // per slice: the largest constraint violation on it
+  // Per Newton iteration, every attempt in order (level 2's restarts, level 3's lifted start):
+  // the cost and the largest constraint violation. The last point is the last attempt's, which
+  // is the kept one unless every attempt ended infeasible.
+  std::vector<double> solverCost;
+  std::vector<double> solverViolation;
+  // The worst constraint rows when infeasible (at most kMaxWorst, largest first; rows within a
+  // hundredth of the tolerance are not listed). Multi-row terms appear once per slice (their
+  // largest row); a collision row once per pair that eats into its margin (its value: how far,
+  // less the row's 0.1 mm slack). Empty when feasible.
+  std::vector<Violation> worst;
+  // Per slice, the counted collision pairs nearest their margin (at most kMaxClosest, only
+  // those within their margin + kClosestWithin), nearest first by distance - margin.
+  std::vector<std::vector<ClosestPair>> closest;
+  double recordSeconds = 0;  // of `seconds`: computing the fields above and `reason`
+
+  static constexpr int kMaxWorst = 20;
+  static constexpr int kMaxClosest = 4;
+  static constexpr double kClosestWithin = 0.05;  // metres beyond a pair's margin
 };
 
 /// Level 2: the keyframes of `manipulations` ending in `endPoses` (level 1's poses of every body,

@@ -6,10 +6,12 @@
 // anytime refinement while the search goes on (planner.hpp).
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "lgp/core/motion_record.hpp"
 #include "lgp/core/trajectory.hpp"
 #include "lgp/levels/motion.hpp"
 #include "lgp/logic/problem.hpp"
@@ -39,17 +41,26 @@ struct Refinement {
   std::shared_ptr<const MotionRecord> motion2, motion3;
 };
 
+/// Called after each level with the level (2 or 3) and the refinement so far: that level's
+/// result and, where it was solved, its record (motion2 / motion3) filled, later ones not yet.
+using LevelCallback = std::function<void(int level, const Refinement& sofar)>;
+
 /// Runs level 2 and, if it is feasible and options.levels is 3, level 3 of `candidate` (which
 /// must be feasible at level 1, with its end poses). Outcomes (infeasible, failed, cancelled) are
 /// in the results; `cancel` (may be null) ends a running solve. `onLevel` (may be empty) is
-/// called after each level with (level, result).
+/// called after each level, so that level 2's record can be shown while level 3 runs.
 Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
                   const search::Candidate& candidate, const RefineOptions& options,
-                  std::atomic<bool>* cancel = nullptr,
-                  const std::function<void(int, const search::LevelResult&)>& onLevel = {});
+                  std::atomic<bool>* cancel = nullptr, const LevelCallback& onLevel = {});
 
-/// A level-2 or level-3 motion as a trajectory (slice times from its dt).
+/// A level-2 or level-3 motion as a trajectory (slice times from its dt; level 2: one slice per
+/// keyframe).
 Trajectory toTrajectory(const levels::MotionResult& motion);
+
+/// What the workbench shows of a level-2 or level-3 solve: its trajectory (toTrajectory), the
+/// keyframes, and MotionResult's per-slice costs and violations, solver curve, worst rows and
+/// closest pairs (copied).
+MotionRecord motionRecord(const levels::MotionResult& motion);
 
 /// A motion result as a LevelResult (status feasible / infeasible / failed with the reason).
 search::LevelResult levelResult(const levels::MotionResult& motion);
