@@ -194,6 +194,7 @@ void Workbench::startInspection() {
                                                 seed, base = std::move(base)]() mutable {
     try {
       base.level1 = levels::inspectLevel1(scene, problem, state, seed);
+      base.violations = levels::level1Violations(scene, base.level1);  // "Why infeasible"
     } catch (const std::exception& e) {
       base.error = e.what();
     }
