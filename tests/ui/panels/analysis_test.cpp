@@ -137,6 +137,7 @@ TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {
   }
   ASSERT_GT(tried, 0) << "no infeasible node off the candidates' paths";
   frame();
+  frame();  // the rows' rectangles settle once the inspector's new content is laid out
   ASSERT_TRUE(ui.inspection);
   ASSERT_EQ(ui.inspection->node, ui.selectedNode);
   ASSERT_FALSE(ui.inspection->level1.result.feasible) << "no infeasible re-run in " << tried;

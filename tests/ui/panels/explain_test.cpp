@@ -93,12 +93,30 @@ TEST(Explain, RowsOfEveryInfeasibleLevelWithUnits) {
 }
 
 TEST(Explain, ViolationUnits) {
-  EXPECT_EQ(formatViolation("collision", 0.0351), "35.1 mm");
-  EXPECT_EQ(formatViolation("collision", 2.5e-5), "25 um");
-  EXPECT_EQ(formatViolation("support area", 0.25), "25 cm");
-  EXPECT_EQ(formatViolation("position", 1.5), "1.5 m");
-  EXPECT_EQ(formatViolation("quaternionNorm", 0.0123), "0.0123 m|rad");
-  EXPECT_EQ(formatViolation("collision", 0), "0 mm");
+  using U = ViolationUnit;
+  EXPECT_EQ(formatViolation(U::kLength, 0.0351), "35.1 mm");
+  EXPECT_EQ(formatViolation(U::kLength, 2.5e-5), "25 um");
+  EXPECT_EQ(formatViolation(U::kLength, 0.25), "25 cm");
+  EXPECT_EQ(formatViolation(U::kLength, 1.5), "1.5 m");
+  EXPECT_EQ(formatViolation(U::kLength, 0), "0 mm");
+  EXPECT_EQ(formatViolation(U::kAngle, 0.00246), "2.46 mrad");
+  EXPECT_EQ(formatViolation(U::kAngle, 0.5), "0.5 rad");
+  EXPECT_EQ(formatViolation(U::kConfiguration, 0.0123), "0.0123 m|rad");
+  // The unit a row's label states wins over the term's: a pose's rotation rows are angles, its
+  // position rows lengths.
+  Violation v;
+  v.term = "pose";
+  v.label = "pose: cyl2 at slice 12, 0.004 rad off";
+  EXPECT_EQ(violationUnit(v), U::kAngle);
+  v.label = "pose: cyl2 at slice 12, 4.0 mm off";
+  EXPECT_EQ(violationUnit(v), U::kLength);
+  v.label = "pose: cyl2 at slice 12, violated by 0.004 (tolerance 0.001)";
+  EXPECT_EQ(violationUnit(v), U::kConfiguration);
+  v.term = "collision";
+  v.label = "collision: hand / cyl3 at slice 57, 2.6 mm inside the 10 mm margin";
+  EXPECT_EQ(violationUnit(v), U::kLength);
+  v.label = "";
+  EXPECT_EQ(violationUnit(v), U::kLength);  // by the term
 }
 
 // A level-3 path of 50 frames (0.1 s apart), keyframes every 10 frames from frame 9.
@@ -123,6 +141,7 @@ TEST(Explain, SelectingARowHighlightsItsBodiesAndJumpsToItsSlice) {
   EXPECT_DOUBLE_EQ(ui.playback.time, ui.pathClip->times[39]);
   EXPECT_FALSE(ui.playback.playing);
   EXPECT_FALSE(ui.playback.showPhysics);
+  EXPECT_EQ(ui.clip, ui.pathClip);  // what the timeline plays from this frame on
   EXPECT_EQ(ui.solverTabRequest, SolverTab::kPath);
   // Level 1 solved the end configuration: the end of the path.
   selectExplainRow(ui, rows, 0);

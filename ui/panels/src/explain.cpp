@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "lgp/optim/report.hpp"
 
@@ -11,13 +12,18 @@ namespace {
 
 // Terms whose rows are distances (metres after the precision or scale is divided out); the
 // others mix metres and radians (poses, quaternions, configuration velocities).
-bool isLength(const std::string& term) {
+bool isLengthTerm(const std::string& term) {
   static const char* const kLength[] = {"collision", "position",  "support",   "penetration",
                                         "stability", "reach",     "height",    "clearance",
                                         "region",    "distance"};
   for (const char* k : kLength)
     if (term.find(k) != std::string::npos) return true;
   return false;
+}
+
+bool endsWith(const std::string& s, const char* tail) {
+  const std::size_t n = std::char_traits<char>::length(tail);
+  return s.size() >= n && s.compare(s.size() - n, n, tail) == 0;
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -36,8 +42,9 @@ ExplainRow rowOf(int level, const Violation& v) {
   r.slice = level == 1 ? -1 : v.slice;
   r.value = v.value;
   r.tolerance = v.tolerance;
-  r.valueText = formatViolation(v.term, v.value);
-  r.toleranceText = formatViolation(v.term, v.tolerance);
+  const ViolationUnit unit = violationUnit(v);
+  r.valueText = formatViolation(unit, v.value);
+  r.toleranceText = formatViolation(unit, v.tolerance);
   r.label = v.label.empty() ? v.term : v.label;
   return r;
 }
@@ -63,24 +70,43 @@ void add(Explanation& e, int level, search::LevelStatus status, std::string reas
 
 }  // namespace
 
-std::string formatViolation(const std::string& term, double value) {
+ViolationUnit violationUnit(const Violation& v) {
+  // The engine's labels end with the row's own measure (levels/motion.cpp).
+  const std::string& l = v.label;
+  if (endsWith(l, "rad off")) return ViolationUnit::kAngle;
+  if (endsWith(l, "mm off") || l.find(" mm inside ") != std::string::npos ||
+      l.find(" mm deep") != std::string::npos)
+    return ViolationUnit::kLength;
+  return isLengthTerm(v.term) ? ViolationUnit::kLength : ViolationUnit::kConfiguration;
+}
+
+std::string formatViolation(ViolationUnit unit, double value) {
   char b[48];
   if (!std::isfinite(value)) return "non-finite";
-  if (!isLength(term)) {
-    std::snprintf(b, sizeof b, "%.3g m|rad", value);
-    return b;
-  }
   const double a = std::abs(value);
-  if (a == 0)
-    std::snprintf(b, sizeof b, "0 mm");
-  else if (a < 1e-4)
-    std::snprintf(b, sizeof b, "%.3g um", value * 1e6);
-  else if (a < 0.1)
-    std::snprintf(b, sizeof b, "%.3g mm", value * 1e3);
-  else if (a < 1)
-    std::snprintf(b, sizeof b, "%.3g cm", value * 1e2);
-  else
-    std::snprintf(b, sizeof b, "%.3g m", value);
+  switch (unit) {
+    case ViolationUnit::kConfiguration:
+      std::snprintf(b, sizeof b, "%.3g m|rad", value);
+      break;
+    case ViolationUnit::kAngle:
+      if (a < 0.1)
+        std::snprintf(b, sizeof b, "%.3g mrad", value * 1e3);
+      else
+        std::snprintf(b, sizeof b, "%.3g rad", value);
+      break;
+    case ViolationUnit::kLength:
+      if (a == 0)
+        std::snprintf(b, sizeof b, "0 mm");
+      else if (a < 1e-4)
+        std::snprintf(b, sizeof b, "%.3g um", value * 1e6);
+      else if (a < 0.1)
+        std::snprintf(b, sizeof b, "%.3g mm", value * 1e3);
+      else if (a < 1)
+        std::snprintf(b, sizeof b, "%.3g cm", value * 1e2);
+      else
+        std::snprintf(b, sizeof b, "%.3g m", value);
+      break;
+  }
   return b;
 }
 
@@ -153,7 +179,10 @@ void selectExplainRow(UiState& ui, const std::vector<ExplainRow>& rows, int inde
   p.highlightBodies = row.bodies;
   const double t = ui.pathClip ? explainRowTime(*ui.pathClip, row) : -1;
   if (t >= 0) {
+    // Leave the physics replay at once (ui.clip too, as the Workbench would choose it next
+    // frame), so this frame's playback step keeps the time inside the path, not the replay.
     p.showPhysics = false;
+    ui.clip = ui.pathClip;
     p.time = t;
     p.playing = false;
   }

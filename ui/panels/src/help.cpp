@@ -28,9 +28,9 @@ const Shortcut kShortcuts[] = {
     {"Tree: drag / wheel", "pan / zoom the graph"},
     {"Tree: click a node", "select it (inspector, solver)"},
     {"Candidates: click / ghost", "show in the viewport / overlay a second one"},
-    {"Solver: click / drag a plot", "jump the timeline to that frame (level 1: iteration)"},
-    {"Inspector: click a Why-infeasible row", "highlight its bodies, jump to its slice"},
-    {"Inspector: Simulate (physics)", "replay the end configuration under gravity"},
+    {"Solver: click / drag a plot", "jump there (Path: frame, Level 1: iteration)"},
+    {"Why infeasible: click a row", "flag its bodies red, jump to its slice"},
+    {"Inspector: Simulate (physics)", "let the end configuration fall, replay it"},
 };
 const int kNumShortcuts = static_cast<int>(sizeof kShortcuts / sizeof kShortcuts[0]);
 

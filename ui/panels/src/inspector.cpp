@@ -66,19 +66,25 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
       ImGui::PushID(i);
       const ImVec2 at = ImGui::GetCursorScreenPos();
       const bool selected = ui.playback.violation == i;
-      if (ImGui::Selectable("##row", selected, ImGuiSelectableFlags_AllowItemOverlap,
+      // The two lines are drawn over the selectable, not submitted as items: an overlapping
+      // item would make the row need a frame of hover before it takes a click.
+      if (ImGui::Selectable("##row", selected, 0,
                             ImVec2(0, 2 * line - ImGui::GetStyle().ItemSpacing.y)))
         selectExplainRow(ui, e.rows, selected ? -1 : i);
       ui.recordItem("explain.row." + std::to_string(i));
       if (ImGui::IsItemHovered() && !r.label.empty()) ImGui::SetTooltip("%s", r.label.c_str());
-      ImGui::SetCursorScreenPos(at);
-      ImGui::Text("L%d %s %s%s%s", r.level, r.type.c_str(), r.term.c_str(),
-                  r.names.empty() ? "" : ": ", r.names.c_str());
+      char text[256];
+      std::snprintf(text, sizeof text, "L%d %s %s%s%s", r.level, r.type.c_str(), r.term.c_str(),
+                    r.names.empty() ? "" : ": ", r.names.c_str());
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      dl->AddText(at, ImGui::GetColorU32(ImGuiCol_Text), text);
       char where[32] = "end configuration";
       if (r.slice >= 0)
         std::snprintf(where, sizeof where, "%s %d", r.level == 2 ? "keyframe" : "slice", r.slice);
-      ImGui::TextColored(selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1), "   %s: %s vs %s",
-                         where, r.valueText.c_str(), r.toleranceText.c_str());
+      std::snprintf(text, sizeof text, "   %s: %s vs %s", where, r.valueText.c_str(),
+                    r.toleranceText.c_str());
+      dl->AddText(ImVec2(at.x, at.y + line), ImGui::ColorConvertFloat4ToU32(
+                      selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1)), text);
       ImGui::PopID();
     }
     ImGui::PopID();
@@ -197,6 +203,9 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   if (busy) ImGui::EndDisabled();
   ImGui::SameLine();
   physicsLine(s, ui);
+  // First after the buttons: for an infeasible plan it is the question the inspector answers.
+  if (ImGui::CollapsingHeader("Why infeasible", ImGuiTreeNodeFlags_DefaultOpen))
+    explainSection(s, ui);
 
   if (ImGui::CollapsingHeader("Actions from the root", ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::vector<int> path = pathTo(s, id);
@@ -206,8 +215,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     if (path.size() <= 1) ImGui::TextDisabled("(none: the root)");
     for (std::size_t i = 1; i < path.size(); ++i) actionLine(i, s.nodes[path[i]].action, playing);
   }
-  if (ImGui::CollapsingHeader("Why infeasible", ImGuiTreeNodeFlags_DefaultOpen))
-    explainSection(s, ui);
+
   if (ImGui::CollapsingHeader("Symbolic state", ImGuiTreeNodeFlags_DefaultOpen) &&
       id < c.nodeStates.size()) {
     const std::vector<std::string> facts =

@@ -42,7 +42,7 @@ void treeList(const PanelContext& c, UiState& ui) {
   ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
   ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
   ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, 55);
-  ImGui::TableSetupColumn("L1 L2 L3", ImGuiTableColumnFlags_WidthFixed, 56);
+  ImGui::TableSetupColumn("L1 L2 L3", ImGuiTableColumnFlags_WidthFixed, 44);
   ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableHeadersRow();
   ImGuiListClipper clipper;

@@ -55,17 +55,26 @@ Explanation explain(const planner::CandidateView* candidate, const NodeInspectio
 std::vector<ExplainRow> explainRows(const planner::CandidateView* candidate,
                                     const NodeInspection* inspection);
 
-/// A term's violation with its unit: lengths (collision, position, support, penetration,
-/// stability, reach, height) in um, mm, cm or m, 3 significant digits; other terms (poses,
-/// quaternions, velocities) in configuration units ("0.0123 m|rad").
-std::string formatViolation(const std::string& term, double value);
+/// The unit a violation is measured in (its value and tolerance).
+enum class ViolationUnit {
+  kLength,         // metres: collisions, positions, support areas, heights, reach
+  kAngle,          // radians: the rotation rows of a pose
+  kConfiguration,  // metres or radians (a row over several coordinates, a quaternion norm)
+};
+/// The unit of `v`: where its label states one ("mm off", "mm inside", "rad off": the rows of a
+/// pose say which of their rows they are), that one, else by the term: collision, position,
+/// support, penetration, stability, reach, height are lengths, the rest configuration units.
+ViolationUnit violationUnit(const Violation& v);
+/// A value with its unit, 3 significant digits: lengths in um, mm, cm or m ("35.1 mm"), angles
+/// in mrad or rad, configuration units as "0.0123 m|rad".
+std::string formatViolation(ViolationUnit unit, double value);
 
 /// Selecting row `index` of `rows`: sets playback.violation and playback.highlightBodies and
 /// jumps the timeline to the row's moment in the selected candidate's clip (ui.pathClip):
 /// level 3 rows to the slice's frame of a path clip, level 2 rows to the keyframe's time (its
 /// frame in a keyframe clip, Clip::keyframes[slice] in a path clip), level 1 rows to the end
-/// (the end configuration level 1 solved). Leaves the physics replay (showPhysics = false) and
-/// pauses. index -1 clears the selection and the highlight.
+/// (the end configuration level 1 solved). Leaves the physics replay (showPhysics = false,
+/// ui.clip = ui.pathClip) and pauses. index -1 clears the selection and the highlight.
 void selectExplainRow(UiState& ui, const std::vector<ExplainRow>& rows, int index);
 
 /// The time in `clip` of a row's moment (see selectExplainRow), or a negative value when the
