@@ -169,7 +169,8 @@ int benchPath(PathArgs& a) {
   std::printf("record:    keyframes %s of %s (%.1f%%), paths %s of %s (%.1f%%)\n",
               benchTime(keyRecord).c_str(), benchTime(keySeconds).c_str(),
               keySeconds > 0 ? 100 * keyRecord / keySeconds : 0.0, benchTime(pathRecord).c_str(),
-              benchTime(pathSeconds).c_str(), pathSeconds > 0 ? 100 * pathRecord / pathSeconds : 0.0);
+              benchTime(pathSeconds).c_str(),
+              pathSeconds > 0 ? 100 * pathRecord / pathSeconds : 0.0);
   if (!a.json.empty()) {
     json j = {{"benchmark", "path"},
               {"cpu", cpuModel()},

@@ -315,8 +315,8 @@ std::vector<std::vector<NearPair>> PathProblem::nearPairs(const VecX& x, double 
       const Pose& pb = cd.worldPose(pair.shapeB);
       const Vec3 gap = pa.pos - pb.pos;
       if (gap.norm() - pair.radii >= reach) continue;
-      const Vec3 extent = pa.rotationMatrix().cwiseAbs() * pair.halfA +
-                          pb.rotationMatrix().cwiseAbs() * pair.halfB;
+      const Vec3 extent =
+          pa.rotationMatrix().cwiseAbs() * pair.halfA + pb.rotationMatrix().cwiseAbs() * pair.halfB;
       if ((gap.cwiseAbs() - extent).maxCoeff() >= reach) continue;
       NearPair n;
       n.pair = pair;

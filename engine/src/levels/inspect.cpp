@@ -72,9 +72,12 @@ std::vector<Violation> level1Violations(const scene::Scene& scene,
     const TermInfo& info = r.terms[i];
     const double phi = r.termValues[static_cast<Eigen::Index>(i)];
     double violation = 0;
-    if (info.type == optim::TermType::kEq) violation = std::abs(phi);
-    else if (info.type == optim::TermType::kIneq) violation = std::max(0.0, phi);
-    else continue;
+    if (info.type == optim::TermType::kEq)
+      violation = std::abs(phi);
+    else if (info.type == optim::TermType::kIneq)
+      violation = std::max(0.0, phi);
+    else
+      continue;
     if (!(violation > 0.01 * tol)) continue;
     const auto key = std::make_tuple(static_cast<int>(info.kind), info.body, info.other);
     auto it = byTerm.find(key);

@@ -236,10 +236,10 @@ struct TermTag {
   TermTag() = default;
   TermTag(std::string n, std::vector<int> b = {}, bool pose = false)
       : name(std::move(n)), bodies(std::move(b)), poseRows(pose) {}
-  std::string name;                          // "grasp", "place pose", "collision", ...
-  std::vector<int> bodies;                   // Structure numbering, what the term is about
-  std::vector<std::vector<int>> rowBodies;   // per row, where rows concern different bodies
-  bool poseRows = false;                     // rows 0-2 a position (m), 3-5 a rotation (rad)
+  std::string name;                         // "grasp", "place pose", "collision", ...
+  std::vector<int> bodies;                  // Structure numbering, what the term is about
+  std::vector<std::vector<int>> rowBodies;  // per row, where rows concern different bodies
+  bool poseRows = false;                    // rows 0-2 a position (m), 3-5 a rotation (rad)
 };
 
 class MotionBuilder {
@@ -408,8 +408,7 @@ class MotionBuilder {
     }
   }
 
-  void add(komo::FeaturePtr f, TermType type, double scale, int first, int last,
-           TermTag tag = {}) {
+  void add(komo::FeaturePtr f, TermType type, double scale, int first, int last, TermTag tag = {}) {
     path_->addTerm(std::move(f), type, scale, first, last);
     tags_.push_back(std::move(tag));
   }
@@ -455,8 +454,8 @@ class MotionBuilder {
       // The grasp: the manipulation frame where the object is.
       const int j = previousManipulation(manips_, k);
       if (j >= 0) {
-        add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, P, tp,
-            tp, {"grasp", {m.body}, true});
+        add(komo::relativePose(w_.parkFrame[j], w_.graspFrame, Pose()), TermType::kEq, P, tp, tp,
+            {"grasp", {m.body}, true});
       } else {
         add(komo::pose(w_.graspFrame, pickPose(k)), TermType::kEq, P, tp, tp,
             {"grasp", {m.body}, true});
@@ -472,8 +471,8 @@ class MotionBuilder {
         MatX E = MatX::Identity(3, 3);
         VecX e(3);
         e << -g.top, 0, 0;
-        add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, P,
-            tp, tp, {"grasp on top", {m.body}});
+        add(komo::linear({w_.graspQ + 2, w_.graspQ + 4, w_.graspQ + 5}, E, e), TermType::kEq, P, tp,
+            tp, {"grasp on top", {m.body}});
       }
       // A grasp near the top's centre, unturned, is preferred (the region leaves it free, and
       // a free direction of the Newton matrix costs the solver dozens of damped steps).
@@ -488,8 +487,8 @@ class MotionBuilder {
         add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, P, tq, tq,
             {"place pose", {m.body}, true});
       } else {
-        add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, P, tq,
-            tq, {"park pose", {m.body, m.to[0]}, true});
+        add(komo::relativePose(w_.parkFrame[k], w_.graspFrame, Pose()), TermType::kEq, P, tq, tq,
+            {"park pose", {m.body, m.to[0]}, true});
         const int s = m.to[0];
         const Vec2 room = (w_.geo[s].supportHalf() - w_.geo[m.body].half).cwiseMax(0.0);
         MatX A(4, 2);
@@ -641,10 +640,10 @@ void explain(const MotionBuilder& B, const MotionOptions& opt, MotionResult& r) 
     v.value = value;
     v.tolerance = opt.tolerance;
     const double d = n.result.distance;
-    v.label = "collision: " + joined(v.names) + " at slice " + std::to_string(t) + ", " +
-              (d >= 0 ? format("%.1f mm inside the %g mm margin", 1e3 * (n.margin - d),
-                               1e3 * n.margin)
-                      : format("%.1f mm deep (margin %g mm)", -1e3 * d, 1e3 * n.margin));
+    v.label =
+        "collision: " + joined(v.names) + " at slice " + std::to_string(t) + ", " +
+        (d >= 0 ? format("%.1f mm inside the %g mm margin", 1e3 * (n.margin - d), 1e3 * n.margin)
+                : format("%.1f mm deep (margin %g mm)", -1e3 * d, 1e3 * n.margin));
     return v;
   };
   if (!r.feasible) {
@@ -672,8 +671,8 @@ void explain(const MotionBuilder& B, const MotionOptions& opt, MotionResult& r) 
       Violation v;
       v.term = tag.name;
       v.type = typeName(term.type);
-      v.bodies = row.row < static_cast<int>(tag.rowBodies.size()) ? tag.rowBodies[row.row]
-                                                                  : tag.bodies;
+      v.bodies =
+          row.row < static_cast<int>(tag.rowBodies.size()) ? tag.rowBodies[row.row] : tag.bodies;
       v.names = namesOf(v.bodies);
       v.slice = row.slice;
       v.value = row.value;
@@ -745,8 +744,7 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   for (const komo::TermValue& t : rep.terms) r.cost += t.cost;
   for (const optim::IterationRecord& it : rep.solver.trace) {
     r.solverCost.push_back(it.cost);
-    r.solverViolation.push_back(std::max(it.max_eq_violation, it.max_ineq_violation) /
-                                kPrecision);
+    r.solverViolation.push_back(std::max(it.max_eq_violation, it.max_ineq_violation) / kPrecision);
   }
   if (rep.terms.size() != path.terms().size()) {
     r.feasible = false;
@@ -898,8 +896,7 @@ MotionResult solveKeyframes(const scene::Scene& scene,
     evaluations += r.evaluations;
     iterations += r.iterations;
     curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
-    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(),
-                          r.solverViolation.end());
+    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(), r.solverViolation.end());
     const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
                         (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
                                                std::max(best.maxEqViolation, best.maxIneqViolation));
@@ -943,8 +940,7 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
     evaluations += r.evaluations;
     iterations += r.iterations;
     curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
-    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(),
-                          r.solverViolation.end());
+    curveViolation.insert(curveViolation.end(), r.solverViolation.begin(), r.solverViolation.end());
     const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
                         (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
                                                std::max(best.maxEqViolation, best.maxIneqViolation));

@@ -110,7 +110,11 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     const levels::MotionResult path = levels::solvePath(scene, manips, end, keyframes, motion);
     out.level3 = levelResult(path);
     out.motion3 = record(path);
-    if (path.feasible) out.trajectory = std::make_shared<const Trajectory>(toTrajectory(path));
+    // The plan's path is the record's (an aliasing pointer: one copy of the slices).
+    if (path.feasible)
+      out.trajectory =
+          out.motion3 ? std::shared_ptr<const Trajectory>(out.motion3, &out.motion3->trajectory)
+                      : std::make_shared<const Trajectory>(toTrajectory(path));
     if (onLevel) onLevel(3, out);
   } catch (const std::exception& e) {
     // A sequence the motion levels cannot read (an action that moves no object) or a broken

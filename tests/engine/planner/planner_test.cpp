@@ -402,8 +402,8 @@ TEST(PlannerRefinement, SnapshotsCarryTheMotionRecords) {
     for (size_t i = 0; i < x.candidates.size(); ++i) {
       const search::Candidate& c = x.candidates[i].candidate;
       const S l2 = c.levels.level2.status, l3 = c.levels.level3.status;
-      const std::string where = "snapshot " + std::to_string(x.version) + " candidate " +
-                                std::to_string(i) + ": ";
+      const std::string where =
+          "snapshot " + std::to_string(x.version) + " candidate " + std::to_string(i) + ": ";
       // Solved: a record; not (yet) solved: none; failed (a breakdown): either.
       auto expectRecord = [&](S l, bool has, const char* what) {
         if ((l == S::kFeasible || l == S::kInfeasible) && !has)
@@ -425,8 +425,8 @@ TEST(PlannerRefinement, SnapshotsCarryTheMotionRecords) {
       },
       kTimeout);
   ASSERT_GE(s->plan, 0) << s->message;
-  EXPECT_TRUE(broken.empty()) << broken.size() << " broken, first: "
-                              << (broken.empty() ? "" : broken.front());
+  EXPECT_TRUE(broken.empty()) << broken.size()
+                              << " broken, first: " << (broken.empty() ? "" : broken.front());
   const search::Candidate& c = s->candidates[static_cast<size_t>(s->plan)].candidate;
   ASSERT_TRUE(c.motions[0] && c.motions[1]);
   EXPECT_TRUE(c.motions[0]->feasible && c.motions[1]->feasible);
