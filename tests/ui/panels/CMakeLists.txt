@@ -3,6 +3,7 @@
 # Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
 lgp_add_test(panels_test
   clip_physics_test.cpp
+  clip_test.cpp
   explain_test.cpp
   layout_test.cpp
   level_badges_test.cpp
