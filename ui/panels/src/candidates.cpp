@@ -56,6 +56,18 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
       clicked = ImGui::Button("...", ImVec2(side + 4, side + 4));
     }
     ui.recordItem("candidate." + std::to_string(i));
+    {
+      // The level badges in the thumbnail's top right corner, on a dark backdrop, so the strip
+      // keeps its width.
+      const ImVec2 hi = ImGui::GetItemRectMax(), lo = ImGui::GetItemRectMin();
+      const float size = 7, gap = 3, pad = 3;
+      const float w = 3 * size + 2 * gap;
+      const ImVec2 a(hi.x - w - 2 * pad - 3, lo.y + 3), b(hi.x - 3, lo.y + 3 + size + 2 * pad);
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      dl->AddRectFilled(a, b, IM_COL32(20, 20, 24, 200), 3);
+      drawLevelBadges(dl, ImVec2(a.x + pad, a.y + pad), size, gap, candidateLevelStatuses(cand),
+                      true);
+    }
     ImGui::PopStyleVar();
     ImGui::PopStyleColor();
     if (clicked) {
@@ -69,14 +81,15 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
       for (std::size_t k = 0; k < cand.actionTexts.size(); ++k)
         ImGui::Text("%2zu. %s", k + 1, cand.actionTexts[k].c_str());
       if (cand.actionTexts.empty()) ImGui::TextUnformatted("(no action)");
+      const LevelStatuses st = candidateLevelStatuses(cand);
+      for (int l = 0; l < search::kNumLevels; ++l)
+        ImGui::TextDisabled("level %d: %s", l + 1, search::levelStatusName(st[l]));
       ImGui::EndTooltip();
     }
     // Two short lines so the labels stay within the thumbnail's width.
     ImGui::TextColored(e.feasible() ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
                        "#%d %.4g%s", i + 1, e.score, e.feasible() ? "" : " inf");
     ImGui::TextDisabled("d%d f %.1e", e.depth, e.cost);
-    ImGui::SameLine();
-    levelBadgesItem(candidateLevelStatuses(cand));
     bool g = ghost;
     if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;
     ui.recordItem("ghost." + std::to_string(i));
