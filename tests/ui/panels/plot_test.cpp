@@ -18,7 +18,7 @@ TEST(Plot, FramesMapToPixelsAndBack) {
   for (int f = 0; f < 11; ++f) EXPECT_EQ(a.sampleAt(a.xOf(f)), f);
   EXPECT_EQ(a.sampleAt(134), 3);  // nearest: 3.4 frames in
   EXPECT_EQ(a.sampleAt(136), 4);
-  EXPECT_EQ(a.sampleAt(0), 0);    // left of the plot: the first frame
+  EXPECT_EQ(a.sampleAt(0), 0);     // left of the plot: the first frame
   EXPECT_EQ(a.sampleAt(999), 10);  // right of it: the last
   EXPECT_EQ((PlotAxis{100, 200, 0}).sampleAt(150), -1);
   EXPECT_EQ((PlotAxis{100, 200, 1}).sampleAt(180), 0);

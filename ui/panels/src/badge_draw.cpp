@@ -47,9 +47,9 @@ void levelBadgesItem(const LevelStatuses& statuses) {
   const float size = std::max(6.f, line - 6);
   const float gap = 5;
   const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float w = drawLevelBadges(ImGui::GetWindowDrawList(),
-                                  ImVec2(p.x, p.y + 0.5f * (line - size)), size, gap, statuses,
-                                  true);
+  const float w =
+      drawLevelBadges(ImGui::GetWindowDrawList(), ImVec2(p.x, p.y + 0.5f * (line - size)), size,
+                      gap, statuses, true);
   ImGui::Dummy(ImVec2(w, line));
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
@@ -67,8 +67,7 @@ void levelBadgeLegend() {
   for (int i = 0; i < 5; ++i) {
     if (i > 0) ImGui::SameLine(0, 14);
     const ImVec2 p = ImGui::GetCursorScreenPos();
-    drawLevelBadge(ImGui::GetWindowDrawList(), ImVec2(p.x + 5, p.y + 0.5f * line), 8, all[i],
-                   true);
+    drawLevelBadge(ImGui::GetWindowDrawList(), ImVec2(p.x + 5, p.y + 0.5f * line), 8, all[i], true);
     ImGui::Dummy(ImVec2(12, line));
     ImGui::SameLine(0, 2);
     ImGui::TextUnformatted(search::levelStatusName(all[i]));

@@ -13,8 +13,8 @@ namespace {
 // Terms whose rows are distances (metres after the precision or scale is divided out); the
 // others mix metres and radians (poses, quaternions, configuration velocities).
 bool isLengthTerm(const std::string& term) {
-  static const char* const kLength[] = {"collision", "position",  "support",   "penetration",
-                                        "stability", "reach",     "height",    "clearance",
+  static const char* const kLength[] = {"collision", "position", "support", "penetration",
+                                        "stability", "reach",    "height",  "clearance",
                                         "region",    "distance"};
   for (const char* k : kLength)
     if (term.find(k) != std::string::npos) return true;
@@ -114,8 +114,7 @@ Explanation explain(const planner::CandidateView* candidate, const NodeInspectio
                     int maxRows) {
   Explanation e;
   // Level 1: the re-run explains with its terms; the candidate's result alone only says that.
-  const bool rerun =
-      inspection && inspection->error.empty() && !inspection->level1.result.feasible;
+  const bool rerun = inspection && inspection->error.empty() && !inspection->level1.result.feasible;
   if (rerun) {
     const levels::EndSpaceResult& r = inspection->level1.result;
     char reason[200];

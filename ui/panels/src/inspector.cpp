@@ -56,9 +56,9 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   const float line = ImGui::GetTextLineHeightWithSpacing();
   for (const ExplainLevel& l : e.levels) {
     ImGui::PushID(l.level);
-    ImGui::TextColored(l.status == search::LevelStatus::kFailed ? ImVec4(0.9f, 0.5f, 0.9f, 1)
-                                                               : kRed,
-                       "Level %d %s", l.level, search::levelStatusName(l.status));
+    ImGui::TextColored(
+        l.status == search::LevelStatus::kFailed ? ImVec4(0.9f, 0.5f, 0.9f, 1) : kRed,
+        "Level %d %s", l.level, search::levelStatusName(l.status));
     ImGui::TextWrapped("%s", l.reason.c_str());
     if (l.count == 0 && l.level > 1) ImGui::TextDisabled("  (no terms recorded)");
     for (int i = l.first; i < l.first + l.count; ++i) {
@@ -83,8 +83,9 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
         std::snprintf(where, sizeof where, "%s %d", r.level == 2 ? "keyframe" : "slice", r.slice);
       std::snprintf(text, sizeof text, "   %s: %s vs %s", where, r.valueText.c_str(),
                     r.toleranceText.c_str());
-      dl->AddText(ImVec2(at.x, at.y + line), ImGui::ColorConvertFloat4ToU32(
-                      selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1)), text);
+      dl->AddText(ImVec2(at.x, at.y + line),
+                  ImGui::ColorConvertFloat4ToU32(selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1)),
+                  text);
       ImGui::PopID();
     }
     ImGui::PopID();
@@ -100,8 +101,9 @@ void physicsLine(const planner::Snapshot& s, UiState& ui) {
   ui.recordItem("inspector.simulate");
   if (!can) ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Let go of the shown candidate's end configuration under gravity for 3 s\n"
-                      "(the physics verifier) and replay it on the timeline.");
+    ImGui::SetTooltip(
+        "Let go of the shown candidate's end configuration under gravity for 3 s\n"
+        "(the physics verifier) and replay it on the timeline.");
   if (ui.physicsClip && ui.physicsClip->candidate == k) {
     const Clip& c = *ui.physicsClip;
     ImGui::SameLine();
@@ -210,8 +212,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   if (ImGui::CollapsingHeader("Actions from the root", ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::vector<int> path = pathTo(s, id);
     const std::string playing = playingAction(ui);
-    if (!playing.empty())
-      ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
+    if (!playing.empty()) ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
     if (path.size() <= 1) ImGui::TextDisabled("(none: the root)");
     for (std::size_t i = 1; i < path.size(); ++i) actionLine(i, s.nodes[path[i]].action, playing);
   }

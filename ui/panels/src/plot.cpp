@@ -115,8 +115,7 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
   }
   dl->PopClipRect();
   dl->PushClipRect(origin, ImVec2(end.x - rangeW - 8, end.y), true);
-  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255),
-              spec.title.c_str());
+  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255), spec.title.c_str());
   dl->PopClipRect();
   if (active && n > 0) return axis.sampleAt(ImGui::GetIO().MousePos.x);
   return -1;

@@ -66,8 +66,8 @@ void levelOneTab(UiState& ui) {
   std::vector<double> cost(n), violation(n);
   for (int i = 0; i < n; ++i) {
     cost[i] = log10Floor(trace[i].cost, kCostFloor);
-    violation[i] = log10Floor(std::max(trace[i].max_eq_violation, trace[i].max_ineq_violation),
-                              kCostFloor);
+    violation[i] =
+        log10Floor(std::max(trace[i].max_eq_violation, trace[i].max_ineq_violation), kCostFloor);
   }
   int& k = ui.solverIteration;
   if (k < 0 || k >= n) k = n - 1;
@@ -76,10 +76,10 @@ void levelOneTab(UiState& ui) {
   PlotSpec c = spec(titled("log10 cost", trace[k].cost, at.c_str()), cost, kCostColour);
   c.cursor = k;
   int hit = drawPlot("##l1cost", c, h);
-  PlotSpec v = spec(titled("log10 max violation",
-                           std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation),
-                           at.c_str()),
-                    violation, kViolationColour);
+  PlotSpec v =
+      spec(titled("log10 max violation",
+                  std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation), at.c_str()),
+           violation, kViolationColour);
   v.cursor = k;
   v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);
   v.referenceLabel = "tolerance";
@@ -164,9 +164,9 @@ void pathTab(UiState& ui) {
   ui.recordItem("solver.path.cost");
   const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
   const bool onViolation = cursor >= 0 && cursor < static_cast<int>(r->sliceViolation.size());
-  PlotSpec v = spec(titled("log10 slice violation", onViolation ? r->sliceViolation[cursor] : 0.0,
-                           "here"),
-                    logOf(r->sliceViolation, kViolationFloor), kViolationColour);
+  PlotSpec v =
+      spec(titled("log10 slice violation", onViolation ? r->sliceViolation[cursor] : 0.0, "here"),
+           logOf(r->sliceViolation, kViolationFloor), kViolationColour);
   v.cursor = onViolation ? cursor : -1;
   v.reference = std::log10(tol);
   v.referenceLabel = "tolerance";
@@ -193,8 +193,7 @@ void solverPanel(const PanelContext& c, UiState& ui) {
     const SolverTab request = ui.solverTabRequest;
     ui.solverTabRequest = SolverTab::kNone;
     auto tab = [&](const char* name, SolverTab t) {
-      return ImGui::BeginTabItem(name, nullptr,
-                                 request == t ? ImGuiTabItemFlags_SetSelected : 0);
+      return ImGui::BeginTabItem(name, nullptr, request == t ? ImGuiTabItemFlags_SetSelected : 0);
     };
     if (tab("Level 1", SolverTab::kLevel1)) {
       levelOneTab(ui);

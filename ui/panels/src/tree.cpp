@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/tree_graph.hpp"
-#include "badge_draw.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -58,7 +58,8 @@ void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& level
                 l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
   for (int l = 1; l < search::kNumLevels; ++l)
     if (levels[l] != search::LevelStatus::kNotRequested)
-      ImGui::Text("level %d (candidates through it): %s", l + 1, search::levelStatusName(levels[l]));
+      ImGui::Text("level %d (candidates through it): %s", l + 1,
+                  search::levelStatusName(levels[l]));
   if (cached) ImGui::TextUnformatted("cached: its final state was evaluated before");
   ImGui::EndTooltip();
 }

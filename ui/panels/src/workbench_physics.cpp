@@ -76,8 +76,8 @@ void Workbench::followSelection() {
   const int k = ui_.selectedCandidate;
   const std::uint64_t hash =
       k >= 0 && k < static_cast<int>(s.candidates.size()) ? s.candidates[k].candidate.stateHash : 0;
-  const std::uint64_t key = hash * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(
-                                                               ui_.selectedNode + 1);
+  const std::uint64_t key =
+      hash * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(ui_.selectedNode + 1);
   Playback& p = ui_.playback;
   if (ui_.physicsClip && ui_.physicsClip->key != hash) {
     ui_.physicsClip.reset();

@@ -34,8 +34,7 @@ struct PlotRange {
 
 /// The range a plot of `values` (non-finite entries ignored) and `reference` (NaN: none) uses:
 /// their extremes padded by 5 %, at least 1 wide around a constant curve.
-PlotRange plotRange(const std::vector<double>& values, double reference, float yTop,
-                    float yBottom);
+PlotRange plotRange(const std::vector<double>& values, double reference, float yTop, float yBottom);
 
 /// The frame shown at time t of a clip with these frame times (rising): the last frame f with
 /// times[f] <= t, 0 before the first frame, -1 when there are no frames.
@@ -49,8 +48,8 @@ struct PlotSpec {
   std::string title;           // drawn at the top left, e.g. "log10 cost (final 0.0412)"
   std::vector<double> values;  // one per sample, in the plot's units (log10 where wanted)
   double reference = std::numeric_limits<double>::quiet_NaN();  // horizontal line, NaN: none
-  std::string referenceLabel;  // drawn at the line's right end ("tolerance")
-  int cursor = -1;             // sample marked by a vertical line, -1 none
+  std::string referenceLabel;         // drawn at the line's right end ("tolerance")
+  int cursor = -1;                    // sample marked by a vertical line, -1 none
   std::uint32_t colour = 0xFFE0B060;  // the curve, ImGui's ABGR (IM_COL32 order)
 };
 

@@ -118,9 +118,9 @@ class Workbench {
   void takeSnapshot();
   void pollInspection(bool wait);
   void startInspection();
-  void startPhysics();              // workbench_physics.cpp
+  void startPhysics();  // workbench_physics.cpp
   void pollPhysics(bool wait);
-  void followSelection();           // a new selection drops the physics clip and the explain row
+  void followSelection();  // a new selection drops the physics clip and the explain row
   void renderViews();
   // ui_.pathClip rebuilt when the selected candidate or its records change, ui_.clip chosen,
   // the playback time kept inside it.
@@ -174,9 +174,9 @@ class Workbench {
   std::future<NodeInspection> inspection_;
   std::future<physics::Report> physics_;  // the simulation of physicsFor_'s end configuration
   struct PhysicsTarget {
-    int candidate = -1;         // Snapshot::candidates index when it was asked for
-    std::uint64_t hash = 0;     // its final state (the selection it belongs to)
-    VecX robot;                 // its last keyframe configuration (empty: home)
+    int candidate = -1;      // Snapshot::candidates index when it was asked for
+    std::uint64_t hash = 0;  // its final state (the selection it belongs to)
+    VecX robot;              // its last keyframe configuration (empty: home)
   } physicsFor_;
   std::uint64_t selectionKey_ = 0;  // selected candidate's hash and node, to see them change
   std::deque<InputEvent> input_;
