@@ -55,9 +55,9 @@ int frameAtTime(const std::vector<double>& times, double t) {
 
 double log10Floor(double v, double floor) { return std::log10(std::max(v, floor)); }
 
-int drawPlot(const char* id, const PlotSpec& spec, float height) {
+int drawPlot(const char* id, const PlotSpec& spec, float height, float width) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float width = std::max(16.f, ImGui::GetContentRegionAvail().x);
+  width = std::max(16.f, width > 0 ? width : ImGui::GetContentRegionAvail().x);
   height = std::max(24.f, height);
   ImGui::InvisibleButton(id, ImVec2(width, height));
   const bool active = ImGui::IsItemActive();
@@ -65,15 +65,28 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
   const ImVec2 end(origin.x + width, origin.y + height);
   dl->AddRectFilled(origin, end, ImGui::GetColorU32(ImGuiCol_FrameBg));
 
-  // The curve keeps clear of the title row at the top; the value range is written at the right
-  // of that row, so short plots have no axis labels to collide.
+  // The curve keeps clear of the title row at the top. The value range is written inside the
+  // plot's right edge (top: high, bottom: low), or after the title where the plot is too short
+  // for two labels.
   const float text = ImGui::GetTextLineHeight();
   const PlotAxis axis{origin.x + 4, end.x - 4, static_cast<int>(spec.values.size())};
   const PlotRange range = plotRange(spec.values, spec.reference, origin.y + text + 5, end.y - 3);
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.1f .. %.1f", range.low, range.high);
-  const float rangeW = ImGui::CalcTextSize(buf).x;
-  dl->AddText(ImVec2(end.x - rangeW - 4, origin.y + 2), IM_COL32(140, 140, 150, 255), buf);
+  const ImU32 grey = IM_COL32(140, 140, 150, 255);
+  char hiText[24], loText[24];
+  std::snprintf(hiText, sizeof hiText, "%.1f", range.high);
+  std::snprintf(loText, sizeof loText, "%.1f", range.low);
+  float titleRight = end.x - 4;
+  if (range.yBottom - range.yTop >= 2 * text) {
+    dl->AddText(ImVec2(end.x - ImGui::CalcTextSize(hiText).x - 3, range.yTop - 2), grey, hiText);
+    dl->AddText(ImVec2(end.x - ImGui::CalcTextSize(loText).x - 3, range.yBottom - text + 2), grey,
+                loText);
+  } else {
+    char both[56];
+    std::snprintf(both, sizeof both, "%s .. %s", loText, hiText);
+    const float w = ImGui::CalcTextSize(both).x;
+    dl->AddText(ImVec2(end.x - w - 4, origin.y + 2), grey, both);
+    titleRight = end.x - w - 8;
+  }
   dl->PushClipRect(origin, end, true);
   if (std::isfinite(spec.reference)) {
     // Dashed, so it does not read as a second curve.
@@ -81,10 +94,10 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
     for (float x = axis.x0; x < axis.x1; x += 8)
       dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, axis.x1), y), IM_COL32(230, 90, 90, 220));
     if (!spec.referenceLabel.empty()) {
-      const ImVec2 s = ImGui::CalcTextSize(spec.referenceLabel.c_str());
-      // Above the line, or below it where the title row would cover it.
+      // At the left (the range labels take the right), above the line or below it where the
+      // title row would cover it.
       const float ly = y - text - 1 < range.yTop ? y + 1 : y - text - 1;
-      dl->AddText(ImVec2(axis.x1 - s.x - 2, ly), IM_COL32(230, 110, 110, 255),
+      dl->AddText(ImVec2(axis.x0 + 2, ly), IM_COL32(230, 110, 110, 255),
                   spec.referenceLabel.c_str());
     }
   }
@@ -114,7 +127,7 @@ int drawPlot(const char* id, const PlotSpec& spec, float height) {
                           IM_COL32(255, 255, 255, 255));
   }
   dl->PopClipRect();
-  dl->PushClipRect(origin, ImVec2(end.x - rangeW - 8, end.y), true);
+  dl->PushClipRect(origin, ImVec2(titleRight, end.y), true);
   dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255), spec.title.c_str());
   dl->PopClipRect();
   if (active && n > 0) return axis.sampleAt(ImGui::GetIO().MousePos.x);

@@ -24,11 +24,26 @@ constexpr double kViolationFloor = 1e-9;  // metres / radians: a nanometre
 const std::uint32_t kCostColour = IM_COL32(96, 176, 224, 255);
 const std::uint32_t kViolationColour = IM_COL32(240, 150, 70, 255);
 
-// Height of each of `plots` plots filling the rest of the panel less `lines` text lines.
-float plotHeight(int plots, int lines) {
-  const float rest =
-      ImGui::GetContentRegionAvail().y - lines * ImGui::GetFrameHeightWithSpacing() - 8;
-  return std::max(40.f, rest / plots - ImGui::GetStyle().ItemSpacing.y);
+// Two plots in the rest of the panel less `lines` lines of widgets below them: side by side
+// when the panel is wide and short (the default layout gives the solver a quarter of the
+// height), else one above the other. Returns the sample clicked in either, -1 none.
+int plotPair(const char* idA, const PlotSpec& a, const char* idB, const PlotSpec& b, int lines) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float rest = avail.y - lines * ImGui::GetFrameHeightWithSpacing() - 8;
+  const bool sideBySide = avail.x > 3.f * rest;
+  int hit = -1, other = -1;
+  if (sideBySide) {
+    const float h = std::max(30.f, rest), w = 0.5f * (avail.x - spacing);
+    hit = drawPlot(idA, a, h, w);
+    ImGui::SameLine();
+    other = drawPlot(idB, b, h, w);
+  } else {
+    const float h = std::max(30.f, 0.5f * rest - ImGui::GetStyle().ItemSpacing.y);
+    hit = drawPlot(idA, a, h);
+    other = drawPlot(idB, b, h);
+  }
+  return hit >= 0 ? hit : other;
 }
 
 std::vector<double> logOf(const std::vector<double>& v, double floor) {
@@ -45,9 +60,12 @@ PlotSpec spec(std::string title, std::vector<double> values, std::uint32_t colou
   return p;
 }
 
+// "log10 cost (final 0.206)": 3 significant digits, 2 for violations (short enough for a plot of
+// half the panel's width).
 std::string titled(const char* what, double value, const char* at) {
   char b[128];
-  std::snprintf(b, sizeof b, "%s (%s %.3g)", what, at, value);
+  const bool violation = std::string(what).find("viol") != std::string::npos;
+  std::snprintf(b, sizeof b, violation ? "%s (%s %.2g)" : "%s (%s %.3g)", what, at, value);
   return b;
 }
 
@@ -71,20 +89,18 @@ void levelOneTab(UiState& ui) {
   }
   int& k = ui.solverIteration;
   if (k < 0 || k >= n) k = n - 1;
-  const float h = plotHeight(2, ui.showTimings ? 3 : 2);
-  const std::string at = "at " + std::to_string(k) + ":";
+  const std::string at = std::to_string(k) + ":";  // the iteration
   PlotSpec c = spec(titled("log10 cost", trace[k].cost, at.c_str()), cost, kCostColour);
   c.cursor = k;
-  int hit = drawPlot("##l1cost", c, h);
   PlotSpec v =
-      spec(titled("log10 max violation",
-                  std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation), at.c_str()),
+      spec(titled("log10 viol", std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation),
+                  at.c_str()),
            violation, kViolationColour);
   v.cursor = k;
   v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);
   v.referenceLabel = "tolerance";
-  const int hit2 = drawPlot("##l1viol", v, h);
-  if (hit < 0) hit = hit2;
+  // Below the plots: the slider, the iteration's line, the timing.
+  const int hit = plotPair("##l1cost", c, "##l1viol", v, ui.showTimings ? 3 : 2);
   if (hit >= 0) k = hit;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   ImGui::SliderInt("##iteration", &k, 0, n - 1, "iteration %d");
@@ -121,17 +137,15 @@ void motionTab(const planner::Snapshot& s, const UiState& ui, int level) {
                                    : "Not solved yet: the planner refines its best candidates.");
     return;
   }
-  const float h = plotHeight(2, 1);
   const PlotSpec c = spec(titled("log10 cost", r->solverCost.back(), "final"),
                           logOf(r->solverCost, kCostFloor), kCostColour);
-  drawPlot("##mcost", c, h);
   const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
-  PlotSpec m = spec(titled("log10 max violation",
-                           r->solverViolation.empty() ? 0.0 : r->solverViolation.back(), "final"),
-                    logOf(r->solverViolation, kViolationFloor), kViolationColour);
+  PlotSpec m = spec(
+      titled("log10 viol", r->solverViolation.empty() ? 0.0 : r->solverViolation.back(), "final"),
+      logOf(r->solverViolation, kViolationFloor), kViolationColour);
   m.reference = std::log10(tol);
   m.referenceLabel = "tolerance";
-  drawPlot("##mviol", m, h);
+  plotPair("##mcost", c, "##mviol", m, 0);
 }
 
 // Path: the playing clip's record, per slice, synced to the timeline.
@@ -142,8 +156,8 @@ void pathTab(UiState& ui) {
   }
   const Clip& clip = *ui.clip;
   const int f = frameAtTime(clip.times, ui.playback.time);
-  ImGui::Text("%s, frame %d / %d, %.2f s", clipSourceName(clip.source), f, clip.numFrames() - 1,
-              f >= 0 ? clip.times[f] : 0.0);
+  ImGui::Text("%s per slice, frame %d / %d, %.2f s", clipSourceName(clip.source), f,
+              clip.numFrames() - 1, f >= 0 ? clip.times[f] : 0.0);
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {
     if (clip.source == ClipSource::kPhysics)
@@ -156,23 +170,18 @@ void pathTab(UiState& ui) {
   // the initial configuration has none, a keyframe clip repeats its last).
   const int slice = sliceOfFrame(clip, f);
   const int cursor = slice < static_cast<int>(r->sliceCost.size()) ? slice : -1;
-  const float h = plotHeight(2, 1);
-  PlotSpec c = spec(titled("log10 slice cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
+  PlotSpec c = spec(titled("log10 cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
                     logOf(r->sliceCost, kCostFloor), kCostColour);
   c.cursor = cursor;
-  int hit = drawPlot("##scost", c, h);
-  ui.recordItem("solver.path.cost");
   const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
   const bool onViolation = cursor >= 0 && cursor < static_cast<int>(r->sliceViolation.size());
-  PlotSpec v =
-      spec(titled("log10 slice violation", onViolation ? r->sliceViolation[cursor] : 0.0, "here"),
-           logOf(r->sliceViolation, kViolationFloor), kViolationColour);
+  PlotSpec v = spec(titled("log10 viol", onViolation ? r->sliceViolation[cursor] : 0.0, "here"),
+                    logOf(r->sliceViolation, kViolationFloor), kViolationColour);
   v.cursor = onViolation ? cursor : -1;
   v.reference = std::log10(tol);
   v.referenceLabel = "tolerance";
-  const int hit2 = drawPlot("##sviol", v, h);
+  const int hit = plotPair("##scost", c, "##sviol", v, 0);
   ui.recordItem("solver.path.violation");
-  if (hit < 0) hit = hit2;
   const int frame = frameOfSlice(clip, hit);
   if (frame >= 0) {
     ui.playback.time = clip.times[frame];

@@ -53,9 +53,9 @@ struct PlotSpec {
   std::uint32_t colour = 0xFFE0B060;  // the curve, ImGui's ABGR (IM_COL32 order)
 };
 
-/// Draws `spec` as one ImGui item `height` pixels high across the available width (main thread,
-/// inside a window). Returns the sample under the mouse while the plot is clicked or dragged
-/// (left button), else -1. `id` must be unique within the window.
-int drawPlot(const char* id, const PlotSpec& spec, float height);
+/// Draws `spec` as one ImGui item `height` pixels high and `width` wide (0: the available width;
+/// main thread, inside a window). Returns the sample under the mouse while the plot is clicked
+/// or dragged (left button), else -1. `id` must be unique within the window.
+int drawPlot(const char* id, const PlotSpec& spec, float height, float width = 0);
 
 }  // namespace lgp::ui
