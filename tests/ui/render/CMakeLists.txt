@@ -9,3 +9,6 @@ target_link_libraries(render_test PRIVATE lgp_render)
 # render_test calls GL directly to set up and check the state the renderer must restore.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 target_link_libraries(render_test PRIVATE OpenGL::OpenGL)
+
+lgp_add_test(video_test video_test.cpp)
+target_link_libraries(video_test PRIVATE lgp_video)
