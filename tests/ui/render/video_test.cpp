@@ -132,9 +132,9 @@ TEST(Video, BadInputThrowsNamingThePath) {
               w.finish();
             }).find("no frames"),
             std::string::npos);
-  EXPECT_NE(message([&] { VideoWriter w((dir / "missing" / "a.mp4").string(), 96, 64); })
-                .find("missing"),
-            std::string::npos);
+  EXPECT_NE(
+      message([&] { VideoWriter w((dir / "missing" / "a.mp4").string(), 96, 64); }).find("missing"),
+      std::string::npos);
   EXPECT_NE(message([&] { probeVideo((dir / "nothing.mp4").string()); }).find("nothing.mp4"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(p));

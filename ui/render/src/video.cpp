@@ -100,7 +100,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height,
   } else {
     v.fail("unknown codec '" + options.codec + "' (libx264 or mpeg4)");
   }
-  if (!codec) v.fail("this libavcodec has no " + (options.codec.empty() ? std::string("H.264 or MPEG-4") : options.codec) + " encoder");
+  if (!codec)
+    v.fail("this libavcodec has no " +
+           (options.codec.empty() ? std::string("H.264 or MPEG-4") : options.codec) + " encoder");
   v.codecName = codec->name;
 
   v.temp = path + ".tmp";
@@ -147,9 +149,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height,
   v.frame->height = e->height;
   rc = av_frame_get_buffer(v.frame, 0);
   if (rc < 0) v.fail("cannot allocate a frame", rc);
-  v.scale = sws_getContext(v.encodedWidth, v.encodedHeight, AV_PIX_FMT_RGBA, v.encodedWidth,
-                           v.encodedHeight, AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_BITEXACT |
-                           SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
+  v.scale = sws_getContext(
+      v.encodedWidth, v.encodedHeight, AV_PIX_FMT_RGBA, v.encodedWidth, v.encodedHeight,
+      AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_BITEXACT | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
   if (!v.scale) v.fail("cannot create the RGBA to YUV converter");
 
   rc = avio_open(&v.format->pb, v.temp.c_str(), AVIO_FLAG_WRITE);

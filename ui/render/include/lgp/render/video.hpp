@@ -16,10 +16,10 @@
 namespace lgp::render {
 
 struct VideoOptions {
-  int fps = 30;           // frames per second of the file, 1..240
-  std::string codec;      // "" (libx264, else mpeg4), "libx264" or "mpeg4"
-  int quality = 20;       // libx264: constant rate factor (0 lossless .. 51); mpeg4: qscale
-                          // derived from it; lower is better
+  int fps = 30;       // frames per second of the file, 1..240
+  std::string codec;  // "" (libx264, else mpeg4), "libx264" or "mpeg4"
+  int quality = 20;   // libx264: constant rate factor (0 lossless .. 51); mpeg4: qscale
+                      // derived from it; lower is better
 };
 
 /// Writes frames of one size into an MP4 file. The file appears at `path` only when finish()
@@ -40,7 +40,7 @@ class VideoWriter {
   /// Flushes the encoder, writes the trailer and moves the file into place. Throws.
   void finish();
 
-  int frames() const;            // frames added so far
+  int frames() const;                // frames added so far
   const std::string& codec() const;  // the encoder in use: "libx264" or "mpeg4"
 
  private:
