@@ -37,6 +37,9 @@ struct Args {
   bool run = false;
   int threads = 0;  // 0: the scene's
   int benchFrames = 0;
+  std::string framesDir;  // --frames DIR: the animation as numbered PNGs
+  std::string video;      // --video OUT.mp4
+  int fps = 30;
   int objects = 0;  // > 0: generate a problem instead of loading SCENE
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* framesFlag = nullptr;
@@ -120,8 +123,9 @@ int run(const Args& a) {
 
   const std::string scenePath = a.scene.empty() ? defaultScene() : a.scene;
   if (a.headless) {
-    if (a.snapshot.empty())
-      throw lgp::InputError("--snapshot", "--headless needs --snapshot OUT.png");
+    if (a.snapshot.empty() && a.framesDir.empty() && a.video.empty())
+      throw lgp::InputError("--snapshot",
+                            "--headless needs --snapshot OUT.png, --frames DIR or --video OUT.mp4");
     lgp::ui::HeadlessOptions h;
     h.scenePath = scenePath;
     h.snapshot = a.snapshot;
@@ -136,9 +140,14 @@ int run(const Args& a) {
     h.frames = a.frames;
     h.exportDir = a.exportDir;
     h.timings = a.timings;
+    h.framesDir = a.framesDir;
+    h.video = a.video;
+    h.fps = a.fps;
     return lgp::ui::runHeadless(h);
   }
   if (!a.snapshot.empty()) throw lgp::InputError("--snapshot", "only with --headless");
+  if (!a.framesDir.empty()) throw lgp::InputError("--frames", "only with --headless");
+  if (!a.video.empty()) throw lgp::InputError("--video", "only with --headless");
   if (!lgp::ui::displayAvailable()) {
     std::cerr << "lgp-workbench: no display ($DISPLAY and $WAYLAND_DISPLAY are unset).\n"
                  "  For a picture of the workbench without a display run:\n"
@@ -186,8 +195,14 @@ int main(int argc, char** argv) {
                "Do not stop when the plan reaches the bound of the scene's pieces");
   app.add_option("--select", a.select, "Headless: best (default), none, or a node id to select");
   app.add_option("--panel", a.panel, "Headless: all (default), viewport, tree or candidates");
-  a.framesFlag = app.add_option("--frames", a.frames,
-                                "Frames to draw: headless >= 3 (default 3); window: close after N");
+  a.framesFlag =
+      app.add_option("--frame-count", a.frames,
+                     "Frames to draw: headless >= 3 (default 3); window: close after N");
+  app.add_option("--frames", a.framesDir,
+                 "Headless: write the selected candidate's animation as DIR/frame-NNNNN.png");
+  app.add_option("--video", a.video,
+                 "Headless: encode the selected candidate's animation into OUT.mp4 (H.264)");
+  app.add_option("--fps", a.fps, "With --frames / --video: frames per second (default 30)");
   app.add_option("--export", a.exportDir,
                  "Directory for exports (Ctrl+E; headless: written after the snapshot)");
   app.add_flag("--run", a.run, "Window: start the search at once");

@@ -35,7 +35,7 @@ case $case in
     for p in viewport tree candidates; do
       expect 0 --headless "$tower6" --snapshot "$work/$p.png" --panel $p --size 320x240 --rollouts 20
     done
-    expect 0 --headless "$tower6" --snapshot "$work/n.png" --select 3 --rollouts 20 --frames 5 --mode mcts --no-bound-stop
+    expect 0 --headless "$tower6" --snapshot "$work/n.png" --select 3 --rollouts 20 --frame-count 5 --mode mcts --no-bound-stop
     contains "$work/out" "20 iterations, 21 nodes"
     # the default mode (guided) builds tower6's deepest tower (depth 5: r = 51.2) in its first
     # iteration and stops there, at the bound of the pieces
@@ -97,10 +97,10 @@ case $case in
     ;;
   xvfb_window)
     command -v xvfb-run >/dev/null || skip "xvfb-run is not installed (apt-get install xvfb xauth)"
-    xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$tower6" --frames 5 --export "$work" \
+    xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$tower6" --frame-count 5 --export "$work" \
       >"$work/out" 2>"$work/err" || fail "the window run failed: $(cat "$work/err")"
     contains "$work/out" "closed after 5 frames"
-    # --frames with --export exports the last frame through the window's own read-back.
+    # --frame-count with --export exports the last frame through the window's own read-back.
     [ -s "$work/tower6-screenshot.png" ] || fail "no screenshot of the window"
     python3 - "$work/tower6-screenshot.png" <<'PY' || fail "the window screenshot is blank or mis-sized"
 import struct, sys, zlib
@@ -118,7 +118,7 @@ PY
     "$lgp" check "$work/tower6-scene.yaml" >/dev/null || fail "the exported scene does not check"
     # Closing the window while the search runs stops it cleanly (exit 0, the thread joined).
     xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$src/assets/scenes/tower12.yaml" --run \
-      --rollouts 1000000 --frames 20 >"$work/out2" 2>"$work/err2" ||
+      --rollouts 1000000 --frame-count 20 >"$work/out2" 2>"$work/err2" ||
       fail "closing during a search failed: $(cat "$work/err2")"
     contains "$work/err2" "stopping the search"
     contains "$work/out2" "closed after 20 frames"

@@ -26,5 +26,5 @@ add_library(lgp_ui STATIC
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui
-  PUBLIC lgp_engine lgp_render
+  PUBLIC lgp_engine lgp_render lgp_video
   PRIVATE PkgConfig::IMGUI glfw OpenGL::OpenGL ${CMAKE_DL_LIBS})

@@ -16,6 +16,7 @@
 #include "lgp/core/timer.hpp"
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
+#include "lgp/render/video.hpp"
 #include "lgp/ui/front_ends.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/workbench.hpp"
@@ -35,6 +36,57 @@ int parseSelect(const std::string& text) {
   return static_cast<int>(v);
 }
 
+// The selected candidate's clip from start to end at o.fps, every frame drawn with the fixed
+// frame time and the playback paused at the frame's time, so a frame depends only on its time.
+void writeAnimation(const HeadlessOptions& o, Workbench& wb, render::Framebuffer& target,
+                    const Workbench::FrameInput& in, HeadlessResult* r) {
+  // Levels 2 and 3 run on the planner's refinement thread: wait for them to finish, so the
+  // clip (and the bytes) do not depend on how fast this machine is.
+  wb.planner().waitFor([](const planner::Snapshot& s) { return s.refining == 0; }, 1e9);
+  target.bind();
+  wb.frame(in);
+  const std::shared_ptr<const Clip> clip = wb.ui().clip;
+  if (!clip || clip->empty())
+    throw InputError(!o.video.empty() ? "--video" : "--frames",
+                     "nothing to animate: the selected candidate has no level-2 or level-3 "
+                     "motion (" + std::string(wb.snapshot().candidates.empty()
+                                                   ? "the search found no candidate"
+                                                   : "no level-1-feasible candidate was refined, "
+                                                     "or its levels 2 and 3 failed") +
+                         ")");
+  const int n = static_cast<int>(std::floor(clip->duration() * o.fps + 1e-9)) + 1;
+  std::unique_ptr<render::VideoWriter> video;
+  if (!o.video.empty()) {
+    render::VideoOptions vo;
+    vo.fps = o.fps;
+    video = std::make_unique<render::VideoWriter>(o.video, o.width, o.height, vo);
+    r->videoCodec = video->codec();
+  }
+  if (!o.framesDir.empty()) std::filesystem::create_directories(o.framesDir);
+  Playback& play = wb.ui().playback;
+  for (int k = 0; k < n; ++k) {
+    play.playing = false;
+    play.time = std::min(clip->duration(), static_cast<double>(k) / o.fps);
+    // Two frames per time: the first renders the viewport at the new time, the second shows
+    // it settled in every panel (the timeline's cursor, the plots).
+    for (int f = 0; f < 2; ++f) {
+      target.bind();
+      wb.frame(in);
+    }
+    const render::Image img = target.read();
+    if (!o.framesDir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame-%05d.png", k);
+      render::writePng((std::filesystem::path(o.framesDir) / name).string(), img);
+    }
+    if (video) video->add(img);
+    if (k == n - 1) r->image = img;
+  }
+  if (video) video->finish();
+  r->animationFrames = n;
+  r->animationSource = clipSourceName(clip->source);
+}
+
 }  // namespace
 
 HeadlessResult renderHeadless(const HeadlessOptions& o) {
@@ -42,9 +94,25 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     throw InputError("--size", "WxH with each side in 64..8192 expected, got " +
                                    std::to_string(o.width) + "x" + std::to_string(o.height));
   if (o.rollouts < 0) throw InputError("--rollouts", "a non-negative integer is expected");
-  if (o.frames < 3) throw InputError("--frames", "at least 3 frames are needed");
+  if (o.frames < 3) throw InputError("--frame-count", "at least 3 frames are needed");
   const int select = parseSelect(o.select);
   if (!o.snapshot.empty()) checkOutputDirectory(o.snapshot, "--snapshot");
+  const bool animate = !o.framesDir.empty() || !o.video.empty();
+  if (o.fps < 1 || o.fps > 120)
+    throw InputError("--fps", "frames per second in 1..120 expected, got " + std::to_string(o.fps));
+  if (!o.video.empty()) checkOutputDirectory(o.video, "--video");
+  if (!o.framesDir.empty()) {
+    namespace fs = std::filesystem;
+    const fs::path dir(o.framesDir);
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw InputError("--frames", "'" + o.framesDir + "' exists and is not a directory");
+    if (!fs::exists(dir, ec)) {
+      const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+      if (!fs::is_directory(parent, ec))
+        throw InputError("--frames", "the directory '" + parent.string() + "' does not exist");
+    }
+  }
   if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
     throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
   scene::Scene scene = scene::loadScene(o.scenePath);
@@ -101,6 +169,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   HeadlessResult r;
   r.image = target.read();
   if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
+  if (animate) writeAnimation(o, wb, target, in, &r);
   r.iterations = wb.snapshot().counters.iterations;
   r.nodes = wb.snapshot().totalNodes;
   r.best = bestScoreText(wb.snapshot());
@@ -108,9 +177,17 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
 }
 
 int runHeadless(const HeadlessOptions& o) {
-  if (o.snapshot.empty()) throw InputError("--snapshot", "a PNG file to write is needed");
+  if (o.snapshot.empty() && o.framesDir.empty() && o.video.empty())
+    throw InputError("--snapshot", "a PNG file to write is needed");
   const HeadlessResult r = renderHeadless(o);
   for (const std::string& f : r.exported) std::printf("wrote %s\n", f.c_str());
+  if (!o.framesDir.empty())
+    std::printf("wrote %d frames of the %s into %s (%d fps)\n", r.animationFrames,
+                r.animationSource.c_str(), o.framesDir.c_str(), o.fps);
+  if (!o.video.empty())
+    std::printf("wrote %s (%d frames of the %s, %d fps, %s)\n", o.video.c_str(),
+                r.animationFrames, r.animationSource.c_str(), o.fps, r.videoCodec.c_str());
+  if (o.snapshot.empty()) return 0;
   render::writePng(o.snapshot, r.image);
   std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),
               o.width, o.height, r.iterations, r.nodes, r.best.c_str());

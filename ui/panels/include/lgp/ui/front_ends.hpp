@@ -29,6 +29,12 @@ struct HeadlessOptions {
   int frames = 3;         // frames drawn (>= 3: ImGui settles focus on frame 1)
   std::string exportDir;  // non-empty: also write the Ctrl+E exports there
   bool timings = false;   // show measured times (then the PNG varies between runs)
+  // The selected candidate's animation (its clip: level 3's path, else level 2's keyframes),
+  // from its start to its end at `fps` frames per second, as numbered PNGs into `framesDir`
+  // (frame-00000.png, ...) and / or an MP4 file `video` (render::VideoWriter).
+  std::string framesDir;
+  std::string video;
+  int fps = 30;  // 1..120
 };
 
 /// What a headless run drew.
@@ -37,6 +43,9 @@ struct HeadlessResult {
   std::vector<std::string> exported;  // files written by HeadlessOptions::exportDir
   int iterations = 0, nodes = 0;
   std::string best;  // r - f of the best candidate, "-" when none
+  int animationFrames = 0;       // frames written to framesDir / video
+  std::string animationSource;   // clipSourceName of what was animated
+  std::string videoCodec;        // the encoder used for `video`
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as
