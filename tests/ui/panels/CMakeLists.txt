@@ -9,6 +9,7 @@ lgp_add_test(panels_test
 target_link_libraries(panels_test PRIVATE lgp_ui)
 
 lgp_add_test(workbench_test
+  animation_test.cpp
   export_test.cpp
   golden_test.cpp
   smoke_test.cpp)
