@@ -195,9 +195,8 @@ int main(int argc, char** argv) {
                "Do not stop when the plan reaches the bound of the scene's pieces");
   app.add_option("--select", a.select, "Headless: best (default), none, or a node id to select");
   app.add_option("--panel", a.panel, "Headless: all (default), viewport, tree or candidates");
-  a.framesFlag =
-      app.add_option("--frame-count", a.frames,
-                     "Frames to draw: headless >= 3 (default 3); window: close after N");
+  a.framesFlag = app.add_option("--frame-count", a.frames,
+                                "Frames to draw: headless >= 3 (default 3); window: close after N");
   app.add_option("--frames", a.framesDir,
                  "Headless: write the selected candidate's animation as DIR/frame-NNNNN.png");
   app.add_option("--video", a.video,

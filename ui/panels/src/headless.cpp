@@ -49,10 +49,11 @@ void writeAnimation(const HeadlessOptions& o, Workbench& wb, render::Framebuffer
   if (!clip || clip->empty())
     throw InputError(!o.video.empty() ? "--video" : "--frames",
                      "nothing to animate: the selected candidate has no level-2 or level-3 "
-                     "motion (" + std::string(wb.snapshot().candidates.empty()
-                                                   ? "the search found no candidate"
-                                                   : "no level-1-feasible candidate was refined, "
-                                                     "or its levels 2 and 3 failed") +
+                     "motion (" +
+                         std::string(wb.snapshot().candidates.empty()
+                                         ? "the search found no candidate"
+                                         : "no level-1-feasible candidate was refined, "
+                                           "or its levels 2 and 3 failed") +
                          ")");
   const int n = static_cast<int>(std::floor(clip->duration() * o.fps + 1e-9)) + 1;
   std::unique_ptr<render::VideoWriter> video;
@@ -185,8 +186,8 @@ int runHeadless(const HeadlessOptions& o) {
     std::printf("wrote %d frames of the %s into %s (%d fps)\n", r.animationFrames,
                 r.animationSource.c_str(), o.framesDir.c_str(), o.fps);
   if (!o.video.empty())
-    std::printf("wrote %s (%d frames of the %s, %d fps, %s)\n", o.video.c_str(),
-                r.animationFrames, r.animationSource.c_str(), o.fps, r.videoCodec.c_str());
+    std::printf("wrote %s (%d frames of the %s, %d fps, %s)\n", o.video.c_str(), r.animationFrames,
+                r.animationSource.c_str(), o.fps, r.videoCodec.c_str());
   if (o.snapshot.empty()) return 0;
   render::writePng(o.snapshot, r.image);
   std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),
@@ -219,14 +220,40 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     wb.apply(Command{Command::Kind::kRerunLevel1});
     wb.finishInspection();
   }
-  // The same frames measured twice: while the search runs (it takes one core of the machine's
-  // CPUs, which the software rasterizer shares) and after pausing it.
-  for (const bool running : {true, false}) {
-    if (!running) {
+  // Playback needs the best candidate's level-2/3 motion from the refinement thread: keep
+  // drawing (the search runs) until the timeline has a clip, at most two minutes.
+  Stopwatch waiting;
+  while ((!wb.ui().clip || wb.ui().clip->empty()) && waiting.seconds() < 120) {
+    target.bind();
+    wb.frame(in);
+    if (wb.ui().selectedNode < 0 && !wb.snapshot().candidates.empty())
+      wb.ui().selectedNode = wb.snapshot().candidates.front().candidate.node;
+  }
+  const std::shared_ptr<const Clip> clip = wb.ui().clip;
+  if (clip && !clip->empty())
+    std::printf("playing the %s of the best candidate: %d frames, %.1f s (ready after %.1f s)\n",
+                clipSourceName(clip->source), clip->numFrames(), clip->duration(),
+                waiting.seconds());
+  else
+    std::printf("no clip to play after %.0f s: the playback rows measure a still viewport\n",
+                waiting.seconds());
+  // The same frames measured three ways: while the search runs (it takes one core of the
+  // machine's CPUs, which the software rasterizer shares), while it runs and the timeline
+  // plays the clip (the viewport re-renders every frame), and playing after pausing the search.
+  struct Phase {
+    const char* name;
+    bool running, playing;
+  };
+  for (const Phase phase :
+       {Phase{"search running", true, false}, Phase{"search running, playing", true, true},
+        Phase{"search paused, playing", false, true}}) {
+    if (!phase.running && wb.planner().snapshot()->state == planner::RunState::kRunning) {
       wb.planner().pause();
       wb.planner().waitFor(
           [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
     }
+    wb.ui().playback.playing = phase.playing;
+    wb.ui().playback.loop = true;
     std::vector<double> ms;
     ms.reserve(frames);
     FrameTimes sum;
@@ -249,9 +276,8 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     const auto at = [&ms](double q) {
       return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))];
     };
-    std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)\n", frames,
-                width, height, scene.objects.size(), running ? "running" : "paused",
-                s.counters.iterations, s.totalNodes);
+    std::printf("%d frames at %dx%d, %zu objects, %s (%d iterations, %d nodes)\n", frames, width,
+                height, scene.objects.size(), phase.name, s.counters.iterations, s.totalNodes);
     std::printf("  frame time ms: median %.2f, p95 %.2f, max %.2f\n", at(0.5), at(0.95), ms.back());
     std::printf(
         "  mean per frame ms: snapshot %.2f, offscreen views %.2f (%d renders), panels "

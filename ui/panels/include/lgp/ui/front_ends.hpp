@@ -42,10 +42,10 @@ struct HeadlessResult {
   render::Image image;                // the last frame, top row first
   std::vector<std::string> exported;  // files written by HeadlessOptions::exportDir
   int iterations = 0, nodes = 0;
-  std::string best;  // r - f of the best candidate, "-" when none
-  int animationFrames = 0;       // frames written to framesDir / video
-  std::string animationSource;   // clipSourceName of what was animated
-  std::string videoCodec;        // the encoder used for `video`
+  std::string best;             // r - f of the best candidate, "-" when none
+  int animationFrames = 0;      // frames written to framesDir / video
+  std::string animationSource;  // clipSourceName of what was animated
+  std::string videoCodec;       // the encoder used for `video`
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as
