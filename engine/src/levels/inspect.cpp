@@ -29,8 +29,18 @@ Level1Inspection inspectLevel1(const scene::Scene& scene, const logic::Problem& 
   out.buildSeconds = clock.seconds();
   Rng rng(seed);
   clock.reset();
-  out.result = solveEndSpace(scene, out.structure, defaultEndSpaceSolverOptions(), rng, options);
+  optim::Options solver = defaultEndSpaceSolverOptions();
+  solver.record_trace = true;
+  solver.record_iterates = true;
+  out.result = solveEndSpace(scene, out.structure, solver, rng, options);
   out.solveSeconds = clock.seconds();
+  if (!out.result.report.iterates.empty()) {
+    EndSpaceProblem problem(scene, out.structure, options);
+    out.iteratePoses.reserve(out.result.report.iterates.size());
+    for (const VecX& x : out.result.report.iterates)
+      out.iteratePoses.push_back(problem.bodyPoses(x));
+    out.result.report.iterates.clear();  // the poses say it; x is not needed twice
+  }
   const EndSpaceResult& r = out.result;
   out.terms.reserve(r.terms.size());
   for (size_t i = 0; i < r.terms.size(); ++i) {

@@ -547,6 +547,7 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     rec.seconds = clock_.seconds();
     ++rep_.iterations;
     if (opt_.record_trace) rep_.trace.push_back(rec);
+    if (opt_.record_iterates) rep_.iterates.push_back(cur_.x);
     if (opt_.callback) {
       const CallbackResult r = opt_.callback(rec);
       if (r == CallbackResult::kStop) {

@@ -113,6 +113,15 @@ TEST_F(Tower3, InspectionReproducesTheSearchEvaluationAndReportsEveryTerm) {
   EXPECT_NEAR(cost, in.result.cost, 1e-12);
   EXPECT_NEAR(worst, std::max(in.result.maxEqViolation, in.result.maxIneqViolation), 1e-12);
   EXPECT_EQ(termLabel(scene, in.terms.front().info), "support_area: cyl1 on build_table");
+  // The end configuration after every iteration (the workbench's solver slider shows them): one
+  // per trace record, the last one the result's poses.
+  ASSERT_EQ(in.iteratePoses.size(), in.result.report.trace.size());
+  ASSERT_EQ(in.iteratePoses.back().size(), in.result.poses.size());
+  for (size_t b = 0; b < in.result.poses.size(); ++b)
+    EXPECT_LT((in.iteratePoses.back()[b].pos - in.result.poses[b].pos).norm(), 1e-12) << b;
+  EXPECT_GT((in.iteratePoses.front()[3].pos - in.result.poses[3].pos).norm() +
+                (in.iteratePoses.front()[4].pos - in.result.poses[4].pos).norm(),
+            0.0);
 }
 
 // The closed-form end-space Jacobian on what the search produces: random rollouts of generated

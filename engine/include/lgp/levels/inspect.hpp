@@ -31,6 +31,9 @@ struct Level1Inspection {
   std::vector<TermReport> terms;  // in the NLP's term order
   double buildSeconds = 0;        // structure + NLP construction, seconds
   double solveSeconds = 0;        // solver wall time, seconds
+  // World pose of every body after each Newton iteration (one per result.report.trace entry):
+  // the end configuration as the solver moved it.
+  std::vector<std::vector<Pose>> iteratePoses;
 };
 
 /// Runs level 1 on `state` with defaultEndSpaceSolverOptions() (trace on) and the evaluation

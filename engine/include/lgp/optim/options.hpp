@@ -87,6 +87,7 @@ struct Options {
 
   // --- Monitoring -----------------------------------------------------------------------------
   bool record_trace = true;             // fill Report::trace
+  bool record_iterates = false;         // fill Report::iterates (x after every iteration)
   IterationCallback callback;           // may be empty
   std::atomic<bool>* cancel = nullptr;  // read before every iteration and line-search trial
 

@@ -76,6 +76,9 @@ struct Report {
   double mu = 0.0;   // final penalty parameter (warm start input)
 
   std::vector<IterationRecord> trace;  // one per Newton iteration (Options::record_trace)
+  // The iterate x after each Newton iteration, as trace (Options::record_iterates): what the
+  // workbench shows when its solver slider scrubs the iterations.
+  std::vector<VecX> iterates;
 
   bool converged() const { return termination == Termination::kConverged; }
   /// One line: termination, cost, violations, iteration counts, time.
