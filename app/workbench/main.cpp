@@ -2,7 +2,9 @@
 // rendered on an EGL surfaceless context (docs/workbench.md).
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -40,7 +42,8 @@ struct Args {
   std::string framesDir;  // --frames DIR: the animation as numbered PNGs
   std::string video;      // --video OUT.mp4
   int fps = 30;
-  int objects = 0;  // > 0: generate a problem instead of loading SCENE
+  int objects = 0;   // > 0: generate a problem instead of loading SCENE
+  std::string time;  // headless: seconds into the best candidate's clip ("" none)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* framesFlag = nullptr;
 };
@@ -88,6 +91,16 @@ std::uint64_t parseSeed(const std::string& text) {
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
     throw lgp::InputError("--seed", "a non-negative integer is expected, got '" + text + "'");
+  return v;
+}
+
+// --time: seconds, a finite number >= 0 written whole ("2", "0.5", "1e1"; not "2s" or "nan").
+double parseTime(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+    throw lgp::InputError(
+        "--time", "a time in seconds (a finite number >= 0) is expected, got '" + text + "'");
   return v;
 }
 
@@ -143,9 +156,11 @@ int run(const Args& a) {
     h.framesDir = a.framesDir;
     h.video = a.video;
     h.fps = a.fps;
+    if (!a.time.empty()) h.time = parseTime(a.time);
     return lgp::ui::runHeadless(h);
   }
   if (!a.snapshot.empty()) throw lgp::InputError("--snapshot", "only with --headless");
+  if (!a.time.empty()) throw lgp::InputError("--time", "only with --headless");
   if (!a.framesDir.empty()) throw lgp::InputError("--frames", "only with --headless");
   if (!a.video.empty()) throw lgp::InputError("--video", "only with --headless");
   if (!lgp::ui::displayAvailable()) {
@@ -210,6 +225,8 @@ int main(int argc, char** argv) {
   app.add_option("--bench-frames", a.benchFrames,
                  "Measure N frames of the full workbench headless while the search runs");
   app.add_option("--objects", a.objects, "With --bench-frames: a generated problem of N objects");
+  app.add_option("--time", a.time,
+                 "Headless: draw the best candidate's motion (level 3, else level 2) at T s");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
