@@ -310,8 +310,6 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
       wb.planner().waitFor(
           [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
     }
-    wb.ui().playback.playing = phase.playing;
-    wb.ui().playback.loop = true;
     std::vector<double> ms;
     ms.reserve(frames);
     FrameTimes sum;
