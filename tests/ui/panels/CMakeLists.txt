@@ -15,6 +15,7 @@ target_link_libraries(panels_test PRIVATE lgp_ui)
 
 lgp_add_test(workbench_test
   analysis_test.cpp
+  animation_test.cpp
   export_test.cpp
   golden_test.cpp
   smoke_test.cpp)

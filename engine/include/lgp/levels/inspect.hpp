@@ -34,6 +34,9 @@ struct Level1Inspection {
   double solveSeconds = 0;        // solver wall time, seconds
   double feasibilityTolerance = EndSpaceOptions().feasibilityTolerance;  // of the re-run
                                                                          // (scaled units)
+  // World pose of every body after each Newton iteration (one per result.report.trace entry):
+  // the end configuration as the solver moved it.
+  std::vector<std::vector<Pose>> iteratePoses;
 };
 
 /// Runs level 1 on `state` with defaultEndSpaceSolverOptions() (trace on) and the evaluation
