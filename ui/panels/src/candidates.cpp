@@ -1,11 +1,13 @@
 // Candidates: the top-K end configurations as rendered thumbnails with their scores, side by
-// side. Click shows one in the viewport (and selects its tree node); "ghost" overlays a second.
+// side, with the level badges (L1 L2 L3). Click shows one in the viewport (and selects its tree
+// node); "ghost" overlays a second.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 
+#include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -54,6 +56,18 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
       clicked = ImGui::Button("...", ImVec2(side + 4, side + 4));
     }
     ui.recordItem("candidate." + std::to_string(i));
+    {
+      // The level badges in the thumbnail's top right corner, on a dark backdrop, so the strip
+      // keeps its width.
+      const ImVec2 hi = ImGui::GetItemRectMax(), lo = ImGui::GetItemRectMin();
+      const float size = 7, gap = 3, pad = 3;
+      const float w = 3 * size + 2 * gap;
+      const ImVec2 a(hi.x - w - 2 * pad - 3, lo.y + 3), b(hi.x - 3, lo.y + 3 + size + 2 * pad);
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      dl->AddRectFilled(a, b, IM_COL32(20, 20, 24, 200), 3);
+      drawLevelBadges(dl, ImVec2(a.x + pad, a.y + pad), size, gap, candidateLevelStatuses(cand),
+                      true);
+    }
     ImGui::PopStyleVar();
     ImGui::PopStyleColor();
     if (clicked) {
@@ -67,6 +81,9 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
       for (std::size_t k = 0; k < cand.actionTexts.size(); ++k)
         ImGui::Text("%2zu. %s", k + 1, cand.actionTexts[k].c_str());
       if (cand.actionTexts.empty()) ImGui::TextUnformatted("(no action)");
+      const LevelStatuses st = candidateLevelStatuses(cand);
+      for (int l = 0; l < search::kNumLevels; ++l)
+        ImGui::TextDisabled("level %d: %s", l + 1, search::levelStatusName(st[l]));
       ImGui::EndTooltip();
     }
     // Two short lines so the labels stay within the thumbnail's width.

@@ -18,6 +18,7 @@
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
+#include "lgp/render/video.hpp"
 #include "lgp/ui/front_ends.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/workbench.hpp"
@@ -43,6 +44,52 @@ int parseSelect(const std::string& text) {
   return static_cast<int>(v);
 }
 
+// The selected candidate's clip from start to end at o.fps, every frame drawn with the fixed
+// frame time and the playback paused at the frame's time, so a frame depends only on its time.
+void writeAnimation(const HeadlessOptions& o, Workbench& wb, render::Framebuffer& target,
+                    const Workbench::FrameInput& in, HeadlessResult* r) {
+  // renderHeadless waited for levels 2 and 3 of the best candidates (the refinement thread), so
+  // the clip, and the bytes, do not depend on how fast this machine is.
+  target.bind();
+  wb.frame(in);
+  const std::shared_ptr<const Clip> clip = wb.ui().clip;
+  if (!clip || clip->empty())
+    throw InputError(!o.video.empty() ? "--video" : "--frames",
+                     "the selected candidate has no level-2 or level-3 motion to animate (" +
+                         motionStatusText(wb.snapshot(), wb.ui().selectedCandidate) + ")");
+  const int n = static_cast<int>(std::floor(clip->duration() * o.fps + 1e-9)) + 1;
+  std::unique_ptr<render::VideoWriter> video;
+  if (!o.video.empty()) {
+    render::VideoOptions vo;
+    vo.fps = o.fps;
+    video = std::make_unique<render::VideoWriter>(o.video, o.width, o.height, vo);
+    r->videoCodec = video->codec();
+  }
+  if (!o.framesDir.empty()) std::filesystem::create_directories(o.framesDir);
+  Playback& play = wb.ui().playback;
+  for (int k = 0; k < n; ++k) {
+    play.playing = false;
+    play.time = std::min(clip->duration(), static_cast<double>(k) / o.fps);
+    // Two frames per time: the first renders the viewport at the new time, the second shows
+    // it settled in every panel (the timeline's cursor, the plots).
+    for (int f = 0; f < 2; ++f) {
+      target.bind();
+      wb.frame(in);
+    }
+    const render::Image img = target.read();
+    if (!o.framesDir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame-%05d.png", k);
+      render::writePng((std::filesystem::path(o.framesDir) / name).string(), img);
+    }
+    if (video) video->add(img);
+    if (k == n - 1) r->image = img;
+  }
+  if (video) video->finish();
+  r->animationFrames = n;
+  r->animationSource = clipSourceName(clip->source);
+}
+
 }  // namespace
 
 HeadlessResult renderHeadless(const HeadlessOptions& o) {
@@ -50,11 +97,27 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     throw InputError("--size", "WxH with each side in 64..8192 expected, got " +
                                    std::to_string(o.width) + "x" + std::to_string(o.height));
   if (o.rollouts < 0) throw InputError("--rollouts", "a non-negative integer is expected");
-  if (o.frames < 3) throw InputError("--frames", "at least 3 frames are needed");
+  if (o.frames < 3) throw InputError("--frame-count", "at least 3 frames are needed");
   const int select = parseSelect(o.select);
   if (o.time && !(std::isfinite(*o.time) && *o.time >= 0))
     throw InputError("--time", "a time in seconds (a finite number >= 0) is expected");
   if (!o.snapshot.empty()) checkOutputDirectory(o.snapshot, "--snapshot");
+  const bool animate = !o.framesDir.empty() || !o.video.empty();
+  if (o.fps < 1 || o.fps > 120)
+    throw InputError("--fps", "frames per second in 1..120 expected, got " + std::to_string(o.fps));
+  if (!o.video.empty()) checkOutputDirectory(o.video, "--video");
+  if (!o.framesDir.empty()) {
+    namespace fs = std::filesystem;
+    const fs::path dir(o.framesDir);
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw InputError("--frames", "'" + o.framesDir + "' exists and is not a directory");
+    if (!fs::exists(dir, ec)) {
+      const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+      if (!fs::is_directory(parent, ec))
+        throw InputError("--frames", "the directory '" + parent.string() + "' does not exist");
+    }
+  }
   if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
     throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
   scene::Scene scene = scene::loadScene(o.scenePath);
@@ -157,6 +220,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   }
   r.image = target.read();
   if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
+  if (animate) writeAnimation(o, wb, target, in, &r);
   r.iterations = wb.snapshot().counters.iterations;
   r.nodes = wb.snapshot().totalNodes;
   r.best = bestScoreText(wb.snapshot());
@@ -169,10 +233,18 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
 }
 
 int runHeadless(const HeadlessOptions& o) {
-  if (o.snapshot.empty()) throw InputError("--snapshot", "a PNG file to write is needed");
+  if (o.snapshot.empty() && o.framesDir.empty() && o.video.empty())
+    throw InputError("--snapshot", "a PNG file to write is needed");
   const HeadlessResult r = renderHeadless(o);
   for (const std::string& n : r.notes) std::fprintf(stderr, "lgp-workbench: note: %s\n", n.c_str());
   for (const std::string& f : r.exported) std::printf("wrote %s\n", f.c_str());
+  if (!o.framesDir.empty())
+    std::printf("wrote %d frames of the %s into %s (%d fps)\n", r.animationFrames,
+                r.animationSource.c_str(), o.framesDir.c_str(), o.fps);
+  if (!o.video.empty())
+    std::printf("wrote %s (%d frames of the %s, %d fps, %s)\n", o.video.c_str(), r.animationFrames,
+                r.animationSource.c_str(), o.fps, r.videoCodec.c_str());
+  if (o.snapshot.empty()) return 0;
   render::writePng(o.snapshot, r.image);
   std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),
               o.width, o.height, r.iterations, r.nodes, r.best.c_str());
@@ -222,9 +294,10 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
   }
   // The same frames measured three times: while the search runs (it takes one core of the
   // machine's CPUs, which the software rasterizer shares), while it runs and a clip plays (the
-  // viewport renders every frame, trails and closest pairs on), and after pausing it.
+  // viewport renders every frame, trails and closest pairs on), and playing after pausing it.
   enum class Pass { kRunning, kPlaying, kPaused };
   for (const Pass pass : {Pass::kRunning, Pass::kPlaying, Pass::kPaused}) {
+    const bool playing = pass != Pass::kRunning;
     // Plays the first candidate with a motion; again when the ranking pushed the one playing
     // out of the top K (the search goes on).
     int playable = -1, reselected = -1;
@@ -241,7 +314,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
       ++reselected;
       return true;
     };
-    if (pass == Pass::kPlaying) {
+    if (playing) {
       for (Stopwatch wait; !play() && wait.seconds() < 300;) {
         target.bind();
         wb.frame(in);
@@ -253,7 +326,6 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
       }
     }
     if (pass == Pass::kPaused) {
-      wb.ui().playback.playing = false;
       wb.planner().pause();
       wb.planner().waitFor(
           [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
@@ -267,8 +339,8 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     for (int f = 0; f < frames; ++f) {
       // Only frames that play count: when the one playing left the top K, the next candidate
       // with a motion plays (waiting, with frames drawn, for the refinement to give one).
-      for (Stopwatch lost; pass == Pass::kPlaying && !wb.ui().playback.playing && !play() &&
-                           lost.seconds() < 300;) {
+      for (Stopwatch lost;
+           playing && !wb.ui().playback.playing && !play() && lost.seconds() < 300;) {
         target.bind();
         wb.frame(in);
       }
@@ -297,7 +369,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     const char* what = pass == Pass::kPaused ? "paused" : "running";
     std::printf("%d frames at %dx%d, %zu objects, search %s (%d iterations, %d nodes)", frames,
                 width, height, scene.objects.size(), what, s.counters.iterations, s.totalNodes);
-    if (pass == Pass::kPlaying && wb.ui().clip)
+    if (playing && wb.ui().clip)
       std::printf(", playing candidate #%d's %s (%d frames, %.1f s, trails and pairs on%s)",
                   playable + 1, clipSourceName(wb.ui().clip->source), wb.ui().clip->numFrames(),
                   wb.ui().clip->duration(),

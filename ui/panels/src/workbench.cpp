@@ -48,6 +48,7 @@ Workbench::~Workbench() {
   planner_.reset();  // stops the search thread cleanly
   for (std::future<void>& f : retiring_) f.wait();
   if (inspection_.valid()) inspection_.wait();
+  if (physics_.valid()) physics_.wait();
   thumbnails_.clear();
   viewport_.reset();
   renderer_.reset();
@@ -57,7 +58,8 @@ Workbench::~Workbench() {
 
 bool Workbench::busy() const {
   return snapshot_->state == planner::RunState::kRunning || ui_.inspectionPending ||
-         !input_.empty() || !keysUp_.empty() || ui_.playback.playing || snapshot_->refining > 0;
+         ui_.physicsPending || !input_.empty() || !keysUp_.empty() || ui_.playback.playing ||
+         snapshot_->refining > 0;
 }
 
 void Workbench::queueInput(const std::vector<InputEvent>& events) {
@@ -237,6 +239,8 @@ void Workbench::frame(const FrameInput& in) {
   takeSnapshot();
   updateClip();
   pollInspection(config_.headless);
+  pollPhysics(config_.headless);
+  followSelection();
   times_.snapshot = clock.seconds() * 1e3;
   clock.reset();
   renderViews();

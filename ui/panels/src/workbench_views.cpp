@@ -111,6 +111,7 @@ void Workbench::renderViews() {
     robotPoses = robotAt(model, animating && sample.robot.size() > 0 ? sample.robot : shownRobot());
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
+  options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
   options.robot = &robotPoses;
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
@@ -196,7 +197,7 @@ void Workbench::renderViews() {
   };
   // What is drawn: candidates, selection, size, the records that place the robot, the frame
   // shown (its index and the fraction towards the next: a paused or stepped clip renders once),
-  // the playback's toggles, and the camera.
+  // the playback's toggles, the flagged bodies, and the camera.
   char key[320];
   std::snprintf(key, sizeof key, "%llu %llu %d %d %d %d %d | %p %p %p %p %d %d %a | %d%d%d ",
                 hashOf(ui_.selectedCandidate), ghost ? hashOf(ui_.ghostCandidate) : 0ull,
@@ -204,7 +205,8 @@ void Workbench::renderViews() {
                 clipSource_.path, clipSource_.keyframes, clipSource_.trajectory,
                 static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
                 playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
-  const std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  for (int b : options.highlight) viewKey += " h" + std::to_string(b);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);
     renderer_->render(viewportList_, ui_.camera, *viewport_);

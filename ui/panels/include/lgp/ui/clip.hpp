@@ -15,6 +15,10 @@
 #include "lgp/core/types.hpp"
 #include "lgp/planner/snapshot.hpp"
 
+namespace lgp::physics {
+struct Report;
+}
+
 namespace lgp::ui {
 
 enum class ClipSource {
@@ -62,6 +66,22 @@ struct Clip {
   double duration() const { return times.empty() ? 0.0 : times.back(); }
 };
 
+/// The first frame of `clip` that shows slice `slice` of its record (Clip::slice; the frame is the
+/// slice itself when the clip has no slice map), -1 when no frame does. (explain branch)
+inline int frameOfSlice(const Clip& clip, int slice) {
+  if (slice < 0) return -1;
+  if (clip.slice.empty()) return slice < clip.numFrames() ? slice : -1;
+  for (int f = 0; f < static_cast<int>(clip.slice.size()) && f < clip.numFrames(); ++f)
+    if (clip.slice[f] == slice) return f;
+  return -1;
+}
+/// The record slice that frame `frame` shows, -1 for the start frame (or no such frame).
+inline int sliceOfFrame(const Clip& clip, int frame) {
+  if (frame < 0 || frame >= clip.numFrames()) return -1;
+  if (clip.slice.empty()) return frame;
+  return frame < static_cast<int>(clip.slice.size()) ? clip.slice[frame] : -1;
+}
+
 /// The pose of everything at time t of a clip (interpolated between frames unless stepped).
 struct ClipSample {
   int frame = 0;           // the frame at or before t
@@ -98,5 +118,14 @@ VecX endRobot(const planner::CandidateView& view);
 /// when there is none in that direction. Both return 0 for an empty clip.
 double stepFrame(const Clip& clip, double t, int delta);
 double jumpKeyframe(const Clip& clip, double t, int direction);
+
+/// The physics replay of a candidate's end configuration (clip_physics.cpp): one frame per
+/// trajectory sample of `report` (times, every body's pose), the robot held at `robot` in every
+/// frame (the candidate's last keyframe configuration; empty: no robot frames, drawn at home),
+/// one phase "physics: stands" / "physics: falls" over all frames, markedBody = the body that
+/// moved most (Report::worstBody), caption "stands" / "falls: cyl3 moved 4.1 cm". `candidate`
+/// is the Snapshot::candidates index it was made for. An invalid-input report gives an empty
+/// clip whose caption is the report's message.
+Clip physicsClip(const physics::Report& report, const VecX& robot, int candidate);
 
 }  // namespace lgp::ui

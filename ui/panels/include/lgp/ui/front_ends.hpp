@@ -33,6 +33,12 @@ struct HeadlessOptions {
   // seconds from its start (finite, >= 0; past its end: its end, with a note). Needs a feasible
   // level 2 or 3: without one it is an InputError naming why.
   std::optional<double> time;
+  // The selected candidate's animation (its clip: level 3's path, else level 2's keyframes),
+  // from its start to its end at `fps` frames per second, as numbered PNGs into `framesDir`
+  // (frame-00000.png, ...) and / or an MP4 file `video` (render::VideoWriter).
+  std::string framesDir;
+  std::string video;
+  int fps = 30;  // 1..120
 };
 
 /// What a headless run drew.
@@ -47,6 +53,9 @@ struct HeadlessResult {
   double clipDuration = -1;
   std::vector<double> keyframeTimes;
   std::vector<std::string> notes;  // said on stderr by runHeadless ("--time 40 is past the end")
+  int animationFrames = 0;      // frames written to framesDir / video
+  std::string animationSource;  // clipSourceName of what was animated
+  std::string videoCodec;       // the encoder used for `video`
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as

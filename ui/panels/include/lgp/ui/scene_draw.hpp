@@ -1,8 +1,9 @@
 #pragma once
 // Snapshot bodies -> the renderer's DrawList: one item per table and object of the snapshot's
 // model at one configuration (a pose per body), coloured by kind, the picked body highlighted,
-// optionally a second configuration overlaid as ghosts and the robot's link shapes; and the
-// playback's lines: trails of a clip and the closest pairs of its current frame.
+// a set of flagged bodies in red (the explain list's, a body that fell), optionally a second
+// configuration overlaid as ghosts and the robot's link shapes; and the playback's lines: trails
+// of a clip and the closest pairs of its current frame.
 
 #include <functional>
 #include <string>
@@ -23,6 +24,7 @@ using MeshLookup = std::function<int(const std::string& file)>;
 
 struct SceneDrawOptions {
   int selectedBody = -1;  // index into the model's bodies drawn Style::Selected, -1 none
+  std::vector<int> highlight;  // model bodies drawn Style::Flagged (over the selection)
   // A second configuration (a pose per body) drawn as ghosts where it differs from `poses` by
   // more than ghostTolerance (metres, or that much rotation), so unmoved bodies do not z-fight.
   const std::vector<Pose>* ghost = nullptr;
