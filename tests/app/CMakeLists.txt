@@ -37,7 +37,7 @@ endforeach()
 # (exit 77) where EGL or xvfb-run is missing.
 if(TARGET lgp-workbench)
   foreach(case headless_snapshot_reproducible headless_panels_and_select headless_bad_input
-               no_display_suggests_headless export_runs_in_lgp_plan xvfb_window)
+               headless_time no_display_suggests_headless export_runs_in_lgp_plan xvfb_window)
     add_test(NAME lgp_workbench_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workbench_test.sh $<TARGET_FILE:lgp-workbench>
                      $<TARGET_FILE:lgp> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/workbench_work

@@ -71,6 +71,29 @@ case $case in
     rm "$work/bad.yaml"
     nothing_written "bad input"
     ;;
+  headless_time)
+    # --time T draws the best candidate's path at T seconds after the search and the refinement:
+    # the same flags give the same bytes, another time another picture, past the end its end
+    # (with a note); bad values and a run without any candidate exit 2 and write nothing.
+    opts=(--rollouts 50 --seed 1 --mode mcts --no-bound-stop --size 480x320 --panel viewport)
+    expect 0 --headless "$tower6" --snapshot "$work/t2a.png" "${opts[@]}" --time 2
+    expect 0 --headless "$tower6" --snapshot "$work/t2b.png" "${opts[@]}" --time 2
+    cmp -s "$work/t2a.png" "$work/t2b.png" || fail "--time 2 twice gave different PNGs"
+    expect 0 --headless "$tower6" --snapshot "$work/t0.png" "${opts[@]}" --time 0
+    ! cmp -s "$work/t0.png" "$work/t2a.png" || fail "--time 0 and --time 2 gave the same picture"
+    expect 0 --headless "$tower6" --snapshot "$work/end.png" "${opts[@]}" --time 1000
+    contains "$work/err" "--time 1000 is past the end of the clip"
+    rm "$work"/*.png
+    for bad in -1 nan inf 1e999 abc 2s; do
+      expect 2 --headless "$tower6" --snapshot "$work/x.png" "${opts[@]}" --time "$bad"
+      contains "$work/err" "'--time': a time in seconds (a finite number >= 0) is expected"
+    done
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --rollouts 0 --time 1
+    contains "$work/err" "'--time': there is no candidate to animate"
+    expect 2 "$tower6" --time 1
+    contains "$work/err" "'--time': only with --headless"
+    nothing_written "bad --time"
+    ;;
   no_display_suggests_headless)
     env -u DISPLAY -u WAYLAND_DISPLAY "$wb" "$tower6" >"$work/out" 2>"$work/err"
     [ $? -eq 2 ] || fail "expected exit 2 without a display"
@@ -122,6 +145,46 @@ PY
       fail "closing during a search failed: $(cat "$work/err2")"
     contains "$work/err2" "stopping the search"
     contains "$work/out2" "closed after 20 frames"
+    # Playing a trajectory: --play starts the best candidate's path as soon as the refinement
+    # (levels 2 and 3 beside the search) gives it. With xdotool: a drag on the timeline's scrub
+    # bar (1280x720 layout: from its left end to x = 590 of 289..888, at y = 466) pauses it near
+    # the middle, and Ctrl+Q closes; the close line says where the playback was.
+    if command -v xdotool >/dev/null; then
+      cat >"$work/play.sh" <<EOF
+"$wb" "$tower6" --run --rollouts 50 --play --frame-count 1000000 >"$work/out3" 2>"$work/err3" &
+pid=\$!
+# The visible window (GLFW may make others), focused: without a window manager the keys go to
+# the window under focus.
+wid=\$(timeout 30 xdotool search --sync --onlyvisible --name "LGP Workbench" | head -1)
+[ -n "\$wid" ] || { kill \$pid; exit 1; }
+xdotool windowfocus --sync \$wid
+sleep 10
+xdotool mousemove 292 466 mousedown 1 sleep 0.3 mousemove 450 466 sleep 0.3 mousemove 590 466 \\
+  sleep 0.5 mouseup 1
+sleep 1
+xdotool key ctrl+q
+# Should the key not arrive, the window must not outlive the test.
+for i in \$(seq 1 50); do kill -0 \$pid 2>/dev/null || break; sleep 0.2; done
+kill \$pid 2>/dev/null
+wait \$pid
+EOF
+      xvfb-run -a -s "-screen 0 1280x720x24" bash "$work/play.sh" ||
+        fail "the playing window failed: $(cat "$work/err3")"
+      contains "$work/out3" "playback at"
+      python3 - "$work/out3" <<'PY' || fail "the scrub did not move the playback: $(cat "$work/out3")"
+import re, sys
+m = re.search(r"playback at ([0-9.]+) s of ([0-9.]+) s \(path \(level 3\)\)", open(sys.argv[1]).read())
+t, d = float(m.group(1)), float(m.group(2))
+assert d > 1 and 0.35 * d < t < 0.65 * d, (t, d)
+PY
+    else
+      # No xdotool: the frames alone, playing.
+      xvfb-run -a -s "-screen 0 1280x720x24" "$wb" "$tower6" --run --rollouts 50 --play \
+        --frame-count 400 >"$work/out3" 2>"$work/err3" ||
+        fail "the playing window failed: $(cat "$work/err3")"
+      contains "$work/out3" "playback at"
+      ! grep -q "playback at 0.00 s" "$work/out3" || fail "the playback did not move"
+    fi
     ;;
   *)
     fail "unknown case"

@@ -1,6 +1,8 @@
 // Help (F1): every shortcut and gesture, the same table docs/workbench.md lists.
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 
@@ -48,17 +50,19 @@ void helpWindow(UiState& ui) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always,
                           ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Always);
+  // Wide enough for the longest line at 1280x720, and never wider than the display; long lines
+  // wrap.
+  ImGui::SetNextWindowSize(ImVec2(std::min(680.f, display.x - 20.f), 0), ImGuiCond_Always);
   if (ImGui::Begin("Help", &ui.showHelp, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize)) {
     if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
-      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 200);
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 220);
       ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
       for (int i = 0; i < kNumShortcuts; ++i) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(kShortcuts[i].keys);
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(kShortcuts[i].what);
+        ImGui::TextWrapped("%s", kShortcuts[i].what);
       }
       ImGui::EndTable();
     }
