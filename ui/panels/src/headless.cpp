@@ -279,19 +279,27 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
   }
   // A candidate with a motion to play: the refinement runs beside the search; wait for its
   // first level-2 or 3 result (drawing frames meanwhile, as the window would).
-  auto playableCandidate = [&wb] {
+  // A path (level 3) renders every frame, keyframes (level 2) once per keyframe: the first
+  // candidate with a path, else (pathOnly false) the first with keyframes.
+  auto candidateWith = [&wb](bool pathOnly) {
     const planner::Snapshot& s = wb.snapshot();
+    int keyframes = -1;
     for (int i = 0; i < static_cast<int>(s.candidates.size()); ++i) {
       const search::Candidate& c = s.candidates[i].candidate;
-      if (c.motions[1] || c.motions[0] || c.trajectory) return i;
+      if (c.motions[1] || c.trajectory) return i;
+      if (c.motions[0] && keyframes < 0) keyframes = i;
     }
-    return -1;
+    return pathOnly ? -1 : keyframes;
   };
+  // Level 3 of a large problem takes a while beside the search: wait for the first path; then
+  // only paths play (keyframes when none came).
   Stopwatch waited;
-  while (playableCandidate() < 0 && waited.seconds() < 300) {
+  while (candidateWith(true) < 0 && waited.seconds() < 300) {
     target.bind();
     wb.frame(in);
   }
+  const bool paths = candidateWith(true) >= 0;
+  auto playableCandidate = [&] { return candidateWith(paths); };
   // The same frames measured three times: while the search runs (it takes one core of the
   // machine's CPUs, which the software rasterizer shares), while it runs and a clip plays (the
   // viewport renders every frame, trails and closest pairs on), and playing after pausing it.
