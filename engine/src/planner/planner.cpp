@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lgp/core/thread.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
@@ -60,8 +61,17 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
   refineOptions_ = options_.refine;
   publish();  // the idle snapshot, before any reader can ask
-  refiner_ = std::thread([this] { refineLoop(); });
-  thread_ = std::thread([this] { loop(); });
+  // Both threads at the search's niceness (taken at construction; 0 unless the workbench lowers
+  // it so its frames come first).
+  const int nice = options_.search.nice;
+  refiner_ = std::thread([this, nice] {
+    setThreadNice(nice);
+    refineLoop();
+  });
+  thread_ = std::thread([this, nice] {
+    setThreadNice(nice);
+    loop();
+  });
 }
 
 Planner::~Planner() {

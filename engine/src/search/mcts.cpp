@@ -93,6 +93,7 @@ bool Options::IsValid(std::string* why) const {
   if (!(seconds > 0)) return fail("seconds must be > 0, got " + std::to_string(seconds));
   if (threads < 1 || threads > 256)
     return fail("threads must be in 1..256, got " + std::to_string(threads));
+  if (nice < 0 || nice > 19) return fail("nice must be in 0..19, got " + std::to_string(nice));
   if (maxDepth <= 0) return fail("maxDepth must be > 0, got " + std::to_string(maxDepth));
   if (!(rolloutStop >= 0 && rolloutStop < 1))
     return fail("rolloutStop must be in [0, 1), got " + std::to_string(rolloutStop));
@@ -198,7 +199,7 @@ Mcts::Mcts(const logic::Problem& problem, Evaluator evaluator, const Options& op
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("search options: " + why);
   if (!evaluator_) throw std::invalid_argument("search: no evaluator");
-  if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads);
+  if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
 }
 
 Mcts::~Mcts() {
@@ -226,7 +227,7 @@ void Mcts::setOptions(const Options& options) {
   if (options.threads != options_.threads) {
     options_.threads = options.threads;
     impl_->pool.reset();
-    if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads);
+    if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
   }
   if (static_cast<int>(candidates_.size()) > options_.topK)
     candidates_.resize(static_cast<size_t>(options_.topK));
@@ -251,7 +252,7 @@ void Mcts::reset() {
   impl_ = std::make_unique<Impl>(problem_);
   if (options_.threads == oldThreads) impl_->pool = std::move(pool);
   if (options_.threads > 1 && !impl_->pool)
-    impl_->pool = std::make_unique<WorkerPool>(options_.threads);
+    impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
 }
 
 Counters Mcts::counters() const {

@@ -2,12 +2,18 @@
 
 #include <cassert>
 
+#include "lgp/core/thread.hpp"
+
 namespace lgp::search {
 
-WorkerPool::WorkerPool(int threads) {
+WorkerPool::WorkerPool(int threads, int nice) {
   assert(threads >= 1);
   workers_.reserve(static_cast<size_t>(threads));
-  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  for (int i = 0; i < threads; ++i)
+    workers_.emplace_back([this, nice] {
+      setThreadNice(nice);
+      work();
+    });
 }
 
 WorkerPool::~WorkerPool() {

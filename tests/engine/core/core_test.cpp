@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "lgp/core/error.hpp"
@@ -11,6 +13,7 @@
 #include "lgp/core/pose.hpp"
 #include "lgp/core/rng.hpp"
 #include "lgp/core/stats.hpp"
+#include "lgp/core/thread.hpp"
 
 namespace lgp {
 namespace {
@@ -116,3 +119,19 @@ TEST(Memory, KeepFreedMemoryIsAccepted) {
 }
 
 }  // namespace lgp
+
+// Thread niceness (core/thread.hpp): lowered per thread, never raised, other threads untouched.
+TEST(ThreadNice, LowersOnlyTheCallingThread) {
+  const int before = lgp::threadNice();
+  int inside = -1, afterRaise = -1;
+  std::thread t([&] {
+    EXPECT_TRUE(lgp::setThreadNice(before + 3 > 19 ? 19 : before + 3));
+    inside = lgp::threadNice();
+    EXPECT_TRUE(lgp::setThreadNice(0));  // a raise is left alone, not an error
+    afterRaise = lgp::threadNice();
+  });
+  t.join();
+  EXPECT_EQ(inside, std::min(before + 3, 19));
+  EXPECT_EQ(afterRaise, inside);
+  EXPECT_EQ(lgp::threadNice(), before);
+}

@@ -5,10 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -477,6 +483,51 @@ TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {
       kTimeout);
   ASSERT_GE(s->plan, 0);
   EXPECT_TRUE(s->candidates[static_cast<size_t>(s->plan)].candidate.trajectory);
+}
+
+}  // namespace
+}  // namespace lgp::planner
+
+namespace lgp::planner {
+namespace {
+
+// Niceness of every thread of this process, from /proc (Linux): field 19 of task/*/stat.
+std::vector<int> taskNiceValues() {
+  std::vector<int> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream in(e.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    std::string field;
+    for (int i = 3; i <= 19 && rest >> field; ++i)
+      if (i == 19) out.push_back(std::stoi(field));
+  }
+  return out;
+}
+
+// search::Options::nice puts the planner's search and refinement threads and its evaluation
+// workers below normal priority (the workbench's frames come first), and changes no result.
+TEST(Planner, BackgroundThreadsRunAtTheNicenessAsked) {
+  Options o = randomOptions(30);
+  o.search.threads = 2;
+  o.search.nice = 7;
+  const std::vector<int> start = taskNiceValues();
+  const auto before = std::count(start.begin(), start.end(), 7);
+  {
+    Planner p(tower3(), o);
+    p.start();
+    auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+    ASSERT_EQ(s->state, RunState::kFinished) << s->message;
+    const std::vector<int> nice = taskNiceValues();
+    // The search thread, the refinement thread and the two workers.
+    EXPECT_GE(std::count(nice.begin(), nice.end(), 7) - before, 4);
+  }
+  o.search.nice = 20;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("nice"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -166,3 +166,57 @@ TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {
 
 }  // namespace
 }  // namespace lgp::ui
+
+namespace lgp::ui {
+namespace {
+
+// Pixels of `region` (window pixels) whose channels differ by more than 24 between two frames.
+int changedIn(const render::Image& a, const render::Image& b, const ItemRect& region) {
+  int n = 0;
+  for (int y = static_cast<int>(region.y0); y < static_cast<int>(region.y1); ++y)
+    for (int x = static_cast<int>(region.x0); x < static_cast<int>(region.x1); ++x) {
+      const std::uint8_t* p = a.at(x, y);
+      const std::uint8_t* q = b.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(p[c]) - int(q[c])) > 24) {
+          ++n;
+          break;
+        }
+    }
+  return n;
+}
+
+// The Level 1 solver slider moves the end configuration in the viewport: at iteration 0 the
+// pieces stand where the solve started, not where it ended; playing the timeline leaves it.
+TEST_F(WorkbenchAnalysis, SolverSliderShowsTheIterateInTheViewport) {
+  plan("tower6.yaml", 30, search::Mode::kGuided, true);
+  UiState& ui = wb_->ui();
+  ASSERT_FALSE(wb_->snapshot().candidates.empty());
+  ui.selectedNode = wb_->snapshot().candidates[0].candidate.node;
+  wb_->apply(Command{Command::Kind::kRerunLevel1});
+  wb_->finishInspection();
+  for (int i = 0; i < 3; ++i) frame();
+  ASSERT_TRUE(ui.inspection);
+  const int n = static_cast<int>(ui.inspection->level1.iteratePoses.size());
+  ASSERT_GT(n, 2);
+  EXPECT_FALSE(ui.solverScrubbed);
+  const render::Image end = target_->read();
+  ASSERT_TRUE(ui.itemRects.count("solver.slider"));
+  ASSERT_TRUE(ui.itemRects.count("viewport.image"));
+  const ItemRect slider = ui.itemRects.at("solver.slider");
+  wb_->queueInput(clickAt(slider.x0 + 2, slider.cy()));  // the left end: iteration 0
+  for (int guard = 0; wb_->inputPending() && guard < 20; ++guard) frame();
+  frame();
+  EXPECT_TRUE(ui.solverScrubbed);
+  EXPECT_EQ(ui.solverIteration, 0);
+  const render::Image first = target_->read();
+  EXPECT_GT(changedIn(end, first, ui.itemRects.at("viewport.image")), 300)
+      << "the viewport did not show iteration 0";
+  // Playing the timeline shows the clip again.
+  ui.playback.playing = true;
+  frame();
+  EXPECT_FALSE(ui.solverScrubbed);
+}
+
+}  // namespace
+}  // namespace lgp::ui

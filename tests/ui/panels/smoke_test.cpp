@@ -168,16 +168,21 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
   // shows its end; P plays from the start, the arrows step frames, the brackets keyframes, a
   // drag on the timeline scrubs.
   {
+    // The ranking and the clips must hold still for the keys below: pause the search and wait
+    // until the refinement of the best candidates is done (else a level-3 path replacing the
+    // level-2 keyframes, or a new best, changes the clip between two key presses).
+    wb_->planner().pause();
+    const auto s = wb_->planner().waitFor(
+        [](const planner::Snapshot& x) {
+          if (x.candidates.empty() || x.state == planner::RunState::kRunning) return false;
+          const search::Candidate& c = x.candidates.front().candidate;
+          return x.refining == 0 && (c.motions[1] || c.motions[0] || c.trajectory);
+        },
+        120);
+    drain(2);
     const ItemRect c0 = ui.itemRects["candidate.0"];
     wb_->queueInput(clickAt(c0.cx(), c0.cy()));
     drain();
-    const auto s = wb_->planner().waitFor(
-        [](const planner::Snapshot& x) {
-          if (x.candidates.empty()) return false;
-          const search::Candidate& c = x.candidates.front().candidate;
-          return c.motions[1] || c.motions[0] || c.trajectory;
-        },
-        120);
     ASSERT_FALSE(s->candidates.empty());
     drain(2);
     ASSERT_TRUE(ui.clip) << "no level-2 or 3 motion for the best candidate";

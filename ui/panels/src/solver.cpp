@@ -101,9 +101,12 @@ void levelOneTab(UiState& ui) {
   v.referenceLabel = "tolerance";
   // Below the plots: the slider, the iteration's line, the timing.
   const int hit = plotPair("##l1cost", c, "##l1viol", v, ui.showTimings ? 3 : 2);
-  if (hit >= 0) k = hit;
+  if (hit >= 0) {
+    k = hit;
+    ui.solverScrubbed = true;
+  }
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  ImGui::SliderInt("##iteration", &k, 0, n - 1, "iteration %d");
+  if (ImGui::SliderInt("##iteration", &k, 0, n - 1, "iteration %d")) ui.solverScrubbed = true;
   ui.recordItem("solver.slider");
   const optim::IterationRecord& r = trace[k];
   ImGui::TextWrapped("outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g", r.outer, r.mu,

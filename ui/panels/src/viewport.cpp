@@ -82,7 +82,14 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   // While a clip plays or waits before its end, what the picture is (the Workbench draws the
   // clip's frame then, else the end configuration).
   const Clip* clip = ui.clip && !ui.clip->empty() ? ui.clip.get() : nullptr;
-  if (clip && (ui.playback.playing || ui.playback.time < clip->duration())) {
+  const int iterations =
+      ui.inspection ? static_cast<int>(ui.inspection->level1.iteratePoses.size()) : 0;
+  if (ui.solverScrubbed && !ui.playback.playing && ui.solverIteration >= 0 &&
+      ui.solverIteration < iterations) {
+    std::snprintf(line, sizeof line, "level-1 re-run of node %d after iteration %d of %d",
+                  ui.inspection->node, ui.solverIteration, iterations);
+    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(120, 220, 255, 255), line);
+  } else if (clip && (ui.playback.playing || ui.playback.time < clip->duration())) {
     const ClipSample sample = sampleClip(*clip, ui.playback.time);
     std::snprintf(line, sizeof line, "%s at %.2f s%s%s", clipSourceName(clip->source),
                   ui.playback.time, sample.phase >= 0 ? ": " : "",

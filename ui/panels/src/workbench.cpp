@@ -24,6 +24,10 @@ std::vector<InputEvent> clickAt(float x, float y) {
 Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::Options& options,
                      WorkbenchConfig config)
     : config_(std::move(config)), options_(options) {
+  // The search, its workers and the refinement run below the frames' priority: on a machine
+  // with few cores (the 2-core reference machine) the window stays smooth and the search gets
+  // what the frames leave (docs/workbench.md, "Threads and the frame loop").
+  options_.search.nice = std::max(options_.search.nice, config_.backgroundNice);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

@@ -208,6 +208,7 @@ void Workbench::pollInspection(bool wait) {
   ui_.inspection = inspection_.get();
   ui_.inspectionPending = false;
   ui_.solverIteration = -1;
+  ui_.solverScrubbed = false;
   const NodeInspection& in = *ui_.inspection;
   if (!in.error.empty()) {
     ui_.addLog(LogLevel::kError,

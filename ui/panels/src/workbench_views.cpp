@@ -105,10 +105,27 @@ void Workbench::renderViews() {
   ClipSample sample;
   if (clip) sample = sampleClip(*clip, animating ? playback.time : clip->duration());
   const bool sampledBodies = animating && static_cast<int>(sample.bodies.size()) == model.size();
-  const std::vector<Pose>& poses = sampledBodies ? sample.bodies : shownPoses();
+  // The Level 1 solver slider scrubbed (and nothing playing): the re-run's end configuration
+  // after that Newton iteration, the robot at home (it has not moved yet at level 1).
+  // Playing, or another candidate or node selected, leaves it.
+  if (playback.playing || ui_.selectedCandidate != scrubCandidate_ ||
+      (ui_.inspection && ui_.inspection->node != ui_.selectedNode))
+    ui_.solverScrubbed = false;
+  scrubCandidate_ = ui_.selectedCandidate;
+  const std::vector<Pose>* iterate = nullptr;
+  if (ui_.solverScrubbed && ui_.inspection && ui_.solverIteration >= 0) {
+    const auto& all = ui_.inspection->level1.iteratePoses;
+    if (ui_.solverIteration < static_cast<int>(all.size()) &&
+        static_cast<int>(all[ui_.solverIteration].size()) == model.size())
+      iterate = &all[ui_.solverIteration];
+  }
+  const std::vector<Pose>& poses =
+      iterate ? *iterate : (sampledBodies ? sample.bodies : shownPoses());
   std::vector<Pose> robotPoses;
   if (playback.showRobot)
-    robotPoses = robotAt(model, animating && sample.robot.size() > 0 ? sample.robot : shownRobot());
+    robotPoses = robotAt(model, iterate                                ? VecX()
+                                : animating && sample.robot.size() > 0 ? sample.robot
+                                                                       : shownRobot());
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
   options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
@@ -206,6 +223,7 @@ void Workbench::renderViews() {
                 static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
                 playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
   std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  if (iterate) viewKey += " iteration " + std::to_string(ui_.solverIteration);
   for (int b : options.highlight) viewKey += " h" + std::to_string(b);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);

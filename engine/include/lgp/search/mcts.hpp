@@ -65,6 +65,10 @@ struct Options {
   double seconds = 60.0;  // wall-clock budget of the search (all run() calls), s, > 0 or inf
   uint64_t seed = 0;      // the one seed every random choice derives from
   int threads = 1;        // evaluation threads, 1..256 (1: everything inline, reproducible)
+  // Niceness of the threads that search (the evaluation workers here; the planner's search and
+  // refinement threads too), 0..19: 0 for `lgp plan`; the workbench lowers it so that its frames
+  // come first on a machine with few cores (core/thread.hpp). Changes no result.
+  int nice = 0;
   int maxDepth = 100;     // actions per sequence (tree path + rollout), > 0
   /// MCTS only: probability of ending a rollout before each of its actions, in [0, 1). 0 rolls
   /// out to a terminal state or maxDepth (the paper). The tower goal is an objective on the

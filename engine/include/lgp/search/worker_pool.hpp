@@ -17,8 +17,8 @@ namespace lgp::search {
 
 class WorkerPool {
  public:
-  /// Starts `threads` (>= 1) workers.
-  explicit WorkerPool(int threads);
+  /// Starts `threads` (>= 1) workers at niceness `nice` (core/thread.hpp; 0: unchanged).
+  explicit WorkerPool(int threads, int nice = 0);
   /// Finishes the queued tasks, then joins the workers.
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;

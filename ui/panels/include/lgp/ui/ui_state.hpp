@@ -138,6 +138,10 @@ struct UiState {
   std::optional<NodeInspection> inspection;
   bool inspectionPending = false;  // a re-run is on its way (the inspector shows it)
   int solverIteration = -1;        // scrubbed iteration of the trace, -1: the last
+  // The user moved the Level 1 solver slider (or clicked its plot): the viewport shows the
+  // re-run's end configuration after that iteration (NodeInspection::level1.iteratePoses) until
+  // a new re-run or playback.
+  bool solverScrubbed = false;
   SolverTab solverTabRequest = SolverTab::kNone;  // the solver panel opens this tab next frame
   bool inspectorOnlyViolated = false;
 

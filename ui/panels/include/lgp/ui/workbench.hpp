@@ -39,6 +39,7 @@ struct WorkbenchConfig {
   double frameSeconds = 1.0 / 60;  // io.DeltaTime when headless, seconds
   std::string exportDir = ".";     // Ctrl+E / Ctrl+P output directory
   int shadowMapSize = 1024;        // renderer shadow map texels per side
+  int backgroundNice = 10;         // niceness of the planner's threads (search::Options::nice)
 };
 
 /// Scripted input for headless runs and tests, in window pixels (top-left origin).
@@ -171,6 +172,7 @@ class Workbench {
   std::vector<std::unique_ptr<render::MeshData>> meshes_;
 
   UiState ui_;
+  int scrubCandidate_ = -1;  // the candidate shown when the solver slider was last looked at
   std::future<NodeInspection> inspection_;
   std::future<physics::Report> physics_;  // the simulation of physicsFor_'s end configuration
   struct PhysicsTarget {
