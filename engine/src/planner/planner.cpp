@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <latch>
 #include <stdexcept>
 #include <utility>
 
@@ -62,16 +63,20 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   refineOptions_ = options_.refine;
   publish();  // the idle snapshot, before any reader can ask
   // Both threads at the search's niceness (taken at construction; 0 unless the workbench lowers
-  // it so its frames come first).
+  // it so its frames come first), set before the constructor returns.
   const int nice = options_.search.nice;
-  refiner_ = std::thread([this, nice] {
+  std::latch started(2);
+  refiner_ = std::thread([this, nice, &started] {
     setThreadNice(nice);
+    started.count_down();
     refineLoop();
   });
-  thread_ = std::thread([this, nice] {
+  thread_ = std::thread([this, nice, &started] {
     setThreadNice(nice);
+    started.count_down();
     loop();
   });
+  started.wait();
 }
 
 Planner::~Planner() {

@@ -1,6 +1,7 @@
 #include "lgp/search/worker_pool.hpp"
 
 #include <cassert>
+#include <latch>
 
 #include "lgp/core/thread.hpp"
 
@@ -9,11 +10,15 @@ namespace lgp::search {
 WorkerPool::WorkerPool(int threads, int nice) {
   assert(threads >= 1);
   workers_.reserve(static_cast<size_t>(threads));
+  // Every worker is at its niceness when the constructor returns, not whenever it is scheduled.
+  std::latch started(threads);
   for (int i = 0; i < threads; ++i)
-    workers_.emplace_back([this, nice] {
+    workers_.emplace_back([this, nice, &started] {
       setThreadNice(nice);
+      started.count_down();
       work();
     });
+  started.wait();
 }
 
 WorkerPool::~WorkerPool() {
