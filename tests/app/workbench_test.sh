@@ -171,6 +171,27 @@ EOF
       xvfb-run -a -s "-screen 0 1280x720x24" bash "$work/play.sh" ||
         fail "the playing window failed: $(cat "$work/err3")"
       contains "$work/out3" "playback at"
+      # Quick taps (xdotool key: press and release with no frame between them): ten S taps are
+      # ten steps, and the Ctrl+Q tap closes the window (input_queue.hpp). 40 ms apart: GLFW
+      # takes a release and a press of one key within 20 ms for auto-repeat. MCTS without the
+      # bound stop, so that no step finds the search finished.
+      cat >"$work/taps.sh" <<EOF
+"$wb" "$tower6" --mode mcts --no-bound-stop --frame-count 1000000 >"$work/out4" 2>"$work/err4" &
+pid=\$!
+wid=\$(timeout 30 xdotool search --sync --onlyvisible --name "LGP Workbench" | head -1)
+[ -n "\$wid" ] || { kill \$pid; exit 1; }
+xdotool windowfocus --sync \$wid
+sleep 3
+xdotool key --delay 40 s s s s s s s s s s
+sleep 4
+xdotool key ctrl+q
+for i in \$(seq 1 50); do kill -0 \$pid 2>/dev/null || break; sleep 0.2; done
+kill \$pid 2>/dev/null && echo "the window outlived Ctrl+Q" >&2
+wait \$pid
+EOF
+      xvfb-run -a -s "-screen 0 1280x720x24" bash "$work/taps.sh" ||
+        fail "the tapped window failed: $(cat "$work/err4")"
+      contains "$work/out4" "frames, 10 iterations"
       python3 - "$work/out3" <<'PY' || fail "the scrub did not move the playback: $(cat "$work/out3")"
 import re, sys
 m = re.search(r"playback at ([0-9.]+) s of ([0-9.]+) s \(path \(level 3\)\)", open(sys.argv[1]).read())

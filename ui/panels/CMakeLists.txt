@@ -11,9 +11,11 @@ add_library(lgp_ui STATIC
   src/clip.cpp
   src/clip_physics.cpp
   src/controls.cpp
+  src/damage.cpp
   src/explain.cpp
   src/headless.cpp
   src/help.cpp
+  src/input_queue.cpp
   src/inspector.cpp
   src/layout.cpp
   src/level_badges.cpp
@@ -35,5 +37,5 @@ add_library(lgp_ui STATIC
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui
-  PUBLIC lgp_engine lgp_render lgp_video
-  PRIVATE PkgConfig::IMGUI glfw OpenGL::OpenGL ${CMAKE_DL_LIBS})
+  PUBLIC lgp_engine lgp_render lgp_video PkgConfig::IMGUI
+  PRIVATE glfw OpenGL::OpenGL ${CMAKE_DL_LIBS})

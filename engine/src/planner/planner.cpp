@@ -195,7 +195,9 @@ void Planner::apply(const Command& c) {
         state_ = RunState::kFinished;
         message_ = "the budget is spent (raise it with new options, or reset)";
       } else {
-        stepRemaining_ = c.iterations;
+        // Steps given while one runs add up: ten quick taps of S are ten iterations.
+        const bool stepping = state_ == RunState::kRunning && stepRemaining_ > 0;
+        stepRemaining_ = stepping ? stepRemaining_ + c.iterations : c.iterations;
         state_ = RunState::kRunning;
         message_.clear();
       }

@@ -177,6 +177,21 @@ TEST(Planner, StepRunsExactlyThatManyIterations) {
   EXPECT_THROW(p.step(0), std::invalid_argument);
 }
 
+// Steps given faster than they run add up (ten quick taps of S in the workbench).
+TEST(Planner, StepsGivenWhileOneRunsAddUp) {
+  SyntheticEvaluator ev;
+  ev.delay = std::chrono::microseconds(2000);  // each iteration outlasts the calls below
+  Planner p(tower3(), randomOptions(1000), ev.factory());
+  for (int i = 0; i < 10; ++i) p.step(1);
+  auto s = p.waitFor(
+      [](const Snapshot& x) {
+        return isState(x, RunState::kPaused) && x.counters.iterations >= 10;
+      },
+      kTimeout);
+  ASSERT_EQ(s->state, RunState::kPaused) << s->message;
+  EXPECT_EQ(s->counters.iterations, 10);
+}
+
 TEST(Planner, PauseHoldsAndStartResumes) {
   SyntheticEvaluator ev;
   ev.delay = std::chrono::microseconds(500);

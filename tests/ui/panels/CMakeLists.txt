@@ -5,6 +5,7 @@ lgp_add_test(panels_test
   clip_physics_test.cpp
   clip_test.cpp
   explain_test.cpp
+  input_queue_test.cpp
   layout_test.cpp
   level_badges_test.cpp
   node_states_test.cpp
@@ -16,6 +17,7 @@ target_link_libraries(panels_test PRIVATE lgp_ui)
 lgp_add_test(workbench_test
   analysis_test.cpp
   animation_test.cpp
+  damage_test.cpp
   export_test.cpp
   golden_test.cpp
   smoke_test.cpp)

@@ -366,6 +366,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
       sum.draw += t.draw;
       sum.viewsRendered += t.viewsRendered;
       sum.vertices += t.vertices;
+      sum.uiPixels += t.uiPixels;
     }
     const planner::Snapshot& s = wb.snapshot();
     std::sort(ms.begin(), ms.end());
@@ -391,9 +392,11 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
                 quantile(cpu, 0.95));
     std::printf(
         "  mean per frame ms: snapshot %.2f, offscreen views %.2f (%d renders), panels "
-        "%.2f, ImGui draw %.2f (+ glFinish), %d ImGui vertices\n",
+        "%.2f, ImGui draw %.2f (+ glFinish), %d ImGui vertices, %.0f %% of the UI's pixels "
+        "drawn again\n",
         sum.snapshot / frames, sum.views / frames, sum.viewsRendered, sum.panels / frames,
-        sum.draw / frames, sum.vertices / frames);
+        sum.draw / frames, sum.vertices / frames,
+        100.0 * static_cast<double>(sum.uiPixels) / (static_cast<double>(frames) * width * height));
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "lgp/ui/front_ends.hpp"
+#include "lgp/ui/input_queue.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/workbench.hpp"
 
@@ -32,6 +33,76 @@ render::Image grabWindow(int w, int h) {
     std::swap_ranges(img.rgba.begin() + y * row, img.rgba.begin() + (y + 1) * row,
                      img.rgba.begin() + (h - 1 - y) * row);
   return img;
+}
+
+// Key and button events wait in a queue (input_queue.hpp) and reach ImGui at most one change
+// per key or button per frame; the rest (scroll, characters, focus, the cursor entering) go
+// to the GLFW backend at once, as its own callbacks would.
+struct WindowInput {
+  InputQueue queue;
+  bool buttons[ImGuiMouseButton_COUNT] = {};  // as the queued events have left them
+};
+
+WindowInput& inputOf(GLFWwindow* w) {
+  return *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+}
+
+void installInputCallbacks(GLFWwindow* win, WindowInput& input) {
+  glfwSetWindowUserPointer(win, &input);
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_REPEAT) return;  // ImGui repeats held keys itself
+    inputOf(w).queue.push({QueuedInput::Kind::kKey, key, action == GLFW_PRESS, mods});
+  });
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int button, int action, int mods) {
+    if (button < 0 || button >= ImGuiMouseButton_COUNT) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    inputOf(w).queue.push({QueuedInput::Kind::kMouseButton, button, action == GLFW_PRESS, mods,
+                           static_cast<float>(x), static_cast<float>(y)});
+  });
+  glfwSetScrollCallback(win, ImGui_ImplGlfw_ScrollCallback);
+  glfwSetCharCallback(win, ImGui_ImplGlfw_CharCallback);
+  glfwSetCursorEnterCallback(win, ImGui_ImplGlfw_CursorEnterCallback);
+  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) {
+    ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+    // Releases that happen elsewhere never come: let go of what is held.
+    if (!focused) {
+      WindowInput& in = inputOf(w);
+      for (int b = 0; b < ImGuiMouseButton_COUNT; ++b)
+        if (in.buttons[b]) in.queue.push({QueuedInput::Kind::kMouseButton, b, false});
+    }
+  });
+}
+
+void removeInputCallbacks(GLFWwindow* win) {
+  glfwSetKeyCallback(win, nullptr);
+  glfwSetMouseButtonCallback(win, nullptr);
+  glfwSetScrollCallback(win, nullptr);
+  glfwSetCharCallback(win, nullptr);
+  glfwSetCursorEnterCallback(win, nullptr);
+  glfwSetWindowFocusCallback(win, nullptr);
+  glfwSetWindowUserPointer(win, nullptr);
+}
+
+// The platform's part of a frame: this frame's queued events, then the backend's new frame
+// (display size, time, cursor), then the buttons as the events left them, at the position of
+// the last button event when there was one (where the click happened, not where the cursor is
+// by now).
+void newFrame(GLFWwindow* win, WindowInput& input) {
+  const std::vector<QueuedInput> events = input.queue.takeFrame();
+  const QueuedInput* click = nullptr;
+  for (const QueuedInput& e : events) {
+    if (e.kind == QueuedInput::Kind::kKey) {
+      ImGui_ImplGlfw_KeyCallback(win, e.code, 0, e.down ? GLFW_PRESS : GLFW_RELEASE, e.mods);
+    } else {
+      input.buttons[e.code] = e.down;
+      click = &e;
+    }
+  }
+  ImGui_ImplGlfw_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  for (int b = 0; b < ImGuiMouseButton_COUNT; ++b) io.MouseDown[b] = input.buttons[b];
+  if (click) io.MousePos = ImVec2(click->x, click->y);
 }
 
 }  // namespace
@@ -60,11 +131,14 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
   glfwSwapInterval(1);
   int frames = 0;
   char playback[160] = "";  // where the playback was when the window closed (tests read it)
+  int iterations = 0;       // the search's, when it closed (tests read it)
   {
     WorkbenchConfig config;
     config.exportDir = window.exportDir;
     Workbench wb(std::move(scene), scenePath, options, config);
-    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    WindowInput input;
+    ImGui_ImplGlfw_InitForOpenGL(win, false);
+    installInputCallbacks(win, input);
     if (window.run) wb.apply(Command{Command::Kind::kRun});
     bool playStarted = false;
     double activeUntil = 0;  // keep polling this long after a frame that issued commands
@@ -72,7 +146,8 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
            (window.frames <= 0 || frames < window.frames)) {
       // Draw the first frames at once; then poll while something moves, else sleep on events.
       // A run limited to N frames (tests) has no user to send events: it always polls.
-      if (frames < 3 || window.frames > 0 || wb.busy() || glfwGetTime() < activeUntil)
+      if (frames < 3 || window.frames > 0 || wb.busy() || !input.queue.empty() ||
+          glfwGetTime() < activeUntil)
         glfwWaitEventsTimeout(1.0 / 60);
       else
         glfwWaitEvents();
@@ -85,7 +160,7 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
       // tests the window's own read-back path.
       if (window.frames > 0 && window.exportLastFrame && frames == window.frames - 1)
         wb.apply(Command{Command::Kind::kExport});
-      Workbench::FrameInput in{w, h, [] { ImGui_ImplGlfw_NewFrame(); },
+      Workbench::FrameInput in{w, h, [win, &input] { newFrame(win, input); },
                                [w, h] { return grabWindow(w, h); }};
       wb.frame(in);
       glfwSwapBuffers(win);
@@ -109,11 +184,14 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
     if (const std::shared_ptr<const Clip>& clip = wb.ui().clip)
       std::snprintf(playback, sizeof playback, ", playback at %.2f s of %.2f s (%s)",
                     wb.ui().playback.time, clip->duration(), clipSourceName(clip->source));
+    iterations = wb.snapshot().counters.iterations;
+    removeInputCallbacks(win);
     ImGui_ImplGlfw_Shutdown();
   }  // the Workbench (and its planner thread) ends here, with the context still current
   glfwDestroyWindow(win);
   glfwTerminate();
-  std::printf("lgp-workbench: closed after %d frames%s\n", frames, playback);
+  std::printf("lgp-workbench: closed after %d frames, %d iterations%s\n", frames, iterations,
+              playback);
   return 0;
 }
 

@@ -7,9 +7,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <stdexcept>
 #include <utility>
 
 #include "lgp/core/timer.hpp"
+#include "lgp/ui/damage.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -43,6 +46,7 @@ Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::O
   ro.shadowMapSize = config_.shadowMapSize;
   renderer_ = std::make_unique<render::Renderer>(ro);
   viewport_ = std::make_unique<render::Framebuffer>(640, 400);
+  damage_ = std::make_unique<DrawDamage>();
   ui_.options = options_.search;
   ui_.exportDir = config_.exportDir;
   replacePlanner(std::move(scene), std::move(scenePath));
@@ -55,6 +59,7 @@ Workbench::~Workbench() {
   if (physics_.valid()) physics_.wait();
   thumbnails_.clear();
   viewport_.reset();
+  canvas_.reset();
   renderer_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
@@ -236,8 +241,33 @@ void Workbench::drawPanels(int width, int height) {
   helpWindow(ui_);
 }
 
+namespace {
+
+// The panels draw no background (ImGuiWindowFlags_NoBackground): the clear paints it, which
+// the software rasterizer does far faster than a textured, blended fill per window.
+ImVec4 clearColour() {
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  return ImVec4(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.f);
+}
+
+}  // namespace
+
+render::Image Workbench::redrawnInFull() {
+  ImDrawData* data = ImGui::GetDrawData();
+  if (!canvas_ || !data || !data->Valid)
+    throw std::logic_error("Workbench::redrawnInFull: no frame drawn yet");
+  const unsigned previous = render::Framebuffer::boundDrawFramebuffer();
+  render::Framebuffer scratch(canvas_->width(), canvas_->height());
+  scratch.bind();
+  renderDamaged(data, {PixelRect{0, 0, canvas_->width(), canvas_->height()}}, clearColour());
+  render::Image out = scratch.read();
+  render::Framebuffer::bindHandle(previous);
+  return out;
+}
+
 void Workbench::frame(const FrameInput& in) {
   ImGuiIO& io = ImGui::GetIO();
+  const unsigned target = render::Framebuffer::boundDrawFramebuffer();
   Stopwatch clock;
   times_ = FrameTimes{};
   takeSnapshot();
@@ -268,13 +298,25 @@ void Workbench::frame(const FrameInput& in) {
   times_.panels = clock.seconds() * 1e3;
   times_.vertices = ImGui::GetDrawData()->TotalVtxCount;
   clock.reset();
+  const ImVec4 clear = clearColour();
+  if (!canvas_ || canvas_->width() != in.width || canvas_->height() != in.height) {
+    if (canvas_)
+      canvas_->resize(in.width, in.height);
+    else
+      canvas_ = std::make_unique<render::Framebuffer>(in.width, in.height);
+    damage_->invalidate();
+  }
+  if (!config_.damageTracking) damage_->invalidate();
+  std::vector<ImTextureID> changed;
+  for (unsigned t : renderedTextures_)
+    changed.push_back(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t)));
+  renderedTextures_.clear();
+  const std::vector<PixelRect> rects = damage_->update(*ImGui::GetDrawData(), changed);
+  for (const PixelRect& r : rects) times_.uiPixels += r.area();
+  canvas_->bind();
+  renderDamaged(ImGui::GetDrawData(), rects, clear);
+  canvas_->blitTo(target);
   glViewport(0, 0, in.width, in.height);
-  // The panels draw no background (ImGuiWindowFlags_NoBackground): the clear paints it, which
-  // the software rasterizer does far faster than a textured, blended fill per window.
-  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-  glClearColor(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   times_.draw = clock.seconds() * 1e3;
 
   std::vector<Command> commands;

@@ -229,6 +229,7 @@ void Workbench::renderViews() {
     viewport_->resize(w, h);
     renderer_->render(viewportList_, ui_.camera, *viewport_);
     ++times_.viewsRendered;
+    renderedTextures_.push_back(viewport_->colourTexture());
     viewportKey_ = viewKey;
   }
   ui_.viewportTexture = viewport_->colourTexture();
@@ -263,6 +264,7 @@ void Workbench::renderViews() {
       fb = std::make_unique<render::Framebuffer>(side, side);
       renderer_->render(list, cam, *fb);
       ++times_.viewsRendered;
+      renderedTextures_.push_back(fb->colourTexture());
     }
     ui_.thumbnailTextures[i] = fb->colourTexture();
     kept[key] = std::move(fb);

@@ -73,6 +73,21 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
+void Framebuffer::blitTo(unsigned drawFbo) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, drawFbo);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+}
+
+unsigned Framebuffer::boundDrawFramebuffer() {
+  GLint fbo = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+  return static_cast<unsigned>(fbo);
+}
+
+void Framebuffer::bindHandle(unsigned fbo) { glBindFramebuffer(GL_FRAMEBUFFER, fbo); }
+
 Image Framebuffer::read() const {
   GLint previousRead = 0, previousAlignment = 0, previousPackBuffer = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);

@@ -73,7 +73,8 @@ class Planner {
   void start();
   /// Running -> paused.
   void pause();
-  /// Run `iterations` (> 0) more iterations, then pause (from idle, paused or running).
+  /// Run `iterations` (> 0) more iterations, then pause (from idle, paused or running); while
+  /// an earlier step still runs, its remaining iterations and these add up.
   void step(int iterations);
   /// End the run: finished, results kept (start() may continue while budget is left).
   void stop();

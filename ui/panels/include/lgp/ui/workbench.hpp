@@ -33,6 +33,8 @@
 
 namespace lgp::ui {
 
+class DrawDamage;
+
 struct WorkbenchConfig {
   PanelSet panels = PanelSet::kAll;
   bool headless = false;           // fixed frame time, scripted input, blocking re-runs
@@ -40,6 +42,7 @@ struct WorkbenchConfig {
   std::string exportDir = ".";     // Ctrl+E / Ctrl+P output directory
   int shadowMapSize = 1024;        // renderer shadow map texels per side
   int backgroundNice = 10;         // niceness of the planner's threads (search::Options::nice)
+  bool damageTracking = true;      // redraw only the UI pixels that changed (damage.hpp)
 };
 
 /// Scripted input for headless runs and tests, in window pixels (top-left origin).
@@ -63,6 +66,7 @@ struct FrameTimes {
   double draw = 0;        // clearing and ImGui's draw data into the target
   int viewsRendered = 0;  // offscreen renders this frame
   int vertices = 0;       // ImGui vertices drawn this frame
+  long long uiPixels = 0;  // UI pixels cleared and drawn again (damage.hpp; all of them: w x h)
 };
 
 class Workbench {
@@ -90,6 +94,9 @@ class Workbench {
   bool inputPending() const { return !input_.empty(); }
 
   const FrameTimes& frameTimes() const { return times_; }
+  /// The last frame's UI drawn again in full into a scratch target, read back: what the target
+  /// must show whatever was damaged (tests compare the two). Needs a frame drawn first.
+  render::Image redrawnInFull();
   planner::Planner& planner() { return *planner_; }
   const planner::Snapshot& snapshot() const { return *snapshot_; }
   UiState& ui() { return ui_; }
@@ -148,6 +155,12 @@ class Workbench {
 
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::Framebuffer> viewport_;
+  // The UI is drawn into canvas_, where last frame's pixels stay, then copied to the target:
+  // only what changed is drawn again (damage_), and textures rendered this frame (viewport,
+  // thumbnails: renderedTextures_) count as changed wherever they are shown.
+  std::unique_ptr<render::Framebuffer> canvas_;
+  std::unique_ptr<DrawDamage> damage_;
+  std::vector<unsigned> renderedTextures_;
   std::string viewportKey_;
   render::DrawList viewportList_;
   // Thumbnails by final state, size and what places the robot (its records, whether it is

@@ -28,6 +28,13 @@ class Framebuffer {
   unsigned colourTexture() const { return colour_; }
   unsigned handle() const { return fbo_; }
 
+  /// Copies the colour pixels into framebuffer `drawFbo` (0: the window's), same size, no
+  /// scaling; leaves `drawFbo` bound as GL_FRAMEBUFFER.
+  void blitTo(unsigned drawFbo) const;
+  /// The framebuffer bound for drawing now (0: the window's), and binding one by its handle.
+  static unsigned boundDrawFramebuffer();
+  static void bindHandle(unsigned fbo);
+
   /// Reads the colour pixels back, top row first. Restores the previously bound read buffer.
   Image read() const;
 

@@ -1,0 +1,36 @@
+#pragma once
+// Key and mouse-button events between the window system's callbacks and the frames. Dear ImGui
+// 1.86 reads key state once per frame (io.KeysDown), so a press and its release within one frame
+// (a quick tap, xdotool, a fast typist) leave no trace; two clicks in one frame are one click.
+// The window's callbacks queue the events here instead, and each frame takes, in order, the
+// events up to the first one for a key or button that already changed in that frame: every
+// press is seen for at least one frame, in the order it came, a frame or two late at worst.
+
+#include <deque>
+#include <vector>
+
+namespace lgp::ui {
+
+struct QueuedInput {
+  enum class Kind { kKey, kMouseButton };
+  Kind kind = Kind::kKey;
+  int code = 0;        // GLFW key code, or mouse button (0 left, 1 right, 2 middle)
+  bool down = false;   // pressed (true) or released
+  int mods = 0;        // GLFW modifier bits at the time
+  float x = 0, y = 0;  // cursor position at the time (window pixels), mouse buttons
+};
+
+class InputQueue {
+ public:
+  void push(const QueuedInput& e) { queue_.push_back(e); }
+  /// The events of the next frame: in order, up to (not including) the first event for a key or
+  /// button that already has an event in this frame. Empty when nothing is queued.
+  std::vector<QueuedInput> takeFrame();
+  bool empty() const { return queue_.empty(); }
+  int size() const { return static_cast<int>(queue_.size()); }
+
+ private:
+  std::deque<QueuedInput> queue_;
+};
+
+}  // namespace lgp::ui
