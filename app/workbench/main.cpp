@@ -43,8 +43,9 @@ struct Args {
   std::string framesDir;  // --frames DIR: the animation as numbered PNGs
   std::string video;      // --video OUT.mp4
   int fps = 30;
-  int objects = 0;   // > 0: generate a problem instead of loading SCENE
-  std::string time;  // headless: seconds into the best candidate's clip ("" none)
+  int objects = 0;      // > 0: generate a problem instead of loading SCENE
+  std::string time;     // headless: seconds into the best candidate's clip ("" none)
+  std::string seconds;  // window: Run's wall-clock budget ("" the default)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* framesFlag = nullptr;
 };
@@ -105,6 +106,22 @@ double parseTime(const std::string& text) {
   return v;
 }
 
+// --seconds: a finite number of seconds > 0.
+double parseSeconds(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0))
+    throw lgp::InputError(
+        "--seconds",
+        "a time budget in seconds (a finite number > 0) is expected, got '" + text + "'");
+  return v;
+}
+
+// The window's budgets when --rollouts is not given: iterations without practical limit, ten
+// minutes of search (both editable in the Controls panel).
+constexpr int kWindowIterations = 1000000000;
+constexpr double kWindowSeconds = 600;
+
 int run(const Args& a) {
   int width = 0, height = 0;
   parseSize(a.size, &width, &height);
@@ -114,6 +131,9 @@ int run(const Args& a) {
                           "all, viewport, tree or candidates expected, got '" + a.panel + "'");
   if (a.threads < 0 || a.threads > 256)
     throw lgp::InputError("--threads", "0 (the scene's) or 1..256 expected");
+  if ((a.headless || a.benchFrames > 0) && !a.seconds.empty())
+    throw lgp::InputError("--seconds", "only in the window (headless runs count --rollouts)");
+  const double seconds = a.seconds.empty() ? 0.0 : parseSeconds(a.seconds);
 
   if (a.benchFrames > 0) {
     lgp::scene::Scene s;
@@ -178,7 +198,14 @@ int run(const Args& a) {
   if (!a.mode.empty()) po.search.mode = parseModeFlag(a.mode);
   po.search.boundStop = !a.noBoundStop;
   if (a.threads > 0) po.search.threads = a.threads;
-  if (a.rolloutsFlag->count()) po.search.rollouts = a.rollouts;
+  // Run searches until paused, the bound of the pieces, or a wall-clock budget (a scene's
+  // iteration budget is for `lgp plan`: 100 iterations end in a fraction of a second);
+  // --rollouts sets an iteration budget instead.
+  po.search.rollouts = a.rolloutsFlag->count() ? a.rollouts : kWindowIterations;
+  if (seconds > 0)
+    po.search.seconds = seconds;
+  else if (!a.rolloutsFlag->count())
+    po.search.seconds = kWindowSeconds;
   std::string why;
   if (!po.IsValid(&why)) throw lgp::InputError("options", why);
   lgp::ui::WindowOptions w;
@@ -188,6 +215,8 @@ int run(const Args& a) {
   if (a.framesFlag->count()) w.frames = a.frames;
   w.exportLastFrame = !a.exportDir.empty();
   w.run = a.run;
+  if (!a.rolloutsFlag->count()) w.runIterations = kWindowIterations;
+  w.runSeconds = seconds > 0 ? seconds : a.rolloutsFlag->count() ? 0.0 : kWindowSeconds;
   w.play = a.play;
   return lgp::ui::runWindow(std::move(s), scenePath, po, w);
 }
@@ -206,6 +235,8 @@ int main(int argc, char** argv) {
   a.rolloutsFlag =
       app.add_option("--rollouts", a.rollouts,
                      "Headless: iterations run before drawing (default 200); window: budget");
+  app.add_option("--seconds", a.seconds,
+                 "Window: Run's time budget in seconds (default 600 unless --rollouts is given)");
   app.add_option("--seed", a.seed, "Search seed (default: the scene's)");
   app.add_option("--mode", a.mode, "Search mode: guided (default), mcts or random");
   app.add_flag("--no-bound-stop", a.noBoundStop,

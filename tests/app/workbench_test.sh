@@ -57,6 +57,11 @@ case $case in
     contains "$work/err" "'--panel'"
     expect 2 --headless "$tower6" --snapshot "$work/x.png" --seed -3
     contains "$work/err" "'--seed'"
+    # --seconds is the window's time budget: refused headless, and checked before any window.
+    expect 2 --headless "$tower6" --snapshot "$work/x.png" --seconds 5
+    contains "$work/err" "'--seconds'"
+    DISPLAY= WAYLAND_DISPLAY= expect 2 "$tower6" --seconds -1
+    contains "$work/err" "a finite number > 0"
     expect 2 --headless "$tower6" --snapshot "$work/x.png" --rollouts -1
     contains "$work/err" "'--rollouts'"
     expect 2 --headless "$tower6"

@@ -56,8 +56,11 @@ void searchSection(const planner::Snapshot& s, UiState& ui) {
   const ImVec4 colour = s.state == planner::RunState::kFailed ? ImVec4(1, 0.4f, 0.4f, 1)
                         : running                             ? ImVec4(0.5f, 1, 0.5f, 1)
                                                               : ImVec4(0.85f, 0.85f, 0.85f, 1);
-  ImGui::TextColored(colour, "%s", planner::runStateName(s.state));
-  if (!s.message.empty()) {
+  // The state, then why (a message that starts with the state's name says both).
+  const std::string state = planner::runStateName(s.state);
+  const bool says = s.message.compare(0, state.size(), state) == 0;
+  ImGui::TextColored(colour, "%s", says ? s.message.c_str() : state.c_str());
+  if (!s.message.empty() && !says) {
     ImGui::SameLine();
     ImGui::TextWrapped("%s", s.message.c_str());
   }
@@ -74,8 +77,13 @@ void optionsSection(UiState& ui) {
   if (ImGui::Combo("mode", &mode, "guided\0mcts\0random\0")) o.mode = kModes[mode];
   ImGui::SetNextItemWidth(120);
   ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
+  // Run stops at whichever budget is spent first (or at the bound of the pieces).
   ImGui::SetNextItemWidth(120);
-  ImGui::InputInt("rollout budget", &o.rollouts, 10, 100);
+  ImGui::InputDouble("time budget, s", &o.seconds, 10, 60, "%.0f");
+  if (!std::isfinite(o.seconds)) o.seconds = 3600;
+  o.seconds = std::clamp(o.seconds, 1.0, 1e7);
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("iteration budget", &o.rollouts, 10, 100);
   o.rollouts = std::max(1, o.rollouts);
   ImGui::SetNextItemWidth(120);
   ImGui::InputInt("top K", &o.topK);
@@ -111,7 +119,13 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
     ImGui::TableSetColumnIndex(1);
     ImGui::Text(fmt, v...);
   };
-  row("iterations", "%d / %d", c.iterations, s.options.rollouts);
+  // Budgets beyond reach (the window's default) are not shown as a fraction.
+  if (s.options.rollouts >= 100000000)
+    row("iterations", "%d", c.iterations);
+  else
+    row("iterations", "%d / %d", c.iterations, s.options.rollouts);
+  if (ui.showTimings && std::isfinite(s.options.seconds))
+    row("search time", "%.1f / %.0f s", c.seconds, s.options.seconds);
   if (ui.showTimings) row("rollouts/s", "%.0f", ui.rolloutsPerSecond);
   row("nodes", "%d", s.totalNodes);
   row("cache hits", "%lld (%d states)", static_cast<long long>(c.cacheHits), c.cacheEntries);

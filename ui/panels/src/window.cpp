@@ -135,6 +135,8 @@ int runWindow(scene::Scene scene, const std::string& scenePath, const planner::O
   {
     WorkbenchConfig config;
     config.exportDir = window.exportDir;
+    config.runIterations = window.runIterations;
+    config.runSeconds = window.runSeconds;
     Workbench wb(std::move(scene), scenePath, options, config);
     WindowInput input;
     ImGui_ImplGlfw_InitForOpenGL(win, false);

@@ -31,6 +31,7 @@ Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::O
   // with few cores (the 2-core reference machine) the window stays smooth and the search gets
   // what the frames leave (docs/workbench.md, "Threads and the frame loop").
   options_.search.nice = std::max(options_.search.nice, config_.backgroundNice);
+  applyRunBudget(options_.search);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -63,6 +64,11 @@ Workbench::~Workbench() {
   renderer_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
+}
+
+void Workbench::applyRunBudget(search::Options& o) const {
+  if (config_.runIterations > 0) o.rollouts = config_.runIterations;
+  if (config_.runSeconds > 0) o.seconds = config_.runSeconds;
 }
 
 bool Workbench::busy() const {

@@ -121,6 +121,7 @@ void Workbench::apply(const Command& c) {
       case K::kLoadScene: {
         scene::Scene s = scene::loadScene(ui_.scenePath);
         options_.search = planner::searchOptionsFromScene(s);
+        applyRunBudget(options_.search);
         ui_.options = options_.search;
         replacePlanner(std::move(s), ui_.scenePath);
         break;

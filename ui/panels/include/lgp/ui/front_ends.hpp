@@ -82,6 +82,8 @@ struct WindowOptions {
   bool exportLastFrame = false;  // with frames: export (Ctrl+E) on the last frame
   bool run = false;              // start the search at once
   bool play = false;             // play the shown candidate's motion (looping) once it has one
+  int runIterations = 0;         // > 0: WorkbenchConfig::runIterations / runSeconds
+  double runSeconds = 0;
 };
 
 /// True when a display server is reachable ($DISPLAY or $WAYLAND_DISPLAY set).

@@ -43,6 +43,10 @@ struct WorkbenchConfig {
   int shadowMapSize = 1024;        // renderer shadow map texels per side
   int backgroundNice = 10;         // niceness of the planner's threads (search::Options::nice)
   bool damageTracking = true;      // redraw only the UI pixels that changed (damage.hpp)
+  // > 0: the budgets of every scene loaded or generated here, instead of the scene's planner
+  // section (the window's Run searches until paused or the time budget is spent).
+  int runIterations = 0;
+  double runSeconds = 0;
 };
 
 /// Scripted input for headless runs and tests, in window pixels (top-left origin).
@@ -126,6 +130,7 @@ class Workbench {
   void takeSnapshot();
   void pollInspection(bool wait);
   void startInspection();
+  void applyRunBudget(search::Options& o) const;  // WorkbenchConfig::runIterations / runSeconds
   void startPhysics();  // workbench_physics.cpp
   void pollPhysics(bool wait);
   void followSelection();  // a new selection drops the physics clip and the explain row
