@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace lgp::ui {
 namespace {
 
@@ -35,11 +38,34 @@ TEST(SceneDraw, OneItemPerBodyColouredByKind) {
   EXPECT_FLOAT_EQ(l.items[1].size.x(), 0.05f);
   EXPECT_FLOAT_EQ(l.items[1].size.y(), 0.2f);
   EXPECT_FLOAT_EQ(l.items[1].position.z(), 0.7f);
-  EXPECT_EQ(l.items[1].colour, kindColour("cylinder"));
+  EXPECT_EQ(l.items[0].colour, kindColour("table"));  // tables keep their colour
+  // A piece: its kind's hue, lighter or darker by at most 16 %.
+  const Eigen::Vector4f kind = kindColour("cylinder");
+  const float k = l.items[1].colour.z() / kind.z();
+  EXPECT_GE(k, 0.84f);
+  EXPECT_LE(k, 1.16f);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(l.items[1].colour[c], std::min(1.f, kind[c] * k), 1e-6) << c;
   EXPECT_NE(kindColour("cylinder"), kindColour("board"));
   EXPECT_NE(kindColour("cup"), kindColour("block"));
   EXPECT_EQ(l.items[2].primitive, render::Primitive::Cylinder);  // no mesh lookup: primitive
   for (int i = 0; i < 3; ++i) EXPECT_EQ(l.items[i].id, i);
+}
+
+// Stacked boards of one kind are told apart by their shade: consecutive bodies differ by at
+// least a few percent of lightness.
+TEST(SceneDraw, PiecesOfOneKindDifferInShade) {
+  planner::SceneModel m;
+  m.bodies.resize(6);
+  m.initialPoses.resize(6);
+  for (planner::BodyModel& b : m.bodies) {
+    b.kind = "board";
+    b.size = Vec3(0.3, 0.1, 0.02);
+  }
+  const render::DrawList l = sceneDrawList(m, m.initialPoses, {}, {});
+  ASSERT_EQ(l.items.size(), 6u);
+  for (int i = 0; i + 1 < 6; ++i)
+    EXPECT_GT(std::abs(l.items[i].colour.x() - l.items[i + 1].colour.x()), 0.02f) << i;
 }
 
 TEST(SceneDraw, MeshesSelectionAndGhosts) {

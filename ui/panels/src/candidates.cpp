@@ -78,6 +78,10 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
     }
     if (ImGui::IsItemHovered()) {
       ImGui::BeginTooltip();
+      ImGui::Text("candidate #%d: r - f = %.4g, %d tower levels, %.3f m high, %zu actions", i + 1,
+                  e.score, e.depth, e.height, cand.actionTexts.size());
+      ImGui::Text("f = %.3g (cost of the end configuration)%s", e.cost,
+                  e.feasible() ? "" : ", infeasible");
       for (std::size_t k = 0; k < cand.actionTexts.size(); ++k)
         ImGui::Text("%2zu. %s", k + 1, cand.actionTexts[k].c_str());
       if (cand.actionTexts.empty()) ImGui::TextUnformatted("(no action)");
@@ -89,7 +93,7 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
     // Two short lines so the labels stay within the thumbnail's width.
     ImGui::TextColored(e.feasible() ? ImVec4(0.9f, 0.9f, 0.9f, 1) : ImVec4(1, 0.45f, 0.45f, 1),
                        "#%d %.4g%s", i + 1, e.score, e.feasible() ? "" : " inf");
-    ImGui::TextDisabled("d%d f %.1e", e.depth, e.cost);
+    ImGui::TextDisabled("%d lv, f %.0e", e.depth, e.cost);
     bool g = ghost;
     if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;
     ui.recordItem("ghost." + std::to_string(i));

@@ -120,7 +120,9 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
     ImGui::Text(fmt, v...);
   };
   // Budgets beyond reach (the window's default) are not shown as a fraction.
-  if (s.options.rollouts >= 100000000)
+  if (s.state == planner::RunState::kIdle && c.iterations == 0)
+    row("iterations", "0, not started");
+  else if (s.options.rollouts >= 100000000)
     row("iterations", "%d", c.iterations);
   else
     row("iterations", "%d / %d", c.iterations, s.options.rollouts);
@@ -134,6 +136,8 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
   if (ui.showTimings) row("median solve", "%.3g ms", l1.medianSeconds * 1e3);
   row("best r - f", "%s", bestScoreText(s).c_str());
   row("threads", "%d", s.options.threads);
+  if (ui.showTimings)
+    row("frame", "%.1f ms, %.0f fps", ui.frameMs, static_cast<double>(ImGui::GetIO().Framerate));
   ImGui::EndTable();
 }
 

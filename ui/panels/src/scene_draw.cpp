@@ -1,6 +1,7 @@
 #include "lgp/ui/scene_draw.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lgp::ui {
 
@@ -91,6 +92,16 @@ render::DrawItem itemOf(const planner::BodyModel& b, const Pose& pose, const Mes
   return it;
 }
 
+// Pieces of one kind in slightly different shades (lightness x0.84..1.16, spread by the golden
+// ratio so bodies next in the scene's order differ most): stacked boards of one colour read as
+// separate boards. Tables keep their colour.
+Eigen::Vector4f shadeOf(const Eigen::Vector4f& c, const planner::BodyModel& b, int index) {
+  if (b.kind == "table") return c;
+  const double f = std::fmod(0.5 + index * 0.6180339887498949, 1.0);
+  const float k = static_cast<float>(0.84 + 0.32 * f);
+  return {std::min(1.f, c.x() * k), std::min(1.f, c.y() * k), std::min(1.f, c.z() * k), c.w()};
+}
+
 bool samePose(const Pose& a, const Pose& b, double tol) {
   return (a.pos - b.pos).norm() <= tol && a.rot.angularDistance(b.rot) <= tol;
 }
@@ -141,6 +152,7 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
   list.items.reserve(n * (options.ghost ? 2 : 1) + (robot ? shapes.size() : 0));
   for (size_t i = 0; i < n; ++i) {
     render::DrawItem it = itemOf(bodies[i], poses[i], meshes);
+    it.colour = shadeOf(it.colour, bodies[i], static_cast<int>(i));
     it.id = static_cast<int>(i);
     if (static_cast<int>(i) == options.selectedBody) it.style = render::Style::Selected;
     if (std::find(options.highlight.begin(), options.highlight.end(), static_cast<int>(i)) !=
@@ -153,6 +165,7 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
     for (size_t i = 0; i < std::min(g.size(), bodies.size()); ++i) {
       if (i < n && samePose(poses[i], g[i], options.ghostTolerance)) continue;
       render::DrawItem it = itemOf(bodies[i], g[i], meshes);
+      it.colour = shadeOf(it.colour, bodies[i], static_cast<int>(i));
       it.id = static_cast<int>(bodies.size() + i);
       it.style = render::Style::Ghost;
       list.items.push_back(it);

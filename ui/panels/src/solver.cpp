@@ -60,12 +60,13 @@ PlotSpec spec(std::string title, std::vector<double> values, std::uint32_t colou
   return p;
 }
 
-// "log10 cost (final 0.206)": 3 significant digits, 2 for violations (short enough for a plot of
-// half the panel's width).
+// "cost 0.206 (final, log y)": the value itself (3 significant digits, 2 for violations) and
+// where it was taken; the curve's axis is log10 of it (short enough for half the panel).
 std::string titled(const char* what, double value, const char* at) {
   char b[128];
   const bool violation = std::string(what).find("viol") != std::string::npos;
-  std::snprintf(b, sizeof b, violation ? "%s (%s %.2g)" : "%s (%s %.3g)", what, at, value);
+  std::snprintf(b, sizeof b, violation ? "%s %.2g (%s, log y)" : "%s %.3g (%s, log y)", what, value,
+                at);
   return b;
 }
 
@@ -89,13 +90,12 @@ void levelOneTab(UiState& ui) {
   }
   int& k = ui.solverIteration;
   if (k < 0 || k >= n) k = n - 1;
-  const std::string at = std::to_string(k) + ":";  // the iteration
-  PlotSpec c = spec(titled("log10 cost", trace[k].cost, at.c_str()), cost, kCostColour);
+  const std::string at = "it " + std::to_string(k);  // the iteration
+  PlotSpec c = spec(titled("cost", trace[k].cost, at.c_str()), cost, kCostColour);
   c.cursor = k;
-  PlotSpec v =
-      spec(titled("log10 viol", std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation),
-                  at.c_str()),
-           violation, kViolationColour);
+  PlotSpec v = spec(
+      titled("viol", std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation), at.c_str()),
+      violation, kViolationColour);
   v.cursor = k;
   v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);
   v.referenceLabel = "tolerance";
@@ -140,12 +140,12 @@ void motionTab(const planner::Snapshot& s, const UiState& ui, int level) {
                                    : "Not solved yet: the planner refines its best candidates.");
     return;
   }
-  const PlotSpec c = spec(titled("log10 cost", r->solverCost.back(), "final"),
+  const PlotSpec c = spec(titled("cost", r->solverCost.back(), "final"),
                           logOf(r->solverCost, kCostFloor), kCostColour);
   const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
-  PlotSpec m = spec(
-      titled("log10 viol", r->solverViolation.empty() ? 0.0 : r->solverViolation.back(), "final"),
-      logOf(r->solverViolation, kViolationFloor), kViolationColour);
+  PlotSpec m =
+      spec(titled("viol", r->solverViolation.empty() ? 0.0 : r->solverViolation.back(), "final"),
+           logOf(r->solverViolation, kViolationFloor), kViolationColour);
   m.reference = std::log10(tol);
   m.referenceLabel = "tolerance";
   plotPair("##mcost", c, "##mviol", m, 0);
@@ -173,12 +173,12 @@ void pathTab(UiState& ui) {
   // the initial configuration has none, a keyframe clip repeats its last).
   const int slice = sliceOfFrame(clip, f);
   const int cursor = slice < static_cast<int>(r->sliceCost.size()) ? slice : -1;
-  PlotSpec c = spec(titled("log10 cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
+  PlotSpec c = spec(titled("cost", cursor >= 0 ? r->sliceCost[cursor] : 0.0, "here"),
                     logOf(r->sliceCost, kCostFloor), kCostColour);
   c.cursor = cursor;
   const double tol = r->worst.empty() ? levels::MotionOptions().tolerance : r->worst[0].tolerance;
   const bool onViolation = cursor >= 0 && cursor < static_cast<int>(r->sliceViolation.size());
-  PlotSpec v = spec(titled("log10 viol", onViolation ? r->sliceViolation[cursor] : 0.0, "here"),
+  PlotSpec v = spec(titled("viol", onViolation ? r->sliceViolation[cursor] : 0.0, "here"),
                     logOf(r->sliceViolation, kViolationFloor), kViolationColour);
   v.cursor = onViolation ? cursor : -1;
   v.reference = std::log10(tol);

@@ -66,7 +66,7 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   char line[256];
   if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
     const search::Level1Result& e = s.candidates[ui.selectedCandidate].candidate.levels.level1;
-    std::snprintf(line, sizeof line, "candidate #%d: r - f = %.4g, depth %d, height %.3f m%s",
+    std::snprintf(line, sizeof line, "candidate #%d: r - f = %.4g, %d levels, height %.3f m%s",
                   ui.selectedCandidate + 1, e.score, e.depth, e.height,
                   e.feasible() ? "" : " (infeasible)");
   } else {

@@ -274,6 +274,7 @@ render::Image Workbench::redrawnInFull() {
 void Workbench::frame(const FrameInput& in) {
   ImGuiIO& io = ImGui::GetIO();
   const unsigned target = render::Framebuffer::boundDrawFramebuffer();
+  Stopwatch whole;
   Stopwatch clock;
   times_ = FrameTimes{};
   takeSnapshot();
@@ -323,6 +324,12 @@ void Workbench::frame(const FrameInput& in) {
   renderDamaged(ImGui::GetDrawData(), rects, clear);
   canvas_->blitTo(target);
   glViewport(0, 0, in.width, in.height);
+  // The work of the frame (not the wait for the next one): its median over 30 frames is shown.
+  recentFrameMs_.push_back(whole.seconds() * 1e3);
+  if (recentFrameMs_.size() > 30) recentFrameMs_.pop_front();
+  std::vector<double> sorted(recentFrameMs_.begin(), recentFrameMs_.end());
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  ui_.frameMs = sorted[sorted.size() / 2];
   times_.draw = clock.seconds() * 1e3;
 
   std::vector<Command> commands;

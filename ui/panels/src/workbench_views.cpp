@@ -261,6 +261,10 @@ void Workbench::renderViews() {
       render::Camera cam;
       cam.frame(framed);
       cam.distance *= 0.8f;  // frame() leaves room for a whole scene; a tower may fill more
+      // At least the build site around a short tower (a piece or two would be a close-up of
+      // one cylinder): a sphere of kSiteRadius in view, so thumbnails compare at one scale.
+      constexpr float kSiteRadius = 0.3f;
+      cam.distance = std::max(cam.distance, 1.15f * kSiteRadius / std::sin(0.5f * cam.fovy));
       fb = std::make_unique<render::Framebuffer>(side, side);
       renderer_->render(list, cam, *fb);
       ++times_.viewsRendered;

@@ -32,24 +32,24 @@ const char* clipSourceName(ClipSource s);
 
 /// A stretch of frames labelled with its action (a band on the timeline).
 struct ClipPhase {
-  std::string label;  // the action ("(pick cyl1 table)"), or the physics phase
+  std::string label;        // the action ("(pick cyl1 table)"), or the physics phase
   int first = 0, last = 0;  // frames, inclusive
   int held = -1;            // model body in the hand during it, -1 none
 };
 
 struct Clip {
   ClipSource source = ClipSource::kNone;
-  int candidate = -1;      // index into Snapshot::candidates when it was made
-  std::uint64_t key = 0;   // identity of what it shows (the candidate's final state and level)
-  std::vector<double> times;                // seconds from the clip's start, strictly rising
-  std::vector<VecX> robot;                  // per frame (RobotModel layout), may be empty
-  std::vector<std::vector<Pose>> bodies;    // per frame: every model body's pose
-  std::vector<ClipPhase> phases;            // in time order
-  std::vector<int> keyframes;               // frames of the picks and places
-  bool stepped = false;                     // hold each frame until the next (level 2)
+  int candidate = -1;         // index into Snapshot::candidates when it was made
+  std::uint64_t key = 0;      // identity of what it shows (the candidate's final state and level)
+  std::vector<double> times;  // seconds from the clip's start, strictly rising
+  std::vector<VecX> robot;    // per frame (RobotModel layout), may be empty
+  std::vector<std::vector<Pose>> bodies;       // per frame: every model body's pose
+  std::vector<ClipPhase> phases;               // in time order
+  std::vector<int> keyframes;                  // frames of the picks and places
+  bool stepped = false;                        // hold each frame until the next (level 2)
   std::shared_ptr<const MotionRecord> record;  // levels 2 and 3: costs, violations, pairs
-  int markedBody = -1;                      // physics: the body that moved most, -1 none
-  std::string caption;                      // one line: "stands" / "falls: cyl3 moved 4.1 cm"
+  int markedBody = -1;                         // physics: the body that moved most, -1 none
+  std::string caption;                         // one line: "stands" / "falls: cyl3 moved 4.1 cm"
   // Added for the viewport (playback branch): per frame, the hand (the manipulation frame,
   // world) for its trail and the camera follow, empty when the source has none; the slice of
   // the record's trajectory the frame shows (-1: the start frame, the scene before the first
@@ -84,12 +84,12 @@ inline int sliceOfFrame(const Clip& clip, int frame) {
 
 /// The pose of everything at time t of a clip (interpolated between frames unless stepped).
 struct ClipSample {
-  int frame = 0;           // the frame at or before t
-  double fraction = 0.0;   // how far towards frame + 1 (0 when stepped or at the end)
-  VecX robot;              // empty when the clip has none
+  int frame = 0;          // the frame at or before t
+  double fraction = 0.0;  // how far towards frame + 1 (0 when stepped or at the end)
+  VecX robot;             // empty when the clip has none
   std::vector<Pose> bodies;
-  int phase = -1;          // index into phases, -1 outside every phase
-  Pose hand;               // the hand at t (Clip::hand interpolated; identity when it has none)
+  int phase = -1;  // index into phases, -1 outside every phase
+  Pose hand;       // the hand at t (Clip::hand interpolated; identity when it has none)
 };
 /// t is clamped into [0, duration()] (NaN: 0). An empty clip gives an empty sample (frame 0).
 ClipSample sampleClip(const Clip& clip, double t);

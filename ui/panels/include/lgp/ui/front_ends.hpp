@@ -53,9 +53,9 @@ struct HeadlessResult {
   double clipDuration = -1;
   std::vector<double> keyframeTimes;
   std::vector<std::string> notes;  // said on stderr by runHeadless ("--time 40 is past the end")
-  int animationFrames = 0;      // frames written to framesDir / video
-  std::string animationSource;  // clipSourceName of what was animated
-  std::string videoCodec;       // the encoder used for `video`
+  int animationFrames = 0;         // frames written to framesDir / video
+  std::string animationSource;     // clipSourceName of what was animated
+  std::string videoCodec;          // the encoder used for `video`
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as

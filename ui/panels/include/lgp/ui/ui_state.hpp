@@ -90,17 +90,17 @@ struct ItemRect {
 /// the selected candidate (level 3's path, else level 2's keyframes) or from a physics replay
 /// and keeps `time` inside it.
 struct Playback {
-  double time = 0;        // seconds into the clip
+  double time = 0;  // seconds into the clip
   bool playing = false;
-  float speed = 1.0f;     // 0.1 .. 4
+  float speed = 1.0f;  // 0.1 .. 4
   bool loop = true;
-  bool showRobot = true;  // draw the robot in the viewport and the thumbnails
-  bool trails = false;    // the hand's and the moved objects' paths
-  bool follow = false;    // the camera follows the hand
-  bool markers = true;    // witness segments of the closest pairs at the current frame
-  bool physicsRequested = false;  // the panel asked for the physics replay of the candidate
-  bool showPhysics = false;       // the timeline plays the physics replay instead of the path
-  int violation = -1;             // selected row of the explain list, -1 none
+  bool showRobot = true;             // draw the robot in the viewport and the thumbnails
+  bool trails = false;               // the hand's and the moved objects' paths
+  bool follow = false;               // the camera follows the hand
+  bool markers = true;               // witness segments of the closest pairs at the current frame
+  bool physicsRequested = false;     // the panel asked for the physics replay of the candidate
+  bool showPhysics = false;          // the timeline plays the physics replay instead of the path
+  int violation = -1;                // selected row of the explain list, -1 none
   std::vector<int> highlightBodies;  // model bodies highlighted in the viewport (explain)
 };
 
@@ -177,7 +177,7 @@ struct UiState {
   std::vector<unsigned> thumbnailTextures;    // one per candidate shown in the strip
   int thumbnailSize = 160;                    // pixels per side of a thumbnail
   double rolloutsPerSecond = 0;               // measured over the last second of snapshots
-  double frameMs = 0;                         // CPU time of the previous frame, ms
+  double frameMs = 0;  // the UI thread's work in the last frames (median of 30), milliseconds
   // Changes with every new planner and every reset, unique across Workbench instances: the
   // panels' caches (tree layout, list order) key on it with the snapshot version.
   std::uint64_t generation = 0;

@@ -64,12 +64,12 @@ std::vector<InputEvent> clickAt(float x, float y);
 
 /// Where the last frame's CPU time went, milliseconds (the benchmark prints them).
 struct FrameTimes {
-  double snapshot = 0;    // taking the snapshot, node states, inspection poll
-  double views = 0;       // offscreen viewport and thumbnails (when re-rendered)
-  double panels = 0;      // ImGui NewFrame .. Render (panel code)
-  double draw = 0;        // clearing and ImGui's draw data into the target
-  int viewsRendered = 0;  // offscreen renders this frame
-  int vertices = 0;       // ImGui vertices drawn this frame
+  double snapshot = 0;     // taking the snapshot, node states, inspection poll
+  double views = 0;        // offscreen viewport and thumbnails (when re-rendered)
+  double panels = 0;       // ImGui NewFrame .. Render (panel code)
+  double draw = 0;         // clearing and ImGui's draw data into the target
+  int viewsRendered = 0;   // offscreen renders this frame
+  int vertices = 0;        // ImGui vertices drawn this frame
   long long uiPixels = 0;  // UI pixels cleared and drawn again (damage.hpp; all of them: w x h)
 };
 
@@ -131,7 +131,7 @@ class Workbench {
   void pollInspection(bool wait);
   void startInspection();
   void applyRunBudget(search::Options& o) const;  // WorkbenchConfig::runIterations / runSeconds
-  void startPhysics();  // workbench_physics.cpp
+  void startPhysics();                            // workbench_physics.cpp
   void pollPhysics(bool wait);
   void followSelection();  // a new selection drops the physics clip and the explain row
   void renderViews();
@@ -166,6 +166,7 @@ class Workbench {
   std::unique_ptr<render::Framebuffer> canvas_;
   std::unique_ptr<DrawDamage> damage_;
   std::vector<unsigned> renderedTextures_;
+  std::deque<double> recentFrameMs_;  // UiState::frameMs
   std::string viewportKey_;
   render::DrawList viewportList_;
   // Thumbnails by final state, size and what places the robot (its records, whether it is
