@@ -194,12 +194,15 @@ Mcts::Mcts(const logic::Problem& problem, Evaluator evaluator, const Options& op
       evaluator_(std::move(evaluator)),
       options_(options),
       requested_(options),
+      log_(std::make_shared<EvaluationLog>()),
       cache_(static_cast<size_t>(std::max(1, options.cacheCapacity))),
       impl_(std::make_unique<Impl>(problem)) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("search options: " + why);
   if (!evaluator_) throw std::invalid_argument("search: no evaluator");
-  if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
+  tree_.node(0).stateHash = impl_->root.hash();
+  if (options_.threads > 1)
+    impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
 }
 
 Mcts::~Mcts() {
@@ -227,7 +230,8 @@ void Mcts::setOptions(const Options& options) {
   if (options.threads != options_.threads) {
     options_.threads = options.threads;
     impl_->pool.reset();
-    if (options_.threads > 1) impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
+    if (options_.threads > 1)
+      impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
   }
   if (static_cast<int>(candidates_.size()) > options_.topK)
     candidates_.resize(static_cast<size_t>(options_.topK));
@@ -244,12 +248,14 @@ void Mcts::reset() {
   const int oldThreads = options_.threads;
   options_ = requested_;
   tree_.clear();
+  log_ = std::make_shared<EvaluationLog>();  // readers of the old one keep it
   cache_ = EvaluationCache(static_cast<size_t>(options_.cacheCapacity));
   counters_ = Counters();
   candidates_.clear();
   lastStop_ = StopReason::kNone;
   auto pool = std::move(impl_->pool);
   impl_ = std::make_unique<Impl>(problem_);
+  tree_.node(0).stateHash = impl_->root.hash();
   if (options_.threads == oldThreads) impl_->pool = std::move(pool);
   if (options_.threads > 1 && !impl_->pool)
     impl_->pool = std::make_unique<WorkerPool>(options_.threads, options_.nice);
@@ -406,7 +412,7 @@ int Mcts::treePolicy(Job& job, logic::State& state, Rng& rng) {
       n.untried.pop_back();
       logic::apply(problem_, a, state, s.next);
       std::swap(state, s.next);
-      const int child = tree_.addChild(id, a, logic::toString(problem_, a), state.hash());
+      const int child = addChild(id, a, state.hash());
       expandNode(child, state);
       job.path.push_back(child);
       return child;
@@ -418,6 +424,13 @@ int Mcts::treePolicy(Job& job, logic::State& state, Rng& rng) {
     id = bestChild;
   }
   return id;
+}
+
+// A new tree node, recorded in the evaluation log's skeleton too.
+int Mcts::addChild(int parent, const logic::GroundAction& action, std::uint64_t stateHash) {
+  const int child = tree_.addChild(parent, action, logic::toString(problem_, action), stateHash);
+  log_->addNode(child, parent, action);
+  return child;
 }
 
 // Marks a node exhausted and every ancestor whose successors are now all exhausted.
@@ -473,7 +486,7 @@ void Mcts::randomIteration(Job& job, logic::State& state, Rng& rng) {
     int child = tree_.findChild(id, replay.hash());
     if (child < 0) {
       if (tree_.size() >= options_.maxNodes) break;
-      child = tree_.addChild(id, a, logic::toString(problem_, a), replay.hash());
+      child = addChild(id, a, replay.hash());
     }
     job.path.push_back(child);
     id = child;
@@ -652,15 +665,37 @@ void Mcts::backup(Job& job) {
     const double value = e.score - (e.feasible() ? 0.0 : options_.infeasiblePenalty);
     s.vmin = std::min(s.vmin, value);
     s.vmax = std::max(s.vmax, value);
+    // The evaluation is logged once, when it first raises a node's best (the leaf's, while the
+    // tree grows): the inspector re-runs it for every node it explains.
+    const int leafId = job.path.back();
+    const int leafDepth = tree_.node(leafId).depth;
+    int record = -1;
     for (int id : job.path) {
       Node& n = tree_.node(id);
       --n.inFlight;
       ++n.visits;
       n.valueSum += value;
+      n.lastFromCache = job.cacheHit;
       LevelStats& stats = n.levels[level];
       ++stats.evaluations;
       if (value > n.best) {
+        if (record < 0) {
+          EvaluationRecord r;
+          r.iteration = job.iteration;
+          r.leaf = leafId;
+          r.depth = leafDepth;
+          r.rollout.assign(job.actions.begin() + leafDepth, job.actions.end());
+          r.stateHash = job.finalState.hash();
+          r.value = value;
+          r.feasible = e.feasible();
+          r.cacheHit = job.cacheHit;
+          record = log_->add(std::move(r));
+        }
         n.best = value;
+        n.bestEvaluation = record;
+        n.bestActions = static_cast<int>(job.actions.size());
+        n.bestStateHash = job.finalState.hash();
+        n.bestFromCache = job.cacheHit;
         stats.feasible = e.feasible();
         stats.cost = e.cost;
         stats.reward = e.reward;

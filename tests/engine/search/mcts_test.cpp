@@ -273,6 +273,8 @@ void expectSameRun(const Mcts& a, const Mcts& b) {
     EXPECT_EQ(x.valueSum, y.valueSum);  // bit-identical, not just close
     EXPECT_EQ(x.best, y.best);
     EXPECT_EQ(x.levels[0].cost, y.levels[0].cost);
+    EXPECT_EQ(x.bestEvaluation, y.bestEvaluation);  // the same evaluation explains it
+    EXPECT_EQ(x.bestStateHash, y.bestStateHash);
   }
   ASSERT_EQ(a.candidates().size(), b.candidates().size());
   for (size_t i = 0; i < a.candidates().size(); ++i) {

@@ -39,14 +39,15 @@
 #include <string>
 #include <vector>
 
-#include "lgp/core/rng.hpp"
 #include "lgp/core/motion_record.hpp"
+#include "lgp/core/rng.hpp"
 #include "lgp/core/trajectory.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/problem.hpp"
 #include "lgp/logic/state.hpp"
 #include "lgp/search/evaluation.hpp"
 #include "lgp/search/evaluation_cache.hpp"
+#include "lgp/search/evaluation_log.hpp"
 #include "lgp/search/tree.hpp"
 
 namespace lgp::search {
@@ -69,7 +70,7 @@ struct Options {
   // refinement threads too), 0..19: 0 for `lgp plan`; the workbench lowers it so that its frames
   // come first on a machine with few cores (core/thread.hpp). Changes no result.
   int nice = 0;
-  int maxDepth = 100;     // actions per sequence (tree path + rollout), > 0
+  int maxDepth = 100;  // actions per sequence (tree path + rollout), > 0
   /// MCTS only: probability of ending a rollout before each of its actions, in [0, 1). 0 rolls
   /// out to a terminal state or maxDepth (the paper). The tower goal is an objective on the
   /// final geometry, so every state is a final state: on large problems full rollouts place
@@ -222,6 +223,11 @@ class Mcts {
   /// The options in effect (setOptions' structural fields only after reset()).
   const Options& options() const { return options_; }
   const Tree& tree() const { return tree_; }
+  /// Which evaluation gave each node its value (Node::bestEvaluation indexes it). Shared so that
+  /// other threads may read it while the search appends (evaluation_log.hpp); reset() replaces
+  /// it with a new, empty one and leaves the old one to its readers.
+  const EvaluationLog& evaluationLog() const { return *log_; }
+  std::shared_ptr<const EvaluationLog> sharedEvaluationLog() const { return log_; }
   /// Counters so far, medians included (O(iterations): not for every backup).
   Counters counters() const;
   int iterations() const { return counters_.iterations; }  // cheap
@@ -241,6 +247,7 @@ class Mcts {
   int pickUntried(const Node& node, Rng& rng) const;
   int selectChild(const Node& node) const;
   void closeNode(int id);
+  int addChild(int parent, const logic::GroundAction& action, std::uint64_t stateHash);
   void defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng);
   void randomIteration(Job& job, logic::State& state, Rng& rng);
   void dispatch(Job& job);
@@ -258,6 +265,7 @@ class Mcts {
   Options options_;    // in effect
   Options requested_;  // the last setOptions(); becomes options_ at reset()
   Tree tree_;
+  std::shared_ptr<EvaluationLog> log_;  // never null; one per tree (reset() starts a new one)
   EvaluationCache cache_;
   Counters counters_;
   std::vector<Candidate> candidates_;

@@ -2,7 +2,9 @@
 // The search tree over action sequences (paper 4.3). A node is the action sequence from the root
 // to it; it stores the action that leads to it, not the symbolic state (states are replayed from
 // the root when needed: a few applies, far cheaper than one level-1 solve). Nodes live in one
-// vector and refer to each other by index, so a snapshot copies the tree as plain values.
+// vector and refer to each other by index, so a snapshot copies the tree as plain values. Which
+// final state gave a node its value is an index into the search's EvaluationLog
+// (evaluation_log.hpp), not a copy of the state.
 
 #include <array>
 #include <cstdint>
@@ -49,6 +51,15 @@ struct Node {
   double valueSum = 0.0;  // sum of backed-up values
   double best = -std::numeric_limits<double>::infinity();  // best backed-up value
   std::array<LevelStats, kNumLevels> levels{};             // levels[0]: level 1
+
+  // The evaluation that gave `best` (the first that reached it): its record in the search's
+  // EvaluationLog (-1 while unvisited), the hash of its final state, the length of its
+  // sequence (tree path + rollout) and whether its result came from the evaluation cache.
+  int bestEvaluation = -1;
+  int bestActions = 0;
+  std::uint64_t bestStateHash = 0;
+  bool bestFromCache = false;
+  bool lastFromCache = false;  // the latest evaluation backed up through it was a cache hit
 
   double mean() const { return visits > 0 ? valueSum / visits : 0.0; }
 };
