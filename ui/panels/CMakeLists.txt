@@ -18,7 +18,6 @@ add_library(lgp_ui STATIC
   src/layout.cpp
   src/level_badges.cpp
   src/log.cpp
-  src/node_states.cpp
   src/plot.cpp
   src/scene_draw.cpp
   src/solver.cpp

@@ -1,1 +1,1 @@
-target_sources(lgp_engine PRIVATE snapshot.cpp planner.cpp evaluators.cpp refine.cpp)
+target_sources(lgp_engine PRIVATE snapshot.cpp planner.cpp inspect.cpp evaluators.cpp refine.cpp)

@@ -277,6 +277,7 @@ void Planner::publish() {
     s->stop = lastGood_->stop;
     s->totalNodes = lastGood_->totalNodes;
     s->nodes = lastGood_->nodes;
+    s->evaluations = lastGood_->evaluations;
     s->candidates = lastGood_->candidates;
   } else if (state_ != RunState::kFailed) {
     const search::Mcts& m = *mcts_;
@@ -285,6 +286,7 @@ void Planner::publish() {
     s->stop = m.lastStop();
     const search::Tree& tree = m.tree();
     s->totalNodes = tree.size();
+    s->evaluations = m.sharedEvaluationLog();
     const int n = std::min(tree.size(), options_.snapshotNodes);
     s->nodes.reserve(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
@@ -294,12 +296,16 @@ void Planner::publish() {
       t.parent = src.parent;
       t.depth = src.depth;
       t.action = src.actionText;
-      t.groundAction = src.action;
       t.stateHash = src.stateHash;
       t.visits = src.visits;
       t.inFlight = src.inFlight;
       t.mean = src.mean();
       t.best = src.visits > 0 ? src.best : 0.0;
+      t.bestEvaluation = src.bestEvaluation;
+      t.bestStateHash = src.bestStateHash;
+      t.bestActions = src.bestActions;
+      t.bestFromCache = src.bestFromCache;
+      t.lastFromCache = src.lastFromCache;
       t.children = static_cast<int>(src.children.size());
       t.untried = static_cast<int>(src.untried.size());
       t.terminal = src.terminal;
@@ -320,6 +326,7 @@ void Planner::publish() {
     for (const CandidateView& v : s->candidates) ranked.push_back(v.candidate);
     s->plan = bestPlan(ranked, s->levels);
   }
+  if (!s->evaluations) s->evaluations = mcts_->sharedEvaluationLog();  // failed, no good one
   if (state_ == RunState::kFailed && lastGood_) {
     s->levels = lastGood_->levels;
     s->plan = lastGood_->plan;

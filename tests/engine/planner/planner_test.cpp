@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "lgp/core/error.hpp"
+#include "lgp/levels/inspect.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/scene/scene.hpp"
 
@@ -142,11 +143,8 @@ TEST(Planner, SnapshotsShareTheSceneModel) {
   ASSERT_EQ(b.size(), 5u);
   EXPECT_EQ(b[2].name, "cyl1");
   EXPECT_TRUE(b[2].pose.isApprox(s->candidates.front().poses[2]));
-  // every tree node carries its action as a value and its state's hash
-  for (const TreeNode& n : s->nodes) {
-    if (n.parent < 0) continue;
-    EXPECT_EQ(logic::toString(p.problem(), n.groundAction), n.action);
-  }
+  // every tree node carries its state's hash, and the planner answers with that state
+  for (const TreeNode& n : s->nodes) EXPECT_EQ(p.inspect(*s, n.id).nodeState.hash(), n.stateHash);
   // a synthetic evaluator gives no poses: the initial configuration stands in
   SyntheticEvaluator ev;
   Planner q(tower3(), randomOptions(5), ev.factory());
@@ -528,6 +526,178 @@ TEST(Planner, BackgroundThreadsRunAtTheNicenessAsked) {
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("nice"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace lgp::planner
+
+namespace lgp::planner {
+namespace {
+
+// The nodes on the path of some candidate (Candidate::node and its ancestors).
+std::vector<char> onCandidatePaths(const Snapshot& s) {
+  std::vector<char> on(s.nodes.size(), 0);
+  for (const CandidateView& c : s.candidates)
+    for (int id = c.candidate.node; id >= 0 && id < static_cast<int>(s.nodes.size());
+         id = s.nodes[static_cast<size_t>(id)].parent)
+      on[static_cast<size_t>(id)] = 1;
+  return on;
+}
+
+// What inspect must answer for node `t` of `s`, whatever the node.
+void expectAnswerMatchesTheSnapshot(const Planner& p, const Snapshot& s, const TreeNode& t,
+                                    const NodeEvaluation& e) {
+  ASSERT_EQ(e.node, t.id);
+  EXPECT_EQ(e.nodeState.hash(), t.stateHash) << t.id;
+  if (t.visits == 0) {
+    EXPECT_FALSE(e.evaluated) << t.id;
+    EXPECT_NE(e.reason.find("not been evaluated"), std::string::npos) << e.reason;
+    return;
+  }
+  ASSERT_TRUE(e.evaluated) << t.id << ": " << e.reason;
+  EXPECT_EQ(e.evaluation, t.bestEvaluation);
+  EXPECT_EQ(e.value, t.best) << t.id;
+  EXPECT_EQ(e.stateHash, t.bestStateHash) << t.id;
+  EXPECT_EQ(e.finalState.hash(), e.stateHash) << t.id;
+  EXPECT_EQ(static_cast<int>(e.actions.size()), t.bestActions) << t.id;
+  EXPECT_EQ(e.treeActions + e.rolloutActions, t.bestActions) << t.id;
+  EXPECT_EQ(e.fromCache, t.bestFromCache) << t.id;
+  EXPECT_EQ(e.feasible, t.levels[0].feasible) << t.id;
+  EXPECT_EQ(e.seed, search::evaluationSeed(s.options.seed, e.stateHash)) << t.id;
+  ASSERT_EQ(e.actionTexts.size(), e.actions.size());
+  // The sequence passes through the node: its first `depth` actions reach the node's state.
+  logic::State st = p.problem().initialState();
+  for (size_t i = 0; i < e.actions.size(); ++i) {
+    ASSERT_TRUE(logic::isApplicable(p.problem(), st, e.actions[i])) << t.id << " action " << i;
+    EXPECT_EQ(e.actionTexts[i], logic::toString(p.problem(), e.actions[i]));
+    st = logic::apply(p.problem(), e.actions[i], st);
+    if (static_cast<int>(i) + 1 == t.depth) {
+      EXPECT_EQ(st, e.nodeState) << t.id;
+    }
+  }
+  EXPECT_EQ(st, e.finalState) << t.id;
+  EXPECT_GE(e.treeActions, t.depth);
+  EXPECT_FALSE(e.source().empty());
+}
+
+// Issue #13: a node that no candidate passes through, whose best evaluation was infeasible, is
+// explained by that evaluation's final state (a rollout beyond it or a descendant's), not by its
+// own state; solved again with the answer's seed, level 1 is infeasible with the node's value.
+TEST(PlannerInspect, ANodeOffTheCandidatesPathsAnswersItsInfeasibleBestEvaluation) {
+  Options o;
+  o.search.mode = search::Mode::kMcts;
+  o.search.rollouts = 60;
+  o.search.seed = 1;
+  o.search.boundStop = false;
+  o.refine.levels = 1;
+  Planner p(scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml"), o);
+  p.start();
+  const auto s =
+      p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kFinished) << s->message;
+  const std::vector<char> onPath = onCandidatePaths(*s);
+  int offPath = 0, notItsOwn = 0, solved = 0;
+  for (const TreeNode& t : s->nodes) {
+    const NodeEvaluation e = p.inspect(*s, t.id);
+    expectAnswerMatchesTheSnapshot(p, *s, t, e);
+    if (onPath[static_cast<size_t>(t.id)] || t.visits == 0 || t.levels[0].feasible) continue;
+    ++offPath;
+    EXPECT_FALSE(e.feasible) << t.id;
+    if (e.finalState == e.nodeState) continue;
+    ++notItsOwn;
+    EXPECT_NE(e.source(), "the node's own state");
+    if (solved >= 3) continue;  // a few real solves suffice
+    ++solved;
+    const levels::Level1Inspection in =
+        levels::inspectLevel1(p.scene(), p.problem(), e.finalState, e.seed);
+    EXPECT_FALSE(in.result.feasible) << "node " << t.id << " (" << e.source() << ")";
+    EXPECT_NEAR(in.result.score - s->options.infeasiblePenalty, t.best, 1e-6) << t.id;
+  }
+  EXPECT_GT(offPath, 0) << "no infeasible node off the candidates' paths";
+  EXPECT_GT(notItsOwn, 0) << "every such node was explained by its own state";
+  EXPECT_GT(solved, 0);
+}
+
+TEST(PlannerInspect, NothingToInspectHasAReason) {
+  SyntheticEvaluator ev;
+  Planner p(tower3(), randomOptions(5), ev.factory());
+  const auto idle = p.snapshot();
+  NodeEvaluation e = p.inspect(0);
+  EXPECT_FALSE(e.evaluated);
+  EXPECT_EQ(e.nodeState, p.problem().initialState());
+  EXPECT_NE(e.reason.find("node 0 has not been evaluated yet"), std::string::npos) << e.reason;
+  e = p.inspect(5);
+  EXPECT_FALSE(e.evaluated);
+  EXPECT_NE(e.reason.find("not in the snapshot"), std::string::npos) << e.reason;
+  Planner q(tower3(), randomOptions(5), ev.factory());
+  EXPECT_NE(q.inspect(*idle, 0).reason.find("not this planner's"), std::string::npos);
+  // Once run, every node was visited and answers; after a reset the old snapshot still does.
+  p.start();
+  const auto s =
+      p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kFinished);
+  for (const TreeNode& t : s->nodes) expectAnswerMatchesTheSnapshot(p, *s, t, p.inspect(*s, t.id));
+  p.reset();
+  p.waitFor([](const Snapshot& x) { return isState(x, RunState::kIdle); }, kTimeout);
+  EXPECT_FALSE(p.inspect(0).evaluated);
+  for (const TreeNode& t : s->nodes) expectAnswerMatchesTheSnapshot(p, *s, t, p.inspect(*s, t.id));
+}
+
+// Readers inspect nodes of the latest snapshots while the search runs on two workers and
+// another thread starts, steps and resets it. The answers match their snapshots; ThreadSanitizer
+// (build-tsan) checks the rest.
+TEST(PlannerInspect, InspectWhileTheSearchRunsIsRaceFree) {
+  SyntheticEvaluator ev;
+  ev.delay = std::chrono::microseconds(100);
+  Options o = randomOptions(1000000);
+  o.search.mode = search::Mode::kMcts;
+  o.search.threads = 2;
+  Planner p(tower3(), o, ev.factory());
+  p.start();
+  std::atomic<bool> done{false};
+  std::atomic<int> answered{0}, unvisited{0};
+  std::thread commands([&] {
+    std::mt19937 gen(7);
+    while (!done) {
+      switch (gen() % 4) {
+        case 0:
+          p.reset();
+          break;
+        case 1:
+          p.step(1 + static_cast<int>(gen() % 20));
+          break;
+        default:
+          p.start();
+          break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5 + gen() % 20));
+    }
+  });
+  std::vector<std::thread> readers;
+  for (int r = 0; r < 2; ++r)
+    readers.emplace_back([&, r] {
+      std::mt19937 gen(static_cast<unsigned>(r + 1));
+      while (!done) {
+        const auto s = p.snapshot();
+        const TreeNode& t = s->nodes[gen() % s->nodes.size()];
+        expectAnswerMatchesTheSnapshot(p, *s, t, p.inspect(*s, t.id));
+        const NodeEvaluation latest = p.inspect(t.id);  // maybe another tree by now
+        if (latest.evaluated) {
+          EXPECT_EQ(latest.finalState.hash(), latest.stateHash);
+        }
+        ++answered;
+        unvisited += t.visits == 0;
+      }
+    });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  done = true;
+  commands.join();
+  for (std::thread& t : readers) t.join();
+  EXPECT_GT(answered.load(), 100);
+  p.stop();
+  const auto s =
+      p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  for (const TreeNode& t : s->nodes) expectAnswerMatchesTheSnapshot(p, *s, t, p.inspect(*s, t.id));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-# Panel and workbench tests. Layout, tree graph, node states and the draw list need no GL; the
+# Panel and workbench tests. Layout, tree graph, level badges and the draw list need no GL; the
 # golden, smoke and export tests skip with a message where no EGL context can be created.
 # Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
 lgp_add_test(panels_test
@@ -7,7 +7,6 @@ lgp_add_test(panels_test
   explain_test.cpp
   layout_test.cpp
   level_badges_test.cpp
-  node_states_test.cpp
   plot_test.cpp
   scene_draw_test.cpp
   tree_graph_test.cpp)

@@ -8,7 +8,7 @@
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/explain.hpp"
-#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/tree_graph.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
@@ -116,31 +116,78 @@ TEST_F(WorkbenchAnalysis, SimulateReplaysTheEndConfigurationThatStands) {
   EXPECT_FALSE(ui.playback.showPhysics);
 }
 
+// Nodes that no candidate passes through and whose best evaluation was infeasible, explained by
+// another state than their own (a rollout beyond them or a descendant's): issue #13's case.
+std::vector<int> infeasibleOffThePaths(const planner::Snapshot& s) {
+  std::vector<char> onCandidate(s.nodes.size(), 0);
+  for (const planner::CandidateView& c : s.candidates)
+    for (int id : pathTo(s, c.candidate.node)) onCandidate[id] = 1;
+  std::vector<int> out;
+  for (const planner::TreeNode& n : s.nodes)
+    if (!onCandidate[n.id] && n.visits > 0 && !n.levels[0].feasible &&
+        n.bestStateHash != n.stateHash)
+      out.push_back(n.id);
+  return out;
+}
+
+// Issue #13: "Re-run level 1" on such a node used to solve the node's own, mostly empty state
+// ("feasible, nothing placed") while its tooltip said infeasible. Clicked in the inspector, the
+// re-run now solves the final state of the node's best evaluation: infeasible, with violations,
+// the inspector naming that sequence.
+TEST_F(WorkbenchAnalysis, RerunOfANodeOffTheCandidatesPathsSolvesItsInfeasibleBestEvaluation) {
+  plan("tower6.yaml", 60, search::Mode::kMcts, false);
+  UiState& ui = wb_->ui();
+  const planner::Snapshot& s = wb_->snapshot();
+  const std::vector<int> nodes = infeasibleOffThePaths(s);
+  ASSERT_FALSE(nodes.empty()) << "no infeasible node off the candidates' paths";
+  for (std::size_t k = 0; k < nodes.size() && k < 3; ++k) {
+    const planner::TreeNode& t = s.nodes[nodes[k]];
+    ui.selectedNode = t.id;
+    frame();  // the inspector shows the planner's account of the node
+    ASSERT_TRUE(ui.nodeInfo);
+    ASSERT_EQ(ui.nodeInfo->answer.node, t.id);
+    ASSERT_TRUE(ui.nodeInfo->answer.evaluated) << ui.nodeInfo->answer.reason;
+    click("inspector.rerun");
+    wb_->finishInspection();
+    frame();
+    ASSERT_TRUE(ui.inspection) << "node " << t.id << ": the button did not re-run";
+    const NodeInspection& in = *ui.inspection;
+    ASSERT_EQ(in.node, t.id);
+    ASSERT_TRUE(in.error.empty()) << in.error;
+    EXPECT_FALSE(in.level1.result.feasible) << "node " << t.id << ": " << in.source;
+    EXPECT_FALSE(in.violations.empty()) << "node " << t.id;
+    EXPECT_GT(in.level1.result.report.iterations, 0) << "something was placed and solved";
+    // What was re-run: the best evaluation's final state and sequence, as the inspector says.
+    EXPECT_EQ(in.evaluation.stateHash, t.bestStateHash);
+    EXPECT_EQ(static_cast<int>(in.evaluation.actionTexts.size()), t.bestActions);
+    EXPECT_NE(in.facts, ui.nodeInfo->facts) << "the node's own state was re-run";
+    const std::string want = "best evaluation through this node: " + std::to_string(t.bestActions) +
+                             " actions, infeasible";
+    EXPECT_EQ(in.source.rfind(want, 0), 0u) << in.source;
+    EXPECT_EQ(in.source.find("from the cache") != std::string::npos, t.bestFromCache) << in.source;
+    EXPECT_TRUE(logged("level-1 re-run of node " + std::to_string(t.id) + ": r - f = "));
+    EXPECT_NEAR(in.level1.result.score - s.options.infeasiblePenalty, t.best, 1e-6)
+        << "the re-run reproduces the node's value";
+  }
+}
+
 TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {
   // MCTS without the bound stop explores structures level 1 cannot build.
   plan("tower6.yaml", 60, search::Mode::kMcts, false);
   UiState& ui = wb_->ui();
   const planner::Snapshot& s = wb_->snapshot();
   // A node whose best evaluation was infeasible and that no candidate passes through: its
-  // re-run solves the node's own final state, which may or may not be infeasible: try a few.
-  std::vector<char> onCandidate(s.nodes.size(), 0);
-  for (const planner::CandidateView& c : s.candidates)
-    for (int id : pathTo(s, c.candidate.node)) onCandidate[id] = 1;
-  int tried = 0;
-  for (const planner::TreeNode& n : s.nodes) {
-    if (onCandidate[n.id] || n.levels[0].evaluations == 0 || n.levels[0].feasible) continue;
-    ui.selectedNode = n.id;
-    wb_->apply(Command{Command::Kind::kRerunLevel1});
-    wb_->finishInspection();
-    ++tried;
-    if (!ui.inspection->level1.result.feasible || tried >= 40) break;
-  }
-  ASSERT_GT(tried, 0) << "no infeasible node off the candidates' paths";
+  // re-run solves that evaluation's final state, infeasible.
+  const std::vector<int> nodes = infeasibleOffThePaths(s);
+  ASSERT_FALSE(nodes.empty()) << "no infeasible node off the candidates' paths";
+  ui.selectedNode = nodes.front();
+  wb_->apply(Command{Command::Kind::kRerunLevel1});
+  wb_->finishInspection();
   frame();
   frame();  // the rows' rectangles settle once the inspector's new content is laid out
   ASSERT_TRUE(ui.inspection);
   ASSERT_EQ(ui.inspection->node, ui.selectedNode);
-  ASSERT_FALSE(ui.inspection->level1.result.feasible) << "no infeasible re-run in " << tried;
+  ASSERT_FALSE(ui.inspection->level1.result.feasible);
   ASSERT_FALSE(ui.inspection->violations.empty());
   const std::vector<int> bodies = ui.inspection->violations.front().bodies;
   ASSERT_FALSE(bodies.empty());

@@ -57,6 +57,17 @@ TEST(TreeGraph, AroundSelectionShowsPathSiblingsAndSubtree) {
   EXPECT_EQ(other.shown, (std::vector<int>{0, 1, 2}));
 }
 
+TEST(TreeGraph, PathToRunsFromTheRootToTheNode) {
+  planner::Snapshot s;
+  s.nodes = smallTree();
+  EXPECT_EQ(pathTo(s, 5), (std::vector<int>{0, 1, 4, 5}));
+  EXPECT_EQ(pathTo(s, 0), (std::vector<int>{0}));
+  EXPECT_TRUE(pathTo(s, 6).empty());  // not in the snapshot
+  EXPECT_TRUE(pathTo(s, -1).empty());
+  s.nodes[4].parent = 5;  // a corrupt tree: a parent after its child
+  EXPECT_TRUE(pathTo(s, 4).empty());
+}
+
 TEST(TreeGraph, ValueColoursRunFromLowToHigh) {
   const auto lo = valueColour(0, 0, 1, true), hi = valueColour(1, 0, 1, true);
   const auto grey = valueColour(1, 0, 1, false);

@@ -1,16 +1,17 @@
 // Node inspector: the selected node's action sequence (the playing clip's action marked), its
-// symbolic state, the level-1 numbers backed up through it, a re-run of level 1 with every
-// constraint's violation and timings, "Why infeasible" (the worst terms of every level that
+// symbolic state, the level-1 numbers backed up through it and the evaluation that gave them
+// (Planner::inspect), a re-run of that evaluation's final state with every constraint's
+// violation and timings, "Why infeasible" (the worst terms of every level that
 // failed, explain.hpp) and the physics replay of the selected candidate.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "lgp/logic/problem.hpp"
 #include "lgp/ui/explain.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/plot.hpp"
+#include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -117,10 +118,11 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
     return;
   }
   const levels::EndSpaceResult& r = in.level1.result;
-  ImGui::TextWrapped("%s", in.source.c_str());
-  if (ImGui::TreeNode("seq", "solved sequence (%zu actions)", in.actions.size())) {
+  ImGui::TextWrapped("re-ran the %s", in.source.c_str());
+  const std::vector<std::string>& actions = in.evaluation.actionTexts;
+  if (ImGui::TreeNode("seq", "solved sequence (%zu actions)", actions.size())) {
     const std::string playing = playingAction(ui);
-    for (std::size_t i = 0; i < in.actions.size(); ++i) actionLine(i + 1, in.actions[i], playing);
+    for (std::size_t i = 0; i < actions.size(); ++i) actionLine(i + 1, actions[i], playing);
     ImGui::TreePop();
   }
   ImGui::Text("r %.4g   f %.4g   r - f %.4g", r.reward, r.cost, r.score);
@@ -169,7 +171,36 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
   ImGui::EndTable();
 }
 
+// The best evaluation through the node, as the planner describes it, and its sequence.
+void bestEvaluationSection(const SelectedNodeInfo& info, UiState& ui) {
+  const planner::NodeEvaluation& e = info.answer;
+  if (!e.evaluated) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", bestEvaluationText(e).c_str());
+    ImGui::PopStyleColor();
+    return;
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, e.feasible ? kGreen : kRed);
+  ImGui::TextWrapped("%s", bestEvaluationText(e).c_str());
+  ImGui::PopStyleColor();
+  if (ImGui::TreeNode("best", "its sequence (%zu actions), value %.4g", e.actionTexts.size(),
+                      e.value)) {
+    const std::string playing = playingAction(ui);
+    for (std::size_t i = 0; i < e.actionTexts.size(); ++i)
+      actionLine(i + 1, e.actionTexts[i], playing);
+    ImGui::TreePop();
+  }
+}
+
 }  // namespace
+
+std::string bestEvaluationText(const planner::NodeEvaluation& e) {
+  if (!e.evaluated) return "nothing to re-run: " + e.reason;
+  std::string s = "best evaluation through this node: " + std::to_string(e.actions.size()) +
+                  " actions, " + (e.feasible ? "feasible" : "infeasible");
+  if (e.fromCache) s += ", from the cache";
+  return s + " (" + e.source() + ")";
+}
 
 void inspectorPanel(const PanelContext& c, UiState& ui) {
   if (!ImGui::Begin("Node inspector", nullptr,
@@ -197,12 +228,20 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
                        l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
     if (ui.showTimings) ImGui::Text("solved in %.3f ms", l1.seconds * 1e3);
   }
+  const SelectedNodeInfo* info =
+      ui.nodeInfo && ui.nodeInfo->answer.node == id ? &*ui.nodeInfo : nullptr;
+  if (info) bestEvaluationSection(*info, ui);
   const bool busy = ui.inspectionPending;
-  if (busy) ImGui::BeginDisabled();
+  const bool disabled = busy || !info || !info->answer.evaluated;
+  if (disabled) ImGui::BeginDisabled();
   if (ImGui::Button(busy ? "Re-running level 1 ..." : "Re-run level 1"))
     ui.request(Command::Kind::kRerunLevel1);
   ui.recordItem("inspector.rerun");
-  if (busy) ImGui::EndDisabled();
+  if (disabled) ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Solve level 1 again, with the trace on, for the final state of the node's best\n"
+        "evaluation (with the search's seed: the same numbers).");
   ImGui::SameLine();
   physicsLine(s, ui);
   // First after the buttons: for an infeasible plan it is the question the inspector answers.
@@ -217,10 +256,8 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     for (std::size_t i = 1; i < path.size(); ++i) actionLine(i, s.nodes[path[i]].action, playing);
   }
 
-  if (ImGui::CollapsingHeader("Symbolic state", ImGuiTreeNodeFlags_DefaultOpen) &&
-      id < c.nodeStates.size()) {
-    const std::vector<std::string> facts =
-        logic::facts(c.nodeStates.problem(), c.nodeStates.state(id));
+  if (ImGui::CollapsingHeader("Symbolic state", ImGuiTreeNodeFlags_DefaultOpen) && info) {
+    const std::vector<std::string>& facts = info->facts;  // of the node's own state
     const float lines = std::min<float>(static_cast<float>(facts.size()), 6.f);
     ImGui::BeginChild("facts", ImVec2(0, lines * ImGui::GetTextLineHeightWithSpacing() + 4), true);
     for (const std::string& f : facts) ImGui::TextUnformatted(f.c_str());

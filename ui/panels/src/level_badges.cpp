@@ -1,6 +1,6 @@
 #include "lgp/ui/level_badges.hpp"
 
-#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {
 

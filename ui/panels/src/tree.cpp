@@ -44,7 +44,7 @@ void toolbar(UiState& ui, const TreeGraph& g) {
   ImGui::TextDisabled("%zu shown", g.shown.size());
 }
 
-void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& levels) {
+void tooltip(const planner::TreeNode& t, const LevelStatuses& levels) {
   ImGui::BeginTooltip();
   ImGui::Text("node %d, depth %d", t.id, t.depth);
   ImGui::TextUnformatted(t.action.empty() ? "(root)" : t.action.c_str());
@@ -60,7 +60,14 @@ void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& level
     if (levels[l] != search::LevelStatus::kNotRequested)
       ImGui::Text("level %d (candidates through it): %s", l + 1,
                   search::levelStatusName(levels[l]));
-  if (cached) ImGui::TextUnformatted("cached: its final state was evaluated before");
+  if (t.visits > 0) {
+    // The search's own account (TreeNode::bestActions, bestFromCache), no guess.
+    ImGui::Text("best: %d actions%s", t.bestActions,
+                t.bestStateHash == t.stateHash ? " (the node's own state)" : "");
+    if (t.bestFromCache)
+      ImGui::TextUnformatted("best from the cache: its final state had been solved before");
+    if (t.lastFromCache) ImGui::TextUnformatted("latest evaluation from the cache");
+  }
   ImGui::EndTooltip();
 }
 
@@ -148,7 +155,7 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
       dl->AddLine(ImVec2(p.x - r, p.y + r), ImVec2(p.x + r, p.y - r), IM_COL32(255, 60, 60, 255),
                   2);
     }
-    if (c.nodeStates.cached(t))  // cached: a small cyan square at the upper right
+    if (t.bestFromCache)  // its value came from the cache: a small cyan square at the upper right
       dl->AddRectFilled(ImVec2(p.x + radius * 0.5f, p.y - radius * 1.3f),
                         ImVec2(p.x + radius * 1.3f, p.y - radius * 0.5f),
                         IM_COL32(80, 220, 240, 255));
@@ -157,8 +164,8 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
     // Per-level badges under the node, levels 1-3 left to right (badge_draw.hpp): level 1 from
     // the node's evaluations, levels 2 and 3 from the candidates through it.
     if (z > 0.45f)
-      drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f, c.nodeStates.levels(t),
-                      false);
+      drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f,
+                      nodeLevelStatuses(t, c.candidateLevels), false);
     ui.nodesOnScreen[id] = NodeOnScreen{p.x, p.y, radius};
     const float dx = io.MousePos.x - p.x, dy = io.MousePos.y - p.y;
     if (hovered && dx * dx + dy * dy <= (radius + 2) * (radius + 2)) hoveredId = id;
@@ -167,8 +174,7 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
 
   ui.hoveredNode = hoveredId;
   if (hoveredId >= 0) {
-    tooltip(nodes[hoveredId], c.nodeStates.cached(nodes[hoveredId]),
-            c.nodeStates.levels(nodes[hoveredId]));
+    tooltip(nodes[hoveredId], nodeLevelStatuses(nodes[hoveredId], c.candidateLevels));
     // A click selects only when the mouse did not move (a drag pans).
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f)
       ui.selectedNode = hoveredId;

@@ -91,4 +91,15 @@ std::array<float, 4> valueColour(double value, double low, double high, bool vis
   return c;
 }
 
+std::vector<int> pathTo(const planner::Snapshot& s, int id) {
+  std::vector<int> path;
+  const int n = static_cast<int>(s.nodes.size());
+  for (int i = id; i >= 0 && i < n; i = s.nodes[i].parent) {
+    path.push_back(i);
+    if (s.nodes[i].parent >= i) break;  // parents come first: anything else is corrupt
+  }
+  if (path.empty() || path.back() != 0) return {};
+  return {path.rbegin(), path.rend()};
+}
+
 }  // namespace lgp::ui

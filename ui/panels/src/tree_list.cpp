@@ -69,9 +69,9 @@ void treeList(const PanelContext& c, UiState& ui) {
       ImGui::TableSetColumnIndex(4);
       if (t.visits > 0) ImGui::Text("%.3g", t.best);
       ImGui::TableSetColumnIndex(5);
-      levelBadgesItem(c.nodeStates.levels(t));
+      levelBadgesItem(nodeLevelStatuses(t, c.candidateLevels));
       ImGui::TableSetColumnIndex(6);
-      ImGui::Text("%s%s", c.nodeStates.cached(t) ? "C" : "", t.exhausted ? "X" : "");
+      ImGui::Text("%s%s", t.bestFromCache ? "C" : "", t.exhausted ? "X" : "");
       ImGui::PopID();
     }
   }

@@ -11,6 +11,7 @@
 
 #include "lgp/core/timer.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {
 
@@ -77,7 +78,7 @@ void Workbench::takeSnapshot() {
   snapshot_ = std::move(s);
   lastVersion_ = snapshot_->version;
   const planner::Snapshot& now = *snapshot_;
-  nodeStates_->update(now);
+  candidateLevels_ = candidateStatusesByNode(now);  // candidates x depth, not nodes
 
   // The path touched by the latest iteration: every iteration expands at most one node, so
   // when the tree grew it is the path to the newest node; otherwise (revisits of terminal
@@ -218,7 +219,7 @@ void Workbench::handleShortcuts() {
 void Workbench::drawPanels(int width, int height) {
   const auto rects =
       computeLayout(config_.panels, static_cast<float>(width), static_cast<float>(height));
-  const PanelContext context{*snapshot_, *nodeStates_};
+  const PanelContext context{*snapshot_, candidateLevels_};
   using Panel = void (*)(const PanelContext&, UiState&);
   const std::pair<PanelId, Panel> panels[] = {
       {PanelId::kControls, controlsPanel},     {PanelId::kInspector, inspectorPanel},
@@ -245,6 +246,7 @@ void Workbench::frame(const FrameInput& in) {
   pollInspection(config_.headless);
   pollPhysics(config_.headless);
   followSelection();
+  updateNodeInfo();
   times_.snapshot = clock.seconds() * 1e3;
   clock.reset();
   renderViews();

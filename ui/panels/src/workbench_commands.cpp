@@ -13,9 +13,8 @@
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
 #include "lgp/io/plan_json.hpp"
-#include "lgp/logic/ground_action.hpp"
+#include "lgp/logic/problem.hpp"
 #include "lgp/scene/generator.hpp"
-#include "lgp/search/rollout.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
@@ -47,7 +46,7 @@ void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   planner_ = std::move(fresh);
   scene_ = std::move(scene);
   scenePath_ = std::move(scenePath);
-  nodeStates_ = std::make_unique<NodeStates>(planner_->problem());
+  candidateLevels_.clear();
   snapshot_.reset();
   lastVersion_ = ~0ull;
   lastState_ = planner::RunState::kIdle;
@@ -55,6 +54,7 @@ void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   ui_.selectedNode = ui_.selectedCandidate = ui_.ghostCandidate = ui_.selectedBody = -1;
   ui_.inspection.reset();
   ui_.inspectionPending = false;
+  ui_.nodeInfo.reset();
   ui_.lastPath.clear();
   ui_.cameraFrameRequested = ui_.treeFitRequested = true;
   ui_.generation = newGeneration();
@@ -92,10 +92,10 @@ void Workbench::apply(const Command& c) {
         break;
       case K::kReset:
         planner_->reset();
-        nodeStates_->clear();
         ui_.generation = newGeneration();
         ui_.selectedNode = ui_.selectedCandidate = ui_.ghostCandidate = -1;
         ui_.inspection.reset();
+        ui_.nodeInfo.reset();
         ui_.lastPath.clear();
         ui_.candidateChosen = false;
         ui_.treeFitRequested = true;
@@ -161,33 +161,43 @@ void Workbench::apply(const Command& c) {
   }
 }
 
-void Workbench::startInspection() {
+void Workbench::updateNodeInfo() {
   const planner::Snapshot& s = *snapshot_;
   const int id = ui_.selectedNode;
-  if (id < 0 || id >= nodeStates_->size() || ui_.inspectionPending) return;
-  // Which final state to solve: the best candidate whose sequence passes through the node (the
-  // search's best evaluation through it, as far as the snapshot knows), else the node's own
-  // state as if the sequence ended there.
+  if (id < 0 || id >= static_cast<int>(s.nodes.size())) {
+    ui_.nodeInfo.reset();
+    return;
+  }
+  const int evaluation = s.nodes[id].bestEvaluation;
+  if (ui_.nodeInfo && ui_.nodeInfo->generation == ui_.generation &&
+      ui_.nodeInfo->answer.node == id && ui_.nodeInfo->answer.evaluation == evaluation)
+    return;
+  SelectedNodeInfo info;
+  info.generation = ui_.generation;
+  info.answer = planner_->inspect(s, id);
+  info.facts = logic::facts(planner_->problem(), info.answer.nodeState);
+  ui_.nodeInfo = std::move(info);
+}
+
+void Workbench::startInspection() {
+  const int id = ui_.selectedNode;
+  if (id < 0 || ui_.inspectionPending) return;
+  // The planner says which final state explains the node's value (its best evaluation, through
+  // the node: its own state, a rollout beyond it or a descendant's) and the seed the search
+  // solved it with, so the re-run reproduces the numbers the node shows.
   NodeInspection base;
   base.node = id;
-  logic::State state = nodeStates_->state(id);
-  const logic::Problem& problem = nodeStates_->problem();
-  base.source = "the node's own state (as if the sequence ended here)";
-  for (std::size_t k = 0; k < s.candidates.size(); ++k) {
-    const search::Candidate& cand = s.candidates[k].candidate;
-    const std::vector<int> path = pathTo(s, cand.node);
-    if (std::find(path.begin(), path.end(), id) == path.end()) continue;
-    state = cand.finalState;
-    base.source = "candidate #" + std::to_string(k + 1) + "'s final state (" +
-                  std::to_string(cand.actions.size()) + " actions, through this node)";
-    base.actions = cand.actionTexts;
-    break;
+  base.evaluation = planner_->inspect(*snapshot_, id);
+  base.source = bestEvaluationText(base.evaluation);
+  if (!base.evaluation.evaluated) {
+    ui_.addLog(LogLevel::kWarning, "level-1 re-run of node " + std::to_string(id) +
+                                       ": nothing to re-run: " + base.evaluation.reason);
+    return;
   }
-  if (base.actions.empty())
-    for (int n : pathTo(s, id))
-      if (n > 0) base.actions.push_back(s.nodes[n].action);
-  base.facts = logic::facts(problem, state);
-  const std::uint64_t seed = search::evaluationSeed(s.options.seed, state.hash());
+  const logic::Problem& problem = planner_->problem();
+  base.facts = logic::facts(problem, base.evaluation.finalState);
+  logic::State state = base.evaluation.finalState;
+  const std::uint64_t seed = base.evaluation.seed;
   ui_.inspectionPending = true;
   // The task holds copies: the planner may be replaced while it runs.
   inspection_ = std::async(std::launch::async, [scene = scene_, problem, state = std::move(state),
@@ -216,8 +226,11 @@ void Workbench::pollInspection(bool wait) {
   } else {
     const levels::EndSpaceResult& r = in.level1.result;
     char line[200];
-    std::snprintf(line, sizeof line, "level-1 re-run of node %d: r - f = %.4g, %s, %d iterations",
-                  in.node, r.score, r.feasible ? "feasible" : "infeasible", r.report.iterations);
+    std::snprintf(line, sizeof line,
+                  "level-1 re-run of node %d: r - f = %.4g, %s, %d iterations (%d actions%s)",
+                  in.node, r.score, r.feasible ? "feasible" : "infeasible", r.report.iterations,
+                  static_cast<int>(in.evaluation.actions.size()),
+                  in.evaluation.fromCache ? ", from the cache" : "");
     ui_.addLog(LogLevel::kInfo, line);
   }
 }

@@ -7,6 +7,7 @@
 //   p.pause(); p.step(10);       // ... or is paused, or runs 10 iterations and pauses
 //   auto s = p.snapshot();       // any thread, any time: the latest std::shared_ptr<const
 //   Snapshot>
+//   p.inspect(*s, node);         // any thread: the evaluation that gave a node its value
 //
 // Commands return at once: they are queued and applied by the search thread at one point of its
 // loop, between iterations (pending evaluations are backed up first). The search thread owns the
@@ -90,6 +91,17 @@ class Planner {
   /// latest snapshot either way (check it with pred again).
   std::shared_ptr<const Snapshot> waitFor(const std::function<bool(const Snapshot&)>& pred,
                                           double timeoutSeconds) const;
+
+  /// The evaluation that gave node `node` of `snapshot` (a snapshot of this planner) its value:
+  /// its final state, its whole action sequence, the seed the search solved it with, where it
+  /// came from and whether it was a cache hit; also the node's own state. A node that was never
+  /// evaluated (visits 0), or that is not in the snapshot, answers evaluated = false with a
+  /// reason. Any thread, any time: it reads the immutable snapshot and the append-only
+  /// evaluation log it shares (a mutex held to copy one record), and never waits for the
+  /// search.
+  NodeEvaluation inspect(const Snapshot& snapshot, int node) const;
+  /// The same for the latest snapshot.
+  NodeEvaluation inspect(int node) const { return inspect(*snapshot(), node); }
 
   const scene::Scene& scene() const { return *scene_; }
   const logic::Problem& problem() const { return *problem_; }

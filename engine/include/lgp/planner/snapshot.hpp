@@ -1,7 +1,8 @@
 #pragma once
 // What the planner publishes: an immutable picture of the search, plain values only. Nothing in
 // a Snapshot points into live engine state, so the UI, the CLI and the JSON export read it on any
-// thread while the search goes on.
+// thread while the search goes on. Also what the planner answers about one node of a snapshot
+// (NodeEvaluation, Planner::inspect).
 
 #include <array>
 #include <cstdint>
@@ -13,8 +14,10 @@
 #include "lgp/geom/shape.hpp"
 #include "lgp/kin/model.hpp"
 #include "lgp/logic/ground_action.hpp"
+#include "lgp/logic/state.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
+#include "lgp/search/evaluation_log.hpp"
 #include "lgp/search/mcts.hpp"
 #include "lgp/search/tree.hpp"
 
@@ -42,11 +45,11 @@ struct BodyModel {
 /// One shape of a robot link, to draw (the robot is drawn at a configuration q by
 /// robotShapePoses).
 struct RobotShape {
-  int link = 0;  // index into RobotModel::links
+  int link = 0;                                  // index into RobotModel::links
   geom::ShapeType shape = geom::ShapeType::Box;  // Box, Cylinder, Sphere, Capsule or Mesh
-  Vec3 size = Vec3::Zero();  // as geom::Shape::size, metres
-  Pose local;                // the shape centre in its link's frame
-  std::string mesh;          // Mesh: the file
+  Vec3 size = Vec3::Zero();                      // as geom::Shape::size, metres
+  Pose local;                                    // the shape centre in its link's frame
+  std::string mesh;                              // Mesh: the file
 };
 
 /// The scene's robot as the UI draws it: its links' shapes, its rest configuration and the
@@ -94,14 +97,21 @@ struct TreeNode {
   int id = 0;
   int parent = -1;
   int depth = 0;
-  std::string action;                // PDDL text of the action from the parent ("" at the root)
-  logic::GroundAction groundAction;  // the same action as a value (unused at the root): the
-                                     // UI replays states with it instead of parsing the text
-  std::uint64_t stateHash = 0;       // State::hash() of the node's state
+  std::string action;           // PDDL text of the action from the parent ("" at the root)
+  std::uint64_t stateHash = 0;  // State::hash() of the node's state
   int visits = 0;
   int inFlight = 0;
   double mean = 0.0;  // mean backed-up value (score, less the infeasibility penalty)
   double best = 0.0;  // best backed-up value (meaningless while visits == 0)
+  // The evaluation that gave `best` (Planner::inspect answers with its state and sequence):
+  // its index in Snapshot::evaluations (-1 while visits == 0), its final state's hash (the
+  // node's own stateHash only when the node itself was evaluated), its number of actions (tree
+  // path + rollout) and whether its level-1 result came from the evaluation cache.
+  int bestEvaluation = -1;
+  std::uint64_t bestStateHash = 0;
+  int bestActions = 0;
+  bool bestFromCache = false;
+  bool lastFromCache = false;  // the latest evaluation backed up through it was a cache hit
   int children = 0;
   int untried = 0;  // successors not yet expanded (MCTS)
   bool terminal = false;
@@ -134,7 +144,41 @@ struct Snapshot {
   int refining = 0;
   std::shared_ptr<const SceneModel> model;  // the scene's bodies (never null), shared by every
                                             // snapshot of one scene load
+  // The search's evaluation log (never null): the records TreeNode::bestEvaluation indexes,
+  // shared by every snapshot of one search (until reset) and append-only, so this snapshot's
+  // indices stay valid while the search goes on.
+  std::shared_ptr<const search::EvaluationLog> evaluations;
   std::string sceneName;
+};
+
+/// What Planner::inspect answers about a tree node: the evaluation that gave it its value
+/// (TreeNode::best), ready to be solved again (levels::inspectLevel1(scene, problem, finalState,
+/// seed) reproduces the search's solve), and the node's own state.
+struct NodeEvaluation {
+  int node = -1;           // the tree node asked about
+  int depth = 0;           // its depth (actions from the root)
+  bool evaluated = false;  // false: nothing to inspect, `reason` says why
+  std::string reason;      // !evaluated: one sentence ("node 7 has not been evaluated yet ...")
+  logic::State nodeState;  // the node's own symbolic state (when the node exists)
+
+  // The best evaluation through the node (evaluated only).
+  int evaluation = -1;                       // its index in Snapshot::evaluations
+  logic::State finalState;                   // the state level 1 solved
+  std::uint64_t stateHash = 0;               // finalState.hash() (TreeNode::bestStateHash)
+  std::vector<logic::GroundAction> actions;  // the whole sequence from the initial state
+  std::vector<std::string> actionTexts;      // logic::toString of each, PDDL style
+  std::uint64_t seed = 0;  // search::evaluationSeed(options.seed, stateHash): the search's seed
+  int leaf = -1;           // the deepest tree node of the sequence: `node` or a descendant
+  int treeActions = 0;     // actions of the sequence along the tree (the leaf's depth)
+  int rolloutActions = 0;  // actions of the rollout beyond the leaf
+  int iteration = -1;      // the 0-based iteration that backed it up
+  double value = 0.0;      // its backed-up value: the node's best
+  bool feasible = false;   // level 1 found its end configuration feasible
+  bool fromCache = false;  // the search took its result from the evaluation cache
+
+  /// Where the final state comes from, one line: "the node's own state", "a rollout of 3 actions
+  /// beyond it", "descendant node 57 (2 actions below) and a rollout of 4 actions".
+  std::string source() const;
 };
 
 }  // namespace lgp::planner

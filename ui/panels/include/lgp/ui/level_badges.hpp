@@ -3,7 +3,7 @@
 // candidate thumbnails show it. Level 1 comes from the node's own statistics (every evaluation
 // backed up through it); levels 2 and 3 run on the planner's best candidates only, so a node
 // shows the statuses of the candidates whose sequence passes through it. Pure functions of the
-// snapshot: NodeStates keeps the map per snapshot version, the panels only draw.
+// snapshot: the Workbench keeps the map per snapshot version, the panels only draw.
 
 #include <array>
 #include <unordered_map>

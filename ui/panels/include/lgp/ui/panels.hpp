@@ -3,16 +3,20 @@
 // one ImGui window (Begin ... End, placed by the caller with SetNextWindowPos/Size) and asks for
 // changes through UiState::request. Main thread only, inside an ImGui frame.
 
+#include <unordered_map>
+
 #include "lgp/planner/snapshot.hpp"
-#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/level_badges.hpp"
 #include "lgp/ui/ui_state.hpp"
 
 namespace lgp::ui {
 
-/// What a panel may read besides the snapshot: derived per-node facts (states, cached marks).
+/// What a panel may read besides the UI state: the snapshot, and the statuses of levels 2 and 3
+/// of the candidates through each node (candidateStatusesByNode of that snapshot; the badges
+/// take level 1 from the node itself, nodeLevelStatuses).
 struct PanelContext {
   const planner::Snapshot& snapshot;
-  const NodeStates& nodeStates;
+  const std::unordered_map<int, LevelStatuses>& candidateLevels;
 };
 
 void controlsPanel(const PanelContext& c, UiState& ui);    // controls.cpp

@@ -29,6 +29,9 @@ struct TreeGraph {
 TreeGraph layoutTree(const std::vector<planner::TreeNode>& nodes, TreeScope scope, int maxDepth,
                      int selected);
 
+/// The node ids from the root to `id` within the snapshot's nodes (empty if id is not there).
+std::vector<int> pathTo(const planner::Snapshot& s, int id);
+
 /// Colour of a value on the scale [low, high]: dark blue (low) through teal to yellow (high);
 /// unvisited nodes are grey. RGBA in 0..1.
 std::array<float, 4> valueColour(double value, double low, double high, bool visited);

@@ -1,7 +1,8 @@
 #pragma once
 // What the panels share: the user's selection and view settings, the commands they ask for, the
 // log, and a few read-only facts the Workbench fills in before the panels run (textures of the
-// offscreen views, the last inspection). Plain values, main thread only; no planner internals.
+// offscreen views, the selected node as the planner describes it, the last inspection). Plain
+// values, main thread only; no planner internals.
 
 #include <array>
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "lgp/levels/inspect.hpp"
+#include "lgp/planner/snapshot.hpp"
 #include "lgp/render/camera.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
@@ -62,13 +64,26 @@ struct NodeOnScreen {
   float radius = 0;
 };
 
+/// The selected tree node as the planner describes it (planner::Planner::inspect): its own
+/// state and the evaluation that gave it its value. The Workbench asks again when the selection
+/// or the node's best evaluation (TreeNode::bestEvaluation) changes.
+struct SelectedNodeInfo {
+  std::uint64_t generation = 0;    // UiState::generation it was asked in
+  planner::NodeEvaluation answer;  // answer.node: the node
+  std::vector<std::string> facts;  // logic::facts of answer.nodeState
+};
+
+/// "best evaluation through this node: 5 actions, infeasible, from the cache (a rollout of 2
+/// actions beyond it)", or the reason there is none.
+std::string bestEvaluationText(const planner::NodeEvaluation& e);
+
 /// The selected node's level-1 re-run (Command::kRerunLevel1), shown by the inspector and the
-/// solver panel.
+/// solver panel: the final state of the node's best evaluation, solved again with its seed.
 struct NodeInspection {
   int node = -1;
-  std::string source;  // which final state was solved and why (see inspector.cpp)
-  std::vector<std::string> actions;
-  std::vector<std::string> facts;
+  planner::NodeEvaluation evaluation;  // what was re-run (Planner::inspect when it was asked)
+  std::string source;                  // bestEvaluationText(evaluation)
+  std::vector<std::string> facts;      // logic::facts of evaluation.finalState
   levels::Level1Inspection level1;
   // The re-run's worst violated terms (levels::level1Violations), worst first; empty when it
   // is feasible. Computed with the re-run, off the UI thread.
@@ -90,17 +105,17 @@ struct ItemRect {
 /// the selected candidate (level 3's path, else level 2's keyframes) or from a physics replay
 /// and keeps `time` inside it.
 struct Playback {
-  double time = 0;        // seconds into the clip
+  double time = 0;  // seconds into the clip
   bool playing = false;
-  float speed = 1.0f;     // 0.1 .. 4
+  float speed = 1.0f;  // 0.1 .. 4
   bool loop = true;
-  bool showRobot = true;  // draw the robot in the viewport and the thumbnails
-  bool trails = false;    // the hand's and the moved objects' paths
-  bool follow = false;    // the camera follows the hand
-  bool markers = true;    // witness segments of the closest pairs at the current frame
-  bool physicsRequested = false;  // the panel asked for the physics replay of the candidate
-  bool showPhysics = false;       // the timeline plays the physics replay instead of the path
-  int violation = -1;             // selected row of the explain list, -1 none
+  bool showRobot = true;             // draw the robot in the viewport and the thumbnails
+  bool trails = false;               // the hand's and the moved objects' paths
+  bool follow = false;               // the camera follows the hand
+  bool markers = true;               // witness segments of the closest pairs at the current frame
+  bool physicsRequested = false;     // the panel asked for the physics replay of the candidate
+  bool showPhysics = false;          // the timeline plays the physics replay instead of the path
+  int violation = -1;                // selected row of the explain list, -1 none
   std::vector<int> highlightBodies;  // model bodies highlighted in the viewport (explain)
 };
 
@@ -135,6 +150,7 @@ struct UiState {
   bool sceneHasCup = false;  // cup_height is only offered when the scene has a cup
 
   // --- Inspector / solver ------------------------------------------------------------------------
+  std::optional<SelectedNodeInfo> nodeInfo;  // of selectedNode (none: no selection)
   std::optional<NodeInspection> inspection;
   bool inspectionPending = false;  // a re-run is on its way (the inspector shows it)
   int solverIteration = -1;        // scrubbed iteration of the trace, -1: the last

@@ -2,8 +2,9 @@
 // The workbench: owns the planner (background search thread), the renderer and its offscreen
 // views, the UI state, and runs one frame at a time on the main thread:
 //
-//   latest snapshot -> derived state (node states, touched path, log, the selected candidate's
-//   clip) -> offscreen renders (viewport, candidate thumbnails; only when their inputs changed)
+//   latest snapshot -> derived state (the candidates' level statuses by node, touched path, log,
+//   the selected node as the planner describes it, the selected candidate's clip) -> offscreen
+//   renders (viewport, candidate thumbnails; only when their inputs changed)
 //   -> ImGui panels -> ImGui draw data into the bound framebuffer -> the panels' commands to the
 //   planner -> the playback's time advanced.
 //
@@ -18,6 +19,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "lgp/physics/report.hpp"
@@ -28,7 +30,7 @@
 #include "lgp/render/renderer.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/ui/layout.hpp"
-#include "lgp/ui/node_states.hpp"
+#include "lgp/ui/level_badges.hpp"
 #include "lgp/ui/ui_state.hpp"
 
 namespace lgp::ui {
@@ -119,6 +121,8 @@ class Workbench {
   void takeSnapshot();
   void pollInspection(bool wait);
   void startInspection();
+  // ui_.nodeInfo asked of the planner again when the selection or its best evaluation changed.
+  void updateNodeInfo();
   void startPhysics();  // workbench_physics.cpp
   void pollPhysics(bool wait);
   void followSelection();  // a new selection drops the physics clip and the explain row
@@ -140,7 +144,9 @@ class Workbench {
   std::string scenePath_;
   planner::Options options_;
   std::unique_ptr<planner::Planner> planner_;
-  std::unique_ptr<NodeStates> nodeStates_;
+  // Levels 2 and 3 of the candidates through each node (candidateStatusesByNode), rebuilt with
+  // every new snapshot; the panels look badges up in it.
+  std::unordered_map<int, LevelStatuses> candidateLevels_;
   std::vector<std::future<void>> retiring_;  // old planners being destroyed off the UI thread
   std::shared_ptr<const planner::Snapshot> snapshot_;
   planner::RunState lastState_ = planner::RunState::kIdle;
