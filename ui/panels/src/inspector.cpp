@@ -137,6 +137,12 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
                 in.level1.buildSeconds * 1e3, in.level1.solveSeconds * 1e3,
                 r.report.seconds_evaluate * 1e3, r.report.seconds_linear * 1e3);
   ImGui::Checkbox("only violated", &ui.inspectorOnlyViolated);
+  if (ui.inspectorOnlyViolated &&
+      std::none_of(in.level1.terms.begin(), in.level1.terms.end(),
+                   [](const levels::TermReport& t) { return t.violation > 1e-3; })) {
+    ImGui::TextDisabled("No term is violated (every constraint holds within 1e-3).");
+    return;
+  }
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable;
   if (!ImGui::BeginTable("terms", 4, flags,
@@ -217,14 +223,16 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     return;
   }
   const planner::TreeNode& t = s.nodes[id];
+  // The backed-up values (r - f, less the penalty where infeasible) are the search's; the
+  // level-1 line is the best solve through the node, feasible or not.
   if (t.visits > 0)
-    ImGui::TextWrapped("node %d, depth %d, visits %d, mean %.4g, best %.4g", t.id, t.depth,
+    ImGui::TextWrapped("node %d: %d actions, %d visits, mean %.4g, best %.4g", t.id, t.depth,
                        t.visits, t.mean, t.best);
   else
-    ImGui::TextWrapped("node %d, depth %d, not visited yet", t.id, t.depth);
+    ImGui::TextWrapped("node %d: %d actions, not visited yet", t.id, t.depth);
   const search::LevelStats& l1 = t.levels[0];
   if (l1.evaluations > 0) {
-    ImGui::TextWrapped("level 1 best of %d: %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
+    ImGui::TextWrapped("level 1 (best of %d): %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
                        l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
     if (ui.showTimings) ImGui::Text("solved in %.3f ms", l1.seconds * 1e3);
   }
@@ -248,7 +256,26 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   if (ImGui::CollapsingHeader("Why infeasible", ImGuiTreeNodeFlags_DefaultOpen))
     explainSection(s, ui);
 
-  if (ImGui::CollapsingHeader("Actions from the root", ImGuiTreeNodeFlags_DefaultOpen)) {
+  // A candidate picked in the strip selects the tree node its sequence went through; its whole
+  // sequence (the tree's part and the rollout's) is what the user picked, so it comes first.
+  const bool candidateShown = ui.candidateChosen && ui.selectedCandidate >= 0 &&
+                              ui.selectedCandidate < static_cast<int>(s.candidates.size()) &&
+                              s.candidates[ui.selectedCandidate].candidate.node == id;
+  if (candidateShown) {
+    const search::Candidate& cand = s.candidates[ui.selectedCandidate].candidate;
+    char title[96];
+    std::snprintf(title, sizeof title, "Candidate #%d's actions (%zu)###candidateActions",
+                  ui.selectedCandidate + 1, cand.actionTexts.size());
+    if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) {
+      const std::string playing = playingAction(ui);
+      if (!playing.empty()) ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
+      for (std::size_t i = 0; i < cand.actionTexts.size(); ++i)
+        actionLine(i + 1, cand.actionTexts[i], playing);
+      if (cand.actionTexts.empty()) ImGui::TextDisabled("(none)");
+    }
+  }
+  if (ImGui::CollapsingHeader("Actions from the root",
+                              candidateShown ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::vector<int> path = pathTo(s, id);
     const std::string playing = playingAction(ui);
     if (!playing.empty()) ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
