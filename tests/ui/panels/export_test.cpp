@@ -41,8 +41,10 @@ TEST_F(WorkbenchExport, WritesSceneWithOptionsPlanAndTree) {
   o.height = 240;
   o.exportDir = dir_.string();
   const HeadlessResult r = renderHeadless(o);
-  ASSERT_EQ(r.exported.size(), 4u);
+  // The scene, its domain copied beside it (self-contained), plan, tree and the screenshot.
+  ASSERT_EQ(r.exported.size(), 5u);
   for (const std::string& f : r.exported) EXPECT_TRUE(fs::is_regular_file(f)) << f;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "tower3-tower.pddl"));
   const scene::Scene s = scene::loadScene((dir_ / "tower3-scene.yaml").string());
   EXPECT_EQ(s.planner.rollouts, 7);
   EXPECT_EQ(s.planner.seed, 4u);
@@ -54,6 +56,34 @@ TEST_F(WorkbenchExport, WritesSceneWithOptionsPlanAndTree) {
   const std::string tree = readFile((dir_ / "tower3-tree.json").string());
   EXPECT_NE(tree.find("\"format\": \"lgp-snapshot\""), std::string::npos);
   EXPECT_NE(tree.find("\"nodes\""), std::string::npos);
+}
+
+// Self-contained: the exported directory moved elsewhere still loads and plans; linked (the
+// originals by relative paths) it does not find its domain once moved one level deeper.
+TEST_F(WorkbenchExport, ASelfContainedExportMovesAsAWhole) {
+  for (const bool self : {true, false}) {
+    const fs::path out = dir_ / (self ? "self" : "linked");
+    fs::create_directories(out);
+    HeadlessOptions o;
+    o.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";
+    o.rollouts = 3;
+    o.width = 160;
+    o.height = 120;
+    o.exportDir = out.string();
+    o.exportSelfContained = self;
+    renderHeadless(o);
+    const fs::path moved = dir_ / "moved" / "deeper" / (self ? "self" : "linked");
+    fs::create_directories(moved.parent_path());
+    fs::rename(out, moved);
+    const std::string scene = (moved / "tower6-scene.yaml").string();
+    if (self) {
+      const scene::Scene s = scene::loadScene(scene);
+      EXPECT_EQ(fs::path(s.domain).parent_path(), fs::absolute(moved).lexically_normal());
+      EXPECT_EQ(s.objects.size(), 6u);
+    } else {
+      EXPECT_THROW(scene::loadScene(scene), InputError);
+    }
+  }
 }
 
 TEST_F(WorkbenchExport, BadFlagsNameTheFlagAndWriteNothing) {

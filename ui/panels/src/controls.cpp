@@ -41,6 +41,20 @@ void problemSection(UiState& ui) {
   ImGui::Checkbox("with a cup", &ui.generateCup);
   ImGui::SameLine();
   if (ImGui::Button("Generate")) ui.request(Command::Kind::kGenerate);
+  if (ImGui::Button("Export")) ui.request(Command::Kind::kExport);
+  ui.recordItem("controls.export");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Ctrl+E: the scene with the options in effect, the plan and tree JSON and a\n"
+        "screenshot into %s",
+        ui.exportDir.c_str());
+  ImGui::SameLine();
+  ImGui::Checkbox("self-contained", &ui.exportSelfContained);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Copy the domain and the meshes beside the exported scene, which then names the\n"
+        "copies: the directory can be moved or sent as a whole. Off: the scene names the\n"
+        "originals by paths relative to the export directory.");
 }
 
 void searchSection(const planner::Snapshot& s, UiState& ui) {
@@ -142,6 +156,29 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
 }
 
 }  // namespace
+
+void exportWindow(UiState& ui) {
+  if (!ui.showExported) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(620.f, display.x - 20.f), 0), ImGuiCond_Always);
+  if (ImGui::Begin("Exported", &ui.showExported,
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize)) {
+    ImGui::TextWrapped("%zu files written:", ui.exported.size());
+    for (const std::string& f : ui.exported) ImGui::BulletText("%s", f.c_str());
+    ImGui::TextWrapped(
+        ui.exportedSelfContained
+            ? "Self-contained: the scene names the copies of its domain and meshes beside it; "
+              "move or send the directory as a whole. lgp plan runs the scene as the "
+              "workbench did."
+            : "The scene names its domain and meshes by paths relative to the export directory: "
+              "moved elsewhere it no longer finds them (tick self-contained to copy them).");
+    if (ImGui::Button("OK")) ui.showExported = false;
+    ui.recordItem("exported.ok");
+  }
+  ImGui::End();
+}
 
 void controlsPanel(const PanelContext& c, UiState& ui) {
   if (!ImGui::Begin("Controls", nullptr,

@@ -219,6 +219,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     wb.frame(in);
   }
   r.image = target.read();
+  wb.ui().exportSelfContained = o.exportSelfContained;
   if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
   if (animate) writeAnimation(o, wb, target, in, &r);
   r.iterations = wb.snapshot().counters.iterations;

@@ -246,6 +246,7 @@ void Workbench::drawPanels(int width, int height) {
     draw(context, ui_);
   }
   helpWindow(ui_);
+  exportWindow(ui_);
 }
 
 namespace {
@@ -353,6 +354,11 @@ void Workbench::frame(const FrameInput& in) {
         files.push_back(path);
       }
       for (const std::string& f : files) ui_.addLog(LogLevel::kInfo, "wrote " + f);
+      if (exportRequested_) {
+        ui_.exported = files;
+        ui_.exportedSelfContained = ui_.exportSelfContained;
+        ui_.showExported = true;
+      }
     } catch (const std::exception& e) {
       ui_.addLog(LogLevel::kError, std::string("export failed: ") + e.what());
     }

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <future>
+#include <iterator>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -265,10 +268,40 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   std::vector<std::string> files;
 
   const std::string scenePath = stem + "-scene.yaml";
-  const std::string yaml = scene::writeScene(sceneWithOptions(), scenePath);
+  scene::Scene exported = sceneWithOptions();
+  if (ui_.exportSelfContained) {
+    // The domain and every mesh copied beside the scene (NAME-FILE), the scene pointing at the
+    // copies: the directory can be moved or sent as a whole. Each source is copied once; two
+    // sources of one file name get a number.
+    std::map<std::string, std::string> copies;  // source -> copy
+    auto beside = [&](std::string& file) {
+      if (file.empty()) return;
+      if (auto it = copies.find(file); it != copies.end()) {
+        file = it->second;
+        return;
+      }
+      std::string name = fs::path(file).filename().string();
+      std::string copy = stem + "-" + name;
+      for (int k = 2; std::any_of(copies.begin(), copies.end(),
+                                  [&](const auto& c) { return c.second == copy; });
+           ++k)
+        copy = stem + "-" + std::to_string(k) + "-" + name;
+      std::ifstream in(file, std::ios::binary);
+      if (!in) throw InputError("export", "cannot read '" + file + "' to copy it beside the scene");
+      writeFileAtomic(copy, std::string(std::istreambuf_iterator<char>(in), {}));
+      files.push_back(copy);
+      copies[file] = copy;
+      file = copy;
+    };
+    beside(exported.domain);
+    for (scene::Object& o : exported.objects) beside(o.mesh);
+    for (scene::RobotLink& l : exported.robot)
+      for (scene::LinkShape& sh : l.shapes) beside(sh.mesh);
+  }
+  const std::string yaml = scene::writeScene(exported, scenePath);
   scene::parseScene(yaml, scenePath);  // what `lgp plan` will read: fail before writing
   writeFileAtomic(scenePath, yaml);
-  files.push_back(scenePath);
+  files.insert(files.begin(), scenePath);
 
   search::Report report;
   report.stop = s.stop;

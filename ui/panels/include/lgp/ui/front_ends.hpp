@@ -26,9 +26,10 @@ struct HeadlessOptions {
   bool boundStop = true;              // stop when the plan reaches the bound of the pieces
   std::string select = "best";        // "best", "none" or a node id: selected and re-run on level 1
   PanelSet panels = PanelSet::kAll;
-  int frames = 3;         // frames drawn (>= 3: ImGui settles focus on frame 1)
-  std::string exportDir;  // non-empty: also write the Ctrl+E exports there
-  bool timings = false;   // show measured times (then the PNG varies between runs)
+  int frames = 3;                   // frames drawn (>= 3: ImGui settles focus on frame 1)
+  std::string exportDir;            // non-empty: also write the Ctrl+E exports there
+  bool exportSelfContained = true;  // ... with the domain and meshes copied beside the scene
+  bool timings = false;             // show measured times (then the PNG varies between runs)
   // Draw the best candidate's clip (level 3's path, else level 2's keyframes) at this time,
   // seconds from its start (finite, >= 0; past its end: its end, with a note). Needs a feasible
   // level 2 or 3: without one it is an InputError naming why.

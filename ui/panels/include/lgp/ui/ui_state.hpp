@@ -193,6 +193,10 @@ struct UiState {
   std::vector<unsigned> thumbnailTextures;    // one per candidate shown in the strip
   int thumbnailSize = 160;                    // pixels per side of a thumbnail
   double rolloutsPerSecond = 0;               // measured over the last second of snapshots
+  bool exportSelfContained = true;    // Ctrl+E copies the domain and meshes beside the scene
+  std::vector<std::string> exported;  // the files the last export wrote (the Exported window)
+  bool showExported = false;
+  bool exportedSelfContained = false;  // how the last export was written
   double frameMs = 0;  // the UI thread's work in the last frames (median of 30), milliseconds
   // Changes with every new planner and every reset, unique across Workbench instances: the
   // panels' caches (tree layout, list order) key on it with the snapshot version.
