@@ -22,10 +22,12 @@ add_library(lgp_ui STATIC
   src/plot.cpp
   src/scene_draw.cpp
   src/solver.cpp
+  src/tidy_layout.cpp
   src/timeline.cpp
   src/tree.cpp
   src/tree_graph.cpp
   src/tree_list.cpp
+  src/tree_view.cpp
   src/viewport.cpp
   src/window.cpp
   src/workbench.cpp

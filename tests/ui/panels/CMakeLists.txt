@@ -20,3 +20,14 @@ lgp_add_test(workbench_test
   golden_test.cpp
   smoke_test.cpp)
 target_link_libraries(workbench_test PRIVATE lgp_ui lgp_render)
+
+# tree_layout_bench: Google Benchmark of the tree graph's layout and culling (docs/benchmarks.md,
+# "Tree layout"); not a test. Built where Debian's libbenchmark-dev is installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(tree_layout_bench tree_layout_bench.cpp)
+  target_link_libraries(tree_layout_bench PRIVATE lgp_ui benchmark::benchmark)
+  target_include_directories(tree_layout_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  set_target_properties(tree_layout_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                     ${PROJECT_BINARY_DIR}/tests)
+endif()

@@ -282,5 +282,90 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
   for (const LogEntry& e : ui.log) EXPECT_NE(e.level, LogLevel::kError) << e.text;
 }
 
+// The tree graph at a level of detail: a click on an aggregate shows its nodes, a double-click
+// on a node gathers its children again, the tooltip keeps off the hovered node, and no drag or
+// wheel loses the tree.
+TEST_F(WorkbenchSmoke, TreeAggregatesExpandCollapseAndTheViewStaysBounded) {
+  UiState& ui = wb_->ui();
+  wb_->apply(Command{Command::Kind::kStep, 200});
+  waitPaused(200);
+  ui.treeFitRequested = true;
+  drain(3);
+  ASSERT_FALSE(ui.aggregatesOnScreen.empty()) << "200 nodes in a 384-pixel panel: aggregates";
+  const ItemRect canvas = ui.itemRects["tree.canvas"];
+  auto inCanvas = [&](const NodeOnScreen& p) {
+    return p.x >= canvas.x0 && p.x <= canvas.x1 && p.y >= canvas.y0 && p.y <= canvas.y1;
+  };
+  for (const auto& [id, p] : ui.nodesOnScreen) EXPECT_TRUE(inCanvas(p)) << "Fit: node " << id;
+  for (const auto& [id, p] : ui.aggregatesOnScreen) EXPECT_TRUE(inCanvas(p)) << "Fit: " << id;
+
+  // Click the aggregate that holds the most: its node's children all show.
+  int parent = -1;
+  for (const auto& [id, p] : ui.aggregatesOnScreen)
+    if (parent < 0 || id < parent) parent = id;  // the shallowest: the root's, else one near it
+  const NodeOnScreen a = ui.aggregatesOnScreen[parent];
+  wb_->queueInput(clickAt(a.x, a.y));
+  drain(3);
+  EXPECT_TRUE(ui.treeExpanded.count(parent));
+  EXPECT_FALSE(ui.aggregatesOnScreen.count(parent));
+  for (const planner::TreeNode& t : wb_->snapshot().nodes) {
+    if (t.parent != parent) continue;
+    EXPECT_TRUE(ui.nodesOnScreen.count(t.id)) << "child " << t.id;
+  }
+
+  // Hover that node: the tooltip is beside it, off its disc.
+  ASSERT_TRUE(ui.nodesOnScreen.count(parent));
+  NodeOnScreen n = ui.nodesOnScreen[parent];
+  wb_->queueInput({{InputEvent::Kind::kMouseMove, n.x, n.y}});
+  drain(3);
+  EXPECT_EQ(ui.hoveredNode, parent);
+  ASSERT_TRUE(ui.itemRects.count("tree.tooltip"));
+  const ItemRect tip = ui.itemRects["tree.tooltip"];
+  EXPECT_TRUE(tip.x0 > n.x + n.radius || tip.x1 < n.x - n.radius || tip.y0 > n.y + n.radius ||
+              tip.y1 < n.y - n.radius)
+      << "tooltip " << tip.x0 << "," << tip.y0 << " - " << tip.x1 << "," << tip.y1
+      << " over the node at " << n.x << "," << n.y;
+
+  // Double-click it: its children are one aggregate again.
+  std::vector<InputEvent> twice = clickAt(n.x, n.y);
+  for (const InputEvent& e : clickAt(n.x, n.y)) twice.push_back(e);
+  wb_->queueInput(twice);
+  drain(3);
+  EXPECT_TRUE(ui.treeCollapsed.count(parent));
+  EXPECT_FALSE(ui.treeExpanded.count(parent));
+  EXPECT_TRUE(ui.aggregatesOnScreen.count(parent));
+  EXPECT_EQ(ui.selectedNode, parent);
+
+  // Drag the tree far off, several times, and zoom far out: part of it stays in the canvas.
+  for (int i = 0; i < 4; ++i) drag(canvas.cx(), canvas.cy(), canvas.x1 + 400, canvas.y1 + 300);
+  EXPECT_FALSE(ui.treeAutoFit);
+  auto anyInside = [&] {
+    for (const auto& [id, p] : ui.nodesOnScreen)
+      if (inCanvas(p)) return true;
+    for (const auto& [id, p] : ui.aggregatesOnScreen)
+      if (inCanvas(p)) return true;
+    return false;
+  };
+  EXPECT_TRUE(anyInside()) << "pan " << ui.treePanX << ", " << ui.treePanY;
+  const float zoom = ui.treeZoom;
+  wb_->queueInput({{InputEvent::Kind::kMouseMove, canvas.cx(), canvas.cy()},
+                   {InputEvent::Kind::kWheel, 0, 0, 0, -40.f}});
+  drain();
+  EXPECT_LT(ui.treeZoom, zoom);
+  EXPECT_GT(ui.treeZoom, 0.05f * zoom);
+  EXPECT_TRUE(anyInside());
+  // The Expand button shows every child of the selection; Auto forgets it all and fits.
+  const ItemRect expand = ui.itemRects["tree.expand"];
+  wb_->queueInput(clickAt(expand.cx(), expand.cy()));
+  drain(2);
+  EXPECT_TRUE(ui.treeExpanded.count(parent));
+  const ItemRect autoButton = ui.itemRects["tree.auto"];
+  wb_->queueInput(clickAt(autoButton.cx(), autoButton.cy()));
+  drain(2);
+  EXPECT_TRUE(ui.treeExpanded.empty());
+  EXPECT_TRUE(ui.treeCollapsed.empty());
+  EXPECT_TRUE(anyInside());
+}
+
 }  // namespace
 }  // namespace lgp::ui

@@ -1,5 +1,8 @@
 // Search tree panel: the MCTS tree as a graph drawn with ImDrawList (no node-editor library in
-// Debian), pan and zoom, value colours, marks, badges, tooltip, click to select; or the list view.
+// Debian) at a level of detail the panel can show (tree_graph.hpp: nodes one by one, the rest
+// in aggregates), pan and zoom bounded so the tree stays in view (tree_view.hpp), value
+// colours, marks, badges, a tooltip beside the node, click to select or to expand an aggregate,
+// double-click to collapse; or the list view.
 #include <imgui.h>
 
 #include <algorithm>
@@ -10,18 +13,35 @@
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/tree_graph.hpp"
+#include "lgp/ui/tree_view.hpp"
 
 namespace lgp::ui {
 namespace {
 
-ImU32 toU32(const std::array<float, 4>& c) {
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3]));
+ImU32 toU32(const std::array<float, 4>& c, float scale = 1.f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0] * scale, c[1] * scale, c[2] * scale, c[3]));
 }
 
-constexpr float kColumn = 26.f;  // pixels per layout column at zoom 1
-constexpr float kRow = 44.f;     // pixels per depth row at zoom 1
+// The level of detail assumes Fit may shrink a column to this zoom (16 px) before it gathers
+// more nodes into aggregates: node discs of 5 px, room for a four-character count.
+constexpr float kMinFitZoom = 0.5f;
 
-void toolbar(UiState& ui, const TreeGraph& g) {
+const ImU32 kLastPathColour = IM_COL32(255, 200, 60, 255);
+const ImU32 kBestPathColour = IM_COL32(150, 230, 160, 220);
+const ImU32 kEdgeColour = IM_COL32(110, 110, 120, 160);
+
+void changeDetail(UiState& ui, int node, bool expand) {
+  if (expand) {
+    ui.treeExpanded.insert(node);
+    ui.treeCollapsed.erase(node);
+  } else {
+    ui.treeCollapsed.insert(node);
+    ui.treeExpanded.erase(node);
+  }
+  ++ui.treeDetailRevision;
+}
+
+void toolbar(UiState& ui, const TreeGraph& g, int total) {
   int view = ui.treeAsList ? 1 : 0;
   ImGui::RadioButton("graph", &view, 0);
   ImGui::SameLine();
@@ -35,17 +55,55 @@ void toolbar(UiState& ui, const TreeGraph& g) {
     ui.treeScope = scope == 0 ? TreeScope::kToDepth : TreeScope::kAroundSelection;
     ui.treeFitRequested = true;
   }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Which nodes may be shown one by one (as far as the panel's width allows):\n"
+        "to depth: nodes down to the depth limit, most visited first;\n"
+        "around selection: the children of the selection's ancestors and its subtree\n"
+        "down to the limit below it.\n"
+        "The paths to the best node and to the selection always show; the rest is\n"
+        "gathered into aggregates labelled with their node counts.");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(80);
-  if (ImGui::SliderInt("depth", &ui.treeMaxDepth, 1, 30)) ui.treeFitRequested = true;
-  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::SliderInt("##depth", &ui.treeMaxDepth, 1, 40, "depth %d")) ui.treeFitRequested = true;
+
   if (ImGui::Button("Fit")) ui.treeFitRequested = ui.treeAutoFit = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame the whole tree (and follow it as it grows)");
+  const int sel = ui.selectedNode;
+  const bool valid = sel >= 0 && sel < static_cast<int>(g.glyphOf.size());
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu shown", g.shown.size());
+  ImGui::BeginDisabled(!valid);
+  if (ImGui::Button("Collapse") && valid) changeDetail(ui, sel, false);
+  ui.recordItem("tree.collapse");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Gather the selected node's children into one aggregate\n(or double-click a node)");
+  ImGui::SameLine();
+  if (ImGui::Button("Expand") && valid) changeDetail(ui, sel, true);
+  ui.recordItem("tree.expand");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Show every child of the selected node\n(or click an aggregate)");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(ui.treeExpanded.empty() && ui.treeCollapsed.empty());
+  if (ImGui::Button("Auto")) {
+    ui.treeExpanded.clear();
+    ui.treeCollapsed.clear();
+    ++ui.treeDetailRevision;
+    ui.treeFitRequested = true;
+  }
+  ui.recordItem("tree.auto");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Forget the expanded and collapsed nodes");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu of %d shown", g.shown.size(), total);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%zu nodes drawn one by one, %d in %d aggregates", g.shown.size(),
+                      g.hiddenNodes, g.numAggregates);
 }
 
-void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& levels) {
-  ImGui::BeginTooltip();
+void nodeTooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& levels) {
   ImGui::Text("node %d, depth %d", t.id, t.depth);
   ImGui::TextUnformatted(t.action.empty() ? "(root)" : t.action.c_str());
   ImGui::Text("visits %d, in flight %d", t.visits, t.inFlight);
@@ -61,14 +119,23 @@ void tooltip(const planner::TreeNode& t, bool cached, const LevelStatuses& level
       ImGui::Text("level %d (candidates through it): %s", l + 1,
                   search::levelStatusName(levels[l]));
   if (cached) ImGui::TextUnformatted("cached: its final state was evaluated before");
-  ImGui::EndTooltip();
+}
+
+void aggregateTooltip(const TreeGlyph& a, const planner::TreeNode& parent) {
+  ImGui::Text("%d nodes in %d subtree%s", a.hidden, a.subtrees, a.subtrees == 1 ? "" : "s");
+  ImGui::Text("children of node %d (%s)", parent.id,
+              parent.action.empty() ? "root" : parent.action.c_str());
+  ImGui::Text("visits %d", a.visits);
+  if (a.visits > 0) ImGui::Text("mean %.4g, best %.4g", a.mean, a.best);
+  if (a.selection) ImGui::TextUnformatted("the selected node is among them");
+  ImGui::TextDisabled("click: show them one by one");
 }
 
 void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
   const std::vector<planner::TreeNode>& nodes = c.snapshot.nodes;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 size = ImGui::GetContentRegionAvail();
-  if (size.x < 8 || size.y < 8) return;
+  if (size.x < 8 || size.y < 8 || g.glyphs.empty()) return;
   ImGui::InvisibleButton("canvas", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
@@ -76,68 +143,117 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
   ui.recordItem("tree.canvas");
   ImGuiIO& io = ImGui::GetIO();
 
-  if ((ui.treeFitRequested || ui.treeAutoFit) && g.width > 0) {
-    // Fit the shown part into the panel, never magnifying beyond 1.5x.
-    const float zx = (size.x - 20) / std::max(1.f, g.width * kColumn);
-    const float zy = (size.y - 30) / std::max(1.f, g.rows * kRow);  // rows keep >= 28 px
-    ui.treeZoom = std::clamp(std::min(zx, zy), 0.05f, 1.5f);
-    ui.treePanX = 0.5f * (size.x - (g.width - 1) * kColumn * ui.treeZoom);
-    ui.treePanY = 18;
+  TreeView v{ui.treePanX, ui.treePanY, ui.treeZoom, ui.treeZoomY};
+  if (ui.treeAnchor >= 0 && ui.treeAnchor < static_cast<int>(g.glyphOf.size()) &&
+      g.glyphOf[ui.treeAnchor] >= 0) {
+    // Keep the node the user clicked where it was while its neighbourhood was laid out anew.
+    const TreeGlyph& a = g.glyphs[g.glyphOf[ui.treeAnchor]];
+    v.panX += ui.treeAnchorX - v.px(a.x);
+    v.panY += ui.treeAnchorY - v.py(a.row);
+  }
+  ui.treeAnchor = -1;
+  if (ui.treeFitRequested || ui.treeAutoFit) {
+    v = fitTreeView(g, size.x, size.y);
     ui.treeFitRequested = false;
   }
   if (ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
                                 ImGui::IsMouseDragging(ImGuiMouseButton_Middle) ||
                                 ImGui::IsMouseDragging(ImGuiMouseButton_Left))) {
     ui.treeAutoFit = false;  // the user placed the view: stop following the growing tree
-    ui.treePanX += io.MouseDelta.x;
-    ui.treePanY += io.MouseDelta.y;
+    v.panX += io.MouseDelta.x;
+    v.panY += io.MouseDelta.y;
   }
   if (hovered && io.MouseWheel != 0) {
-    // Zoom about the mouse: the layout point under it stays put.
     ui.treeAutoFit = false;
-    const float old = ui.treeZoom;
-    ui.treeZoom = std::clamp(old * std::pow(1.15f, io.MouseWheel), 0.02f, 4.f);
-    const float mx = io.MousePos.x - origin.x, my = io.MousePos.y - origin.y;
-    ui.treePanX = mx - (mx - ui.treePanX) * ui.treeZoom / old;
-    ui.treePanY = my - (my - ui.treePanY) * ui.treeZoom / old;
+    v = zoomTreeView(g, v, std::pow(1.15f, io.MouseWheel), io.MousePos.x - origin.x,
+                     io.MousePos.y - origin.y, size.x, size.y);
   }
+  v = clampTreeView(g, v, size.x, size.y);
+  ui.treePanX = v.panX;
+  ui.treePanY = v.panY;
+  ui.treeZoom = v.zoomX;
+  ui.treeZoomY = v.zoomY;
 
-  const float z = ui.treeZoom;
-  // Rows stay at least 28 px apart when a wide tree is zoomed out, so depth stays readable.
-  const float rowPixels = std::max(28.f, kRow * z);
-  auto pos = [&](int id) {
-    return ImVec2(origin.x + ui.treePanX + g.x[id] * kColumn * z,
-                  origin.y + ui.treePanY + g.row[id] * rowPixels);
+  const float radius = treeNodeRadius(v);
+  const float col = v.column(), pitch = v.pitch();
+  auto pos = [&](const TreeGlyph& gl) {
+    return ImVec2(origin.x + v.px(gl.x), origin.y + v.py(gl.row));
   };
-  const float radius = std::clamp(7.f * z, 3.f, 10.f);
   // Few segments for small circles: thousands of nodes otherwise cost the software rasterizer
   // more vertices than pixels.
   const int segments = radius < 5 ? 8 : 12;
+  static std::vector<int> visible, edges;
+  visibleGlyphs(g, v, size.x, size.y, radius + 12, &visible, &edges);
+
+  // The latest iteration's path: its nodes, and the aggregates it went into.
+  static std::vector<char> onLast;
+  onLast.assign(nodes.size(), 0);
+  for (int id : ui.lastPath)
+    if (id >= 0 && id < static_cast<int>(nodes.size())) onLast[id] = 1;
+  auto lastInto = [&](const TreeGlyph& gl) {  // the path runs through this glyph
+    if (!gl.aggregate) return onLast[gl.node] != 0;
+    for (int id : ui.lastPath)
+      if (id > 0 && id < static_cast<int>(nodes.size()) && nodes[id].parent == gl.node &&
+          g.glyphOf[id] < 0)
+        return true;
+    return false;
+  };
+
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-  const ImVec2 lo(origin.x - 20, origin.y - 20), hi(origin.x + size.x + 20, origin.y + size.y + 20);
-  auto visible = [&](ImVec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; };
-
-  std::vector<char> onPath(nodes.size(), 0);
-  for (int id : ui.lastPath)
-    if (id >= 0 && id < static_cast<int>(nodes.size())) onPath[id] = 1;
-
-  // Edges first, so nodes cover their ends; an edge is skipped when both ends are off screen.
-  for (int id : g.shown) {
-    for (int ch : g.children[id]) {
-      const ImVec2 a = pos(id), b = pos(ch);
-      if (!visible(a) && !visible(b)) continue;
-      const bool hot = onPath[id] && onPath[ch];
-      dl->AddLine(a, b, hot ? IM_COL32(255, 200, 60, 255) : IM_COL32(110, 110, 120, 160),
-                  hot ? 3.f : 1.f);
+  // Edges first, so glyphs cover their ends: plain, then the best path, then the latest path.
+  for (int pass = 0; pass < 3; ++pass) {
+    for (int i : edges) {
+      const TreeGlyph& ch = g.glyphs[i];
+      const TreeGlyph& pa = g.glyphs[ch.parent];
+      const bool best = !ch.aggregate && g.onBestPath[ch.node];
+      const bool last = onLast[pa.node] && lastInto(ch);
+      const int kind = last ? 2 : best ? 1 : 0;
+      if (kind != pass) continue;
+      const ImU32 colour = pass == 2 ? kLastPathColour : pass == 1 ? kBestPathColour : kEdgeColour;
+      dl->AddLine(pos(pa), pos(ch), colour, pass == 2 ? 3.f : pass == 1 ? 2.f : 1.f);
     }
   }
+
   ui.nodesOnScreen.clear();
-  int hoveredId = -1;
-  for (int id : g.shown) {
-    const ImVec2 p = pos(id);
-    if (!visible(p)) continue;
-    const planner::TreeNode& t = nodes[id];
+  ui.aggregatesOnScreen.clear();
+  int hoveredGlyph = -1;
+  const bool badges = pitch >= 30 && col >= 14;
+  for (int i : visible) {
+    const TreeGlyph& gl = g.glyphs[i];
+    const ImVec2 p = pos(gl);
+    if (gl.aggregate) {
+      // A rounded box as wide as its column allows, in the colour of the mean value of what
+      // it holds, its outline in the colour of their best; the count inside when it fits.
+      const float hw = std::min(gl.halfWidth * col * 0.95f, 40.f);
+      const float hh = std::clamp(radius + 1, 5.f, 9.f);
+      const auto fill = valueColour(gl.mean, g.valueLow, g.valueHigh, gl.visits > 0);
+      const auto edge = valueColour(gl.best, g.valueLow, g.valueHigh, gl.visits > 0);
+      const ImVec2 lo(p.x - hw, p.y - hh), hi(p.x + hw, p.y + hh);
+      dl->AddRectFilled(lo, hi, toU32(fill, 0.55f), hh);
+      dl->AddRect(lo, hi, toU32(edge), hh, 0, 1.5f);
+      if (gl.selection)
+        dl->AddRect(ImVec2(lo.x - 3, lo.y - 3), ImVec2(hi.x + 3, hi.y + 3),
+                    IM_COL32(255, 255, 255, 255), hh + 3, 0, 2.f);
+      // The count, at the font's size where it fits, smaller down to 9 px, else not at all
+      // (the tooltip has it).
+      char label[16];
+      compactCount(gl.hidden, label, sizeof label);
+      const ImVec2 ts = ImGui::CalcTextSize(label);
+      const float fontSize = std::min(1.f, (2 * hw - 2) / ts.x) * ImGui::GetFontSize();
+      if (fontSize >= 9.f) {
+        const float k = fontSize / ImGui::GetFontSize();
+        dl->AddText(ImGui::GetFont(), fontSize,
+                    ImVec2(p.x - 0.5f * k * ts.x, p.y - 0.5f * k * ts.y),
+                    IM_COL32(255, 255, 255, 255), label);
+      }
+      ui.aggregatesOnScreen[gl.node] = NodeOnScreen{p.x, p.y, hh};
+      if (hovered && io.MousePos.x >= lo.x - 2 && io.MousePos.x <= hi.x + 2 &&
+          io.MousePos.y >= lo.y - 2 && io.MousePos.y <= hi.y + 2)
+        hoveredGlyph = i;
+      continue;
+    }
+    const planner::TreeNode& t = nodes[gl.node];
     dl->AddCircleFilled(
         p, radius, toU32(valueColour(t.mean, g.valueLow, g.valueHigh, t.visits > 0)), segments);
     const search::LevelStats& l1 = t.levels[0];
@@ -152,26 +268,82 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
       dl->AddRectFilled(ImVec2(p.x + radius * 0.5f, p.y - radius * 1.3f),
                         ImVec2(p.x + radius * 1.3f, p.y - radius * 0.5f),
                         IM_COL32(80, 220, 240, 255));
-    if (onPath[id]) dl->AddCircle(p, radius + 2, IM_COL32(255, 200, 60, 255), segments, 2.f);
-    if (id == ui.selectedNode) dl->AddCircle(p, radius + 4, IM_COL32(255, 255, 255, 255), 0, 2.5f);
+    if (onLast[gl.node]) dl->AddCircle(p, radius + 2, kLastPathColour, segments, 2.f);
+    if (gl.node == ui.selectedNode)
+      dl->AddCircle(p, radius + 4, IM_COL32(255, 255, 255, 255), 0, 2.5f);
     // Per-level badges under the node, levels 1-3 left to right (badge_draw.hpp): level 1 from
     // the node's evaluations, levels 2 and 3 from the candidates through it.
-    if (z > 0.45f)
+    if (badges)
       drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f, c.nodeStates.levels(t),
                       false);
-    ui.nodesOnScreen[id] = NodeOnScreen{p.x, p.y, radius};
+    ui.nodesOnScreen[gl.node] = NodeOnScreen{p.x, p.y, radius};
     const float dx = io.MousePos.x - p.x, dy = io.MousePos.y - p.y;
-    if (hovered && dx * dx + dy * dy <= (radius + 2) * (radius + 2)) hoveredId = id;
+    if (hovered && dx * dx + dy * dy <= (radius + 2) * (radius + 2)) hoveredGlyph = i;
   }
   dl->PopClipRect();
 
-  ui.hoveredNode = hoveredId;
-  if (hoveredId >= 0) {
-    tooltip(nodes[hoveredId], c.nodeStates.cached(nodes[hoveredId]),
-            c.nodeStates.levels(nodes[hoveredId]));
-    // A click selects only when the mouse did not move (a drag pans).
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f)
-      ui.selectedNode = hoveredId;
+  ui.hoveredNode = -1;
+  if (hoveredGlyph < 0) return;
+  const TreeGlyph& h = g.glyphs[hoveredGlyph];
+  const ImVec2 p = pos(h);
+  // The tooltip keeps off the glyph, its neighbours in the row (a column and a half each side)
+  // and the rows half a pitch above and below: below them where there is room (tree_view.hpp).
+  static ImVec2 tipSize(320, 150);
+  const float reachX = std::max(1.5f * col, h.halfWidth * col) + radius;
+  const float reachY = 0.5f * pitch + radius + 4;
+  const auto at = tooltipPosition(p.x, p.y, reachX, reachY, tipSize.x, tipSize.y, 0, 0,
+                                  io.DisplaySize.x, io.DisplaySize.y);
+  ImGui::SetNextWindowPos(ImVec2(at[0], at[1]));
+  ImGui::BeginTooltip();
+  if (h.aggregate)
+    aggregateTooltip(h, nodes[h.node]);
+  else
+    nodeTooltip(nodes[h.node], c.nodeStates.cached(nodes[h.node]),
+                c.nodeStates.levels(nodes[h.node]));
+  tipSize = ImGui::GetWindowSize();
+  ui.itemRects["tree.tooltip"] = ItemRect{at[0], at[1], at[0] + tipSize.x, at[1] + tipSize.y};
+  ImGui::EndTooltip();
+
+  // A click (the mouse did not move: a drag pans) selects a node or expands an aggregate; a
+  // double-click on a node gathers its children into an aggregate, or shows them again. Either
+  // changes the layout: the clicked node stays where it is (so a second click finds it), and
+  // the view stops following the growing tree (Fit resumes it).
+  // A double-click whose first click expanded an aggregate is no double-click on what came
+  // out of it.
+  static double expandTime = -1e9;
+  static ImVec2 expandAt(-1e9f, -1e9f);
+  const bool click =
+      ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f;
+  auto anchor = [&] {
+    ui.treeAnchor = h.node;
+    ui.treeAnchorX = v.px(g.glyphs[g.glyphOf[h.node]].x);
+    ui.treeAnchorY = v.py(g.glyphs[g.glyphOf[h.node]].row);
+    ui.treeAutoFit = false;
+  };
+  if (h.aggregate) {
+    if (click) {
+      changeDetail(ui, h.node, true);
+      anchor();
+      expandTime = ImGui::GetTime();
+      expandAt = io.MousePos;
+    }
+    return;
+  }
+  ui.hoveredNode = h.node;
+  if (click) {
+    ui.selectedNode = h.node;
+    anchor();
+  }
+  const float ex = io.MousePos.x - expandAt.x, ey = io.MousePos.y - expandAt.y;
+  const bool fromExpand =
+      ImGui::GetTime() - expandTime <= io.MouseDoubleClickTime &&
+      ex * ex + ey * ey <= io.MouseDoubleClickMaxDist * io.MouseDoubleClickMaxDist;
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !fromExpand) {
+    const bool open = h.numChildren > (g.aggregateOf[h.node] >= 0 ? 1 : 0);
+    if (open || g.subtreeSize[h.node] > 1) {
+      changeDetail(ui, h.node, !open);
+      anchor();
+    }
   }
 }
 
@@ -184,23 +356,62 @@ void treePanel(const PanelContext& c, UiState& ui) {
     ImGui::End();
     return;
   }
-  // The layout is O(nodes): recompute it only when the tree or what is shown changed.
+  const std::vector<planner::TreeNode>& nodes = c.snapshot.nodes;
+  if (ui.treeDetailGeneration != ui.generation) {  // a new tree: node ids mean other nodes
+    ui.treeExpanded.clear();
+    ui.treeCollapsed.clear();
+    ui.treeDetailGeneration = ui.generation;
+    ui.treeRevealed = -1;
+    ++ui.treeDetailRevision;
+  }
+  if (ui.selectedNode != ui.treeRevealed) {  // a new selection shows, whatever was collapsed
+    if (ui.selectedNode >= 0 && ui.selectedNode < static_cast<int>(nodes.size()))
+      for (int a = nodes[ui.selectedNode].parent; a >= 0; a = nodes[a].parent)
+        if (ui.treeCollapsed.erase(a)) ++ui.treeDetailRevision;
+    ui.treeRevealed = ui.selectedNode;
+  }
+
+  // The best node: the best candidate's, else where the best value came from (once per
+  // snapshot: it reads every node).
+  static std::array<std::uint64_t, 3> bestKey{~0ull, 0, 0};
+  static int best = -1;
+  const std::array<std::uint64_t, 3> bestNow{ui.generation, c.snapshot.version, nodes.size()};
+  if (bestNow != bestKey) {
+    best = -1;
+    if (!c.snapshot.candidates.empty()) best = c.snapshot.candidates.front().candidate.node;
+    if (best < 0 || best >= static_cast<int>(nodes.size())) best = bestNode(nodes);
+    bestKey = bestNow;
+  }
+
+  // The layout is O(nodes): redone only when the tree or the level of detail changed.
   static TreeGraph g;
-  static std::array<std::uint64_t, 6> key{};
-  const std::array<std::uint64_t, 6> now{ui.generation,
+  static std::array<std::uint64_t, 9> key{};
+  TreeDetail detail;
+  detail.scope = ui.treeScope;
+  detail.maxDepth = ui.treeMaxDepth;
+  detail.selected = ui.selectedNode;
+  detail.best = best;
+  const float avail = ImGui::GetContentRegionAvail().x - 2 * kTreeSideMargin;
+  detail.width = std::max(4.f, std::floor(avail / (kTreeColumnPixels * kMinFitZoom)));
+  detail.expanded = &ui.treeExpanded;
+  detail.collapsed = &ui.treeCollapsed;
+  const std::array<std::uint64_t, 9> now{ui.generation,
                                          c.snapshot.version,
-                                         c.snapshot.nodes.size(),
+                                         nodes.size(),
                                          static_cast<std::uint64_t>(ui.treeScope),
                                          static_cast<std::uint64_t>(ui.treeMaxDepth),
-                                         static_cast<std::uint64_t>(ui.selectedNode + 1)};
+                                         static_cast<std::uint64_t>(ui.selectedNode + 1),
+                                         static_cast<std::uint64_t>(best + 1),
+                                         static_cast<std::uint64_t>(detail.width),
+                                         ui.treeDetailRevision};
   if (now != key) {
-    g = layoutTree(c.snapshot.nodes, ui.treeScope, ui.treeMaxDepth, ui.selectedNode);
+    layoutTree(nodes, detail, &g);
     key = now;
   }
-  toolbar(ui, g);
-  if (c.snapshot.totalNodes > static_cast<int>(c.snapshot.nodes.size()))
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "showing the first %zu of %d nodes",
-                       c.snapshot.nodes.size(), c.snapshot.totalNodes);
+  toolbar(ui, g, static_cast<int>(nodes.size()));
+  if (c.snapshot.totalNodes > static_cast<int>(nodes.size()))
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "showing the first %zu of %d nodes", nodes.size(),
+                       c.snapshot.totalNodes);
   if (ui.treeAsList)
     treeList(c, ui);
   else

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,12 @@ struct LogEntry {
   std::string text;
 };
 
-/// Which part of the tree the graph draws.
+/// Which nodes the tree graph may show one by one (tree_graph.hpp: besides the paths to the best
+/// node and the selection and what the user expanded, and as far as the panel's width allows;
+/// the rest is gathered into aggregates).
 enum class TreeScope {
-  kToDepth,         // every node up to maxDepth
-  kAroundSelection  // the selection's ancestors, siblings and subtree to maxDepth below it
+  kToDepth,         // nodes down to the depth limit
+  kAroundSelection  // the children of the selection's ancestors, its subtree to the limit below it
 };
 
 /// A node's place on screen in the last frame (for scripted clicks and tests).
@@ -116,13 +119,26 @@ struct UiState {
 
   // --- Tree view -------------------------------------------------------------------------------
   TreeScope treeScope = TreeScope::kToDepth;
-  int treeMaxDepth = 6;              // levels drawn below the root (or below the selection)
-  float treeZoom = 1.0f;             // pixels per layout unit multiplier
-  float treePanX = 0, treePanY = 0;  // layout offset, pixels
+  int treeMaxDepth = 6;              // levels shown below the root (or below the selection)
+  float treeZoom = 1.0f;             // columns: multiplier of kTreeColumnPixels (tree_view.hpp)
+  float treeZoomY = 1.0f;            // rows: multiplier of kTreeRowPixels
+  float treePanX = 0, treePanY = 0;  // where the root is in the canvas, pixels
   bool treeAsList = false;           // the list view instead of the graph
-  bool treeFitRequested = true;      // fit the drawn part into the panel on the next frame
+  bool treeFitRequested = true;      // fit the whole laid-out tree into the panel next frame
   bool treeAutoFit = true;           // keep fitting as the tree grows, until the user pans or zooms
+  // The user's level of detail: nodes whose children are all shown (a click on an aggregate,
+  // Expand) and nodes whose children are all hidden in one aggregate (a double-click, Collapse).
+  // Cleared with the tree (a new generation); a newly selected node's ancestors leave
+  // treeCollapsed, so the selection shows.
+  std::set<int> treeExpanded, treeCollapsed;
+  std::uint64_t treeDetailRevision = 0;       // grows with every change of the two sets
+  std::uint64_t treeDetailGeneration = 0;     // the generation they belong to
+  int treeRevealed = -1;                      // the selection whose ancestors were uncollapsed
+  int treeAnchor = -1;                        // a node to keep in place over the next re-layout,
+  float treeAnchorX = 0, treeAnchorY = 0;     // at these canvas pixels (-1: none)
   std::map<int, NodeOnScreen> nodesOnScreen;  // filled by the graph every frame
+  // The aggregates drawn, by the node whose children they hold (radius: half their height).
+  std::map<int, NodeOnScreen> aggregatesOnScreen;
 
   // --- Planner settings the controls edit --------------------------------------------------------
   search::Options options;   // what kApplyOptions sends (threads, rollouts, objective, ...)
