@@ -325,6 +325,7 @@ TEST_F(WorkbenchSmoke, TreeAggregatesExpandCollapseAndTheViewStaysBounded) {
               tip.y1 < n.y - n.radius)
       << "tooltip " << tip.x0 << "," << tip.y0 << " - " << tip.x1 << "," << tip.y1
       << " over the node at " << n.x << "," << n.y;
+  EXPECT_LE(tip.x1, canvas.x0) << "at 1280x720 the tooltip is beside the tree, not over it";
 
   // Double-click it: its children are one aggregate again.
   std::vector<InputEvent> twice = clickAt(n.x, n.y);

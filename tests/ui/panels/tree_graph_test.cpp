@@ -628,27 +628,38 @@ TEST(TreeView, AFrameDrawsExactlyTheGlyphsAndEdgesInThePanel) {
   }
 }
 
-TEST(TreeView, TheTooltipKeepsOffTheNodeAndItsNeighbours) {
+TEST(TreeView, TheTooltipKeepsOffTheTreeOrAtLeastTheNodeAndItsNeighbours) {
   std::mt19937 rng(2);
-  std::uniform_real_distribution<float> ux(896, 1280), uy(25, 374);  // the tree panel at 720p
   const float w = 330, h = 150, reachX = 30, reachY = 30;
+  const ItemRect display{0, 0, 1280, 720};
+  auto inside = [&](const std::array<float, 2>& p) {
+    return p[0] >= 0 && p[1] >= 0 && p[0] + w <= 1280 && p[1] + h <= 720;
+  };
+  // The workbench at 1280x720: the tree's canvas at the right. The tooltip is left of it, at
+  // the node's height.
+  const ItemRect panel{904, 70, 1272, 370};
+  std::uniform_real_distribution<float> ux(panel.x0, panel.x1), uy(panel.y0, panel.y1);
   for (int trial = 0; trial < 1000; ++trial) {
     const float nx = ux(rng), ny = uy(rng);
-    const auto p = tooltipPosition(nx, ny, reachX, reachY, w, h, 0, 0, 1280, 720);
-    EXPECT_GE(p[0], 0);
-    EXPECT_GE(p[1], 0);
-    EXPECT_LE(p[0] + w, 1280);
-    EXPECT_LE(p[1] + h, 720);
+    const auto p = tooltipPosition(nx, ny, reachX, reachY, w, h, panel, display);
+    ASSERT_TRUE(inside(p));
+    ASSERT_LE(p[0] + w, panel.x0) << "covers the canvas";
+    EXPECT_NEAR(p[1], std::clamp(ny - 0.5f * h, 0.f, 720 - h), 1e-3f);
+  }
+  // The tree alone fills the display: beside the node's neighbours, never over them.
+  for (int trial = 0; trial < 1000; ++trial) {
+    const float nx = 1280 * (rng() % 1000) / 1000.f, ny = 720 * (rng() % 1000) / 1000.f;
+    const auto p = tooltipPosition(nx, ny, reachX, reachY, w, h, display, display);
+    ASSERT_TRUE(inside(p));
     const bool apart = p[0] >= nx + reachX || p[0] + w <= nx - reachX || p[1] >= ny + reachY ||
                        p[1] + h <= ny - reachY;
     ASSERT_TRUE(apart) << nx << ", " << ny;
   }
-  // Room below: right below the neighbours, centred on the node.
-  const auto below = tooltipPosition(600, 100, reachX, reachY, w, h, 0, 0, 1280, 720);
+  // Room below: right below the neighbours, centred on the node; none below: above.
+  const auto below = tooltipPosition(600, 100, reachX, reachY, w, h, display, display);
   EXPECT_FLOAT_EQ(below[0], 600 - w / 2);
   EXPECT_FLOAT_EQ(below[1], 100 + reachY + 6);
-  // None below (the bottom of the display): above.
-  const auto above = tooltipPosition(600, 700, reachX, reachY, w, h, 0, 0, 1280, 720);
+  const auto above = tooltipPosition(600, 700, reachX, reachY, w, h, display, display);
   EXPECT_FLOAT_EQ(above[1], 700 - reachY - 6 - h);
 }
 

@@ -282,17 +282,62 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
   }
   dl->PopClipRect();
 
+  // A click (the mouse did not move: a drag pans) selects a node or expands an aggregate; a
+  // double-click on a node gathers its children into an aggregate, or shows them again: the
+  // node of its first click, wherever the re-layout after that click moved it. A change of the
+  // layout keeps the clicked node where it was, unless the view follows the tree (Fit).
+  static int clickNode = -1;
+  static double clickTime = -1e9;
+  static bool secondRelease = false;  // the release that ends a double-click selects nothing
+  bool click = hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+               io.MouseDragMaxDistanceSqr[0] < 9.f;
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && secondRelease) {
+    click = false;
+    secondRelease = false;
+  }
+  auto anchor = [&](int node) {
+    ui.treeAnchor = node;
+    ui.treeAnchorX = v.px(g.glyphs[g.glyphOf[node]].x);
+    ui.treeAnchorY = v.py(g.glyphs[g.glyphOf[node]].row);
+  };
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && clickNode >= 0 &&
+      clickNode < static_cast<int>(g.glyphOf.size()) && g.glyphOf[clickNode] >= 0 &&
+      ImGui::GetTime() - clickTime <= io.MouseDoubleClickTime) {
+    const TreeGlyph& d = g.glyphs[g.glyphOf[clickNode]];
+    const bool open = d.numChildren > (g.aggregateOf[clickNode] >= 0 ? 1 : 0);
+    if (open || g.subtreeSize[clickNode] > 1) {
+      changeDetail(ui, clickNode, !open);
+      anchor(clickNode);
+    }
+    clickNode = -1;
+    secondRelease = true;
+  }
+
   ui.hoveredNode = -1;
   if (hoveredGlyph < 0) return;
   const TreeGlyph& h = g.glyphs[hoveredGlyph];
+  if (h.aggregate && click) {
+    changeDetail(ui, h.node, true);
+    anchor(h.node);
+    clickNode = -1;  // a second click on what came out of it is no double-click
+  } else if (click) {
+    ui.selectedNode = h.node;
+    anchor(h.node);
+    clickNode = h.node;
+    clickTime = ImGui::GetTime();
+  }
+  if (!h.aggregate) ui.hoveredNode = h.node;
+
+  // The tooltip goes beside the panel at the node's height, covering none of the tree; where
+  // the display has no room for that, it keeps off the glyph, its neighbours in the row (a
+  // column and a half each side) and the rows half a pitch above and below (tree_view.hpp).
+  static ImVec2 tipSize(320, 150);  // the last one's: it is placed before it is sized
   const ImVec2 p = pos(h);
-  // The tooltip keeps off the glyph, its neighbours in the row (a column and a half each side)
-  // and the rows half a pitch above and below: below them where there is room (tree_view.hpp).
-  static ImVec2 tipSize(320, 150);
   const float reachX = std::max(1.5f * col, h.halfWidth * col) + radius;
   const float reachY = 0.5f * pitch + radius + 4;
-  const auto at = tooltipPosition(p.x, p.y, reachX, reachY, tipSize.x, tipSize.y, 0, 0,
-                                  io.DisplaySize.x, io.DisplaySize.y);
+  const ItemRect canvas{origin.x, origin.y, origin.x + size.x, origin.y + size.y};
+  const auto at = tooltipPosition(p.x, p.y, reachX, reachY, tipSize.x, tipSize.y, canvas,
+                                  ItemRect{0, 0, io.DisplaySize.x, io.DisplaySize.y});
   ImGui::SetNextWindowPos(ImVec2(at[0], at[1]));
   ImGui::BeginTooltip();
   if (h.aggregate)
@@ -303,48 +348,6 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
   tipSize = ImGui::GetWindowSize();
   ui.itemRects["tree.tooltip"] = ItemRect{at[0], at[1], at[0] + tipSize.x, at[1] + tipSize.y};
   ImGui::EndTooltip();
-
-  // A click (the mouse did not move: a drag pans) selects a node or expands an aggregate; a
-  // double-click on a node gathers its children into an aggregate, or shows them again. Either
-  // changes the layout: the clicked node stays where it is (so a second click finds it), and
-  // the view stops following the growing tree (Fit resumes it).
-  // A double-click whose first click expanded an aggregate is no double-click on what came
-  // out of it.
-  static double expandTime = -1e9;
-  static ImVec2 expandAt(-1e9f, -1e9f);
-  const bool click =
-      ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 9.f;
-  auto anchor = [&] {
-    ui.treeAnchor = h.node;
-    ui.treeAnchorX = v.px(g.glyphs[g.glyphOf[h.node]].x);
-    ui.treeAnchorY = v.py(g.glyphs[g.glyphOf[h.node]].row);
-    ui.treeAutoFit = false;
-  };
-  if (h.aggregate) {
-    if (click) {
-      changeDetail(ui, h.node, true);
-      anchor();
-      expandTime = ImGui::GetTime();
-      expandAt = io.MousePos;
-    }
-    return;
-  }
-  ui.hoveredNode = h.node;
-  if (click) {
-    ui.selectedNode = h.node;
-    anchor();
-  }
-  const float ex = io.MousePos.x - expandAt.x, ey = io.MousePos.y - expandAt.y;
-  const bool fromExpand =
-      ImGui::GetTime() - expandTime <= io.MouseDoubleClickTime &&
-      ex * ex + ey * ey <= io.MouseDoubleClickMaxDist * io.MouseDoubleClickMaxDist;
-  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !fromExpand) {
-    const bool open = h.numChildren > (g.aggregateOf[h.node] >= 0 ? 1 : 0);
-    if (open || g.subtreeSize[h.node] > 1) {
-      changeDetail(ui, h.node, !open);
-      anchor();
-    }
-  }
 }
 
 }  // namespace

@@ -125,18 +125,24 @@ void visibleGlyphs(const TreeGraph& g, const TreeView& v, float width, float hei
 }
 
 std::array<float, 2> tooltipPosition(float nx, float ny, float reachX, float reachY, float w,
-                                     float h, float x0, float y0, float x1, float y1) {
+                                     float h, const ItemRect& canvas, const ItemRect& display) {
   constexpr float kGap = 6;
-  auto fits = [&](float x, float y) { return x >= x0 && y >= y0 && x + w <= x1 && y + h <= y1; };
-  const float cx = std::clamp(nx - 0.5f * w, x0, std::max(x0, x1 - w));
-  const float cy = std::clamp(ny - 0.5f * h, y0, std::max(y0, y1 - h));
-  const std::array<std::array<float, 2>, 4> tries{{{cx, ny + reachY + kGap},
+  auto fits = [&](const std::array<float, 2>& p) {
+    return p[0] >= display.x0 && p[1] >= display.y0 && p[0] + w <= display.x1 &&
+           p[1] + h <= display.y1;
+  };
+  const float cx = std::clamp(nx - 0.5f * w, display.x0, std::max(display.x0, display.x1 - w));
+  const float cy = std::clamp(ny - 0.5f * h, display.y0, std::max(display.y0, display.y1 - h));
+  const std::array<std::array<float, 2>, 6> tries{{{canvas.x0 - kGap - w, cy},
+                                                   {canvas.x1 + kGap, cy},
+                                                   {cx, ny + reachY + kGap},
                                                    {cx, ny - reachY - kGap - h},
                                                    {nx + reachX + kGap, cy},
                                                    {nx - reachX - kGap - w, cy}}};
   for (const auto& p : tries)
-    if (fits(p[0], p[1])) return p;
-  return {nx < 0.5f * (x0 + x1) ? x1 - w : x0, ny < 0.5f * (y0 + y1) ? y1 - h : y0};
+    if (fits(p)) return p;
+  return {nx < display.cx() ? display.x1 - w : display.x0,
+          ny < display.cy() ? display.y1 - h : display.y0};
 }
 
 }  // namespace lgp::ui

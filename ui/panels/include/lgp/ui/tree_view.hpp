@@ -52,11 +52,12 @@ TreeView zoomTreeView(const TreeGraph& g, TreeView v, float factor, float mx, fl
 void visibleGlyphs(const TreeGraph& g, const TreeView& v, float width, float height, float pad,
                    std::vector<int>* glyphs, std::vector<int>* edges);
 
-/// Top left of a w x h tooltip for the node at (nx, ny), all in display pixels, that keeps off
-/// the node and its neighbours (within reachX, reachY of it) and stays inside the display
-/// [x0, x1] x [y0, y1]: below them, else above, else right, else left; else the corner of the
-/// display farthest from the node.
+/// Top left of a w x h tooltip for the node at (nx, ny), all in display pixels, that covers
+/// none of the tree where it can and never the node and its neighbours (within reachX, reachY
+/// of it), inside `display`: beside the canvas at the node's height (left, else right: the
+/// tree's panel is at the right of the workbench), else below the neighbours, above them, right
+/// of them, left of them; else the corner of the display farthest from the node.
 std::array<float, 2> tooltipPosition(float nx, float ny, float reachX, float reachY, float w,
-                                     float h, float x0, float y0, float x1, float y1);
+                                     float h, const ItemRect& canvas, const ItemRect& display);
 
 }  // namespace lgp::ui
