@@ -342,15 +342,36 @@ TEST(TreeGraph, NodesAreAddedMostVisitedFirstWhileTheyFit) {
   }
   EXPECT_LE(g.maxX - g.minX, d.width + kEps);
   EXPECT_GT(g.shown.size(), 5u);
-  // At depth 1 every candidate is a child of the root; each that has children costs the same
-  // (its aggregate), so those shown are the most visited of them (a leaf costs less, and may
-  // fit where they do not).
+  // A root of 30 children with 1-5 leaves each and visits in a random order: at depth 1 every
+  // candidate is a child of the root and each costs the same (one column in row 1, its
+  // aggregate of fewer than 10 nodes in row 2), so those shown are the most visited.
+  std::vector<planner::TreeNode> fan(1);
+  std::mt19937 rng(4);
+  std::vector<int> visits(30);
+  for (int k = 0; k < 30; ++k) visits[k] = 10 + 3 * k;
+  std::shuffle(visits.begin(), visits.end(), rng);
+  for (int k = 0; k < 30; ++k) {
+    planner::TreeNode c;
+    c.id = static_cast<int>(fan.size());
+    c.parent = 0;
+    c.depth = 1;
+    c.visits = visits[k];
+    fan.push_back(c);
+    for (int j = 0; j <= k % 5; ++j) {
+      planner::TreeNode l;
+      l.id = static_cast<int>(fan.size());
+      l.parent = c.id;
+      l.depth = 2;
+      l.visits = 1;
+      fan.push_back(l);
+    }
+  }
   d.maxDepth = 1;
   d.width = 12;
-  const TreeGraph one = layoutTree(nodes, d);
+  const TreeGraph one = layoutTree(fan, d);
   int leastShown = 1 << 30, mostHidden = -1, shown = 0;
-  for (const planner::TreeNode& t : nodes) {
-    if (t.parent != 0 || t.children == 0) continue;
+  for (const planner::TreeNode& t : fan) {
+    if (t.parent != 0) continue;
     if (one.glyphOf[t.id] >= 0) {
       leastShown = std::min(leastShown, t.visits);
       ++shown;
@@ -358,9 +379,10 @@ TEST(TreeGraph, NodesAreAddedMostVisitedFirstWhileTheyFit) {
       mostHidden = std::max(mostHidden, t.visits);
     }
   }
-  EXPECT_GT(shown, 1);
-  EXPECT_GE(mostHidden, 0) << "the width must hide some";
-  EXPECT_GE(leastShown, mostHidden);
+  EXPECT_GT(shown, 3);
+  EXPECT_LT(shown, 30) << "the width must hide some";
+  EXPECT_GT(leastShown, mostHidden);
+  expectAggregatesCountTheHidden(fan, one);
   // And with the width of a whole tree and no depth limit, every node shows.
   EXPECT_EQ(layoutTree(nodes, wide()).shown.size(), nodes.size());
 }

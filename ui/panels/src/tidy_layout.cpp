@@ -9,14 +9,14 @@ namespace {
 using Node = TidyWorkspace::Node;
 
 // Buchheim-Walker over breadth-first ids (a node's children are consecutive ids, so the walks
-// read memory in order: 3x faster than the input's ids on a random 100,000-node tree). The
-// paper's recursive first walk (children before parents) runs over the ids backwards, its
-// second walk (parents before children) forwards. In the paper FIRSTWALK(w) sets w's
-// preliminary x from its left sibling and then APPORTION(w) runs; the part of FIRSTWALK that
-// looks at w's children (their apportioning, EXECUTESHIFTS, the midpoint) does not depend on
-// w's siblings, so it runs at w's own turn, and the part that looks at the left sibling
-// (place) at w's parent's turn, just before APPORTION(w): the paper's operations on each node
-// in the paper's order.
+// read memory mostly in order; on a random 100,000-node tree the input's ids took about 1.4x as
+// long, measured before the workspace was kept between calls). The paper's recursive first walk
+// (children before parents) runs over the ids backwards, its second walk (parents before
+// children) forwards. In the paper FIRSTWALK(w) sets w's preliminary x from its left sibling
+// and then APPORTION(w) runs; the part of FIRSTWALK that looks at w's children (their
+// apportioning, EXECUTESHIFTS, the midpoint) does not depend on w's siblings, so it runs at w's
+// own turn, and the part that looks at the left sibling (place) at w's parent's turn, just
+// before APPORTION(w): the paper's operations on each node in the paper's order.
 struct Walk {
   std::vector<Node>& t;
   TidyOptions o;

@@ -22,24 +22,31 @@ constexpr std::uint64_t kMaxNodes = 1u << 24;  // the candidates' keys hold ids 
 
 // What a glyph adds to the width of its row, layout units.
 constexpr float kNodeColumn = 2 * kTreeNodeHalfWidth + kTreeTidy.siblingGap;
-constexpr float kAggregateColumn = 2 * kTreeAggregateHalfWidth + kTreeTidy.siblingGap;
+// An aggregate's: the choice counts it at the width of the label of the node's whole subtree,
+// the widest it can be (showing children only shortens its count).
+float aggregateColumn(const TreeGraph& g, int node) {
+  return 2 * treeAggregateHalfWidth(g.subtreeSize[node] - 1) + kTreeTidy.siblingGap;
+}
 
 // Showing child c of p adds c to its row, c's aggregate to the next row (when c has children)
 // and takes p's aggregate out of c's row when c was the last child it held.
-float rowChange(const TreeGraph::Scratch& s, int c) {
-  return kNodeColumn - (s.hiddenChildren[s.parent[c]] == 1 ? kAggregateColumn : 0.f);
+float rowChange(const TreeGraph& g, int c) {
+  const TreeGraph::Scratch& s = g.scratch;
+  const int p = s.parent[c];
+  return kNodeColumn - (s.hiddenChildren[p] == 1 ? aggregateColumn(g, p) : 0.f);
 }
-float nextRowChange(const TreeGraph::Scratch& s, int c) {
-  return s.hiddenChildren[c] > 0 ? kAggregateColumn : 0.f;
+float nextRowChange(const TreeGraph& g, int c) {
+  return g.scratch.hiddenChildren[c] > 0 ? aggregateColumn(g, c) : 0.f;
 }
-void show(TreeGraph::Scratch& s, int c) {
-  s.rowWidth[s.depth[c]] += rowChange(s, c);
-  s.rowWidth[s.depth[c] + 1] += nextRowChange(s, c);
+void show(TreeGraph& g, int c) {
+  TreeGraph::Scratch& s = g.scratch;
+  s.rowWidth[s.depth[c]] += rowChange(g, c);
+  s.rowWidth[s.depth[c] + 1] += nextRowChange(g, c);
   --s.hiddenChildren[s.parent[c]];
   s.flags[c] |= kShown;
 }
 
-// The nodes' few fields the choice reads, packed (a TreeNode is a few hundred bytes: a pass over
+// The nodes' few fields the choice reads, packed (a TreeNode is 240 bytes: a pass over
 // 100,000 of them streams tens of megabytes); children lists (counting sort by parent: children
 // by creation); subtree sizes; the value range; the flags of the paths, the user's choices and
 // the scope; and what shows whatever it costs: the root, the paths to the best node, the
@@ -113,14 +120,14 @@ void prepare(const std::vector<planner::TreeNode>& nodes, const TreeDetail& deta
   for (int i = 0; i < n; ++i) s.hiddenChildren[i] = s.first[i + 1] - s.first[i];
   s.rowWidth.assign(static_cast<std::size_t>(s.maxDepth) + 2, 0.f);
   s.rowWidth[0] = kNodeColumn;
-  if (s.hiddenChildren[0] > 0) s.rowWidth[1] = kAggregateColumn;
+  if (s.hiddenChildren[0] > 0) s.rowWidth[1] = aggregateColumn(g, 0);
   f[0] |= kShown;
   s.forced.assign(1, 0);
   for (int i = 1; i < n; ++i) {  // ids are parents first
     const char fp = f[s.parent[i]];
     if ((fp & kShown) && !(fp & kCollapsed) &&
         ((f[i] & (kOnBest | kOnSelection | kPinned)) || (fp & kExpanded))) {
-      show(s, i);
+      show(g, i);
       s.forced.push_back(i);
     }
   }
@@ -147,8 +154,7 @@ int choose(float budget, TreeGraph& g) {
     return (f[s.parent[c]] & kOnSelection) || ((f[c] & kInSelection) && s.depth[c] <= s.deepest);
   };
   // One 64-bit key a candidate, the largest first: visits (31 bits), then the depth inverted
-  // (8 bits: deeper than 255 ties), then the id inverted (24 bits): half the time of a heap of
-  // pairs at 100,000 nodes.
+  // (8 bits: deeper than 255 ties), then the id inverted (24 bits).
   auto& heap = s.heap;
   heap.clear();
   auto offer = [&](int p) {
@@ -169,10 +175,10 @@ int choose(float budget, TreeGraph& g) {
     const int c = static_cast<int>(kMaxNodes - 1 - (heap.back() & (kMaxNodes - 1)));
     heap.pop_back();
     const int d = s.depth[c];
-    if (s.rowWidth[d] + rowChange(s, c) > budget ||
-        s.rowWidth[d + 1] + nextRowChange(s, c) > budget)
+    if (s.rowWidth[d] + rowChange(g, c) > budget ||
+        s.rowWidth[d + 1] + nextRowChange(g, c) > budget)
       continue;
-    show(s, c);
+    show(g, c);
     s.added.push_back(c);
     offer(c);
   }
@@ -233,6 +239,7 @@ void build(const std::vector<planner::TreeNode>& nodes, TreeGraph& g) {
         weighted += t.visits * t.mean;
       }
       if (ag.visits > 0) ag.mean = weighted / ag.visits;
+      ag.halfWidth = s.halfWidths[a] = treeAggregateHalfWidth(ag.hidden);
       g.aggregateOf[v] = a;
       g.hiddenNodes += ag.hidden;
       ++g.numAggregates;
@@ -287,8 +294,8 @@ void layoutTree(const std::vector<planner::TreeNode>& nodes, const TreeDetail& d
   // Rows that fit do not make a drawing that fits (subtrees keep apart, parents sit over their
   // children's middle). When the drawing at the width's budget is wider than the width, search
   // the budget between one that fits (0: nothing added) and one that does not, the first guess
-  // in proportion, and keep the widest drawing that fits: at most six passes, each O(shown)
-  // beyond resetting the flags.
+  // in proportion, and keep the widest drawing that fits: at most seven passes, each O(shown)
+  // plus clearing the per-node glyph indices.
   const int first = choose(detail.width, g);
   build(nodes, g);
   float drawn = g.maxX - g.minX;
@@ -330,6 +337,13 @@ std::array<float, 4> valueColour(double value, double low, double high, bool vis
   for (int j = 0; j < 3; ++j) c[j] = stops[k][j] + f * (stops[k + 1][j] - stops[k][j]);
   c[3] = 1.f;
   return c;
+}
+
+float treeAggregateHalfWidth(int hidden) {
+  // 7 px a character at the font's 13 px, scaled to 10.4 px, plus 2 px, in a box 95 % of the
+  // width of a 13 px column.
+  const int chars = hidden < 10 ? 1 : hidden < 100 ? 2 : hidden < 1000 ? 3 : 4;
+  return std::max(0.45f, 0.12f + 0.22f * static_cast<float>(chars));
 }
 
 void compactCount(int count, char* out, int size) {

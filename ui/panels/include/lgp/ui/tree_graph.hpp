@@ -82,7 +82,7 @@ struct TreeGraph {
 
 // Glyph sizes and gaps of the layout, in layout units.
 constexpr float kTreeNodeHalfWidth = 0.4f;
-constexpr float kTreeAggregateHalfWidth = 0.8f;  // room for a count label
+constexpr float kTreeAggregateHalfWidth = 1.0f;  // the widest aggregate's (a 4-character count)
 constexpr TidyOptions kTreeTidy{0.2f, 0.6f};     // sibling gap, subtree gap
 
 /// Lays out `nodes` (a snapshot's: ids are indices, parents before children) at `detail` into
@@ -102,6 +102,10 @@ int bestNode(const std::vector<planner::TreeNode>& nodes);
 /// Colour of a value on the scale [low, high]: dark blue (low) through teal to yellow (high);
 /// unvisited nodes are grey. RGBA in 0..1.
 std::array<float, 4> valueColour(double value, double low, double high, bool visited);
+
+/// Half the width of an aggregate of `hidden` nodes, layout units: room for its count
+/// (compactCount) at 10 px or more at Fit's smallest zoom (0.5).
+float treeAggregateHalfWidth(int hidden);
 
 /// A count in at most four characters: 999, 1.2k, 12k, 123k, 1.2M.
 void compactCount(int count, char* out, int size);
