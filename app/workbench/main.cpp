@@ -38,7 +38,8 @@ struct Args {
   bool timings = false;
   bool run = false;
   bool play = false;
-  int threads = 0;  // 0: the scene's
+  bool fullRedraw = false;  // --full-redraw: no damage tracking (the reference it is measured to)
+  int threads = 0;          // 0: the scene's
   int benchFrames = 0;
   std::string framesDir;  // --frames DIR: the animation as numbered PNGs
   std::string video;      // --video OUT.mp4
@@ -134,6 +135,8 @@ int run(const Args& a) {
   if ((a.headless || a.benchFrames > 0) && !a.seconds.empty())
     throw lgp::InputError("--seconds", "only in the window (headless runs count --rollouts)");
   const double seconds = a.seconds.empty() ? 0.0 : parseSeconds(a.seconds);
+  if (a.fullRedraw && a.benchFrames <= 0)
+    throw lgp::InputError("--full-redraw", "only with --bench-frames");
 
   if (a.benchFrames > 0) {
     lgp::scene::Scene s;
@@ -152,7 +155,7 @@ int run(const Args& a) {
       s = lgp::scene::loadScene(path);
     }
     return lgp::ui::benchmarkFrames(path, s, width, height, a.benchFrames,
-                                    a.threads > 0 ? a.threads : 1);
+                                    a.threads > 0 ? a.threads : 1, !a.fullRedraw);
   }
 
   const std::string scenePath = a.scene.empty() ? defaultScene() : a.scene;
@@ -259,6 +262,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", a.threads, "Evaluation threads (default: the scene's)");
   app.add_option("--bench-frames", a.benchFrames,
                  "Measure N frames of the full workbench headless while the search runs");
+  app.add_flag("--full-redraw", a.fullRedraw,
+               "With --bench-frames: draw the whole UI every frame (the reference for the damage "
+               "tracking)");
   app.add_option("--objects", a.objects, "With --bench-frames: a generated problem of N objects");
   app.add_option("--time", a.time,
                  "Headless: draw the best candidate's motion (level 3, else level 2) at T s");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -275,6 +276,29 @@ TEST(SceneDrawRobot, TheRobotAtASliceOfTheClip) {
       EXPECT_GT((kindColour(kind) - robotColour(link)).head<3>().norm(), 0.1f) << kind;
 }
 
+// A path of a thousand points on a half circle keeps a few dozen, the ends among them, and every
+// point of it lies within the tolerance of the simplified polyline.
+TEST(SceneDrawPlayback, TrailsAreSimplifiedWithinTheirTolerance) {
+  std::vector<Vec3> path;
+  for (int i = 0; i < 1000; ++i) {
+    const double a = M_PI * i / 999.0;
+    path.push_back(Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0.1 + 0.0001 * i));
+  }
+  const std::vector<int> kept = simplifyPolyline(path, 0.0015);
+  ASSERT_GE(kept.size(), 3u);
+  EXPECT_LT(kept.size(), 60u);
+  EXPECT_EQ(kept.front(), 0);
+  EXPECT_EQ(kept.back(), 999);
+  for (size_t k = 0; k + 1 < kept.size(); ++k)
+    for (int i = kept[k]; i <= kept[k + 1]; ++i) {
+      const Vec3 a = path[kept[k]], d = path[kept[k + 1]] - a;
+      const double t = std::clamp((path[i] - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      EXPECT_LE((path[i] - a - t * d).norm(), 0.0015 + 1e-12) << i;
+    }
+  EXPECT_TRUE(simplifyPolyline({}, 0.001).empty());
+  EXPECT_EQ(simplifyPolyline({Vec3::Zero()}, 0.001), std::vector<int>{0});
+}
+
 TEST(SceneDrawPlayback, TrailsAndClosestPairs) {
   const auto m = tower6();
   planner::CandidateView v;
@@ -282,16 +306,17 @@ TEST(SceneDrawPlayback, TrailsAndClosestPairs) {
   const Clip c = pathClip(v, 0, m.get());
   render::DrawList l;
   addTrails(l, *m, c, sampleClip(c, 0.25));
-  // The hand and the one moved body: each a faint whole path and a bright travelled part, less
-  // the points that repeat the one before (the start frame's hand is the first slice's; the
-  // body rests until slice 2).
+  // The hand and the one moved body: each a faint whole path and a bright travelled part,
+  // simplified (simplifyPolyline): these moves are straight, so their ends remain, and the
+  // travelled part ends where the sample is.
   ASSERT_EQ(l.lines.size(), 4u);
-  EXPECT_EQ(l.lines[0].points.size(), 4u);  // frames 0, 2, 3, 4
+  EXPECT_EQ(l.lines[0].points.size(), 2u);
   EXPECT_LT(l.lines[0].colour.w(), 1.f);
-  EXPECT_EQ(l.lines[1].points.size(), 3u);  // frames 0, 2 and the point at t = 0.25
+  EXPECT_EQ(l.lines[1].points.size(), 2u);  // frame 0 and the point at t = 0.25
   EXPECT_EQ(l.lines[1].colour.w(), 1.f);
-  EXPECT_EQ(l.lines[2].points.size(), 3u);  // the body: frames 0, 3, 4
+  EXPECT_EQ(l.lines[2].points.size(), 2u);  // the body
   EXPECT_EQ(l.lines[3].points.size(), 2u);  // frame 0 and where it is at t = 0.25 (at rest)
+  EXPECT_TRUE(l.lines[1].points.back().isApprox(sampleClip(c, 0.25).hand.pos.cast<float>()));
 
   EXPECT_EQ(contactColour(-0.002, 0.01), contactColour(0.005, 0.01));  // red
   EXPECT_NE(contactColour(0.015, 0.01), contactColour(0.005, 0.01));   // orange

@@ -283,6 +283,27 @@ TEST_F(GoldenScene, MovingItemsKeepTheOthersShadowMap) {
   EXPECT_TRUE(renderer_->lastStats().shadowMapReused);
 }
 
+TEST_F(GoldenScene, MovingShadowsAreCopiedBackOnlyWhereTheyWere) {
+  // Frame after frame the box moves (and once jumps far): only the texels its shadow covered
+  // and covers are restored from the kept map and drawn again. Each picture equals, bit for
+  // bit, the one of a renderer that copies the whole map (both see the same frames from new).
+  const Camera cam = goldenCamera();
+  Renderer partial, whole(RendererOptions{1024, false, false});
+  Framebuffer a(kW, kH), b(kW, kH);
+  DrawList moving = scene_;
+  moving.items[0].moving = true;
+  int reused = 0;  // frames that kept the map of the others (the partial copy's case)
+  for (int f = 0; f < 8; ++f) {
+    moving.items[0].position.x() += f == 4 ? 0.3f : 0.05f;
+    moving.items[0].position.y() -= 0.02f;
+    partial.render(moving, cam, a);
+    reused += partial.lastStats().staticShadowReused;
+    whole.render(moving, cam, b);
+    EXPECT_EQ(a.read().rgba, b.read().rgba) << "frame " << f;
+  }
+  EXPECT_GE(reused, 4);
+}
+
 TEST_F(RenderTest, ShadowDarkensTheGroundUnderAnObject) {
   // A box hovering at z = 0.5 with the light coming down at 45 degrees towards -x: its shadow
   // falls around (-0.5, 0, 0). Seen from straight above, the box hides none of it.

@@ -5,11 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "lgp/core/error.hpp"
@@ -253,7 +255,7 @@ int runHeadless(const HeadlessOptions& o) {
 }
 
 int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
-                    int frames, int threads) {
+                    int frames, int threads, bool damageTracking) {
   render::HeadlessContext context;
   planner::Options po;
   po.search = planner::searchOptionsFromScene(scene);
@@ -263,6 +265,7 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
   po.search.seconds = 3600;
   WorkbenchConfig config;
   config.headless = true;
+  config.damageTracking = damageTracking;
   Workbench wb(scene, scenePath, po, config);
   render::Framebuffer target(width, height);
   const Workbench::FrameInput in{width, height, {}, {}};
@@ -345,7 +348,12 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
     ms.reserve(frames);
     cpu.reserve(frames);
     FrameTimes sum;
+    // Frames at the display's pace (60 Hz), as the window draws them: the search publishes
+    // between them, so the frames see what a user would (a frame drawn at once after another
+    // would find nothing changed and cost nothing).
+    const auto paceStart = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) {
+      std::this_thread::sleep_until(paceStart + std::chrono::microseconds(16667) * f);
       // Only frames that play count: when the one playing left the top K, the next candidate
       // with a motion plays (waiting, with frames drawn, for the refinement to give one).
       for (Stopwatch lost;

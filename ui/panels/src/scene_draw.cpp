@@ -44,10 +44,12 @@ const Eigen::Vector4f kHandTrail(1.0f, 0.85f, 0.25f, 1.f);
 
 // A trail's points closer than this to the previous one are left out, metres: a body rests for
 // most of a plan (hundreds of equal points) and the hand creeps near its keyframes.
-constexpr double kTrailStep = 0.005;
+constexpr double kTrailStep = 0.005;        // a path shorter than this is no trail, metres
+constexpr double kTrailTolerance = 0.0015;  // the simplified trail's distance to the path, m
 
 // The whole path faint, the travelled part up to `frame` bright and on to `now`. `path` has a
-// point per frame; consecutive points within kTrailStep of the last kept one are dropped.
+// point per frame, simplified to within kTrailTolerance (a fraction of the line's width at a
+// workbench's viewing distance).
 void addTrail(render::DrawList& list, const std::vector<Vec3>& path, const Vec3& now, int frame,
               const Eigen::Vector4f& colour) {
   if (path.size() < 2) return;
@@ -57,17 +59,14 @@ void addTrail(render::DrawList& list, const std::vector<Vec3>& path, const Vec3&
   done.colour = colour;
   done.width = kTrailWidth;
   const int upTo = std::clamp(frame, 0, static_cast<int>(path.size()) - 1);
-  Vec3 kept = path.front();
-  rest.points.push_back(kept.cast<float>());
-  for (int i = 1; i < static_cast<int>(path.size()); ++i) {
-    if (i == upTo + 1) done.points = rest.points;
-    if ((path[i] - kept).norm() < kTrailStep && i + 1 < static_cast<int>(path.size())) continue;
-    kept = path[i];
-    rest.points.push_back(kept.cast<float>());
+  double extent = 0;
+  for (const Vec3& p : path) extent = std::max(extent, (p - path.front()).norm());
+  if (extent < kTrailStep) return;  // it does not move
+  for (int i : simplifyPolyline(path, kTrailTolerance)) {
+    rest.points.push_back(path[i].cast<float>());
+    if (i <= upTo) done.points.push_back(path[i].cast<float>());
   }
-  if (done.points.empty()) done.points = rest.points;
   done.points.push_back(now.cast<float>());
-  if (rest.points.size() < 2) return;  // it does not move
   list.lines.push_back(std::move(rest));
   list.lines.push_back(std::move(done));
 }
@@ -179,6 +178,40 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
     }
   }
   return list;
+}
+
+// The points of `path` a polyline needs to stay within `tolerance` of it (Douglas-Peucker,
+// iterative): a smooth path of a thousand slices keeps a few dozen, the first and the last
+// always.
+std::vector<int> simplifyPolyline(const std::vector<Vec3>& path, double tolerance) {
+  const int n = static_cast<int>(path.size());
+  if (n == 0) return {};
+  std::vector<char> keep(n, 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<int, int>> spans{{0, n - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    if (b - a < 2) continue;
+    const Vec3 d = path[b] - path[a];
+    const double len2 = d.squaredNorm();
+    int far = -1;
+    double farDist = tolerance;
+    for (int i = a + 1; i < b; ++i) {
+      const Vec3 v = path[i] - path[a];
+      const double t = len2 > 0 ? std::clamp(v.dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (v - t * d).norm();
+      if (dist > farDist) farDist = dist, far = i;
+    }
+    if (far < 0) continue;
+    keep[far] = 1;
+    spans.push_back({a, far});
+    spans.push_back({far, b});
+  }
+  std::vector<int> out;
+  for (int i = 0; i < n; ++i)
+    if (keep[i]) out.push_back(i);
+  return out;
 }
 
 void addTrails(render::DrawList& list, const planner::SceneModel& model, const Clip& clip,

@@ -1,6 +1,7 @@
 #include "lgp/render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,12 @@ struct Renderer::Impl {
   GLuint staticShadowFbo = 0, staticShadowTexture = 0;
   std::vector<float> staticShadowKey;
   std::uint64_t staticShadowVersion = 0;  // grows with every redraw of the kept map
+  // The texels of the shadow map the moving casters were drawn into last (x0, y0, x1, y1),
+  // over the copy of the kept map of staticShadowVersion movingTexelsVersion: only those and
+  // this frame's are copied back and drawn. Invalid: the whole map is copied.
+  std::array<int, 4> movingTexels{};
+  bool movingTexelsValid = false;
+  std::uint64_t movingTexelsVersion = 0;
   Bounds lightBox;
   // With moving items: the picture of everything else (the items that do not move and the
   // ground, lit with the kept casters' shadows), colour and depth, for the view, size and
@@ -427,6 +434,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
   if (shadows && !stats_.shadowMapReused) {
     if (!anyMoving) {
       shadowPass(r.shadowFbo, true, true, false);
+      r.movingTexelsValid = false;
     } else {
       // The kept casters' map (drawn again only when they or the light changed), copied, and
       // the moving casters drawn over the copy.
@@ -435,16 +443,60 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
         ++r.staticShadowVersion;
       }
       const GLint n = r.options.shadowMapSize;
-      if (r.copyImage) {
-        glCopyImageSubData(r.staticShadowTexture, GL_TEXTURE_2D, 0, 0, 0, 0, r.shadowTexture,
-                           GL_TEXTURE_2D, 0, 0, 0, 0, n, n, 1);
-      } else {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, r.staticShadowFbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.shadowFbo);
-        glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      // The texels the moving casters can cover: their world bounds seen from the light (an
+      // orthographic projection), grown by two texels, within the map.
+      std::array<int, 4> now{n, n, 0, 0};
+      for (int i : solids) {
+        if (!scene.items[i].moving) continue;
+        DrawList one;
+        one.items.push_back(scene.items[i]);
+        one.meshes = scene.meshes;
+        const Bounds b = one.bounds();
+        for (int corner = 0; corner < 8; ++corner) {
+          Eigen::Vector3f p;
+          for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? b.max[k] : b.min[k];
+          const Eigen::Vector4f c = lightViewProj * p.homogeneous();
+          const float tx = (0.5f * c.x() + 0.5f) * static_cast<float>(n);
+          const float ty = (0.5f * c.y() + 0.5f) * static_cast<float>(n);
+          now[0] = std::min(now[0], static_cast<int>(std::floor(tx)) - 2);
+          now[1] = std::min(now[1], static_cast<int>(std::floor(ty)) - 2);
+          now[2] = std::max(now[2], static_cast<int>(std::ceil(tx)) + 2);
+          now[3] = std::max(now[3], static_cast<int>(std::ceil(ty)) + 2);
+        }
       }
-      ++stats_.drawCalls;
-      shadowPass(r.shadowFbo, false, false, true);
+      for (int& v : now) v = std::clamp(v, 0, static_cast<int>(n));
+      // Back to the kept map where the moving casters were and are: the whole map unless the
+      // last frame drew them over this very copy.
+      std::array<int, 4> restore{0, 0, n, n};
+      if (r.options.partialShadowCopy && r.movingTexelsValid &&
+          r.movingTexelsVersion == r.staticShadowVersion) {
+        const std::array<int, 4>& was = r.movingTexels;
+        restore = {std::min(was[0], now[0]), std::min(was[1], now[1]), std::max(was[2], now[2]),
+                   std::max(was[3], now[3])};
+      }
+      const GLint rw = restore[2] - restore[0], rh = restore[3] - restore[1];
+      if (rw > 0 && rh > 0) {
+        if (r.copyImage) {
+          glCopyImageSubData(r.staticShadowTexture, GL_TEXTURE_2D, 0, restore[0], restore[1], 0,
+                             r.shadowTexture, GL_TEXTURE_2D, 0, restore[0], restore[1], 0, rw, rh,
+                             1);
+        } else {
+          glBindFramebuffer(GL_READ_FRAMEBUFFER, r.staticShadowFbo);
+          glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.shadowFbo);
+          glBlitFramebuffer(restore[0], restore[1], restore[2], restore[3], restore[0], restore[1],
+                            restore[2], restore[3], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        }
+        ++stats_.drawCalls;
+      }
+      if (now[2] > now[0] && now[3] > now[1]) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(now[0], now[1], now[2] - now[0], now[3] - now[1]);
+        shadowPass(r.shadowFbo, false, false, true);
+        glDisable(GL_SCISSOR_TEST);
+      }
+      r.movingTexels = now;
+      r.movingTexelsValid = true;
+      r.movingTexelsVersion = r.staticShadowVersion;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFbo));
   }
@@ -545,14 +597,43 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     // frame starts from; inside the screen rectangle where the moving items' shadows can fall
     // (their bounds swept along the light to the ground) it is drawn again with every shadow,
     // then the moving items over it. The pixels are those of a full render.
-    auto drawStill = [&](bool all) {
+    // `within` (x0, y0, x1, y1 pixels, GL's rows; empty: everything): the items whose screen
+    // bounds miss it are not submitted (what the scissor would discard anyway).
+    auto drawStill = [&](bool all, std::array<int, 4> within) {
       setFrameUniforms(meshProgram);
       meshProgram.set("u_eye", eye);
       glDisable(GL_BLEND);
       glDepthMask(GL_TRUE);
       glCullFace(GL_BACK);
-      for (int i : solids)
-        if (all || !scene.items[i].moving) drawItem(scene.items[i], 1.f);
+      const bool cull = within[2] > within[0];
+      for (int i : solids) {
+        if (!all && scene.items[i].moving) continue;
+        if (cull) {
+          DrawList one;
+          one.items.push_back(scene.items[i]);
+          one.meshes = scene.meshes;
+          const Bounds b = one.bounds();
+          float sx0 = 1e30f, sy0 = 1e30f, sx1 = -1e30f, sy1 = -1e30f;
+          bool behind = false;
+          for (int corner = 0; corner < 8 && !behind; ++corner) {
+            Eigen::Vector3f p;
+            for (int k = 0; k < 3; ++k) p[k] = (corner >> k & 1) ? b.max[k] : b.min[k];
+            const Eigen::Vector4f c = viewProj * p.homogeneous();
+            if (c.w() <= 1e-6f) {
+              behind = true;
+              break;
+            }
+            const float px = (0.5f * c.x() / c.w() + 0.5f) * static_cast<float>(width);
+            const float py = (0.5f * c.y() / c.w() + 0.5f) * static_cast<float>(height);
+            sx0 = std::min(sx0, px), sy0 = std::min(sy0, py);
+            sx1 = std::max(sx1, px), sy1 = std::max(sy1, py);
+          }
+          if (!behind && (sx1 + 2 < within[0] || sx0 - 2 > within[2] || sy1 + 2 < within[1] ||
+                          sy0 - 2 > within[3]))
+            continue;
+        }
+        drawItem(scene.items[i], 1.f);
+      }
       if (scene.grid) drawGround();
     };
     r.ensureStillCache(width, height);  // binds its colour to unit 1
@@ -580,7 +661,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       glBindFramebuffer(GL_FRAMEBUFFER, r.stillFbo);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       glBindTexture(GL_TEXTURE_2D, r.staticShadowTexture);
-      drawStill(false);
+      drawStill(false, {});
       glBindTexture(GL_TEXTURE_2D, r.shadowTexture);
       r.stillKey = std::move(key);
     }
@@ -631,7 +712,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
         glScissor(x0, y0, x1 - x0, y1 - y0);
         glDepthMask(GL_TRUE);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        drawStill(false);
+        drawStill(false, {x0, y0, x1, y1});
         glDisable(GL_SCISSOR_TEST);
         stats_.stillRedrawnPixels = (x1 - x0) * (y1 - y0);
       }

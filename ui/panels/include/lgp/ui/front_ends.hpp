@@ -74,7 +74,7 @@ int runHeadless(const HeadlessOptions& options);
 /// (`threads` evaluation threads, budget large enough not to finish), `frames` frames after a
 /// warm-up. Prints the frame times (median, 95th percentile, max) and returns 0.
 int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
-                    int frames, int threads);
+                    int frames, int threads, bool damageTracking = true);
 
 struct WindowOptions {
   int width = 1280, height = 720;

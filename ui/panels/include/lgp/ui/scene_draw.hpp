@@ -56,6 +56,11 @@ Eigen::Vector4f contactColour(double distance, double margin);
 /// The trails of `clip` drawn into `list`: the hand's path (Clip::hand) and every moved body's
 /// centre path (Clip::movedBodies), each whole and faint, the part travelled up to `sample`
 /// bright. Nothing for an empty clip.
+/// The indices of `path` a polyline needs to stay within `tolerance` (metres) of every point of
+/// it: the first and the last, and the farthest one between recursively (Douglas-Peucker,
+/// iterative). Trails draw these.
+std::vector<int> simplifyPolyline(const std::vector<Vec3>& path, double tolerance);
+
 void addTrails(render::DrawList& list, const planner::SceneModel& model, const Clip& clip,
                const ClipSample& sample);
 

@@ -16,6 +16,9 @@ struct RendererOptions {
   int shadowMapSize = 1024;  // texels per side of the shadow map; >= 16 (2048: ~2.5x the pass)
   /// Four shadow-map lookups per pixel instead of one (softer edges, slower on llvmpipe).
   bool softShadows = false;
+  /// While items move: restore and redraw only the shadow-map texels the moving casters covered
+  /// and cover (false: the whole map each frame; the same pixels, for comparison).
+  bool partialShadowCopy = true;
 };
 
 /// Per-frame numbers for an overlay or a log.
