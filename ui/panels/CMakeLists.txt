@@ -13,6 +13,7 @@ add_library(lgp_ui STATIC
   src/controls.cpp
   src/damage.cpp
   src/explain.cpp
+  src/file_browser.cpp
   src/headless.cpp
   src/help.cpp
   src/input_queue.cpp

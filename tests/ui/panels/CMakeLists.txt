@@ -16,6 +16,7 @@ target_link_libraries(panels_test PRIVATE lgp_ui)
 lgp_add_test(workbench_test
   analysis_test.cpp
   animation_test.cpp
+  controls_test.cpp
   damage_test.cpp
   export_test.cpp
   golden_test.cpp

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "lgp/search/worker_pool.hpp"
+#include "lgp/ui/file_browser.hpp"
 #include "lgp/ui/panels.hpp"
 
 namespace lgp::ui {
@@ -26,10 +28,31 @@ void problemSection(UiState& ui) {
   static char path[512];
   // The buffer mirrors UiState::scenePath; ImGui edits it in place.
   std::snprintf(path, sizeof path, "%s", ui.scenePath.c_str());
-  ImGui::SetNextItemWidth(-60);
-  if (ImGui::InputText("##scene", path, sizeof path)) ui.scenePath = path;
+  ImGui::SetNextItemWidth(-120);
+  // Empty after Generate: the problem exists only here until Export writes it.
+  if (ImGui::InputTextWithHint("##scene", "generated, not saved (Export writes it)", path,
+                               sizeof path))
+    ui.scenePath = path;
+  if (ImGui::IsItemHovered() && !ui.scenePath.empty())
+    ImGui::SetTooltip("%s", ui.scenePath.c_str());
+  ui.recordItem("controls.scenePath");
   ImGui::SameLine();
   if (ImGui::Button("Load")) ui.request(Command::Kind::kLoadScene);
+  ui.recordItem("controls.load");
+  ImGui::SameLine();
+  if (ImGui::Button("Browse")) {
+    ui.browsingScene = true;
+    const std::filesystem::path p(ui.scenePath);
+    ui.browseDir = ui.scenePath.empty() ? "" : p.parent_path().string();
+  }
+  ui.recordItem("controls.browse");
+  // Why the last Load or Generate failed, beside the fields (the log has it too).
+  if (!ui.problemError.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.45f, 1));
+    ImGui::TextWrapped("%s", ui.problemError.c_str());
+    ImGui::PopStyleColor();
+    ui.recordItem("controls.problemError");
+  }
 
   ImGui::SetNextItemWidth(90);
   ImGui::InputInt("objects", &ui.generateObjects);
@@ -55,6 +78,17 @@ void problemSection(UiState& ui) {
         "Copy the domain and the meshes beside the exported scene, which then names the\n"
         "copies: the directory can be moved or sent as a whole. Off: the scene names the\n"
         "originals by paths relative to the export directory.");
+  static char dir[512];
+  std::snprintf(dir, sizeof dir, "%s", ui.exportDir.c_str());
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextDisabled("to");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-62);
+  if (ImGui::InputText("##exportDir", dir, sizeof dir)) ui.exportDir = dir;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The directory exports and screenshots go to: %s", ui.exportDir.c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Browse##export")) ui.browsingExport = true;
 }
 
 void searchSection(const planner::Snapshot& s, UiState& ui) {
@@ -156,6 +190,16 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
 }
 
 }  // namespace
+
+void browserWindows(UiState& ui) {
+  std::string picked;
+  if (fileBrowser("Open a scene", &ui.browsingScene, ui.browseDir, {".yaml", ".yml"}, &picked)) {
+    ui.scenePath = picked;
+    ui.request(Command::Kind::kLoadScene);
+  }
+  if (fileBrowser("Export directory", &ui.browsingExport, ui.browseExportDir, {}, &picked))
+    ui.exportDir = picked;
+}
 
 void exportWindow(UiState& ui) {
   if (!ui.showExported) return;

@@ -247,6 +247,7 @@ void Workbench::drawPanels(int width, int height) {
   }
   helpWindow(ui_);
   exportWindow(ui_);
+  browserWindows(ui_);
 }
 
 namespace {

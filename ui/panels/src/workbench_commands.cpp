@@ -122,11 +122,14 @@ void Workbench::apply(const Command& c) {
         break;
       }
       case K::kLoadScene: {
+        if (ui_.scenePath.empty())
+          throw InputError("load", "no scene file given: type a path or Browse for one");
         scene::Scene s = scene::loadScene(ui_.scenePath);
         options_.search = planner::searchOptionsFromScene(s);
         applyRunBudget(options_.search);
         ui_.options = options_.search;
         replacePlanner(std::move(s), ui_.scenePath);
+        ui_.problemError.clear();
         break;
       }
       case K::kGenerate: {
@@ -141,6 +144,8 @@ void Workbench::apply(const Command& c) {
         options_.search.seed = s.planner.seed;
         ui_.options = options_.search;
         replacePlanner(std::move(s), "");
+        ui_.scenePath.clear();  // the field says the generated problem is not saved
+        ui_.problemError.clear();
         break;
       }
       case K::kRerunLevel1:
@@ -160,8 +165,10 @@ void Workbench::apply(const Command& c) {
         break;
     }
   } catch (const std::exception& e) {
-    // Bad input from the UI (a scene file, options) is reported, never fatal.
+    // Bad input from the UI (a scene file, options) is reported, never fatal: in the log, and
+    // beside the field it came from.
     ui_.addLog(LogLevel::kError, e.what());
+    if (c.kind == K::kLoadScene || c.kind == K::kGenerate) ui_.problemError = e.what();
   }
 }
 

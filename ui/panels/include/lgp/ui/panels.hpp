@@ -28,7 +28,8 @@ void timelinePanel(const PanelContext& c, UiState& ui);    // timeline.cpp
 void solverPanel(const PanelContext& c, UiState& ui);      // solver.cpp
 void logPanel(const PanelContext& c, UiState& ui);         // log.cpp
 void helpWindow(UiState& ui);                              // help.cpp
-void exportWindow(UiState& ui);  // controls.cpp: what the last export wrote
+void exportWindow(UiState& ui);    // controls.cpp: what the last export wrote
+void browserWindows(UiState& ui);  // controls.cpp: the scene and export-directory browsers
 
 /// The list view of the tree (inside the tree panel's window), ImGuiListClipper over the nodes
 /// in depth-first order.

@@ -156,8 +156,13 @@ struct UiState {
   std::map<int, NodeOnScreen> aggregatesOnScreen;
 
   // --- Planner settings the controls edit --------------------------------------------------------
-  search::Options options;   // what kApplyOptions sends (threads, rollouts, objective, ...)
-  std::string scenePath;     // kLoadScene
+  search::Options options;      // what kApplyOptions sends (threads, rollouts, objective, ...)
+  std::string scenePath;        // kLoadScene ("" after Generate: the problem is not saved)
+  std::string problemError;     // why the last Load or Generate failed, shown beside its field
+  bool browsingScene = false;   // the file browser for the scene path is open
+  std::string browseDir;        // the directory it shows ("": the scene path's, else the cwd)
+  bool browsingExport = false;  // the directory browser for the export directory is open
+  std::string browseExportDir;
   int generateObjects = 12;  // kGenerate
   int generateSeed = 0;
   bool generateCup = false;  // one object is a cup and the objective cup_height
