@@ -698,3 +698,32 @@ TEST(TreeView, TheTooltipKeepsOffTheTreeOrAtLeastTheNodeAndItsNeighbours) {
 
 }  // namespace
 }  // namespace lgp::ui
+
+namespace lgp::ui {
+namespace {
+
+// The list view's sort: by a column either way, stable (ties keep the tree's order), unvisited
+// nodes last for mean and best in both directions; the tree column is the depth-first order.
+TEST(TreeListSort, ByAColumnStablyWithTheUnvisitedLast) {
+  std::vector<planner::TreeNode> n(5);
+  const int visits[] = {10, 4, 0, 4, 2};
+  const double mean[] = {1.0, 3.0, 0.0, 2.0, 3.0};
+  for (int i = 0; i < 5; ++i) {
+    n[i].id = i;
+    n[i].visits = visits[i];
+    n[i].mean = mean[i];
+    n[i].best = mean[i] + 1;
+  }
+  const std::vector<int> tree{0, 3, 1, 4, 2};  // a depth-first order
+  EXPECT_EQ(sortedNodeOrder(n, tree, TreeListColumn::kTree, true), tree);
+  EXPECT_EQ(sortedNodeOrder(n, tree, TreeListColumn::kId, true), (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(sortedNodeOrder(n, tree, TreeListColumn::kVisits, false),
+            (std::vector<int>{0, 3, 1, 4, 2}));  // 3 before 1: the tree's order on a tie
+  EXPECT_EQ(sortedNodeOrder(n, tree, TreeListColumn::kMean, false),
+            (std::vector<int>{1, 4, 3, 0, 2}));  // node 2 unvisited: last
+  EXPECT_EQ(sortedNodeOrder(n, tree, TreeListColumn::kBest, true),
+            (std::vector<int>{0, 3, 1, 4, 2}));  // ascending, node 2 still last
+}
+
+}  // namespace
+}  // namespace lgp::ui

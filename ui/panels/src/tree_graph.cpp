@@ -339,6 +339,42 @@ std::array<float, 4> valueColour(double value, double low, double high, bool vis
   return c;
 }
 
+std::vector<int> sortedNodeOrder(const std::vector<planner::TreeNode>& nodes,
+                                 const std::vector<int>& treeOrder, TreeListColumn column,
+                                 bool ascending) {
+  std::vector<int> out = treeOrder;
+  if (column == TreeListColumn::kTree) {
+    if (!ascending) std::reverse(out.begin(), out.end());
+    return out;
+  }
+  auto value = [&](int id) -> double {
+    const planner::TreeNode& t = nodes[id];
+    switch (column) {
+      case TreeListColumn::kId:
+        return t.id;
+      case TreeListColumn::kVisits:
+        return t.visits;
+      case TreeListColumn::kMean:
+        return t.mean;
+      case TreeListColumn::kBest:
+        return t.best;
+      case TreeListColumn::kTree:
+        break;
+    }
+    return 0;
+  };
+  const bool valued = column == TreeListColumn::kMean || column == TreeListColumn::kBest;
+  std::stable_sort(out.begin(), out.end(), [&](int a, int b) {
+    if (valued) {
+      const bool va = nodes[a].visits > 0, vb = nodes[b].visits > 0;
+      if (va != vb) return va;  // the unvisited last
+      if (!va) return false;
+    }
+    return ascending ? value(a) < value(b) : value(a) > value(b);
+  });
+  return out;
+}
+
 std::vector<int> pathTo(const planner::Snapshot& s, int id) {
   std::vector<int> path;
   const int n = static_cast<int>(s.nodes.size());

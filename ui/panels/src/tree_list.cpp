@@ -7,6 +7,7 @@
 
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {
 
@@ -33,33 +34,65 @@ void treeList(const PanelContext& c, UiState& ui) {
     keySize = nodes.size();
     keyGeneration = ui.generation;
   }
+  // A click on a header sorts by that column (again: the other way, a third time: back to the
+  // tree's order); sorted, the rows are a flat list without the depth's indent.
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable;
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable |
+                                ImGuiTableFlags_Sortable | ImGuiTableFlags_SortTristate;
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn("action",
+                          ImGuiTableColumnFlags_WidthStretch | ImGuiTableColumnFlags_NoSort);
   ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
   ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
   ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, 55);
-  ImGui::TableSetupColumn("L1 L2 L3", ImGuiTableColumnFlags_WidthFixed, 44);
-  ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed, 40);
+  ImGui::TableSetupColumn("L1 L2 L3",
+                          ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort, 44);
+  ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
+                          40);
   ImGui::TableHeadersRow();
+  TreeListColumn column = TreeListColumn::kTree;
+  bool ascending = true;
+  if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs();
+      specs && specs->SpecsCount > 0) {
+    constexpr TreeListColumn kColumns[] = {TreeListColumn::kTree, TreeListColumn::kId,
+                                           TreeListColumn::kVisits, TreeListColumn::kMean,
+                                           TreeListColumn::kBest};
+    const int index = specs->Specs[0].ColumnIndex;
+    if (index >= 0 && index < 5) column = kColumns[index];
+    ascending = specs->Specs[0].SortDirection != ImGuiSortDirection_Descending;
+  }
+  static std::vector<int> sorted;
+  static std::uint64_t sortedKey = ~0ull;
+  static std::size_t sortedSize = 0;
+  static TreeListColumn sortedColumn = TreeListColumn::kTree;
+  static bool sortedAscending = true;
+  if (sortedKey != key || sortedSize != order.size() || sortedColumn != column ||
+      sortedAscending != ascending) {
+    sorted = sortedNodeOrder(nodes, order, column, ascending);
+    sortedKey = key;
+    sortedSize = order.size();
+    sortedColumn = column;
+    sortedAscending = ascending;
+  }
+  const bool indent = column == TreeListColumn::kTree;
   ImGuiListClipper clipper;
-  clipper.Begin(static_cast<int>(order.size()));
+  clipper.Begin(static_cast<int>(sorted.size()));
   while (clipper.Step()) {
     for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
-      const planner::TreeNode& t = nodes[order[row]];
+      const planner::TreeNode& t = nodes[sorted[row]];
       ImGui::PushID(t.id);
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::Indent(t.depth * 8.f + 1.f);
+      const float inset = indent ? t.depth * 8.f + 1.f : 1.f;
+      ImGui::Indent(inset);
       const bool selected = t.id == ui.selectedNode;
       if (ImGui::Selectable(t.id == 0 ? "(root)" : t.action.c_str(), selected,
                             ImGuiSelectableFlags_SpanAllColumns))
         ui.selectedNode = t.id;
       if (ImGui::IsItemHovered()) ui.hoveredNode = t.id;
-      ImGui::Unindent(t.depth * 8.f + 1.f);
+      ImGui::Unindent(inset);
       ImGui::TableSetColumnIndex(1);
       ImGui::Text("%d", t.id);
       ImGui::TableSetColumnIndex(2);

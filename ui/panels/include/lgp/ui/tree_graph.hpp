@@ -99,6 +99,14 @@ TreeGraph layoutTree(const std::vector<planner::TreeNode>& nodes, const TreeDeta
 /// (values back up as maxima, so its ancestors share it; ties: the lowest id). -1: none visited.
 int bestNode(const std::vector<planner::TreeNode>& nodes);
 
+/// The list view's columns that sort, and the rows in a column's order: `treeOrder` (the
+/// depth-first order) sorted stably by the column, ascending or descending; nodes without
+/// visits (mean and best meaningless) last in either direction for mean and best.
+enum class TreeListColumn { kTree, kId, kVisits, kMean, kBest };
+std::vector<int> sortedNodeOrder(const std::vector<planner::TreeNode>& nodes,
+                                 const std::vector<int>& treeOrder, TreeListColumn column,
+                                 bool ascending);
+
 /// The node ids from the root to `id` within the snapshot's nodes (empty if id is not there).
 std::vector<int> pathTo(const planner::Snapshot& s, int id);
 
