@@ -177,9 +177,10 @@ EOF
         fail "the playing window failed: $(cat "$work/err3")"
       contains "$work/out3" "playback at"
       # Quick taps (xdotool key: press and release with no frame between them): ten S taps are
-      # ten steps, and the Ctrl+Q tap closes the window (input_queue.hpp). 40 ms apart: GLFW
-      # takes a release and a press of one key within 20 ms for auto-repeat. MCTS without the
-      # bound stop, so that no step finds the search finished.
+      # ten steps, and the Ctrl+Q tap closes the window (input_queue.hpp). 120 ms apart: GLFW
+      # takes a release and a press of one key within 20 ms (X server time, which a loaded
+      # server may bunch) for auto-repeat. MCTS without the bound stop, so that no step finds
+      # the search finished.
       cat >"$work/taps.sh" <<EOF
 "$wb" "$tower6" --mode mcts --no-bound-stop --frame-count 1000000 >"$work/out4" 2>"$work/err4" &
 pid=\$!
@@ -187,7 +188,7 @@ wid=\$(timeout 30 xdotool search --sync --onlyvisible --name "LGP Workbench" | h
 [ -n "\$wid" ] || { kill \$pid; exit 1; }
 xdotool windowfocus --sync \$wid
 sleep 3
-xdotool key --delay 40 s s s s s s s s s s
+xdotool key --delay 120 s s s s s s s s s s
 sleep 4
 xdotool key ctrl+q
 for i in \$(seq 1 50); do kill -0 \$pid 2>/dev/null || break; sleep 0.2; done
