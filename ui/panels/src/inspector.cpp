@@ -218,7 +218,18 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   const planner::Snapshot& s = c.snapshot;
   const int id = ui.selectedNode;
   if (id < 0 || id >= static_cast<int>(s.nodes.size())) {
-    ImGui::TextDisabled("Click a node of the search tree (or a candidate) to inspect it.");
+    ImGui::TextWrapped("Click a node of the search tree (or a candidate) to inspect it.");
+    // The viewport shows a candidate all the same (the best, until one is picked): its actions.
+    if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
+      const search::Candidate& cand = s.candidates[ui.selectedCandidate].candidate;
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("In the viewport: candidate #%d, %zu actions%s:", ui.selectedCandidate + 1,
+                         cand.actionTexts.size(), ui.candidateChosen ? "" : " (the best so far)");
+      ImGui::PopStyleColor();
+      const std::string playing = playingAction(ui);
+      for (std::size_t i = 0; i < cand.actionTexts.size(); ++i)
+        actionLine(i + 1, cand.actionTexts[i], playing);
+    }
     ImGui::End();
     return;
   }
