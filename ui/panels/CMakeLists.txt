@@ -12,6 +12,8 @@ add_library(lgp_ui STATIC
   src/clip_physics.cpp
   src/controls.cpp
   src/damage.cpp
+  src/text_audit.cpp
+  src/text_fit.cpp
   src/explain.cpp
   src/file_browser.cpp
   src/headless.cpp

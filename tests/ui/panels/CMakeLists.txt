@@ -20,7 +20,8 @@ lgp_add_test(workbench_test
   damage_test.cpp
   export_test.cpp
   golden_test.cpp
-  smoke_test.cpp)
+  smoke_test.cpp
+  text_fit_test.cpp)
 target_link_libraries(workbench_test PRIVATE lgp_ui lgp_render)
 
 # tree_layout_bench: Google Benchmark of the tree graph's layout and culling (docs/benchmarks.md,

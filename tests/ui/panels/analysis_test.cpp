@@ -2,6 +2,8 @@
 // the Simulate button, and a "Why infeasible" row selected with a scripted click. Assert what a
 // user sees: the verdict, the clip the timeline gets, the bodies highlighted, where it jumps.
 #include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include <string>
 
@@ -56,7 +58,19 @@ class WorkbenchAnalysis : public ::testing::Test {
   }
   void click(const std::string& item) {
     ASSERT_TRUE(wb_->ui().itemRects.count(item)) << item << " was not drawn";
-    const ItemRect r = wb_->ui().itemRects.at(item);
+    ItemRect r = wb_->ui().itemRects.at(item);
+    // Below the bottom of its panel: scroll it into view first, as a user would.
+    for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+      if (w->ParentWindow || r.cx() < w->Pos.x || r.cx() > w->Pos.x + w->Size.x) continue;
+      if (r.y0 < w->Pos.y || r.y0 > w->Pos.y + w->Size.y + 200) continue;
+      const float below = r.y1 - (w->InnerRect.Max.y - 4);
+      if (below <= 0) break;
+      ImGui::SetScrollY(w, w->Scroll.y + below);
+      frame();
+      frame();
+      r = wb_->ui().itemRects.at(item);
+      break;
+    }
     wb_->queueInput(clickAt(r.cx(), r.cy()));
     for (int guard = 0; wb_->inputPending() && guard < 20; ++guard) frame();
     frame();

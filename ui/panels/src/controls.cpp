@@ -10,6 +10,7 @@
 #include "lgp/search/worker_pool.hpp"
 #include "lgp/ui/file_browser.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 
@@ -24,7 +25,7 @@ std::string bestScoreText(const planner::Snapshot& s) {
 namespace {
 
 void problemSection(UiState& ui) {
-  ImGui::TextWrapped("Scene: %s", ui.sceneLabel.c_str());
+  textWrapped("Scene: " + ui.sceneLabel, ImGui::GetFontSize());
   static char path[512];
   // The buffer mirrors UiState::scenePath; ImGui edits it in place.
   std::snprintf(path, sizeof path, "%s", ui.scenePath.c_str());
@@ -33,8 +34,7 @@ void problemSection(UiState& ui) {
   if (ImGui::InputTextWithHint("##scene", "generated, not saved (Export writes it)", path,
                                sizeof path))
     ui.scenePath = path;
-  if (ImGui::IsItemHovered() && !ui.scenePath.empty())
-    ImGui::SetTooltip("%s", ui.scenePath.c_str());
+  fieldScrollsText(ui.scenePath);
   ui.recordItem("controls.scenePath");
   ImGui::SameLine();
   if (ImGui::Button("Load")) ui.request(Command::Kind::kLoadScene);
@@ -48,21 +48,19 @@ void problemSection(UiState& ui) {
   ui.recordItem("controls.browse");
   // Why the last Load or Generate failed, beside the fields (the log has it too).
   if (!ui.problemError.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.45f, 1));
-    ImGui::TextWrapped("%s", ui.problemError.c_str());
-    ImGui::PopStyleColor();
+    textWrappedColoured(ImVec4(1, 0.45f, 0.45f, 1), ui.problemError);
     ui.recordItem("controls.problemError");
   }
 
   ImGui::SetNextItemWidth(90);
   ImGui::InputInt("objects", &ui.generateObjects);
   ui.generateObjects = std::clamp(ui.generateObjects, 1, 1000);
-  ImGui::SameLine();
+  sameLineIfFits(labelledWidth(90, "seed##gen"));
   ImGui::SetNextItemWidth(90);
   ImGui::InputInt("seed##gen", &ui.generateSeed);
   ui.generateSeed = std::max(0, ui.generateSeed);
   ImGui::Checkbox("with a cup", &ui.generateCup);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Generate"));
   if (ImGui::Button("Generate")) ui.request(Command::Kind::kGenerate);
   if (ImGui::Button("Export")) ui.request(Command::Kind::kExport);
   ui.recordItem("controls.export");
@@ -71,7 +69,7 @@ void problemSection(UiState& ui) {
         "Ctrl+E: the scene with the options in effect, the plan and tree JSON and a\n"
         "screenshot into %s",
         ui.exportDir.c_str());
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("self-contained"));
   ImGui::Checkbox("self-contained", &ui.exportSelfContained);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
@@ -85,8 +83,7 @@ void problemSection(UiState& ui) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-62);
   if (ImGui::InputText("##exportDir", dir, sizeof dir)) ui.exportDir = dir;
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The directory exports and screenshots go to: %s", ui.exportDir.c_str());
+  fieldScrollsText("The directory exports and screenshots go to: " + ui.exportDir);
   ImGui::SameLine();
   if (ImGui::Button("Browse##export")) ui.browsingExport = true;
 }
@@ -95,11 +92,11 @@ void searchSection(const planner::Snapshot& s, UiState& ui) {
   const bool running = s.state == planner::RunState::kRunning;
   if (ImGui::Button(running ? "Pause" : "Run", ImVec2(60, 0)))
     ui.request(running ? Command::Kind::kPause : Command::Kind::kRun);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Step 1"));
   if (ImGui::Button("Step 1")) ui.request(Command::Kind::kStep, 1);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Step 10"));
   if (ImGui::Button("Step 10")) ui.request(Command::Kind::kStep, 10);
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Reset"));
   if (ImGui::Button("Reset")) ui.request(Command::Kind::kReset);
   const ImVec4 colour = s.state == planner::RunState::kFailed ? ImVec4(1, 0.4f, 0.4f, 1)
                         : running                             ? ImVec4(0.5f, 1, 0.5f, 1)
@@ -107,11 +104,16 @@ void searchSection(const planner::Snapshot& s, UiState& ui) {
   // The state, then why (a message that starts with the state's name says both).
   const std::string state = planner::runStateName(s.state);
   const bool says = s.message.compare(0, state.size(), state) == 0;
-  ImGui::TextColored(colour, "%s", says ? s.message.c_str() : state.c_str());
-  if (!s.message.empty() && !says) {
-    ImGui::SameLine();
-    ImGui::TextWrapped("%s", s.message.c_str());
-  }
+  textWrappedColoured(colour, says || s.message.empty() ? (says ? s.message : state)
+                                                         : state + " " + s.message,
+                      ImGui::GetFontSize());
+}
+
+// An input `preferred` pixels wide (at least `least`) with its label after it, narrower where the
+// panel is.
+void itemWidthBeside(const char* label, float preferred = 120, float least = 70) {
+  const float room = ImGui::GetContentRegionAvail().x - labelledWidth(0, label);
+  ImGui::SetNextItemWidth(std::clamp(room, least, preferred));
 }
 
 void optionsSection(UiState& ui) {
@@ -121,26 +123,26 @@ void optionsSection(UiState& ui) {
                                      search::Mode::kRandom};
   int mode = static_cast<int>(std::find(std::begin(kModes), std::end(kModes), o.mode) -
                               std::begin(kModes));
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("mode");
   if (ImGui::Combo("mode", &mode, "guided\0mcts\0random\0")) o.mode = kModes[mode];
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("threads");
   ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
   // Run stops at whichever budget is spent first (or at the bound of the pieces).
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("time budget, s");
   ImGui::InputDouble("time budget, s", &o.seconds, 10, 60, "%.0f");
   if (!std::isfinite(o.seconds)) o.seconds = 3600;
   o.seconds = std::clamp(o.seconds, 1.0, 1e7);
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("iteration budget");
   ImGui::InputInt("iteration budget", &o.rollouts, 10, 100);
   o.rollouts = std::max(1, o.rollouts);
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("top K");
   ImGui::InputInt("top K", &o.topK);
   o.topK = std::clamp(o.topK, 1, 100);
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("exploration");
   float c = static_cast<float>(o.exploration);
   if (ImGui::SliderFloat("exploration", &c, 0.f, 4.f, "%.3f")) o.exploration = c;
   int objective = ui.objective == scene::ObjectiveType::Tower ? 0 : 1;
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("objective");
   if (ui.sceneHasCup) {
     if (ImGui::Combo("objective", &objective, "tower\0cup_height\0"))
       ui.objective = objective == 0 ? scene::ObjectiveType::Tower : scene::ObjectiveType::CupHeight;
@@ -148,7 +150,7 @@ void optionsSection(UiState& ui) {
     ImGui::TextDisabled("objective: tower (no cup)");
   }
   int seed = static_cast<int>(std::min<std::uint64_t>(o.seed, 1u << 30));
-  ImGui::SetNextItemWidth(120);
+  itemWidthBeside("search seed");
   if (ImGui::InputInt("search seed", &seed)) o.seed = static_cast<std::uint64_t>(std::max(0, seed));
   if (ImGui::Button("Apply options")) ui.request(Command::Kind::kApplyOptions);
   if (ImGui::IsItemHovered())
@@ -159,13 +161,18 @@ void optionsSection(UiState& ui) {
 
 void countersSection(const planner::Snapshot& s, const UiState& ui) {
   const search::Counters& c = s.counters;
-  if (!ImGui::BeginTable("counters", 2, ImGuiTableFlags_SizingStretchProp)) return;
+  // The names as wide as the longest, the values in what is left, wrapped at spaces.
+  if (!ImGui::BeginTable("counters", 2, ImGuiTableFlags_SizingFixedFit)) return;
+  ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
   auto row = [](const char* name, const char* fmt, auto... v) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
     ImGui::TextUnformatted(name);
     ImGui::TableSetColumnIndex(1);
-    ImGui::Text(fmt, v...);
+    char text[256];
+    std::snprintf(text, sizeof text, fmt, v...);
+    textWrapped(text);
   };
   // Budgets beyond reach (the window's default) are not shown as a fraction.
   if (s.state == planner::RunState::kIdle && c.iterations == 0)
@@ -209,9 +216,9 @@ void exportWindow(UiState& ui) {
   ImGui::SetNextWindowSize(ImVec2(std::min(620.f, display.x - 20.f), 0), ImGuiCond_Always);
   if (ImGui::Begin("Exported", &ui.showExported,
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize)) {
-    ImGui::TextWrapped("%zu files written:", ui.exported.size());
+    textWrappedf("%zu files written:", ui.exported.size());
     for (const std::string& f : ui.exported) ImGui::BulletText("%s", f.c_str());
-    ImGui::TextWrapped(
+    textWrappedf(
         ui.exportedSelfContained
             ? "Self-contained: the scene names the copies of its domain and meshes beside it; "
               "move or send the directory as a whole. lgp plan runs the scene as the "

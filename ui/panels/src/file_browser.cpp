@@ -1,4 +1,5 @@
 #include "lgp/ui/file_browser.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 #include <imgui.h>
 
@@ -68,7 +69,7 @@ bool fileBrowser(const char* title, bool* open, std::string& dir,
   bool done = false;
   if (ImGui::Begin(title, open, ImGuiWindowFlags_NoCollapse)) {
     const fs::path here = fs::absolute(dir, ec).lexically_normal();
-    ImGui::TextWrapped("%s", here.string().c_str());
+    textWrappedf("%s", here.string().c_str());
     if (ImGui::Button("Up") && here.has_parent_path()) dir = here.parent_path().string();
     if (extensions.empty()) {
       ImGui::SameLine();

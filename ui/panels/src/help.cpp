@@ -5,6 +5,7 @@
 
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 
@@ -44,7 +45,7 @@ const Shortcut kShortcuts[] = {
     {"Candidates: click / ghost", "show in the viewport / overlay a second one"},
     {"Solver: click / drag a plot", "jump there (Path: frame, Level 1: iteration)"},
     {"Why infeasible: click a row", "flag its bodies red, jump to its slice"},
-    {"Inspector: Simulate (physics)", "let the end configuration fall, replay it"},
+    {"Inspector: Simulate", "let the end configuration fall, replay it"},
 };
 const int kNumShortcuts = static_cast<int>(sizeof kShortcuts / sizeof kShortcuts[0]);
 
@@ -65,7 +66,7 @@ void helpWindow(UiState& ui) {
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(kShortcuts[i].keys);
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextWrapped("%s", kShortcuts[i].what);
+        textWrappedf("%s", kShortcuts[i].what);
       }
       ImGui::EndTable();
     }

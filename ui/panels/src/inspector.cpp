@@ -12,6 +12,7 @@
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/plot.hpp"
 #include "lgp/ui/tree_graph.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -29,11 +30,23 @@ std::string playingAction(const UiState& ui) {
 }
 
 // One action of a list, marked when the clip plays it.
+// Long actions wrap at spaces under their text, not under the number.
 void actionLine(std::size_t number, const std::string& action, const std::string& playing) {
+  char head[16];
+  std::snprintf(head, sizeof head, "%2zu. ", number);
+  const float indent = ImGui::CalcTextSize(head).x;
   if (!playing.empty() && action == playing)
-    ImGui::TextColored(kPlaying, "%2zu. %s  <", number, action.c_str());
+    textWrappedColoured(kPlaying, head + action + "  <", indent);
   else
-    ImGui::Text("%2zu. %s", number, action.c_str());
+    textWrapped(head + action, indent);
+}
+
+// A tree node's label: the longest of `labels` that fits the row beside its arrow.
+bool fittedTreeNode(const char* id, std::initializer_list<std::string> labels) {
+  const float room = ImGui::GetContentRegionAvail().x - ImGui::GetTreeNodeToLabelSpacing();
+  std::string label = firstThatFits(labels, room);
+  if (label.empty()) label = *(labels.end() - 1);
+  return ImGui::TreeNode(id, "%s", label.c_str());
 }
 
 // "Why infeasible": each failed level's reason, then its worst terms as two-line rows; a click
@@ -47,10 +60,10 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   const Explanation e = explain(cand, in);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   if (cand)
-    ImGui::TextWrapped("candidate #%d (in the viewport)%s", k + 1,
+    textWrappedf("candidate #%d (in the viewport)%s", k + 1,
                        in ? " and this node's level-1 re-run" : "");
   if (e.levels.empty())
-    ImGui::TextWrapped("%s", cand || in ? "Every level solved so far is feasible."
+    textWrappedf("%s", cand || in ? "Every level solved so far is feasible."
                                         : "No candidate and no re-run to explain.");
   ImGui::PopStyleColor();
   if (e.levels.empty()) return;
@@ -60,7 +73,7 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
     ImGui::TextColored(
         l.status == search::LevelStatus::kFailed ? ImVec4(0.9f, 0.5f, 0.9f, 1) : kRed,
         "Level %d %s", l.level, search::levelStatusName(l.status));
-    ImGui::TextWrapped("%s", l.reason.c_str());
+    textWrappedf("%s", l.reason.c_str());
     if (l.count == 0 && l.level > 1) ImGui::TextDisabled("  (no terms recorded)");
     for (int i = l.first; i < l.first + l.count; ++i) {
       const ExplainRow& r = e.rows[i];
@@ -74,11 +87,13 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
         selectExplainRow(ui, e.rows, selected ? -1 : i);
       ui.recordItem("explain.row." + std::to_string(i));
       if (ImGui::IsItemHovered() && !r.label.empty()) ImGui::SetTooltip("%s", r.label.c_str());
+      // Both lines elided to the row (the tooltip has the term's whole label).
+      const float width = ImGui::GetItemRectSize().x;
       char text[256];
       std::snprintf(text, sizeof text, "L%d %s %s%s%s", r.level, r.type.c_str(), r.term.c_str(),
                     r.names.empty() ? "" : ": ", r.names.c_str());
       ImDrawList* dl = ImGui::GetWindowDrawList();
-      dl->AddText(at, ImGui::GetColorU32(ImGuiCol_Text), text);
+      dl->AddText(at, ImGui::GetColorU32(ImGuiCol_Text), elide(text, width).c_str());
       char where[32] = "end configuration";
       if (r.slice >= 0)
         std::snprintf(where, sizeof where, "%s %d", r.level == 2 ? "keyframe" : "slice", r.slice);
@@ -86,7 +101,7 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
                     r.toleranceText.c_str());
       dl->AddText(ImVec2(at.x, at.y + line),
                   ImGui::ColorConvertFloat4ToU32(selected ? kAmber : ImVec4(0.65f, 0.65f, 0.7f, 1)),
-                  text);
+                  elide(text, width).c_str());
       ImGui::PopID();
     }
     ImGui::PopID();
@@ -97,7 +112,7 @@ void physicsLine(const planner::Snapshot& s, UiState& ui) {
   const int k = ui.selectedCandidate;
   const bool can = k >= 0 && k < static_cast<int>(s.candidates.size()) && !ui.physicsPending;
   if (!can) ImGui::BeginDisabled();
-  if (ImGui::Button(ui.physicsPending ? "Simulating ..." : "Simulate (physics)"))
+  if (ImGui::Button(ui.physicsPending ? "Simulating ..." : "Simulate"))
     ui.request(Command::Kind::kSimulate);
   ui.recordItem("inspector.simulate");
   if (!can) ImGui::EndDisabled();
@@ -107,33 +122,37 @@ void physicsLine(const planner::Snapshot& s, UiState& ui) {
         "(the physics verifier) and replay it on the timeline.");
   if (ui.physicsClip && ui.physicsClip->candidate == k) {
     const Clip& c = *ui.physicsClip;
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::CalcTextSize(c.caption.c_str()).x);
     ImGui::TextColored(c.caption == "stands" ? kGreen : kRed, "%s", c.caption.c_str());
   }
 }
 
 void inspectionSection(const NodeInspection& in, UiState& ui) {
   if (!in.error.empty()) {
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "re-run failed: %s", in.error.c_str());
+    textWrappedColoured(ImVec4(1, 0.4f, 0.4f, 1), "re-run failed: " + in.error);
     return;
   }
   const levels::EndSpaceResult& r = in.level1.result;
-  ImGui::TextWrapped("re-ran the %s", in.source.c_str());
+  textWrappedf("re-ran the %s", in.source.c_str());
   const std::vector<std::string>& actions = in.evaluation.actionTexts;
-  if (ImGui::TreeNode("seq", "solved sequence (%zu actions)", actions.size())) {
+  const std::string n = std::to_string(actions.size());
+  if (fittedTreeNode("seq", {"solved sequence (" + n + " actions)", "sequence (" + n + ")", n})) {
     const std::string playing = playingAction(ui);
     for (std::size_t i = 0; i < actions.size(); ++i) actionLine(i + 1, actions[i], playing);
     ImGui::TreePop();
   }
-  ImGui::Text("r %.4g   f %.4g   r - f %.4g", r.reward, r.cost, r.score);
+  textWrappedf("r %.4g   f %.4g   r - f %.4g", r.reward, r.cost, r.score);
   ImGui::TextColored(r.feasible ? kGreen : kRed, "%s", r.feasible ? "feasible" : "INFEASIBLE");
-  ImGui::SameLine();
-  ImGui::Text("max eq %.2g, ineq %.2g", r.maxEqViolation, r.maxIneqViolation);
-  ImGui::Text("%s, %d Newton iterations",
-              std::string(optim::terminationName(r.report.termination)).c_str(),
-              r.report.iterations);
+  char violations[96];
+  std::snprintf(violations, sizeof violations, "max eq %.2g, ineq %.2g", r.maxEqViolation,
+                r.maxIneqViolation);
+  sameLineIfFits(ImGui::CalcTextSize(violations).x);
+  textWrapped(violations);
+  textWrappedf("%s, %d Newton iterations",
+               std::string(optim::terminationName(r.report.termination)).c_str(),
+               r.report.iterations);
   if (ui.showTimings)
-    ImGui::Text("build %.3f ms, solve %.3f ms (evaluate %.3f, linear %.3f)",
+    textWrappedf("build %.3f ms, solve %.3f ms (evaluate %.3f, linear %.3f)",
                 in.level1.buildSeconds * 1e3, in.level1.solveSeconds * 1e3,
                 r.report.seconds_evaluate * 1e3, r.report.seconds_linear * 1e3);
   ImGui::Checkbox("only violated", &ui.inspectorOnlyViolated);
@@ -163,7 +182,7 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
     ImGui::PushID(row++);
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
-    ImGui::TextUnformatted(t.label.c_str());
+    textElided(t.label);
     ImGui::TableSetColumnIndex(1);
     ImGui::TextUnformatted(std::string(optim::termTypeName(t.info.type)).c_str());
     ImGui::TableSetColumnIndex(2);
@@ -182,15 +201,18 @@ void bestEvaluationSection(const SelectedNodeInfo& info, UiState& ui) {
   const planner::NodeEvaluation& e = info.answer;
   if (!e.evaluated) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("%s", bestEvaluationText(e).c_str());
+    textWrappedf("%s", bestEvaluationText(e).c_str());
     ImGui::PopStyleColor();
     return;
   }
   ImGui::PushStyleColor(ImGuiCol_Text, e.feasible ? kGreen : kRed);
-  ImGui::TextWrapped("%s", bestEvaluationText(e).c_str());
+  textWrappedf("%s", bestEvaluationText(e).c_str());
   ImGui::PopStyleColor();
-  if (ImGui::TreeNode("best", "its sequence (%zu actions), value %.4g", e.actionTexts.size(),
-                      e.value)) {
+  char value[32];
+  std::snprintf(value, sizeof value, "%.4g", e.value);
+  const std::string n = std::to_string(e.actionTexts.size());
+  if (fittedTreeNode("best", {"its sequence (" + n + " actions), value " + value,
+                              "its sequence (" + n + " actions)", "sequence (" + n + ")", n})) {
     const std::string playing = playingAction(ui);
     for (std::size_t i = 0; i < e.actionTexts.size(); ++i)
       actionLine(i + 1, e.actionTexts[i], playing);
@@ -218,12 +240,12 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   const planner::Snapshot& s = c.snapshot;
   const int id = ui.selectedNode;
   if (id < 0 || id >= static_cast<int>(s.nodes.size())) {
-    ImGui::TextWrapped("Click a node of the search tree (or a candidate) to inspect it.");
+    textWrappedf("Click a node of the search tree (or a candidate) to inspect it.");
     // The viewport shows a candidate all the same (the best, until one is picked): its actions.
     if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
       const search::Candidate& cand = s.candidates[ui.selectedCandidate].candidate;
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-      ImGui::TextWrapped("In the viewport: candidate #%d, %zu actions%s:", ui.selectedCandidate + 1,
+      textWrappedf("In the viewport: candidate #%d, %zu actions%s:", ui.selectedCandidate + 1,
                          cand.actionTexts.size(), ui.candidateChosen ? "" : " (the best so far)");
       ImGui::PopStyleColor();
       const std::string playing = playingAction(ui);
@@ -237,13 +259,13 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   // The backed-up values (r - f, less the penalty where infeasible) are the search's; the
   // level-1 line is the best solve through the node, feasible or not.
   if (t.visits > 0)
-    ImGui::TextWrapped("node %d: %d actions, %d visits, mean %.4g, best %.4g", t.id, t.depth,
+    textWrappedf("node %d: %d actions, %d visits, mean %.4g, best %.4g", t.id, t.depth,
                        t.visits, t.mean, t.best);
   else
-    ImGui::TextWrapped("node %d: %d actions, not visited yet", t.id, t.depth);
+    textWrappedf("node %d: %d actions, not visited yet", t.id, t.depth);
   const search::LevelStats& l1 = t.levels[0];
   if (l1.evaluations > 0) {
-    ImGui::TextWrapped("level 1 (best of %d): %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
+    textWrappedf("level 1 (best of %d): %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
                        l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
     if (ui.showTimings) ImGui::Text("solved in %.3f ms", l1.seconds * 1e3);
   }
@@ -261,7 +283,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     ImGui::SetTooltip(
         "Solve level 1 again, with the trace on, for the final state of the node's best\n"
         "evaluation (with the search's seed: the same numbers).");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth(ui.physicsPending ? "Simulating ..." : "Simulate"));
   physicsLine(s, ui);
   // First after the buttons: for an infeasible plan it is the question the inspector answers.
   if (ImGui::CollapsingHeader("Why infeasible", ImGuiTreeNodeFlags_DefaultOpen))
@@ -279,7 +301,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
                   ui.selectedCandidate + 1, cand.actionTexts.size());
     if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) {
       const std::string playing = playingAction(ui);
-      if (!playing.empty()) ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
+      if (!playing.empty()) textWrappedColoured(kPlaying, "playing: " + playing);
       for (std::size_t i = 0; i < cand.actionTexts.size(); ++i)
         actionLine(i + 1, cand.actionTexts[i], playing);
       if (cand.actionTexts.empty()) ImGui::TextDisabled("(none)");
@@ -289,7 +311,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
                               candidateShown ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::vector<int> path = pathTo(s, id);
     const std::string playing = playingAction(ui);
-    if (!playing.empty()) ImGui::TextColored(kPlaying, "playing: %s", playing.c_str());
+    if (!playing.empty()) textWrappedColoured(kPlaying, "playing: " + playing);
     if (path.size() <= 1) ImGui::TextDisabled("(none: the root)");
     for (std::size_t i = 1; i < path.size(); ++i) actionLine(i, s.nodes[path[i]].action, playing);
   }
@@ -297,7 +319,8 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   if (ImGui::CollapsingHeader("Symbolic state", ImGuiTreeNodeFlags_DefaultOpen) && info) {
     const std::vector<std::string>& facts = info->facts;  // of the node's own state
     const float lines = std::min<float>(static_cast<float>(facts.size()), 6.f);
-    ImGui::BeginChild("facts", ImVec2(0, lines * ImGui::GetTextLineHeightWithSpacing() + 4), true);
+    ImGui::BeginChild("facts", ImVec2(0, lines * ImGui::GetTextLineHeightWithSpacing() + 4), true,
+                      ImGuiWindowFlags_HorizontalScrollbar);
     for (const std::string& f : facts) ImGui::TextUnformatted(f.c_str());
     ImGui::EndChild();
   }

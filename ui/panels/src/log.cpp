@@ -2,11 +2,13 @@
 // errors), filterable by text and level; ImGuiListClipper over the matching lines.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 
@@ -22,7 +24,11 @@ void logPanel(const PanelContext&, UiState& ui) {
     ImGui::End();
     return;
   }
-  ImGui::SetNextItemWidth(120);
+  // The filter takes what the level boxes and "clear" leave of the row (60 - 160 pixels).
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float others = checkboxWidth("info") + checkboxWidth("warn") + checkboxWidth("error") +
+                       buttonWidth("clear") + 4 * spacing;
+  ImGui::SetNextItemWidth(std::clamp(ImGui::GetContentRegionAvail().x - others, 60.f, 160.f));
   ImGui::InputTextWithHint("##filter", "filter", ui.logFilter, sizeof ui.logFilter);
   ImGui::SameLine();
   ImGui::Checkbox("info", &ui.logShowInfo);
@@ -53,6 +59,10 @@ void logPanel(const PanelContext&, UiState& ui) {
                             : e.level == LogLevel::kWarning ? ImVec4(1, 0.85f, 0.4f, 1)
                                                             : ImVec4(0.85f, 0.85f, 0.85f, 1);
       ImGui::TextColored(colour, "%7.2f  %s", e.time, e.text.c_str());
+      // Long lines scroll sideways; the tooltip has the whole line where it is cut.
+      if (ImGui::IsItemHovered() &&
+          ImGui::GetItemRectMax().x > ImGui::GetWindowPos().x + ImGui::GetWindowWidth())
+        ImGui::SetTooltip("%s", e.text.c_str());
     }
   }
   // Follow new lines while the view is at the bottom.

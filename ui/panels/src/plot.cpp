@@ -83,9 +83,16 @@ int drawPlot(const char* id, const PlotSpec& spec, float height, float width) {
   } else {
     char both[56];
     std::snprintf(both, sizeof both, "%s .. %s", loText, hiText);
+    // On the title row, unless even the shortest title would not fit beside it: the title
+    // says more than the range.
     const float w = ImGui::CalcTextSize(both).x;
-    dl->AddText(ImVec2(end.x - w - 4, origin.y + 2), grey, both);
-    titleRight = end.x - w - 8;
+    const float room = end.x - w - 8 - origin.x - 4;
+    bool fits = ImGui::CalcTextSize(spec.title.c_str()).x <= room;
+    for (const std::string& t : spec.shortTitles) fits |= ImGui::CalcTextSize(t.c_str()).x <= room;
+    if (fits) {
+      dl->AddText(ImVec2(end.x - w - 4, origin.y + 2), grey, both);
+      titleRight = end.x - w - 8;
+    }
   }
   dl->PushClipRect(origin, end, true);
   if (std::isfinite(spec.reference)) {
@@ -96,9 +103,12 @@ int drawPlot(const char* id, const PlotSpec& spec, float height, float width) {
     if (!spec.referenceLabel.empty()) {
       // At the left (the range labels take the right), above the line or below it where the
       // title row would cover it.
+      // Not at all where the plot has no room for it.
       const float ly = y - text - 1 < range.yTop ? y + 1 : y - text - 1;
-      dl->AddText(ImVec2(axis.x0 + 2, ly), IM_COL32(230, 110, 110, 255),
-                  spec.referenceLabel.c_str());
+      const float lw = ImGui::CalcTextSize(spec.referenceLabel.c_str()).x;
+      if (ly >= origin.y && ly + text <= end.y && axis.x0 + 2 + lw <= end.x)
+        dl->AddText(ImVec2(axis.x0 + 2, ly), IM_COL32(230, 110, 110, 255),
+                    spec.referenceLabel.c_str());
     }
   }
   const int n = axis.count;
@@ -127,9 +137,19 @@ int drawPlot(const char* id, const PlotSpec& spec, float height, float width) {
                           IM_COL32(255, 255, 255, 255));
   }
   dl->PopClipRect();
-  dl->PushClipRect(origin, ImVec2(titleRight, end.y), true);
-  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255), spec.title.c_str());
-  dl->PopClipRect();
+  // The longest title that fits beside the range; the whole one in the tooltip.
+  std::string title = spec.title;
+  const float room = titleRight - origin.x - 4;
+  if (ImGui::CalcTextSize(title.c_str()).x > room) {
+    title.clear();
+    for (const std::string& t : spec.shortTitles)
+      if (ImGui::CalcTextSize(t.c_str()).x <= room) {
+        title = t;
+        break;
+      }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.title.c_str());
+  }
+  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), IM_COL32(225, 225, 225, 255), title.c_str());
   if (active && n > 0) return axis.sampleAt(ImGui::GetIO().MousePos.x);
   return -1;
 }

@@ -14,6 +14,7 @@
 #include "lgp/levels/motion.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/plot.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -52,22 +53,28 @@ std::vector<double> logOf(const std::vector<double>& v, double floor) {
   return out;
 }
 
-PlotSpec spec(std::string title, std::vector<double> values, std::uint32_t colour) {
+// "cost 0.206 (final, log y)": the value itself (3 significant digits, 2 for violations) and
+// where it was taken; the curve's axis is log10 of it. Narrower plots drop the parenthesis's
+// parts, then the name (drawPlot picks the first that fits).
+struct Title {
+  std::string full;
+  std::vector<std::string> shorter;
+};
+Title titled(const char* what, double value, const char* at) {
+  const bool violation = std::string(what).find("viol") != std::string::npos;
+  char v[32];
+  std::snprintf(v, sizeof v, violation ? "%.2g" : "%.3g", value);
+  const std::string named = std::string(what) + " " + v;
+  return {named + " (" + at + ", log y)", {named + " (" + at + ")", named, v}};
+}
+
+PlotSpec spec(Title title, std::vector<double> values, std::uint32_t colour) {
   PlotSpec p;
-  p.title = std::move(title);
+  p.title = std::move(title.full);
+  p.shortTitles = std::move(title.shorter);
   p.values = std::move(values);
   p.colour = colour;
   return p;
-}
-
-// "cost 0.206 (final, log y)": the value itself (3 significant digits, 2 for violations) and
-// where it was taken; the curve's axis is log10 of it (short enough for half the panel).
-std::string titled(const char* what, double value, const char* at) {
-  char b[128];
-  const bool violation = std::string(what).find("viol") != std::string::npos;
-  std::snprintf(b, sizeof b, violation ? "%s %.2g (%s, log y)" : "%s %.3g (%s, log y)", what, value,
-                at);
-  return b;
 }
 
 void levelOneTab(UiState& ui) {
@@ -109,8 +116,10 @@ void levelOneTab(UiState& ui) {
   if (ImGui::SliderInt("##iteration", &k, 0, n - 1, "iteration %d")) ui.solverScrubbed = true;
   ui.recordItem("solver.slider");
   const optim::IterationRecord& r = trace[k];
-  ImGui::TextWrapped("outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g", r.outer, r.mu,
-                     r.alpha, r.step, r.gradient);
+  char numbers[200];
+  std::snprintf(numbers, sizeof numbers, "outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g", r.outer, r.mu,
+                r.alpha, r.step, r.gradient);
+  textWrapped(numbers);
   if (ui.showTimings) ImGui::Text("%.3f ms into the solve", r.seconds * 1e3);
 }
 
@@ -159,8 +168,11 @@ void pathTab(UiState& ui) {
   }
   const Clip& clip = *ui.clip;
   const int f = frameAtTime(clip.times, ui.playback.time);
-  ImGui::Text("%s per slice, frame %d / %d, %.2f s", clipSourceName(clip.source), f,
-              clip.numFrames() - 1, f >= 0 ? clip.times[f] : 0.0);
+  char where[160];
+  std::snprintf(where, sizeof where, "%s per slice, frame %d / %d, %.2f s",
+                clipSourceName(clip.source), f, clip.numFrames() - 1,
+                f >= 0 ? clip.times[f] : 0.0);
+  textWrapped(where);
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {
     if (clip.source == ClipSource::kPhysics)

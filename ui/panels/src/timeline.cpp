@@ -9,6 +9,7 @@
 #include <string>
 
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -97,13 +98,14 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
     const float x1 = std::max(x0 + 1.f, xOf(bandEnd(*clip, ph.last)));
     dl->AddRectFilled(ImVec2(x0, a.y), ImVec2(x1, b.y), ph.held >= 0 ? kCarry : kReach);
     dl->AddLine(ImVec2(x0, a.y), ImVec2(x0, b.y), kBandEdge);
-    // The label where it fits, clipped to its band.
-    if (x1 - x0 > 24.f) {
-      dl->PushClipRect(ImVec2(x0 + 2, a.y), ImVec2(x1 - 2, b.y), true);
+    // The longest label that fits the band: "carry cyl3", "carry", "c" (the tooltip has the
+    // whole action).
+    const bool carry = ph.held >= 0;
+    const std::string label = firstThatFits(
+        {shortLabel(s, ph), carry ? "carry" : "reach", carry ? "c" : "r"}, x1 - x0 - 6);
+    if (!label.empty())
       dl->AddText(ImVec2(x0 + 4, a.y + 0.5f * (kBarHeight - ImGui::GetFontSize())),
-                  IM_COL32(230, 232, 236, 255), shortLabel(s, ph).c_str());
-      dl->PopClipRect();
-    }
+                  IM_COL32(230, 232, 236, 255), label.c_str());
     if (ImGui::IsItemHovered() && mouseX >= x0 && mouseX < x1) hovered = i;
   }
   const float played = xOf(std::clamp(p.time, 0.0, duration));
@@ -127,6 +129,25 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
     ImGui::Text("%.2f - %.2f s, frames %d - %d", clip->times[ph.first], bandEnd(*clip, ph.last),
                 ph.first, ph.last);
     ImGui::EndTooltip();
+  }
+}
+
+
+// The path / physics choice, once the candidate has a physics replay.
+void physicsChoice(UiState& ui) {
+  Playback& p = ui.playback;
+  if (!ui.physicsClip || ui.physicsClip->empty()) return;
+  ImGui::SameLine();
+
+  bool physics = p.showPhysics;
+  if (ImGui::RadioButton("path", !physics)) physics = false;
+  ui.recordItem("timeline.path");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("physics", physics)) physics = true;
+  ui.recordItem("timeline.physics");
+  if (physics != p.showPhysics) {
+    p.showPhysics = physics;
+    p.time = 0;  // each starts from its beginning
   }
 }
 
@@ -201,11 +222,34 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
       {"pairs", &p.markers, "timeline.markers",
        "closest pairs of this frame: red below the margin, orange within 1 cm of it (M)"},
   };
-  for (const Toggle& t : toggles) {
-    ImGui::SameLine();
+  // As many as fit on the row; the rest behind "more" (a narrow panel has no room for them).
+  constexpr int kToggles = static_cast<int>(std::size(toggles));
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const float more = buttonWidth("more") + spacing;
+  float x = ImGui::GetItemRectMax().x;
+  int shown = 0;
+  for (float used = x; shown < kToggles; ++shown) {
+    used += spacing + checkboxWidth(toggles[shown].label);
+    if (used + (shown + 1 < kToggles ? more : 0) > right) break;
+  }
+  auto toggle = [&ui](const Toggle& t) {
     ImGui::Checkbox(t.label, t.value);
     ui.recordItem(t.name);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
+  };
+  for (int i = 0; i < shown; ++i) {
+    ImGui::SameLine();
+    toggle(toggles[i]);
+  }
+  if (shown < kToggles) {
+    ImGui::SameLine();
+    if (ImGui::Button("more")) ImGui::OpenPopup("more toggles");
+    ui.recordItem("timeline.more");
+    if (ImGui::BeginPopup("more toggles")) {
+      for (int i = shown; i < kToggles; ++i) toggle(toggles[i]);
+      ImGui::EndPopup();
+    }
   }
 
   // --- Scrub bar -------------------------------------------------------------------------------
@@ -221,26 +265,21 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
     const bool feasible = !clip->record || clip->record->feasible;
     ImGui::TextColored(feasible ? ImVec4(0.6f, 0.8f, 1.f, 1.f) : ImVec4(1.f, 0.5f, 0.45f, 1.f),
                        "%s%s", clipSourceName(clip->source), feasible ? "" : ", infeasible");
+    physicsChoice(ui);
+    // What plays, in what is left of the line (the whole of it in the tooltip).
     ImGui::SameLine();
-    if (!clip->caption.empty())
-      ImGui::TextDisabled("%s", clip->caption.c_str());
-    else if (s.phase >= 0)
-      ImGui::Text("%d. %s", s.phase + 1, clip->phases[s.phase].label.c_str());
-  } else {
-    ImGui::TextDisabled("%s", motionStatusText(c.snapshot, ui.selectedCandidate).c_str());
-  }
-  if (ui.physicsClip && !ui.physicsClip->empty()) {
-    ImGui::SameLine();
-    bool physics = p.showPhysics;
-    if (ImGui::RadioButton("path", !physics)) physics = false;
-    ui.recordItem("timeline.path");
-    ImGui::SameLine();
-    if (ImGui::RadioButton("physics", physics)) physics = true;
-    ui.recordItem("timeline.physics");
-    if (physics != p.showPhysics) {
-      p.showPhysics = physics;
-      p.time = 0;  // each starts from its beginning
+    if (!clip->caption.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      textElided(clip->caption);
+      ImGui::PopStyleColor();
+    } else if (s.phase >= 0) {
+      textElided(std::to_string(s.phase + 1) + ". " + clip->phases[s.phase].label);
     }
+  } else {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    textElided(motionStatusText(c.snapshot, ui.selectedCandidate));
+    ImGui::PopStyleColor();
+    physicsChoice(ui);
   }
   ImGui::End();
 }

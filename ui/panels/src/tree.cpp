@@ -14,6 +14,7 @@
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/tree_graph.hpp"
 #include "lgp/ui/tree_view.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -48,7 +49,8 @@ void toolbar(UiState& ui, const TreeGraph& g, int total) {
   ImGui::RadioButton("list", &view, 1);
   ui.treeAsList = view == 1;
   if (ui.treeAsList) return;
-  ImGui::SameLine();
+  // Each item on the row while it fits, else on the next (the panel is 307 px at 1024x600).
+  sameLineIfFits(130);
   int scope = ui.treeScope == TreeScope::kToDepth ? 0 : 1;
   ImGui::SetNextItemWidth(130);
   if (ImGui::Combo("##scope", &scope, "to depth\0around selection\0")) {
@@ -63,7 +65,7 @@ void toolbar(UiState& ui, const TreeGraph& g, int total) {
         "down to the limit below it.\n"
         "The paths to the best node and to the selection always show; the rest is\n"
         "gathered into aggregates labelled with their node counts.");
-  ImGui::SameLine();
+  sameLineIfFits(90);
   ImGui::SetNextItemWidth(90);
   if (ImGui::SliderInt("##depth", &ui.treeMaxDepth, 1, 40, "depth %d")) ui.treeFitRequested = true;
 
@@ -71,20 +73,20 @@ void toolbar(UiState& ui, const TreeGraph& g, int total) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Frame the whole tree (and follow it as it grows)");
   const int sel = ui.selectedNode;
   const bool valid = sel >= 0 && sel < static_cast<int>(g.glyphOf.size());
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Collapse"));
   ImGui::BeginDisabled(!valid);
   if (ImGui::Button("Collapse") && valid) changeDetail(ui, sel, false);
   ui.recordItem("tree.collapse");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip(
         "Gather the selected node's children into one aggregate\n(or double-click a node)");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Expand"));
   if (ImGui::Button("Expand") && valid) changeDetail(ui, sel, true);
   ui.recordItem("tree.expand");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Show every child of the selected node\n(or click an aggregate)");
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Auto"));
   ImGui::BeginDisabled(ui.treeExpanded.empty() && ui.treeCollapsed.empty());
   if (ImGui::Button("Auto")) {
     ui.treeExpanded.clear();
@@ -96,8 +98,10 @@ void toolbar(UiState& ui, const TreeGraph& g, int total) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Forget the expanded and collapsed nodes");
   ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::TextDisabled("%zu of %d shown", g.shown.size(), total);
+  char shown[64];
+  std::snprintf(shown, sizeof shown, "%zu of %d shown", g.shown.size(), total);
+  sameLineIfFits(ImGui::CalcTextSize(shown).x);
+  ImGui::TextDisabled("%s", shown);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("%zu nodes drawn one by one, %d in %d aggregates", g.shown.size(),
                       g.hiddenNodes, g.numAggregates);

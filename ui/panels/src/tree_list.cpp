@@ -2,6 +2,8 @@
 // ImGuiListClipper so only the visible rows are submitted (stays fast with 20000 nodes).
 #include <imgui.h>
 
+#include <algorithm>
+
 #include <cstdint>
 #include <vector>
 
@@ -17,7 +19,17 @@ void treeList(const PanelContext& c, UiState& ui) {
   static std::vector<int> order;
   static std::uint64_t key = ~0ull, keyGeneration = 0;
   static std::size_t keySize = 0;
+  // The action column as wide as the longest action at its depth's indent (by bytes, measured
+  // once: the font is monospaced, and wider text would only scroll); the table scrolls sideways.
+  static float actionWidth = 0;
   if (key != c.snapshot.version || keySize != nodes.size() || keyGeneration != ui.generation) {
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (nodes[i].action.size() + 2 * nodes[i].depth > nodes[longest].action.size() + 2 * nodes[longest].depth)
+        longest = i;
+    actionWidth = nodes.empty() ? 60.f
+                                : std::max(60.f, ImGui::CalcTextSize(nodes[longest].action.c_str()).x +
+                                                     nodes[longest].depth * 8.f + 12.f);
     std::vector<std::vector<int>> children(nodes.size());
     for (std::size_t i = 1; i < nodes.size(); ++i)
       if (nodes[i].parent >= 0) children[nodes[i].parent].push_back(static_cast<int>(i));
@@ -36,13 +48,14 @@ void treeList(const PanelContext& c, UiState& ui) {
   }
   // A click on a header sorts by that column (again: the other way, a third time: back to the
   // tree's order); sorted, the rows are a flat list without the depth's indent.
-  const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+  const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
+                                ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable |
                                 ImGuiTableFlags_Sortable | ImGuiTableFlags_SortTristate;
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("action",
-                          ImGuiTableColumnFlags_WidthStretch | ImGuiTableColumnFlags_NoSort);
+  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
+                          actionWidth);
   ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
   ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 
@@ -63,6 +64,11 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   // Overlay: what is shown, and the body under the mouse.
   const planner::Snapshot& s = c.snapshot;
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  // Each line of the overlay elided to the picture's width.
+  const float room = avail.x - 16;
+  auto overlay = [dl, room](ImVec2 at, ImU32 colour, const char* text) {
+    dl->AddText(at, colour, elide(text, room).c_str());
+  };
   char line[256];
   if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
     const search::Level1Result& e = s.candidates[ui.selectedCandidate].candidate.levels.level1;
@@ -72,11 +78,11 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   } else {
     std::snprintf(line, sizeof line, "%s: initial configuration", s.sceneName.c_str());
   }
-  dl->AddText(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(235, 235, 235, 255), line);
+  overlay(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(235, 235, 235, 255), line);
   float y = origin.y + 22;
   if (ui.ghostCandidate >= 0 && ui.ghostCandidate < static_cast<int>(s.candidates.size())) {
     std::snprintf(line, sizeof line, "ghost: candidate #%d", ui.ghostCandidate + 1);
-    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(140, 200, 255, 255), line);
+    overlay(ImVec2(origin.x + 8, y), IM_COL32(140, 200, 255, 255), line);
     y += 16;
   }
   // While a clip plays or waits before its end, what the picture is (the Workbench draws the
@@ -88,17 +94,16 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
       ui.solverIteration < iterations) {
     std::snprintf(line, sizeof line, "level-1 re-run of node %d after iteration %d of %d",
                   ui.inspection->node, ui.solverIteration, iterations);
-    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(120, 220, 255, 255), line);
+    overlay(ImVec2(origin.x + 8, y), IM_COL32(120, 220, 255, 255), line);
   } else if (clip && (ui.playback.playing || ui.playback.time < clip->duration())) {
     const ClipSample sample = sampleClip(*clip, ui.playback.time);
     std::snprintf(line, sizeof line, "%s at %.2f s%s%s", clipSourceName(clip->source),
                   ui.playback.time, sample.phase >= 0 ? ": " : "",
                   sample.phase >= 0 ? clip->phases[sample.phase].label.c_str() : "");
-    dl->AddText(ImVec2(origin.x + 8, y), IM_COL32(255, 214, 90, 255), line);
+    overlay(ImVec2(origin.x + 8, y), IM_COL32(255, 214, 90, 255), line);
   }
   if (!ui.hoveredBody.empty())
-    dl->AddText(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255),
-                ui.hoveredBody.c_str());
+    overlay(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255), ui.hoveredBody.c_str());
   ImGui::End();
 }
 

@@ -13,6 +13,7 @@
 
 #include "lgp/core/timer.hpp"
 #include "lgp/ui/damage.hpp"
+#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/tree_graph.hpp"
 
@@ -40,6 +41,7 @@ Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::O
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
+  if (config_.textAudit) textAudit_ = std::make_unique<TextAudit>(io.Fonts);
   if (!ImGui_ImplOpenGL3_Init("#version 330")) {
     ImGui::DestroyContext();
     throw std::runtime_error("ImGui OpenGL3 backend: initialization failed");
@@ -302,6 +304,7 @@ void Workbench::frame(const FrameInput& in) {
     applyInput();
   }
   ui_.time += io.DeltaTime;
+  textExemptions().clear();
   ImGui::NewFrame();
   handleShortcuts();
   drawPanels(in.width, in.height);
@@ -309,24 +312,27 @@ void Workbench::frame(const FrameInput& in) {
   times_.panels = clock.seconds() * 1e3;
   times_.vertices = ImGui::GetDrawData()->TotalVtxCount;
   clock.reset();
+  if (textAudit_) clippedText_ = textAudit_->find(*ImGui::GetDrawData());
   const ImVec4 clear = clearColour();
-  if (!canvas_ || canvas_->width() != in.width || canvas_->height() != in.height) {
-    if (canvas_)
-      canvas_->resize(in.width, in.height);
-    else
-      canvas_ = std::make_unique<render::Framebuffer>(in.width, in.height);
-    damage_->invalidate();
+  if (!textAudit_) {
+    if (!canvas_ || canvas_->width() != in.width || canvas_->height() != in.height) {
+      if (canvas_)
+        canvas_->resize(in.width, in.height);
+      else
+        canvas_ = std::make_unique<render::Framebuffer>(in.width, in.height);
+      damage_->invalidate();
+    }
+    if (!config_.damageTracking) damage_->invalidate();
+    std::vector<ImTextureID> changed;
+    for (unsigned t : renderedTextures_)
+      changed.push_back(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t)));
+    renderedTextures_.clear();
+    const std::vector<PixelRect> rects = damage_->update(*ImGui::GetDrawData(), changed);
+    for (const PixelRect& r : rects) times_.uiPixels += r.area();
+    canvas_->bind();
+    renderDamaged(ImGui::GetDrawData(), rects, clear);
+    canvas_->blitTo(target);
   }
-  if (!config_.damageTracking) damage_->invalidate();
-  std::vector<ImTextureID> changed;
-  for (unsigned t : renderedTextures_)
-    changed.push_back(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t)));
-  renderedTextures_.clear();
-  const std::vector<PixelRect> rects = damage_->update(*ImGui::GetDrawData(), changed);
-  for (const PixelRect& r : rects) times_.uiPixels += r.area();
-  canvas_->bind();
-  renderDamaged(ImGui::GetDrawData(), rects, clear);
-  canvas_->blitTo(target);
   glViewport(0, 0, in.width, in.height);
   // The work of the frame (not the wait for the next one): its median over 30 frames is shown.
   recentFrameMs_.push_back(whole.seconds() * 1e3);

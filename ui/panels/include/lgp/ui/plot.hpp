@@ -45,7 +45,10 @@ int frameAtTime(const std::vector<double>& times, double t);
 double log10Floor(double v, double floor);
 
 struct PlotSpec {
-  std::string title;           // drawn at the top left, e.g. "log10 cost (final 0.0412)"
+  std::string title;           // drawn at the top left, e.g. "cost 0.0412 (final, log y)"
+  // Shorter titles, longest first, for a plot too narrow for `title` (the first that fits is
+  // drawn; the tooltip then shows the whole title).
+  std::vector<std::string> shortTitles;
   std::vector<double> values;  // one per sample, in the plot's units (log10 where wanted)
   double reference = std::numeric_limits<double>::quiet_NaN();  // horizontal line, NaN: none
   std::string referenceLabel;         // drawn at the line's right end ("tolerance")

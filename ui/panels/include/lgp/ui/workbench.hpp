@@ -31,6 +31,7 @@
 #include "lgp/scene/scene.hpp"
 #include "lgp/ui/layout.hpp"
 #include "lgp/ui/level_badges.hpp"
+#include "lgp/ui/text_audit.hpp"
 #include "lgp/ui/ui_state.hpp"
 
 namespace lgp::ui {
@@ -45,6 +46,9 @@ struct WorkbenchConfig {
   int shadowMapSize = 1024;        // renderer shadow map texels per side
   int backgroundNice = 10;         // niceness of the planner's threads (search::Options::nice)
   bool damageTracking = true;      // redraw only the UI pixels that changed (damage.hpp)
+  // Look for cut text every frame (text_audit.hpp: clippedText()). The widened glyphs would
+  // smear the picture, so the UI is then not drawn into the target at all.
+  bool textAudit = false;
   // > 0: the budgets of every scene loaded or generated here, instead of the scene's planner
   // section (the window's Run searches until paused or the time budget is spent).
   int runIterations = 0;
@@ -100,6 +104,8 @@ class Workbench {
   bool inputPending() const { return !input_.empty(); }
 
   const FrameTimes& frameTimes() const { return times_; }
+  /// With WorkbenchConfig::textAudit: the lines of the last frame whose text was cut off.
+  const std::vector<ClippedText>& clippedText() const { return clippedText_; }
   /// The last frame's UI drawn again in full into a scratch target, read back: what the target
   /// must show whatever was damaged (tests compare the two). Needs a frame drawn first.
   render::Image redrawnInFull();
@@ -171,6 +177,8 @@ class Workbench {
   // thumbnails: renderedTextures_) count as changed wherever they are shown.
   std::unique_ptr<render::Framebuffer> canvas_;
   std::unique_ptr<DrawDamage> damage_;
+  std::unique_ptr<TextAudit> textAudit_;
+  std::vector<ClippedText> clippedText_;
   std::vector<unsigned> renderedTextures_;
   std::deque<double> recentFrameMs_;  // UiState::frameMs
   std::string viewportKey_;
