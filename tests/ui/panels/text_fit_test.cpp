@@ -238,6 +238,23 @@ TEST_P(WorkbenchTextFit, AnInfeasibleNodeExplained) {
   expectAllTextFits("an infeasible node re-run");
 }
 
+TEST_P(WorkbenchTextFit, NothingSelectedAndAFreshSearch) {
+  // The hints a first look shows: no node selected (each solver tab), then a reset search.
+  wb_->ui().selectedNode = -1;
+  wb_->ui().inspection.reset();
+  frames(2);
+  for (SolverTab tab : {SolverTab::kLevel1, SolverTab::kLevel2, SolverTab::kPath}) {
+    wb_->ui().solverTabRequest = tab;
+    frames(3);
+    expectAllTextFits("no node selected, solver tab " + std::to_string(static_cast<int>(tab)));
+  }
+  wb_->apply(Command{Command::Kind::kReset});
+  wb_->planner().waitFor(
+      [](const planner::Snapshot& s) { return s.state != planner::RunState::kRunning; }, 60);
+  frames(3);
+  expectAllTextFits("after Reset");
+}
+
 INSTANTIATE_TEST_SUITE_P(Sizes, WorkbenchTextFit,
                          ::testing::Values(std::pair{1280, 720}, std::pair{1024, 600}),
                          [](const auto& info) {

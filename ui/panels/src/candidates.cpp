@@ -9,6 +9,7 @@
 
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 
@@ -22,7 +23,7 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
   }
   const std::vector<planner::CandidateView>& cands = c.snapshot.candidates;
   if (cands.empty()) {
-    ImGui::TextDisabled("No candidates yet: run or step the search.");
+    textDisabledWrapped("No candidates yet: run or step the search.");
     ImGui::End();
     return;
   }

@@ -159,7 +159,7 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
   if (ui.inspectorOnlyViolated &&
       std::none_of(in.level1.terms.begin(), in.level1.terms.end(),
                    [](const levels::TermReport& t) { return t.violation > 1e-3; })) {
-    ImGui::TextDisabled("No term is violated (every constraint holds within 1e-3).");
+    textDisabledWrapped("No term is violated (every constraint holds within 1e-3).");
     return;
   }
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |

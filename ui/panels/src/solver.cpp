@@ -79,13 +79,14 @@ PlotSpec spec(Title title, std::vector<double> values, std::uint32_t colour) {
 
 void levelOneTab(UiState& ui) {
   if (!ui.inspection || !ui.inspection->error.empty() || ui.inspection->node != ui.selectedNode) {
-    ImGui::TextDisabled("Select a node and press \"Re-run level 1\" in the inspector:");
-    ImGui::TextDisabled("its solve's cost and violation per iteration appear here.");
+    textDisabledWrapped(
+        "Select a node and press \"Re-run level 1\" in the inspector: its solve's cost and "
+        "violation per iteration appear here.");
     return;
   }
   const std::vector<optim::IterationRecord>& trace = ui.inspection->level1.result.report.trace;
   if (trace.empty()) {
-    ImGui::TextDisabled("The solve took no iterations (nothing placed).");
+    textDisabledWrapped("The solve took no iterations (nothing placed).");
     return;
   }
   const int n = static_cast<int>(trace.size());
@@ -145,7 +146,7 @@ void motionTab(const planner::Snapshot& s, const UiState& ui, int level) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", l.reason.c_str());
   }
   if (!r || r->solverCost.empty()) {
-    ImGui::TextDisabled(l.solved() ? "The solve left no per-iteration curve."
+    textDisabledWrapped(l.solved() ? "The solve left no per-iteration curve."
                                    : "Not solved yet: the planner refines its best candidates.");
     return;
   }
@@ -163,7 +164,7 @@ void motionTab(const planner::Snapshot& s, const UiState& ui, int level) {
 // Path: the playing clip's record, per slice, synced to the timeline.
 void pathTab(UiState& ui) {
   if (!ui.clip || ui.clip->empty()) {
-    ImGui::TextDisabled("Nothing plays: select a candidate with a level 2 or 3 result.");
+    textDisabledWrapped("Nothing plays: select a candidate with a level 2 or 3 result.");
     return;
   }
   const Clip& clip = *ui.clip;
@@ -176,9 +177,9 @@ void pathTab(UiState& ui) {
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {
     if (clip.source == ClipSource::kPhysics)
-      ImGui::TextDisabled("The physics replay has no costs: %s", clip.caption.c_str());
+      textDisabledWrapped("The physics replay has no costs: " + clip.caption);
     else
-      ImGui::TextDisabled("This clip has no per-slice record.");
+      textDisabledWrapped("This clip has no per-slice record.");
     return;
   }
   // The plots run over the record's slices; the clip's frames map onto them (a start frame of

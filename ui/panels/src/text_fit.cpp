@@ -85,6 +85,10 @@ void textWrapped(const std::string& text, float indent) {
   if (lines.size() > 1 && indent > 0) ImGui::Unindent(indent);
 }
 
+void textDisabledWrapped(const std::string& text) {
+  textWrappedColoured(ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), text);
+}
+
 void textWrappedf(const char* format, ...) {
   char text[2048];
   va_list args;

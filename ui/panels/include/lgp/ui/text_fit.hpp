@@ -37,6 +37,8 @@ std::string firstThatFits(std::initializer_list<std::string> choices, float widt
 void textWrapped(const std::string& text, float indent = 0);
 void textWrappedColoured(const ImVec4& colour, const std::string& text, float indent = 0);
 
+/// textWrapped in the style's disabled colour (hints, empty states).
+void textDisabledWrapped(const std::string& text);
 /// textWrapped of a printf-style format (ImGui::TextWrapped's drop-in).
 void textWrappedf(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
