@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include <cstdint>
 #include <vector>
@@ -54,8 +55,7 @@ void treeList(const PanelContext& c, UiState& ui) {
                                 ImGuiTableFlags_Sortable | ImGuiTableFlags_SortTristate;
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
-                          actionWidth);
+  // The numbers first, where they are seen without scrolling; the action last, as wide as it is.
   ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, 40);
   ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
   ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
@@ -63,17 +63,18 @@ void treeList(const PanelContext& c, UiState& ui) {
   ImGui::TableSetupColumn("L1 L2 L3",
                           ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort, 44);
   ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
-                          40);
+                          32);
+  ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
+                          actionWidth);
   ImGui::TableHeadersRow();
   TreeListColumn column = TreeListColumn::kTree;
   bool ascending = true;
   if (const ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs();
       specs && specs->SpecsCount > 0) {
-    constexpr TreeListColumn kColumns[] = {TreeListColumn::kTree, TreeListColumn::kId,
-                                           TreeListColumn::kVisits, TreeListColumn::kMean,
-                                           TreeListColumn::kBest};
+    constexpr TreeListColumn kColumns[] = {TreeListColumn::kId, TreeListColumn::kVisits,
+                                           TreeListColumn::kMean, TreeListColumn::kBest};
     const int index = specs->Specs[0].ColumnIndex;
-    if (index >= 0 && index < 5) column = kColumns[index];
+    if (index >= 0 && index < 4) column = kColumns[index];
     ascending = specs->Specs[0].SortDirection != ImGuiSortDirection_Descending;
   }
   static std::vector<int> sorted;
@@ -98,26 +99,27 @@ void treeList(const PanelContext& c, UiState& ui) {
       ImGui::PushID(t.id);
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      const float inset = indent ? t.depth * 8.f + 1.f : 1.f;
-      ImGui::Indent(inset);
       const bool selected = t.id == ui.selectedNode;
-      if (ImGui::Selectable(t.id == 0 ? "(root)" : t.action.c_str(), selected,
-                            ImGuiSelectableFlags_SpanAllColumns))
+      char id[16];
+      std::snprintf(id, sizeof id, "%d", t.id);
+      if (ImGui::Selectable(id, selected, ImGuiSelectableFlags_SpanAllColumns))
         ui.selectedNode = t.id;
       if (ImGui::IsItemHovered()) ui.hoveredNode = t.id;
-      ImGui::Unindent(inset);
       ImGui::TableSetColumnIndex(1);
-      ImGui::Text("%d", t.id);
-      ImGui::TableSetColumnIndex(2);
       ImGui::Text("%d", t.visits);
-      ImGui::TableSetColumnIndex(3);
+      ImGui::TableSetColumnIndex(2);
       if (t.visits > 0) ImGui::Text("%.3g", t.mean);
-      ImGui::TableSetColumnIndex(4);
+      ImGui::TableSetColumnIndex(3);
       if (t.visits > 0) ImGui::Text("%.3g", t.best);
-      ImGui::TableSetColumnIndex(5);
+      ImGui::TableSetColumnIndex(4);
       levelBadgesItem(nodeLevelStatuses(t, c.candidateLevels));
-      ImGui::TableSetColumnIndex(6);
+      ImGui::TableSetColumnIndex(5);
       ImGui::Text("%s%s", t.bestFromCache ? "C" : "", t.exhausted ? "X" : "");
+      ImGui::TableSetColumnIndex(6);
+      const float inset = indent ? t.depth * 8.f + 1.f : 1.f;
+      ImGui::Indent(inset);
+      ImGui::TextUnformatted(t.id == 0 ? "(root)" : t.action.c_str());
+      ImGui::Unindent(inset);
       ImGui::PopID();
     }
   }
