@@ -134,7 +134,11 @@ std::vector<ClippedText> TextAudit::find(const ImDrawData& data) const {
         run.bottom |= b;
         // In a window with a scrollbar in that direction the rest is a scroll away (table
         // rows under a frozen header, a strip of thumbnails, long log lines).
-        if (window && window->ScrollbarX && (r || lft)) run.scrollsHorizontally = true;
+        // Sideways only at the window's edge: a cell or a frame cut inside it stays cut.
+        if (window && window->ScrollbarX &&
+            ((r && visX1 >= window->InnerClipRect.Max.x - 1) ||
+             (lft && visX0 <= window->InnerClipRect.Min.x + 1)))
+          run.scrollsHorizontally = true;
         if (window && window->ScrollbarY && (t || b)) run.scrollsVertically = true;
       }
       flush();

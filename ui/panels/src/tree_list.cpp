@@ -56,14 +56,20 @@ void treeList(const PanelContext& c, UiState& ui) {
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   // The numbers first, where they are seen without scrolling; the action last, as wide as it is.
-  ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, 40);
-  ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, 45);
-  ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, 55);
-  ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, 55);
+  // Each as wide as its header with the sort arrow, or as "-00.000" (a number at 3 digits).
+  const float number = ImGui::CalcTextSize("-00.000").x;
+  auto width = [number](const char* header, bool sorts) {
+    return std::max(number, ImGui::CalcTextSize(header).x + (sorts ? ImGui::GetFontSize() : 0.f));
+  };
+  ImGui::TableSetupColumn("id", ImGuiTableColumnFlags_WidthFixed, width("id", true));
+  ImGui::TableSetupColumn("visits", ImGuiTableColumnFlags_WidthFixed, width("visits", true));
+  ImGui::TableSetupColumn("mean", ImGuiTableColumnFlags_WidthFixed, width("mean", true));
+  ImGui::TableSetupColumn("best", ImGuiTableColumnFlags_WidthFixed, width("best", true));
   ImGui::TableSetupColumn("L1 L2 L3",
-                          ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort, 44);
+                          ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
+                          width("L1 L2 L3", false));
   ImGui::TableSetupColumn("mark", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
-                          32);
+                          width("mark", false));
   ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort,
                           actionWidth);
   ImGui::TableHeadersRow();
