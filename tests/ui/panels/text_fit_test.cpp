@@ -17,6 +17,7 @@
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/text_audit.hpp"
+#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {
@@ -98,6 +99,59 @@ TEST_F(TextAuditTest, EveryCutIsFoundWhereverTheEdgeFalls) {
     EXPECT_TRUE(l[0].left);
     EXPECT_FALSE(l[0].right);
   }
+}
+
+// Wrapping and eliding, measured with ImGui's default font (7 px a character).
+class TextFit : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(400, 300);
+    unsigned char* pixels;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    ImGui::NewFrame();
+    ch_ = ImGui::CalcTextSize("x").x;
+  }
+  void TearDown() override {
+    ImGui::EndFrame();
+    ImGui::DestroyContext();
+  }
+  float ch_ = 0;
+};
+
+TEST_F(TextFit, WrapsAtSpacesNeverInsideANumber) {
+  // ImGui's TextWrapped breaks after '.', giving "best score 40." and "5".
+  const auto lines = wrapAtSpaces("best score 40.5", 13 * ch_);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "best score");
+  EXPECT_EQ(lines[1], "40.5");
+  // Every line fits; nothing is lost but the spaces broken at.
+  const std::string text = "level 1 (best of 5): feasible, r 29.5, f 3.3e-14, violation 0";
+  std::string joined;
+  for (const std::string& l : wrapAtSpaces(text, 20 * ch_)) {
+    EXPECT_LE(ImGui::CalcTextSize(l.c_str()).x, 20 * ch_) << l;
+    joined += (joined.empty() ? "" : " ") + l;
+  }
+  EXPECT_EQ(joined, text);
+  // Later lines narrower (a hanging indent); '\n' breaks; a word longer than a line is cut.
+  const auto indented = wrapAtSpaces("aaa bbb ccc", 7 * ch_, 3 * ch_);
+  EXPECT_EQ(indented, (std::vector<std::string>{"aaa bbb", "ccc"}));
+  EXPECT_EQ(wrapAtSpaces("one\ntwo", 100 * ch_), (std::vector<std::string>{"one", "two"}));
+  const auto cut = wrapAtSpaces("/a/very/long/path.yaml", 8 * ch_);
+  EXPECT_EQ(cut, (std::vector<std::string>{"/a/very/", "long/pat", "h.yaml"}));
+}
+
+TEST_F(TextFit, ElidesWithDotsAndPicksTheLongestThatFits) {
+  EXPECT_EQ(elide("short", 10 * ch_), "short");
+  const std::string e = elide("(place-cup-on-block cup board3 block1)", 12 * ch_);
+  EXPECT_EQ(e, "(place-cu...");
+  EXPECT_LE(ImGui::CalcTextSize(e.c_str()).x, 12 * ch_);
+  EXPECT_EQ(elide("abcdef", 2 * ch_), "");
+  EXPECT_EQ(firstThatFits({"carry cyl3", "carry", "c"}, 6 * ch_), "carry");
+  EXPECT_EQ(firstThatFits({"carry cyl3", "carry", "c"}, 0.5f * ch_), "");
 }
 
 // The workbench in each state at both sizes.
