@@ -113,8 +113,8 @@ int benchEndspace(EndspaceArgs& a) {
     for (int k = 0; k < set.seeds; ++k) {
       scene::Scene sc = set.generate(n, k);
       scene::Scene paperScene = sc;
-      sc.objective.formulation = scene::Formulation::Stable;
-      paperScene.objective.formulation = scene::Formulation::Paper;
+      sc.objective.formulation = scene::Formulation::kStable;
+      paperScene.objective.formulation = scene::Formulation::kPaper;
       const std::uint64_t seed = TowerProblemSet::seedOf(n, k);
       const logic::Problem problem = levels::towerProblem(sc, domain);
       search::RolloutWorkspace ws(problem);

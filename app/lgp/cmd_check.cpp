@@ -27,12 +27,12 @@ std::string sizeText(const Vec3& s) { return num(s.x()) + " x " + num(s.y()) + "
 
 std::string objectiveText(const scene::Objective& o) {
   std::string s = scene::objectiveTypeName(o.type);
-  if (o.type == scene::ObjectiveType::CupHeight)
+  if (o.type == scene::ObjectiveType::kCupHeight)
     s += " (cup " + (o.cup.empty() ? std::string("the only cup") : "'" + o.cup + "'") + ")";
   s += ": support_precision " + num(o.supportPrecision) + ", spread_weight " + num(o.spreadWeight) +
        ", centring_weight_single " + num(o.centringWeightSingle) + ", centring_weight_several " +
        num(o.centringWeightSeveral) + ", support_reward " + num(o.supportReward);
-  if (o.type == scene::ObjectiveType::Tower)
+  if (o.type == scene::ObjectiveType::kTower)
     s += ", depth_reward " + num(o.depthReward);
   else
     s += ", height_reward " + num(o.heightReward) + " per m";
@@ -65,7 +65,7 @@ int check(const std::string& path) {
 
   std::printf("objects    %zu\n", s.objects.size());
   for (ObjectKind k :
-       {ObjectKind::Cylinder, ObjectKind::Board, ObjectKind::Block, ObjectKind::Cup}) {
+       {ObjectKind::kCylinder, ObjectKind::kBoard, ObjectKind::kBlock, ObjectKind::kCup}) {
     const auto list = s.objectsOfKind(k);
     if (list.empty()) continue;
     std::string names;
@@ -83,19 +83,19 @@ int check(const std::string& path) {
       const geom::ShapeType type = o.shape.type;
       std::string size;
       switch (type) {
-        case geom::ShapeType::Box:
+        case geom::ShapeType::kBox:
           size = sizeText(o.shape.size) + " m";
           break;
-        case geom::ShapeType::Sphere:
+        case geom::ShapeType::kSphere:
           size = "radius " + num(o.shape.size.x()) + " m";
           break;
-        case geom::ShapeType::Cylinder:
-        case geom::ShapeType::Capsule:
+        case geom::ShapeType::kCylinder:
+        case geom::ShapeType::kCapsule:
           size = "radius " + num(o.shape.size.x()) + " m, " +
-                 (type == geom::ShapeType::Cylinder ? "height " : "length ") +
+                 (type == geom::ShapeType::kCylinder ? "height " : "length ") +
                  num(o.shape.size.y()) + " m";
           break;
-        case geom::ShapeType::Mesh:
+        case geom::ShapeType::kMesh:
           size = o.shape.mesh;
           break;
       }

@@ -77,8 +77,8 @@ int gen(const GenArgs& a) {
   writeFileAtomic(a.output, text);
 
   std::string kinds;
-  for (scene::ObjectKind k : {scene::ObjectKind::Cylinder, scene::ObjectKind::Board,
-                              scene::ObjectKind::Block, scene::ObjectKind::Cup})
+  for (scene::ObjectKind k : {scene::ObjectKind::kCylinder, scene::ObjectKind::kBoard,
+                              scene::ObjectKind::kBlock, scene::ObjectKind::kCup})
     if (const size_t n = s.objectsOfKind(k).size())
       kinds += (kinds.empty() ? "" : ", ") + std::to_string(n) + " " + scene::objectKindName(k);
   std::printf("wrote %s: %s, %zu objects (%s), seed %llu\n", a.output.c_str(), s.name.c_str(),

@@ -92,11 +92,11 @@ constexpr double kAcceptRefinement = 1e-4;
 // How far (metres) B is moved to probe the normal of touching shapes.
 constexpr double kProbe = 1e-4;
 
-enum class CoreKind { Point, Segment, Box, Cylinder, Hull };
+enum class CoreKind { kPoint, kSegment, kBox, kCylinder, kHull };
 
 // A shape as a convex core plus a radius (spheres: point; capsules: segment; others: radius 0).
 struct Core {
-  CoreKind kind = CoreKind::Point;
+  CoreKind kind = CoreKind::kPoint;
   double radius = 0.0;
   Vec3 dims = Vec3::Zero();  // Box: half extents; Cylinder: (radius, half height); Segment:
                              // (half length)
@@ -146,7 +146,7 @@ void supportHull(const void* obj, const ccd_vec3_t* dir_, ccd_vec3_t* v) {
 // A core posed in the world, ready for libccd: one of the libccd objects, by kind (separate
 // members rather than a union, so that reading the common pose is defined behaviour).
 struct CcdShape {
-  CoreKind kind = CoreKind::Point;
+  CoreKind kind = CoreKind::kPoint;
   fcl::detail::ccd_obj_t point;
   fcl::detail::ccd_box_t box;
   fcl::detail::ccd_cyl_t cyl;
@@ -156,15 +156,15 @@ struct CcdShape {
 
   const fcl::detail::ccd_obj_t* object() const {
     switch (kind) {
-      case CoreKind::Point:
+      case CoreKind::kPoint:
         return &point;
-      case CoreKind::Segment:
+      case CoreKind::kSegment:
         return &seg;
-      case CoreKind::Box:
+      case CoreKind::kBox:
         return &box;
-      case CoreKind::Cylinder:
+      case CoreKind::kCylinder:
         return &cyl;
-      case CoreKind::Hull:
+      case CoreKind::kHull:
         return &hull;
     }
     return &point;
@@ -187,24 +187,24 @@ CcdShape makeCcdShape(const Core& c, const Pose& pose) {
   CcdShape s;
   s.kind = c.kind;
   switch (c.kind) {
-    case CoreKind::Point:
+    case CoreKind::kPoint:
       s.support = supportPoint;
       break;
-    case CoreKind::Segment:
+    case CoreKind::kSegment:
       s.seg.radius = 0.0;
       s.seg.height = c.dims[0];
       s.support = supportSegment;
       break;
-    case CoreKind::Box:
+    case CoreKind::kBox:
       for (int i = 0; i < 3; ++i) s.box.dim[i] = c.dims[i];
       s.support = fcl::detail::supportBox;
       break;
-    case CoreKind::Cylinder:
+    case CoreKind::kCylinder:
       s.cyl.radius = c.dims[0];
       s.cyl.height = c.dims[1];
       s.support = fcl::detail::supportCyl;
       break;
-    case CoreKind::Hull:
+    case CoreKind::kHull:
       s.hull.v = c.hull->data();
       s.hull.n = static_cast<int>(c.hull->size());
       s.support = supportHull;
@@ -439,21 +439,21 @@ bool smoothSupport(const Core& c, const Pose& pose, const Vec3& u, Vec3* s, Mat3
   const Mat3 R = pose.rotationMatrix();
   H->setZero();
   switch (c.kind) {
-    case CoreKind::Point:
+    case CoreKind::kPoint:
       *s = pose.pos;
       return true;
-    case CoreKind::Segment: {
+    case CoreKind::kSegment: {
       const double t = R.col(2).dot(u);
       *s = pose.pos + (t >= 0 ? c.dims[0] : -c.dims[0]) * R.col(2);
       return std::abs(t) > kKink;
     }
-    case CoreKind::Box: {
+    case CoreKind::kBox: {
       const Vec3 l = R.transpose() * u;
       const Vec3 sign(l.x() >= 0 ? 1 : -1, l.y() >= 0 ? 1 : -1, l.z() >= 0 ? 1 : -1);
       *s = pose.pos + R * sign.cwiseProduct(c.dims);
       return l.cwiseAbs().minCoeff() > kKink;
     }
-    case CoreKind::Cylinder: {
+    case CoreKind::kCylinder: {
       const Vec3 a = R.col(2);
       const double t = a.dot(u);
       const Vec3 pu = u - t * a;
@@ -464,7 +464,7 @@ bool smoothSupport(const Core& c, const Pose& pose, const Vec3& u, Vec3* s, Mat3
       *H = c.dims[0] / rho * (Mat3::Identity() - a * a.transpose() - p * p.transpose());
       return true;
     }
-    case CoreKind::Hull: {
+    case CoreKind::kHull: {
       const Vec3 l = R.transpose() * u;
       double best = -std::numeric_limits<double>::infinity(), second = best;
       int bestIndex = 0;
@@ -550,28 +550,28 @@ std::shared_ptr<const Model::Backend> makeBackend(const Model& model) {
     const geom::Shape& s = model.shape(i);
     Core& c = be->core[i];
     switch (s.type) {
-      case geom::ShapeType::Box:
+      case geom::ShapeType::kBox:
         be->geometry[i] = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
-        c.kind = CoreKind::Box;
+        c.kind = CoreKind::kBox;
         c.dims = 0.5 * s.size;
         break;
-      case geom::ShapeType::Cylinder:
+      case geom::ShapeType::kCylinder:
         be->geometry[i] = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
-        c.kind = CoreKind::Cylinder;
+        c.kind = CoreKind::kCylinder;
         c.dims = Vec3(s.size[0], 0.5 * s.size[1], 0.0);
         break;
-      case geom::ShapeType::Sphere:
+      case geom::ShapeType::kSphere:
         be->geometry[i] = std::make_shared<fcl::Sphered>(s.size[0]);
-        c.kind = CoreKind::Point;
+        c.kind = CoreKind::kPoint;
         c.radius = s.size[0];
         break;
-      case geom::ShapeType::Capsule:
+      case geom::ShapeType::kCapsule:
         be->geometry[i] = std::make_shared<fcl::Capsuled>(s.size[0], s.size[1]);
-        c.kind = s.size[1] > 0.0 ? CoreKind::Segment : CoreKind::Point;
+        c.kind = s.size[1] > 0.0 ? CoreKind::kSegment : CoreKind::kPoint;
         c.radius = s.size[0];
         c.dims = Vec3(0.5 * s.size[1], 0.0, 0.0);
         break;
-      case geom::ShapeType::Mesh: {
+      case geom::ShapeType::kMesh: {
         // Distances to a mesh are distances to the convex hull of its vertices.
         auto verts = std::make_shared<std::vector<fcl::Vector3d>>(s.mesh->vertices.begin(),
                                                                   s.mesh->vertices.end());
@@ -583,7 +583,7 @@ std::shared_ptr<const Model::Backend> makeBackend(const Model& model) {
         }
         be->geometry[i] = std::make_shared<fcl::Convexd>(
             verts, static_cast<int>(s.mesh->triangles.size()), faces);
-        c.kind = CoreKind::Hull;
+        c.kind = CoreKind::kHull;
         c.hull = verts;
         break;
       }
@@ -603,10 +603,10 @@ void convexSignedDistance(const Model& model, const Data::Workspace& ws, int ia,
   const Core& cb = model.backend().core[ib];
   const CcdShape a = makeCcdShape(ca, ws.pose[ia]);
   const CcdShape b = makeCcdShape(cb, ws.pose[ib]);
-  const bool curved = ca.kind == CoreKind::Cylinder || cb.kind == CoreKind::Cylinder;
+  const bool curved = ca.kind == CoreKind::kCylinder || cb.kind == CoreKind::kCylinder;
   // With a cylinder, GJK needs a separation of about its radius to be accurate.
-  const double gap = std::max({kGapPolytope, ca.kind == CoreKind::Cylinder ? ca.dims[0] : 0.0,
-                               cb.kind == CoreKind::Cylinder ? cb.dims[0] : 0.0});
+  const double gap = std::max({kGapPolytope, ca.kind == CoreKind::kCylinder ? ca.dims[0] : 0.0,
+                               cb.kind == CoreKind::kCylinder ? cb.dims[0] : 0.0});
 
   const double epaTolerance = curved ? kEpaToleranceCurved : kEpaTolerancePolytope;
   CoreDistance r = ccdSignedDistance(a, b, epaTolerance);

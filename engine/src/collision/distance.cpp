@@ -12,7 +12,7 @@ namespace lgp::collision {
 namespace {
 
 bool isRound(geom::ShapeType t) {
-  return t == geom::ShapeType::Sphere || t == geom::ShapeType::Capsule;
+  return t == geom::ShapeType::kSphere || t == geom::ShapeType::kCapsule;
 }
 
 // The core of a sphere (a point) or capsule (a segment along the local z axis), world frame.
@@ -22,7 +22,7 @@ struct Segment {
 };
 
 Segment roundCore(const geom::Shape& s, const Pose& pose) {
-  const double half = s.type == geom::ShapeType::Capsule ? 0.5 * s.size[1] : 0.0;
+  const double half = s.type == geom::ShapeType::kCapsule ? 0.5 * s.size[1] : 0.0;
   const Vec3 axis = pose.rot * Vec3::UnitZ();
   return Segment{pose.pos - half * axis, pose.pos + half * axis, s.size[0]};
 }

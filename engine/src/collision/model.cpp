@@ -26,23 +26,23 @@ void checkShape(const kin::Frame& frame, int index, const geom::Shape& s) {
                                 "): " + what);
   };
   switch (s.type) {
-    case geom::ShapeType::Box:
+    case geom::ShapeType::kBox:
       if (!positiveFinite(s.size.x()) || !positiveFinite(s.size.y()) || !positiveFinite(s.size.z()))
         fail("extents must be positive");
       break;
-    case geom::ShapeType::Cylinder:
+    case geom::ShapeType::kCylinder:
       if (!positiveFinite(s.size[0]) || !positiveFinite(s.size[1]))
         fail("radius and height must be positive");
       break;
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       if (!positiveFinite(s.size[0])) fail("radius must be positive");
       break;
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       // A capsule of zero length is a sphere.
       if (!positiveFinite(s.size[0]) || !(std::isfinite(s.size[1]) && s.size[1] >= 0.0))
         fail("radius must be positive and length non-negative");
       break;
-    case geom::ShapeType::Mesh:
+    case geom::ShapeType::kMesh:
       if (!s.mesh || s.mesh->vertices.empty()) fail("mesh has no vertices");
       for (const Vec3& v : s.mesh->vertices)
         if (!v.allFinite()) fail("mesh has a non-finite vertex");

@@ -17,7 +17,7 @@ json vec3(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 json shapeJson(const planner::BodyModel& b) {
   json s;
-  if (b.shape == geom::ShapeType::Cylinder) {
+  if (b.shape == geom::ShapeType::kCylinder) {
     s = {{"type", "cylinder"}, {"radius", b.size.x()}, {"height", b.size.y()}};
   } else {
     s = {{"type", "box"}, {"size", vec3(b.size)}};

@@ -63,7 +63,7 @@ class Reader {
     b.name = string(o, field, "name");
     if (b.name.empty()) fail(join(field, "name"), "expected a non-empty name");
     b.kind = string(o, field, "kind");
-    scene::ObjectKind kind = scene::ObjectKind::Block;
+    scene::ObjectKind kind = scene::ObjectKind::kBlock;
     if (b.kind != "table" && !scene::parseObjectKind(b.kind, &kind))
       fail(join(field, "kind"),
            "expected table, block, cylinder, board or cup, got '" + b.kind + "'");
@@ -77,11 +77,11 @@ class Reader {
       const std::vector<double> v = numbers(s, sf, "size", 3);
       if (!(v[0] > 0 && v[1] > 0 && v[2] > 0))
         fail(join(sf, "size"), "expected 3 positive numbers");
-      b.shape = geom::ShapeType::Box;
+      b.shape = geom::ShapeType::kBox;
       b.size = Vec3(v[0], v[1], v[2]);
       shape = geom::Shape::box(v[0], v[1], v[2]);
     } else if (type == "cylinder") {
-      b.shape = geom::ShapeType::Cylinder;
+      b.shape = geom::ShapeType::kCylinder;
       b.size = Vec3(positive(s, sf, "radius"), positive(s, sf, "height"), 0);
       shape = geom::Shape::cylinder(b.size.x(), b.size.y());
     } else {

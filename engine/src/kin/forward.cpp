@@ -48,21 +48,21 @@ void forward(const Model& model, Data& d, const VecX& q) {
     const int k = f.joint.qIndex;
     Pose& out = d.pose[i];
     switch (f.joint.type) {
-      case JointType::Fixed: out = pre; break;
-      case JointType::Hinge: {
+      case JointType::kFixed: out = pre; break;
+      case JointType::kHinge: {
         out = pre * Pose::rotation(Quat(Eigen::AngleAxisd(q[k], f.joint.axis)));
         const Vec3 w = pre.rot * f.joint.axis;
         d.dofAngular.col(k) = w;
         d.dofLinear.col(k) = pre.pos.cross(w);
         break;
       }
-      case JointType::Prismatic: {
+      case JointType::kPrismatic: {
         out = pre * Pose::translation(q[k] * f.joint.axis);
         d.dofAngular.col(k).setZero();
         d.dofLinear.col(k) = pre.rot * f.joint.axis;
         break;
       }
-      case JointType::Trans3: {
+      case JointType::kTrans3: {
         out = pre * Pose::translation(q.segment<3>(k));
         const Mat3 R = pre.rotationMatrix();
         for (int j = 0; j < 3; ++j) {
@@ -71,7 +71,7 @@ void forward(const Model& model, Data& d, const VecX& q) {
         }
         break;
       }
-      case JointType::TransXYPhi: {
+      case JointType::kTransXYPhi: {
         const Pose shifted = pre * Pose::translation(Vec3(q[k], q[k + 1], 0.0));
         out = shifted * Pose::rotation(Quat(Eigen::AngleAxisd(q[k + 2], Vec3::UnitZ())));
         const Mat3 R = pre.rotationMatrix();
@@ -83,12 +83,12 @@ void forward(const Model& model, Data& d, const VecX& q) {
         d.dofLinear.col(k + 2) = shifted.pos.cross(R.col(2));
         break;
       }
-      case JointType::Ball: {
+      case JointType::kBall: {
         const Quat qh = ballJoint(q, k, pre.rotationMatrix(), pre.pos, d);
         out = pre * Pose::rotation(qh);
         break;
       }
-      case JointType::Free: {
+      case JointType::kFree: {
         const Pose shifted = pre * Pose::translation(q.segment<3>(k));
         const Mat3 R = pre.rotationMatrix();
         for (int j = 0; j < 3; ++j) {

@@ -10,34 +10,34 @@ namespace lgp::kin {
 
 int jointDim(JointType t) {
   switch (t) {
-    case JointType::Fixed: return 0;
-    case JointType::Hinge:
-    case JointType::Prismatic: return 1;
-    case JointType::Trans3:
-    case JointType::TransXYPhi: return 3;
-    case JointType::Ball: return 4;
-    case JointType::Free: return 7;
+    case JointType::kFixed: return 0;
+    case JointType::kHinge:
+    case JointType::kPrismatic: return 1;
+    case JointType::kTrans3:
+    case JointType::kTransXYPhi: return 3;
+    case JointType::kBall: return 4;
+    case JointType::kFree: return 7;
   }
   return 0;
 }
 
 int jointDof(JointType t) {
   switch (t) {
-    case JointType::Ball: return 3;
-    case JointType::Free: return 6;
+    case JointType::kBall: return 3;
+    case JointType::kFree: return 6;
     default: return jointDim(t);
   }
 }
 
 const char* jointTypeName(JointType t) {
   switch (t) {
-    case JointType::Fixed: return "fixed";
-    case JointType::Hinge: return "hinge";
-    case JointType::Prismatic: return "prismatic";
-    case JointType::Trans3: return "trans3";
-    case JointType::TransXYPhi: return "transXYPhi";
-    case JointType::Ball: return "ball";
-    case JointType::Free: return "free";
+    case JointType::kFixed: return "fixed";
+    case JointType::kHinge: return "hinge";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kTrans3: return "trans3";
+    case JointType::kTransXYPhi: return "transXYPhi";
+    case JointType::kBall: return "ball";
+    case JointType::kFree: return "free";
   }
   return "?";
 }
@@ -51,7 +51,7 @@ int Model::addFrame(Frame frame) {
                                 "' has a parent that does not precede it");
   Joint& j = frame.joint;
   const int dim = jointDim(j.type);
-  if (j.type == JointType::Hinge || j.type == JointType::Prismatic) {
+  if (j.type == JointType::kHinge || j.type == JointType::kPrismatic) {
     const double n = j.axis.norm();
     if (!(n > 1e-12))
       throw std::invalid_argument("kin::Model::addFrame: zero joint axis on '" + frame.name + "'");
@@ -85,8 +85,8 @@ int Model::findFrame(const std::string& name) const {
 VecX Model::neutralConfiguration() const {
   VecX q = VecX::Zero(nq_);
   for (const Frame& f : frames_) {
-    if (f.joint.type == JointType::Ball) q[f.joint.qIndex] = 1.0;
-    if (f.joint.type == JointType::Free) q[f.joint.qIndex + 3] = 1.0;
+    if (f.joint.type == JointType::kBall) q[f.joint.qIndex] = 1.0;
+    if (f.joint.type == JointType::kFree) q[f.joint.qIndex + 3] = 1.0;
   }
   return q;
 }
@@ -121,8 +121,8 @@ namespace {
 
 VecX neutralJointValue(JointType t) {
   VecX v = VecX::Zero(jointDim(t));
-  if (t == JointType::Ball) v[0] = 1.0;
-  if (t == JointType::Free) v[3] = 1.0;
+  if (t == JointType::kBall) v[0] = 1.0;
+  if (t == JointType::kFree) v[3] = 1.0;
   return v;
 }
 
@@ -184,7 +184,7 @@ Model reattach(const Model& model, int frame, int newParent, const Pose& origin)
   const int n = model.numFrames();
   if (frame < 0 || frame >= n) throw std::invalid_argument("kin::reattach: bad frame index");
   if (newParent < -1 || newParent >= n) throw std::invalid_argument("kin::reattach: bad parent");
-  if (model.frame(frame).joint.type != JointType::Fixed)
+  if (model.frame(frame).joint.type != JointType::kFixed)
     throw std::invalid_argument("kin::reattach: frame '" + model.frame(frame).name +
                                 "' has a joint with coordinates; only fixed frames switch");
   if (newParent >= 0 && model.isAncestor(frame, newParent))

@@ -137,8 +137,8 @@ class QuaternionNorm final : public Feature {
   static std::vector<int> quaternionStarts(const kin::Model& m) {
     std::vector<int> out;
     for (const kin::Frame& f : m.frames()) {
-      if (f.joint.type == kin::JointType::Ball) out.push_back(f.joint.qIndex);
-      if (f.joint.type == kin::JointType::Free) out.push_back(f.joint.qIndex + 3);
+      if (f.joint.type == kin::JointType::kBall) out.push_back(f.joint.qIndex);
+      if (f.joint.type == kin::JointType::kFree) out.push_back(f.joint.qIndex + 3);
     }
     std::sort(out.begin(), out.end());
     return out;

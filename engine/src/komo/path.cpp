@@ -53,7 +53,8 @@ void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
     if (ja.type != jb.type || ja.qIndex != jb.qIndex || ja.axis != jb.axis ||
         ja.lower.size() != jb.lower.size() || ja.lower != jb.lower || ja.upper != jb.upper)
       fail(f + "has another joint than in phase 0 (type, axis, qIndex or limits)");
-    if (ja.type != kin::JointType::Fixed && (a.parent != b.parent || !samePose(a.origin, b.origin)))
+    if (ja.type != kin::JointType::kFixed &&
+        (a.parent != b.parent || !samePose(a.origin, b.origin)))
       fail(f + "has a " + kin::jointTypeName(ja.type) +
            " joint and changed its parent or origin (only fixed frames may switch)");
   }
@@ -68,7 +69,7 @@ int addManipulationFrame(kin::Model& model, int frame, const Vec3& point, const 
   f.name = name;
   f.parent = frame;
   f.origin = Pose::translation(point);
-  f.joint.type = kin::JointType::Free;
+  f.joint.type = kin::JointType::kFree;
   return model.addFrame(std::move(f));
 }
 

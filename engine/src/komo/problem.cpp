@@ -18,9 +18,9 @@ namespace {
 
 double boundingRadius(const geom::Shape& s) {
   switch (s.type) {
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       return s.size[0];
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       return s.size[0] + 0.5 * s.size[1];
     default:
       return s.halfExtents().norm();

@@ -66,8 +66,8 @@ namespace {
 void renormalizeQuaternions(const kin::Model& m, double* q) {
   for (const kin::Frame& f : m.frames()) {
     int k = -1;
-    if (f.joint.type == kin::JointType::Ball) k = f.joint.qIndex;
-    if (f.joint.type == kin::JointType::Free) k = f.joint.qIndex + 3;
+    if (f.joint.type == kin::JointType::kBall) k = f.joint.qIndex;
+    if (f.joint.type == kin::JointType::kFree) k = f.joint.qIndex + 3;
     if (k < 0) continue;
     Eigen::Map<Vec4> v(q + k);
     const double n = v.norm();

@@ -11,17 +11,17 @@ RewardBound rewardBound(const scene::Scene& scene) {
   std::vector<double> pillarHeights, blockHeights, boardHeights;  // tallest first, below
   for (const scene::Object& o : scene.objects) {
     switch (o.kind) {
-      case scene::ObjectKind::Cylinder:
+      case scene::ObjectKind::kCylinder:
         pillarHeights.push_back(o.height());
         break;
-      case scene::ObjectKind::Block:
+      case scene::ObjectKind::kBlock:
         pillarHeights.push_back(o.height());
         blockHeights.push_back(o.height());
         break;
-      case scene::ObjectKind::Board:
+      case scene::ObjectKind::kBoard:
         boardHeights.push_back(o.height());
         break;
-      case scene::ObjectKind::Cup:
+      case scene::ObjectKind::kCup:
         b.cup = true;
         break;
     }
@@ -66,7 +66,7 @@ RewardBound rewardBound(const scene::Scene& scene) {
   }
 
   const scene::Objective& o = scene.objective;
-  if (o.type == scene::ObjectiveType::CupHeight) {
+  if (o.type == scene::ObjectiveType::kCupHeight) {
     b.reward = o.heightReward * b.height;
   } else {
     b.reward = o.depthReward * b.depth +

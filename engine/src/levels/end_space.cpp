@@ -231,7 +231,7 @@ void EndSpaceProblem::evaluateRows(const VecX& x) {
   I.rows.rewind();
   const detail::TermPlan& T = I.plan;
   const double clearance =
-      objective_->params().formulation == scene::Formulation::Stable ? objective_->clearance() : 0;
+      objective_->params().formulation == scene::Formulation::kStable ? objective_->clearance() : 0;
   detail::TermWriter w(*I.chain, structure_, objective_->params(), options_, clearance, T, I.rows,
                        I.scratch);
   for (const detail::SupportTerm& st : T.supports) w.supportArea(st);

@@ -15,7 +15,7 @@ BodyGeometry geometryOf(const scene::Scene& scene, int body) {
     g.shape = o.primitiveShape();
     g.mass = o.mass();
   }
-  g.round = g.shape.type == geom::ShapeType::Cylinder;
+  g.round = g.shape.type == geom::ShapeType::kCylinder;
   g.radius = g.round ? g.shape.size[0] : 0;
   g.half = g.round ? Vec2::Constant(g.radius) : Vec2(0.5 * g.shape.size[0], 0.5 * g.shape.size[1]);
   g.top = g.shape.topHeight();

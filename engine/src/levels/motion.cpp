@@ -143,7 +143,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   w.nqRobot = model.nq();
   for (int k = 0; k < w.nqRobot; ++k) {
     const kin::JointType t = model.frame(model.frameOfCoordinate(k)).joint.type;
-    if (t == kin::JointType::Hinge || t == kin::JointType::Ball) w.armCoords.push_back(k);
+    if (t == kin::JointType::kHinge || t == kin::JointType::kBall) w.armCoords.push_back(k);
     w.robotCoords.push_back(k);
   }
   // Names no scene can use (scene names start with a letter).
@@ -151,7 +151,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   grasp.name = "@manipulation";
   grasp.parent = w.eeFrame;
   grasp.origin = Pose::translation(ee.point);
-  grasp.joint.type = kin::JointType::Free;
+  grasp.joint.type = kin::JointType::kFree;
   w.graspFrame = model.addFrame(grasp);
   w.graspQ = model.frame(w.graspFrame).joint.qIndex;
   for (int k = 0; k < 7; ++k) w.graspCoords.push_back(w.graspQ + k);
@@ -172,7 +172,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
     park.name = "@park" + std::to_string(i);
     park.parent = w.bodyFrame[s];
     park.origin = Pose::translation(Vec3(0, 0, w.geo[s].top + w.geo[manips[i].body].bottom));
-    park.joint.type = kin::JointType::TransXYPhi;
+    park.joint.type = kin::JointType::kTransXYPhi;
     w.parkFrame[i] = model.addFrame(park);
     w.parkQ[i] = model.frame(w.parkFrame[i]).joint.qIndex;
   }
@@ -284,7 +284,7 @@ class MotionBuilder {
     kin::forward(*w_.base, data, q0);
     const Vec3 ee0 = data.pose[w_.graspFrame].pos;
     const kin::Frame& root = w_.base->frame(w_.robotFrames[0]);
-    const bool stage = root.joint.type == kin::JointType::Trans3;
+    const bool stage = root.joint.type == kin::JointType::kTrans3;
     const VecX lo = w_.base->lowerLimits(), hi = w_.base->upperLimits();
     for (int t = 0; t < L_.T; ++t) {
       VecX q = q0;
@@ -826,7 +826,7 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
   std::vector<komo::Keyframe> keys;
   const World& w = B.world();
   const kin::Frame& root = w.base->frame(w.robotFrames[0]);
-  const bool stage = root.joint.type == kin::JointType::Trans3;
+  const bool stage = root.joint.type == kin::JointType::kTrans3;
   const VecX hi = w.base->upperLimits();
   VecX prev = path.initial();
   const int S = options.stepsPerPhase;

@@ -5,7 +5,7 @@
 namespace lgp::levels {
 
 std::unique_ptr<const Objective> Objective::forScene(const scene::Scene& scene) {
-  if (scene.objective.type == scene::ObjectiveType::CupHeight)
+  if (scene.objective.type == scene::ObjectiveType::kCupHeight)
     return std::make_unique<CupHeightObjective>(scene.objective);
   return std::make_unique<TowerObjective>(scene.objective);
 }
@@ -43,7 +43,7 @@ Reward CupHeightObjective::reward(const scene::Scene& scene, const Structure& s,
   const double base = scene.buildSite().topZ();
   for (int b = s.numTables; b < s.numBodies(); ++b) {
     const scene::Object& o = scene.objects[s.objectIndex(b)];
-    if (depth[b] <= 0 || o.kind != scene::ObjectKind::Cup) continue;
+    if (depth[b] <= 0 || o.kind != scene::ObjectKind::kCup) continue;
     if (!params().cup.empty() && params().cup != o.name) continue;
     const double bottom = poses[b].pos.z() - o.primitiveShape().bottomDepth() - base;
     out.reward = params().heightReward * bottom;

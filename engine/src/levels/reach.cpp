@@ -56,21 +56,21 @@ Reach reachOf(const scene::Scene& scene) {
     }
     const bool limited = l.lower.size() > 0;
     switch (l.joint) {
-      case kin::JointType::Fixed:
+      case kin::JointType::kFixed:
         break;
-      case kin::JointType::Trans3:
-      case kin::JointType::Prismatic:
-      case kin::JointType::TransXYPhi: {
+      case kin::JointType::kTrans3:
+      case kin::JointType::kPrismatic:
+      case kin::JointType::kTransXYPhi: {
         if (!limited) {
           r.why = "link '" + l.name + "' has a " + kin::jointTypeName(l.joint) +
                   " joint without limits";
           return r;
         }
         Vec3 a = Vec3::Zero(), b = Vec3::Zero();
-        if (l.joint == kin::JointType::Trans3) {
+        if (l.joint == kin::JointType::kTrans3) {
           a = l.lower;
           b = l.upper;
-        } else if (l.joint == kin::JointType::Prismatic) {
+        } else if (l.joint == kin::JointType::kPrismatic) {
           const Vec3 ax = l.axis.normalized();
           a = (ax * l.lower[0]).cwiseMin(ax * l.upper[0]);
           b = (ax * l.lower[0]).cwiseMax(ax * l.upper[0]);
@@ -83,14 +83,14 @@ Reach reachOf(const scene::Scene& scene) {
         } else {
           radius += std::max(a.norm(), b.norm());
         }
-        if (l.joint == kin::JointType::TransXYPhi) rotating = true;  // the yaw turns the rest
+        if (l.joint == kin::JointType::kTransXYPhi) rotating = true;  // the yaw turns the rest
         break;
       }
-      case kin::JointType::Hinge:
-      case kin::JointType::Ball:
+      case kin::JointType::kHinge:
+      case kin::JointType::kBall:
         rotating = true;
         break;
-      case kin::JointType::Free:
+      case kin::JointType::kFree:
         r.why = "link '" + l.name + "' has a free joint";
         return r;
     }

@@ -20,13 +20,13 @@ void requirePredicate(const logic::Domain& d, const char* name) {
 
 const char* typeOf(scene::ObjectKind k) {
   switch (k) {
-    case scene::ObjectKind::Block:
+    case scene::ObjectKind::kBlock:
       return "block";
-    case scene::ObjectKind::Cylinder:
+    case scene::ObjectKind::kCylinder:
       return "cylinder";
-    case scene::ObjectKind::Board:
+    case scene::ObjectKind::kBoard:
       return "board";
-    case scene::ObjectKind::Cup:
+    case scene::ObjectKind::kCup:
       return "cup";
   }
   return "object";
@@ -58,7 +58,7 @@ logic::Problem towerProblem(const scene::Scene& scene,
   problem.addInit("depth", {site, levelName(0)});
   for (const scene::Object& o : scene.objects) problem.addInit("supports", {o.on, o.name});
   for (const scene::Object& o : scene.objects) {
-    if (o.kind != scene::ObjectKind::Cylinder && o.kind != scene::ObjectKind::Block) continue;
+    if (o.kind != scene::ObjectKind::kCylinder && o.kind != scene::ObjectKind::kBlock) continue;
     bool carries = false;
     for (const scene::Object& other : scene.objects) carries |= other.on == o.name;
     if (!carries) problem.addInit("free", {o.name});

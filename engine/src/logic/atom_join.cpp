@@ -94,11 +94,11 @@ void Grounder::Impl::plan(const CompiledAction& a) {
       std::uint16_t local = bound;
       for (int i = 0; i < l.arity; ++i) {
         if (l.var[i] < 0 || (bound >> l.var[i] & 1u)) {
-          s.role[i] = Role::Bound;
+          s.role[i] = Role::kBound;
         } else if (local >> l.var[i] & 1u) {
-          s.role[i] = Role::Repeat;
+          s.role[i] = Role::kRepeat;
         } else {
-          s.role[i] = Role::Free;
+          s.role[i] = Role::kFree;
           local |= static_cast<std::uint16_t>(1u << l.var[i]);
         }
       }
@@ -138,14 +138,14 @@ bool Grounder::Impl::match(const detail::Step& s, Atom a) {
   for (int i = 0; i < l.arity; ++i) {
     const ObjectId v = a.arg(i);
     switch (s.role[i]) {
-      case Role::Bound:
+      case Role::kBound:
         if (v != value(l, i)) return false;
         break;
-      case Role::Free:
+      case Role::kFree:
         if (!test(candidates(l.var[i]), v)) return false;
         bind[l.var[i]] = v;
         break;
-      case Role::Repeat:
+      case Role::kRepeat:
         if (v != bind[l.var[i]]) return false;
         break;
     }
@@ -173,7 +173,7 @@ void Grounder::Impl::descend(int depth) {
   // Match against the smallest bucket of a bound position, or all atoms of the predicate.
   detail::StateIndex::Range r = index.all(l.predicate);
   for (int i = 0; i < l.arity && r.size() > 0; ++i) {
-    if (s.role[i] != Role::Bound) continue;
+    if (s.role[i] != Role::kBound) continue;
     const detail::StateIndex::Range b = index.lookup(l.predicate, i, value(l, i));
     if (b.size() < r.size()) r = b;
   }

@@ -10,13 +10,13 @@ CompiledLiteral compileLiteral(const Domain& d, const Literal& l) {
   c.predicate = l.atom.predicate;
   c.arity = l.atom.arity;
   c.negated = l.negated;
-  c.equality = l.kind == Literal::Kind::Equality;
+  c.equality = l.kind == Literal::Kind::kEquality;
   for (int i = 0; i < c.arity; ++i) {
     const Term& t = l.atom.args[i];
-    if (t.kind == Term::Kind::Variable) {
+    if (t.kind == Term::Kind::kVariable) {
       c.var[i] = static_cast<std::int8_t>(t.index);
       c.varMask |= static_cast<std::uint16_t>(1u << t.index);
-    } else if (t.kind == Term::Kind::Any) {
+    } else if (t.kind == Term::Kind::kAny) {
       c.var[i] = kAny;
       c.anyType[i] = t.index;
       c.hasAny = true;
@@ -73,7 +73,7 @@ void compileFilter(CompiledAction& c, const std::vector<std::uint64_t>& typeBits
     op.var = static_cast<std::int8_t>(l.singleVar);
     op.checkEmpty = true;
     op.literal = &l;
-    op.kind = FilterOp::Kind::Unary;
+    op.kind = FilterOp::Kind::kUnary;
     int pos = -1, n = 0;
     bool constant = false;
     for (int i = 0; i < l.arity; ++i) {
@@ -86,7 +86,7 @@ void compileFilter(CompiledAction& c, const std::vector<std::uint64_t>& typeBits
     }
     if (!l.equality && n == 1 && !constant && !l.anyRestricted &&
         index.stableProjection(l.predicate)) {
-      op.kind = l.negated ? FilterOp::Kind::AndNot : FilterOp::Kind::And;
+      op.kind = l.negated ? FilterOp::Kind::kAndNot : FilterOp::Kind::kAnd;
       op.bits = index.projection(l.predicate, pos);
     }
     c.filter.push_back(op);
@@ -99,10 +99,10 @@ void compileFilter(CompiledAction& c, const std::vector<std::uint64_t>& typeBits
       op.pos = static_cast<std::uint8_t>(i);
       op.literal = &l;
       if (index.stableProjection(l.predicate)) {
-        op.kind = FilterOp::Kind::And;
+        op.kind = FilterOp::Kind::kAnd;
         op.bits = index.projection(l.predicate, i);
       } else {
-        op.kind = FilterOp::Kind::Projection;
+        op.kind = FilterOp::Kind::kProjection;
       }
       c.filter.push_back(op);
     }
@@ -144,12 +144,12 @@ BitOrder compileOrder(const CompiledAction& c, const StateIndex& index, std::uin
   for (size_t k = 0; k < o.levels.size(); ++k) {
     BitLevel& L = o.levels[k];
     L.maskBegin = static_cast<std::uint8_t>(o.masks.size());
-    for (const BitLiteral::Kind kind : {BitLiteral::Kind::Holds, BitLiteral::Kind::NotHolds,
-                                        BitLiteral::Kind::Equal, BitLiteral::Kind::NotEqual}) {
+    for (const BitLiteral::Kind kind : {BitLiteral::Kind::kHolds, BitLiteral::Kind::kNotHolds,
+                                        BitLiteral::Kind::kEqual, BitLiteral::Kind::kNotEqual}) {
       const auto at = static_cast<std::uint8_t>(o.masks.size());
-      if (kind == BitLiteral::Kind::NotHolds) L.notHolds = at;
-      if (kind == BitLiteral::Kind::Equal) L.equal = at;
-      if (kind == BitLiteral::Kind::NotEqual) L.notEqual = at;
+      if (kind == BitLiteral::Kind::kNotHolds) L.notHolds = at;
+      if (kind == BitLiteral::Kind::kEqual) L.equal = at;
+      if (kind == BitLiteral::Kind::kNotEqual) L.notEqual = at;
       for (const BitLiteral& b : lits) {
         if (b.kind != kind || !(comp >> b.var[0] & 1u)) continue;
         const int l0 = levelOf[b.var[0]], l1 = levelOf[b.var[1]];
@@ -157,7 +157,7 @@ BitOrder compileOrder(const CompiledAction& c, const StateIndex& index, std::uin
         BitMask m;
         const int otherPos = l0 < l1 ? 0 : 1;
         m.other = b.var[otherPos];
-        if (kind == BitLiteral::Kind::Holds || kind == BitLiteral::Kind::NotHolds) {
+        if (kind == BitLiteral::Kind::kHolds || kind == BitLiteral::Kind::kNotHolds) {
           m.rows = index.row(b.predicate, otherPos, 0);
         }
         o.masks.push_back(m);
@@ -199,14 +199,14 @@ void compileBitJoin(CompiledAction& c, const StateIndex& index) {
     b.kind = kind;
     lits.push_back(b);
   };
-  for (const CompiledLiteral& l : c.join) add(l, BitLiteral::Kind::Holds);
+  for (const CompiledLiteral& l : c.join) add(l, BitLiteral::Kind::kHolds);
   for (size_t i = 0; i < c.multi.size(); ++i) {
     const CompiledLiteral& l = c.multi[i];
     if (l.equality) {  // over two parameters: constants made it unary or ground
-      add(l, l.negated ? BitLiteral::Kind::NotEqual : BitLiteral::Kind::Equal);
+      add(l, l.negated ? BitLiteral::Kind::kNotEqual : BitLiteral::Kind::kEqual);
     } else if (l.arity == 2 && !l.hasAny && index.isBinary(l.predicate) && l.var[0] >= 0 &&
                l.var[1] >= 0) {
-      add(l, BitLiteral::Kind::NotHolds);
+      add(l, BitLiteral::Kind::kNotHolds);
     } else {
       checks.push_back(static_cast<std::uint8_t>(i));
     }
@@ -218,7 +218,7 @@ void compileBitJoin(CompiledAction& c, const StateIndex& index) {
     const auto m = static_cast<std::uint16_t>(1u << b.var[0] | 1u << b.var[1]);
     for (int k = 0; k < 2; ++k) {
       linked[b.var[k]] |= m;
-      if (b.kind == BitLiteral::Kind::Holds) holds[b.var[k]] |= m;
+      if (b.kind == BitLiteral::Kind::kHolds) holds[b.var[k]] |= m;
     }
   }
   for (std::uint8_t i : checks) {

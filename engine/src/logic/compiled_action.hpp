@@ -41,10 +41,10 @@ constexpr std::int8_t kAny = -2;
 // candidates: (p ?x ?y) and (not (p ?x ?y)) for a bit relation p, with the row of the value of
 // the earlier one; (= ?x ?y) and (not (= ?x ?y)) with its bit.
 struct BitLiteral {
-  enum class Kind : std::uint8_t { Holds, NotHolds, Equal, NotEqual };
+  enum class Kind : std::uint8_t { kHolds, kNotHolds, kEqual, kNotEqual };
   PredicateId predicate = 0;         // Holds, NotHolds
   std::array<std::int8_t, 2> var{};  // the parameters at positions 0 and 1
-  Kind kind = Kind::Holds;
+  Kind kind = Kind::kHolds;
 };
 
 // A BitLiteral placed at the level of its later parameter.
@@ -85,12 +85,12 @@ struct BitComponent {
 // relations and of types never move, so most steps are an AND with a fixed pointer.
 struct FilterOp {
   enum class Kind : std::uint8_t {
-    And,         // candidates &= bits (a positive projection, or a join literal's)
-    AndNot,      // candidates &= ~bits (a negated projection)
-    Unary,       // a one-variable literal evaluated per state (constants, lazy, narrow types)
-    Projection,  // candidates &= a lazy predicate's projection on `pos`, built per state
+    kAnd,         // candidates &= bits (a positive projection, or a join literal's)
+    kAndNot,      // candidates &= ~bits (a negated projection)
+    kUnary,       // a one-variable literal evaluated per state (constants, lazy, narrow types)
+    kProjection,  // candidates &= a lazy predicate's projection on `pos`, built per state
   };
-  Kind kind = Kind::And;
+  Kind kind = Kind::kAnd;
   std::int8_t var = 0;
   bool checkEmpty = false;              // an empty set ends the schema here (one-variable literals)
   std::uint8_t pos = 0;                 // Projection

@@ -270,7 +270,7 @@ class DomainReader {
                      "' appears twice in the atom (a variable of a negated 'exists' may appear "
                      "once)");
           }
-          return Term{Term::Kind::Any, q.type};
+          return Term{Term::Kind::kAny, q.type};
         }
       }
       auto it = std::find(a.parameterNames.begin(), a.parameterNames.end(), e.text);
@@ -281,11 +281,11 @@ class DomainReader {
              "undeclared variable '" + e.text +
                  "' (parameters: " + (params.empty() ? "none" : params) + ")");
       }
-      return Term{Term::Kind::Variable, static_cast<std::uint16_t>(it - a.parameterNames.begin())};
+      return Term{Term::Kind::kVariable, static_cast<std::uint16_t>(it - a.parameterNames.begin())};
     }
     auto c = domain_.findConstant(e.text);
     if (!c) fail(e, field, "unknown constant '" + e.text + "'");
-    return Term{Term::Kind::Constant, *c};
+    return Term{Term::Kind::kConstant, *c};
   }
 
   // An atom (p t1 .. tn): known predicate, right arity, declared terms of compatible types.
@@ -312,12 +312,12 @@ class DomainReader {
       at.args[i] = readTerm(arg, a, field, quantified);
       const Term& t = at.args[i];
       const TypeId want = p.parameterTypes[i];
-      const TypeId have = t.kind == Term::Kind::Variable ? a.parameterTypes[t.index]
-                          : t.kind == Term::Kind::Any    ? t.index
+      const TypeId have = t.kind == Term::Kind::kVariable ? a.parameterTypes[t.index]
+                          : t.kind == Term::Kind::kAny    ? t.index
                                                          : domain_.constants()[t.index].type;
       // In a test, a variable of a supertype may still match; disjoint types never can.
       const bool narrower = domain_.isSubtype(have, want);
-      const bool ok = narrower || (!add && t.kind != Term::Kind::Constant &&
+      const bool ok = narrower || (!add && t.kind != Term::Kind::kConstant &&
                                    domain_.isSubtype(want, have));
       if (!ok) {
         fail(arg, field,
@@ -373,7 +373,7 @@ class DomainReader {
       if (e.items.size() != 3) {
         fail(e, field, "'=' takes 2 arguments, got " + std::to_string(e.items.size() - 1));
       }
-      lit.kind = Literal::Kind::Equality;
+      lit.kind = Literal::Kind::kEquality;
       lit.atom.arity = 2;
       lit.atom.args[0] = readTerm(e.items[1], a, field);
       lit.atom.args[1] = readTerm(e.items[2], a, field);

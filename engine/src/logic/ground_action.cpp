@@ -39,7 +39,7 @@ bool anyMatches(const Problem& problem, const State& state, const AtomPattern& p
     for (int i = 0; i < p.arity && match; ++i) {
       const Term& t = p.args[i];
       match =
-          t.kind == Term::Kind::Any ? problem.isA(x.arg(i), t.index) : x.arg(i) == valueOf(t, a);
+          t.kind == Term::Kind::kAny ? problem.isA(x.arg(i), t.index) : x.arg(i) == valueOf(t, a);
     }
     if (match) return true;
   }
@@ -48,7 +48,7 @@ bool anyMatches(const Problem& problem, const State& state, const AtomPattern& p
 
 bool hasAny(const AtomPattern& p) {
   for (int i = 0; i < p.arity; ++i) {
-    if (p.args[i].kind == Term::Kind::Any) return true;
+    if (p.args[i].kind == Term::Kind::kAny) return true;
   }
   return false;
 }
@@ -66,7 +66,7 @@ bool isApplicable(const Problem& problem, const State& state, const GroundAction
   }
   for (const Literal& l : act.precondition) {
     bool truth;
-    if (l.kind == Literal::Kind::Equality) {
+    if (l.kind == Literal::Kind::kEquality) {
       truth = valueOf(l.atom.args[0], a) == valueOf(l.atom.args[1], a);
     } else if (hasAny(l.atom)) {
       truth = anyMatches(problem, state, l.atom, a);

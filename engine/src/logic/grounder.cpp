@@ -176,18 +176,18 @@ template <int W>
     std::uint64_t* c = candidates<W>(op.var);
     std::uint64_t any = 0;
     switch (op.kind) {
-      case FilterOp::Kind::And:
+      case FilterOp::Kind::kAnd:
         for (int w = 0; w < nw<W>(); ++w) any |= c[w] &= op.bits[w];
         break;
-      case FilterOp::Kind::AndNot:
+      case FilterOp::Kind::kAndNot:
         for (int w = 0; w < nw<W>(); ++w) any |= c[w] &= ~op.bits[w];
         break;
-      case FilterOp::Kind::Projection: {
+      case FilterOp::Kind::kProjection: {
         const std::uint64_t* s = index.projection(op.literal->predicate, op.pos);
         for (int w = 0; w < nw<W>(); ++w) any |= c[w] &= s[w];
         break;
       }
-      case FilterOp::Kind::Unary: {
+      case FilterOp::Kind::kUnary: {
         const CompiledLiteral& l = *op.literal;
         if (l.equality) {
           const ObjectId k = l.var[0] >= 0 ? l.constant[1] : l.constant[0];

@@ -15,7 +15,7 @@ namespace lgp::logic {
 
 namespace detail {
 
-enum class Role : std::uint8_t { Bound, Free, Repeat };
+enum class Role : std::uint8_t { kBound, kFree, kRepeat };
 
 // One level of the general join's backtracking: match a join literal, or enumerate one
 // parameter.

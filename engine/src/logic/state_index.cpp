@@ -15,12 +15,12 @@ StateIndex::StateIndex(const std::vector<int>& arities, int numObjects, int bitL
   size_t rows = 0;
   for (int p = 0; p < numPredicates_; ++p) {
     const int n = arities[p];
-    mode_[p] = n == 0                           ? Mode::Nullary
-               : n > 2 || numObjects > bitLimit ? Mode::Lazy
-               : n == 1                         ? Mode::Unary
-                                                : Mode::Binary;
-    anyLazy_ = anyLazy_ || mode_[p] == Mode::Lazy;
-    if (mode_[p] == Mode::Binary) {
+    mode_[p] = n == 0                           ? Mode::kNullary
+               : n > 2 || numObjects > bitLimit ? Mode::kLazy
+               : n == 1                         ? Mode::kUnary
+                                                : Mode::kBinary;
+    anyLazy_ = anyLazy_ || mode_[p] == Mode::kLazy;
+    if (mode_[p] == Mode::kBinary) {
       for (int pos = 0; pos < 2; ++pos) {
         rowBase_[slot(static_cast<PredicateId>(p), pos)] = rows;
         rows += static_cast<size_t>(numObjects) * words_;
@@ -47,8 +47,8 @@ void StateIndex::insert(Atom a) {
   ++count_[p];
   hash_ += atomHash(a);
   const Mode m = mode_[p];
-  if (m == Mode::Nullary || m == Mode::Lazy) return;
-  const int arity = m == Mode::Unary ? 1 : 2;
+  if (m == Mode::kNullary || m == Mode::kLazy) return;
+  const int arity = m == Mode::kUnary ? 1 : 2;
   for (int pos = 0; pos < arity; ++pos) {
     const size_t s = slot(p, pos);
     const ObjectId v = a.arg(pos);
@@ -57,7 +57,7 @@ void StateIndex::insert(Atom a) {
       proj_[s * words_ + v / 64] |= std::uint64_t{1} << (v % 64);
       ++projCount_[s];
     }
-    if (m == Mode::Binary) {
+    if (m == Mode::kBinary) {
       const ObjectId o = a.arg(1 - pos);
       rows_[rowBase_[s] + size_t{v} * words_ + o / 64] |= std::uint64_t{1} << (o % 64);
     }
@@ -69,8 +69,8 @@ void StateIndex::erase(Atom a) {
   --count_[p];
   hash_ -= atomHash(a);
   const Mode m = mode_[p];
-  if (m == Mode::Nullary || m == Mode::Lazy) return;
-  const int arity = m == Mode::Unary ? 1 : 2;
+  if (m == Mode::kNullary || m == Mode::kLazy) return;
+  const int arity = m == Mode::kUnary ? 1 : 2;
   for (int pos = 0; pos < arity; ++pos) {
     const size_t s = slot(p, pos);
     const ObjectId v = a.arg(pos);
@@ -78,7 +78,7 @@ void StateIndex::erase(Atom a) {
       proj_[s * words_ + v / 64] &= ~(std::uint64_t{1} << (v % 64));
       --projCount_[s];
     }
-    if (m == Mode::Binary) {
+    if (m == Mode::kBinary) {
       const ObjectId o = a.arg(1 - pos);
       rows_[rowBase_[s] + size_t{v} * words_ + o / 64] &= ~(std::uint64_t{1} << (o % 64));
     }
@@ -143,16 +143,16 @@ void StateIndex::rebuildAtoms() {
   for (int p = 0; p < numPredicates_; ++p) {
     const PredicateId id = static_cast<PredicateId>(p);
     switch (mode_[p]) {
-      case Mode::Nullary:
+      case Mode::kNullary:
         if (count_[p] > 0) atoms_.push_back(Atom::make(id, {}));
         break;
-      case Mode::Unary:
-      case Mode::Binary: {
+      case Mode::kUnary:
+      case Mode::kBinary: {
         const std::uint64_t* first = proj_.data() + slot(id, 0) * words_;
         for (int w = 0; w < words_; ++w) {
           for (std::uint64_t b = first[w]; b; b &= b - 1) {
             const ObjectId x = static_cast<ObjectId>(w * 64 + std::countr_zero(b));
-            if (mode_[p] == Mode::Unary) {
+            if (mode_[p] == Mode::kUnary) {
               atoms_.push_back(Atom::make(id, {x}));
               continue;
             }
@@ -167,7 +167,7 @@ void StateIndex::rebuildAtoms() {
         }
         break;
       }
-      case Mode::Lazy:
+      case Mode::kLazy:
         assert(false && "rebuildAtoms: a lazy predicate's atoms are only in atoms_");
         break;
     }

@@ -84,7 +84,7 @@ class StateIndex {
 
   int words() const { return words_; }  // 64-bit words per object bitset
   /// Whether `p` is kept as a bit relation (arity 2, not lazy): row() is valid for it.
-  bool isBinary(PredicateId p) const { return mode_[p] == Mode::Binary; }
+  bool isBinary(PredicateId p) const { return mode_[p] == Mode::kBinary; }
   /// For a binary (isBinary) `p`: the objects o such that the atom has `v` at `pos` and o at
   /// the other position (`words()` words).
   const std::uint64_t* row(PredicateId p, int pos, ObjectId v) const {
@@ -128,13 +128,13 @@ class StateIndex {
   bool holds(Atom a) {
     const PredicateId p = a.predicate();
     switch (mode_[p]) {
-      case Mode::Nullary:
+      case Mode::kNullary:
         return count_[p] > 0;
-      case Mode::Unary:
+      case Mode::kUnary:
         return test(proj_.data() + slot(p, 0) * words_, a.arg(0));
-      case Mode::Binary:
+      case Mode::kBinary:
         return test(rows_.data() + rowBase_[slot(p, 0)] + size_t{a.arg(0)} * words_, a.arg(1));
-      case Mode::Lazy:
+      case Mode::kLazy:
         break;
     }
     // A search in the bucket of the atom's first argument (a few atoms, mostly).
@@ -147,11 +147,11 @@ class StateIndex {
 
   /// Whether projection(p, ...) and row(p, ...) point to the same bits for every state (p is
   /// not lazy): the grounder compiles those pointers in.
-  bool stableProjection(PredicateId p) const { return mode_[p] != Mode::Lazy; }
+  bool stableProjection(PredicateId p) const { return mode_[p] != Mode::kLazy; }
   /// Objects at argument `pos` of the atoms of `p` (`words()` words).
   const std::uint64_t* projection(PredicateId p, int pos) {
     const size_t s = slot(p, pos);
-    if (mode_[p] == Mode::Lazy && projStamp_[s] != stamp_) buildProjection(p, pos);
+    if (mode_[p] == Mode::kLazy && projStamp_[s] != stamp_) buildProjection(p, pos);
     return proj_.data() + s * words_;
   }
   /// How many distinct objects occur at argument `pos` of `p`.
@@ -164,9 +164,9 @@ class StateIndex {
   Range lookup(PredicateId p, int pos, ObjectId v) {
     const size_t s = slot(p, pos);
     switch (mode_[p]) {
-      case Mode::Nullary:
+      case Mode::kNullary:
         break;
-      case Mode::Unary: {
+      case Mode::kUnary: {
         Range r;
         if (test(proj_.data() + s * words_, v)) {
           r.bits = &kOne;
@@ -176,7 +176,7 @@ class StateIndex {
         }
         return r;
       }
-      case Mode::Binary: {
+      case Mode::kBinary: {
         Range r;
         r.last = cnt_[s * numObjects_ + v];
         r.bits = rows_.data() + rowBase_[s] + size_t{v} * words_;
@@ -185,7 +185,7 @@ class StateIndex {
         r.base = Atom::firstKey(p) | (std::uint64_t{v} << Atom::argShift(pos));
         return r;
       }
-      case Mode::Lazy:
+      case Mode::kLazy:
         if (pos == 0) return firstArgRange(p, v);
         if (csrStamp_[s] != stamp_) buildCsr(p, pos);
         const std::uint32_t* off = csrOffsets_.data() + s * (numObjects_ + 1);
@@ -199,7 +199,7 @@ class StateIndex {
   }
 
  private:
-  enum class Mode : std::uint8_t { Nullary, Unary, Binary, Lazy };
+  enum class Mode : std::uint8_t { kNullary, kUnary, kBinary, kLazy };
   static constexpr std::uint64_t kOne = 1;
 
   static size_t slot(PredicateId p, int pos) { return static_cast<size_t>(p) * kMaxArity + pos; }

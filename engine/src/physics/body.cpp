@@ -38,7 +38,7 @@ std::vector<Body> bodiesFromViews(const std::vector<planner::Body>& views) {
       auto& m = meshes[v.mesh];
       if (!m) m = geom::loadMesh(v.mesh);
       b.shape = geom::Shape::fromMesh(m);
-    } else if (v.shape == geom::ShapeType::Cylinder) {
+    } else if (v.shape == geom::ShapeType::kCylinder) {
       b.shape = geom::Shape::cylinder(v.size.x(), v.size.y());
     } else {
       b.shape = geom::Shape::box(v.size.x(), v.size.y(), v.size.z());

@@ -40,18 +40,18 @@ std::string badBody(const Body& b, size_t i) {
     return who + "the pose must be finite with a non-zero quaternion";
   const Vec3& s = b.shape.size;
   switch (b.shape.type) {
-    case geom::ShapeType::Box:
+    case geom::ShapeType::kBox:
       if (!(s.minCoeff() > 0) || !finite(s)) return who + "a box needs three positive extents";
       break;
-    case geom::ShapeType::Cylinder:
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCylinder:
+    case geom::ShapeType::kCapsule:
       if (!(s.x() > 0 && s.y() > 0) || !finite(s))
         return who + "a cylinder or capsule needs a positive radius and height";
       break;
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       if (!(s.x() > 0) || !std::isfinite(s.x())) return who + "a sphere needs a positive radius";
       break;
-    case geom::ShapeType::Mesh:
+    case geom::ShapeType::kMesh:
       if (!b.shape.mesh || b.shape.mesh->vertices.size() < 4)
         return who + "a mesh needs at least 4 vertices";
       break;
@@ -109,18 +109,18 @@ std::unique_ptr<btCollisionShape> cylinderShape(double radius, double height, do
 
 std::unique_ptr<btCollisionShape> makeShape(const geom::Shape& s, double margin) {
   switch (s.type) {
-    case geom::ShapeType::Box: {
+    case geom::ShapeType::kBox: {
       auto box = std::make_unique<btBoxShape>(bt(0.5 * s.size));
       box->setMargin(margin);  // keeps the outer extents (btBoxShape::setMargin)
       return box;
     }
-    case geom::ShapeType::Cylinder:
+    case geom::ShapeType::kCylinder:
       return cylinderShape(s.size.x(), s.size.y(), margin);
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       return std::make_unique<btSphereShape>(s.size.x());  // the margin is the radius
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       return std::make_unique<btCapsuleShapeZ>(s.size.x(), s.size.y());
-    case geom::ShapeType::Mesh:
+    case geom::ShapeType::kMesh:
       return hullShape(s.mesh->vertices, margin);
   }
   return nullptr;
@@ -187,7 +187,7 @@ struct World {
 btVector3 inertia(const geom::Shape& s, const btCollisionShape& shape, double mass) {
   btVector3 i(0, 0, 0);
   if (mass <= 0) return i;
-  if (s.type == geom::ShapeType::Cylinder) {
+  if (s.type == geom::ShapeType::kCylinder) {
     const double r = s.size.x(), h = s.size.y();
     const double side = mass * (3 * r * r + h * h) / 12;
     return btVector3(side, side, 0.5 * mass * r * r);

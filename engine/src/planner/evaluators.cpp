@@ -94,7 +94,7 @@ void fitToScene(search::Options& o, const scene::Scene& scene) {
   o.stopDepth = 0;
   o.stopReward = std::numeric_limits<double>::infinity();
   if (!o.boundStop) return;
-  if (scene.objective.type == scene::ObjectiveType::CupHeight) {
+  if (scene.objective.type == scene::ObjectiveType::kCupHeight) {
     if (b.reward > 0) o.stopReward = b.reward - 1e-6;
   } else {
     o.stopDepth = b.depth;

@@ -30,7 +30,7 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
     BodyModel b;
     b.name = t.name;
     b.kind = "table";
-    b.shape = geom::ShapeType::Box;
+    b.shape = geom::ShapeType::kBox;
     b.size = t.size;
     m->bodies.push_back(std::move(b));
     m->initialPoses.push_back(t.pose);

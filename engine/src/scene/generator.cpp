@@ -75,9 +75,9 @@ double tallestTower(const std::vector<Object>& objects) {
   std::vector<double> pillars, boards;
   double cup = 0;
   for (const Object& o : objects) {
-    if (o.kind == ObjectKind::Board)
+    if (o.kind == ObjectKind::kBoard)
       boards.push_back(o.height());
-    else if (o.kind == ObjectKind::Cup)
+    else if (o.kind == ObjectKind::kCup)
       cup = o.height();
     else
       pillars.push_back(o.height());
@@ -119,10 +119,10 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   const int blocks =
       std::min(building - cylinders, static_cast<int>(std::lround(building * opt.blockFraction)));
   std::vector<ObjectKind> kinds;
-  kinds.insert(kinds.end(), cylinders, ObjectKind::Cylinder);
-  kinds.insert(kinds.end(), blocks, ObjectKind::Block);
-  kinds.insert(kinds.end(), building - cylinders - blocks, ObjectKind::Board);
-  if (opt.cup) kinds.push_back(ObjectKind::Cup);
+  kinds.insert(kinds.end(), cylinders, ObjectKind::kCylinder);
+  kinds.insert(kinds.end(), blocks, ObjectKind::kBlock);
+  kinds.insert(kinds.end(), building - cylinders - blocks, ObjectKind::kBoard);
+  if (opt.cup) kinds.push_back(ObjectKind::kCup);
   rng.shuffle(kinds);
 
   Scene s;
@@ -132,7 +132,7 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   s.domain = opt.domain;
   s.planner.seed = opt.seed;
   if (opt.cup) {
-    s.objective.type = ObjectiveType::CupHeight;
+    s.objective.type = ObjectiveType::kCupHeight;
     s.objective.cup = "cup";
   }
 
@@ -142,19 +142,19 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
     Object o;
     o.kind = k;
     const int ki = static_cast<int>(k);
-    o.name = k == ObjectKind::Cup ? "cup" : prefix[ki] + std::to_string(++counter[ki]);
+    o.name = k == ObjectKind::kCup ? "cup" : prefix[ki] + std::to_string(++counter[ki]);
     switch (k) {
-      case ObjectKind::Cylinder:
+      case ObjectKind::kCylinder:
         o.size = Vec3(0.05, 0.2, 0);
         break;
-      case ObjectKind::Board:
+      case ObjectKind::kBoard:
         o.size = Vec3(mm(rng.uniform(0.1, 0.4)), mm(rng.uniform(0.1, 0.7)), 0.02);
         break;
-      case ObjectKind::Block:
+      case ObjectKind::kBlock:
         o.size =
             Vec3(mm(rng.uniform(0.05, 0.1)), mm(rng.uniform(0.05, 0.1)), mm(rng.uniform(0.1, 0.2)));
         break;
-      case ObjectKind::Cup:
+      case ObjectKind::kCup:
         o.size = Vec3(0.04, 0.1, 0);
         o.mesh = opt.cupMesh;
         break;

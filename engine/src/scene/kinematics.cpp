@@ -10,22 +10,22 @@ namespace {
 
 geom::Shape linkShape(const LinkShape& s) {
   switch (s.type) {
-    case geom::ShapeType::Box:
+    case geom::ShapeType::kBox:
       return geom::Shape::box(s.size.x(), s.size.y(), s.size.z());
-    case geom::ShapeType::Cylinder:
+    case geom::ShapeType::kCylinder:
       return geom::Shape::cylinder(s.size.x(), s.size.y());
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       return geom::Shape::sphere(s.size.x());
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       return geom::Shape::capsule(s.size.x(), s.size.y());
-    case geom::ShapeType::Mesh:
+    case geom::ShapeType::kMesh:
       return geom::Shape::fromMesh(s.meshData ? s.meshData : geom::loadMesh(s.mesh));
   }
   return geom::Shape();
 }
 
 geom::Shape objectShape(const Object& o) {
-  if (o.kind == ObjectKind::Cup && !o.mesh.empty())
+  if (o.kind == ObjectKind::kCup && !o.mesh.empty())
     return geom::Shape::fromMesh(o.meshData ? o.meshData : geom::loadMesh(o.mesh));
   return o.primitiveShape();
 }

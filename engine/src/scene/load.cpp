@@ -343,9 +343,9 @@ class Parser {
     const Value type = need(m, "type", "tower or cup_height");
     const std::string t = text(type);
     if (t == "tower")
-      o.type = ObjectiveType::Tower;
+      o.type = ObjectiveType::kTower;
     else if (t == "cup_height")
-      o.type = ObjectiveType::CupHeight;
+      o.type = ObjectiveType::kCupHeight;
     else {
       const std::string close = detail::closestMatch(t, {"tower", "cup_height"});
       fail(type, "unknown objective type '" + t + "'" +
@@ -363,9 +363,9 @@ class Parser {
     if (const Value* e = m.get("formulation")) {
       const std::string f = text(*e);
       if (f == "stable")
-        o.formulation = Formulation::Stable;
+        o.formulation = Formulation::kStable;
       else if (f == "paper")
-        o.formulation = Formulation::Paper;
+        o.formulation = Formulation::kPaper;
       else {
         const std::string close = detail::closestMatch(f, {"stable", "paper"});
         fail(*e, "unknown formulation '" + f + "'" +
@@ -375,7 +375,7 @@ class Parser {
     }
     read("stability_margin", &o.stabilityMargin);
     read("clearance", &o.clearance);
-    if (o.type == ObjectiveType::Tower) {
+    if (o.type == ObjectiveType::kTower) {
       read("depth_reward", &o.depthReward);
       forbid(m, "height_reward", "it belongs to objective type cup_height");
       forbid(m, "cup", "it belongs to objective type cup_height");
@@ -422,7 +422,7 @@ class Parser {
           vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
     }
     if (const Value* e = m.get("mesh")) {
-      if (o.kind != ObjectKind::Cup) fail(*e, "only cups have a mesh");
+      if (o.kind != ObjectKind::kCup) fail(*e, "only cups have a mesh");
       o.mesh = meshFile(*e, &o.meshData);
     }
     if (const Value* e = m.get("density")) {
@@ -462,10 +462,10 @@ class Parser {
     const Value joint =
         need(m, "joint", "fixed, hinge, prismatic, trans3, transXYPhi, ball or free");
     const std::string j = text(joint);
-    static const kin::JointType kTypes[] = {kin::JointType::Fixed,      kin::JointType::Hinge,
-                                            kin::JointType::Prismatic,  kin::JointType::Trans3,
-                                            kin::JointType::TransXYPhi, kin::JointType::Ball,
-                                            kin::JointType::Free};
+    static const kin::JointType kTypes[] = {kin::JointType::kFixed,      kin::JointType::kHinge,
+                                            kin::JointType::kPrismatic,  kin::JointType::kTrans3,
+                                            kin::JointType::kTransXYPhi, kin::JointType::kBall,
+                                            kin::JointType::kFree};
     bool found = false;
     std::vector<std::string> names;
     for (kin::JointType t : kTypes) {
@@ -481,7 +481,7 @@ class Parser {
                       (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; expected " +
                       joinKeys(names));
     }
-    const bool axial = l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic;
+    const bool axial = l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic;
     if (const Value* e = m.get("axis")) {
       if (!axial) fail(*e, "'axis' applies to hinge and prismatic joints only");
       l.axis = vec3(*e, "[x, y, z]");
@@ -532,29 +532,29 @@ class Parser {
     // Which size fields each type takes, in the order of geom::Shape::size.
     std::vector<std::string> wanted;
     switch (s.type) {
-      case geom::ShapeType::Box:
+      case geom::ShapeType::kBox:
         wanted = {"size"};
         break;
-      case geom::ShapeType::Cylinder:
+      case geom::ShapeType::kCylinder:
         wanted = {"radius", "height"};
         break;
-      case geom::ShapeType::Sphere:
+      case geom::ShapeType::kSphere:
         wanted = {"radius"};
         break;
-      case geom::ShapeType::Capsule:
+      case geom::ShapeType::kCapsule:
         wanted = {"radius", "length"};
         break;
-      case geom::ShapeType::Mesh:
+      case geom::ShapeType::kMesh:
         wanted = {"mesh"};
         break;
     }
     for (const char* key : {"size", "radius", "height", "length", "mesh"})
       if (std::find(wanted.begin(), wanted.end(), key) == wanted.end())
         forbid(m, key, "a " + t + " shape has " + joinKeys(wanted));
-    if (s.type == geom::ShapeType::Box) {
+    if (s.type == geom::ShapeType::kBox) {
       s.size =
           vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
-    } else if (s.type == geom::ShapeType::Mesh) {
+    } else if (s.type == geom::ShapeType::kMesh) {
       s.mesh = meshFile(need(m, "mesh", "the mesh file"), &s.meshData);
     } else {
       for (size_t k = 0; k < wanted.size(); ++k)

@@ -8,20 +8,21 @@ namespace lgp::scene {
 
 const char* objectKindName(ObjectKind kind) {
   switch (kind) {
-    case ObjectKind::Block:
+    case ObjectKind::kBlock:
       return "block";
-    case ObjectKind::Cylinder:
+    case ObjectKind::kCylinder:
       return "cylinder";
-    case ObjectKind::Board:
+    case ObjectKind::kBoard:
       return "board";
-    case ObjectKind::Cup:
+    case ObjectKind::kCup:
       return "cup";
   }
   return "?";
 }
 
 bool parseObjectKind(const std::string& name, ObjectKind* kind) {
-  for (ObjectKind k : {ObjectKind::Block, ObjectKind::Cylinder, ObjectKind::Board, ObjectKind::Cup})
+  for (ObjectKind k :
+       {ObjectKind::kBlock, ObjectKind::kCylinder, ObjectKind::kBoard, ObjectKind::kCup})
     if (name == objectKindName(k)) {
       *kind = k;
       return true;
@@ -31,19 +32,19 @@ bool parseObjectKind(const std::string& name, ObjectKind* kind) {
 
 const char* objectiveTypeName(ObjectiveType type) {
   switch (type) {
-    case ObjectiveType::Tower:
+    case ObjectiveType::kTower:
       return "tower";
-    case ObjectiveType::CupHeight:
+    case ObjectiveType::kCupHeight:
       return "cup_height";
   }
   return "?";
 }
 
 const char* formulationName(Formulation f) {
-  return f == Formulation::Paper ? "paper" : "stable";
+  return f == Formulation::kPaper ? "paper" : "stable";
 }
 
-double defaultDensity(ObjectKind kind) { return kind == ObjectKind::Cup ? 400.0 : 600.0; }
+double defaultDensity(ObjectKind kind) { return kind == ObjectKind::kCup ? 400.0 : 600.0; }
 
 double Object::mass() const { return effectiveDensity() * primitiveShape().volume(); }
 
@@ -159,7 +160,7 @@ std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, c
   // prior prefers (reaching from above).
   auto capsule = [](double radius, double length, double zCentre) {
     LinkShape s;
-    s.type = geom::ShapeType::Capsule;
+    s.type = geom::ShapeType::kCapsule;
     s.size = Vec3(radius, length, 0);
     s.local = Pose::translation(Vec3(0, 0, zCentre));
     return s;
@@ -168,12 +169,12 @@ std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, c
   RobotLink& base = links[0];
   base.name = "base";
   base.parent = "world";
-  base.joint = kin::JointType::Trans3;
+  base.joint = kin::JointType::kTrans3;
   base.origin = Pose::translation(basePosition);
   base.lower = lower;
   base.upper = upper;
   LinkShape carriage;
-  carriage.type = geom::ShapeType::Box;
+  carriage.type = geom::ShapeType::kBox;
   carriage.size = Vec3(0.2, 0.2, 0.1);
   base.shapes.push_back(carriage);
 
@@ -183,14 +184,14 @@ std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, c
     RobotLink& l = links[i + 1];
     l.name = names[i];
     l.parent = links[i].name;
-    l.joint = kin::JointType::Ball;
+    l.joint = kin::JointType::kBall;
     l.origin = Pose::translation(Vec3(0, 0, offsets[i]));
     if (i < 2) {
       l.shapes.push_back(capsule(0.03, 0.24, -0.15) /* spans 0.3 m */);
     } else {
       l.shapes.push_back(capsule(0.03, 0.09, -0.075) /* spans 0.15 m */);
       LinkShape gripper;
-      gripper.type = geom::ShapeType::Box;
+      gripper.type = geom::ShapeType::kBox;
       gripper.size = Vec3(0.08, 0.08, 0.02);
       gripper.local = Pose::translation(Vec3(0, 0, -0.16));
       l.shapes.push_back(gripper);

@@ -235,11 +235,11 @@ class Validator {
         positive(o.size.y(), f + ".height", "height");
       } else {
         positiveSize(o.size, f + ".size");
-        if (o.kind == ObjectKind::Board && !(o.size.z() < std::min(o.size.x(), o.size.y())))
+        if (o.kind == ObjectKind::kBoard && !(o.size.z() < std::min(o.size.x(), o.size.y())))
           fail(f + ".size[2]", "a board lies flat: its thickness size[2] = " + num(o.size.z()) +
                                    " must be smaller than its length and width");
       }
-      if (!o.mesh.empty() && o.kind != ObjectKind::Cup) fail(f + ".mesh", "only cups have a mesh");
+      if (!o.mesh.empty() && o.kind != ObjectKind::kCup) fail(f + ".mesh", "only cups have a mesh");
       if (o.density < 0 || !std::isfinite(o.density))
         fail(f + ".density", "must be a positive number (kg/m^3), got " + num(o.density));
       pose(o.pose, f, true, "objects");
@@ -378,7 +378,7 @@ class Validator {
                                   ": list each link after its parent");
       }
       const int dim = kin::jointDim(l.joint);
-      if (l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic)
+      if (l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic)
         if (!l.axis.allFinite() || l.axis.norm() < 1e-9)
           fail(f + ".axis", "the joint axis must be a non-zero vector");
       if (l.lower.size() != l.upper.size() || (l.lower.size() != 0 && l.lower.size() != dim))
@@ -422,21 +422,21 @@ class Validator {
 
   void shape(const LinkShape& s, const std::string& f) {
     switch (s.type) {
-      case geom::ShapeType::Box:
+      case geom::ShapeType::kBox:
         positiveSize(s.size, f + ".size");
         break;
-      case geom::ShapeType::Cylinder:
+      case geom::ShapeType::kCylinder:
         positive(s.size.x(), f + ".radius", "radius");
         positive(s.size.y(), f + ".height", "height");
         break;
-      case geom::ShapeType::Sphere:
+      case geom::ShapeType::kSphere:
         positive(s.size.x(), f + ".radius", "radius");
         break;
-      case geom::ShapeType::Capsule:
+      case geom::ShapeType::kCapsule:
         positive(s.size.x(), f + ".radius", "radius");
         positive(s.size.y(), f + ".length", "length");
         break;
-      case geom::ShapeType::Mesh:
+      case geom::ShapeType::kMesh:
         if (s.mesh.empty()) fail(f + ".mesh", "a mesh shape needs a mesh file");
         break;
     }
@@ -445,18 +445,18 @@ class Validator {
 
   void objectiveCup() {
     const Objective& o = scene_.objective;
-    if (o.type == ObjectiveType::Tower) {
+    if (o.type == ObjectiveType::kTower) {
       if (!o.cup.empty()) fail("objective.cup", "'cup' applies to objective type cup_height only");
       return;
     }
     if (!o.cup.empty()) {
       const Object* c = scene_.findObject(o.cup);
       if (!c) fail("objective.cup", "no object named '" + o.cup + "'");
-      if (c->kind != ObjectKind::Cup)
+      if (c->kind != ObjectKind::kCup)
         fail("objective.cup", "'" + o.cup + "' is a " + objectKindName(c->kind) + ", not a cup");
       return;
     }
-    const auto cups = scene_.objectsOfKind(ObjectKind::Cup);
+    const auto cups = scene_.objectsOfKind(ObjectKind::kCup);
     if (cups.size() != 1)
       fail("objective.type", "objective type cup_height needs a cup: the scene has " +
                                  std::to_string(cups.size()) +

@@ -129,7 +129,7 @@ class Writer {
   void objective(const Objective& o) {
     out_ << "objective:\n";
     out_ << "  type: " << objectiveTypeName(o.type) << "\n";
-    if (o.type == ObjectiveType::CupHeight && !o.cup.empty())
+    if (o.type == ObjectiveType::kCupHeight && !o.cup.empty())
       out_ << "  cup: " << str(o.cup) << "\n";
     out_ << "  support_precision: " << num(o.supportPrecision) << "\n";
     out_ << "  spread_weight: " << num(o.spreadWeight) << "\n";
@@ -139,7 +139,7 @@ class Writer {
     out_ << "  formulation: " << formulationName(o.formulation) << "\n";
     out_ << "  stability_margin: " << num(o.stabilityMargin) << "\n";
     out_ << "  clearance: " << num(o.clearance) << "\n";
-    if (o.type == ObjectiveType::Tower)
+    if (o.type == ObjectiveType::kTower)
       out_ << "  depth_reward: " << num(o.depthReward) << "\n";
     else
       out_ << "  height_reward: " << num(o.heightReward) << "\n";
@@ -175,7 +175,7 @@ class Writer {
     out_ << "    - name: " << str(l.name) << "\n";
     out_ << "      parent: " << str(l.parent) << "\n";
     out_ << "      joint: " << kin::jointTypeName(l.joint) << "\n";
-    if (l.joint == kin::JointType::Hinge || l.joint == kin::JointType::Prismatic)
+    if (l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic)
       out_ << "      axis: " << list(l.axis) << "\n";
     pose(l.origin, "      ", false);
     if (l.lower.size() > 0 || l.upper.size() > 0) {
@@ -194,21 +194,21 @@ class Writer {
              bool positionRequired) {
     out_ << typePrefix << "type: " << geom::shapeTypeName(s.type) << "\n";
     switch (s.type) {
-      case geom::ShapeType::Box:
+      case geom::ShapeType::kBox:
         out_ << in << "size: " << list(s.size) << "\n";
         break;
-      case geom::ShapeType::Cylinder:
+      case geom::ShapeType::kCylinder:
         out_ << in << "radius: " << num(s.size.x()) << "\n";
         out_ << in << "height: " << num(s.size.y()) << "\n";
         break;
-      case geom::ShapeType::Sphere:
+      case geom::ShapeType::kSphere:
         out_ << in << "radius: " << num(s.size.x()) << "\n";
         break;
-      case geom::ShapeType::Capsule:
+      case geom::ShapeType::kCapsule:
         out_ << in << "radius: " << num(s.size.x()) << "\n";
         out_ << in << "length: " << num(s.size.y()) << "\n";
         break;
-      case geom::ShapeType::Mesh:
+      case geom::ShapeType::kMesh:
         out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
         break;
     }

@@ -18,7 +18,7 @@ class PairScene {
     for (const char* name : {"a", "b"}) {
       kin::Frame f;
       f.name = name;
-      f.joint.type = kin::JointType::Free;
+      f.joint.type = kin::JointType::kFree;
       f.shapes.push_back({name[0] == 'a' ? a : b, Pose()});
       kin_.addFrame(f);
     }
@@ -87,22 +87,22 @@ inline Vec3 worldSupport(const geom::Shape& s, const Pose& pose, const Vec3& u) 
   const auto sgn = [](double x) { return x >= 0 ? 1.0 : -1.0; };
   Vec3 p = Vec3::Zero();
   switch (s.type) {
-    case geom::ShapeType::Box:
+    case geom::ShapeType::kBox:
       p = 0.5 * Vec3(sgn(l.x()) * s.size.x(), sgn(l.y()) * s.size.y(), sgn(l.z()) * s.size.z());
       break;
-    case geom::ShapeType::Cylinder: {
+    case geom::ShapeType::kCylinder: {
       const double rxy = l.head<2>().norm();
       if (rxy > 0) p.head<2>() = s.size[0] / rxy * l.head<2>();
       p.z() = 0.5 * s.size[1] * sgn(l.z());
       break;
     }
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       p = s.size[0] * l.normalized();
       break;
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       p = s.size[0] * l.normalized() + Vec3(0, 0, 0.5 * s.size[1] * sgn(l.z()));
       break;
-    case geom::ShapeType::Mesh: {
+    case geom::ShapeType::kMesh: {
       double best = -1e300;
       for (const Vec3& v : s.mesh->vertices)
         if (v.dot(l) > best) best = v.dot(l), p = v;

@@ -35,14 +35,14 @@ class ArmScene {
     kin::Frame base;
     base.name = "base";
     base.origin = Pose(Vec3(0.1, -0.2, 0.3), test::axisAngle(0.3, Vec3(0, 0, 1)));
-    base.joint.type = kin::JointType::TransXYPhi;
+    base.joint.type = kin::JointType::kTransXYPhi;
     const int baseIdx = kin_.addFrame(base);
 
     kin::Frame link;
     link.name = "link";
     link.parent = baseIdx;
     link.origin = Pose(Vec3(0.2, 0.1, 0.4), test::axisAngle(0.5, Vec3(1, -1, 0)));
-    link.joint.type = kin::JointType::Hinge;
+    link.joint.type = kin::JointType::kHinge;
     link.joint.axis = Vec3(0.2, 1.0, 0.3);
     link.shapes.push_back({a, Pose(Vec3(0.3, 0.0, 0.05), test::axisAngle(0.4, Vec3(1, 2, 3)))});
     const int linkIdx = kin_.addFrame(link);
@@ -52,10 +52,10 @@ class ArmScene {
     if (chain) {
       obj.parent = linkIdx;
       obj.origin = Pose(Vec3(0.5, 0.1, 0.0), test::axisAngle(-0.7, Vec3(0, 1, 1)));
-      obj.joint.type = kin::JointType::Hinge;
+      obj.joint.type = kin::JointType::kHinge;
       obj.joint.axis = Vec3(1.0, 0.2, -0.4);
     } else {
-      obj.joint.type = kin::JointType::Free;
+      obj.joint.type = kin::JointType::kFree;
     }
     obj.shapes.push_back({b, Pose(Vec3(0.02, -0.03, 0.04), test::axisAngle(1.1, Vec3(3, 1, 2)))});
     kin_.addFrame(obj);

@@ -39,7 +39,7 @@ struct Scene {
     for (int i = 0; i < n; ++i) {
       kin::Frame f;
       f.name = "obj" + std::to_string(i);
-      f.joint.type = kin::JointType::Free;
+      f.joint.type = kin::JointType::kFree;
       f.shapes.push_back({randomShape(rng, scale), Pose()});
       kin.addFrame(f);
     }
@@ -200,7 +200,7 @@ struct FilterScene {
     kin::Frame link;
     link.name = "link";
     link.parent = b;
-    link.joint.type = kin::JointType::Hinge;
+    link.joint.type = kin::JointType::kHinge;
     link.shapes.push_back({Shape::cylinder(0.1, 0.5), Pose::translation(Vec3(0.05, 0, 0))});
     kin.addFrame(link);
     kin::Frame obj;

@@ -27,7 +27,7 @@ TEST_P(SeparatingAxis, DistanceIsTheLargestProjectionGap) {
   const auto [ia, ib] = GetParam();
   const Shape& a = table[ia].second;
   const Shape& b = table[ib].second;
-  const bool curved = a.type == geom::ShapeType::Cylinder || b.type == geom::ShapeType::Cylinder;
+  const bool curved = a.type == geom::ShapeType::kCylinder || b.type == geom::ShapeType::kCylinder;
   const double tol = curved ? 1e-8 : 1e-10;
   test::PairScene s(a, b);
   Rng rng(1000 + 10 * ia + ib);

@@ -21,7 +21,7 @@ TEST(Shape, ExtentsAndSupportAreas) {
   const Shape cap = Shape::capsule(0.1, 0.5);
   EXPECT_DOUBLE_EQ(cap.topHeight(), 0.35);
   EXPECT_TRUE(Shape::sphere(0.2).supportHalfExtents().isZero());
-  EXPECT_STREQ(shapeTypeName(ShapeType::Capsule), "capsule");
+  EXPECT_STREQ(shapeTypeName(ShapeType::kCapsule), "capsule");
 }
 
 class MeshFile : public ::testing::Test {

@@ -74,7 +74,7 @@ TEST_F(Tower3Document, MissingMassGetsTheKindsDefault) {
   const PlanDocument d = parsePlan(doc.dump(), "plan.json");
   EXPECT_NEAR(
       d.best->objects[2].mass,
-      scene::defaultDensity(scene::ObjectKind::Cylinder) * 3.14159265358979 * 0.05 * 0.05 * 0.2,
+      scene::defaultDensity(scene::ObjectKind::kCylinder) * 3.14159265358979 * 0.05 * 0.05 * 0.2,
       1e-9);
 }
 

@@ -107,7 +107,7 @@ TEST(KinJacobian, RotationErrorIsZeroAtTargetAndBoundedByPi) {
   kin::Model m;
   kin::Frame f;
   f.name = "r";
-  f.joint.type = kin::JointType::Hinge;
+  f.joint.type = kin::JointType::kHinge;
   f.joint.axis = Vec3::UnitZ();
   m.addFrame(f);
   kin::Data d(m);

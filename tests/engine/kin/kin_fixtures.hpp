@@ -27,15 +27,15 @@ inline kin::Model allJointsModel(uint64_t seed = 7) {
     f.joint.axis = axis;
     return m.addFrame(f);
   };
-  const int base = add("base", -1, kin::JointType::Trans3);
-  const int ball = add("ball", base, kin::JointType::Ball);
-  const int hinge = add("hinge", ball, kin::JointType::Hinge, Vec3(0.3, -0.5, 0.8));
-  const int free = add("free", hinge, kin::JointType::Free);
-  const int txy = add("txyphi", free, kin::JointType::TransXYPhi);
-  const int pri = add("prismatic", txy, kin::JointType::Prismatic, Vec3(1, 2, -0.5));
-  add("tip", pri, kin::JointType::Fixed);
-  const int b2 = add("branch_hinge", ball, kin::JointType::Hinge, Vec3::UnitX());
-  add("branch_ball", b2, kin::JointType::Ball);
+  const int base = add("base", -1, kin::JointType::kTrans3);
+  const int ball = add("ball", base, kin::JointType::kBall);
+  const int hinge = add("hinge", ball, kin::JointType::kHinge, Vec3(0.3, -0.5, 0.8));
+  const int free = add("free", hinge, kin::JointType::kFree);
+  const int txy = add("txyphi", free, kin::JointType::kTransXYPhi);
+  const int pri = add("prismatic", txy, kin::JointType::kPrismatic, Vec3(1, 2, -0.5));
+  add("tip", pri, kin::JointType::kFixed);
+  const int b2 = add("branch_hinge", ball, kin::JointType::kHinge, Vec3::UnitX());
+  add("branch_ball", b2, kin::JointType::kBall);
   return m;
 }
 

@@ -39,14 +39,14 @@ TEST(KinModel, ConfigurationLayoutFollowsFrameOrder) {
 
 TEST(KinModel, RejectsProgrammerErrors) {
   kin::Model m;
-  m.addFrame(makeFrame("a", -1, kin::JointType::Fixed));
-  EXPECT_THROW(m.addFrame(makeFrame("a", -1, kin::JointType::Fixed)), std::invalid_argument);
-  EXPECT_THROW(m.addFrame(makeFrame("b", 5, kin::JointType::Fixed)), std::invalid_argument);
-  EXPECT_THROW(m.addFrame(makeFrame("", 0, kin::JointType::Fixed)), std::invalid_argument);
-  kin::Frame h = makeFrame("h", 0, kin::JointType::Hinge);
+  m.addFrame(makeFrame("a", -1, kin::JointType::kFixed));
+  EXPECT_THROW(m.addFrame(makeFrame("a", -1, kin::JointType::kFixed)), std::invalid_argument);
+  EXPECT_THROW(m.addFrame(makeFrame("b", 5, kin::JointType::kFixed)), std::invalid_argument);
+  EXPECT_THROW(m.addFrame(makeFrame("", 0, kin::JointType::kFixed)), std::invalid_argument);
+  kin::Frame h = makeFrame("h", 0, kin::JointType::kHinge);
   h.joint.axis = Vec3::Zero();
   EXPECT_THROW(m.addFrame(h), std::invalid_argument);
-  kin::Frame l = makeFrame("l", 0, kin::JointType::Trans3);
+  kin::Frame l = makeFrame("l", 0, kin::JointType::kTrans3);
   l.joint.lower = VecX::Zero(2);
   l.joint.upper = VecX::Ones(2);
   EXPECT_THROW(m.addFrame(l), std::invalid_argument);
@@ -54,11 +54,11 @@ TEST(KinModel, RejectsProgrammerErrors) {
 
 TEST(KinModel, LimitsDefaultToUnbounded) {
   kin::Model m;
-  kin::Frame f = makeFrame("base", -1, kin::JointType::Trans3);
+  kin::Frame f = makeFrame("base", -1, kin::JointType::kTrans3);
   f.joint.lower = Vec3(-1, -2, 0);
   f.joint.upper = Vec3(1, 2, 0.5);
   m.addFrame(f);
-  m.addFrame(makeFrame("arm", 0, kin::JointType::Hinge));
+  m.addFrame(makeFrame("arm", 0, kin::JointType::kHinge));
   EXPECT_EQ(m.lowerLimits()[1], -2);
   EXPECT_EQ(m.upperLimits()[2], 0.5);
   EXPECT_TRUE(std::isinf(m.lowerLimits()[3]));
@@ -67,14 +67,14 @@ TEST(KinModel, LimitsDefaultToUnbounded) {
 TEST(KinForward, AnalyticPosesOfEachJoint) {
   kin::Model m;
   const int base =
-      m.addFrame(makeFrame("base", -1, kin::JointType::Trans3, Pose::translation(Vec3(0, 0, 1))));
+      m.addFrame(makeFrame("base", -1, kin::JointType::kTrans3, Pose::translation(Vec3(0, 0, 1))));
   kin::Frame hinge =
-      makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(1, 0, 0)));
+      makeFrame("hinge", base, kin::JointType::kHinge, Pose::translation(Vec3(1, 0, 0)));
   hinge.joint.axis = Vec3::UnitZ();
   const int h = m.addFrame(hinge);
   const int tip =
-      m.addFrame(makeFrame("tip", h, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
-  const int obj = m.addFrame(makeFrame("obj", tip, kin::JointType::TransXYPhi));
+      m.addFrame(makeFrame("tip", h, kin::JointType::kFixed, Pose::translation(Vec3(0.5, 0, 0))));
+  const int obj = m.addFrame(makeFrame("obj", tip, kin::JointType::kTransXYPhi));
   kin::Data d(m);
   VecX q(7);
   q << 0.1, 0.2, 0.3, M_PI / 2, 0.2, -0.1, M_PI / 4;
@@ -90,8 +90,8 @@ TEST(KinForward, AnalyticPosesOfEachJoint) {
 
 TEST(KinForward, BallJointNormalizesItsQuaternion) {
   kin::Model m;
-  m.addFrame(makeFrame("b", -1, kin::JointType::Ball));
-  m.addFrame(makeFrame("t", 0, kin::JointType::Fixed, Pose::translation(Vec3(1, 0, 0))));
+  m.addFrame(makeFrame("b", -1, kin::JointType::kBall));
+  m.addFrame(makeFrame("t", 0, kin::JointType::kFixed, Pose::translation(Vec3(1, 0, 0))));
   kin::Data d(m);
   const Quat r(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
   VecX q(4);
@@ -103,13 +103,13 @@ TEST(KinForward, BallJointNormalizesItsQuaternion) {
 TEST(KinSwitch, ReparentKeepPoseAttachesWithoutMoving) {
   // A gripper on a hinge and an object on a table; grasp = reparent the object to the gripper.
   kin::Model m;
-  kin::Frame arm = makeFrame("arm", -1, kin::JointType::Hinge, Pose::translation(Vec3(0, 0, 0.5)));
+  kin::Frame arm = makeFrame("arm", -1, kin::JointType::kHinge, Pose::translation(Vec3(0, 0, 0.5)));
   arm.joint.axis = Vec3::UnitZ();
   const int a = m.addFrame(arm);
-  m.addFrame(makeFrame("gripper", a, kin::JointType::Fixed, Pose::translation(Vec3(0.6, 0, 0))));
-  const int table = m.addFrame(makeFrame("table", -1, kin::JointType::Fixed));
+  m.addFrame(makeFrame("gripper", a, kin::JointType::kFixed, Pose::translation(Vec3(0.6, 0, 0))));
+  const int table = m.addFrame(makeFrame("table", -1, kin::JointType::kFixed));
   const int obj = m.addFrame(
-      makeFrame("obj", table, kin::JointType::TransXYPhi, Pose::translation(Vec3(0, 0, 0.5))));
+      makeFrame("obj", table, kin::JointType::kTransXYPhi, Pose::translation(Vec3(0, 0, 0.5))));
   VecX q(4);
   q << 0.3, 0.6, 0.05, 0.2;
   kin::Data d(m);
@@ -137,13 +137,13 @@ TEST(KinSwitch, ReparentKeepPoseAttachesWithoutMoving) {
 TEST(KinSwitch, ReparentPutsObjectOnSupportAndRenumbersForParentOrder) {
   // obj (frame 0) is placed on a support that comes later in the frame order.
   kin::Model m;
-  const int obj = m.addFrame(makeFrame("obj", -1, kin::JointType::Free));
-  m.addFrame(makeFrame("obj_child", obj, kin::JointType::Hinge));
-  const int support = m.addFrame(makeFrame("support", -1, kin::JointType::Trans3));
+  const int obj = m.addFrame(makeFrame("obj", -1, kin::JointType::kFree));
+  m.addFrame(makeFrame("obj_child", obj, kin::JointType::kHinge));
+  const int support = m.addFrame(makeFrame("support", -1, kin::JointType::kTrans3));
   VecX q(11);
   q << 1, 2, 3, 1, 0, 0, 0, 0.7, 0.1, 0.2, 0.3;
   kin::Joint place;
-  place.type = kin::JointType::TransXYPhi;
+  place.type = kin::JointType::kTransXYPhi;
   VecX value(3);
   value << 0.05, -0.05, 0.3;
   const kin::SwitchResult s =
@@ -169,14 +169,14 @@ TEST(KinSwitch, ReparentPutsObjectOnSupportAndRenumbersForParentOrder) {
 // finite differences.
 TEST(KinSwitch, ReattachKeepsIndicesAndRunsInTopologicalOrder) {
   kin::Model m;
-  m.addFrame(makeFrame("object", -1, kin::JointType::Fixed, Pose::translation(Vec3(0.5, 0, 0))));
-  m.addFrame(makeFrame("stacked", 0, kin::JointType::Fixed, Pose::translation(Vec3(0, 0, 0.1))));
-  const int base = m.addFrame(makeFrame("base", -1, kin::JointType::Trans3));
+  m.addFrame(makeFrame("object", -1, kin::JointType::kFixed, Pose::translation(Vec3(0.5, 0, 0))));
+  m.addFrame(makeFrame("stacked", 0, kin::JointType::kFixed, Pose::translation(Vec3(0, 0, 0.1))));
+  const int base = m.addFrame(makeFrame("base", -1, kin::JointType::kTrans3));
   kin::Frame hinge =
-      makeFrame("hinge", base, kin::JointType::Hinge, Pose::translation(Vec3(0, 0, 1)));
+      makeFrame("hinge", base, kin::JointType::kHinge, Pose::translation(Vec3(0, 0, 1)));
   hinge.joint.axis = Vec3::UnitX();
   const int h = m.addFrame(hinge);
-  const int grip = m.addFrame(makeFrame("grip", h, kin::JointType::Free));
+  const int grip = m.addFrame(makeFrame("grip", h, kin::JointType::kFree));
   const Pose origin(Vec3(0.1, 0.2, -0.3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitY())));
   const kin::Model r = kin::reattach(m, 0, grip, origin);
   ASSERT_EQ(r.numFrames(), m.numFrames());
@@ -209,8 +209,8 @@ TEST(KinSwitch, ReattachKeepsIndicesAndRunsInTopologicalOrder) {
 
 TEST(KinSwitch, RejectsCycles) {
   kin::Model m;
-  const int a = m.addFrame(makeFrame("a", -1, kin::JointType::Fixed));
-  const int b = m.addFrame(makeFrame("b", a, kin::JointType::Fixed));
+  const int a = m.addFrame(makeFrame("a", -1, kin::JointType::kFixed));
+  const int b = m.addFrame(makeFrame("b", a, kin::JointType::kFixed));
   EXPECT_THROW(kin::reparent(m, VecX(), a, b, kin::Joint(), Pose()), std::invalid_argument);
 }
 

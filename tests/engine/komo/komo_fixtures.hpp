@@ -35,7 +35,7 @@ inline World paperWorld() {
   s.tables = {table, build};
   scene::Object box;
   box.name = "box";
-  box.kind = scene::ObjectKind::Block;
+  box.kind = scene::ObjectKind::kBlock;
   box.size = Vec3(0.1, 0.1, 0.1);
   box.pose = Pose::translation(Vec3(0.2, 0.1, 0.65));
   box.on = "table";
@@ -45,7 +45,7 @@ inline World paperWorld() {
   scene::RobotLink manip;
   manip.name = "manip";
   manip.parent = e.link;
-  manip.joint = kin::JointType::Free;
+  manip.joint = kin::JointType::kFree;
   manip.origin = Pose::translation(e.point);
   s.robot.push_back(manip);
 

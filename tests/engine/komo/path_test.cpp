@@ -149,7 +149,7 @@ TEST(KomoPath, PhasesMustKeepFramesAndLayout) {
   kin::Model bigger = *w.model;
   kin::Frame extra;
   extra.name = "extra";
-  extra.joint.type = kin::JointType::Hinge;
+  extra.joint.type = kin::JointType::kHinge;
   bigger.addFrame(extra);
   EXPECT_THROW(path.addPhase(5, std::make_shared<kin::Model>(bigger)), std::invalid_argument);
   // Phases must start after the previous one and inside the path.

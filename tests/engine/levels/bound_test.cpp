@@ -15,7 +15,7 @@ namespace {
 scene::Object piece(scene::ObjectKind kind, double height) {
   scene::Object o;
   o.kind = kind;
-  o.size = kind == scene::ObjectKind::Cylinder || kind == scene::ObjectKind::Cup
+  o.size = kind == scene::ObjectKind::kCylinder || kind == scene::ObjectKind::kCup
                ? Vec3(0.05, height, 0)
                : Vec3(0.1, 0.1, height);
   return o;
@@ -33,9 +33,9 @@ TEST(RewardBound, AlternatingColumnOfThePieces) {
   using K = scene::ObjectKind;
   scene::Scene s;
   // 3 pillars (a cylinder of 0.2, blocks of 0.15 and 0.12), boards of 0.02 and 0.03, a cup
-  s.objects = {piece(K::Cylinder, 0.2), piece(K::Block, 0.15), piece(K::Block, 0.12),
-               piece(K::Board, 0.02),   piece(K::Board, 0.03), piece(K::Cup, 0.1)};
-  s.objective.type = scene::ObjectiveType::CupHeight;
+  s.objects = {piece(K::kCylinder, 0.2), piece(K::kBlock, 0.15), piece(K::kBlock, 0.12),
+               piece(K::kBoard, 0.02),   piece(K::kBoard, 0.03), piece(K::kCup, 0.1)};
+  s.objective.type = scene::ObjectiveType::kCupHeight;
   RewardBound b = rewardBound(s);
   EXPECT_EQ(b.pillars, 3);
   EXPECT_EQ(b.boards, 2);
@@ -46,18 +46,18 @@ TEST(RewardBound, AlternatingColumnOfThePieces) {
   EXPECT_NEAR(b.height, 0.52, 1e-12);
   EXPECT_NEAR(b.reward, 50 * 0.52, 1e-9);
   // without blocks the cup needs a board on top: cylinders 0.2 and boards 0.02, 0.03
-  s.objects = {piece(K::Cylinder, 0.2), piece(K::Cylinder, 0.2), piece(K::Cylinder, 0.2),
-               piece(K::Board, 0.02),   piece(K::Board, 0.03),   piece(K::Cup, 0.1)};
+  s.objects = {piece(K::kCylinder, 0.2), piece(K::kCylinder, 0.2), piece(K::kCylinder, 0.2),
+               piece(K::kBoard, 0.02),   piece(K::kBoard, 0.03),   piece(K::kCup, 0.1)};
   b = rewardBound(s);
   EXPECT_NEAR(b.height, 0.45, 1e-12);  // 2 x (0.2) + 0.02 + 0.03
   EXPECT_EQ(b.depth, 5);               // c b c b cup (c b c b c leaves the cup no seat)
   // tower objective: 10 x depth + 0.2 (pillars + 4 boards + cup)
-  s.objective.type = scene::ObjectiveType::Tower;
+  s.objective.type = scene::ObjectiveType::kTower;
   b = rewardBound(s);
   EXPECT_NEAR(b.reward, 10 * 5 + 0.2 * (3 + 8 + 1), 1e-9);
   // more boards than pillars: the column ends on a board, 2 P
-  s.objects = {piece(K::Cylinder, 0.2), piece(K::Board, 0.02), piece(K::Board, 0.02),
-               piece(K::Board, 0.02)};
+  s.objects = {piece(K::kCylinder, 0.2), piece(K::kBoard, 0.02), piece(K::kBoard, 0.02),
+               piece(K::kBoard, 0.02)};
   EXPECT_EQ(rewardBound(s).depth, 2);
   EXPECT_EQ(rewardBound(s).height, 0.0);  // no cup
 }

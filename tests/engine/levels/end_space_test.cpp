@@ -18,9 +18,9 @@ using scene::ObjectKind;
 // cyl1, cyl2 (r 0.05, h 0.2) and a 0.3 x 0.5 board.
 scene::Scene boardOnTwoCylinders(Structure* st) {
   const scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("cyl2", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("cyl2", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   *st = initialStructure(sc);
   place(sc, *st, "cyl1", {"build"});
@@ -49,11 +49,11 @@ TEST(EndSpace, TermsOfBoardOnTwoCylinders) {
 
 TEST(EndSpace, JacobianMatchesFiniteDifferencesDenseAndSparse) {
   scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("blk", ObjectKind::Block, Vec3(0.08, 0.1, 0.2), Vec3(-0.3, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
-      object("blk2", ObjectKind::Block, Vec3(0.06, 0.07, 0.1), Vec3(0.6, 0, 0.65), "table"),
-      object("cyl3", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(0.8, 0, 0.7), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("blk", ObjectKind::kBlock, Vec3(0.08, 0.1, 0.2), Vec3(-0.3, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("blk2", ObjectKind::kBlock, Vec3(0.06, 0.07, 0.1), Vec3(0.6, 0, 0.65), "table"),
+      object("cyl3", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(0.8, 0, 0.7), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});
@@ -101,9 +101,9 @@ TEST(EndSpace, BoardOnTwoCylindersSpreadsThemToTheBoardEnds) {
 
 TEST(EndSpace, UnequalSupportHeightsAreInfeasible) {
   scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("blk", ObjectKind::Block, Vec3(0.08, 0.08, 0.1), Vec3(-0.3, 0, 0.65), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("blk", ObjectKind::kBlock, Vec3(0.08, 0.08, 0.1), Vec3(-0.3, 0, 0.65), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});
@@ -117,11 +117,11 @@ TEST(EndSpace, UnequalSupportHeightsAreInfeasible) {
 
 TEST(EndSpace, CylindersOnOneBoardDoNotOverlapAndStayOnIt) {
   scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.2, 0.2, 0.02), Vec3(0.3, 0, 0.61), "table"),
-      object("cyl2", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
-      object("cyl3", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.1, 0, 0.7), "table"),
-      object("blk", ObjectKind::Block, Vec3(0.06, 0.06, 0.1), Vec3(0.1, 0.3, 0.65), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.2, 0.2, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl2", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
+      object("cyl3", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.1, 0, 0.7), "table"),
+      object("blk", ObjectKind::kBlock, Vec3(0.06, 0.06, 0.1), Vec3(0.1, 0.3, 0.65), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});

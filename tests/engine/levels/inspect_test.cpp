@@ -18,9 +18,9 @@ using scene::ObjectKind;
 // placement fixes (EndSpace.UnequalSupportHeightsAreInfeasible).
 TEST(Level1Violations, UnequalSupportHeightsNameTheBoardAndTheLowSupporter) {
   const scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("blk", ObjectKind::Block, Vec3(0.08, 0.08, 0.1), Vec3(-0.3, 0, 0.65), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("blk", ObjectKind::kBlock, Vec3(0.08, 0.08, 0.1), Vec3(-0.3, 0, 0.65), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});
@@ -53,9 +53,9 @@ TEST(Level1Violations, UnequalSupportHeightsNameTheBoardAndTheLowSupporter) {
 
 TEST(Level1Violations, AFeasibleStateHasNone) {
   const scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
-      object("cyl2", ObjectKind::Cylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.5, 0, 0.7), "table"),
+      object("cyl2", ObjectKind::kCylinder, Vec3(0.05, 0.2, 0), Vec3(-0.3, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});

@@ -63,11 +63,11 @@ TEST(Reach, AHingeChainSumsItsOffsets) {
   scene::RobotLink a = stem, b = stem;
   a.name = "a";
   a.parent = "stem";
-  a.joint = kin::JointType::Hinge;
+  a.joint = kin::JointType::kHinge;
   a.origin = Pose::translation(Vec3(0, 0, 0.2));
   b.name = "b";
   b.parent = "a";
-  b.joint = kin::JointType::Hinge;
+  b.joint = kin::JointType::kHinge;
   b.axis = Vec3::UnitX();
   b.origin = Pose::translation(Vec3(0, 0.3, 0.4));
   s.robot = {stem, a, b};
@@ -83,9 +83,9 @@ TEST(Reach, AHingeChainSumsItsOffsets) {
 TEST(Reach, RowsAndTheirJacobian) {
   const scene::Scene sc = withRobot(
       towerScene({
-          object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-          object("board1", ObjectKind::Board, Vec3(0.3, 0.4, 0.02), Vec3(0.3, 0, 0.61), "table"),
-          object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(-0.2, 0, 0.7), "table"),
+          object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+          object("board1", ObjectKind::kBoard, Vec3(0.3, 0.4, 0.02), Vec3(0.3, 0, 0.61), "table"),
+          object("cyl2", ObjectKind::kCylinder, kCyl, Vec3(-0.2, 0, 0.7), "table"),
       }),
       // The build table's centre (y = 1.2) lies 0.1 beyond the box (y <= 1.1): the rows are
       // active around the solution, in y.
@@ -108,11 +108,11 @@ TEST(Reach, AColumnAboveTheReachIsInfeasible) {
   // The bound's top: 1.6 + zUp - 0.05 - 0.17, plus the radius 0.6 straight up, plus the
   // cylinder's radius 0.05 (the end effector may hold it off its centre): 1.98 + zUp.
   const std::vector<scene::Object> objects = {
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.2, 0.2, 0.02), Vec3(0.3, 0, 0.61), "table"),
-      object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(-0.2, 0, 0.7), "table"),
-      object("board2", ObjectKind::Board, Vec3(0.2, 0.2, 0.02), Vec3(0.6, 0, 0.61), "table"),
-      object("cyl3", ObjectKind::Cylinder, kCyl, Vec3(0.1, 0.3, 0.7), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.2, 0.2, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl2", ObjectKind::kCylinder, kCyl, Vec3(-0.2, 0, 0.7), "table"),
+      object("board2", ObjectKind::kBoard, Vec3(0.2, 0.2, 0.02), Vec3(0.6, 0, 0.61), "table"),
+      object("cyl3", ObjectKind::kCylinder, kCyl, Vec3(0.1, 0.3, 0.7), "table"),
   };
   auto solve = [&](double zUp, bool third) {
     const scene::Scene sc = withRobot(towerScene(objects), 0.8, zUp);

@@ -40,9 +40,9 @@ std::vector<double> rowsOf(EndSpaceProblem& p, const VecX& x, TermKind k, int bo
 // A board on one cylinder carrying a block: one round patch (the cylinder's top).
 TEST(Stability, JacobianOnARoundPatch) {
   const scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.4, 0.02), Vec3(0.3, 0, 0.61), "table"),
-      object("blk", ObjectKind::Block, Vec3(0.06, 0.08, 0.12), Vec3(0.6, 0, 0.66), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.4, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("blk", ObjectKind::kBlock, Vec3(0.06, 0.08, 0.12), Vec3(0.6, 0, 0.66), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});
@@ -59,12 +59,12 @@ TEST(Stability, JacobianOnARoundPatch) {
 // bridging a cylinder and a block of equal height (two patches: the hull's 16 rows).
 TEST(Stability, JacobianOnBoxPatchesAndAHull) {
   const scene::Scene sc = towerScene({
-      object("blk1", ObjectKind::Block, Vec3(0.08, 0.1, 0.2), Vec3(-0.6, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.4, 0.02), Vec3(-0.2, 0, 0.61), "table"),
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(0.1, 0, 0.7), "table"),
-      object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(0.3, 0, 0.7), "table"),
-      object("blk2", ObjectKind::Block, Vec3(0.07, 0.09, 0.2), Vec3(0.5, 0, 0.7), "table"),
-      object("board2", ObjectKind::Board, Vec3(0.3, 0.5, 0.02), Vec3(0.8, 0, 0.61), "table"),
+      object("blk1", ObjectKind::kBlock, Vec3(0.08, 0.1, 0.2), Vec3(-0.6, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.4, 0.02), Vec3(-0.2, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(0.1, 0, 0.7), "table"),
+      object("cyl2", ObjectKind::kCylinder, kCyl, Vec3(0.3, 0, 0.7), "table"),
+      object("blk2", ObjectKind::kBlock, Vec3(0.07, 0.09, 0.2), Vec3(0.5, 0, 0.7), "table"),
+      object("board2", ObjectKind::kBoard, Vec3(0.3, 0.5, 0.02), Vec3(0.8, 0, 0.61), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "blk1", {"build"});
@@ -87,13 +87,13 @@ TEST(Stability, JacobianOnBoxPatchesAndAHull) {
 // lower board carries its top cylinder entirely and half the bridge's load at that cylinder.
 scene::Scene bridgeScene(Structure* st) {
   const scene::Scene sc = towerScene({
-      object("cylA", ObjectKind::Cylinder, kCyl, Vec3(-0.8, 0, 0.7), "table"),
-      object("cylB", ObjectKind::Cylinder, kCyl, Vec3(-0.6, 0, 0.7), "table"),
-      object("boardA", ObjectKind::Board, Vec3(0.2, 0.2, 0.02), Vec3(-0.3, 0, 0.61), "table"),
-      object("boardB", ObjectKind::Board, Vec3(0.2, 0.2, 0.02), Vec3(0.0, 0, 0.61), "table"),
-      object("cylC", ObjectKind::Cylinder, kCyl, Vec3(0.3, 0, 0.7), "table"),
-      object("cylD", ObjectKind::Cylinder, kCyl, Vec3(0.5, 0, 0.7), "table"),
-      object("bridge", ObjectKind::Board, Vec3(0.2, 0.6, 0.02), Vec3(0.8, 0, 0.61), "table"),
+      object("cylA", ObjectKind::kCylinder, kCyl, Vec3(-0.8, 0, 0.7), "table"),
+      object("cylB", ObjectKind::kCylinder, kCyl, Vec3(-0.6, 0, 0.7), "table"),
+      object("boardA", ObjectKind::kBoard, Vec3(0.2, 0.2, 0.02), Vec3(-0.3, 0, 0.61), "table"),
+      object("boardB", ObjectKind::kBoard, Vec3(0.2, 0.2, 0.02), Vec3(0.0, 0, 0.61), "table"),
+      object("cylC", ObjectKind::kCylinder, kCyl, Vec3(0.3, 0, 0.7), "table"),
+      object("cylD", ObjectKind::kCylinder, kCyl, Vec3(0.5, 0, 0.7), "table"),
+      object("bridge", ObjectKind::kBoard, Vec3(0.2, 0.6, 0.02), Vec3(0.8, 0, 0.61), "table"),
   });
   *st = initialStructure(sc);
   place(sc, *st, "cylA", {"build"});
@@ -141,8 +141,8 @@ TEST(Stability, BridgeSharesItsLoadAndRowsStayLocal) {
 // tips; the stable one moves it back to the rim of the shrunk disc.
 TEST(Stability, HoldsWhereThePapersNlpLetsTheBoardTip) {
   scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   sc.objective.centringWeightSingle = 0;
   sc.objective.centringWeightSeveral = 0;
@@ -156,11 +156,11 @@ TEST(Stability, HoldsWhereThePapersNlpLetsTheBoardTip) {
   VecX start = VecX::Zero(6);
   start[3] = 0.09;
   Rng rng(0);
-  for (scene::Formulation f : {scene::Formulation::Paper, scene::Formulation::Stable}) {
+  for (scene::Formulation f : {scene::Formulation::kPaper, scene::Formulation::kStable}) {
     sc.objective.formulation = f;
     const EndSpaceResult r = solveEndSpace(sc, st, defaultEndSpaceSolverOptions(), rng, {}, &start);
     ASSERT_TRUE(r.feasible) << scene::formulationName(f) << ": " << r.report.summary();
-    if (f == scene::Formulation::Paper) {
+    if (f == scene::Formulation::kPaper) {
       EXPECT_NEAR(offset(r), 0.09, 1e-9);
     } else {
       EXPECT_LE(offset(r), 0.04 + 1e-4);
@@ -173,9 +173,9 @@ TEST(Stability, HoldsWhereThePapersNlpLetsTheBoardTip) {
 // radius (0.04) of the segment between the cylinder tops.
 TEST(Stability, CapsuleOfTwoCylinders) {
   const scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-      object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(-0.3, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.4, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("cyl2", ObjectKind::kCylinder, kCyl, Vec3(-0.3, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.4, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
   });
   Structure st = initialStructure(sc);
   place(sc, st, "cyl1", {"build"});
@@ -207,7 +207,7 @@ TEST(Stability, PaperFormulationHasNeitherStabilityNorNonPenetration) {
   EndSpaceProblem stable(sc, st);
   EXPECT_GT(countKind(stable, TermKind::kStability), 0);
   EXPECT_GT(countKind(stable, TermKind::kNonPenetration), 0);
-  sc.objective.formulation = scene::Formulation::Paper;
+  sc.objective.formulation = scene::Formulation::kPaper;
   EndSpaceProblem paper(sc, st);
   EXPECT_EQ(countKind(paper, TermKind::kStability), 0);
   EXPECT_EQ(countKind(paper, TermKind::kNonPenetration), 0);
@@ -218,10 +218,10 @@ TEST(Stability, PaperFormulationHasNeitherStabilityNorNonPenetration) {
 // 0.1 m (two radii) plus the clearance apart.
 TEST(Stability, ClearanceKeepsNeighboursApart) {
   scene::Scene sc = towerScene({
-      object("cyl1", ObjectKind::Cylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
-      object("board1", ObjectKind::Board, Vec3(0.3, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
-      object("cyl2", ObjectKind::Cylinder, kCyl, Vec3(-0.3, 0, 0.7), "table"),
-      object("cyl3", ObjectKind::Cylinder, kCyl, Vec3(-0.1, 0, 0.7), "table"),
+      object("cyl1", ObjectKind::kCylinder, kCyl, Vec3(-0.5, 0, 0.7), "table"),
+      object("board1", ObjectKind::kBoard, Vec3(0.3, 0.3, 0.02), Vec3(0.3, 0, 0.61), "table"),
+      object("cyl2", ObjectKind::kCylinder, kCyl, Vec3(-0.3, 0, 0.7), "table"),
+      object("cyl3", ObjectKind::kCylinder, kCyl, Vec3(-0.1, 0, 0.7), "table"),
   });
   sc.objective.clearance = 0.005;
   Structure st = initialStructure(sc);

@@ -54,25 +54,25 @@ TEST(DomainParser, ReadsTheTowerDomain) {
   EXPECT_EQ(on2.parameterTypes[2], pillar);
   ASSERT_EQ(on2.precondition.size(), 11u);
   const Literal& neq = on2.precondition[2];  // (not (= ?p1 ?p2))
-  EXPECT_EQ(neq.kind, Literal::Kind::Equality);
+  EXPECT_EQ(neq.kind, Literal::Kind::kEquality);
   EXPECT_TRUE(neq.negated);
-  EXPECT_EQ(neq.atom.args[0], (Term{Term::Kind::Variable, 2}));
-  EXPECT_EQ(neq.atom.args[1], (Term{Term::Kind::Variable, 3}));
+  EXPECT_EQ(neq.atom.args[0], (Term{Term::Kind::kVariable, 2}));
+  EXPECT_EQ(neq.atom.args[1], (Term{Term::Kind::kVariable, 3}));
   const Literal& notDone = on2.precondition[9];  // (not (done ?b))
-  EXPECT_EQ(notDone.kind, Literal::Kind::Atom);
+  EXPECT_EQ(notDone.kind, Literal::Kind::kAtom);
   EXPECT_TRUE(notDone.negated);
   EXPECT_EQ(notDone.atom.predicate, *d.findPredicate("done"));
   // (not (exists (?o - object) (supports ?b ?o))): nothing rests on the board it moves.
   const Literal& clear = on2.precondition[10];
-  EXPECT_EQ(clear.kind, Literal::Kind::Atom);
+  EXPECT_EQ(clear.kind, Literal::Kind::kAtom);
   EXPECT_TRUE(clear.negated);
   EXPECT_EQ(clear.atom.predicate, *d.findPredicate("supports"));
-  EXPECT_EQ(clear.atom.args[0], (Term{Term::Kind::Variable, 0}));
-  EXPECT_EQ(clear.atom.args[1], (Term{Term::Kind::Any, object}));
+  EXPECT_EQ(clear.atom.args[0], (Term{Term::Kind::kVariable, 0}));
+  EXPECT_EQ(clear.atom.args[1], (Term{Term::Kind::kAny, object}));
   for (const Action& a : d.actions()) {  // every action checks that what it moves is clear
     const auto n =
         std::count_if(a.precondition.begin(), a.precondition.end(), [](const Literal& l) {
-          return l.atom.arity == 2 && l.atom.args[1].kind == Term::Kind::Any;
+          return l.atom.arity == 2 && l.atom.args[1].kind == Term::Kind::kAny;
         });
     EXPECT_EQ(n, 1) << a.name;
   }
@@ -107,11 +107,11 @@ TEST(DomainParser, NamesAreCaseInsensitiveAndConstantsResolve) {
   const Action& toTable = actionNamed(d, "move-to-table");
   // (on ?b TABLE): the constant, written in capitals.
   ASSERT_EQ(toTable.addEffects.size(), 1u);
-  EXPECT_EQ(toTable.addEffects[0].args[1], (Term{Term::Kind::Constant, 0}));
+  EXPECT_EQ(toTable.addEffects[0].args[1], (Term{Term::Kind::kConstant, 0}));
   const Action& move = actionNamed(d, "move");
   ASSERT_EQ(move.precondition.size(), 6u);
-  EXPECT_EQ(move.precondition[5].kind, Literal::Kind::Equality);
-  EXPECT_EQ(move.precondition[5].atom.args[1], (Term{Term::Kind::Constant, 0}));
+  EXPECT_EQ(move.precondition[5].kind, Literal::Kind::kEquality);
+  EXPECT_EQ(move.precondition[5].atom.args[1], (Term{Term::Kind::kConstant, 0}));
 }
 
 TEST(DomainParser, DeclarationsMayFollowTheActionsAndTypesMayComeInAnyOrder) {

@@ -151,7 +151,7 @@ TEST(BodiesFromScene, TablesStaticObjectsWithMassAndRealShapes) {
   ASSERT_EQ(bodies.size(), s.tables.size() + s.objects.size());
   for (size_t i = 0; i < s.tables.size(); ++i) {
     EXPECT_TRUE(bodies[i].isStatic());
-    EXPECT_EQ(bodies[i].shape.type, geom::ShapeType::Box);
+    EXPECT_EQ(bodies[i].shape.type, geom::ShapeType::kBox);
   }
   bool sawMesh = false;
   for (size_t j = 0; j < s.objects.size(); ++j) {
@@ -162,7 +162,7 @@ TEST(BodiesFromScene, TablesStaticObjectsWithMassAndRealShapes) {
     EXPECT_GT(b.mass, 0);
     EXPECT_TRUE(b.pose.isApprox(o.pose));
     if (o.meshData) {
-      EXPECT_EQ(b.shape.type, geom::ShapeType::Mesh);
+      EXPECT_EQ(b.shape.type, geom::ShapeType::kMesh);
       sawMesh = true;
     } else {
       EXPECT_EQ(b.shape.type, o.primitiveShape().type);
@@ -184,7 +184,7 @@ TEST(BodiesFromViews, SameBodiesAsTheScene) {
     EXPECT_EQ(a[i].shape.type, b[i].shape.type);
     EXPECT_EQ(a[i].shape.size, b[i].shape.size);
     EXPECT_DOUBLE_EQ(a[i].mass, b[i].mass);
-    if (a[i].shape.type == geom::ShapeType::Mesh) {
+    if (a[i].shape.type == geom::ShapeType::kMesh) {
       EXPECT_EQ(a[i].shape.mesh->vertices.size(), b[i].shape.mesh->vertices.size());
     }
   }

@@ -105,7 +105,7 @@ TEST(Planner, StartsIdleAndRunsToTheBudget) {
   EXPECT_NEAR(best.candidate.levels.level1.reward, 30.6, 1e-9);  // the level-1 evaluator
   ASSERT_EQ(best.poses.size(), 5u);
   EXPECT_EQ(s->model->bodies[2].name, "cyl1");
-  EXPECT_EQ(s->model->bodies[2].shape, geom::ShapeType::Cylinder);
+  EXPECT_EQ(s->model->bodies[2].shape, geom::ShapeType::kCylinder);
   EXPECT_TRUE(best.poses[2].pos.isApprox(best.candidate.levels.level1.poses[2].pos));
   // start again: nothing left to do
   p.start();

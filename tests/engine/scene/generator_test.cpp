@@ -43,33 +43,33 @@ TEST(Generator, ShippedRandom100IsReproduced) {
 
 TEST(Generator, KindsFollowTheFractions) {
   Scene s = generateTowerProblem(options(10, 1));
-  EXPECT_EQ(count(s, ObjectKind::Cylinder), 6u);  // the paper's 60 %
-  EXPECT_EQ(count(s, ObjectKind::Board), 4u);
-  EXPECT_EQ(count(s, ObjectKind::Block), 0u);
-  EXPECT_EQ(s.objective.type, ObjectiveType::Tower);
+  EXPECT_EQ(count(s, ObjectKind::kCylinder), 6u);  // the paper's 60 %
+  EXPECT_EQ(count(s, ObjectKind::kBoard), 4u);
+  EXPECT_EQ(count(s, ObjectKind::kBlock), 0u);
+  EXPECT_EQ(s.objective.type, ObjectiveType::kTower);
   GeneratorOptions o = options(10, 1);
   o.cylinderFraction = 0.5;
   o.blockFraction = 0.3;
   s = generateTowerProblem(o);
-  EXPECT_EQ(count(s, ObjectKind::Cylinder), 5u);
-  EXPECT_EQ(count(s, ObjectKind::Block), 3u);
-  EXPECT_EQ(count(s, ObjectKind::Board), 2u);
+  EXPECT_EQ(count(s, ObjectKind::kCylinder), 5u);
+  EXPECT_EQ(count(s, ObjectKind::kBlock), 3u);
+  EXPECT_EQ(count(s, ObjectKind::kBoard), 2u);
   o.cup = true;  // the cup is one of the ten
   s = generateTowerProblem(o);
   EXPECT_EQ(s.objects.size(), 10u);
-  EXPECT_EQ(count(s, ObjectKind::Cup), 1u);
-  EXPECT_EQ(count(s, ObjectKind::Cylinder), 5u);  // round(0.5 * 9)
-  EXPECT_EQ(s.objective.type, ObjectiveType::CupHeight);
+  EXPECT_EQ(count(s, ObjectKind::kCup), 1u);
+  EXPECT_EQ(count(s, ObjectKind::kCylinder), 5u);  // round(0.5 * 9)
+  EXPECT_EQ(s.objective.type, ObjectiveType::kCupHeight);
   EXPECT_EQ(s.objective.cup, "cup");
   o = options(1, 1);
   o.cup = true;
-  EXPECT_EQ(generateTowerProblem(o).objects[0].kind, ObjectKind::Cup);
+  EXPECT_EQ(generateTowerProblem(o).objects[0].kind, ObjectKind::kCup);
   o.cylinderFraction = 0.5;
   o.blockFraction = 0.5;  // both shares round up: 3 + 3 of 5 is capped at 5
   o.cup = false;
   o.objects = 5;
   s = generateTowerProblem(o);
-  EXPECT_EQ(count(s, ObjectKind::Cylinder) + count(s, ObjectKind::Block), 5u);
+  EXPECT_EQ(count(s, ObjectKind::kCylinder) + count(s, ObjectKind::kBlock), 5u);
 }
 
 TEST(Generator, SizesAreThePapersRanges) {
@@ -79,17 +79,17 @@ TEST(Generator, SizesAreThePapersRanges) {
   const Scene s = generateTowerProblem(o);
   for (const Object& x : s.objects) {
     switch (x.kind) {
-      case ObjectKind::Cylinder:
+      case ObjectKind::kCylinder:
         EXPECT_EQ(x.size, Vec3(0.05, 0.2, 0));
         break;
-      case ObjectKind::Board:
+      case ObjectKind::kBoard:
         EXPECT_GE(x.size.x(), 0.1);
         EXPECT_LE(x.size.x(), 0.4);
         EXPECT_GE(x.size.y(), 0.1);
         EXPECT_LE(x.size.y(), 0.7);
         EXPECT_EQ(x.size.z(), 0.02);
         break;
-      case ObjectKind::Block:
+      case ObjectKind::kBlock:
         EXPECT_GE(x.size.x(), 0.05);
         EXPECT_LE(x.size.x(), 0.1);
         EXPECT_GE(x.size.y(), 0.05);
@@ -97,7 +97,7 @@ TEST(Generator, SizesAreThePapersRanges) {
         EXPECT_GE(x.size.z(), 0.1);
         EXPECT_LE(x.size.z(), 0.2);
         break;
-      case ObjectKind::Cup:
+      case ObjectKind::kCup:
         break;
     }
     EXPECT_EQ(x.pose.rot.coeffs(), Quat::Identity().coeffs());  // boards lie flat, axis-aligned

@@ -32,11 +32,11 @@ TEST(BuildKinematics, Tower6FramesSupportsAndPaperRobot) {
   EXPECT_EQ(m.frame(table).parent, -1);
   EXPECT_EQ(m.frame(board2).parent, table);
   EXPECT_EQ(m.frame(block1).parent, board2);
-  EXPECT_EQ(m.frame(block1).joint.type, kin::JointType::Fixed);
+  EXPECT_EQ(m.frame(block1).joint.type, kin::JointType::kFixed);
   EXPECT_EQ(m.frame(base).parent, -1);
-  EXPECT_EQ(m.frame(base).joint.type, kin::JointType::Trans3);
+  EXPECT_EQ(m.frame(base).joint.type, kin::JointType::kTrans3);
   EXPECT_EQ(m.frame(base).joint.qIndex, 0);  // the robot's coordinates come first
-  EXPECT_EQ(m.frame(m.findFrame("hand")).joint.type, kin::JointType::Ball);
+  EXPECT_EQ(m.frame(m.findFrame("hand")).joint.type, kin::JointType::kBall);
   EXPECT_EQ(m.lowerLimits().head<3>(), s.robot[0].lower);
   EXPECT_TRUE(std::isinf(m.lowerLimits()[3]));  // ball joints are unbounded
   EXPECT_EQ(m.numShapes(), 2 + 6 + 5);
@@ -72,29 +72,29 @@ TEST(BuildKinematics, ShapesOfEachKind) {
   const kin::Model m = buildKinematics(s);
   const kin::Frame& cup = m.frame(m.findFrame("cup"));
   ASSERT_EQ(cup.shapes.size(), 1u);
-  EXPECT_EQ(cup.shapes[0].shape.type, geom::ShapeType::Mesh);
+  EXPECT_EQ(cup.shapes[0].shape.type, geom::ShapeType::kMesh);
   EXPECT_EQ(cup.shapes[0].shape.mesh->triangles.size(), 256u);
   const kin::Frame& cyl = m.frame(m.findFrame("cyl1"));
-  EXPECT_EQ(cyl.shapes[0].shape.type, geom::ShapeType::Cylinder);
+  EXPECT_EQ(cyl.shapes[0].shape.type, geom::ShapeType::kCylinder);
   EXPECT_EQ(cyl.shapes[0].shape.size, Vec3(0.05, 0.2, 0));
   const kin::Frame& board = m.frame(m.findFrame("board1"));
-  EXPECT_EQ(board.shapes[0].shape.type, geom::ShapeType::Box);
+  EXPECT_EQ(board.shapes[0].shape.type, geom::ShapeType::kBox);
   EXPECT_EQ(board.shapes[0].shape.size, Vec3(0.3, 0.6, 0.02));
   const kin::Frame& table = m.frame(m.findFrame("table"));
   EXPECT_EQ(table.shapes[0].shape.size, Vec3(1.6, 1.2, 0.05));
   const kin::Frame& hand = m.frame(m.findFrame("hand"));
   ASSERT_EQ(hand.shapes.size(), 2u);
-  EXPECT_EQ(hand.shapes[0].shape.type, geom::ShapeType::Capsule);
+  EXPECT_EQ(hand.shapes[0].shape.type, geom::ShapeType::kCapsule);
   EXPECT_EQ(hand.shapes[1].local.pos, Vec3(0, 0, -0.16));
 }
 
 TEST(BuildKinematics, HingeAxisAndMeshShapesOfTheFixtureRobot) {
   const kin::Model m = buildKinematics(loadScene(fixture("valid")));
   const kin::Frame& arm = m.frame(m.findFrame("arm"));
-  EXPECT_EQ(arm.joint.type, kin::JointType::Hinge);
+  EXPECT_EQ(arm.joint.type, kin::JointType::kHinge);
   EXPECT_EQ(arm.joint.axis, Vec3(0, 1, 0));
   EXPECT_EQ(arm.parent, m.findFrame("base"));
-  EXPECT_EQ(arm.shapes[1].shape.type, geom::ShapeType::Mesh);
+  EXPECT_EQ(arm.shapes[1].shape.type, geom::ShapeType::kMesh);
   EXPECT_EQ(m.nq(), 4);
 }
 

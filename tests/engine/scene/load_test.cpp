@@ -36,8 +36,8 @@ TEST(LoadScene, Tower3IsABoardAndTwoCylinders) {
   EXPECT_EQ(s.tables[0].size, Vec3(1.2, 0.8, 0.05));
   EXPECT_DOUBLE_EQ(s.tables[0].topZ(), 0.6);
   ASSERT_EQ(s.objects.size(), 3u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Cylinder).size(), 2u);
-  ASSERT_EQ(s.objectsOfKind(ObjectKind::Board).size(), 1u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kCylinder).size(), 2u);
+  ASSERT_EQ(s.objectsOfKind(ObjectKind::kBoard).size(), 1u);
   const Object& board = *s.findObject("board1");
   EXPECT_EQ(board.size, Vec3(0.3, 0.5, 0.02));
   EXPECT_EQ(board.pose.pos, Vec3(0.2, 0, 0.61));
@@ -52,7 +52,7 @@ TEST(LoadScene, Tower3IsABoardAndTwoCylinders) {
 
 TEST(LoadScene, ObjectiveDefaultsAreThePapers) {
   const Objective o;
-  EXPECT_EQ(o.type, ObjectiveType::Tower);
+  EXPECT_EQ(o.type, ObjectiveType::kTower);
   EXPECT_EQ(o.supportPrecision, 10);
   EXPECT_EQ(o.spreadWeight, 0.3);
   EXPECT_EQ(o.centringWeightSingle, 1);
@@ -72,10 +72,10 @@ TEST(LoadScene, Tower6HasABlockOnABoardAndAYaw) {
 TEST(LoadScene, Tower12HasEveryKindAndTheCupMesh) {
   const Scene s = loadScene(shippedScene("tower12"));
   EXPECT_EQ(s.objects.size(), 12u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Cylinder).size(), 4u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Board).size(), 4u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Block).size(), 3u);
-  ASSERT_EQ(s.objectsOfKind(ObjectKind::Cup).size(), 1u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kCylinder).size(), 4u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kBoard).size(), 4u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kBlock).size(), 3u);
+  ASSERT_EQ(s.objectsOfKind(ObjectKind::kCup).size(), 1u);
   const Object& cup = *s.findObject("cup");
   EXPECT_EQ(cup.mesh, sourcePath("assets/meshes/cup.obj"));
   ASSERT_TRUE(cup.meshData);
@@ -84,7 +84,7 @@ TEST(LoadScene, Tower12HasEveryKindAndTheCupMesh) {
   EXPECT_NEAR(cup.meshData->lower().z(), -0.05, 1e-9);
   EXPECT_NEAR(cup.meshData->upper().x(), cup.radius(), 1e-9);
   EXPECT_EQ(cup.on, "board3");
-  EXPECT_EQ(s.objective.type, ObjectiveType::CupHeight);
+  EXPECT_EQ(s.objective.type, ObjectiveType::kCupHeight);
   EXPECT_EQ(s.objective.cup, "cup");
   EXPECT_EQ(s.objective.heightReward, 50);
 }
@@ -92,8 +92,8 @@ TEST(LoadScene, Tower12HasEveryKindAndTheCupMesh) {
 TEST(LoadScene, Random100IsTheGeneratorsMix) {
   const Scene s = loadScene(shippedScene("random100"));
   EXPECT_EQ(s.objects.size(), 100u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Cylinder).size(), 60u);
-  EXPECT_EQ(s.objectsOfKind(ObjectKind::Board).size(), 40u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kCylinder).size(), 60u);
+  EXPECT_EQ(s.objectsOfKind(ObjectKind::kBoard).size(), 40u);
   EXPECT_EQ(s.robotCoordinates(), 15);
 }
 
@@ -102,18 +102,18 @@ TEST(LoadScene, FixtureRobotAndPlanner) {
   ASSERT_EQ(s.robot.size(), 2u);
   const RobotLink& base = s.robot[0];
   EXPECT_EQ(base.parent, "world");
-  EXPECT_EQ(base.joint, kin::JointType::Trans3);
+  EXPECT_EQ(base.joint, kin::JointType::kTrans3);
   EXPECT_EQ(base.origin.pos, Vec3(0.5, 0, 1.6));
   EXPECT_EQ(base.lower, Vec3(-1, -1, -0.8));
   EXPECT_EQ(base.upper, Vec3(1, 1, 0.6));
   const RobotLink& arm = s.robot[1];
-  EXPECT_EQ(arm.joint, kin::JointType::Hinge);
+  EXPECT_EQ(arm.joint, kin::JointType::kHinge);
   EXPECT_EQ(arm.axis, Vec3(0, 1, 0));
   EXPECT_EQ(arm.lower.size(), 0);
   ASSERT_EQ(arm.shapes.size(), 2u);
-  EXPECT_EQ(arm.shapes[0].type, geom::ShapeType::Sphere);
+  EXPECT_EQ(arm.shapes[0].type, geom::ShapeType::kSphere);
   EXPECT_EQ(arm.shapes[0].size.x(), 0.05);
-  EXPECT_EQ(arm.shapes[1].type, geom::ShapeType::Mesh);
+  EXPECT_EQ(arm.shapes[1].type, geom::ShapeType::kMesh);
   ASSERT_TRUE(arm.shapes[1].meshData);
   EXPECT_EQ(arm.shapes[1].meshData->triangles.size(), 4u);
   EXPECT_EQ(arm.shapes[1].local.pos, Vec3(0, 0, -0.2));
@@ -253,7 +253,7 @@ TEST(LoadScene, Reach7HasAnObstacleAndNoObjects) {
   const Scene s = loadScene(shippedScene("reach7"));
   EXPECT_TRUE(s.objects.empty());
   ASSERT_EQ(s.obstacles.size(), 1u);
-  EXPECT_EQ(s.obstacles[0].shape.type, geom::ShapeType::Sphere);
+  EXPECT_EQ(s.obstacles[0].shape.type, geom::ShapeType::kSphere);
   EXPECT_EQ(s.obstacles[0].shape.size.x(), 0.5);
   EXPECT_EQ(s.obstacles[0].shape.local.pos, Vec3(1, -1.5, 0.8));
   EXPECT_EQ(s.robotCoordinates(), 7);

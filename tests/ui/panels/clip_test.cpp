@@ -261,8 +261,8 @@ TEST(SceneDrawRobot, TheRobotAtASliceOfTheClip) {
   // The carriage (the first shape, a box) sits where slice 2 puts it: home + 0.15 m along x.
   const std::vector<Pose> home = planner::robotShapePoses(*m);
   EXPECT_NEAR(shapes[0].pos.x() - home[0].pos.x(), 0.15, 1e-12);
-  EXPECT_EQ(l.items[m->bodies.size()].primitive, render::Primitive::Box);
-  EXPECT_EQ(l.items[m->bodies.size() + 1].primitive, render::Primitive::Capsule);
+  EXPECT_EQ(l.items[m->bodies.size()].primitive, render::Primitive::kBox);
+  EXPECT_EQ(l.items[m->bodies.size() + 1].primitive, render::Primitive::kCapsule);
   // The lifted object is drawn where the sample says.
   EXPECT_NEAR(l.items[2].position.z(), m->initialPoses[2].pos.z() + 0.1, 1e-6);
   // Body ids are no robot's; no robot without poses of the right size.

@@ -17,11 +17,11 @@ planner::SceneModel model() {
   m.bodies[0].size = Vec3(1, 1, 0.05);
   m.bodies[1].name = "cyl1";
   m.bodies[1].kind = "cylinder";
-  m.bodies[1].shape = geom::ShapeType::Cylinder;
+  m.bodies[1].shape = geom::ShapeType::kCylinder;
   m.bodies[1].size = Vec3(0.05, 0.2, 0);
   m.bodies[2].name = "cup";
   m.bodies[2].kind = "cup";
-  m.bodies[2].shape = geom::ShapeType::Cylinder;
+  m.bodies[2].shape = geom::ShapeType::kCylinder;
   m.bodies[2].size = Vec3(0.04, 0.1, 0);
   m.bodies[2].mesh = "cup.obj";
   m.initialPoses.resize(3);
@@ -34,7 +34,7 @@ TEST(SceneDraw, OneItemPerBodyColouredByKind) {
   const planner::SceneModel m = model();
   const render::DrawList l = sceneDrawList(m, m.initialPoses, {}, {});
   ASSERT_EQ(l.items.size(), 3u);
-  EXPECT_EQ(l.items[1].primitive, render::Primitive::Cylinder);
+  EXPECT_EQ(l.items[1].primitive, render::Primitive::kCylinder);
   EXPECT_FLOAT_EQ(l.items[1].size.x(), 0.05f);
   EXPECT_FLOAT_EQ(l.items[1].size.y(), 0.2f);
   EXPECT_FLOAT_EQ(l.items[1].position.z(), 0.7f);
@@ -48,7 +48,7 @@ TEST(SceneDraw, OneItemPerBodyColouredByKind) {
     EXPECT_NEAR(l.items[1].colour[c], std::min(1.f, kind[c] * k), 1e-6) << c;
   EXPECT_NE(kindColour("cylinder"), kindColour("board"));
   EXPECT_NE(kindColour("cup"), kindColour("block"));
-  EXPECT_EQ(l.items[2].primitive, render::Primitive::Cylinder);  // no mesh lookup: primitive
+  EXPECT_EQ(l.items[2].primitive, render::Primitive::kCylinder);  // no mesh lookup: primitive
   for (int i = 0; i < 3; ++i) EXPECT_EQ(l.items[i].id, i);
 }
 
@@ -78,11 +78,11 @@ TEST(SceneDraw, MeshesSelectionAndGhosts) {
   const render::DrawList l = sceneDrawList(
       m, m.initialPoses, o, [](const std::string& f) { return f == "cup.obj" ? 7 : -1; });
   ASSERT_EQ(l.items.size(), 4u);
-  EXPECT_EQ(l.items[2].primitive, render::Primitive::Mesh);
+  EXPECT_EQ(l.items[2].primitive, render::Primitive::kMesh);
   EXPECT_EQ(l.items[2].mesh, 7);
-  EXPECT_EQ(l.items[1].style, render::Style::Selected);
-  EXPECT_EQ(l.items[0].style, render::Style::Solid);
-  EXPECT_EQ(l.items[3].style, render::Style::Ghost);
+  EXPECT_EQ(l.items[1].style, render::Style::kSelected);
+  EXPECT_EQ(l.items[0].style, render::Style::kSolid);
+  EXPECT_EQ(l.items[3].style, render::Style::kGhost);
   EXPECT_EQ(l.items[3].id, 3 + 1);  // model.size() + index of the ghost body
   EXPECT_FLOAT_EQ(l.items[3].position.z(), 1.0f);
 }
@@ -94,9 +94,9 @@ TEST(SceneDraw, HighlightedBodiesAreFlaggedOverTheSelection) {
   const planner::SceneModel m = model();
   const render::DrawList l = sceneDrawList(m, m.initialPoses, o, {});
   ASSERT_EQ(l.items.size(), 3u);
-  EXPECT_EQ(l.items[0].style, render::Style::Flagged);
-  EXPECT_EQ(l.items[1].style, render::Style::Flagged);
-  EXPECT_EQ(l.items[2].style, render::Style::Solid);
+  EXPECT_EQ(l.items[0].style, render::Style::kFlagged);
+  EXPECT_EQ(l.items[1].style, render::Style::kFlagged);
+  EXPECT_EQ(l.items[2].style, render::Style::kSolid);
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ TEST(Camera, FrameFitsTheSceneInView) {
   a.size = {0.4f, 0.4f, 0.4f};
   a.position = {2.f, 1.f, 0.2f};
   DrawItem b = a;
-  b.primitive = Primitive::Sphere;
+  b.primitive = Primitive::kSphere;
   b.size = {0.3f, 0, 0};
   b.position = {-1.f, -0.5f, 1.f};
   scene.items = {a, b};

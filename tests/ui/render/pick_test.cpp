@@ -23,7 +23,7 @@ Ray alongX(float y, float z) { return Ray{{5.f, y, z}, {-1.f, 0.f, 0.f}}; }
 Ray down(float x, float y) { return Ray{{x, y, 5.f}, {0.f, 0.f, -1.f}}; }
 
 TEST(Pick, Box) {
-  const DrawItem box = item(Primitive::Box, {0.4f, 0.2f, 0.6f}, {1.f, 0.f, 0.3f});
+  const DrawItem box = item(Primitive::kBox, {0.4f, 0.2f, 0.6f}, {1.f, 0.f, 0.3f});
   EXPECT_NEAR(*intersect(box, alongX(0.f, 0.3f)), 5.f - 1.2f, 1e-5f);
   EXPECT_NEAR(*intersect(box, down(1.f, 0.f)), 5.f - 0.6f, 1e-5f);
   EXPECT_FALSE(intersect(box, alongX(0.11f, 0.3f)));  // half width in y is 0.1
@@ -32,7 +32,7 @@ TEST(Pick, Box) {
 }
 
 TEST(Pick, RotatedBox) {
-  DrawItem box = item(Primitive::Box, {0.4f, 0.2f, 0.6f}, {0.f, 0.f, 0.f});
+  DrawItem box = item(Primitive::kBox, {0.4f, 0.2f, 0.6f}, {0.f, 0.f, 0.f});
   box.rotation = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitZ());
   // After a quarter turn about z the 0.2 extent lies along x.
   EXPECT_NEAR(*intersect(box, alongX(0.f, 0.f)), 5.f - 0.1f, 1e-5f);
@@ -41,7 +41,7 @@ TEST(Pick, RotatedBox) {
 }
 
 TEST(Pick, Sphere) {
-  const DrawItem s = item(Primitive::Sphere, {0.25f, 0, 0}, {0.f, 0.f, 1.f});
+  const DrawItem s = item(Primitive::kSphere, {0.25f, 0, 0}, {0.f, 0.f, 1.f});
   EXPECT_NEAR(*intersect(s, alongX(0.f, 1.f)), 4.75f, 1e-5f);
   EXPECT_FALSE(intersect(s, alongX(0.26f, 1.f)));
   // From inside, the exit point counts.
@@ -49,7 +49,7 @@ TEST(Pick, Sphere) {
 }
 
 TEST(Pick, CylinderSideAndCaps) {
-  const DrawItem c = item(Primitive::Cylinder, {0.1f, 0.5f, 0}, {0.f, 0.f, 0.25f});
+  const DrawItem c = item(Primitive::kCylinder, {0.1f, 0.5f, 0}, {0.f, 0.f, 0.25f});
   EXPECT_NEAR(*intersect(c, alongX(0.f, 0.25f)), 4.9f, 1e-5f);  // side
   EXPECT_NEAR(*intersect(c, down(0.05f, 0.f)), 4.5f, 1e-5f);    // top cap at z = 0.5
   EXPECT_FALSE(intersect(c, alongX(0.f, 0.51f)));               // above the top
@@ -61,7 +61,7 @@ TEST(Pick, CylinderSideAndCaps) {
 }
 
 TEST(Pick, CapsuleBodyAndCaps) {
-  const DrawItem c = item(Primitive::Capsule, {0.1f, 0.4f, 0}, {0.f, 0.f, 0.5f});
+  const DrawItem c = item(Primitive::kCapsule, {0.1f, 0.4f, 0}, {0.f, 0.f, 0.5f});
   EXPECT_NEAR(*intersect(c, alongX(0.f, 0.5f)), 4.9f, 1e-5f);     // body
   EXPECT_NEAR(*intersect(c, down(0.f, 0.f)), 5.f - 0.8f, 1e-5f);  // top of the upper cap
   // Beside the body's end but inside the cap's sphere: a rounded end, not a flat one.
@@ -75,7 +75,7 @@ TEST(Pick, MeshTrianglesAndBoundingBoxFallback) {
   MeshData tri;
   tri.vertices = {{0, 0, 0.2f}, {1, 0, 0.2f}, {0, 1, 0.2f}};
   tri.triangles = {{0, 1, 2}};
-  DrawItem m = item(Primitive::Mesh, {1, 1, 1}, {0, 0, 0});
+  DrawItem m = item(Primitive::kMesh, {1, 1, 1}, {0, 0, 0});
   m.mesh = 0;
   EXPECT_NEAR(*intersect(m, down(0.2f, 0.2f), &tri), 4.8f, 1e-5f);
   EXPECT_FALSE(intersect(m, down(0.8f, 0.8f), &tri));  // beyond the hypotenuse
@@ -88,10 +88,10 @@ TEST(Pick, MeshTrianglesAndBoundingBoxFallback) {
 
 TEST(Pick, NearestItemWinsAndReportsIdIndexPoint) {
   DrawList scene;
-  scene.items.push_back(item(Primitive::Box, {0.2f, 0.2f, 0.2f}, {-1.f, 0, 0}, 10));
-  scene.items.push_back(item(Primitive::Sphere, {0.1f, 0, 0}, {1.f, 0, 0}, 20));
-  scene.items.push_back(item(Primitive::Cylinder, {0.1f, 0.2f, 0}, {0.f, 0, 0}, 30));
-  scene.items[2].style = Style::Ghost;  // ghosts are pickable too
+  scene.items.push_back(item(Primitive::kBox, {0.2f, 0.2f, 0.2f}, {-1.f, 0, 0}, 10));
+  scene.items.push_back(item(Primitive::kSphere, {0.1f, 0, 0}, {1.f, 0, 0}, 20));
+  scene.items.push_back(item(Primitive::kCylinder, {0.1f, 0.2f, 0}, {0.f, 0, 0}, 30));
+  scene.items[2].style = Style::kGhost;  // ghosts are pickable too
   const std::optional<Hit> hit = pick(scene, alongX(0.f, 0.f));
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 20);
@@ -112,7 +112,7 @@ TEST(Pick, MeshUsesDrawListMeshes) {
   tri.triangles = {{0, 1, 2}};
   DrawList scene;
   scene.meshes = {&tri};
-  DrawItem m = item(Primitive::Mesh, {1, 1, 1}, {0, 0, 1.f}, 7);
+  DrawItem m = item(Primitive::kMesh, {1, 1, 1}, {0, 0, 1.f}, 7);
   m.mesh = 0;
   scene.items = {m};
   ASSERT_TRUE(pick(scene, down(0.f, 0.f)));
@@ -127,7 +127,7 @@ TEST(Pick, MeshUsesDrawListMeshes) {
 
 TEST(Pick, BoundsOfRotatedAndCapsuleItems) {
   DrawList scene;
-  DrawItem c = item(Primitive::Capsule, {0.1f, 0.4f, 0}, {0, 0, 1});
+  DrawItem c = item(Primitive::kCapsule, {0.1f, 0.4f, 0}, {0, 0, 1});
   c.rotation = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitY());
   scene.items = {c};
   const Bounds b = scene.bounds();

@@ -82,25 +82,25 @@ MeshData pyramid() {
 DrawList goldenScene(int pyramidMesh) {
   DrawList s;
   s.items.push_back(
-      make(Primitive::Box, {0.3f, 0.3f, 0.3f}, {0.f, -0.45f, 0.15f}, {0.8f, 0.2f, 0.15f, 1.f}, 1));
+      make(Primitive::kBox, {0.3f, 0.3f, 0.3f}, {0.f, -0.45f, 0.15f}, {0.8f, 0.2f, 0.15f, 1.f}, 1));
   DrawItem cyl =
-      make(Primitive::Cylinder, {0.12f, 0.4f, 0}, {0.f, 0.f, 0.2f}, {0.2f, 0.6f, 0.25f, 1.f}, 2);
+      make(Primitive::kCylinder, {0.12f, 0.4f, 0}, {0.f, 0.f, 0.2f}, {0.2f, 0.6f, 0.25f, 1.f}, 2);
   s.items.push_back(cyl);
   s.items.push_back(
-      make(Primitive::Sphere, {0.15f, 0, 0}, {0.f, 0.45f, 0.15f}, {0.2f, 0.35f, 0.85f, 1.f}, 3));
+      make(Primitive::kSphere, {0.15f, 0, 0}, {0.f, 0.45f, 0.15f}, {0.2f, 0.35f, 0.85f, 1.f}, 3));
   DrawItem cap =
-      make(Primitive::Capsule, {0.08f, 0.4f, 0}, {0.45f, 0.f, 0.08f}, {0.85f, 0.7f, 0.2f, 1.f}, 4);
+      make(Primitive::kCapsule, {0.08f, 0.4f, 0}, {0.45f, 0.f, 0.08f}, {0.85f, 0.7f, 0.2f, 1.f}, 4);
   cap.rotation = Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitX());
   s.items.push_back(cap);
-  DrawItem mesh = make(Primitive::Mesh, {1, 1, 1}, {-0.45f, 0.f, 0.f}, {0.6f, 0.3f, 0.7f, 1.f}, 5);
+  DrawItem mesh = make(Primitive::kMesh, {1, 1, 1}, {-0.45f, 0.f, 0.f}, {0.6f, 0.3f, 0.7f, 1.f}, 5);
   mesh.mesh = pyramidMesh;
   s.items.push_back(mesh);
   DrawItem ghost =
-      make(Primitive::Box, {0.25f, 0.25f, 0.25f}, {0.f, 0.f, 0.6f}, {0.3f, 0.8f, 0.9f, 0.4f}, 6);
-  ghost.style = Style::Ghost;
+      make(Primitive::kBox, {0.25f, 0.25f, 0.25f}, {0.f, 0.f, 0.6f}, {0.3f, 0.8f, 0.9f, 0.4f}, 6);
+  ghost.style = Style::kGhost;
   s.items.push_back(ghost);
   s.items.back().rotation = Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitZ());
-  s.items[2].style = Style::Selected;  // the sphere
+  s.items[2].style = Style::kSelected;  // the sphere
   return s;
 }
 
@@ -163,13 +163,13 @@ TEST_F(GoldenScene, IsNotBlankAndEveryItemIsWherePickSaysItIs) {
   // The projected centre of each solid item is covered by it: a ray there picks it, and the
   // pixel differs from the empty frame.
   for (const DrawItem& item : scene_.items) {
-    if (item.style == Style::Ghost) continue;
+    if (item.style == Style::kGhost) continue;
     Eigen::Vector3f centre = item.position;
-    if (item.primitive == Primitive::Mesh) centre.z() += 0.1f;  // inside the pyramid
+    if (item.primitive == Primitive::kMesh) centre.z() += 0.1f;  // inside the pyramid
     const Eigen::Vector3f px = cam.project(centre, kW, kH);
     const Ray ray = cam.ray(px.x(), px.y(), kW, kH);
     DrawList solids = scene_;
-    std::erase_if(solids.items, [](const DrawItem& i) { return i.style == Style::Ghost; });
+    std::erase_if(solids.items, [](const DrawItem& i) { return i.style == Style::kGhost; });
     const auto hit = pick(solids, ray);
     ASSERT_TRUE(hit) << "item " << item.id;
     EXPECT_EQ(hit->id, item.id);
@@ -187,7 +187,7 @@ TEST_F(GoldenScene, GhostIsTranslucentAndSelectedIsHighlighted) {
 
   // Ghost vs solid: the ghost lets the scene behind show through, so the solid differs.
   DrawList solid = scene_;
-  solid.items[5].style = Style::Solid;
+  solid.items[5].style = Style::kSolid;
   DrawList without = scene_;
   without.items.erase(without.items.begin() + 5);
   const Image solidImg = draw(solid, cam), withoutImg = draw(without, cam);
@@ -210,7 +210,7 @@ TEST_F(GoldenScene, GhostIsTranslucentAndSelectedIsHighlighted) {
 
   // Selected vs solid: the highlight changes the sphere's pixels visibly.
   DrawList plain = scene_;
-  plain.items[2].style = Style::Solid;
+  plain.items[2].style = Style::kSolid;
   const Image plainImg = draw(plain, cam);
   const Eigen::Vector3f s = cam.project(scene_.items[2].position, kW, kH);
   const std::uint8_t* sel = base.at(static_cast<int>(s.x()), static_cast<int>(s.y()));
@@ -309,7 +309,7 @@ TEST_F(RenderTest, ShadowDarkensTheGroundUnderAnObject) {
   // falls around (-0.5, 0, 0). Seen from straight above, the box hides none of it.
   DrawList s;
   s.items.push_back(
-      make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1));
+      make(Primitive::kBox, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1));
   s.lightDirection = {-1.f, 0.f, -1.f};
   Camera cam;
   cam.target = {0, 0, 0};
@@ -332,14 +332,15 @@ TEST_F(RenderTest, MovingShadowsFallOnTheStillPicture) {
   // picture is drawn once and kept; the box's shadow is drawn again where it falls, and is gone
   // where it was.
   DrawList s;
-  DrawItem box = make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1);
+  DrawItem box =
+      make(Primitive::kBox, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1);
   box.moving = true;
   s.items.push_back(box);
   s.items.push_back(
-      make(Primitive::Box, {0.1f, 0.1f, 0.1f}, {0.6f, 0.6f, 0.05f}, {0.8f, 0.8f, 0.8f, 1.f}, 2));
+      make(Primitive::kBox, {0.1f, 0.1f, 0.1f}, {0.6f, 0.6f, 0.05f}, {0.8f, 0.8f, 0.8f, 1.f}, 2));
   // A thin slab where the box's shadow goes: a still item that must receive it.
   s.items.push_back(
-      make(Primitive::Box, {0.5f, 0.5f, 0.02f}, {-0.1f, 0, 0.01f}, {0.8f, 0.8f, 0.8f, 1.f}, 3));
+      make(Primitive::kBox, {0.5f, 0.5f, 0.02f}, {-0.1f, 0, 0.01f}, {0.8f, 0.8f, 0.8f, 1.f}, 3));
   s.lightDirection = {-1.f, 0.f, -1.f};
   Camera cam;
   cam.target = {0, 0, 0};
@@ -396,7 +397,7 @@ TEST_F(RenderTest, LinesAreWideFlatAndDepthTestedUnlessOnTop) {
   s.shadows = false;
   s.background = {0.f, 0.f, 0.f};
   s.items.push_back(
-      make(Primitive::Box, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1));
+      make(Primitive::kBox, {0.3f, 0.3f, 0.1f}, {0, 0, 0.5f}, {0.8f, 0.8f, 0.8f, 1.f}, 1));
   LineSet l;
   l.points = {{-0.8f, 0, 0.2f}, {0.8f, 0, 0.2f}};
   l.colour = {1.f, 0.f, 0.f, 1.f};
@@ -428,7 +429,7 @@ TEST_F(RenderTest, LinesAreWideFlatAndDepthTestedUnlessOnTop) {
 TEST_F(RenderTest, UnknownMeshIdsAreSkipped) {
   DrawList s;
   DrawItem m;
-  m.primitive = Primitive::Mesh;
+  m.primitive = Primitive::kMesh;
   m.mesh = 1000;
   s.items = {m};
   draw(s, Camera());

@@ -18,8 +18,8 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 109951162
 std::vector<int> quaternionBlocksOf(const kin::Model& m) {
   std::vector<int> out;
   for (const kin::Frame& f : m.frames()) {
-    if (f.joint.type == kin::JointType::Ball) out.push_back(f.joint.qIndex);
-    if (f.joint.type == kin::JointType::Free) out.push_back(f.joint.qIndex + 3);
+    if (f.joint.type == kin::JointType::kBall) out.push_back(f.joint.qIndex);
+    if (f.joint.type == kin::JointType::kFree) out.push_back(f.joint.qIndex + 3);
   }
   std::sort(out.begin(), out.end());
   return out;

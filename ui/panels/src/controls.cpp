@@ -139,11 +139,12 @@ void optionsSection(UiState& ui) {
   ImGui::SetNextItemWidth(120);
   float c = static_cast<float>(o.exploration);
   if (ImGui::SliderFloat("exploration", &c, 0.f, 4.f, "%.3f")) o.exploration = c;
-  int objective = ui.objective == scene::ObjectiveType::Tower ? 0 : 1;
+  int objective = ui.objective == scene::ObjectiveType::kTower ? 0 : 1;
   ImGui::SetNextItemWidth(120);
   if (ui.sceneHasCup) {
     if (ImGui::Combo("objective", &objective, "tower\0cup_height\0"))
-      ui.objective = objective == 0 ? scene::ObjectiveType::Tower : scene::ObjectiveType::CupHeight;
+      ui.objective =
+          objective == 0 ? scene::ObjectiveType::kTower : scene::ObjectiveType::kCupHeight;
   } else {
     ImGui::TextDisabled("objective: tower (no cup)");
   }

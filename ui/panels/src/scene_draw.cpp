@@ -75,14 +75,14 @@ render::DrawItem itemOf(const planner::BodyModel& b, const Pose& pose, const Mes
   render::DrawItem it;
   const int mesh = (!b.mesh.empty() && meshes) ? meshes(b.mesh) : -1;
   if (mesh >= 0) {
-    it.primitive = render::Primitive::Mesh;
+    it.primitive = render::Primitive::kMesh;
     it.mesh = mesh;
     it.size = Eigen::Vector3f::Ones();
-  } else if (b.shape == geom::ShapeType::Cylinder) {
-    it.primitive = render::Primitive::Cylinder;
+  } else if (b.shape == geom::ShapeType::kCylinder) {
+    it.primitive = render::Primitive::kCylinder;
     it.size = Eigen::Vector3f(static_cast<float>(b.size.x()), static_cast<float>(b.size.y()), 0);
   } else {
-    it.primitive = render::Primitive::Box;
+    it.primitive = render::Primitive::kBox;
     it.size = b.size.cast<float>();
   }
   it.position = pose.pos.cast<float>();
@@ -110,26 +110,26 @@ render::DrawItem robotItemOf(const planner::RobotShape& s, const Pose& pose,
   render::DrawItem it;
   const int mesh = (!s.mesh.empty() && meshes) ? meshes(s.mesh) : -1;
   switch (s.shape) {
-    case geom::ShapeType::Cylinder:
-      it.primitive = render::Primitive::Cylinder;
+    case geom::ShapeType::kCylinder:
+      it.primitive = render::Primitive::kCylinder;
       it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), static_cast<float>(s.size.y()), 0);
       break;
-    case geom::ShapeType::Sphere:
-      it.primitive = render::Primitive::Sphere;
+    case geom::ShapeType::kSphere:
+      it.primitive = render::Primitive::kSphere;
       it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), 0, 0);
       break;
-    case geom::ShapeType::Capsule:
-      it.primitive = render::Primitive::Capsule;
+    case geom::ShapeType::kCapsule:
+      it.primitive = render::Primitive::kCapsule;
       it.size = Eigen::Vector3f(static_cast<float>(s.size.x()), static_cast<float>(s.size.y()), 0);
       break;
-    case geom::ShapeType::Mesh:
+    case geom::ShapeType::kMesh:
       // A mesh that cannot be drawn shows as a small box at its centre rather than nothing.
-      it.primitive = mesh >= 0 ? render::Primitive::Mesh : render::Primitive::Box;
+      it.primitive = mesh >= 0 ? render::Primitive::kMesh : render::Primitive::kBox;
       it.mesh = mesh;
       it.size = mesh >= 0 ? Eigen::Vector3f::Ones() : Eigen::Vector3f::Constant(0.03f);
       break;
-    case geom::ShapeType::Box:
-      it.primitive = render::Primitive::Box;
+    case geom::ShapeType::kBox:
+      it.primitive = render::Primitive::kBox;
       it.size = s.size.cast<float>();
       break;
   }
@@ -153,10 +153,10 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
     render::DrawItem it = itemOf(bodies[i], poses[i], meshes);
     it.colour = shadeOf(it.colour, bodies[i], static_cast<int>(i));
     it.id = static_cast<int>(i);
-    if (static_cast<int>(i) == options.selectedBody) it.style = render::Style::Selected;
+    if (static_cast<int>(i) == options.selectedBody) it.style = render::Style::kSelected;
     if (std::find(options.highlight.begin(), options.highlight.end(), static_cast<int>(i)) !=
         options.highlight.end())
-      it.style = render::Style::Flagged;
+      it.style = render::Style::kFlagged;
     list.items.push_back(it);
   }
   if (options.ghost) {
@@ -166,7 +166,7 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
       render::DrawItem it = itemOf(bodies[i], g[i], meshes);
       it.colour = shadeOf(it.colour, bodies[i], static_cast<int>(i));
       it.id = static_cast<int>(bodies.size() + i);
-      it.style = render::Style::Ghost;
+      it.style = render::Style::kGhost;
       list.items.push_back(it);
     }
   }

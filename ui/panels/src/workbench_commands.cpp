@@ -62,7 +62,7 @@ void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   ui_.cameraFrameRequested = ui_.treeFitRequested = true;
   ui_.generation = newGeneration();
   ui_.objective = scene_.objective.type;
-  ui_.sceneHasCup = !scene_.objectsOfKind(scene::ObjectKind::Cup).empty();
+  ui_.sceneHasCup = !scene_.objectsOfKind(scene::ObjectKind::kCup).empty();
   ui_.sceneLabel = scene_.name + (scenePath_.empty() ? " (generated)" : " (" + scenePath_ + ")");
   if (ui_.scenePath.empty()) ui_.scenePath = scenePath_;
   thumbnails_.clear();

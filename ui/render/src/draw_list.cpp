@@ -13,23 +13,23 @@ Bounds localBounds(const DrawItem& item, const MeshData* mesh) {
   Bounds b;
   const Eigen::Vector3f& s = item.size;
   switch (item.primitive) {
-    case Primitive::Box:
+    case Primitive::kBox:
       b.extend(-0.5f * s);
       b.extend(0.5f * s);
       break;
-    case Primitive::Cylinder:
+    case Primitive::kCylinder:
       b.extend(Eigen::Vector3f(-s.x(), -s.x(), -0.5f * s.y()));
       b.extend(Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y()));
       break;
-    case Primitive::Sphere:
+    case Primitive::kSphere:
       b.extend(Eigen::Vector3f::Constant(-s.x()));
       b.extend(Eigen::Vector3f::Constant(s.x()));
       break;
-    case Primitive::Capsule:
+    case Primitive::kCapsule:
       b.extend(Eigen::Vector3f(-s.x(), -s.x(), -0.5f * s.y() - s.x()));
       b.extend(Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y() + s.x()));
       break;
-    case Primitive::Mesh:
+    case Primitive::kMesh:
       if (mesh && !mesh->vertices.empty()) {
         for (const Eigen::Vector3f& v : mesh->vertices) b.extend(v.cwiseProduct(s));
       } else {
@@ -45,7 +45,7 @@ Bounds DrawList::bounds() const {
   Bounds world;
   for (const DrawItem& item : items) {
     const MeshData* mesh = nullptr;
-    if (item.primitive == Primitive::Mesh && item.mesh >= 0 &&
+    if (item.primitive == Primitive::kMesh && item.mesh >= 0 &&
         item.mesh < static_cast<int>(meshes.size()))
       mesh = meshes[item.mesh];
     const Bounds local = localBounds(item, mesh);

@@ -101,23 +101,23 @@ std::optional<float> intersect(const DrawItem& item, const Ray& ray, const MeshD
   const Eigen::Vector3f& s = item.size;
   float best = kNoHit;
   switch (item.primitive) {
-    case Primitive::Box:
+    case Primitive::kBox:
       best = rayBox(o, d, -0.5f * s, 0.5f * s);
       break;
-    case Primitive::Sphere:
+    case Primitive::kSphere:
       best = raySphere(o, d, Eigen::Vector3f::Zero(), s.x());
       break;
-    case Primitive::Cylinder:
+    case Primitive::kCylinder:
       consider(rayTube(o, d, s.x(), 0.5f * s.y()), best);
       consider(rayDisc(o, d, s.x(), 0.5f * s.y()), best);
       consider(rayDisc(o, d, s.x(), -0.5f * s.y()), best);
       break;
-    case Primitive::Capsule:
+    case Primitive::kCapsule:
       consider(rayTube(o, d, s.x(), 0.5f * s.y()), best);
       consider(raySphere(o, d, Eigen::Vector3f(0.f, 0.f, 0.5f * s.y()), s.x()), best);
       consider(raySphere(o, d, Eigen::Vector3f(0.f, 0.f, -0.5f * s.y()), s.x()), best);
       break;
-    case Primitive::Mesh:
+    case Primitive::kMesh:
       if (mesh && !mesh->triangles.empty()) {
         const Bounds box = localBounds(item, mesh);
         if (rayBox(o, d, box.min, box.max) == kNoHit) break;  // cheap reject before the triangles
@@ -144,7 +144,7 @@ std::optional<Hit> pick(const DrawList& scene, const Ray& ray) {
   for (int i = 0; i < static_cast<int>(scene.items.size()); ++i) {
     const DrawItem& item = scene.items[i];
     const MeshData* mesh = nullptr;
-    if (item.primitive == Primitive::Mesh && item.mesh >= 0 &&
+    if (item.primitive == Primitive::kMesh && item.mesh >= 0 &&
         item.mesh < static_cast<int>(scene.meshes.size()))
       mesh = scene.meshes[item.mesh];
     const std::optional<float> t = intersect(item, ray, mesh);

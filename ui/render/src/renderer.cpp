@@ -67,20 +67,20 @@ ItemTransform transformOf(const DrawItem& item) {
   const Eigen::Vector3f& s = item.size;
   t.shift = Eigen::Vector3f::Zero();
   switch (item.primitive) {
-    case Primitive::Box:
+    case Primitive::kBox:
       t.scale = s;
       break;
-    case Primitive::Cylinder:
+    case Primitive::kCylinder:
       t.scale = Eigen::Vector3f(s.x(), s.x(), s.y());
       break;
-    case Primitive::Sphere:
+    case Primitive::kSphere:
       t.scale = Eigen::Vector3f::Constant(s.x());
       break;
-    case Primitive::Capsule:
+    case Primitive::kCapsule:
       t.scale = Eigen::Vector3f::Constant(s.x());
       t.shift = Eigen::Vector3f(0.f, 0.f, 0.5f * s.y());
       break;
-    case Primitive::Mesh:
+    case Primitive::kMesh:
       t.scale = s;
       break;
   }
@@ -290,7 +290,7 @@ struct Renderer::Impl {
   }
 
   const GpuMesh* meshFor(const DrawItem& item) const {
-    if (item.primitive != Primitive::Mesh)
+    if (item.primitive != Primitive::kMesh)
       return primitives[static_cast<int>(item.primitive)].get();
     if (item.mesh < 0 || item.mesh >= static_cast<int>(meshes.size())) return nullptr;
     return meshes[item.mesh].get();
@@ -345,7 +345,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
       ++stats_.skippedItems;
       continue;
     }
-    (scene.items[i].style == Style::Ghost ? ghosts : solids).push_back(i);
+    (scene.items[i].style == Style::kGhost ? ghosts : solids).push_back(i);
   }
   stats_.solidItems = static_cast<int>(solids.size());
   stats_.ghostItems = static_cast<int>(ghosts.size());
@@ -533,7 +533,7 @@ void Renderer::render(const DrawList& scene, const Camera& camera, int width, in
     p.set("u_colour", Eigen::Vector4f(item.colour.x(), item.colour.y(), item.colour.z(), alpha));
     p.set("u_style", static_cast<int>(item.style));
     // Primitives are closed: skip their back faces. User meshes may be open: draw both sides.
-    if (item.primitive == Primitive::Mesh)
+    if (item.primitive == Primitive::kMesh)
       glDisable(GL_CULL_FACE);
     else
       glEnable(GL_CULL_FACE);

@@ -10,7 +10,7 @@
 
 namespace lgp::geom {
 
-enum class ShapeType { Box, Cylinder, Sphere, Capsule, Mesh };
+enum class ShapeType { kBox, kCylinder, kSphere, kCapsule, kMesh };
 
 /// "box", "cylinder", "sphere", "capsule", "mesh".
 const char* shapeTypeName(ShapeType t);
@@ -27,11 +27,11 @@ struct TriangleMesh {
 };
 
 struct Shape {
-  ShapeType type = ShapeType::Box;
+  ShapeType type = ShapeType::kBox;
   // Box: full extents (sx, sy, sz). Cylinder: (radius, height, 0). Sphere: (radius, 0, 0).
   // Capsule: (radius, length of the segment between the cap centres, 0). Mesh: unused (0).
   Vec3 size = Vec3::Zero();
-  std::shared_ptr<const TriangleMesh> mesh;  // only for ShapeType::Mesh
+  std::shared_ptr<const TriangleMesh> mesh;  // only for ShapeType::kMesh
 
   static Shape box(double sx, double sy, double sz);
   static Shape cylinder(double radius, double height);

@@ -17,13 +17,13 @@
 namespace lgp::kin {
 
 enum class JointType {
-  Fixed,       // 0 coordinates
-  Hinge,       // 1: rotation angle about `axis` (radians)
-  Prismatic,   // 1: translation along `axis` (metres)
-  Trans3,      // 3: (x, y, z) translation along the origin frame's axes
-  TransXYPhi,  // 3: (x, y) translation in the origin frame's xy plane, then yaw phi about its z
-  Ball,        // 4: quaternion (w, x, y, z), normalized inside the kinematics
-  Free,        // 7: translation (x, y, z), then quaternion (w, x, y, z): 6 degrees of freedom
+  kFixed,       // 0 coordinates
+  kHinge,       // 1: rotation angle about `axis` (radians)
+  kPrismatic,   // 1: translation along `axis` (metres)
+  kTrans3,      // 3: (x, y, z) translation along the origin frame's axes
+  kTransXYPhi,  // 3: (x, y) translation in the origin frame's xy plane, then yaw phi about its z
+  kBall,        // 4: quaternion (w, x, y, z), normalized inside the kinematics
+  kFree,        // 7: translation (x, y, z), then quaternion (w, x, y, z): 6 degrees of freedom
 };
 
 /// Number of configuration coordinates of a joint type (0, 1, 1, 3, 3, 4, 7).
@@ -34,7 +34,7 @@ const char* jointTypeName(JointType t);
 int jointDof(JointType t);
 
 struct Joint {
-  JointType type = JointType::Fixed;
+  JointType type = JointType::kFixed;
   Vec3 axis = Vec3::UnitZ();  // unit axis in the origin frame (Hinge, Prismatic)
   int qIndex = -1;            // first coordinate in q; assigned by Model::addFrame
   // Optional box limits per coordinate (size jointDim, or empty for unbounded).

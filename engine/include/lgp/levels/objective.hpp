@@ -40,8 +40,8 @@ class Objective {
   const scene::Objective& params() const { return params_; }
   /// The stable formulation adds static stability and non-penetration with a clearance to the
   /// paper's psi; the paper's has neither.
-  bool stability() const { return params_.formulation == scene::Formulation::Stable; }
-  bool nonPenetration() const { return params_.formulation == scene::Formulation::Stable; }
+  bool stability() const { return params_.formulation == scene::Formulation::kStable; }
+  bool nonPenetration() const { return params_.formulation == scene::Formulation::kStable; }
   double stabilityMargin() const { return params_.stabilityMargin; }  // metres
   double clearance() const { return params_.clearance; }              // metres
 

@@ -52,11 +52,11 @@ struct Predicate {
 /// variable of a negated existential, (not (exists (?o - t) (supports ?x ?o))): `Any` matches
 /// every object of type t. `Any` terms occur only in such literals, each at most once per atom.
 struct Term {
-  enum class Kind : std::uint8_t { Variable, Constant, Any };
-  Kind kind = Kind::Variable;
+  enum class Kind : std::uint8_t { kVariable, kConstant, kAny };
+  Kind kind = Kind::kVariable;
   std::uint16_t index = 0;  // Variable: index into Action::parameterNames; Constant: its
                             // ObjectId; Any: the TypeId its objects must have
-  bool isVariable() const { return kind == Kind::Variable; }
+  bool isVariable() const { return kind == Kind::kVariable; }
   friend bool operator==(const Term&, const Term&) = default;
 };
 
@@ -70,8 +70,8 @@ struct AtomPattern {
 /// One conjunct of a precondition. (not (exists (?o - t) (p ?x ?o))) is a negated Atom literal
 /// whose pattern holds an `Any` term: no atom of the state matches it.
 struct Literal {
-  enum class Kind : std::uint8_t { Atom, Equality };
-  Kind kind = Kind::Atom;
+  enum class Kind : std::uint8_t { kAtom, kEquality };
+  Kind kind = Kind::kAtom;
   bool negated = false;  // (not ...)
   AtomPattern atom;      // Equality: arity 2, args are the two compared terms
   SourceLocation where;

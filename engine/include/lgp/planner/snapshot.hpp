@@ -36,7 +36,7 @@ const char* runStateName(RunState s);  // "idle", "running", "paused", "finished
 struct BodyModel {
   std::string name;
   std::string kind;  // "table", or scene::objectKindName: "block", "cylinder", "board", "cup"
-  geom::ShapeType shape = geom::ShapeType::Box;  // Box or Cylinder (a cup: its cylinder)
+  geom::ShapeType shape = geom::ShapeType::kBox;  // Box or Cylinder (a cup: its cylinder)
   Vec3 size = Vec3::Zero();  // Box: full extents (sx, sy, sz); Cylinder: (radius, height, 0); m
   std::string mesh;          // cups drawn as a mesh: the file, else ""
   double mass = 0.0;         // kg (scene::Object::mass()); 0 for a table (fixed in the world)
@@ -46,7 +46,7 @@ struct BodyModel {
 /// robotShapePoses).
 struct RobotShape {
   int link = 0;                                  // index into RobotModel::links
-  geom::ShapeType shape = geom::ShapeType::Box;  // Box, Cylinder, Sphere, Capsule or Mesh
+  geom::ShapeType shape = geom::ShapeType::kBox;  // Box, Cylinder, Sphere, Capsule or Mesh
   Vec3 size = Vec3::Zero();                      // as geom::Shape::size, metres
   Pose local;                                    // the shape centre in its link's frame
   std::string mesh;                              // Mesh: the file

@@ -19,10 +19,10 @@
 namespace lgp::scene {
 
 enum class ObjectKind {
-  Block,     // a box standing on the table: size (sx, sy, sz)
-  Cylinder,  // upright cylinder: radius, height
-  Board,     // a thin box lying flat: size (sx, sy, sz), sz the thickness
-  Cup,       // upright, cylinder-like: radius, height; optionally drawn and collided as a mesh
+  kBlock,     // a box standing on the table: size (sx, sy, sz)
+  kCylinder,  // upright cylinder: radius, height
+  kBoard,     // a thin box lying flat: size (sx, sy, sz), sz the thickness
+  kCup,       // upright, cylinder-like: radius, height; optionally drawn and collided as a mesh
 };
 
 /// "block", "cylinder", "board", "cup".
@@ -48,7 +48,7 @@ struct Table {
 /// A movable object of the tower problem.
 struct Object {
   std::string name;
-  ObjectKind kind = ObjectKind::Block;
+  ObjectKind kind = ObjectKind::kBlock;
   // Block, Board: full extents (sx, sy, sz). Cylinder, Cup: (radius, height, 0). Metres.
   Vec3 size = Vec3::Zero();
   Pose pose;       // world pose of the object's centre; rotation about z only
@@ -63,7 +63,7 @@ struct Object {
   // default (defaultDensity), which is what a scene entry without `density` gets.
   double density = 0;
 
-  bool isRound() const { return kind == ObjectKind::Cylinder || kind == ObjectKind::Cup; }
+  bool isRound() const { return kind == ObjectKind::kCylinder || kind == ObjectKind::kCup; }
   double radius() const { return size.x(); }                         // Cylinder, Cup
   double height() const { return isRound() ? size.y() : size.z(); }  // z extent, every kind
   /// The primitive shape used for support geometry (Cup: its cylinder).
@@ -77,15 +77,15 @@ struct Object {
 
 /// Which NLP level 1 solves (docs/end-space.md).
 enum class Formulation {
-  Stable,  // the paper's psi plus static stability and non-penetration with a clearance
-  Paper,   // the paper's psi alone (appendix A): the 2015 experiment's NLP
+  kStable,  // the paper's psi plus static stability and non-penetration with a clearance
+  kPaper,   // the paper's psi alone (appendix A): the 2015 experiment's NLP
 };
 /// "stable", "paper".
 const char* formulationName(Formulation f);
 
 enum class ObjectiveType {
-  Tower,      // the paper's: a high, stable construction (reward by depth levels)
-  CupHeight,  // the introduction's: maximise the height of the cup, stably placed
+  kTower,      // the paper's: a high, stable construction (reward by depth levels)
+  kCupHeight,  // the introduction's: maximise the height of the cup, stably placed
 };
 
 /// "tower", "cup_height".
@@ -94,7 +94,7 @@ const char* objectiveTypeName(ObjectiveType type);
 /// The end-state objective psi(x(T)) and the reward r of the tower problem (paper, appendix A;
 /// docs/scene-format.md). Weights of sum-of-squares terms multiply the residual.
 struct Objective {
-  ObjectiveType type = ObjectiveType::Tower;
+  ObjectiveType type = ObjectiveType::kTower;
   double supportPrecision = 10.0;      // scale of the 4 support-area inequalities per support
   double spreadWeight = 0.3;           // spread of several supporters: 0.3 * (1 - d), d in m
   double centringWeightSingle = 1.0;   // object over its single supporter's centre
@@ -103,7 +103,7 @@ struct Objective {
   double depthReward = 10.0;           // Tower: reward per level of the highest object
   double heightReward = 50.0;          // CupHeight: reward per metre of the cup's height
   std::string cup;                     // CupHeight: the cup object; empty: the scene's only cup
-  Formulation formulation = Formulation::Stable;
+  Formulation formulation = Formulation::kStable;
   // Stable: the centre of mass of every placed object with its load keeps this distance inside
   // its support region (metres, >= 0; docs/end-space.md says how it was chosen).
   double stabilityMargin = 0.01;
@@ -113,7 +113,7 @@ struct Objective {
 
 /// One shape attached to a robot link.
 struct LinkShape {
-  geom::ShapeType type = geom::ShapeType::Box;
+  geom::ShapeType type = geom::ShapeType::kBox;
   // As geom::Shape::size: Box (sx, sy, sz); Cylinder (radius, height, 0); Sphere (radius, 0, 0);
   // Capsule (radius, length between cap centres, 0); Mesh unused. Metres.
   Vec3 size = Vec3::Zero();
@@ -126,7 +126,7 @@ struct LinkShape {
 struct RobotLink {
   std::string name;
   std::string parent = "world";  // "world" or an earlier link
-  kin::JointType joint = kin::JointType::Fixed;
+  kin::JointType joint = kin::JointType::kFixed;
   Vec3 axis = Vec3::UnitZ();  // Hinge, Prismatic: axis in the origin frame (non-zero)
   VecX lower, upper;          // optional limits, kin::jointDim(joint) entries each, or empty
   Pose origin;                // parent-frame pose of the joint's reference frame

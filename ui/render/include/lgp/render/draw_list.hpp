@@ -14,24 +14,24 @@ struct MeshData {
   std::vector<Eigen::Vector3i> triangles;  // indices into vertices, counter-clockwise = outside
 };
 
-enum class Primitive { Box, Cylinder, Sphere, Capsule, Mesh };
+enum class Primitive { kBox, kCylinder, kSphere, kCapsule, kMesh };
 
 /// Solid: opaque, lit, shadowed. Ghost: translucent (colour alpha, default 0.35 when alpha is 1),
 /// no depth write, drawn after solids. Selected: opaque with a bright rim highlight. Flagged:
 /// opaque with a red tint and rim (the bodies of a violated constraint, a body that fell).
-enum class Style { Solid, Ghost, Selected, Flagged };
+enum class Style { kSolid, kGhost, kSelected, kFlagged };
 
 struct DrawItem {
-  Primitive primitive = Primitive::Box;
+  Primitive primitive = Primitive::kBox;
   /// Box: full extents (x, y, z). Cylinder: (radius, height, 0), axis local z, centred.
   /// Sphere: (radius, 0, 0). Capsule: (radius, segment length between cap centres, 0), axis
   /// local z, centred. Mesh: per-axis scale of the mesh vertices, normally (1, 1, 1). Metres.
   Eigen::Vector3f size = Eigen::Vector3f::Ones();
-  int mesh = -1;                                       // Renderer::addMesh id, Primitive::Mesh only
+  int mesh = -1;  // Renderer::addMesh id, Primitive::kMesh only
   Eigen::Vector3f position = Eigen::Vector3f::Zero();  // world frame, metres, z up
   Eigen::Quaternionf rotation = Eigen::Quaternionf::Identity();     // local to world
   Eigen::Vector4f colour = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);  // linear RGBA, 0..1
-  Style style = Style::Solid;
+  Style style = Style::kSolid;
   int id = -1;  // caller's id, returned by pick(); not interpreted by the renderer
   /// A hint: the item moves from one render to the next (an animation). The renderer keeps the
   /// shadow map of the other items and draws only the moving ones' shadows again.
@@ -71,7 +71,7 @@ struct LineSet {
 struct DrawList {
   std::vector<DrawItem> items;
   std::vector<LineSet> lines;
-  /// Meshes referenced by Primitive::Mesh items, indexed by DrawItem::mesh, for bounds() and
+  /// Meshes referenced by Primitive::kMesh items, indexed by DrawItem::mesh, for bounds() and
   /// pick() on the CPU. May be left empty; meshes then count as their scaled unit cube. The
   /// GPU copy lives in the Renderer (addMesh), which must get the same meshes in the same order.
   std::vector<const MeshData*> meshes;
