@@ -296,8 +296,8 @@ IpoptSolver::IpoptSolver(const IpoptSettings& settings) : impl_(std::make_unique
   o.SetIntegerValue("print_level", 0);
   o.SetStringValue("sb", "yes");  // no banner
   o.SetNumericValue("tol", settings.tolerance);
-  o.SetNumericValue("constr_viol_tol", settings.constraint_tolerance);
-  o.SetIntegerValue("max_iter", settings.max_iterations);
+  o.SetNumericValue("constr_viol_tol", settings.constraintTolerance);
+  o.SetIntegerValue("max_iter", settings.maxIterations);
   impl_->app->Initialize();
 }
 
@@ -329,13 +329,13 @@ IpoptResult IpoptSolver::solve(optim::Problem& problem, const VecX& x0) {
   for (size_t i = 0; i < types.size(); ++i) {
     if (types[i] == TermType::kF) r.cost += phi[i];
     if (types[i] == TermType::kSos) r.cost += phi[i] * phi[i];
-    if (types[i] == TermType::kEq) r.max_violation = std::max(r.max_violation, std::abs(phi[i]));
-    if (types[i] == TermType::kIneq) r.max_violation = std::max(r.max_violation, phi[i]);
+    if (types[i] == TermType::kEq) r.maxViolation = std::max(r.maxViolation, std::abs(phi[i]));
+    if (types[i] == TermType::kIneq) r.maxViolation = std::max(r.maxViolation, phi[i]);
   }
   VecX lo, hi;
   if (problem.bounds(lo, hi))
     for (int i = 0; i < r.x.size(); ++i)
-      r.max_violation = std::max({r.max_violation, lo[i] - r.x[i], r.x[i] - hi[i]});
+      r.maxViolation = std::max({r.maxViolation, lo[i] - r.x[i], r.x[i] - hi[i]});
   return r;
 }
 

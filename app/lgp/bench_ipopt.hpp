@@ -11,9 +11,9 @@
 namespace lgp::app {
 
 struct IpoptSettings {
-  double constraint_tolerance = 1e-6;  // constr_viol_tol
+  double constraintTolerance = 1e-6;  // constr_viol_tol
   double tolerance = 1e-6;             // tol (IPOPT's scaled optimality error)
-  int max_iterations = 3000;           // max_iter
+  int maxIterations = 3000;           // max_iter
 };
 
 struct IpoptResult {
@@ -22,7 +22,7 @@ struct IpoptResult {
   double seconds = 0.0;        // wall time of OptimizeTNLP
   int iterations = 0;          // IPOPT iterations
   double cost = 0.0;           // sum f + sum sos^2 at the solution
-  double max_violation = 0.0;  // max over |eq|, max(0, ineq) and bound violations
+  double maxViolation = 0.0;  // max over |eq|, max(0, ineq) and bound violations
   std::string hessian;         // "exact" (problem second derivatives) or "limited-memory"
   VecX x;
 };

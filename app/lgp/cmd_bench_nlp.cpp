@@ -34,10 +34,10 @@ struct NlpArgs {
   int repeat = 5;
   int steps = 1000;
   int dofs = 15;
-  double tolerance = optim::Options().constraint_tolerance;
-  std::string linear_solver = "auto";
-  bool gauss_newton = false;
-  bool no_ipopt = false;
+  double tolerance = optim::Options().constraintTolerance;
+  std::string linearSolver = "auto";
+  bool gaussNewton = false;
+  bool noIpopt = false;
   bool check = false;
   std::string json;
 };
@@ -82,16 +82,16 @@ Run runOurs(const std::string& name, const NlpArgs& a, const optim::Options& opt
   run.iterations = report.iterations;
   run.evaluations = report.evaluations;
   run.cost = report.cost;
-  run.violation = std::max(report.max_eq_violation, report.max_ineq_violation);
+  run.violation = std::max(report.maxEqViolation, report.maxIneqViolation);
   run.status = std::string(optim::terminationName(report.termination));
   run.ok = report.converged();
-  run.extra = {{"outer_iterations", report.outer_iterations},
+  run.extra = {{"outer_iterations", report.outerIterations},
                {"factorizations", report.factorizations},
-               {"linear_solver", std::string(optim::linearSolverName(report.linear_solver))},
+               {"linear_solver", std::string(optim::linearSolverName(report.linearSolver))},
                {"bandwidth", report.bandwidth},
-               {"term_hessians", report.used_term_hessian},
-               {"seconds_evaluate", report.seconds_evaluate},
-               {"seconds_linear", report.seconds_linear},
+               {"term_hessians", report.usedTermHessian},
+               {"seconds_evaluate", report.secondsEvaluate},
+               {"seconds_linear", report.secondsLinear},
                {"message", report.message}};
   return run;
 }
@@ -107,7 +107,7 @@ Run runIpopt(const std::string& name, const NlpArgs& a, IpoptSolver& ipopt) {
   run.median = median(run.seconds);
   run.iterations = r.iterations;
   run.cost = r.cost;
-  run.violation = r.max_violation;
+  run.violation = r.maxViolation;
   run.status = r.status;
   run.ok = r.succeeded;
   run.extra = {{"hessian", r.hessian}};
@@ -133,14 +133,14 @@ int benchNlp(const NlpArgs& a) {
   if (a.steps < 8) throw InputError("--steps", "at least 8 steps expected");
   if (a.dofs < 2) throw InputError("--dofs", "at least 2 dofs expected");
   optim::Options options;
-  options.constraint_tolerance = a.tolerance;
-  options.use_term_hessians = !a.gauss_newton;
-  options.record_trace = false;
+  options.constraintTolerance = a.tolerance;
+  options.useTermHessians = !a.gaussNewton;
+  options.recordTrace = false;
   const std::vector<std::string> solvers{"auto", "dense", "sparse", "banded"};
-  const auto it = std::find(solvers.begin(), solvers.end(), a.linear_solver);
+  const auto it = std::find(solvers.begin(), solvers.end(), a.linearSolver);
   if (it == solvers.end())
     throw InputError("--linear-solver",
-                     "auto, dense, sparse or banded expected, got '" + a.linear_solver + "'");
+                     "auto, dense, sparse or banded expected, got '" + a.linearSolver + "'");
   const auto sparse_solver = static_cast<optim::LinearSolver>(it - solvers.begin());
   std::string why;
   if (!options.IsValid(&why)) throw InputError("--tolerance", why);
@@ -161,10 +161,10 @@ int benchNlp(const NlpArgs& a) {
   }
   if (names.empty()) throw InputError("--problems", "no problem named");
 
-  const bool with_ipopt = ipoptAvailable() && !a.no_ipopt;
+  const bool with_ipopt = ipoptAvailable() && !a.noIpopt;
   IpoptSettings settings;
-  settings.constraint_tolerance = a.tolerance;
-  settings.tolerance = options.gradient_tolerance;
+  settings.constraintTolerance = a.tolerance;
+  settings.tolerance = options.gradientTolerance;
   std::unique_ptr<IpoptSolver> ipopt;
   if (with_ipopt) ipopt = std::make_unique<IpoptSolver>(settings);
 
@@ -189,12 +189,12 @@ int benchNlp(const NlpArgs& a) {
     };
     optim::Options o = options;
     if (ref.problem->jacobianFormat() == optim::JacobianFormat::kSparse)
-      o.linear_solver = sparse_solver;
+      o.linearSolver = sparse_solver;
     const Run ours = runOurs(name, a, o);
     bool ok = ours.ok;
-    if (std::isfinite(ref.optimal_cost))
-      ok = ok && std::abs(ours.cost - ref.optimal_cost) <=
-                     1e-5 * std::max(1.0, std::abs(ref.optimal_cost));
+    if (std::isfinite(ref.optimalCost))
+      ok = ok && std::abs(ours.cost - ref.optimalCost) <=
+                     1e-5 * std::max(1.0, std::abs(ref.optimalCost));
     all_ok = all_ok && ok;
 
     json entry = {{"name", name},
@@ -206,7 +206,7 @@ int benchNlp(const NlpArgs& a) {
                   {"m_f", count(optim::TermType::kF)},
                   {"lgp", runJson(ours)},
                   {"lgp_matches_optimum", ok}};
-    if (std::isfinite(ref.optimal_cost)) entry["optimal_cost"] = ref.optimal_cost;
+    if (std::isfinite(ref.optimalCost)) entry["optimal_cost"] = ref.optimalCost;
     char line[400];
     std::snprintf(line, sizeof line, "%-11s %6d %6d %6d | %9.3f %5d %15.9g %8.1e%s|", name.c_str(),
                   ref.problem->dimension(), count(optim::TermType::kEq),
@@ -258,16 +258,16 @@ int benchNlp(const NlpArgs& a) {
     json j = {{"benchmark", "nlp"},
               {"repeat", a.repeat},
               {"constraint_tolerance", a.tolerance},
-              {"gradient_tolerance", options.gradient_tolerance},
-              {"use_term_hessians", options.use_term_hessians},
-              {"linear_solver", a.linear_solver},
+              {"gradient_tolerance", options.gradientTolerance},
+              {"use_term_hessians", options.useTermHessians},
+              {"linear_solver", a.linearSolver},
               {"trajectory", {{"steps", a.steps}, {"dofs", a.dofs}}},
               {"cpu", cpuModel()},
               {"ipopt",
                {{"used", with_ipopt},
                 {"version", ipoptVersion()},
                 {"tol", settings.tolerance},
-                {"constr_viol_tol", settings.constraint_tolerance},
+                {"constr_viol_tol", settings.constraintTolerance},
                 {"linear_solver", "mumps"}}},
               {"problems", problems},
               {"summary", summary}};
@@ -292,11 +292,11 @@ void registerBenchNlp(CLI::App& bench, Runner& run) {
   cmd->add_option("--dofs", a->dofs, "Joints of the trajectory problem (default 15)");
   cmd->add_option("--tolerance", a->tolerance,
                   "Constraint tolerance of both solvers (default 1e-6)");
-  cmd->add_option("--linear-solver", a->linear_solver,
+  cmd->add_option("--linear-solver", a->linearSolver,
                   "auto, dense, sparse or banded for sparse problems (default auto)");
-  cmd->add_flag("--gauss-newton", a->gauss_newton,
+  cmd->add_flag("--gauss-newton", a->gaussNewton,
                 "Gauss-Newton only (rai's method), no problem second derivatives");
-  cmd->add_flag("--no-ipopt", a->no_ipopt, "Run our solver only");
+  cmd->add_flag("--no-ipopt", a->noIpopt, "Run our solver only");
   cmd->add_flag("--check", a->check,
                 "Exit 1 when a target is missed (trajectory >= 5x faster, small <= 2x slower)");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");

@@ -182,20 +182,20 @@ json rowJson(const Row& r) {
           {"message", o.message},
           {"evaluations", o.evaluations},
           {"newton_iterations", o.iterations},
-          {"outer_iterations", o.outer_iterations},
+          {"outer_iterations", o.outerIterations},
           {"cost", o.cost},
-          {"max_eq_violation", o.max_eq_violation},
-          {"max_ineq_violation", o.max_ineq_violation},
+          {"max_eq_violation", o.maxEqViolation},
+          {"max_ineq_violation", o.maxIneqViolation},
           {"residual_m", r.residual},
           {"closest_approach_m", r.closest},
           {"variables", k.variables},
           {"jacobian_nonzeros", k.nonZeros},
-          {"linear_solver", std::string(optim::linearSolverName(o.linear_solver))},
+          {"linear_solver", std::string(optim::linearSolverName(o.linearSolver))},
           {"bandwidth", o.bandwidth},
           {"seconds_kinematics", k.timing.kinematics},
           {"seconds_collision", k.timing.collision},
           {"seconds_features", k.timing.features},
-          {"seconds_linear", o.seconds_linear},
+          {"seconds_linear", o.secondsLinear},
           {"seconds_total", k.seconds},
           {"target_seconds", r.target},
           {"met", r.met}};
@@ -240,10 +240,10 @@ int benchReach(ReachArgs& a) {
           T, collisions ? "yes" : "no", benchTime(r.median).c_str(), r.met ? "" : " (missed)",
           target, k.solver.evaluations, k.solver.iterations,
           std::string(optim::terminationName(k.solver.termination)).c_str(),
-          std::max(k.solver.max_eq_violation, k.solver.max_ineq_violation), r.residual, closest,
+          std::max(k.solver.maxEqViolation, k.solver.maxIneqViolation), r.residual, closest,
           benchTime(k.timing.kinematics).c_str(), benchTime(k.timing.collision).c_str(),
-          benchTime(k.timing.features).c_str(), benchTime(k.solver.seconds_linear).c_str(),
-          std::string(optim::linearSolverName(k.solver.linear_solver)).c_str(), k.solver.bandwidth);
+          benchTime(k.timing.features).c_str(), benchTime(k.solver.secondsLinear).c_str(),
+          std::string(optim::linearSolverName(k.solver.linearSolver)).c_str(), k.solver.bandwidth);
       std::fflush(stdout);
       met = met && r.met;
       rows.push_back(std::move(r));

@@ -13,8 +13,8 @@ namespace lgp::komo {
 
 optim::Options defaultSolverOptions() {
   optim::Options o;
-  o.constraint_tolerance = 1e-4;
-  o.cost_tolerance = 1e-5;
+  o.constraintTolerance = 1e-4;
+  o.costTolerance = 1e-5;
   return o;
 }
 
@@ -32,7 +32,7 @@ std::string Report::summary() const {
                 " | %d variables, %d rows, %d nonzeros | kinematics %.3f s, collision %.3f s, "
                 "features %.3f s, linear algebra %.3f s",
                 variables, rows, nonZeros, timing.kinematics, timing.collision, timing.features,
-                solver.seconds_linear);
+                solver.secondsLinear);
   return solver.summary() + buf;
 }
 

@@ -285,17 +285,17 @@ void EndSpaceProblem::evaluateSparse(const VecX& x, VecX& phi, optim::SparseJaco
 
 optim::Options defaultEndSpaceSolverOptions() {
   optim::Options o;
-  o.constraint_tolerance = 1e-4;
-  o.gradient_tolerance = 1e-5;
-  o.step_tolerance = 1e-3;
-  o.max_evaluations = 500;
+  o.constraintTolerance = 1e-4;
+  o.gradientTolerance = 1e-5;
+  o.stepTolerance = 1e-3;
+  o.maxEvaluations = 500;
   // The end space is a large-residual least-squares problem (spread and centring never reach
   // zero), where Gauss-Newton creeps: three steps in a row below 0.1% of the merit end an inner
   // loop (the score moves by well under 0.1 on 100-object problems). A violation that stalls for
   // two outer iterations while mu rises 25x is infeasibility.
-  o.cost_tolerance = 1e-3;
-  o.infeasible_stall_iterations = 2;
-  o.record_trace = true;
+  o.costTolerance = 1e-3;
+  o.infeasibleStallIterations = 2;
+  o.recordTrace = true;
   return o;
 }
 

@@ -32,8 +32,8 @@ Level1Inspection inspectLevel1(const scene::Scene& scene, const logic::Problem& 
   Rng rng(seed);
   clock.reset();
   optim::Options solver = defaultEndSpaceSolverOptions();
-  solver.record_trace = true;
-  solver.record_iterates = true;
+  solver.recordTrace = true;
+  solver.recordIterates = true;
   out.result = solveEndSpace(scene, out.structure, solver, rng, options);
   out.solveSeconds = clock.seconds();
   out.feasibilityTolerance = options.feasibilityTolerance;

@@ -528,9 +528,9 @@ komo::Options solverOptions(const MotionOptions& o) {
   optim::Options& s = k.solver;
   // A hundredth of the feasibility tolerance per row: the in-hand rigidity and the parking
   // joints are chains of per-slice equalities whose errors add up over a phase.
-  s.constraint_tolerance = o.tolerance * 0.01 * kPrecision;
-  s.gradient_tolerance = 1e-3;
-  s.step_tolerance = 1e-7;
+  s.constraintTolerance = o.tolerance * 0.01 * kPrecision;
+  s.gradientTolerance = 1e-3;
+  s.stepTolerance = 1e-7;
   // Measured on tower12 (8 actions; keyframes and the 320-slice path): a step that lowers the
   // merit by less than 1e-3 of it ends an inner loop (3 in a row), and the Levenberg-Marquardt
   // damping starts at 1e-3 instead of 1. With damping 1 the smooth, low-frequency modes of a
@@ -538,12 +538,12 @@ komo::Options solverOptions(const MotionOptions& o) {
   // 400 evaluations (the cap) to a cost of 1.25; with 1e-3, 67 evaluations to 0.40. Keyframes:
   // 73 evaluations instead of 168 at the same cost (+0.02%). A tighter stall tolerance (1e-4)
   // bought 14% less cost for twice the time.
-  s.cost_tolerance = 1e-3;
+  s.costTolerance = 1e-3;
   s.damping = 1e-3;
-  s.max_evaluations = o.maxEvaluations;
-  s.max_iterations = o.maxEvaluations;
+  s.maxEvaluations = o.maxEvaluations;
+  s.maxIterations = o.maxEvaluations;
   // The record's solver curve (MotionResult::solverCost): one IterationRecord per Newton step.
-  s.record_trace = true;
+  s.recordTrace = true;
   s.cancel = o.cancel;
   return k;
 }
@@ -731,12 +731,12 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   r.seconds = seconds;
   r.iterations = rep.solver.iterations;
   r.evaluations = rep.solver.evaluations;
-  r.outerIterations = rep.solver.outer_iterations;
+  r.outerIterations = rep.solver.outerIterations;
   r.solverSummary = rep.solver.summary();
   r.kinematicsSeconds = rep.timing.kinematics;
   r.collisionSeconds = rep.timing.collision;
   r.featureSeconds = rep.timing.features;
-  r.linearSeconds = rep.solver.seconds_linear;
+  r.linearSeconds = rep.solver.secondsLinear;
   r.variables = rep.variables;
   r.slices = path.slices();
   r.dt = path.dt();
@@ -744,7 +744,7 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   for (const komo::TermValue& t : rep.terms) r.cost += t.cost;
   for (const optim::IterationRecord& it : rep.solver.trace) {
     r.solverCost.push_back(it.cost);
-    r.solverViolation.push_back(std::max(it.max_eq_violation, it.max_ineq_violation) / kPrecision);
+    r.solverViolation.push_back(std::max(it.maxEqViolation, it.maxIneqViolation) / kPrecision);
   }
   if (rep.terms.size() != path.terms().size()) {
     r.feasible = false;

@@ -17,7 +17,7 @@ void NewtonSystem::setupDense(int n) {
 
 bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>& use_row,
                                const SparseHessian* extra, LinearSolver requested,
-                               double banded_fill_ratio) {
+                               double bandedFillRatio) {
   sparse_ = true;
   n_ = static_cast<int>(J.cols());
   if (!assembler_.analyze(J, use_row, extra)) return false;
@@ -27,7 +27,7 @@ bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>&
     // much larger than the matrix itself (KOMO: ~1.2x), else let AMD ordering find less fill.
     const double band_entries = static_cast<double>(n_) * (b + 1);
     requested =
-        band_entries <= banded_fill_ratio * static_cast<double>(assembler_.pattern().nonZeros())
+        band_entries <= bandedFillRatio * static_cast<double>(assembler_.pattern().nonZeros())
             ? LinearSolver::kBanded
             : LinearSolver::kSparse;
   }

@@ -18,10 +18,10 @@ class NewtonSystem {
   /// Dense problem: H is n x n dense, factorized with LLT.
   void setupDense(int n);
   /// Sparse problem: analyse the pattern of sum_{use_row} J_r^T J_r + extra and pick the path
-  /// (`requested` kAuto decides between banded and sparse with `banded_fill_ratio`). False when
+  /// (`requested` kAuto decides between banded and sparse with `bandedFillRatio`). False when
   /// J's column indices are not sorted within rows.
   bool setupSparse(const SparseJacobian& J, const std::vector<char>& use_row,
-                   const SparseHessian* extra, LinearSolver requested, double banded_fill_ratio);
+                   const SparseHessian* extra, LinearSolver requested, double bandedFillRatio);
 
   LinearSolver kind() const { return kind_; }
   int bandwidth() const { return sparse_ ? assembler_.bandwidth() : -1; }

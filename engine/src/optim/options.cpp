@@ -29,40 +29,40 @@ bool Options::IsValid(std::string* why) const {
     return v >= lo || fail(why, std::string(name) + " must be >= " + std::to_string(lo) + ", got " +
                                     std::to_string(v));
   };
-  if (!positive(constraint_tolerance, "constraint_tolerance")) return false;
-  if (!positive(gradient_tolerance, "gradient_tolerance")) return false;
-  if (!(std::isfinite(cost_tolerance) && cost_tolerance >= 0.0))
-    return fail(why, "cost_tolerance must be a finite number >= 0, got " + num(cost_tolerance));
-  if (!atLeast(cost_stall_steps, 1, "cost_stall_steps")) return false;
-  if (!(std::isfinite(step_tolerance) && step_tolerance >= 0.0))
-    return fail(why, "step_tolerance must be a finite number >= 0, got " + num(step_tolerance));
-  if (!atLeast(max_iterations, 1, "max_iterations")) return false;
-  if (!atLeast(max_evaluations, 1, "max_evaluations")) return false;
-  if (!atLeast(max_outer_iterations, 1, "max_outer_iterations")) return false;
-  if (!atLeast(max_line_search_steps, 1, "max_line_search_steps")) return false;
-  if (!atLeast(infeasible_stall_iterations, 1, "infeasible_stall_iterations")) return false;
-  if (!positive(mu_init, "mu_init")) return false;
-  if (!(std::isfinite(mu_increase) && mu_increase >= 1.0))
+  if (!positive(constraintTolerance, "constraintTolerance")) return false;
+  if (!positive(gradientTolerance, "gradientTolerance")) return false;
+  if (!(std::isfinite(costTolerance) && costTolerance >= 0.0))
+    return fail(why, "costTolerance must be a finite number >= 0, got " + num(costTolerance));
+  if (!atLeast(costStallSteps, 1, "costStallSteps")) return false;
+  if (!(std::isfinite(stepTolerance) && stepTolerance >= 0.0))
+    return fail(why, "stepTolerance must be a finite number >= 0, got " + num(stepTolerance));
+  if (!atLeast(maxIterations, 1, "maxIterations")) return false;
+  if (!atLeast(maxEvaluations, 1, "maxEvaluations")) return false;
+  if (!atLeast(maxOuterIterations, 1, "maxOuterIterations")) return false;
+  if (!atLeast(maxLineSearchSteps, 1, "maxLineSearchSteps")) return false;
+  if (!atLeast(infeasibleStallIterations, 1, "infeasibleStallIterations")) return false;
+  if (!positive(muInit, "muInit")) return false;
+  if (!(std::isfinite(muIncrease) && muIncrease >= 1.0))
     return fail(why,
-                "mu_increase must be >= 1 (the penalty never decreases), got " + num(mu_increase));
-  if (!(std::isfinite(mu_max) && mu_max >= mu_init))
-    return fail(why, "mu_max must be >= mu_init (" + num(mu_init) + "), got " + num(mu_max));
-  if (!(mu_progress >= 0.0 && mu_progress <= 1.0))
-    return fail(why, "mu_progress must be in [0, 1], got " + num(mu_progress));
+                "muIncrease must be >= 1 (the penalty never decreases), got " + num(muIncrease));
+  if (!(std::isfinite(muMax) && muMax >= muInit))
+    return fail(why, "muMax must be >= muInit (" + num(muInit) + "), got " + num(muMax));
+  if (!(muProgress >= 0.0 && muProgress <= 1.0))
+    return fail(why, "muProgress must be in [0, 1], got " + num(muProgress));
   if (!(std::isfinite(damping) && damping >= 0.0))
     return fail(why, "damping must be a finite number >= 0, got " + num(damping));
-  if (!positive(damping_min, "damping_min")) return false;
-  if (!(std::isfinite(damping_max) && damping_max > damping_min && damping_max >= damping))
-    return fail(why, "damping_max must be > damping_min and >= damping, got " + num(damping_max));
-  if (!std::isfinite(max_step)) return fail(why, "max_step must be finite (<= 0 for no bound)");
-  if (!(std::isfinite(step_increase) && step_increase >= 1.0))
-    return fail(why, "step_increase must be >= 1, got " + num(step_increase));
-  if (!(step_decrease > 0.0 && step_decrease < 1.0))
-    return fail(why, "step_decrease must be in (0, 1), got " + num(step_decrease));
+  if (!positive(dampingMin, "dampingMin")) return false;
+  if (!(std::isfinite(dampingMax) && dampingMax > dampingMin && dampingMax >= damping))
+    return fail(why, "dampingMax must be > dampingMin and >= damping, got " + num(dampingMax));
+  if (!std::isfinite(maxStep)) return fail(why, "maxStep must be finite (<= 0 for no bound)");
+  if (!(std::isfinite(stepIncrease) && stepIncrease >= 1.0))
+    return fail(why, "stepIncrease must be >= 1, got " + num(stepIncrease));
+  if (!(stepDecrease > 0.0 && stepDecrease < 1.0))
+    return fail(why, "stepDecrease must be in (0, 1), got " + num(stepDecrease));
   if (!(wolfe > 0.0 && wolfe < 0.5))
     return fail(why, "wolfe must be in (0, 0.5), got " + num(wolfe));
-  if (!(std::isfinite(banded_fill_ratio) && banded_fill_ratio >= 1.0))
-    return fail(why, "banded_fill_ratio must be >= 1, got " + num(banded_fill_ratio));
+  if (!(std::isfinite(bandedFillRatio) && bandedFillRatio >= 1.0))
+    return fail(why, "bandedFillRatio must be >= 1, got " + num(bandedFillRatio));
   return true;
 }
 

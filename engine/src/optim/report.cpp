@@ -43,9 +43,9 @@ std::string Report::summary() const {
   std::snprintf(buf, sizeof buf,
                 "%s: cost %.10g, eq %.2e, ineq %.2e, %d iterations (%d outer), %d evaluations, "
                 "%.3f ms, %s",
-                std::string(terminationName(termination)).c_str(), cost, max_eq_violation,
-                max_ineq_violation, iterations, outer_iterations, evaluations, seconds * 1e3,
-                std::string(linearSolverName(linear_solver)).c_str());
+                std::string(terminationName(termination)).c_str(), cost, maxEqViolation,
+                maxIneqViolation, iterations, outerIterations, evaluations, seconds * 1e3,
+                std::string(linearSolverName(linearSolver)).c_str());
   return std::string(buf) + (message.empty() ? "" : " (" + message + ")");
 }
 

@@ -97,7 +97,7 @@ class Solver {
   VecX delta_;
   double last_gradient_ = kInf;  // projected gradient where the inner loop stopped
   int tiny_steps_ = 0;           // consecutive steps accepted below rounding
-  int small_decreases_ = 0;      // consecutive accepted steps below cost_tolerance
+  int small_decreases_ = 0;      // consecutive accepted steps below costTolerance
   std::vector<char> fixed_;
   bool any_fixed_ = false;
 };
@@ -126,10 +126,10 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
   types_ = problem_.termTypes();
   m_ = static_cast<int>(types_.size());
   sparse_ = problem_.jacobianFormat() == JacobianFormat::kSparse;
-  if (!sparse_ && (opt_.linear_solver == LinearSolver::kSparse ||
-                   opt_.linear_solver == LinearSolver::kBanded)) {
+  if (!sparse_ && (opt_.linearSolver == LinearSolver::kSparse ||
+                   opt_.linearSolver == LinearSolver::kBanded)) {
     finish(Termination::kInvalidInput,
-           "linear_solver " + std::string(linearSolverName(opt_.linear_solver)) +
+           "linearSolver " + std::string(linearSolverName(opt_.linearSolver)) +
                " needs a problem with a sparse Jacobian (jacobianFormat() kSparse)");
     return false;
   }
@@ -159,7 +159,7 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
   }
 
   lambda_.setZero(m_);
-  mu_ = opt_.mu_init;
+  mu_ = opt_.muInit;
   if (warm) {
     if (warm->multipliers.size() != 0 && warm->multipliers.size() != m_) {
       finish(Termination::kInvalidInput, "warm-start multipliers have size " +
@@ -173,15 +173,15 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
       if (types_[i] == TermType::kEq) lambda_[i] = v;
       if (types_[i] == TermType::kIneq) lambda_[i] = std::max(0.0, v);
     }
-    if (warm->mu > 0.0) mu_ = std::min(warm->mu, opt_.mu_max);
+    if (warm->mu > 0.0) mu_ = std::min(warm->mu, opt_.muMax);
   }
-  damping_ = std::max(opt_.damping, opt_.damping_min);
-  radius_ = opt_.max_step > 0.0 ? opt_.max_step : kInf;
+  damping_ = std::max(opt_.damping, opt_.dampingMin);
+  radius_ = opt_.maxStep > 0.0 ? opt_.maxStep : kInf;
 
   use_row_.resize(m_);
   for (int i = 0; i < m_; ++i) use_row_[i] = types_[i] != TermType::kF;
-  use_hessian_ = problem_.hasTermHessian() && (has_f || opt_.use_term_hessians);
-  rep_.used_term_hessian = use_hessian_;
+  use_hessian_ = problem_.hasTermHessian() && (has_f || opt_.useTermHessians);
+  rep_.usedTermHessian = use_hessian_;
   hessian_weight_.setZero(m_);
   grad_weight_.setZero(m_);
   gn_weight_.setZero(m_);
@@ -194,7 +194,7 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
   if (!evaluate(cur_)) return false;
   if (!sparse_) {
     system_.setupDense(n_);
-    rep_.linear_solver = LinearSolver::kDense;
+    rep_.linearSolver = LinearSolver::kDense;
     return true;
   }
   return analyze();
@@ -210,23 +210,23 @@ bool Solver::analyze() {
   }
   Stopwatch sw;
   const bool ok =
-      system_.setupSparse(cur_.js, use_row_, extra, opt_.linear_solver, opt_.banded_fill_ratio);
-  rep_.seconds_linear += sw.seconds();
+      system_.setupSparse(cur_.js, use_row_, extra, opt_.linearSolver, opt_.bandedFillRatio);
+  rep_.secondsLinear += sw.seconds();
   if (!ok) {
     finish(Termination::kInvalidInput,
            "the sparse Jacobian's column indices are not sorted within each row");
     return false;
   }
-  ++rep_.symbolic_analyses;
-  rep_.linear_solver = system_.kind();
+  ++rep_.symbolicAnalyses;
+  rep_.linearSolver = system_.kind();
   rep_.bandwidth = system_.bandwidth();
   return true;
 }
 
 bool Solver::evaluate(Point& p) {
-  if (rep_.evaluations >= opt_.max_evaluations) {
+  if (rep_.evaluations >= opt_.maxEvaluations) {
     finish(Termination::kMaxIterations,
-           "evaluation limit " + std::to_string(opt_.max_evaluations) + " reached");
+           "evaluation limit " + std::to_string(opt_.maxEvaluations) + " reached");
     return false;
   }
   Stopwatch sw;
@@ -236,7 +236,7 @@ bool Solver::evaluate(Point& p) {
   } else {
     problem_.evaluate(p.x, p.phi, &p.jd);
   }
-  rep_.seconds_evaluate += sw.seconds();
+  rep_.secondsEvaluate += sw.seconds();
   ++rep_.evaluations;
   const Eigen::Index rows = sparse_ ? p.js.rows() : p.jd.rows();
   const Eigen::Index cols = sparse_ ? p.js.cols() : p.jd.cols();
@@ -282,7 +282,7 @@ bool Solver::termHessian(const Point& p) {
         hessian_weight_[i] = 1.0;
         break;
       default:
-        hessian_weight_[i] = opt_.use_term_hessians ? grad_weight_[i] : 0.0;
+        hessian_weight_[i] = opt_.useTermHessians ? grad_weight_[i] : 0.0;
     }
   }
   Stopwatch sw;
@@ -299,7 +299,7 @@ bool Solver::termHessian(const Point& p) {
     finite =
         hessian_dense_.rows() == n_ && hessian_dense_.cols() == n_ && hessian_dense_.allFinite();
   }
-  rep_.seconds_evaluate += sw.seconds();
+  rep_.secondsEvaluate += sw.seconds();
   if (!finite) {
     finish(Termination::kNumericalFailure,
            "termHessian returned a non-finite entry or a matrix that is not " + std::to_string(n_) +
@@ -434,14 +434,14 @@ bool Solver::newtonDirection() {
     // Just enough damping for definiteness: x4 per retry (x10 overshoots and slows the next
     // steps; x2 costs more factorizations for the same iterations).
     damping_ = std::max(4.0 * damping_, 1e-6 * scale);
-    if (damping_ > opt_.damping_max) {
-      rep_.seconds_linear += sw.seconds();
+    if (damping_ > opt_.dampingMax) {
+      rep_.secondsLinear += sw.seconds();
       finish(Termination::kNumericalFailure,
-             "Newton matrix not positive definite even with damping " + fmt(opt_.damping_max));
+             "Newton matrix not positive definite even with damping " + fmt(opt_.dampingMax));
       return false;
     }
   }
-  rep_.seconds_linear += sw.seconds();
+  rep_.secondsLinear += sw.seconds();
   return true;
 }
 
@@ -455,9 +455,9 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     const double pg = projectedGradient();
     last_gradient_ = pg;
     if (pg <= tolerance) return InnerEnd::kStationary;
-    if (rep_.iterations >= opt_.max_iterations) {
+    if (rep_.iterations >= opt_.maxIterations) {
       finish(Termination::kMaxIterations,
-             "iteration limit " + std::to_string(opt_.max_iterations) + " reached");
+             "iteration limit " + std::to_string(opt_.maxIterations) + " reached");
       return InnerEnd::kTerminate;
     }
     if (cancelled()) {
@@ -487,7 +487,7 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     double alpha = 1.0;
     bool accepted = false;
     double actual = 0.0;
-    for (int ls = 0; ls < opt_.max_line_search_steps; ++ls, alpha *= opt_.step_decrease) {
+    for (int ls = 0; ls < opt_.maxLineSearchSteps; ++ls, alpha *= opt_.stepDecrease) {
       if (ls > 0 && cancelled()) {
         finish(Termination::kCancelled, "cancel flag set");
         return InnerEnd::kTerminate;
@@ -503,7 +503,7 @@ InnerEnd Solver::inner(int outer, double tolerance) {
       }
     }
     tiny_steps_ = accepted && below_rounding ? tiny_steps_ + 1 : 0;
-    small_decreases_ = accepted && actual < opt_.cost_tolerance * (1.0 + std::abs(merit_now))
+    small_decreases_ = accepted && actual < opt_.costTolerance * (1.0 + std::abs(merit_now))
                            ? small_decreases_ + 1
                            : 0;
 
@@ -522,14 +522,14 @@ InnerEnd Solver::inner(int outer, double tolerance) {
       } else if (alpha == 1.0) {
         const double t = 2.0 * rho - 1.0;
         damping_ *= std::max(1.0 / 3.0, 1.0 - t * t * t);
-        if (capped && rho > 0.75) radius_ *= opt_.step_increase;
+        if (capped && rho > 0.75) radius_ *= opt_.stepIncrease;
       } else {
         damping_ *= 2.0;
       }
-      damping_ = std::clamp(damping_, opt_.damping_min, opt_.damping_max);
+      damping_ = std::clamp(damping_, opt_.dampingMin, opt_.dampingMax);
     } else {
       damping_ *= 10.0;
-      radius_ = std::max(radius_ * opt_.step_decrease, 1e-12);
+      radius_ = std::max(radius_ * opt_.stepDecrease, 1e-12);
     }
 
     IterationRecord rec;
@@ -537,7 +537,7 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     rec.outer = outer;
     rec.cost = cost(cur_.phi);
     rec.merit = merit(cur_.phi);
-    violations(cur_.phi, rec.max_eq_violation, rec.max_ineq_violation);
+    violations(cur_.phi, rec.maxEqViolation, rec.maxIneqViolation);
     rec.gradient = pg;
     rec.mu = mu_;
     rec.damping = used_damping;
@@ -546,8 +546,8 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     rec.evaluations = rep_.evaluations;
     rec.seconds = clock_.seconds();
     ++rep_.iterations;
-    if (opt_.record_trace) rep_.trace.push_back(rec);
-    if (opt_.record_iterates) rep_.iterates.push_back(cur_.x);
+    if (opt_.recordTrace) rep_.trace.push_back(rec);
+    if (opt_.recordIterates) rep_.iterates.push_back(cur_.x);
     if (opt_.callback) {
       const CallbackResult r = opt_.callback(rec);
       if (r == CallbackResult::kStop) {
@@ -559,16 +559,16 @@ InnerEnd Solver::inner(int outer, double tolerance) {
         return InnerEnd::kTerminate;
       }
     }
-    if (!accepted && damping_ > opt_.damping_max) {
-      damping_ = std::max(opt_.damping, opt_.damping_min);  // fresh start for the next outer
+    if (!accepted && damping_ > opt_.dampingMax) {
+      damping_ = std::max(opt_.damping, opt_.dampingMin);  // fresh start for the next outer
       return InnerEnd::kStalled;
     }
     if (accepted && alpha == 1.0 && !capped &&
-        step <= opt_.step_tolerance * (1.0 + cur_.x.lpNorm<Eigen::Infinity>())) {
+        step <= opt_.stepTolerance * (1.0 + cur_.x.lpNorm<Eigen::Infinity>())) {
       last_gradient_ = 0.0;  // as stationary as the step tolerance can tell
       return InnerEnd::kStationary;
     }
-    if (small_decreases_ >= opt_.cost_stall_steps) {
+    if (small_decreases_ >= opt_.costStallSteps) {
       small_decreases_ = 0;
       last_gradient_ = 0.0;  // as stationary as the cost tolerance can tell
       return InnerEnd::kStationary;
@@ -583,11 +583,11 @@ void Solver::run(VecX& x, const WarmStart* warm) {
     x = cur_.x;
     return;
   }
-  if (opt_.record_trace) rep_.trace.reserve(64);
-  const double tol = opt_.constraint_tolerance;
-  const double gtol = opt_.gradient_tolerance;
+  if (opt_.recordTrace) rep_.trace.reserve(64);
+  const double tol = opt_.constraintTolerance;
+  const double gtol = opt_.gradientTolerance;
   // Inexact inner solves while the constraints are far from satisfied: the tolerance starts at
-  // 1e-2 and follows the violation down (at least 10x per outer iteration) to gradient_tolerance.
+  // 1e-2 and follows the violation down (at least 10x per outer iteration) to gradientTolerance.
   // Solving the early inner problems exactly is wasted: their multipliers are still wrong.
   double inner_tolerance = has_constraints_ ? std::max(gtol, 1e-2) : gtol;
   double previous_violation = kInf;
@@ -624,10 +624,10 @@ void Solver::run(VecX& x, const WarmStart* warm) {
       finish(Termination::kConverged, "");
       break;
     }
-    ++rep_.outer_iterations;
-    if (rep_.outer_iterations >= opt_.max_outer_iterations) {
+    ++rep_.outerIterations;
+    if (rep_.outerIterations >= opt_.maxOuterIterations) {
       finish(Termination::kMaxIterations,
-             "outer iteration limit " + std::to_string(opt_.max_outer_iterations) + " reached");
+             "outer iteration limit " + std::to_string(opt_.maxOuterIterations) + " reached");
       break;
     }
     if (feasible) {  // only the inner accuracy is missing: tighten it, keep mu
@@ -637,27 +637,27 @@ void Solver::run(VecX& x, const WarmStart* warm) {
     const double violation = std::max({eq, ineq, complementarity});
     inner_tolerance = std::max(gtol, std::min(0.1 * inner_tolerance, violation));
     // The multipliers alone shrink the violation at a linear rate; raise mu only when that rate
-    // is too slow (mu_progress = 0: every outer iteration, as rai does).
-    const bool raise = !(violation <= opt_.mu_progress * previous_violation);  // also at first
+    // is too slow (muProgress = 0: every outer iteration, as rai does).
+    const bool raise = !(violation <= opt_.muProgress * previous_violation);  // also at first
     // Infeasible: the violation did not fall by 1% in consecutive outer iterations although mu
-    // kept rising (125x over three with the defaults) or sat at mu_max. On a feasible problem
+    // kept rising (125x over three with the defaults) or sat at muMax. On a feasible problem
     // the penalty alone shrinks it like 1 / mu. Only converged inner solves count: a stuck inner
     // loop says nothing about the constraints.
-    if (end == InnerEnd::kStationary && (raise || mu_ >= opt_.mu_max)) {
+    if (end == InnerEnd::kStationary && (raise || mu_ >= opt_.muMax)) {
       stall = violation > 0.99 * previous_violation ? stall + 1 : 0;
-      if (stall >= opt_.infeasible_stall_iterations) {
+      if (stall >= opt_.infeasibleStallIterations) {
         finish(Termination::kInfeasible, "constraint violation stalled at " + fmt(violation) +
                                              " for " + std::to_string(stall) +
                                              " outer iterations while mu rose to " + fmt(mu_));
         break;
       }
     }
-    if (raise) mu_ = std::min(mu_ * opt_.mu_increase, opt_.mu_max);
+    if (raise) mu_ = std::min(mu_ * opt_.muIncrease, opt_.muMax);
     previous_violation = violation;
   }
   x = cur_.x;
   rep_.cost = cost(cur_.phi);
-  violations(cur_.phi, rep_.max_eq_violation, rep_.max_ineq_violation);
+  violations(cur_.phi, rep_.maxEqViolation, rep_.maxIneqViolation);
   rep_.multipliers = lambda_;
   rep_.mu = mu_;
   rep_.seconds = clock_.seconds();

@@ -75,8 +75,8 @@ ReferenceProblem make(std::string name, std::string description, std::unique_ptr
   r.description = std::move(description);
   r.problem = std::move(p);
   r.x0 = std::move(x0);
-  r.optimal_cost = f_opt;
-  r.optimal_x = std::move(x_opt);
+  r.optimalCost = f_opt;
+  r.optimalX = std::move(x_opt);
   return r;
 }
 

@@ -250,7 +250,7 @@ ReferenceProblem makeTrajectoryProblem(int steps, int dofs) {
                   " final-velocity eq, bounds";
   r.problem = std::move(problem);
   r.x0 = VecX::Constant(steps * dofs, 1.5 / dofs);  // at rest in the start posture
-  r.optimal_cost = std::numeric_limits<double>::quiet_NaN();
+  r.optimalCost = std::numeric_limits<double>::quiet_NaN();
   return r;
 }
 

@@ -48,7 +48,7 @@ search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double 
 
 optim::Options searchEndSpaceSolverOptions() {
   optim::Options o = levels::defaultEndSpaceSolverOptions();
-  o.record_trace = false;
+  o.recordTrace = false;
   return o;
 }
 

@@ -68,9 +68,9 @@ TEST(KomoSolve, PickAndPlaceAcrossTwoSwitches) {
   Report report;
   solve(p.path, Options(), p.x, &report);
   ASSERT_TRUE(report.converged()) << report.summary();
-  EXPECT_EQ(report.solver.linear_solver, optim::LinearSolver::kBanded);
+  EXPECT_EQ(report.solver.linearSolver, optim::LinearSolver::kBanded);
   // Within the constraint tolerance (1e-4, scaled phi; the collision row is in metres).
-  EXPECT_LE(report.maxViolation(), Options().solver.constraint_tolerance);
+  EXPECT_LE(report.maxViolation(), Options().solver.constraintTolerance);
   EXPECT_GT(report.timing.evaluations, 0);
   const World& w = p.w;
   const auto poses = framePoses(p.path, p.x, {w.box, w.hand, w.manip});

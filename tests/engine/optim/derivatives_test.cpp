@@ -73,9 +73,9 @@ TEST(ReferenceProblems, DerivativesMatchFiniteDifferences) {
 TEST(ReferenceProblems, OptimaAreFeasibleAndHaveTheStatedCost) {
   for (const std::string& name : referenceProblemNames()) {
     ReferenceProblem ref = makeReferenceProblem(name);
-    if (ref.optimal_x.size() == 0) continue;
+    if (ref.optimalX.size() == 0) continue;
     const auto types = ref.problem->termTypes();
-    const VecX phi = terms(*ref.problem, ref.optimal_x, nullptr);
+    const VecX phi = terms(*ref.problem, ref.optimalX, nullptr);
     double cost = 0.0;
     for (size_t i = 0; i < types.size(); ++i) {
       if (types[i] == TermType::kF) cost += phi[i];
@@ -87,7 +87,7 @@ TEST(ReferenceProblems, OptimaAreFeasibleAndHaveTheStatedCost) {
         EXPECT_LE(phi[i], 1e-5) << name << " term " << i;
       }
     }
-    EXPECT_NEAR(cost, ref.optimal_cost, 1e-5 * std::max(1.0, std::abs(ref.optimal_cost))) << name;
+    EXPECT_NEAR(cost, ref.optimalCost, 1e-5 * std::max(1.0, std::abs(ref.optimalCost))) << name;
   }
 }
 

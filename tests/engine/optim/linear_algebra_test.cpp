@@ -136,7 +136,7 @@ struct Solved {
 Solved solveTrajectory(LinearSolver solver, int steps, int dofs) {
   ReferenceProblem ref = makeTrajectoryProblem(steps, dofs);
   Options options;
-  options.linear_solver = solver;
+  options.linearSolver = solver;
   Solved s{Report(), ref.x0};
   solve(*ref.problem, options, s.x, &s.report);
   return s;
@@ -147,11 +147,11 @@ TEST(Solver, TrajectorySparseAndBandedGiveTheSameSolution) {
   const Solved sparse = solveTrajectory(LinearSolver::kSparse, 1000, 15);
   ASSERT_TRUE(banded.report.converged()) << banded.report.summary();
   ASSERT_TRUE(sparse.report.converged()) << sparse.report.summary();
-  EXPECT_EQ(banded.report.linear_solver, LinearSolver::kBanded);
-  EXPECT_EQ(sparse.report.linear_solver, LinearSolver::kSparse);
+  EXPECT_EQ(banded.report.linearSolver, LinearSolver::kBanded);
+  EXPECT_EQ(sparse.report.linearSolver, LinearSolver::kSparse);
   EXPECT_EQ(banded.report.bandwidth, 44);
-  EXPECT_EQ(banded.report.symbolic_analyses, 1);
-  EXPECT_EQ(sparse.report.symbolic_analyses, 1);
+  EXPECT_EQ(banded.report.symbolicAnalyses, 1);
+  EXPECT_EQ(sparse.report.symbolicAnalyses, 1);
   EXPECT_NEAR(banded.report.cost, sparse.report.cost, 1e-6 * std::abs(sparse.report.cost));
   EXPECT_LE((banded.x - sparse.x).lpNorm<Eigen::Infinity>(), 1e-4);
   // The obstacle is actually in the way: some inequality has a positive multiplier.
@@ -163,14 +163,14 @@ TEST(Solver, TrajectoryConvergesAtTightTolerances) {
   // nor blow up the damping.
   ReferenceProblem ref = makeTrajectoryProblem(200, 6);
   Options options;
-  options.constraint_tolerance = 1e-9;
-  options.gradient_tolerance = 1e-9;
+  options.constraintTolerance = 1e-9;
+  options.gradientTolerance = 1e-9;
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);
   ASSERT_TRUE(report.converged()) << report.summary();
-  EXPECT_LE(report.max_eq_violation, 1e-9);
-  EXPECT_LE(report.max_ineq_violation, 1e-9);
+  EXPECT_LE(report.maxEqViolation, 1e-9);
+  EXPECT_LE(report.maxIneqViolation, 1e-9);
   for (const IterationRecord& r : report.trace) EXPECT_LT(r.damping, 1e6) << r.iteration;
 }
 
@@ -179,8 +179,8 @@ TEST(Solver, AutoPicksBandedForTrajectoriesAndDenseAgrees) {
   const Solved dense = solveTrajectory(LinearSolver::kDense, 60, 4);
   ASSERT_TRUE(automatic.report.converged()) << automatic.report.summary();
   ASSERT_TRUE(dense.report.converged()) << dense.report.summary();
-  EXPECT_EQ(automatic.report.linear_solver, LinearSolver::kBanded);
-  EXPECT_EQ(dense.report.linear_solver, LinearSolver::kDense);
+  EXPECT_EQ(automatic.report.linearSolver, LinearSolver::kBanded);
+  EXPECT_EQ(dense.report.linearSolver, LinearSolver::kDense);
   EXPECT_LE((automatic.x - dense.x).lpNorm<Eigen::Infinity>(), 1e-4);
 }
 

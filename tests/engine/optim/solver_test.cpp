@@ -29,11 +29,11 @@ TEST_P(ReferenceSet, ReachesLiteratureOptimum) {
   solve(*ref.problem, options, x, &report);
   SCOPED_TRACE(report.summary());
   ASSERT_EQ(report.termination, Termination::kConverged) << report.message;
-  EXPECT_NEAR(report.cost, ref.optimal_cost, 1e-5 * std::max(1.0, std::abs(ref.optimal_cost)));
-  EXPECT_LE(report.max_eq_violation, options.constraint_tolerance);
-  EXPECT_LE(report.max_ineq_violation, options.constraint_tolerance);
-  if (ref.optimal_x.size() > 0) {
-    EXPECT_LE((x - ref.optimal_x).lpNorm<Eigen::Infinity>(), 1e-4) << x.transpose();
+  EXPECT_NEAR(report.cost, ref.optimalCost, 1e-5 * std::max(1.0, std::abs(ref.optimalCost)));
+  EXPECT_LE(report.maxEqViolation, options.constraintTolerance);
+  EXPECT_LE(report.maxIneqViolation, options.constraintTolerance);
+  if (ref.optimalX.size() > 0) {
+    EXPECT_LE((x - ref.optimalX).lpNorm<Eigen::Infinity>(), 1e-4) << x.transpose();
   }
   // Bounds are respected at every accepted iterate, in particular the last.
   VecX lo, hi;
@@ -48,16 +48,16 @@ TEST_P(ReferenceSet, ReachesLiteratureOptimum) {
 TEST_P(ReferenceSet, ReachesLiteratureOptimumTightly) {
   ReferenceProblem ref = makeReferenceProblem(GetParam());
   Options options;
-  options.constraint_tolerance = 1e-10;
-  options.gradient_tolerance = 1e-10;
+  options.constraintTolerance = 1e-10;
+  options.gradientTolerance = 1e-10;
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);
   SCOPED_TRACE(report.summary());
   ASSERT_EQ(report.termination, Termination::kConverged) << report.message;
-  EXPECT_NEAR(report.cost, ref.optimal_cost, 1e-7 * std::max(1.0, std::abs(ref.optimal_cost)));
-  if (ref.optimal_x.size() > 0) {
-    EXPECT_LE((x - ref.optimal_x).lpNorm<Eigen::Infinity>(), 2e-6) << x.transpose();
+  EXPECT_NEAR(report.cost, ref.optimalCost, 1e-7 * std::max(1.0, std::abs(ref.optimalCost)));
+  if (ref.optimalX.size() > 0) {
+    EXPECT_LE((x - ref.optimalX).lpNorm<Eigen::Infinity>(), 2e-6) << x.transpose();
   }
 }
 
@@ -65,15 +65,15 @@ TEST_P(ReferenceSet, PureGaussNewtonAlsoConverges) {
   // rai's method: Gauss-Newton, only f-term Hessians. Slower, same optimum.
   ReferenceProblem ref = makeReferenceProblem(GetParam());
   Options options;
-  options.use_term_hessians = false;
-  options.max_iterations = 5000;
-  options.max_evaluations = 10000;
+  options.useTermHessians = false;
+  options.maxIterations = 5000;
+  options.maxEvaluations = 10000;
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);
   SCOPED_TRACE(report.summary());
   ASSERT_EQ(report.termination, Termination::kConverged) << report.message;
-  EXPECT_NEAR(report.cost, ref.optimal_cost, 1e-5 * std::max(1.0, std::abs(ref.optimal_cost)));
+  EXPECT_NEAR(report.cost, ref.optimalCost, 1e-5 * std::max(1.0, std::abs(ref.optimalCost)));
 }
 
 // The same problem with its second derivatives hidden: f terms get no curvature but the
@@ -98,8 +98,8 @@ TEST_P(ReferenceSet, ConvergesWithoutSecondDerivatives) {
   solve(problem, Options(), x, &report);
   SCOPED_TRACE(report.summary());
   ASSERT_EQ(report.termination, Termination::kConverged) << report.message;
-  EXPECT_FALSE(report.used_term_hessian);
-  EXPECT_NEAR(report.cost, ref.optimal_cost, 1e-5 * std::max(1.0, std::abs(ref.optimal_cost)));
+  EXPECT_FALSE(report.usedTermHessian);
+  EXPECT_NEAR(report.cost, ref.optimalCost, 1e-5 * std::max(1.0, std::abs(ref.optimalCost)));
 }
 
 INSTANTIATE_TEST_SUITE_P(HockSchittkowski, ReferenceSet,
@@ -144,9 +144,9 @@ TEST(Solver, InfeasibleProblemIsReportedInfeasible) {
   Report report;
   solve(p, options, x, &report);
   EXPECT_EQ(report.termination, Termination::kInfeasible) << report.summary();
-  EXPECT_LT(report.iterations, options.max_iterations);
-  EXPECT_LE(report.outer_iterations, 10);     // a verdict, not a long wait for mu_max
-  EXPECT_GT(report.max_ineq_violation, 0.5);  // the two constraints are 2 apart
+  EXPECT_LT(report.iterations, options.maxIterations);
+  EXPECT_LE(report.outerIterations, 10);     // a verdict, not a long wait for muMax
+  EXPECT_GT(report.maxIneqViolation, 0.5);  // the two constraints are 2 apart
   EXPECT_NE(report.message.find("violation"), std::string::npos) << report.message;
 }
 
@@ -164,8 +164,8 @@ TEST(Solver, InconsistentEqualityIsReportedInfeasible) {
   Report report;
   solve(p, Options(), x, &report);
   EXPECT_EQ(report.termination, Termination::kInfeasible) << report.summary();
-  EXPECT_NEAR(report.max_eq_violation, 1.0, 1e-6);  // at the least-violation point x = 0
-  EXPECT_LE(report.outer_iterations, 10);
+  EXPECT_NEAR(report.maxEqViolation, 1.0, 1e-6);  // at the least-violation point x = 0
+  EXPECT_LE(report.outerIterations, 10);
 }
 
 // Rosenbrock whose second term turns NaN once x1 > 0 (e.g. a log of a negative number).
@@ -284,7 +284,7 @@ TEST(Solver, CancelFlagFromAnotherThreadStopsWithinOneIteration) {
   EXPECT_LE(report.iterations, iterations_when_set + 1);
 }
 
-// cost_tolerance ends an inner loop after a few steps that barely lower the merit: never more
+// costTolerance ends an inner loop after a few steps that barely lower the merit: never more
 // iterations than without it, the same optimum up to what it gives away, and fewer iterations
 // where Newton creeps (Rosenbrock's curved valley at least).
 TEST(Solver, CostToleranceEndsSlowTailsNearTheOptimum) {
@@ -295,12 +295,12 @@ TEST(Solver, CostToleranceEndsSlowTailsNearTheOptimum) {
     Report exact, loose;
     solve(*ref.problem, Options(), a, &exact);
     Options o;
-    o.cost_tolerance = 1e-3;
+    o.costTolerance = 1e-3;
     solve(*ref.problem, o, b, &loose);
     ASSERT_TRUE(exact.converged()) << name << ": " << exact.summary();
     EXPECT_TRUE(loose.converged()) << name << ": " << loose.summary();
     EXPECT_LE(loose.iterations, exact.iterations) << name;
-    EXPECT_NEAR(loose.cost, ref.optimal_cost, 1e-2 * (1.0 + std::abs(ref.optimal_cost))) << name;
+    EXPECT_NEAR(loose.cost, ref.optimalCost, 1e-2 * (1.0 + std::abs(ref.optimalCost))) << name;
     fewer += loose.iterations < exact.iterations;
   }
   EXPECT_GE(fewer, 1);
@@ -318,9 +318,9 @@ TEST(Solver, WarmStartFromTheSolutionNeedsFewIterations) {
   Report again;
   solve(*ref.problem, Options(), x, &again, &warm);
   ASSERT_TRUE(again.converged()) << again.summary();
-  EXPECT_NEAR(again.cost, ref.optimal_cost, 1e-6 * ref.optimal_cost);
+  EXPECT_NEAR(again.cost, ref.optimalCost, 1e-6 * ref.optimalCost);
   EXPECT_LT(again.iterations, cold.iterations);
-  EXPECT_LE(again.outer_iterations, 2);
+  EXPECT_LE(again.outerIterations, 2);
 }
 
 // Extended Rosenbrock in sparse form. From evaluation 4 on the Jacobian carries one more
@@ -360,7 +360,7 @@ TEST(Solver, ChangedJacobianPatternIsAnalysedAgain) {
   Report report;
   solve(p, Options(), x, &report);
   ASSERT_TRUE(report.converged()) << report.summary();
-  EXPECT_EQ(report.symbolic_analyses, 2);
+  EXPECT_EQ(report.symbolicAnalyses, 2);
   EXPECT_LE((x - VecX::Ones(6)).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
@@ -389,17 +389,17 @@ TEST(Options, EachInvalidFieldIsNamed) {
     std::function<void(Options&)> spoil;
   };
   const Case cases[] = {
-      {"constraint_tolerance", [](Options& o) { o.constraint_tolerance = 0.0; }},
-      {"gradient_tolerance", [](Options& o) { o.gradient_tolerance = -1.0; }},
-      {"max_iterations", [](Options& o) { o.max_iterations = 0; }},
-      {"cost_tolerance", [](Options& o) { o.cost_tolerance = -1e-3; }},
-      {"cost_stall_steps", [](Options& o) { o.cost_stall_steps = 0; }},
-      {"mu_max", [](Options& o) { o.mu_max = 0.5; }},
-      {"mu_progress", [](Options& o) { o.mu_progress = 2.0; }},
-      {"damping_max", [](Options& o) { o.damping_max = 1e-12; }},
-      {"step_decrease", [](Options& o) { o.step_decrease = 1.0; }},
+      {"constraintTolerance", [](Options& o) { o.constraintTolerance = 0.0; }},
+      {"gradientTolerance", [](Options& o) { o.gradientTolerance = -1.0; }},
+      {"maxIterations", [](Options& o) { o.maxIterations = 0; }},
+      {"costTolerance", [](Options& o) { o.costTolerance = -1e-3; }},
+      {"costStallSteps", [](Options& o) { o.costStallSteps = 0; }},
+      {"muMax", [](Options& o) { o.muMax = 0.5; }},
+      {"muProgress", [](Options& o) { o.muProgress = 2.0; }},
+      {"dampingMax", [](Options& o) { o.dampingMax = 1e-12; }},
+      {"stepDecrease", [](Options& o) { o.stepDecrease = 1.0; }},
       {"wolfe", [](Options& o) { o.wolfe = 0.7; }},
-      {"banded_fill_ratio", [](Options& o) { o.banded_fill_ratio = 0.5; }},
+      {"bandedFillRatio", [](Options& o) { o.bandedFillRatio = 0.5; }},
   };
   for (const Case& c : cases) {
     Options o;
@@ -412,16 +412,16 @@ TEST(Options, EachInvalidFieldIsNamed) {
 
 TEST(Solver, InvalidOptionsAreReportedWithTheField) {
   Options options;
-  options.mu_increase = 0.5;
+  options.muIncrease = 0.5;
   std::string why;
   EXPECT_FALSE(options.IsValid(&why));
-  EXPECT_NE(why.find("mu_increase"), std::string::npos) << why;
+  EXPECT_NE(why.find("muIncrease"), std::string::npos) << why;
   ReferenceProblem ref = makeReferenceProblem("hs071");
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);
   EXPECT_EQ(report.termination, Termination::kInvalidInput);
-  EXPECT_NE(report.message.find("mu_increase"), std::string::npos) << report.message;
+  EXPECT_NE(report.message.find("muIncrease"), std::string::npos) << report.message;
   EXPECT_EQ(x, ref.x0);
   EXPECT_TRUE(Options().IsValid(nullptr));
 }
@@ -440,7 +440,7 @@ TEST(Solver, NonFiniteStartIsInvalidInput) {
 TEST(Solver, SparseSolverOnADenseProblemIsInvalidInput) {
   ReferenceProblem ref = makeReferenceProblem("hs071");
   Options options;
-  options.linear_solver = LinearSolver::kBanded;
+  options.linearSolver = LinearSolver::kBanded;
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);
@@ -451,7 +451,7 @@ TEST(Solver, SparseSolverOnADenseProblemIsInvalidInput) {
 TEST(Solver, IterationLimitIsReported) {
   ReferenceProblem ref = makeReferenceProblem("rosenbrock");
   Options options;
-  options.max_iterations = 3;
+  options.maxIterations = 3;
   VecX x = ref.x0;
   Report report;
   solve(*ref.problem, options, x, &report);

@@ -135,7 +135,7 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
   if (ui.showTimings)
     ImGui::Text("build %.3f ms, solve %.3f ms (evaluate %.3f, linear %.3f)",
                 in.level1.buildSeconds * 1e3, in.level1.solveSeconds * 1e3,
-                r.report.seconds_evaluate * 1e3, r.report.seconds_linear * 1e3);
+                r.report.secondsEvaluate * 1e3, r.report.secondsLinear * 1e3);
   ImGui::Checkbox("only violated", &ui.inspectorOnlyViolated);
   if (ui.inspectorOnlyViolated &&
       std::none_of(in.level1.terms.begin(), in.level1.terms.end(),

@@ -86,7 +86,7 @@ void levelOneTab(UiState& ui) {
   for (int i = 0; i < n; ++i) {
     cost[i] = log10Floor(trace[i].cost, kCostFloor);
     violation[i] =
-        log10Floor(std::max(trace[i].max_eq_violation, trace[i].max_ineq_violation), kCostFloor);
+        log10Floor(std::max(trace[i].maxEqViolation, trace[i].maxIneqViolation), kCostFloor);
   }
   int& k = ui.solverIteration;
   if (k < 0 || k >= n) k = n - 1;
@@ -94,7 +94,7 @@ void levelOneTab(UiState& ui) {
   PlotSpec c = spec(titled("cost", trace[k].cost, at.c_str()), cost, kCostColour);
   c.cursor = k;
   PlotSpec v = spec(
-      titled("viol", std::max(trace[k].max_eq_violation, trace[k].max_ineq_violation), at.c_str()),
+      titled("viol", std::max(trace[k].maxEqViolation, trace[k].maxIneqViolation), at.c_str()),
       violation, kViolationColour);
   v.cursor = k;
   v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);

@@ -13,13 +13,13 @@
 namespace lgp::komo {
 
 /// optim::Options as KOMO uses them (docs/komo.md says how they were chosen): the defaults
-/// with constraint_tolerance 1e-4 (scaled phi: with precision 1e2 that is 1e-6 m) and
-/// cost_tolerance 1e-5, which ends the slow Gauss-Newton tails that the accumulated-collision
+/// with constraintTolerance 1e-4 (scaled phi: with precision 1e2 that is 1e-6 m) and
+/// costTolerance 1e-5, which ends the slow Gauss-Newton tails that the accumulated-collision
 /// hinge causes.
 optim::Options defaultSolverOptions();
 
 struct Options {
-  /// The solver's options (optim::solve); linear_solver kAuto picks the banded path for KOMO.
+  /// The solver's options (optim::solve); linearSolver kAuto picks the banded path for KOMO.
   optim::Options solver = defaultSolverOptions();
 
   bool IsValid(std::string* why) const;
@@ -27,7 +27,7 @@ struct Options {
 
 struct Report {
   optim::Report solver;          // termination, message, cost, violations, counts, linear solver,
-                                 // bandwidth, seconds / seconds_evaluate / seconds_linear
+                                 // bandwidth, seconds / secondsEvaluate / secondsLinear
   Timing timing;                 // of the evaluations: kinematics, collision, features
   std::vector<TermValue> terms;  // each term's cost and violation at the final x
 

@@ -30,64 +30,64 @@ struct Options {
   // --- Stopping -------------------------------------------------------------------------------
   /// Converged when max |phi_eq| and max(0, phi_ineq) are at most this, every inequality with a
   /// positive multiplier is within this of active (complementarity), and the inner problem is
-  /// stationary (gradient_tolerance). Units of phi.
-  double constraint_tolerance = 1e-6;
+  /// stationary (gradientTolerance). Units of phi.
+  double constraintTolerance = 1e-6;
   /// The inner (Newton) loop is stationary when the inf-norm of the projected gradient of the
   /// augmented Lagrangian is at most this (units of cost per unit of x). While the constraints
   /// are violated, inner loops stop earlier: at min(1e-2, the violation), tightening by at least
   /// 10x per outer iteration.
-  double gradient_tolerance = 1e-6;
+  double gradientTolerance = 1e-6;
   /// ... or when a full step that hit no bound changes no x_i by more than
-  /// step_tolerance * (1 + |x|_inf). rai stops at 1e-2, far too loose for HS accuracy.
-  double step_tolerance = 1e-9;
-  /// ... or when `cost_stall_steps` accepted steps in a row each lowered the augmented
-  /// Lagrangian by less than cost_tolerance * (1 + |merit|) (rai's stopFTolerance, relative).
+  /// stepTolerance * (1 + |x|_inf). rai stops at 1e-2, far too loose for HS accuracy.
+  double stepTolerance = 1e-9;
+  /// ... or when `costStallSteps` accepted steps in a row each lowered the augmented
+  /// Lagrangian by less than costTolerance * (1 + |merit|) (rai's stopFTolerance, relative).
   /// Ends the slow tails of large-residual problems, where Gauss-Newton converges linearly.
   /// 0 (default): off.
-  double cost_tolerance = 0.0;
-  int cost_stall_steps = 3;
-  int max_iterations = 1000;       // Newton iterations in total (accepted and rejected)
-  int max_evaluations = 1000;      // problem evaluations in total (rai: stopEvals 1000)
-  int max_outer_iterations = 100;  // multiplier updates
-  int max_line_search_steps = 10;  // backtracking trials per iteration before it is rejected
+  double costTolerance = 0.0;
+  int costStallSteps = 3;
+  int maxIterations = 1000;       // Newton iterations in total (accepted and rejected)
+  int maxEvaluations = 1000;      // problem evaluations in total (rai: stopEvals 1000)
+  int maxOuterIterations = 100;  // multiplier updates
+  int maxLineSearchSteps = 10;  // backtracking trials per iteration before it is rejected
 
   // --- Augmented Lagrangian -------------------------------------------------------------------
-  double mu_init = 1.0;      // initial penalty (rai muInit)
-  double mu_increase = 5.0;  // factor per outer iteration (rai muInc)
+  double muInit = 1.0;      // initial penalty (rai muInit)
+  double muIncrease = 5.0;  // factor per outer iteration (rai muInc)
   /// Cap of the penalty. rai caps at 1e4; with KOMO-scaled costs (hundreds, multipliers in the
   /// hundreds) the multiplier iteration then cycles between contact patterns, 1e6 converges.
-  double mu_max = 1e6;
-  /// mu grows only when an outer iteration left the violation above mu_progress times the
+  double muMax = 1e6;
+  /// mu grows only when an outer iteration left the violation above muProgress times the
   /// previous one. 0 (default): every outer iteration, as rai does, which measured best here.
-  double mu_progress = 0.0;
+  double muProgress = 0.0;
   /// Infeasible when the violation fell by less than 1% in this many consecutive outer
-  /// iterations (each with a converged inner solve, mu rising or at mu_max).
-  int infeasible_stall_iterations = 3;
+  /// iterations (each with a converged inner solve, mu rising or at muMax).
+  int infeasibleStallIterations = 3;
 
   // --- Newton step ----------------------------------------------------------------------------
   double damping = 1.0;        // initial Levenberg-Marquardt damping (added as damping * I)
-  double damping_min = 1e-9;   // limits of the adaptive damping (gain-ratio rule)
-  double damping_max = 1e12;   // a rejected step above this ends the inner loop (stalled)
-  double max_step = 0.2;       // initial bound on |dx|_inf of one step (<= 0: no bound)
-  double step_increase = 1.5;  // the bound grows by this after a good full step that hit it
-  double step_decrease = 0.5;  // backtracking factor; the bound shrinks by it on a rejection
+  double dampingMin = 1e-9;   // limits of the adaptive damping (gain-ratio rule)
+  double dampingMax = 1e12;   // a rejected step above this ends the inner loop (stalled)
+  double maxStep = 0.2;       // initial bound on |dx|_inf of one step (<= 0: no bound)
+  double stepIncrease = 1.5;  // the bound grows by this after a good full step that hit it
+  double stepDecrease = 0.5;  // backtracking factor; the bound shrinks by it on a rejection
   double wolfe = 0.01;         // Armijo constant of the backtracking line search
   /// When the problem provides Problem::termHessian: add the second derivatives of all terms,
   /// weighted by d(merit)/d(phi_i) (sos: 2 phi_i, constraints: the first-order multiplier
   /// estimates), i.e. Newton on the augmented Lagrangian. false: Gauss-Newton as in rai.
   /// f-term Hessians are used either way (without them an f term has no curvature at all).
-  bool use_term_hessians = true;
+  bool useTermHessians = true;
 
   // --- Linear algebra -------------------------------------------------------------------------
   /// kAuto: dense problems use kDense; sparse ones kBanded when the band holds at most
-  /// banded_fill_ratio times the nonzeros of the Newton matrix's upper triangle, else kSparse.
+  /// bandedFillRatio times the nonzeros of the Newton matrix's upper triangle, else kSparse.
   /// kSparse and kBanded need a sparse problem; kDense works for both.
-  LinearSolver linear_solver = LinearSolver::kAuto;
-  double banded_fill_ratio = 4.0;
+  LinearSolver linearSolver = LinearSolver::kAuto;
+  double bandedFillRatio = 4.0;
 
   // --- Monitoring -----------------------------------------------------------------------------
-  bool record_trace = true;             // fill Report::trace
-  bool record_iterates = false;         // fill Report::iterates (x after every iteration)
+  bool recordTrace = true;             // fill Report::trace
+  bool recordIterates = false;         // fill Report::iterates (x after every iteration)
   IterationCallback callback;           // may be empty
   std::atomic<bool>* cancel = nullptr;  // read before every iteration and line-search trial
 

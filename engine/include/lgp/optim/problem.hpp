@@ -69,7 +69,7 @@ class Problem {
 
   /// Sparse problems: phi (m) and, when J is not null, the compressed m x n Jacobian. Keep its
   /// sparsity pattern fixed across calls (store structural zeros): the solver analyses the
-  /// pattern once and, when it changes, has to analyse it again (Report::symbolic_analyses).
+  /// pattern once and, when it changes, has to analyse it again (Report::symbolicAnalyses).
   /// Fast way: build the pattern once, then overwrite J->valuePtr() in place.
   virtual void evaluateSparse(const VecX& x, VecX& phi, SparseJacobian* J);
 
@@ -78,7 +78,7 @@ class Problem {
 
   /// Second derivatives: H = sum_i weights_i * d^2 phi_i / dx^2 (n x n, symmetric; overwrite
   /// H, resizing it), weights of size m. The solver uses it for the curvature of f terms
-  /// (weight 1) and, unless Options::use_term_hessians is off, of all other terms (weights
+  /// (weight 1) and, unless Options::useTermHessians is off, of all other terms (weights
   /// 2 phi_i for sos, multiplier estimates for constraints). A reference solver (IPOPT in
   /// `lgp bench nlp`) uses it for the exact Hessian of the Lagrangian.
   virtual void termHessian(const VecX& x, const VecX& weights, MatX& H);

@@ -39,8 +39,8 @@ struct IterationRecord {
   int outer = 0;                    // augmented-Lagrangian outer iteration it belongs to
   double cost = 0.0;                // sum f + sum sos^2 at the iterate
   double merit = 0.0;               // augmented Lagrangian (the inner objective) at the iterate
-  double max_eq_violation = 0.0;    // max |phi_eq|
-  double max_ineq_violation = 0.0;  // max(0, max phi_ineq)
+  double maxEqViolation = 0.0;    // max |phi_eq|
+  double maxIneqViolation = 0.0;  // max(0, max phi_ineq)
   double gradient = 0.0;  // inf-norm of the merit's projected gradient where the step began
   double mu = 0.0;        // penalty parameter
   double damping = 0.0;   // Levenberg-Marquardt damping used for the step
@@ -55,28 +55,28 @@ struct Report {
   std::string message;  // one line that says why it stopped (names the term on NaN)
 
   double cost = 0.0;                // final sum f + sum sos^2
-  double max_eq_violation = 0.0;    // final max |phi_eq|
-  double max_ineq_violation = 0.0;  // final max(0, max phi_ineq)
+  double maxEqViolation = 0.0;    // final max |phi_eq|
+  double maxIneqViolation = 0.0;  // final max(0, max phi_ineq)
 
-  int outer_iterations = 0;   // augmented-Lagrangian updates (multipliers, mu)
+  int outerIterations = 0;   // augmented-Lagrangian updates (multipliers, mu)
   int iterations = 0;         // Newton iterations in total (accepted and rejected)
   int evaluations = 0;        // problem evaluations (each with the Jacobian)
   int factorizations = 0;     // numeric factorizations (including damping retries)
-  int symbolic_analyses = 0;  // sparsity analyses (1 unless the Jacobian pattern changed)
+  int symbolicAnalyses = 0;  // sparsity analyses (1 unless the Jacobian pattern changed)
 
-  LinearSolver linear_solver = LinearSolver::kAuto;  // what was actually used
+  LinearSolver linearSolver = LinearSolver::kAuto;  // what was actually used
   int bandwidth = -1;              // half-bandwidth of the Newton matrix (sparse problems), else -1
-  bool used_term_hessian = false;  // problem second derivatives entered the Newton matrix
+  bool usedTermHessian = false;  // problem second derivatives entered the Newton matrix
 
   double seconds = 0.0;           // wall time of the whole solve
-  double seconds_evaluate = 0.0;  // of which in Problem::evaluate* and termHessian*
-  double seconds_linear = 0.0;    // of which assembling and factorizing the Newton matrix
+  double secondsEvaluate = 0.0;  // of which in Problem::evaluate* and termHessian*
+  double secondsLinear = 0.0;    // of which assembling and factorizing the Newton matrix
 
   VecX multipliers;  // size m: eq kappa, ineq lambda >= 0, 0 for f and sos (warm start input)
   double mu = 0.0;   // final penalty parameter (warm start input)
 
-  std::vector<IterationRecord> trace;  // one per Newton iteration (Options::record_trace)
-  // The iterate x after each Newton iteration, as trace (Options::record_iterates): what the
+  std::vector<IterationRecord> trace;  // one per Newton iteration (Options::recordTrace)
+  // The iterate x after each Newton iteration, as trace (Options::recordIterates): what the
   // workbench shows when its solver slider scrubs the iterations.
   std::vector<VecX> iterates;
 

@@ -2,7 +2,7 @@
 // The constrained NLP solver every LGP level uses: an augmented-Lagrangian outer loop around a
 // Gauss-Newton / Levenberg-Marquardt inner loop with a backtracking line search and projected
 // steps for box bounds. The Newton matrix is factorized dense, sparse (symbolic analysis once)
-// or banded, see Options::linear_solver and docs/solver.md.
+// or banded, see Options::linearSolver and docs/solver.md.
 
 #include "lgp/optim/options.hpp"
 #include "lgp/optim/problem.hpp"
@@ -13,7 +13,7 @@ namespace lgp::optim {
 /// Start point for the multipliers and the penalty, e.g. from a previous Report.
 struct WarmStart {
   VecX multipliers;  // size m (Report::multipliers); entries of f and sos terms are ignored
-  double mu = 0.0;   // penalty to start with; <= 0: Options::mu_init
+  double mu = 0.0;   // penalty to start with; <= 0: Options::muInit
 };
 
 /// Solves `problem` from x (size n, projected onto the bounds first); on return x holds the

@@ -22,8 +22,8 @@ struct ReferenceProblem {
   std::string description;  // one line: what it is and its term counts
   std::unique_ptr<Problem> problem;
   VecX x0;                  // the literature start point
-  double optimal_cost = 0;  // literature optimum f(x*) (NaN when not known)
-  VecX optimal_x;           // literature minimiser (empty when unknown or not unique)
+  double optimalCost = 0;  // literature optimum f(x*) (NaN when not known)
+  VecX optimalX;           // literature minimiser (empty when unknown or not unique)
 };
 
 /// Names of the small dense set, in order: hs001, hs006, ..., hs100, rosenbrock.
