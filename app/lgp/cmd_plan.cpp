@@ -74,7 +74,8 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
       throw InputError("--seed", "a non-negative integer is expected, got '" + a.seed + "'");
   }
   if (a.threadsFlag->count())
-    o.threads = a.threads == 0 ? std::min(256, search::hardwareThreads()) : a.threads;
+    o.threads =
+        a.threads == 0 ? std::min(search::kMaxThreads, search::hardwareThreads()) : a.threads;
   if (a.maxDepthFlag->count()) o.maxDepth = a.maxDepth;
   o.exploration = a.exploration;
   o.rolloutStop = a.rolloutStop;
@@ -88,9 +89,9 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
     throw InputError("--rollouts",
                      "a positive integer is expected, got " + std::to_string(o.rollouts));
   if (!(o.seconds > 0)) throw InputError("--seconds", "a positive number of seconds is expected");
-  if (o.threads < 1 || o.threads > 256)
-    throw InputError("--threads",
-                     "0 (all cores) or 1..256 expected, got " + std::to_string(o.threads));
+  if (o.threads < 1 || o.threads > search::kMaxThreads)
+    throw InputError("--threads", "0 (all cores) or 1.." + std::to_string(search::kMaxThreads) +
+                                      " expected, got " + std::to_string(o.threads));
   if (o.maxDepth <= 0)
     throw InputError("--max-depth",
                      "a positive integer is expected, got " + std::to_string(o.maxDepth));

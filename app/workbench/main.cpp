@@ -130,8 +130,9 @@ int run(const Args& a) {
   if (!lgp::ui::parsePanelSet(a.panel, &panels))
     throw lgp::InputError("--panel",
                           "all, viewport, tree or candidates expected, got '" + a.panel + "'");
-  if (a.threads < 0 || a.threads > 256)
-    throw lgp::InputError("--threads", "0 (the scene's) or 1..256 expected");
+  if (a.threads < 0 || a.threads > lgp::search::kMaxThreads)
+    throw lgp::InputError("--threads", "0 (the scene's) or 1.." +
+                                           std::to_string(lgp::search::kMaxThreads) + " expected");
   if ((a.headless || a.benchFrames > 0) && !a.seconds.empty())
     throw lgp::InputError("--seconds", "only in the window (headless runs count --rollouts)");
   const double seconds = a.seconds.empty() ? 0.0 : parseSeconds(a.seconds);

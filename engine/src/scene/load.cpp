@@ -11,6 +11,7 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/search/worker_pool.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {
@@ -571,8 +572,10 @@ class Parser {
     if (const Value* e = m.get("rollouts"))
       p.rollouts = static_cast<int>(integer(*e, 1, kMaxInt, "a positive integer"));
     if (const Value* e = m.get("seed")) p.seed = unsignedInteger(*e, "a non-negative integer");
-    if (const Value* e = m.get("threads"))
-      p.threads = static_cast<int>(integer(*e, 1, 256, "an integer in 1..256"));
+    if (const Value* e = m.get("threads")) {
+      const std::string range = "an integer in 1.." + std::to_string(search::kMaxThreads);
+      p.threads = static_cast<int>(integer(*e, 1, search::kMaxThreads, range.c_str()));
+    }
     if (const Value* e = m.get("seconds")) p.seconds = number(*e);
     if (const Value* e = m.get("max_depth"))
       p.maxDepth = static_cast<int>(integer(*e, 1, kMaxInt, "a positive integer"));

@@ -3,6 +3,9 @@
 
 #include <cassert>
 #include <cmath>
+#include <string>
+
+#include "lgp/search/worker_pool.hpp"
 
 namespace lgp::scene {
 
@@ -54,12 +57,13 @@ geom::Shape Object::primitiveShape() const {
 }
 
 bool PlannerOptions::IsValid(std::string* why) const {
-  auto bad = [&](const char* msg) {
+  auto bad = [&](const std::string& msg) {
     if (why) *why = msg;
     return false;
   };
   if (rollouts < 1) return bad("rollouts must be a positive integer");
-  if (threads < 1 || threads > 256) return bad("threads must be an integer in 1..256");
+  if (threads < 1 || threads > search::kMaxThreads)
+    return bad("threads must be an integer in 1.." + std::to_string(search::kMaxThreads));
   if (!(seconds > 0) || !std::isfinite(seconds)) return bad("seconds must be a positive number");
   if (maxDepth < 1) return bad("max_depth must be a positive integer");
   return true;

@@ -91,8 +91,9 @@ bool Options::IsValid(std::string* why) const {
     return fail("mode must be guided, mcts or random");
   if (rollouts <= 0) return fail("rollouts must be > 0, got " + std::to_string(rollouts));
   if (!(seconds > 0)) return fail("seconds must be > 0, got " + std::to_string(seconds));
-  if (threads < 1 || threads > 256)
-    return fail("threads must be in 1..256, got " + std::to_string(threads));
+  if (threads < 1 || threads > kMaxThreads)
+    return fail("threads must be in 1.." + std::to_string(kMaxThreads) + ", got " +
+                std::to_string(threads));
   if (nice < 0 || nice > 19) return fail("nice must be in 0..19, got " + std::to_string(nice));
   if (maxDepth <= 0) return fail("maxDepth must be > 0, got " + std::to_string(maxDepth));
   if (!(rolloutStop >= 0 && rolloutStop < 1))

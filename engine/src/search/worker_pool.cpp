@@ -8,7 +8,7 @@
 namespace lgp::search {
 
 WorkerPool::WorkerPool(int threads, int nice) {
-  assert(threads >= 1);
+  assert(threads >= 1 && threads <= kMaxThreads);
   workers_.reserve(static_cast<size_t>(threads));
   // Every worker is at its niceness when the constructor returns, not whenever it is scheduled.
   std::latch started(threads);

@@ -33,6 +33,19 @@ bool hasAction(const Candidate& c, const std::string& prefix) {
                      [&](const std::string& a) { return a.rfind(prefix, 0) == 0; });
 }
 
+// The one thread limit: kMaxThreads threads are accepted, one more is refused in words that
+// name the limit.
+TEST(SearchOptions, ThreadsAreLimitedToKMaxThreads) {
+  EXPECT_EQ(kMaxThreads, 256);
+  Options o;
+  std::string why;
+  o.threads = kMaxThreads;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.threads = kMaxThreads + 1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "threads must be in 1..256, got 257");
+}
+
 TEST(SearchOptions, IsValidNamesTheField) {
   Options o;
   std::string why;

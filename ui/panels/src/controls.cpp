@@ -124,7 +124,8 @@ void optionsSection(UiState& ui) {
   ImGui::SetNextItemWidth(120);
   if (ImGui::Combo("mode", &mode, "guided\0mcts\0random\0")) o.mode = kModes[mode];
   ImGui::SetNextItemWidth(120);
-  ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
+  ImGui::SliderInt("threads", &o.threads, 1,
+                   std::clamp(2 * search::hardwareThreads(), 2, search::kMaxThreads));
   // Run stops at whichever budget is spent first (or at the bound of the pieces).
   ImGui::SetNextItemWidth(120);
   ImGui::InputDouble("time budget, s", &o.seconds, 10, 60, "%.0f");

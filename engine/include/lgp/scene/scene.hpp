@@ -157,7 +157,7 @@ EndEffector defaultEndEffector(const std::vector<RobotLink>& links);
 struct PlannerOptions {
   int rollouts = 100;     // random rollouts (> 0)
   uint64_t seed = 0;      // seed of the one random generator
-  int threads = 1;        // worker threads (1..256)
+  int threads = 1;        // worker threads (1..search::kMaxThreads)
   double seconds = 60.0;  // wall-clock budget in seconds (> 0)
   int maxDepth = 100;     // maximal number of actions per rollout (> 0)
 

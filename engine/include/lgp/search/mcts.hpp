@@ -65,7 +65,7 @@ struct Options {
   int rollouts = 100;     // iterations in total (each one rollout + evaluation), > 0
   double seconds = 60.0;  // wall-clock budget of the search (all run() calls), s, > 0 or inf
   uint64_t seed = 0;      // the one seed every random choice derives from
-  int threads = 1;        // evaluation threads, 1..256 (1: everything inline, reproducible)
+  int threads = 1;        // evaluation threads, 1..kMaxThreads (worker_pool.hpp); 1: inline
   // Niceness of the threads that search (the evaluation workers here; the planner's search and
   // refinement threads too), 0..19: 0 for `lgp plan`; the workbench lowers it so that its frames
   // come first on a machine with few cores (core/thread.hpp). Changes no result.

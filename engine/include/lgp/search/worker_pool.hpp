@@ -15,9 +15,15 @@
 
 namespace lgp::search {
 
+/// The most evaluation threads a search may ask for (search::Options::threads, a scene's
+/// `planner.threads`, `--threads`). Each thread holds a level-1 solver's buffers (about 1 MB);
+/// no machine this runs on has more cores, so a larger number is a typo (say 1000 for 100) that
+/// would only start idle threads.
+inline constexpr int kMaxThreads = 256;
+
 class WorkerPool {
  public:
-  /// Starts `threads` (>= 1) workers at niceness `nice` (core/thread.hpp; 0: unchanged).
+  /// Starts `threads` (1..kMaxThreads) workers at niceness `nice` (core/thread.hpp; 0: unchanged).
   explicit WorkerPool(int threads, int nice = 0);
   /// Finishes the queued tasks, then joins the workers.
   ~WorkerPool();
