@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
@@ -57,6 +58,24 @@ struct PlanArgs {
   CLI::Option* maxDepthFlag = nullptr;
 };
 
+// The flag of `lgp plan` that sets a search::Options field (IsValid's field name), or "options".
+std::string flagOf(const std::string& field) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"rollouts", "--rollouts"},
+      {"seconds", "--seconds"},
+      {"threads", "--threads"},
+      {"maxDepth", "--max-depth"},
+      {"exploration", "--exploration"},
+      {"rolloutStop", "--rollout-stop"},
+      {"topK", "--top"},
+      {"patience", "--patience"},
+      {"widening", "--widening"},
+      {"stackingEpsilon", "--stacking-epsilon"}};
+  for (const auto& [name, flag] : kFlags)
+    if (field == name) return flag;
+  return "options";
+}
+
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   search::Options o = planner::searchOptionsFromScene(s);
   if (!search::parseMode(a.mode, &o.mode))
@@ -85,28 +104,13 @@ search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   o.stackingEpsilon = a.stackingEpsilon;
   o.cache = !a.noCache;
   o.simplify = !a.noSimplify;
-  if (o.rollouts <= 0)
-    throw InputError("--rollouts",
-                     "a positive integer is expected, got " + std::to_string(o.rollouts));
-  if (!(o.seconds > 0)) throw InputError("--seconds", "a positive number of seconds is expected");
-  if (o.threads < 1 || o.threads > search::kMaxThreads)
-    throw InputError("--threads", "0 (all cores) or 1.." + std::to_string(search::kMaxThreads) +
-                                      " expected, got " + std::to_string(o.threads));
-  if (o.maxDepth <= 0)
-    throw InputError("--max-depth",
-                     "a positive integer is expected, got " + std::to_string(o.maxDepth));
-  if (!(o.exploration >= 0) || !std::isfinite(o.exploration))
-    throw InputError("--exploration", "a finite number >= 0 is expected");
-  if (!(o.rolloutStop >= 0 && o.rolloutStop < 1))
-    throw InputError("--rollout-stop", "a probability in [0, 1) is expected");
-  if (o.topK <= 0) throw InputError("--top", "a positive integer is expected");
-  if (o.patience < 0) throw InputError("--patience", "an integer >= 0 is expected");
-  if (!(o.widening >= 0) || !std::isfinite(o.widening))
-    throw InputError("--widening", "a finite number >= 0 is expected");
-  if (!(o.stackingEpsilon >= 0 && o.stackingEpsilon <= 1))
-    throw InputError("--stacking-epsilon", "a probability in [0, 1] is expected");
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError("options", why);
+  // The search's own check (search::Options::IsValid), reported under the flag that sets the
+  // field; a field from the scene's planner block that no flag overrode is named as well.
+  std::string why, field;
+  if (!o.IsValid(&why, &field)) {
+    if (field == "threads") why += " (--threads 0: all cores)";
+    throw InputError(flagOf(field), why);
+  }
   return o;
 }
 

@@ -94,6 +94,11 @@ case $case in
 EOF2
     expect 2 plan "$tower3" --mode uct
     contains "$work/err" "'--mode': guided, mcts or random expected, got 'uct'"
+    # the search's one check of its options, reported under the flag that set the field
+    expect 2 plan "$tower3" --threads 300
+    contains "$work/err" "'--threads': threads must be in 1..256, got 300 (--threads 0: all cores)"
+    expect 2 plan "$tower3" --rollout-stop 1
+    contains "$work/err" "'--rollout-stop': rolloutStop must be in [0, 1), got 1.000000"
     expect 2 plan "$tower3" --json "$work/no/such/dir/plan.json"
     nothing_written "unwritable output"
     ;;

@@ -1,6 +1,7 @@
 #include "lgp/planner/evaluators.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -87,6 +88,14 @@ search::Options searchOptionsFromScene(const scene::PlannerOptions& planner) {
   o.threads = planner.threads;
   o.maxDepth = planner.maxDepth;
   return o;
+}
+
+void storeInScene(const search::Options& options, scene::PlannerOptions& planner) {
+  planner.rollouts = options.rollouts;
+  planner.seed = options.seed;
+  planner.threads = options.threads;
+  planner.maxDepth = options.maxDepth;
+  if (std::isfinite(options.seconds)) planner.seconds = options.seconds;
 }
 
 void fitToScene(search::Options& o, const scene::Scene& scene) {

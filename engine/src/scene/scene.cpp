@@ -56,16 +56,18 @@ geom::Shape Object::primitiveShape() const {
   return geom::Shape::box(size.x(), size.y(), size.z());
 }
 
-bool PlannerOptions::IsValid(std::string* why) const {
-  auto bad = [&](const std::string& msg) {
-    if (why) *why = msg;
+bool PlannerOptions::IsValid(std::string* why, std::string* field) const {
+  auto bad = [&](const char* name, const std::string& rule) {
+    if (why) *why = rule;
+    if (field) *field = name;
     return false;
   };
-  if (rollouts < 1) return bad("rollouts must be a positive integer");
+  if (rollouts < 1) return bad("rollouts", "must be a positive integer");
   if (threads < 1 || threads > search::kMaxThreads)
-    return bad("threads must be an integer in 1.." + std::to_string(search::kMaxThreads));
-  if (!(seconds > 0) || !std::isfinite(seconds)) return bad("seconds must be a positive number");
-  if (maxDepth < 1) return bad("max_depth must be a positive integer");
+    return bad("threads", "must be an integer in 1.." + std::to_string(search::kMaxThreads));
+  if (!(seconds > 0) || !std::isfinite(seconds))
+    return bad("seconds", "must be a positive number of seconds");
+  if (maxDepth < 1) return bad("max_depth", "must be a positive integer");
   return true;
 }
 

@@ -8,7 +8,6 @@
 #include <unordered_map>
 
 #include "lgp/core/error.hpp"
-#include "lgp/search/worker_pool.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {
@@ -465,13 +464,8 @@ class Validator {
   }
 
   void planner() {
-    const PlannerOptions& p = scene_.planner;
-    if (p.rollouts < 1) fail("planner.rollouts", "must be a positive integer");
-    if (p.threads < 1 || p.threads > search::kMaxThreads)
-      fail("planner.threads", "must be an integer in 1.." + std::to_string(search::kMaxThreads));
-    if (!(p.seconds > 0) || !std::isfinite(p.seconds))
-      fail("planner.seconds", "must be a positive number of seconds");
-    if (p.maxDepth < 1) fail("planner.max_depth", "must be a positive integer");
+    std::string why, field;
+    if (!scene_.planner.IsValid(&why, &field)) fail("planner." + field, why);
   }
 
   const Scene& scene_;

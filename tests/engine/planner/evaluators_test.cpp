@@ -91,5 +91,31 @@ TEST_F(Tower3, SearchOptionsFromTheSceneStopAtTheBound) {
   EXPECT_EQ(off.stopDepth, 0);
 }
 
+// The one mapping between a scene's planner block and the search options, both ways: what the
+// workbench saves is what `lgp plan` then runs.
+TEST(SearchOptionsFromScene, StoreInSceneIsItsInverse) {
+  scene::PlannerOptions p;
+  p.rollouts = 17;
+  p.seed = 99;
+  p.threads = 3;
+  p.seconds = 4.5;
+  p.maxDepth = 12;
+  search::Options o = searchOptionsFromScene(p);
+  EXPECT_EQ(o.rollouts, 17);
+  EXPECT_EQ(o.seed, 99u);
+  EXPECT_EQ(o.threads, 3);
+  EXPECT_EQ(o.seconds, 4.5);
+  EXPECT_EQ(o.maxDepth, 12);
+  scene::PlannerOptions back;
+  storeInScene(o, back);
+  EXPECT_EQ(back, p);
+  // an unlimited budget has no scene form: the scene keeps its seconds
+  o.seconds = std::numeric_limits<double>::infinity();
+  o.rollouts = 5;
+  storeInScene(o, back);
+  EXPECT_EQ(back.seconds, 4.5);
+  EXPECT_EQ(back.rollouts, 5);
+}
+
 }  // namespace
 }  // namespace lgp::planner

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "lgp/core/timer.hpp"
 #include "lgp/kin/model.hpp"
@@ -350,6 +351,25 @@ TEST(ValidateScene, ReportsTheFieldWithoutAFilePosition) {
   EXPECT_EQ(e.field(), "objects[0].radius");
   EXPECT_EQ(std::string(e.what()),
             "'objects[0].radius': radius must be a positive number of metres, got -1");
+}
+
+// A scene built in code is checked by the planner block's one rule set
+// (PlannerOptions::IsValid), reported under the key the file would have.
+TEST(ValidateScene, PlannerOptionsAreCheckedByTheirOneRuleSet) {
+  Scene s = loadScene(fixture("valid"));
+  s.planner.threads = 257;
+  InputError e = expectInputError([&] { validateScene(s); });
+  EXPECT_EQ(std::string(e.what()), "'planner.threads': must be an integer in 1..256");
+  s.planner = PlannerOptions();
+  s.planner.maxDepth = 0;
+  e = expectInputError([&] { validateScene(s); });
+  EXPECT_EQ(std::string(e.what()), "'planner.max_depth': must be a positive integer");
+  std::string why, field;
+  s.planner = PlannerOptions();
+  s.planner.seconds = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(s.planner.IsValid(&why, &field));
+  EXPECT_EQ(field, "seconds");
+  EXPECT_EQ(why, "must be a positive number of seconds");
 }
 
 }  // namespace

@@ -255,13 +255,7 @@ std::string Workbench::exportStem() const {
 
 scene::Scene Workbench::sceneWithOptions() const {
   scene::Scene s = scene_;
-  const search::Options& o = snapshot_->options;
-  s.planner.rollouts = o.rollouts;
-  s.planner.seed = o.seed;
-  s.planner.threads = o.threads;
-  s.planner.maxDepth = o.maxDepth;
-  // An unlimited time budget (headless runs) has no scene form: keep the scene's own.
-  if (std::isfinite(o.seconds)) s.planner.seconds = o.seconds;
+  planner::storeInScene(snapshot_->options, s.planner);
   return s;
 }
 

@@ -47,8 +47,13 @@ using EvaluatorFactory =
 EvaluatorFactory level1EvaluatorFactory();
 
 /// The search options a scene's `planner:` block asks for (rollouts, seconds, seed, threads,
-/// max depth); the other fields keep their defaults.
+/// max depth); the other fields keep their defaults. The one mapping between the two, with
+/// storeInScene for the way back.
 search::Options searchOptionsFromScene(const scene::PlannerOptions& planner);
+/// The inverse: writes those five fields of `options` into `planner` (what a saved scene runs
+/// again), except an unlimited time budget (seconds = inf, headless runs), which has no scene
+/// form: the scene keeps its own.
+void storeInScene(const search::Options& options, scene::PlannerOptions& planner);
 /// Fits the options to the scene's objective: the stop at the bound of its pieces
 /// (levels::rewardBound: tower, stopDepth = its depth; cup_height, stopReward = its reward less
 /// 1e-6, none where the cup has no seat).

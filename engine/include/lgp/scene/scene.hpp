@@ -161,7 +161,10 @@ struct PlannerOptions {
   double seconds = 60.0;  // wall-clock budget in seconds (> 0)
   int maxDepth = 100;     // maximal number of actions per rollout (> 0)
 
-  bool IsValid(std::string* why) const;
+  /// False, with the rule in *why ("must be a positive integer") and the key of the first bad
+  /// field as the file writes it in *field ("max_depth"); either may be null. validateScene
+  /// reports it as 'planner.<field>'.
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
 };
 
 struct Scene {

@@ -104,8 +104,10 @@ struct Options {
   bool simplify = true;
   double simplifyTolerance = 1e-3;
 
-  /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
-  bool IsValid(std::string* why) const;
+  /// False, with a sentence in *why (may be null) naming the first bad field and the rule, and
+  /// that field's name in *field (may be null; "maxDepth", ...: front ends map it to their
+  /// flag). The one check of these options: `lgp plan`, the workbench and Mcts call it.
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
 };
 
 /// A distinct final state found by the search, with the sequence that first reached it.
