@@ -51,7 +51,8 @@ void TermWriter::boxBox(const PairTerm& pt, double scale) {
     const int host = side == 0 ? pt.a : pt.b, guest = side == 0 ? pt.b : pt.a;
     const Vec2 h = geo(host).half, hg = geo(guest).half;
     // per axis of the host: extreme corner coordinates of the guest
-    double minC[2] = {1e300, 1e300}, maxC[2] = {-1e300, -1e300};
+    constexpr double kInf = std::numeric_limits<double>::infinity();  // "none yet"
+    double minC[2] = {kInf, kInf}, maxC[2] = {-kInf, -kInf};
     int minK[2] = {0, 0}, maxK[2] = {0, 0};
     for (int k = 0; k < 4; ++k) {
       Corner& c = corners[side * 4 + k];

@@ -12,6 +12,7 @@
 // it within the other's top face). Each patch is shrunk by the margin before the hull is taken.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "term_writer.hpp"
 
@@ -199,7 +200,11 @@ void TermWriter::stability(const StabilityTerm& t) {
     Vec2 l, w;
     double rho;
   };
-  HullPoint pts[4 * 8];
+  // The hull of the supports' corners (4 per box, one disc per round one) is built from at most
+  // the first kHullSupporters supporters, in a fixed array: no allocation per evaluation. With
+  // more, the hull of a subset is smaller, so the constraint is conservative, never wrong.
+  constexpr int kHullSupporters = 8;
+  HullPoint pts[4 * kHullSupporters];
   int np = 0;
   for (const Patch& p : t.patches) {
     if (p.round) {
@@ -216,14 +221,15 @@ void TermWriter::stability(const StabilityTerm& t) {
                   frame, &h.w);
       }
     }
-    if (np > 4 * 7) break;  // more than 8 supporters: the first ones bound the hull (a subset)
+    // no room for another box's 4 corners: the first supporters bound the hull (a subset)
+    if (np > 4 * (kHullSupporters - 1)) break;
   }
   loadJacobian(t, frame);
   for (int j = 0; j < kHullDirections; ++j) {
     const double angle = 2 * M_PI * j / kHullDirections;
     const Vec2 nrm(std::cos(angle), std::sin(angle));
     int best = 0;
-    double support = -1e300;
+    double support = -std::numeric_limits<double>::infinity();  // none yet
     for (int i = 0; i < np; ++i) {
       const double v = nrm.dot(pts[i].l) + pts[i].rho;
       if (v > support) support = v, best = i;

@@ -18,7 +18,10 @@ bool Options::IsValid(std::string* why) const {
   if (!(seconds > 0) || !std::isfinite(seconds))
     return fail(why, "seconds must be a positive number of simulated seconds");
   if (!(timeStep > 0 && timeStep <= 0.02)) return fail(why, "timeStep must be in (0, 0.02] s");
-  if (seconds / timeStep > 1e7) return fail(why, "seconds / timeStep exceeds 1e7 steps");
+  // A guard against a typo in seconds: 1e7 steps are 5.8 simulated hours at the default step
+  // (1/480 s), where a verification needs a few simulated seconds.
+  constexpr double kMaxSteps = 1e7;
+  if (seconds / timeStep > kMaxSteps) return fail(why, "seconds / timeStep exceeds 1e7 steps");
   if (!(gravity >= 0) || !std::isfinite(gravity)) return fail(why, "gravity must be >= 0");
   if (!(friction >= 0 && friction <= 10)) return fail(why, "friction must be in [0, 10]");
   if (!(restitution >= 0 && restitution <= 1)) return fail(why, "restitution must be in [0, 1]");
