@@ -95,7 +95,8 @@ const char* objectiveTypeName(ObjectiveType type);
 /// docs/scene-format.md). Weights of sum-of-squares terms multiply the residual.
 struct Objective {
   ObjectiveType type = ObjectiveType::kTower;
-  double supportPrecision = 10.0;      // scale of the 4 support-area inequalities per support
+  double supportPrecision = 10.0;      // scale of the support-area inequalities (16 per support,
+                                       // 4 where the inner footprint is round)
   double spreadWeight = 0.3;           // spread of several supporters: 0.3 * (1 - d), d in m
   double centringWeightSingle = 1.0;   // object over its single supporter's centre
   double centringWeightSeveral = 0.1;  // object over its several supporters' centroid

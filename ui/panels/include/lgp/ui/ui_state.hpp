@@ -232,7 +232,7 @@ struct UiState {
   // Where some items were drawn ("viewport.image", "tree.canvas", "solver.slider",
   // "inspector.rerun", "candidate.<i>"), for scripted input in tests.
   std::map<std::string, ItemRect> itemRects;
-  void recordItem(const std::string& name);  // the last ImGui item's rectangle (panels.cpp)
+  void recordItem(const std::string& name);  // the last ImGui item's rectangle (help.cpp)
   void request(Command::Kind kind, int count = 0) { commands.push_back(Command{kind, count}); }
   void addLog(LogLevel level, std::string text);
 };
