@@ -1,6 +1,6 @@
 #pragma once
 // Subcommands of `lgp`. Each registers itself on the CLI11 app and, when selected, sets `run`
-// to the function that does the work and returns the exit code (see docs/cli.md):
+// to the function that does the work and returns the exit code (docs/architecture.md, Errors):
 // 0 success, 1 ran but found nothing feasible / a checked target missed / the plan falls, 2 bad
 // input or usage.
 
