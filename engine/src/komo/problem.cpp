@@ -332,6 +332,5 @@ std::vector<std::vector<NearPair>> PathProblem::nearPairs(const VecX& x, double 
 }
 
 const Timing& PathProblem::timing() const { return impl_->timing; }
-void PathProblem::resetTiming() { impl_->timing = Timing(); }
 
 }  // namespace lgp::komo

@@ -311,8 +311,6 @@ int Renderer::addMesh(const MeshData& mesh) {
   return static_cast<int>(impl_->meshes.size()) - 1;
 }
 
-int Renderer::meshCount() const { return static_cast<int>(impl_->meshes.size()); }
-
 void Renderer::render(const DrawList& scene, const Camera& camera, Framebuffer& target) {
   detail::GlStateGuard guard;
   target.bind();

@@ -12,7 +12,6 @@ struct Pose {
   Pose() = default;
   Pose(const Vec3& p, const Quat& q) : pos(p), rot(q) {}
 
-  static Pose identity() { return Pose(); }
   static Pose translation(const Vec3& p) { return Pose(p, Quat::Identity()); }
   static Pose rotation(const Quat& q) { return Pose(Vec3::Zero(), q); }
   /// Rotation about the z axis by yaw (radians), then translation.

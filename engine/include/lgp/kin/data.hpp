@@ -22,9 +22,4 @@ struct Data {
 /// Forward kinematics: frame poses and the per-coordinate twists for configuration q (size nq).
 void forward(const Model& model, Data& data, const VecX& q);
 
-/// World pose of a shape: data.pose[frame] * shape.local.
-inline Pose shapePose(const Model& model, const Data& data, int frame, int shape) {
-  return data.pose[frame] * model.frame(frame).shapes[shape].local;
-}
-
 }  // namespace lgp::kin

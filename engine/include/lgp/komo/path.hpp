@@ -93,7 +93,6 @@ class Path {
   /// Phase of slice t (t < 0: phase 0, the prefix).
   int phaseOf(int t) const;
   const kin::Model& model(int phase) const { return *models_[phase]; }
-  const std::shared_ptr<const kin::Model>& modelPtr(int phase) const { return models_[phase]; }
   /// Kinematics of slice t (t < 0: phase 0).
   const kin::Model& modelAt(int t) const { return *models_[phaseOf(t)]; }
 

@@ -12,8 +12,7 @@
 
 namespace lgp::komo {
 
-/// Where evaluation time went (seconds, accumulated over all evaluations since construction or
-/// resetTiming).
+/// Where evaluation time went (seconds, accumulated over all evaluations since construction).
 struct Timing {
   double kinematics = 0;  // kin::forward of every slice
   double collision = 0;   // collision::update, signed distances and their Jacobians
@@ -67,7 +66,6 @@ class PathProblem final : public optim::Problem {
   std::vector<std::vector<NearPair>> nearPairs(const VecX& x, double margin, double within);
 
   const Timing& timing() const;
-  void resetTiming();
 
  private:
   struct Impl;

@@ -28,7 +28,6 @@ class Problem {
   explicit Problem(Domain domain, std::string name = "");
 
   const Domain& domain() const { return *domain_; }
-  const std::shared_ptr<const Domain>& sharedDomain() const { return domain_; }
   const std::string& name() const { return name_; }
 
   /// Adds an object of a type (name stored lower-case). Throws InputError (field "objects") for a

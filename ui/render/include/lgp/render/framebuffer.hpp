@@ -26,7 +26,6 @@ class Framebuffer {
   /// The colour attachment (GL_TEXTURE_2D, RGBA8, linear filtering). As an ImGui image pass
   /// uv0 = (0, 1), uv1 = (1, 0): GL's rows are bottom first.
   unsigned colourTexture() const { return colour_; }
-  unsigned handle() const { return fbo_; }
 
   /// Copies the colour pixels into framebuffer `drawFbo` (0: the window's), same size, no
   /// scaling; leaves `drawFbo` bound as GL_FRAMEBUFFER.

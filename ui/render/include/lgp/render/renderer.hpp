@@ -51,7 +51,6 @@ class Renderer {
   /// Uploads a mesh; returns its id for DrawItem::mesh (0, 1, 2, ... in call order). Throws
   /// std::invalid_argument when a triangle index is out of range.
   int addMesh(const MeshData& mesh);
-  int meshCount() const;
 
   /// Draws into the currently bound draw framebuffer (0 for a window), viewport (0,0,w,h).
   /// Clears colour and depth first. Leaves VAO 0, program 0 and the blend/depth/cull state as
