@@ -14,7 +14,7 @@ TEST(Layout, AllPanelsTileTheDisplay) {
     const auto r = computeLayout(PanelSet::kAll, w, h);
     float area = 0;
     for (int i = 0; i < kNumPanels; ++i) {
-      EXPECT_FALSE(r[i].empty()) << panelTitle(static_cast<PanelId>(i));
+      EXPECT_FALSE(r[i].empty()) << "panel " << i;
       EXPECT_GE(r[i].x, 0);
       EXPECT_LE(r[i].x + r[i].w, w + 0.5f);
       EXPECT_LE(r[i].y + r[i].h, h + 0.5f);

@@ -60,7 +60,6 @@ TEST(LevelBadges, StatusOrder) {
   EXPECT_EQ(strongerStatus(S::kInfeasible, S::kPending), S::kPending);
   EXPECT_EQ(strongerStatus(S::kFailed, S::kInfeasible), S::kInfeasible);
   EXPECT_EQ(strongerStatus(S::kNotRequested, S::kFailed), S::kFailed);
-  EXPECT_STREQ(levelStatusGlyph(S::kInfeasible), "X");
 }
 
 }  // namespace

@@ -5,30 +5,6 @@
 
 namespace lgp::ui {
 
-const char* panelTitle(PanelId id) {
-  switch (id) {
-    case PanelId::kControls:
-      return "Controls";
-    case PanelId::kInspector:
-      return "Node inspector";
-    case PanelId::kViewport:
-      return "Viewport";
-    case PanelId::kCandidates:
-      return "Candidates";
-    case PanelId::kTree:
-      return "Search tree";
-    case PanelId::kSolver:
-      return "Solver";
-    case PanelId::kLog:
-      return "Log";
-    case PanelId::kTimeline:
-      return "Timeline";
-    case PanelId::kCount:
-      break;
-  }
-  return "?";
-}
-
 bool parsePanelSet(const std::string& name, PanelSet* set) {
   if (name == "all")
     *set = PanelSet::kAll;

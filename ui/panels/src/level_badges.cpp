@@ -62,23 +62,4 @@ LevelStatuses nodeLevelStatuses(const planner::TreeNode& n,
   return out;
 }
 
-const char* levelStatusGlyph(search::LevelStatus s) {
-  using S = search::LevelStatus;
-  switch (s) {
-    case S::kPending:
-      return ".";
-    case S::kRunning:
-      return "~";
-    case S::kFeasible:
-      return "ok";
-    case S::kInfeasible:
-      return "X";
-    case S::kFailed:
-      return "!";
-    case S::kNotRequested:
-      break;
-  }
-  return "-";
-}
-
 }  // namespace lgp::ui

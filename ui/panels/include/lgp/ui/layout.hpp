@@ -21,9 +21,6 @@ enum class PanelId {
 };
 inline constexpr int kNumPanels = static_cast<int>(PanelId::kCount);
 
-/// Window title of a panel ("Controls", "Search tree", ...).
-const char* panelTitle(PanelId id);
-
 struct Rect {
   float x = 0, y = 0, w = 0, h = 0;  // pixels, top-left origin
   bool empty() const { return w <= 0 || h <= 0; }

@@ -32,8 +32,4 @@ LevelStatuses nodeLevelStatuses(const planner::TreeNode& n,
 /// The statuses of one candidate (LevelResults), level 1 first.
 LevelStatuses candidateLevelStatuses(const search::Candidate& c);
 
-/// One letter per status for text columns: "-" not requested, "." pending, "~" running,
-/// "ok" feasible, "X" infeasible, "!" failed.
-const char* levelStatusGlyph(search::LevelStatus s);
-
 }  // namespace lgp::ui
