@@ -76,8 +76,8 @@ class ProblemTnlp final : public Ipopt::TNLP {
     exact_ = p_.hasTermHessian();
     for (int i = 0; i < m_; ++i)
       if (types_[i] == TermType::kEq || types_[i] == TermType::kIneq) constraints_.push_back(i);
-    has_bounds_ = p_.bounds(lo_, hi_);
-    if (!has_bounds_) {
+    hasBounds_ = p_.bounds(lo_, hi_);
+    if (!hasBounds_) {
       lo_.setConstant(n_, -std::numeric_limits<double>::infinity());
       hi_.setConstant(n_, std::numeric_limits<double>::infinity());
     }
@@ -104,9 +104,9 @@ class ProblemTnlp final : public Ipopt::TNLP {
         // Pattern of 2 J_sos^T J_sos plus the term Hessians (pattern independent of weights).
         std::vector<char> sos(m_);
         for (int i = 0; i < m_; ++i) sos[i] = types_[i] == TermType::kSos;
-        p_.termHessianSparse(cache_x_, VecX::Ones(m_), h_extra_);
-        h_extra_.makeCompressed();
-        if (!assembler_.analyze(js_, sos, &h_extra_)) return false;
+        p_.termHessianSparse(cacheX_, VecX::Ones(m_), hExtra_);
+        hExtra_.makeCompressed();
+        if (!assembler_.analyze(js_, sos, &hExtra_)) return false;
         nnz_h_lag = static_cast<Index>(assembler_.valueCount());
       } else {
         nnz_h_lag = n_ * (n_ + 1) / 2;
@@ -230,12 +230,12 @@ class ProblemTnlp final : public Ipopt::TNLP {
     }
     for (size_t c = 0; c < constraints_.size(); ++c) w[constraints_[c]] = lambda[c];
     if (sparse_) {
-      p_.termHessianSparse(cache_x_, w, h_extra_);
-      if (!assembler_.matchesExtra(&h_extra_) || !assembler_.matchesJacobian(js_)) return false;
-      assembler_.assemble(js_, w_gn, &h_extra_, values);
+      p_.termHessianSparse(cacheX_, w, hExtra_);
+      if (!assembler_.matchesExtra(&hExtra_) || !assembler_.matchesJacobian(js_)) return false;
+      assembler_.assemble(js_, w_gn, &hExtra_, values);
     } else {
-      p_.termHessian(cache_x_, w, h_dense_);
-      MatX h = h_dense_;
+      p_.termHessian(cacheX_, w, hDense_);
+      MatX h = hDense_;
       for (int i = 0; i < m_; ++i)
         if (w_gn[i] != 0.0) h.noalias() += w_gn[i] * jd_.row(i).transpose() * jd_.row(i);
       Index k = 0;
@@ -254,16 +254,16 @@ class ProblemTnlp final : public Ipopt::TNLP {
  private:
   // phi and J at x, once per new point (IPOPT asks for f, g and their derivatives separately).
   bool evaluate(const Number* x, bool new_x) {
-    if (!new_x && have_cache_) return true;
-    cache_x_ = Eigen::Map<const VecX>(x, n_);
+    if (!new_x && haveCache_) return true;
+    cacheX_ = Eigen::Map<const VecX>(x, n_);
     if (sparse_) {
-      p_.evaluateSparse(cache_x_, phi_, &js_);
+      p_.evaluateSparse(cacheX_, phi_, &js_);
       js_.makeCompressed();
     } else {
-      p_.evaluate(cache_x_, phi_, &jd_);
+      p_.evaluate(cacheX_, phi_, &jd_);
     }
-    have_cache_ = phi_.allFinite();
-    return have_cache_;
+    haveCache_ = phi_.allFinite();
+    return haveCache_;
   }
 
   optim::Problem& p_;
@@ -271,13 +271,13 @@ class ProblemTnlp final : public Ipopt::TNLP {
   int n_ = 0, m_ = 0;
   std::vector<TermType> types_;
   std::vector<int> constraints_;  // term index of each IPOPT constraint
-  bool sparse_ = false, exact_ = false, has_bounds_ = false;
+  bool sparse_ = false, exact_ = false, hasBounds_ = false;
   VecX lo_, hi_;
-  bool have_cache_ = false;
-  VecX cache_x_, phi_;
-  MatX jd_, h_dense_;
+  bool haveCache_ = false;
+  VecX cacheX_, phi_;
+  MatX jd_, hDense_;
   optim::SparseJacobian js_;
-  optim::SparseHessian h_extra_;
+  optim::SparseHessian hExtra_;
   optim::GramAssembler assembler_;
   VecX solution_;
 };

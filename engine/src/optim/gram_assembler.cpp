@@ -46,13 +46,13 @@ bool GramAssembler::analyze(const SparseJacobian& J, const std::vector<char>& us
   for (int r = 0; r < m; ++r)
     for (int p = outer[r] + 1; p < outer[r + 1]; ++p)
       if (inner[p] <= inner[p - 1]) return false;
-  has_extra_ = extra != nullptr;
-  use_row_ = use_row;
+  hasExtra_ = extra != nullptr;
+  useRow_ = use_row;
   if (extra) {
     assert(extra->isCompressed() && extra->rows() == n && extra->cols() == n);
-    copyPattern(*extra, e_outer_, e_inner_);
+    copyPattern(*extra, eOuter_, eInner_);
   }
-  copyPattern(J, j_outer_, j_inner_);
+  copyPattern(J, jOuter_, jInner_);
 
   // Used rows touching each column.
   std::vector<int> col_count(n + 1, 0);
@@ -120,10 +120,10 @@ bool GramAssembler::analyze(const SparseJacobian& J, const std::vector<char>& us
 void GramAssembler::setLayout(Layout layout) {
   layout_ = layout;
   const int n = static_cast<int>(pattern_.cols());
-  const int m = static_cast<int>(j_outer_.size()) - 1;
-  const int* outer = j_outer_.data();
-  const int* inner = j_inner_.data();
-  value_count_ = layout_ == Layout::kBandLower ? static_cast<size_t>(n) * (bandwidth_ + 1)
+  const int m = static_cast<int>(jOuter_.size()) - 1;
+  const int* outer = jOuter_.data();
+  const int* inner = jInner_.data();
+  valueCount_ = layout_ == Layout::kBandLower ? static_cast<size_t>(n) * (bandwidth_ + 1)
                                                : static_cast<size_t>(pattern_.nonZeros());
   diagonal_.resize(n);
   for (int j = 0; j < n; ++j) diagonal_[j] = position(j, j);
@@ -132,7 +132,7 @@ void GramAssembler::setLayout(Layout layout) {
   // contiguous stretch of storage: in compressed-upper columns when e is the larger column (all
   // integers between the run's first column and e are rows of column e), in the lower band when
   // e is the smaller one (column e of the band holds rows e, e + 1, ...).
-  row_start_.assign(m + 1, 0);
+  rowStart_.assign(m + 1, 0);
   segments_.clear();
   // Two passes over the same plan: count the segments, then write them into storage reserved
   // once (a plan of large Jacobians runs to megabytes; growing it by doubling cost copies and
@@ -140,7 +140,7 @@ void GramAssembler::setLayout(Layout layout) {
   std::vector<std::pair<int, int>> runs;  // [begin, end) entry offsets within the row
   auto plan = [&](auto&& segment) {
     for (int r = 0; r < m; ++r) {
-      if (use_row_[r]) {
+      if (useRow_[r]) {
         const int* cols = inner + outer[r];
         const int len = outer[r + 1] - outer[r];
         runs.clear();
@@ -173,17 +173,17 @@ void GramAssembler::setLayout(Layout layout) {
     const int pos = layout_ == Layout::kCompressedUpper ? position(cols[first], cols[e])
                                                         : position(cols[e], cols[first]);
     segments_.push_back({e, first, last - first, pos});
-    row_start_[r + 1] = static_cast<int>(segments_.size());
+    rowStart_[r + 1] = static_cast<int>(segments_.size());
   });
-  for (int r = 0; r < m; ++r) row_start_[r + 1] = std::max(row_start_[r + 1], row_start_[r]);
+  for (int r = 0; r < m; ++r) rowStart_[r + 1] = std::max(rowStart_[r + 1], rowStart_[r]);
 
-  extra_plan_.clear();
-  if (has_extra_) {
-    extra_plan_.resize(e_inner_.size(), -1);
+  extraPlan_.clear();
+  if (hasExtra_) {
+    extraPlan_.resize(eInner_.size(), -1);
     for (int j = 0; j < n; ++j)
-      for (int p = e_outer_[j]; p < e_outer_[j + 1]; ++p) {
-        const int i = e_inner_[p];
-        if (i <= j) extra_plan_[p] = position(i, j);
+      for (int p = eOuter_[j]; p < eOuter_[j + 1]; ++p) {
+        const int i = eInner_[p];
+        if (i <= j) extraPlan_[p] = position(i, j);
       }
   }
 }
@@ -195,18 +195,18 @@ int GramAssembler::position(int i, int j) const {
 }
 
 bool GramAssembler::matchesJacobian(const SparseJacobian& J) const {
-  return samePattern(J, j_outer_, j_inner_);
+  return samePattern(J, jOuter_, jInner_);
 }
 
 bool GramAssembler::matchesExtra(const SparseHessian* extra) const {
-  if (!extra) return !has_extra_;
-  return has_extra_ && samePattern(*extra, e_outer_, e_inner_);
+  if (!extra) return !hasExtra_;
+  return hasExtra_ && samePattern(*extra, eOuter_, eInner_);
 }
 
 LGP_MULTIVERSION void GramAssembler::assemble(const SparseJacobian& J, const VecX& w,
                                               const SparseHessian* extra, double* values) const {
   double* __restrict hv = values;
-  std::fill(hv, hv + value_count_, 0.0);
+  std::fill(hv, hv + valueCount_, 0.0);
   const double* jv = J.valuePtr();
   const int* outer = J.outerIndexPtr();
   const int m = static_cast<int>(J.rows());
@@ -214,7 +214,7 @@ LGP_MULTIVERSION void GramAssembler::assemble(const SparseJacobian& J, const Vec
     const double wr = w[r];
     if (wr == 0.0) continue;
     const double* __restrict v = jv + outer[r];
-    for (int s = row_start_[r]; s < row_start_[r + 1]; ++s) {
+    for (int s = rowStart_[r]; s < rowStart_[r + 1]; ++s) {
       const Segment& seg = segments_[s];
       const double f = wr * v[seg.fixed];
       double* __restrict out = hv + seg.pos;
@@ -224,8 +224,8 @@ LGP_MULTIVERSION void GramAssembler::assemble(const SparseJacobian& J, const Vec
   }
   if (extra) {
     const double* ev = extra->valuePtr();
-    for (size_t p = 0; p < extra_plan_.size(); ++p)
-      if (extra_plan_[p] >= 0) hv[extra_plan_[p]] += ev[p];
+    for (size_t p = 0; p < extraPlan_.size(); ++p)
+      if (extraPlan_[p] >= 0) hv[extraPlan_[p]] += ev[p];
   }
 }
 

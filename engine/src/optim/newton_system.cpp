@@ -10,8 +10,8 @@ void NewtonSystem::setupDense(int n) {
   kind_ = LinearSolver::kDense;
   sparse_ = false;
   n_ = n;
-  h_dense_.setZero(n, n);
-  a_dense_.setZero(n, n);
+  hDense_.setZero(n, n);
+  aDense_.setZero(n, n);
   llt_ = Eigen::LLT<MatX>(n);
 }
 
@@ -35,19 +35,19 @@ bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>&
   switch (kind_) {
     case LinearSolver::kBanded:
       assembler_.setLayout(GramAssembler::Layout::kBandLower);
-      h_band_.assign(assembler_.valueCount(), 0.0);
+      hBand_.assign(assembler_.valueCount(), 0.0);
       band_.resize(n_, b);
       break;
     case LinearSolver::kSparse:
-      h_sparse_ = assembler_.pattern();
-      a_sparse_ = h_sparse_;
-      ldlt_.analyzePattern(a_sparse_);
+      hSparse_ = assembler_.pattern();
+      aSparse_ = hSparse_;
+      ldlt_.analyzePattern(aSparse_);
       break;
     default:
       kind_ = LinearSolver::kDense;
-      h_sparse_ = assembler_.pattern();
-      h_dense_.setZero(n_, n_);
-      a_dense_.setZero(n_, n_);
+      hSparse_ = assembler_.pattern();
+      hDense_.setZero(n_, n_);
+      aDense_.setZero(n_, n_);
       llt_ = Eigen::LLT<MatX>(n_);
       break;
   }
@@ -59,25 +59,25 @@ void NewtonSystem::assembleDense(const MatX& J, const VecX& w, const MatX* extra
   const Eigen::Index m = J.rows();
   jw_.resize(m, n_);
   for (Eigen::Index r = 0; r < m; ++r) jw_.row(r) = std::sqrt(w[r]) * J.row(r);
-  h_dense_.setZero();
-  h_dense_.selfadjointView<Eigen::Lower>().rankUpdate(jw_.transpose());
-  if (extra) h_dense_.triangularView<Eigen::Lower>() += *extra;
+  hDense_.setZero();
+  hDense_.selfadjointView<Eigen::Lower>().rankUpdate(jw_.transpose());
+  if (extra) hDense_.triangularView<Eigen::Lower>() += *extra;
 }
 
 void NewtonSystem::assembleSparse(const SparseJacobian& J, const VecX& w,
                                   const SparseHessian* extra) {
   assert(sparse_);
   if (kind_ == LinearSolver::kBanded) {
-    assembler_.assemble(J, w, extra, h_band_.data());
+    assembler_.assemble(J, w, extra, hBand_.data());
     return;
   }
-  assembler_.assemble(J, w, extra, h_sparse_.valuePtr());
-  if (kind_ == LinearSolver::kDense) h_dense_ = MatX(h_sparse_.transpose());  // lower triangle
+  assembler_.assemble(J, w, extra, hSparse_.valuePtr());
+  if (kind_ == LinearSolver::kDense) hDense_ = MatX(hSparse_.transpose());  // lower triangle
 }
 
 double NewtonSystem::maxDiagonal() const {
-  if (kind_ == LinearSolver::kDense) return n_ ? h_dense_.diagonal().maxCoeff() : 0.0;
-  const double* h = kind_ == LinearSolver::kBanded ? h_band_.data() : h_sparse_.valuePtr();
+  if (kind_ == LinearSolver::kDense) return n_ ? hDense_.diagonal().maxCoeff() : 0.0;
+  const double* h = kind_ == LinearSolver::kBanded ? hBand_.data() : hSparse_.valuePtr();
   double d = 0.0;
   for (int p : assembler_.diagonalPositions()) d = std::max(d, h[p]);
   return d;
@@ -87,32 +87,32 @@ bool NewtonSystem::solve(double damping, const std::vector<char>& fixed, bool an
                          const VecX& rhs, VecX& delta) {
   switch (kind_) {
     case LinearSolver::kDense: {
-      a_dense_.triangularView<Eigen::Lower>() = h_dense_;
-      a_dense_.diagonal().array() += damping;
+      aDense_.triangularView<Eigen::Lower>() = hDense_;
+      aDense_.diagonal().array() += damping;
       if (any_fixed)
         for (int i = 0; i < n_; ++i)
           if (fixed[i]) {
-            a_dense_.row(i).head(i).setZero();
-            a_dense_.col(i).tail(n_ - i).setZero();
-            a_dense_(i, i) = 1.0;
+            aDense_.row(i).head(i).setZero();
+            aDense_.col(i).tail(n_ - i).setZero();
+            aDense_(i, i) = 1.0;
           }
-      llt_.compute(a_dense_);
+      llt_.compute(aDense_);
       if (llt_.info() != Eigen::Success) return false;
       delta = rhs;
       llt_.solveInPlace(delta);
       return delta.allFinite();
     }
     case LinearSolver::kSparse: {
-      double* a = a_sparse_.valuePtr();
-      std::copy(h_sparse_.valuePtr(), h_sparse_.valuePtr() + h_sparse_.nonZeros(), a);
+      double* a = aSparse_.valuePtr();
+      std::copy(hSparse_.valuePtr(), hSparse_.valuePtr() + hSparse_.nonZeros(), a);
       for (int p : assembler_.diagonalPositions()) a[p] += damping;
       if (any_fixed)
         for (int j = 0; j < n_; ++j)
-          for (int p = a_sparse_.outerIndexPtr()[j]; p < a_sparse_.outerIndexPtr()[j + 1]; ++p) {
-            const int i = a_sparse_.innerIndexPtr()[p];
+          for (int p = aSparse_.outerIndexPtr()[j]; p < aSparse_.outerIndexPtr()[j + 1]; ++p) {
+            const int i = aSparse_.innerIndexPtr()[p];
             if (fixed[i] || fixed[j]) a[p] = (i == j) ? 1.0 : 0.0;
           }
-      ldlt_.factorize(a_sparse_);
+      ldlt_.factorize(aSparse_);
       if (ldlt_.info() != Eigen::Success) return false;
       // LDLT exists for indefinite matrices too; a descent direction needs D > 0.
       if (n_ > 0 && !(ldlt_.vectorD().minCoeff() > 0.0)) return false;
@@ -121,7 +121,7 @@ bool NewtonSystem::solve(double damping, const std::vector<char>& fixed, bool an
     }
     case LinearSolver::kBanded: {
       double* band = band_.data();
-      std::copy(h_band_.begin(), h_band_.end(), band);
+      std::copy(hBand_.begin(), hBand_.end(), band);
       for (int p : assembler_.diagonalPositions()) band[p] += damping;
       const int b = band_.bandwidth();
       if (any_fixed)

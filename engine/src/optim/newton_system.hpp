@@ -49,17 +49,17 @@ class NewtonSystem {
   int n_ = 0;
 
   // Dense path (also used for small sparse problems forced to kDense).
-  MatX h_dense_, a_dense_;
+  MatX hDense_, aDense_;
   Eigen::LLT<MatX> llt_;
   MatX jw_;  // sqrt(w)-scaled Jacobian rows (dense problems)
 
   // Sparse problems.
   GramAssembler assembler_;
-  SparseHessian h_sparse_;  // undamped H, upper triangle (sparse and dense paths)
-  SparseHessian a_sparse_;  // what is factorized
+  SparseHessian hSparse_;  // undamped H, upper triangle (sparse and dense paths)
+  SparseHessian aSparse_;  // what is factorized
   Eigen::SimplicialLDLT<SparseHessian, Eigen::Upper, Eigen::AMDOrdering<int>> ldlt_;
   BandedCholesky band_;
-  std::vector<double> h_band_;  // undamped H in band storage
+  std::vector<double> hBand_;  // undamped H in band storage
 };
 
 }  // namespace lgp::optim::detail

@@ -62,7 +62,7 @@ class Solver {
   double cost(const VecX& phi) const;
   double merit(const VecX& phi) const;
   void violations(const VecX& phi, double& eq, double& ineq) const;
-  void gradient(const Point& p);  // g_ and grad_weight_ at p
+  void gradient(const Point& p);  // g_ and gradWeight_ at p
   double projectedGradient() const;
 
   Problem& problem_;
@@ -74,8 +74,8 @@ class Solver {
   int n_ = 0, m_ = 0;
   bool sparse_ = false;
   std::vector<TermType> types_;
-  bool has_constraints_ = false;
-  bool has_bounds_ = false;
+  bool hasConstraints_ = false;
+  bool hasBounds_ = false;
   VecX lo_, hi_;
 
   VecX lambda_;  // multipliers: eq kappa, ineq lambda >= 0
@@ -85,21 +85,21 @@ class Solver {
 
   Point cur_, trial_;
   detail::NewtonSystem system_;
-  std::vector<char> use_row_;  // rows in the Gauss-Newton pattern (all but f)
-  bool use_hessian_ = false;
-  VecX hessian_weight_;
-  MatX hessian_dense_;
-  SparseHessian hessian_sparse_;
+  std::vector<char> useRow_;  // rows in the Gauss-Newton pattern (all but f)
+  bool useHessian_ = false;
+  VecX hessianWeight_;
+  MatX hessianDense_;
+  SparseHessian hessianSparse_;
 
-  VecX grad_weight_;  // d merit / d phi
-  VecX gn_weight_;    // Gauss-Newton weight per row
+  VecX gradWeight_;  // d merit / d phi
+  VecX gnWeight_;    // Gauss-Newton weight per row
   VecX g_;            // gradient of the merit
   VecX delta_;
-  double last_gradient_ = kInf;  // projected gradient where the inner loop stopped
-  int tiny_steps_ = 0;           // consecutive steps accepted below rounding
-  int small_decreases_ = 0;      // consecutive accepted steps below costTolerance
+  double lastGradient_ = kInf;  // projected gradient where the inner loop stopped
+  int tinySteps_ = 0;           // consecutive steps accepted below rounding
+  int smallDecreases_ = 0;      // consecutive accepted steps below costTolerance
   std::vector<char> fixed_;
-  bool any_fixed_ = false;
+  bool anyFixed_ = false;
 };
 
 bool Solver::setup(const VecX& x, const WarmStart* warm) {
@@ -133,14 +133,14 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
                " needs a problem with a sparse Jacobian (jacobianFormat() kSparse)");
     return false;
   }
-  has_constraints_ = std::any_of(types_.begin(), types_.end(), [](TermType t) {
+  hasConstraints_ = std::any_of(types_.begin(), types_.end(), [](TermType t) {
     return t == TermType::kEq || t == TermType::kIneq;
   });
   const bool has_f =
       std::any_of(types_.begin(), types_.end(), [](TermType t) { return t == TermType::kF; });
 
-  has_bounds_ = problem_.bounds(lo_, hi_);
-  if (has_bounds_) {
+  hasBounds_ = problem_.bounds(lo_, hi_);
+  if (hasBounds_) {
     if (lo_.size() != n_ || hi_.size() != n_) {
       finish(Termination::kInvalidInput, "bounds have sizes " + std::to_string(lo_.size()) +
                                              " and " + std::to_string(hi_.size()) + ", expected " +
@@ -178,13 +178,13 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
   damping_ = std::max(opt_.damping, opt_.dampingMin);
   radius_ = opt_.maxStep > 0.0 ? opt_.maxStep : kInf;
 
-  use_row_.resize(m_);
-  for (int i = 0; i < m_; ++i) use_row_[i] = types_[i] != TermType::kF;
-  use_hessian_ = problem_.hasTermHessian() && (has_f || opt_.useTermHessians);
-  rep_.usedTermHessian = use_hessian_;
-  hessian_weight_.setZero(m_);
-  grad_weight_.setZero(m_);
-  gn_weight_.setZero(m_);
+  useRow_.resize(m_);
+  for (int i = 0; i < m_; ++i) useRow_[i] = types_[i] != TermType::kF;
+  useHessian_ = problem_.hasTermHessian() && (has_f || opt_.useTermHessians);
+  rep_.usedTermHessian = useHessian_;
+  hessianWeight_.setZero(m_);
+  gradWeight_.setZero(m_);
+  gnWeight_.setZero(m_);
   g_.setZero(n_);
   delta_.setZero(n_);
   fixed_.assign(n_, 0);
@@ -203,14 +203,14 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
 // Symbolic phase of a sparse problem: Newton-matrix pattern, bandwidth, path, ordering.
 bool Solver::analyze() {
   const SparseHessian* extra = nullptr;
-  if (use_hessian_) {
+  if (useHessian_) {
     gradient(cur_);
     if (!termHessian(cur_)) return false;
-    extra = &hessian_sparse_;
+    extra = &hessianSparse_;
   }
   Stopwatch sw;
   const bool ok =
-      system_.setupSparse(cur_.js, use_row_, extra, opt_.linearSolver, opt_.bandedFillRatio);
+      system_.setupSparse(cur_.js, useRow_, extra, opt_.linearSolver, opt_.bandedFillRatio);
   rep_.secondsLinear += sw.seconds();
   if (!ok) {
     finish(Termination::kInvalidInput,
@@ -271,7 +271,7 @@ bool Solver::evaluate(Point& p) {
   return true;
 }
 
-// Second derivatives weighted for the current multipliers (grad_weight_ must be current): with
+// Second derivatives weighted for the current multipliers (gradWeight_ must be current): with
 // d merit / d phi_i as weights, the Gauss-Newton products plus this sum are the exact Hessian of
 // the augmented Lagrangian (f terms: weight 1; sos: 2 phi; eq: kappa + 2 mu h; ineq: the PHR
 // multiplier estimate max(0, lambda + 2 mu g)).
@@ -279,25 +279,25 @@ bool Solver::termHessian(const Point& p) {
   for (int i = 0; i < m_; ++i) {
     switch (types_[i]) {
       case TermType::kF:
-        hessian_weight_[i] = 1.0;
+        hessianWeight_[i] = 1.0;
         break;
       default:
-        hessian_weight_[i] = opt_.useTermHessians ? grad_weight_[i] : 0.0;
+        hessianWeight_[i] = opt_.useTermHessians ? gradWeight_[i] : 0.0;
     }
   }
   Stopwatch sw;
   bool finite;
   if (sparse_) {
-    problem_.termHessianSparse(p.x, hessian_weight_, hessian_sparse_);
-    if (!hessian_sparse_.isCompressed()) hessian_sparse_.makeCompressed();
-    finite = hessian_sparse_.rows() == n_ && hessian_sparse_.cols() == n_ &&
-             std::all_of(hessian_sparse_.valuePtr(),
-                         hessian_sparse_.valuePtr() + hessian_sparse_.nonZeros(),
+    problem_.termHessianSparse(p.x, hessianWeight_, hessianSparse_);
+    if (!hessianSparse_.isCompressed()) hessianSparse_.makeCompressed();
+    finite = hessianSparse_.rows() == n_ && hessianSparse_.cols() == n_ &&
+             std::all_of(hessianSparse_.valuePtr(),
+                         hessianSparse_.valuePtr() + hessianSparse_.nonZeros(),
                          [](double v) { return std::isfinite(v); });
   } else {
-    problem_.termHessian(p.x, hessian_weight_, hessian_dense_);
+    problem_.termHessian(p.x, hessianWeight_, hessianDense_);
     finite =
-        hessian_dense_.rows() == n_ && hessian_dense_.cols() == n_ && hessian_dense_.allFinite();
+        hessianDense_.rows() == n_ && hessianDense_.cols() == n_ && hessianDense_.allFinite();
   }
   rep_.secondsEvaluate += sw.seconds();
   if (!finite) {
@@ -358,33 +358,33 @@ void Solver::gradient(const Point& p) {
     const double v = p.phi[i];
     switch (types_[i]) {
       case TermType::kF:
-        grad_weight_[i] = 1.0;
-        gn_weight_[i] = 0.0;
+        gradWeight_[i] = 1.0;
+        gnWeight_[i] = 0.0;
         break;
       case TermType::kSos:
-        grad_weight_[i] = 2.0 * v;
-        gn_weight_[i] = 2.0;
+        gradWeight_[i] = 2.0 * v;
+        gnWeight_[i] = 2.0;
         break;
       case TermType::kEq:
-        grad_weight_[i] = lambda_[i] + 2.0 * mu_ * v;
-        gn_weight_[i] = 2.0 * mu_;
+        gradWeight_[i] = lambda_[i] + 2.0 * mu_ * v;
+        gnWeight_[i] = 2.0 * mu_;
         break;
       case TermType::kIneq: {
         const double t = lambda_[i] + 2.0 * mu_ * v;
-        grad_weight_[i] = std::max(0.0, t);
-        gn_weight_[i] = t > 0.0 ? 2.0 * mu_ : 0.0;
+        gradWeight_[i] = std::max(0.0, t);
+        gnWeight_[i] = t > 0.0 ? 2.0 * mu_ : 0.0;
         break;
       }
     }
   }
   if (sparse_)
-    g_.noalias() = p.js.transpose() * grad_weight_;
+    g_.noalias() = p.js.transpose() * gradWeight_;
   else
-    g_.noalias() = p.jd.transpose() * grad_weight_;
+    g_.noalias() = p.jd.transpose() * gradWeight_;
 }
 
 double Solver::projectedGradient() const {
-  if (!has_bounds_) return g_.lpNorm<Eigen::Infinity>();
+  if (!hasBounds_) return g_.lpNorm<Eigen::Infinity>();
   double pg = 0.0;
   for (int i = 0; i < n_; ++i) {
     const double xi = cur_.x[i];
@@ -398,23 +398,23 @@ double Solver::projectedGradient() const {
 // is positive definite.
 bool Solver::newtonDirection() {
   Stopwatch sw;
-  if (use_hessian_ && !termHessian(cur_)) return false;
-  const bool with_hessian = use_hessian_;
+  if (useHessian_ && !termHessian(cur_)) return false;
+  const bool with_hessian = useHessian_;
   auto assemble = [&] {
-    const SparseHessian* extra = with_hessian ? &hessian_sparse_ : nullptr;
+    const SparseHessian* extra = with_hessian ? &hessianSparse_ : nullptr;
     if (sparse_) {
       if (system_.needsSetup(cur_.js, extra) && !analyze()) return false;
-      system_.assembleSparse(cur_.js, gn_weight_, extra);
+      system_.assembleSparse(cur_.js, gnWeight_, extra);
     } else {
-      system_.assembleDense(cur_.jd, gn_weight_, with_hessian ? &hessian_dense_ : nullptr);
+      system_.assembleDense(cur_.jd, gnWeight_, with_hessian ? &hessianDense_ : nullptr);
     }
     return true;
   };
   if (!assemble()) return false;
-  any_fixed_ = false;
+  anyFixed_ = false;
   VecX& rhs = trial_.x;  // scratch, overwritten by the line search anyway
   rhs = -g_;
-  if (has_bounds_) {
+  if (hasBounds_) {
     for (int i = 0; i < n_; ++i) {
       const double x = cur_.x[i];
       const bool at_lo = x <= lo_[i] + 1e-12 * (1.0 + std::abs(lo_[i])) && g_[i] > 0.0;
@@ -422,14 +422,14 @@ bool Solver::newtonDirection() {
       fixed_[i] = at_lo || at_hi;
       if (fixed_[i]) {
         rhs[i] = 0.0;
-        any_fixed_ = true;
+        anyFixed_ = true;
       }
     }
   }
   double scale = -1.0;
   for (;;) {
     ++rep_.factorizations;
-    if (system_.solve(damping_, fixed_, any_fixed_, rhs, delta_)) break;
+    if (system_.solve(damping_, fixed_, anyFixed_, rhs, delta_)) break;
     if (scale < 0.0) scale = std::max(1.0, system_.maxDiagonal());
     // Just enough damping for definiteness: x4 per retry (x10 overshoots and slows the next
     // steps; x2 costs more factorizations for the same iterations).
@@ -448,12 +448,12 @@ bool Solver::newtonDirection() {
 // Newton iterations on the augmented Lagrangian for fixed multipliers and mu, until its
 // projected gradient is at most `tolerance` (or a full step is negligible).
 InnerEnd Solver::inner(int outer, double tolerance) {
-  small_decreases_ = 0;
+  smallDecreases_ = 0;
   for (;;) {
     const double merit_now = merit(cur_.phi);
     gradient(cur_);
     const double pg = projectedGradient();
-    last_gradient_ = pg;
+    lastGradient_ = pg;
     if (pg <= tolerance) return InnerEnd::kStationary;
     if (rep_.iterations >= opt_.maxIterations) {
       finish(Termination::kMaxIterations,
@@ -481,7 +481,7 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     const double predicted_full = -g_delta - 0.5 * d_h_d;
     const bool below_rounding = predicted_full <= 100.0 * std::numeric_limits<double>::epsilon() *
                                                       std::max(1.0, std::abs(merit_now)) &&
-                                tiny_steps_ < 3;
+                                tinySteps_ < 3;
 
     // Backtracking along the projected path P(x + alpha delta), Armijo with wolfe.
     double alpha = 1.0;
@@ -502,9 +502,9 @@ InnerEnd Solver::inner(int outer, double tolerance) {
         break;
       }
     }
-    tiny_steps_ = accepted && below_rounding ? tiny_steps_ + 1 : 0;
-    small_decreases_ = accepted && actual < opt_.costTolerance * (1.0 + std::abs(merit_now))
-                           ? small_decreases_ + 1
+    tinySteps_ = accepted && below_rounding ? tinySteps_ + 1 : 0;
+    smallDecreases_ = accepted && actual < opt_.costTolerance * (1.0 + std::abs(merit_now))
+                           ? smallDecreases_ + 1
                            : 0;
 
     // Levenberg-Marquardt damping from the gain ratio actual / predicted decrease (Nielsen's
@@ -565,12 +565,12 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     }
     if (accepted && alpha == 1.0 && !capped &&
         step <= opt_.stepTolerance * (1.0 + cur_.x.lpNorm<Eigen::Infinity>())) {
-      last_gradient_ = 0.0;  // as stationary as the step tolerance can tell
+      lastGradient_ = 0.0;  // as stationary as the step tolerance can tell
       return InnerEnd::kStationary;
     }
-    if (small_decreases_ >= opt_.costStallSteps) {
-      small_decreases_ = 0;
-      last_gradient_ = 0.0;  // as stationary as the cost tolerance can tell
+    if (smallDecreases_ >= opt_.costStallSteps) {
+      smallDecreases_ = 0;
+      lastGradient_ = 0.0;  // as stationary as the cost tolerance can tell
       return InnerEnd::kStationary;
     }
   }
@@ -589,15 +589,15 @@ void Solver::run(VecX& x, const WarmStart* warm) {
   // Inexact inner solves while the constraints are far from satisfied: the tolerance starts at
   // 1e-2 and follows the violation down (at least 10x per outer iteration) to gradientTolerance.
   // Solving the early inner problems exactly is wasted: their multipliers are still wrong.
-  double inner_tolerance = has_constraints_ ? std::max(gtol, 1e-2) : gtol;
+  double inner_tolerance = hasConstraints_ ? std::max(gtol, 1e-2) : gtol;
   double previous_violation = kInf;
   int stall = 0;
   VecX updated(m_);
   for (int outer = 0;; ++outer) {
     const InnerEnd end = inner(outer, inner_tolerance);
     if (end == InnerEnd::kTerminate) break;
-    const bool stationary = end == InnerEnd::kStalled || last_gradient_ <= gtol;
-    if (!has_constraints_) {
+    const bool stationary = end == InnerEnd::kStalled || lastGradient_ <= gtol;
+    if (!hasConstraints_) {
       finish(Termination::kConverged,
              end == InnerEnd::kStalled ? "no further decrease possible" : "");
       break;

@@ -22,9 +22,9 @@ class TrajectoryProblem final : public Problem {
     // test sizes), cycling through four targets; the obstacle lies between the first two.
     const double targets[4][2] = {{0.3, 1.2}, {-0.6, 1.0}, {-0.4, 0.7}, {0.9, 0.6}};
     const int phase = std::max(2, std::min(20, T_ / 4));
-    target_of_step_.assign(T_, -1);
+    targetOfStep_.assign(T_, -1);
     for (int k = 0; (k + 1) * phase - 1 < T_; ++k) {
-      target_of_step_[(k + 1) * phase - 1] = k % 4;
+      targetOfStep_[(k + 1) * phase - 1] = k % 4;
       ++keyframes_;
     }
     for (int k = 0; k < 4; ++k) targets_[k] = Vec2(targets[k][0], targets[k][1]);
@@ -55,22 +55,22 @@ class TrajectoryProblem final : public Problem {
       for (int i = 0; i < d_; ++i) {
         const double q1 = t >= 1 ? x[(t - 1) * d_ + i] : start_[i];
         const double q2 = t >= 2 ? x[(t - 2) * d_ + i] : start_[i];
-        phi[row++] = joint_acc_ * (q[i] - 2.0 * q1 + q2);
+        phi[row++] = jointAcc_ * (q[i] - 2.0 * q1 + q2);
         if (v) {
-          if (t >= 2) *v++ = joint_acc_;
-          if (t >= 1) *v++ = -2.0 * joint_acc_;
-          *v++ = joint_acc_;
+          if (t >= 2) *v++ = jointAcc_;
+          if (t >= 1) *v++ = -2.0 * jointAcc_;
+          *v++ = jointAcc_;
         }
       }
       for (int c = 0; c < 2; ++c) {  // end-effector acceleration, x then y
         double a = 0.0;
         for (int back = 2; back >= 0; --back) a += kCoef[2 - back] * position(t - back)[c];
-        phi[row++] = ee_acc_ * a;
+        phi[row++] = eeAcc_ * a;
         if (v)
           for (int back = 2; back >= 0; --back) {
             if (t - back < 0) continue;
             const double* g = (c == 0 ? gx_ : gy_).data() + (t - back) * d_;
-            for (int j = 0; j < d_; ++j) *v++ = ee_acc_ * kCoef[2 - back] * g[j];
+            for (int j = 0; j < d_; ++j) *v++ = eeAcc_ * kCoef[2 - back] * g[j];
           }
       }
       const double* gx = gx_.data() + t * d_;
@@ -111,7 +111,7 @@ class TrajectoryProblem final : public Problem {
       const double* gy = gy_.data() + s * d_;
       const double* sc = sc_.data() + s * d_;
       const double* ss = ss_.data() + s * d_;
-      const int o = obstacle_row_[s];
+      const int o = obstacleRow_[s];
       const double wo = w[o];
       double wx = 0.0, wy = 0.0;
       if (keyframeIndex(s) >= 0) {
@@ -119,9 +119,9 @@ class TrajectoryProblem final : public Problem {
         wy = w[o + 2];
       }
       for (int t = s; t < std::min(T_, s + 3); ++t) {
-        const double c = ee_acc_ * kCoef[2 - (t - s)];
-        wx += c * w[ee_row_[t]];
-        wy += c * w[ee_row_[t] + 1];
+        const double c = eeAcc_ * kCoef[2 - (t - s)];
+        wx += c * w[eeRow_[t]];
+        wy += c * w[eeRow_[t] + 1];
       }
       const double dx = p_[s][0] - obstacle_[0], dy = p_[s][1] - obstacle_[1];
       for (int j = 0; j < d_; ++j) {
@@ -156,8 +156,8 @@ class TrajectoryProblem final : public Problem {
     }
   }
   // Position at slice t; before the first step the chain rests in the start posture.
-  const Vec2& position(int t) const { return t >= 0 ? p_[t] : p_start_; }
-  int keyframeIndex(int t) const { return target_of_step_[t]; }  // target, or -1
+  const Vec2& position(int t) const { return t >= 0 ? p_[t] : pStart_; }
+  int keyframeIndex(int t) const { return targetOfStep_[t]; }  // target, or -1
 
   void build() {
     sc_.resize(static_cast<size_t>(T_) * d_);
@@ -166,13 +166,13 @@ class TrajectoryProblem final : public Problem {
     gy_.resize(sc_.size());
     p_.resize(T_);
     {
-      // p_start_ from a scratch slice 0, which evaluate overwrites anyway.
+      // pStart_ from a scratch slice 0, which evaluate overwrites anyway.
       kinematics(start_.data(), 0);
-      p_start_ = p_[0];
+      pStart_ = p_[0];
     }
     std::vector<Eigen::Triplet<double>> jt;
-    obstacle_row_.resize(T_);
-    ee_row_.resize(T_);
+    obstacleRow_.resize(T_);
+    eeRow_.resize(T_);
     int row = 0;
     for (int t = 0; t < T_; ++t) {
       for (int i = 0; i < d_; ++i, ++row) {
@@ -180,14 +180,14 @@ class TrajectoryProblem final : public Problem {
         for (int back = 2; back >= 0; --back)
           if (t - back >= 0) jt.emplace_back(row, (t - back) * d_ + i, 0.0);
       }
-      ee_row_[t] = row;
+      eeRow_[t] = row;
       for (int c = 0; c < 2; ++c, ++row) {
         types_.push_back(TermType::kSos);
         for (int back = 2; back >= 0; --back)
           if (t - back >= 0)
             for (int j = 0; j < d_; ++j) jt.emplace_back(row, (t - back) * d_ + j, 0.0);
       }
-      obstacle_row_[t] = row;
+      obstacleRow_[t] = row;
       const int rows = keyframeIndex(t) >= 0 ? 3 : 1;
       for (int r = 0; r < rows; ++r, ++row) {
         types_.push_back(r == 0 ? TermType::kIneq : TermType::kEq);
@@ -214,11 +214,11 @@ class TrajectoryProblem final : public Problem {
 
   int T_, d_;
   double link_ = 0.1;         // metres per link
-  double joint_acc_ = 100.0;  // sos weight of a joint acceleration (rad per step^2)
-  double ee_acc_ = 100.0;     // sos weight of an end-effector acceleration (m per step^2)
+  double jointAcc_ = 100.0;  // sos weight of a joint acceleration (rad per step^2)
+  double eeAcc_ = 100.0;     // sos weight of an end-effector acceleration (m per step^2)
   VecX start_;                // joint angles before the first step (and the one before)
-  Vec2 p_start_;
-  std::vector<int> target_of_step_;  // keyframe target index of each step, -1 for none
+  Vec2 pStart_;
+  std::vector<int> targetOfStep_;  // keyframe target index of each step, -1 for none
   Vec2 targets_[4];
   Vec2 obstacle_;  // disc the end effector must stay out of, metres
   double radius_ = 0.2;
@@ -226,8 +226,8 @@ class TrajectoryProblem final : public Problem {
  public:
   int keyframes_ = 0;  // number of keyframes (two position equalities each)
   std::vector<TermType> types_;
-  std::vector<int> ee_row_;        // row of slice t's end-effector acceleration (x; y follows)
-  std::vector<int> obstacle_row_;  // row of slice t's obstacle term; keyframe rows follow it
+  std::vector<int> eeRow_;        // row of slice t's end-effector acceleration (x; y follows)
+  std::vector<int> obstacleRow_;  // row of slice t's obstacle term; keyframe rows follow it
   SparseJacobian jac_;             // the Jacobian pattern (values zero)
   SparseHessian hess_;             // the term-Hessian pattern: one upper block per slice
   // Per-slice kinematics of the last evaluation.

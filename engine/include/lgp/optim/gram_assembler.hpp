@@ -39,7 +39,7 @@ class GramAssembler {
                 double* values) const;
 
   Layout layout() const { return layout_; }
-  size_t valueCount() const { return value_count_; }
+  size_t valueCount() const { return valueCount_; }
   /// Upper-triangular n x n pattern (compressed, values zero), whatever the layout.
   const SparseHessian& pattern() const { return pattern_; }
   /// Position of the diagonal entry (j, j) in the layout.
@@ -60,15 +60,15 @@ class GramAssembler {
 
   Layout layout_ = Layout::kCompressedUpper;
   SparseHessian pattern_;
-  size_t value_count_ = 0;
+  size_t valueCount_ = 0;
   std::vector<int> diagonal_;
   int bandwidth_ = 0;
-  std::vector<int> row_start_;  // segments_ of row r: [row_start_[r], row_start_[r + 1])
+  std::vector<int> rowStart_;  // segments_ of row r: [rowStart_[r], rowStart_[r + 1])
   std::vector<Segment> segments_;
-  std::vector<int> extra_plan_;  // position of each stored entry of extra (-1 below diagonal)
-  std::vector<int> j_outer_, j_inner_, e_outer_, e_inner_;  // analysed patterns
-  std::vector<char> use_row_;
-  bool has_extra_ = false;
+  std::vector<int> extraPlan_;  // position of each stored entry of extra (-1 below diagonal)
+  std::vector<int> jOuter_, jInner_, eOuter_, eInner_;  // analysed patterns
+  std::vector<char> useRow_;
+  bool hasExtra_ = false;
 };
 
 }  // namespace lgp::optim
