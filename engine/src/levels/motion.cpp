@@ -154,7 +154,8 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   grasp.joint.type = kin::JointType::kFree;
   w.graspFrame = model.addFrame(grasp);
   w.graspQ = model.frame(w.graspFrame).joint.qIndex;
-  for (int k = 0; k < 7; ++k) w.graspCoords.push_back(w.graspQ + k);
+  for (int k = 0; k < kin::jointDim(kin::JointType::kFree); ++k)
+    w.graspCoords.push_back(w.graspQ + k);
 
   const int n = static_cast<int>(scene.tables.size() + scene.objects.size());
   w.geo.resize(n);
