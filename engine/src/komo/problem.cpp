@@ -18,9 +18,9 @@ namespace {
 
 double boundingRadius(const geom::Shape& s) {
   switch (s.type) {
-    case geom::ShapeType::Sphere:
+    case geom::ShapeType::kSphere:
       return s.size[0];
-    case geom::ShapeType::Capsule:
+    case geom::ShapeType::kCapsule:
       return s.size[0] + 0.5 * s.size[1];
     default:
       return s.halfExtents().norm();
@@ -332,6 +332,5 @@ std::vector<std::vector<NearPair>> PathProblem::nearPairs(const VecX& x, double 
 }
 
 const Timing& PathProblem::timing() const { return impl_->timing; }
-void PathProblem::resetTiming() { impl_->timing = Timing(); }
 
 }  // namespace lgp::komo

@@ -143,7 +143,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   w.nqRobot = model.nq();
   for (int k = 0; k < w.nqRobot; ++k) {
     const kin::JointType t = model.frame(model.frameOfCoordinate(k)).joint.type;
-    if (t == kin::JointType::Hinge || t == kin::JointType::Ball) w.armCoords.push_back(k);
+    if (t == kin::JointType::kHinge || t == kin::JointType::kBall) w.armCoords.push_back(k);
     w.robotCoords.push_back(k);
   }
   // Names no scene can use (scene names start with a letter).
@@ -151,10 +151,11 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   grasp.name = "@manipulation";
   grasp.parent = w.eeFrame;
   grasp.origin = Pose::translation(ee.point);
-  grasp.joint.type = kin::JointType::Free;
+  grasp.joint.type = kin::JointType::kFree;
   w.graspFrame = model.addFrame(grasp);
   w.graspQ = model.frame(w.graspFrame).joint.qIndex;
-  for (int k = 0; k < 7; ++k) w.graspCoords.push_back(w.graspQ + k);
+  for (int k = 0; k < kin::jointDim(kin::JointType::kFree); ++k)
+    w.graspCoords.push_back(w.graspQ + k);
 
   const int n = static_cast<int>(scene.tables.size() + scene.objects.size());
   w.geo.resize(n);
@@ -172,7 +173,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
     park.name = "@park" + std::to_string(i);
     park.parent = w.bodyFrame[s];
     park.origin = Pose::translation(Vec3(0, 0, w.geo[s].top + w.geo[manips[i].body].bottom));
-    park.joint.type = kin::JointType::TransXYPhi;
+    park.joint.type = kin::JointType::kTransXYPhi;
     w.parkFrame[i] = model.addFrame(park);
     w.parkQ[i] = model.frame(w.parkFrame[i]).joint.qIndex;
   }
@@ -284,7 +285,7 @@ class MotionBuilder {
     kin::forward(*w_.base, data, q0);
     const Vec3 ee0 = data.pose[w_.graspFrame].pos;
     const kin::Frame& root = w_.base->frame(w_.robotFrames[0]);
-    const bool stage = root.joint.type == kin::JointType::Trans3;
+    const bool stage = root.joint.type == kin::JointType::kTrans3;
     const VecX lo = w_.base->lowerLimits(), hi = w_.base->upperLimits();
     for (int t = 0; t < L_.T; ++t) {
       VecX q = q0;
@@ -528,9 +529,9 @@ komo::Options solverOptions(const MotionOptions& o) {
   optim::Options& s = k.solver;
   // A hundredth of the feasibility tolerance per row: the in-hand rigidity and the parking
   // joints are chains of per-slice equalities whose errors add up over a phase.
-  s.constraint_tolerance = o.tolerance * 0.01 * kPrecision;
-  s.gradient_tolerance = 1e-3;
-  s.step_tolerance = 1e-7;
+  s.constraintTolerance = o.tolerance * 0.01 * kPrecision;
+  s.gradientTolerance = 1e-3;
+  s.stepTolerance = 1e-7;
   // Measured on tower12 (8 actions; keyframes and the 320-slice path): a step that lowers the
   // merit by less than 1e-3 of it ends an inner loop (3 in a row), and the Levenberg-Marquardt
   // damping starts at 1e-3 instead of 1. With damping 1 the smooth, low-frequency modes of a
@@ -538,12 +539,12 @@ komo::Options solverOptions(const MotionOptions& o) {
   // 400 evaluations (the cap) to a cost of 1.25; with 1e-3, 67 evaluations to 0.40. Keyframes:
   // 73 evaluations instead of 168 at the same cost (+0.02%). A tighter stall tolerance (1e-4)
   // bought 14% less cost for twice the time.
-  s.cost_tolerance = 1e-3;
+  s.costTolerance = 1e-3;
   s.damping = 1e-3;
-  s.max_evaluations = o.maxEvaluations;
-  s.max_iterations = o.maxEvaluations;
+  s.maxEvaluations = o.maxEvaluations;
+  s.maxIterations = o.maxEvaluations;
   // The record's solver curve (MotionResult::solverCost): one IterationRecord per Newton step.
-  s.record_trace = true;
+  s.recordTrace = true;
   s.cancel = o.cancel;
   return k;
 }
@@ -731,12 +732,12 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   r.seconds = seconds;
   r.iterations = rep.solver.iterations;
   r.evaluations = rep.solver.evaluations;
-  r.outerIterations = rep.solver.outer_iterations;
+  r.outerIterations = rep.solver.outerIterations;
   r.solverSummary = rep.solver.summary();
   r.kinematicsSeconds = rep.timing.kinematics;
   r.collisionSeconds = rep.timing.collision;
   r.featureSeconds = rep.timing.features;
-  r.linearSeconds = rep.solver.seconds_linear;
+  r.linearSeconds = rep.solver.secondsLinear;
   r.variables = rep.variables;
   r.slices = path.slices();
   r.dt = path.dt();
@@ -744,7 +745,7 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   for (const komo::TermValue& t : rep.terms) r.cost += t.cost;
   for (const optim::IterationRecord& it : rep.solver.trace) {
     r.solverCost.push_back(it.cost);
-    r.solverViolation.push_back(std::max(it.max_eq_violation, it.max_ineq_violation) / kPrecision);
+    r.solverViolation.push_back(std::max(it.maxEqViolation, it.maxIneqViolation) / kPrecision);
   }
   if (rep.terms.size() != path.terms().size()) {
     r.feasible = false;
@@ -826,7 +827,7 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
   std::vector<komo::Keyframe> keys;
   const World& w = B.world();
   const kin::Frame& root = w.base->frame(w.robotFrames[0]);
-  const bool stage = root.joint.type == kin::JointType::Trans3;
+  const bool stage = root.joint.type == kin::JointType::kTrans3;
   const VecX hi = w.base->upperLimits();
   VecX prev = path.initial();
   const int S = options.stepsPerPhase;

@@ -1,6 +1,7 @@
 #include "lgp/planner/evaluators.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -48,7 +49,7 @@ search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double 
 
 optim::Options searchEndSpaceSolverOptions() {
   optim::Options o = levels::defaultEndSpaceSolverOptions();
-  o.record_trace = false;
+  o.recordTrace = false;
   return o;
 }
 
@@ -89,12 +90,20 @@ search::Options searchOptionsFromScene(const scene::PlannerOptions& planner) {
   return o;
 }
 
+void storeInScene(const search::Options& options, scene::PlannerOptions& planner) {
+  planner.rollouts = options.rollouts;
+  planner.seed = options.seed;
+  planner.threads = options.threads;
+  planner.maxDepth = options.maxDepth;
+  if (std::isfinite(options.seconds)) planner.seconds = options.seconds;
+}
+
 void fitToScene(search::Options& o, const scene::Scene& scene) {
   const levels::RewardBound b = levels::rewardBound(scene);
   o.stopDepth = 0;
   o.stopReward = std::numeric_limits<double>::infinity();
   if (!o.boundStop) return;
-  if (scene.objective.type == scene::ObjectiveType::CupHeight) {
+  if (scene.objective.type == scene::ObjectiveType::kCupHeight) {
     if (b.reward > 0) o.stopReward = b.reward - 1e-6;
   } else {
     o.stopDepth = b.depth;

@@ -126,7 +126,8 @@ void optionsSection(UiState& ui) {
   itemWidthBeside("mode");
   if (ImGui::Combo("mode", &mode, "guided\0mcts\0random\0")) o.mode = kModes[mode];
   itemWidthBeside("threads");
-  ImGui::SliderInt("threads", &o.threads, 1, std::max(2, 2 * search::hardwareThreads()));
+  ImGui::SliderInt("threads", &o.threads, 1,
+                   std::clamp(2 * search::hardwareThreads(), 2, search::kMaxThreads));
   // Run stops at whichever budget is spent first (or at the bound of the pieces).
   itemWidthBeside("time budget, s");
   ImGui::InputDouble("time budget, s", &o.seconds, 10, 60, "%.0f");
@@ -141,11 +142,12 @@ void optionsSection(UiState& ui) {
   itemWidthBeside("exploration");
   float c = static_cast<float>(o.exploration);
   if (ImGui::SliderFloat("exploration", &c, 0.f, 4.f, "%.3f")) o.exploration = c;
-  int objective = ui.objective == scene::ObjectiveType::Tower ? 0 : 1;
+  int objective = ui.objective == scene::ObjectiveType::kTower ? 0 : 1;
   itemWidthBeside("objective");
   if (ui.sceneHasCup) {
     if (ImGui::Combo("objective", &objective, "tower\0cup_height\0"))
-      ui.objective = objective == 0 ? scene::ObjectiveType::Tower : scene::ObjectiveType::CupHeight;
+      ui.objective =
+          objective == 0 ? scene::ObjectiveType::kTower : scene::ObjectiveType::kCupHeight;
   } else {
     ImGui::TextDisabled("objective: tower (no cup)");
   }

@@ -62,7 +62,7 @@ void Workbench::replacePlanner(scene::Scene scene, std::string scenePath) {
   ui_.cameraFrameRequested = ui_.treeFitRequested = true;
   ui_.generation = newGeneration();
   ui_.objective = scene_.objective.type;
-  ui_.sceneHasCup = !scene_.objectsOfKind(scene::ObjectKind::Cup).empty();
+  ui_.sceneHasCup = !scene_.objectsOfKind(scene::ObjectKind::kCup).empty();
   ui_.sceneLabel = scene_.name + (scenePath_.empty() ? " (generated)" : " (" + scenePath_ + ")");
   if (ui_.scenePath.empty()) ui_.scenePath = scenePath_;
   thumbnails_.clear();
@@ -255,13 +255,7 @@ std::string Workbench::exportStem() const {
 
 scene::Scene Workbench::sceneWithOptions() const {
   scene::Scene s = scene_;
-  const search::Options& o = snapshot_->options;
-  s.planner.rollouts = o.rollouts;
-  s.planner.seed = o.seed;
-  s.planner.threads = o.threads;
-  s.planner.maxDepth = o.maxDepth;
-  // An unlimited time budget (headless runs) has no scene form: keep the scene's own.
-  if (std::isfinite(o.seconds)) s.planner.seconds = o.seconds;
+  planner::storeInScene(snapshot_->options, s.planner);
   return s;
 }
 

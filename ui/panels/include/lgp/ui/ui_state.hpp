@@ -166,7 +166,7 @@ struct UiState {
   int generateObjects = 12;  // kGenerate
   int generateSeed = 0;
   bool generateCup = false;  // one object is a cup and the objective cup_height
-  scene::ObjectiveType objective = scene::ObjectiveType::Tower;  // kApplyOptions; a change
+  scene::ObjectiveType objective = scene::ObjectiveType::kTower;  // kApplyOptions; a change
                                                                  // rebuilds the planner
   bool sceneHasCup = false;  // cup_height is only offered when the scene has a cup
 
@@ -232,7 +232,7 @@ struct UiState {
   // Where some items were drawn ("viewport.image", "tree.canvas", "solver.slider",
   // "inspector.rerun", "candidate.<i>"), for scripted input in tests.
   std::map<std::string, ItemRect> itemRects;
-  void recordItem(const std::string& name);  // the last ImGui item's rectangle (panels.cpp)
+  void recordItem(const std::string& name);  // the last ImGui item's rectangle (help.cpp)
   void request(Command::Kind kind, int count = 0) { commands.push_back(Command{kind, count}); }
   void addLog(LogLevel level, std::string text);
 };
