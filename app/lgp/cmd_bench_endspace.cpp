@@ -99,6 +99,7 @@ double maxOf(const std::vector<double>& v) {
 }
 
 int benchEndspace(EndspaceArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   if (a.rollouts < 1 || a.rollouts > 10000) throw InputError("--rollouts", "1..10000 expected");
   TowerProblemSet& set = a.set;
   const auto domain = set.validateAndLoadDomain();

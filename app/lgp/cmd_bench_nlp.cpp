@@ -30,6 +30,7 @@ constexpr double kTrajectoryTarget = 0.2;  // lgp / IPOPT time on the banded pro
 constexpr double kHsTarget = 2.0;          // lgp / IPOPT time on every small problem
 
 struct NlpArgs {
+  const CLI::App* cmd = nullptr;  // to ask which flags were given
   std::string problems = "all";
   int repeat = 5;
   int steps = 1000;
@@ -128,6 +129,7 @@ json runJson(const Run& r) {
 }
 
 int benchNlp(const NlpArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   if (a.repeat < 1 || a.repeat > 1000)
     throw InputError("--repeat", "1..1000 repetitions expected, got " + std::to_string(a.repeat));
   if (a.steps < 8) throw InputError("--steps", "at least 8 steps expected");
@@ -160,6 +162,11 @@ int benchNlp(const NlpArgs& a) {
     }
   }
   if (names.empty()) throw InputError("--problems", "no problem named");
+  // The trajectory's flags without the trajectory would be ignored: bad usage, named.
+  if (std::find(names.begin(), names.end(), "trajectory") == names.end())
+    for (const char* flag : {"--steps", "--dofs"})
+      if (a.cmd->count(flag) > 0)
+        throw InputError(flag, "has no effect without the trajectory problem in --problems");
 
   const bool with_ipopt = ipoptAvailable() && !a.no_ipopt;
   IpoptSettings settings;
@@ -285,6 +292,7 @@ void registerBenchNlp(CLI::App& bench, Runner& run) {
       "Constrained NLP solver vs IPOPT on Hock-Schittkowski problems and a banded "
       "1000 x 15 trajectory");
   auto a = std::make_shared<NlpArgs>();
+  a->cmd = cmd;
   cmd->add_option("--problems", a->problems,
                   "Comma-separated problem names, 'hs' (the small set) or 'all' (default)");
   cmd->add_option("--repeat", a->repeat, "Timed solves per problem and solver (median; default 5)");

@@ -68,8 +68,8 @@ json motionJson(const levels::MotionResult& m) {
 }
 
 int benchPath(PathArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   std::shared_ptr<const logic::Domain> domain = a.set.validateAndLoadDomain();
-  checkOutputDirectory(a.json, "--json");  // before the work, not after it
   std::printf(
       "lgp bench path: random tower problems of %d-%d objects (step %d), %d seed%s each; the "
       "default search's best plan, built bottom-up; %s\n",
@@ -90,8 +90,7 @@ int benchPath(PathArgs& a) {
       r.seed = static_cast<int>(TowerProblemSet::seedOf(n, k));
       const scene::Scene s = a.set.generate(n, k);
       const logic::Problem problem = levels::towerProblem(s, domain);
-      const search::Report report =
-          planner::planScene(s, planner::searchOptionsFromScene(s));
+      const search::Report report = planner::planScene(s, planner::searchOptionsFromScene(s));
       const search::Candidate* best = report.best();
       if (!best || !best->levels.level1.feasible()) {
         std::printf("| %d | %d | - | no feasible level-1 plan |\n", n, r.seed);
@@ -112,21 +111,21 @@ int benchPath(PathArgs& a) {
       if (r.ranPath && p.evaluations > 0)
         std::snprintf(perSlice, sizeof perSlice, "%.1f us",
                       1e6 * p.seconds / (static_cast<double>(p.evaluations) * p.slices));
-      std::printf("| %d | %d | %d | %s | %d | %d | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s |\n",
-                  n, r.seed, r.actions, benchTime(r.keyframes.seconds).c_str(),
-                  r.keyframes.evaluations, r.keyframes.iterations,
-                  r.keyframes.feasible ? "yes" : "no", r.ranPath ? benchTime(p.seconds).c_str() : "-",
-                  p.slices, p.evaluations, p.iterations,
-                  r.ranPath ? (p.feasible ? "yes" : "no") : "-",
-                  r.ranPath ? benchTime(p.kinematicsSeconds).c_str() : "-",
-                  r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
-                  r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
-                  r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
+      std::printf(
+          "| %d | %d | %d | %s | %d | %d | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s "
+          "|\n",
+          n, r.seed, r.actions, benchTime(r.keyframes.seconds).c_str(), r.keyframes.evaluations,
+          r.keyframes.iterations, r.keyframes.feasible ? "yes" : "no",
+          r.ranPath ? benchTime(p.seconds).c_str() : "-", p.slices, p.evaluations, p.iterations,
+          r.ranPath ? (p.feasible ? "yes" : "no") : "-",
+          r.ranPath ? benchTime(p.kinematicsSeconds).c_str() : "-",
+          r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
+          r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
+          r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
       if (!r.keyframes.feasible || (r.ranPath && !p.feasible))
-        std::printf("|   | | | %s |\n",
-                    (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason
-                                           : "path: " + p.reason)
-                        .c_str());
+        std::printf("|   | | | %s |\n", (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason
+                                                               : "path: " + p.reason)
+                                            .c_str());
       std::fflush(stdout);
       rows.push_back(std::move(r));
     }
@@ -154,8 +153,9 @@ int benchPath(PathArgs& a) {
       "path:      median %s over %zu problems of %d objects (target <= %s: %s; 2015: 8.2-9.5 s "
       "for 10-12 objects, 48.6 s for 25), %d of %d feasible\n",
       benchTime(pathMedian).c_str(), pathTimes.size(), kPathTargetObjects,
-      benchTime(kPathTarget).c_str(), pathTimes.empty() ? "no problem of that size" : (pathMet ? "met" : "MISSED"),
-      pathFeasible, paths);
+      benchTime(kPathTarget).c_str(),
+      pathTimes.empty() ? "no problem of that size" : (pathMet ? "met" : "MISSED"), pathFeasible,
+      paths);
   // What the workbench's record (levels::MotionResult::sliceCost .. closest) costs, included in
   // the times above.
   double keyRecord = 0, keySeconds = 0, pathRecord = 0, pathSeconds = 0;

@@ -106,6 +106,7 @@ double medianOf(const std::vector<Run>& runs, const std::function<double(const R
 }
 
 int benchQuality(QualityArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   const std::vector<int> counts = parseInts(a.objects, "--objects");
   if (a.seeds < 1 || a.seeds > 1000) throw InputError("--seeds", "1..1000 expected");
   if (!(a.seconds > 0)) throw InputError("--seconds", "a positive number of seconds is expected");

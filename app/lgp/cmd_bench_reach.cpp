@@ -202,6 +202,7 @@ json rowJson(const Row& r) {
 }
 
 int benchReach(ReachArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   if (a.repeat < 1 || a.repeat > 1000)
     throw InputError("--repeat", "1..1000 repetitions expected, got " + std::to_string(a.repeat));
   const std::vector<int> slices = parseSlices(a.slices);

@@ -38,6 +38,7 @@ struct Row {
 };
 
 int benchRollout(RolloutArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   if (a.rollouts < 1 || a.rollouts > 100000) throw InputError("--rollouts", "1..100000 expected");
   TowerProblemSet& set = a.set;
   const auto domain = set.validateAndLoadDomain();

@@ -41,6 +41,7 @@ std::string absolute(const std::string& p) {
 }
 
 int gen(const GenArgs& a) {
+  checkOutputFile(a.output, "--output");  // before any work, not after it
   scene::GeneratorOptions o;
   o.objects = a.objects;
   const auto r = std::from_chars(a.seed.data(), a.seed.data() + a.seed.size(), o.seed);

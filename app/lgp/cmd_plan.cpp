@@ -55,12 +55,31 @@ struct PlanArgs {
   CLI::Option* secondsFlag = nullptr;
   CLI::Option* threadsFlag = nullptr;
   CLI::Option* maxDepthFlag = nullptr;
+  const CLI::App* cmd = nullptr;  // to ask which flags were given
 };
+
+// A flag without effect in the chosen search mode, or with the levels asked for, is bad usage
+// (exit 2, named), not silently ignored.
+void rejectIgnoredFlags(const PlanArgs& a, search::Mode mode) {
+  const std::string in = std::string("has no effect in the ") + search::modeName(mode) + " search";
+  if (mode != search::Mode::kGuided)
+    for (const char* flag : {"--patience", "--widening", "--stacking-epsilon"})
+      if (a.cmd->count(flag) > 0) throw InputError(flag, in + " (only with --mode guided)");
+  if (mode != search::Mode::kMcts && a.cmd->count("--rollout-stop") > 0)
+    throw InputError("--rollout-stop",
+                     in + " (only with --mode mcts: guided rollouts stack while a piece is "
+                          "left, random ones run to the end)");
+  if (mode == search::Mode::kRandom && a.cmd->count("--exploration") > 0)
+    throw InputError("--exploration", in + " (random rollouts select nothing)");
+  if (a.levels == 1 && a.cmd->count("--refine-top") > 0)
+    throw InputError("--refine-top", "has no effect with --levels 1 (nothing is refined)");
+}
 
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
   search::Options o = planner::searchOptionsFromScene(s);
   if (!search::parseMode(a.mode, &o.mode))
     throw InputError("--mode", "guided, mcts or random expected, got '" + a.mode + "'");
+  rejectIgnoredFlags(a, o.mode);
   if (a.noBoundStop) {
     o.boundStop = false;
     o.stopDepth = 0;
@@ -205,6 +224,7 @@ int refineCandidates(const scene::Scene& s, const logic::Problem& problem, searc
 }
 
 int plan(const PlanArgs& a) {
+  checkOutputFile(a.json, "--json");  // before any work, not after it
   const scene::Scene s = scene::loadScene(a.scene);
   const search::Options options = searchOptions(a, s);
   planner::RefineOptions refineOptions;
@@ -213,9 +233,8 @@ int plan(const PlanArgs& a) {
   if (a.levels < 1 || a.levels > 3)
     throw InputError("--levels", "1, 2 or 3 expected, got " + std::to_string(a.levels));
   if (a.refineTop < 1)
-    throw InputError("--refine-top", "a positive integer is expected, got " +
-                                         std::to_string(a.refineTop));
-  checkOutputDirectory(a.json, "--json");  // before the search, not after it
+    throw InputError("--refine-top",
+                     "a positive integer is expected, got " + std::to_string(a.refineTop));
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
 
@@ -245,9 +264,9 @@ int plan(const PlanArgs& a) {
   for (int level : {2, 3}) {
     const search::LevelCounters& n = c.levels[static_cast<size_t>(level - 1)];
     if (n.evaluations > 0)
-      std::printf("level %d    %d solve%s (%d feasible), median %s, max %s\n", level,
-                  n.evaluations, n.evaluations == 1 ? "" : "s", n.feasible,
-                  ms(n.medianSeconds).c_str(), ms(n.maxSeconds).c_str());
+      std::printf("level %d    %d solve%s (%d feasible), median %s, max %s\n", level, n.evaluations,
+                  n.evaluations == 1 ? "" : "s", n.feasible, ms(n.medianSeconds).c_str(),
+                  ms(n.maxSeconds).c_str());
   }
   const search::Candidate* best =
       planIndex >= 0 ? &report.candidates[static_cast<size_t>(planIndex)] : nullptr;
@@ -295,6 +314,7 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   CLI::App* cmd = app.add_subcommand(
       "plan", "Search the best action sequence of a tower scene (MCTS + level-1 end space)");
   auto a = std::make_shared<PlanArgs>();
+  a->cmd = cmd;
   cmd->add_option("scene", a->scene, "The scene file (YAML, docs/scene-format.md)")->required();
   a->rolloutsFlag =
       cmd->add_option("--rollouts", a->rollouts, "Rollouts (iterations) to run (scene default)");

@@ -25,8 +25,8 @@ struct VerifyArgs {
 
 int verify(const VerifyArgs& a) {
   // Everything is read and checked before anything is simulated or printed.
+  checkOutputFile(a.json, "--json");
   const physics::Options options = a.flags.options("");
-  checkOutputDirectory(a.json, "--json");
   const io::PlanDocument doc = io::readPlan(a.plan);
   const io::PlanCandidate* c = nullptr;
   if (a.candidate < 0) {

@@ -2,10 +2,42 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/memory.hpp"
+
+namespace {
+
+// The words before the first option name a chain of subcommands ("bench quality"). When one of
+// them is not a subcommand of the one before, the message names it and the known ones (CLI11
+// itself answers only "A subcommand is required"). Nothing when the chain is fine.
+std::optional<std::string> unknownSubcommand(CLI::App& app, int argc, char** argv) {
+  CLI::App* command = &app;
+  std::string path = "lgp";
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return std::nullopt;  // options: CLI11 judges them
+    const std::vector<CLI::App*> subs = command->get_subcommands([](CLI::App*) { return true; });
+    if (subs.empty()) return std::nullopt;  // a command's own arguments (a scene file, ...)
+    CLI::App* next = nullptr;
+    for (CLI::App* s : subs)
+      if (s->check_name(word)) next = s;
+    if (!next) {
+      std::string known;
+      for (const CLI::App* s : subs) known += (known.empty() ? "" : ", ") + s->get_name();
+      return path + ": unknown command '" + word + "'; the commands are " + known + " (try " +
+             path + " --help)";
+    }
+    command = next;
+    path += " " + word;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   lgp::keepFreedMemory();  // level-1 solves reuse their buffers instead of faulting them in anew
@@ -17,6 +49,10 @@ int main(int argc, char** argv) {
   lgp::app::registerBenchCommand(app, run);
   lgp::app::registerPlanCommand(app, run);
   lgp::app::registerVerifyCommand(app, run);
+  if (const std::optional<std::string> unknown = unknownSubcommand(app, argc, argv)) {
+    std::cerr << *unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

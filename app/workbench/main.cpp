@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
 #include "lgp/core/memory.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/generator.hpp"
@@ -123,7 +124,61 @@ double parseSeconds(const std::string& text) {
 constexpr int kWindowIterations = 1000000000;
 constexpr double kWindowSeconds = 600;
 
-int run(const Args& a) {
+// Each flag of `names` that was given has no effect in `mode`: bad usage, named.
+void rejectIn(const CLI::App& app, const std::string& why,
+              std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    if (app.count(name) > 0) throw lgp::InputError(name, why);
+}
+
+// Every flag is checked against the mode it was given in (bench, headless or window) before any
+// work: out of range or without effect there is bad usage (exit 2), never silently ignored.
+void checkFlags(const Args& a, const CLI::App& app) {
+  if (app.count("--bench-frames") > 0) {
+    if (a.benchFrames < 1)
+      throw lgp::InputError("--bench-frames", "a positive number of frames is expected, got " +
+                                                  std::to_string(a.benchFrames));
+    rejectIn(app, "has no effect with --bench-frames (it measures frames and writes nothing)",
+             {"--headless", "--snapshot", "--rollouts", "--mode", "--no-bound-stop", "--select",
+              "--panel", "--frame-count", "--frames", "--video", "--fps", "--export", "--run",
+              "--play", "--timings", "--time"});
+    if (app.count("--objects") > 0) {
+      if (a.objects < 1 || a.objects > 1000)
+        throw lgp::InputError("--objects",
+                              "1..1000 objects expected, got " + std::to_string(a.objects));
+      if (!a.scene.empty())
+        throw lgp::InputError("--objects", "a generated problem and the scene '" + a.scene +
+                                               "' given together; give one of them");
+    } else if (app.count("--seed") > 0) {
+      throw lgp::InputError("--seed",
+                            "with --bench-frames only for --objects (a generated "
+                            "problem); a loaded scene is measured as it is");
+    }
+    return;
+  }
+  rejectIn(app, "only with --bench-frames", {"--objects", "--full-redraw"});
+  if (a.headless) {
+    rejectIn(app, "only in the window, not with --headless", {"--run", "--play", "--seconds"});
+    rejectIn(app, "has no effect with --headless (it searches on one thread, reproducibly)",
+             {"--threads"});
+    if (app.count("--fps") > 0 && a.framesDir.empty() && a.video.empty())
+      throw lgp::InputError("--fps", "has no effect without --frames or --video");
+    return;
+  }
+  rejectIn(
+      app, "only with --headless",
+      {"--snapshot", "--time", "--frames", "--video", "--fps", "--select", "--panel", "--timings"});
+  if (app.count("--frame-count") > 0 && a.frames < 1)
+    throw lgp::InputError("--frame-count",
+                          "the window closes after N >= 1 frames, got " + std::to_string(a.frames));
+  if (a.rolloutsFlag->count() > 0 && a.rollouts < 1)
+    throw lgp::InputError(
+        "--rollouts", "a positive iteration budget is expected, got " + std::to_string(a.rollouts));
+  lgp::checkOutputDir(a.exportDir, "--export", lgp::MissingDir::kReject);
+}
+
+int run(const Args& a, const CLI::App& app) {
+  checkFlags(a, app);
   int width = 0, height = 0;
   parseSize(a.size, &width, &height);
   lgp::ui::PanelSet panels;
@@ -132,11 +187,9 @@ int run(const Args& a) {
                           "all, viewport, tree or candidates expected, got '" + a.panel + "'");
   if (a.threads < 0 || a.threads > 256)
     throw lgp::InputError("--threads", "0 (the scene's) or 1..256 expected");
-  if ((a.headless || a.benchFrames > 0) && !a.seconds.empty())
+  if (a.benchFrames > 0 && !a.seconds.empty())
     throw lgp::InputError("--seconds", "only in the window (headless runs count --rollouts)");
   const double seconds = a.seconds.empty() ? 0.0 : parseSeconds(a.seconds);
-  if (a.fullRedraw && a.benchFrames <= 0)
-    throw lgp::InputError("--full-redraw", "only with --bench-frames");
 
   if (a.benchFrames > 0) {
     lgp::scene::Scene s;
@@ -183,10 +236,6 @@ int run(const Args& a) {
     if (!a.time.empty()) h.time = parseTime(a.time);
     return lgp::ui::runHeadless(h);
   }
-  if (!a.snapshot.empty()) throw lgp::InputError("--snapshot", "only with --headless");
-  if (!a.time.empty()) throw lgp::InputError("--time", "only with --headless");
-  if (!a.framesDir.empty()) throw lgp::InputError("--frames", "only with --headless");
-  if (!a.video.empty()) throw lgp::InputError("--video", "only with --headless");
   if (!lgp::ui::displayAvailable()) {
     std::cerr << "lgp-workbench: no display ($DISPLAY and $WAYLAND_DISPLAY are unset).\n"
                  "  For a picture of the workbench without a display run:\n"
@@ -277,7 +326,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return run(a);
+    return run(a, app);
   } catch (const lgp::InputError& e) {
     std::cerr << "lgp-workbench: error: " << e.what() << "\n";
     return 2;

@@ -45,3 +45,20 @@ if(TARGET lgp-workbench)
     set_tests_properties(lgp_workbench_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
+
+# Usage errors of both tools (usage_test.sh, one ctest entry per case): output paths checked
+# before any work, unknown subcommands named, flags out of range or without effect refused.
+foreach(case unknown_command output_paths plan_ignored_flags)
+  add_test(NAME lgp_usage_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.sh $<TARGET_FILE:lgp> ""
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/usage_work ${case})
+endforeach()
+if(TARGET lgp-workbench)
+  foreach(case workbench_output_paths workbench_ignored_flags)
+    add_test(NAME lgp_usage_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.sh $<TARGET_FILE:lgp>
+                     $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/usage_work ${case})
+    set_tests_properties(lgp_usage_${case} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

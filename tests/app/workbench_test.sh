@@ -67,7 +67,7 @@ case $case in
     expect 2 --headless "$tower6"
     contains "$work/err" "--headless needs --snapshot"
     expect 2 --headless "$tower6" --snapshot "$work/missing/x.png"
-    contains "$work/err" "does not exist or is not writable"
+    contains "$work/err" "'--snapshot': the directory '$work/missing' of '$work/missing/x.png' does not exist"
     expect 2 --headless "$work/nothere.yaml" --snapshot "$work/x.png"
     contains "$work/err" "nothere.yaml"
     printf 'name: bad\nobjects: [1\n' >"$work/bad.yaml"

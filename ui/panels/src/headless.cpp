@@ -103,25 +103,13 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   const int select = parseSelect(o.select);
   if (o.time && !(std::isfinite(*o.time) && *o.time >= 0))
     throw InputError("--time", "a time in seconds (a finite number >= 0) is expected");
-  if (!o.snapshot.empty()) checkOutputDirectory(o.snapshot, "--snapshot");
+  checkOutputFile(o.snapshot, "--snapshot");
   const bool animate = !o.framesDir.empty() || !o.video.empty();
   if (o.fps < 1 || o.fps > 120)
     throw InputError("--fps", "frames per second in 1..120 expected, got " + std::to_string(o.fps));
-  if (!o.video.empty()) checkOutputDirectory(o.video, "--video");
-  if (!o.framesDir.empty()) {
-    namespace fs = std::filesystem;
-    const fs::path dir(o.framesDir);
-    std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-      throw InputError("--frames", "'" + o.framesDir + "' exists and is not a directory");
-    if (!fs::exists(dir, ec)) {
-      const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-      if (!fs::is_directory(parent, ec))
-        throw InputError("--frames", "the directory '" + parent.string() + "' does not exist");
-    }
-  }
-  if (!o.exportDir.empty() && !std::filesystem::is_directory(o.exportDir))
-    throw InputError("--export", "the directory '" + o.exportDir + "' does not exist");
+  checkOutputFile(o.video, "--video");
+  checkOutputDir(o.framesDir, "--frames", MissingDir::kCreate);
+  checkOutputDir(o.exportDir, "--export", MissingDir::kReject);
   scene::Scene scene = scene::loadScene(o.scenePath);
 
   // One thread, the seed, exactly N iterations, no time budget: the same tree every run.
