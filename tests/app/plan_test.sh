@@ -52,6 +52,21 @@ case $case in
     b=$(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); [c['levels'][l].pop('solver', None) for c in [d['best']]+d['candidates'] for l in '123']; print($strip)" "$work/b.json")
     [ "$a" = "$b" ] || fail "the same seed gave different plans"
     ;;
+  plan_exhaustion_b3)
+    # Issue #14 item 8: "exhausted" means every reachable final state was evaluated. This problem
+    # has 6 (the start; cyl1, block1 or both on the build table; the cup on block1, with or
+    # without cyl1): the search used to stop "exhausted" after 3 solves, having seen only the
+    # ends of its full rollouts.
+    expect 0 gen --objects 3 --seed 7165407 --blocks 0.3 --cylinders 0.4 --cup \
+      --domain "$src/assets/domains/tower.pddl" -o "$work/b3.yaml"
+    for mode in guided mcts; do
+      expect 0 plan "$work/b3.yaml" --rollouts 50 --mode $mode -q --levels 1
+      contains "$work/out" "(stopped: exhausted)"
+      contains "$work/out" "level 1    6 solves (4 feasible)"
+      contains "$work/out" "best       feasible"
+    done
+    rm "$work/b3.yaml"
+    ;;
   plan_bad_input)
     out=$work/plan.json
     expect 2 plan "$work/missing.yaml" --json "$out"

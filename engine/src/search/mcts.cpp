@@ -141,6 +141,8 @@ struct Mcts::Job {
   std::vector<int> path;  // tree nodes from the root to the deepest node of the sequence
   std::vector<logic::GroundAction> actions;  // the whole sequence: tree part, then rollout
   int rolloutSteps = 0;                      // actions of the sequence beyond the tree
+  bool ownState = false;  // the tree policy stopped at a node whose successors are all
+                          // exhausted: its own state is evaluated (no rollout)
   logic::State finalState;
   std::uint64_t target = 0;  // simplification: State::hash() of the sequence it shortens
   int slot = -1;             // cache slot (-1: not cached)
@@ -185,6 +187,9 @@ struct Mcts::Impl {
   std::vector<logic::GroundAction> applicable;
   logic::State next;
   std::vector<int> ties;
+  // Per tree node: the sequence ending at it was evaluated (its own state is a final state too:
+  // a plan may stop at any node). Sized lazily; a node beyond the end is not evaluated.
+  std::vector<char> ownStateEvaluated;
 
   double now() const { return secondsBefore + (runClock ? runClock->seconds() : 0.0); }
 };
@@ -417,7 +422,13 @@ int Mcts::treePolicy(Job& job, logic::State& state, Rng& rng) {
       job.path.push_back(child);
       return child;
     }
-    if (bestChild < 0) break;  // the node limit stops growth here: roll out from this node
+    if (bestChild < 0) {
+      // Every successor is a child and exhausted: what is left to learn here is the node's own
+      // state (a plan stopping here), unless that was evaluated already. Otherwise the node
+      // limit stops growth here: roll out from this node.
+      job.ownState = n.untried.empty();
+      break;
+    }
     logic::apply(problem_, tree_.node(bestChild).action, state, s.next);
     std::swap(state, s.next);
     job.path.push_back(bestChild);
@@ -433,16 +444,27 @@ int Mcts::addChild(int parent, const logic::GroundAction& action, std::uint64_t 
   return child;
 }
 
-// Marks a node exhausted and every ancestor whose successors are now all exhausted.
+namespace {
+
+// Whether a node that is not terminal has nothing left to learn: its own state evaluated (a plan
+// may stop at any node: exhaustion means every reachable final state was evaluated, not only
+// the rollouts' ends), every successor a child, and all of them exhausted.
+bool closable(const Tree& tree, int id, const std::vector<char>& ownStateEvaluated) {
+  const Node& n = tree.node(id);
+  const bool own = static_cast<size_t>(id) < ownStateEvaluated.size() && ownStateEvaluated[id];
+  return own && n.expanded && n.untried.empty() &&
+         std::all_of(n.children.begin(), n.children.end(),
+                     [&](int c) { return tree.node(c).exhausted; });
+}
+
+}  // namespace
+
+// Marks a node exhausted and every ancestor that has now nothing left to learn.
 void Mcts::closeNode(int id) {
   tree_.node(id).exhausted = true;
   for (int p = tree_.node(id).parent; p >= 0; p = tree_.node(p).parent) {
-    Node& pn = tree_.node(p);
-    if (!pn.expanded || !pn.untried.empty() || pn.exhausted) break;
-    const bool all = std::all_of(pn.children.begin(), pn.children.end(),
-                                 [&](int c) { return tree_.node(c).exhausted; });
-    if (!all) break;
-    pn.exhausted = true;
+    if (tree_.node(p).exhausted || !closable(tree_, p, impl_->ownStateEvaluated)) break;
+    tree_.node(p).exhausted = true;
   }
 }
 
@@ -455,7 +477,8 @@ void Mcts::defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng) {
     closeNode(leaf);  // its value is fixed
     return;
   }
-  if (n.exhausted) return;  // a pruned node reached through the node limit: evaluate it alone
+  if (n.exhausted) return;   // a pruned node reached through the node limit: evaluate it alone
+  if (job.ownState) return;  // its successors are exhausted: evaluate the node's own state
   int limit = options_.maxDepth - n.depth;
   if (options_.mode == Mode::kGuided) {
     job.rolloutSteps =
@@ -704,6 +727,13 @@ void Mcts::backup(Job& job) {
       }
     }
     ++counters_.iterations;
+    const int last = job.path.back();
+    if (job.finalState.hash() == tree_.node(last).stateHash) {
+      s.ownStateEvaluated.resize(static_cast<size_t>(tree_.size()), 0);
+      s.ownStateEvaluated[static_cast<size_t>(last)] = 1;
+      if (!tree_.node(last).exhausted && closable(tree_, last, s.ownStateEvaluated))
+        closeNode(last);
+    }
     // Guided: extensions of an infeasible structure were measured to stay infeasible, so a tree
     // node whose own state is infeasible is never extended.
     const int leaf = job.path.back();
