@@ -91,6 +91,10 @@ EOF2
     scenes=$src/tests/data/scenes
     expect 2 check "$scenes/overlap.yaml"
     contains "$work/err" "lgp: error: $scenes/overlap.yaml:24:15: 'objects[1].position': 'board1' overlaps 'cyl1'"
+    # bodies on different supporters overlap: named both, the depth, the file and line
+    expect 2 check "$scenes/interpenetrating.yaml"
+    contains "$work/err" "lgp: error: $scenes/interpenetrating.yaml:31:15: 'objects[2].position': 'block1' overlaps 'board1' (objects[1].position at line 26) by 70 mm"
+    [ ! -s "$work/out" ] || fail "lgp check printed a summary of an interpenetrating scene"
     expect 2 check "$scenes/malformed_yaml.yaml"
     contains "$work/err" "$scenes/malformed_yaml.yaml:20:7: malformed YAML"
     expect 2 check "$scenes/missing_domain.yaml"

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "lgp/levels/bound.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/scene/overlap.hpp"
 
 namespace lgp::planner {
 
@@ -46,6 +48,25 @@ search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double 
   return e;
 }
 
+namespace {
+
+// Level 1's last word on a feasible result: two bodies overlapping in its end configuration
+// (deeper than scene::kOverlapTolerance), whether the plan moved them or not, make it
+// infeasible. The end space constrains the placed objects; this holds for every body.
+void rejectOverlaps(const scene::OverlapChecker& overlaps, const levels::Structure& structure,
+                    search::Level1Result& e) {
+  const std::optional<scene::BodyOverlap> o = overlaps.deepest(e.poses, structure.supporters);
+  if (!o) return;
+  char line[200];
+  std::snprintf(line, sizeof line, "'%s' and '%s' overlap by %.3g mm in the end configuration",
+                overlaps.bodyName(o->bodyA).c_str(), overlaps.bodyName(o->bodyB).c_str(),
+                o->depth * 1e3);
+  e.status = search::LevelStatus::kInfeasible;
+  e.reason = line;
+}
+
+}  // namespace
+
 optim::Options searchEndSpaceSolverOptions() {
   optim::Options o = levels::defaultEndSpaceSolverOptions();
   o.record_trace = false;
@@ -58,19 +79,22 @@ search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Proble
   // Captures the scene and problem by reference (they outlive the search) and the options by
   // value; each call builds its own NLP, so concurrent calls share nothing mutable. Level 1
   // depends on the final state alone: the sequence that reached it is not read.
-  return
-      [&scene, &problem, solverOptions, endSpaceOptions](const search::EvaluationRequest& request) {
-        if (request.level != 1)
-          throw std::invalid_argument("level1Evaluator: asked for level " +
-                                      std::to_string(request.level));
-        Stopwatch clock;
-        const levels::Structure structure =
-            levels::structureFromState(scene, problem, request.finalState);
-        Rng rng(request.seed);
-        const levels::EndSpaceResult r =
-            levels::solveEndSpace(scene, structure, solverOptions, rng, endSpaceOptions);
-        return fromEndSpaceResult(r, clock.seconds());
-      };
+  auto overlaps = std::make_shared<const scene::OverlapChecker>(scene);
+  return [&scene, &problem, solverOptions, endSpaceOptions,
+          overlaps](const search::EvaluationRequest& request) {
+    if (request.level != 1)
+      throw std::invalid_argument("level1Evaluator: asked for level " +
+                                  std::to_string(request.level));
+    Stopwatch clock;
+    const levels::Structure structure =
+        levels::structureFromState(scene, problem, request.finalState);
+    Rng rng(request.seed);
+    const levels::EndSpaceResult r =
+        levels::solveEndSpace(scene, structure, solverOptions, rng, endSpaceOptions);
+    search::Level1Result e = fromEndSpaceResult(r, clock.seconds());
+    if (e.feasible()) rejectOverlaps(*overlaps, structure, e);
+    return e;
+  };
 }
 
 EvaluatorFactory level1EvaluatorFactory() {

@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "lgp/core/error.hpp"
+#include "lgp/scene/overlap.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {
@@ -126,6 +129,7 @@ class Validator {
     robot();
     objectiveCup();
     planner();
+    interpenetration();
   }
 
  private:
@@ -353,6 +357,28 @@ class Validator {
     }
   }
 
+  // Every pair of bodies, wherever they rest (the check above sees only neighbours on one
+  // supporter: a board on a cylinder could pass through a block on the table), by signed
+  // distance with a broad phase. Last: it builds the scene's geometry, so the rest is valid.
+  void interpenetration() {
+    const OverlapChecker checker(scene_);
+    const std::optional<BodyOverlap> o = checker.deepestAtStart();
+    if (!o) return;
+    const int tables = static_cast<int>(scene_.tables.size());
+    const int objects = static_cast<int>(scene_.objects.size());
+    auto field = [&](int body) {
+      if (body < tables) return "tables[" + std::to_string(body) + "].position";
+      if (body < tables + objects) return "objects[" + std::to_string(body - tables) + "].position";
+      return "obstacles[" + std::to_string(body - tables - objects) + "]";
+    };
+    char depth[32];
+    std::snprintf(depth, sizeof depth, "%.3g mm", o->depth * 1e3);
+    fail(field(o->bodyB), "'" + checker.bodyName(o->bodyB) + "' overlaps '" +
+                              checker.bodyName(o->bodyA) + "' (" + ref(field(o->bodyA)) + ") by " +
+                              depth + ": bodies must not interpenetrate (more than " +
+                              num(kOverlapTolerance * 1e3) + " mm) in the start scene");
+  }
+
   void robot() {
     std::unordered_map<std::string, size_t> index;
     for (size_t i = 0; i < scene_.robot.size(); ++i) index.emplace(scene_.robot[i].name, i);
@@ -401,10 +427,9 @@ class Validator {
       for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
       const std::string close = closestMatch(e.link, candidates);
       fail("robot.end_effector.link",
-           scene_.robot.empty()
-               ? "an end effector needs a robot: the scene has no links"
-               : "no link named '" + e.link + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+           scene_.robot.empty() ? "an end effector needs a robot: the scene has no links"
+                                : "no link named '" + e.link + "'" +
+                                      (close.empty() ? "" : " (did you mean '" + close + "'?)"));
     }
     if (!e.point.allFinite())
       fail("robot.end_effector.point", "the point must be three finite numbers");

@@ -80,6 +80,28 @@ TEST_F(Tower3, Level1EvaluatorSolvesTheFinalStateAndRefusesOtherLevels) {
   EXPECT_THROW(eval(r), std::invalid_argument);
 }
 
+// Issue #14 item 4: level 1 never reports an end configuration feasible while two bodies
+// overlap, moved by the plan or not. board1 is moved into the foot of cyl2 (validateScene would
+// refuse that scene; the evaluator holds on its own) and the plan places cyl1 only: the end
+// space is solved as before, but board1 still passes through cyl2 (20 mm: board1 is 20 mm thick
+// and lies on the table, where cyl2 stands).
+TEST_F(Tower3, Level1EvaluatorRejectsAnEndConfigurationWithOverlaps) {
+  scene::Object& board = scene.objects[2];
+  ASSERT_EQ(board.name, "board1");
+  board.pose.pos.head<2>() = scene.objects[1].pose.pos.head<2>();  // under cyl2
+  const search::Evaluator eval = level1Evaluator(scene, *problem, searchEndSpaceSolverOptions());
+  search::EvaluationRequest r;
+  r.actions = {logic::parseGroundAction(
+      *problem, "(place-pillar-on-table cyl1 table build_table lvl0 lvl1)")};
+  r.actionTexts = {logic::toString(*problem, r.actions[0])};
+  r.finalState = logic::apply(*problem, r.actions[0], problem->initialState());
+  r.seed = 3;
+  const search::Level1Result e = eval(r);
+  EXPECT_EQ(e.status, search::LevelStatus::kInfeasible);
+  EXPECT_EQ(e.reason, "'cyl2' and 'board1' overlap by 20 mm in the end configuration");
+  EXPECT_EQ(e.depth, 1);  // the rest of the result is the solve's
+}
+
 TEST_F(Tower3, SearchOptionsFromTheSceneStopAtTheBound) {
   const search::Options o = searchOptionsFromScene(scene);
   EXPECT_EQ(o.rollouts, scene.planner.rollouts);

@@ -91,6 +91,9 @@ const BadCase kCases[] = {
      "centre of 'table', whose top face is +-0.5 along its x axis and +-0.4 along its y axis"},
     {"overlap", 24, 15, "objects[1].position",
      "'board1' overlaps 'cyl1' (objects[0] at line 15) on 'table'"},
+    {"interpenetrating", 31, 15, "objects[2].position",
+     "'block1' overlaps 'board1' (objects[1].position at line 26) by 70 mm: bodies must not "
+     "interpenetrate (more than 1 mm) in the start scene"},
     {"tilted", 20, 11, "objects[0].quat",
      "objects stand upright: only a rotation about the vertical"},
     {"bad_joint", 45, 14, "robot.links[1].joint",
@@ -98,8 +101,7 @@ const BadCase kCases[] = {
     {"bad_limits", 39, 16, "robot.links[0].limits.upper",
      "expected a list of 3 numbers (one per coordinate of the trans3 joint), got 2 numbers"},
     {"bad_planner", 55, 13, "planner.rollouts", "expected a positive integer, got '0'"},
-    {"bad_density", 18, 14, "objects[0].density",
-     "the density must be a positive number (kg/m^3)"},
+    {"bad_density", 18, 14, "objects[0].density", "the density must be a positive number (kg/m^3)"},
     {"bad_formulation", 6, 16, "objective.formulation",
      "unknown formulation 'papr' (did you mean 'paper'?); expected stable or paper"},
 };

@@ -1,0 +1,95 @@
+#include "lgp/scene/overlap.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "lgp/collision/collision.hpp"
+#include "lgp/kin/data.hpp"
+#include "lgp/kin/model.hpp"
+
+namespace lgp::scene {
+namespace {
+
+bool restsOn(const std::vector<std::vector<int>>& supporters, int body, int on) {
+  if (body >= static_cast<int>(supporters.size())) return false;  // an obstacle
+  const std::vector<int>& s = supporters[static_cast<size_t>(body)];
+  return std::find(s.begin(), s.end(), on) != s.end();
+}
+
+}  // namespace
+
+// One frame per body, attached to the world at its pose: a query sets the poses directly.
+struct OverlapChecker::Impl {
+  kin::Model kin;
+  collision::Model collision;
+  std::vector<std::string> names;
+  std::vector<Pose> start;
+  std::vector<std::vector<int>> startSupporters;  // per table and object: what it rests on
+  int placeable = 0;                              // tables + objects: the bodies a query moves
+};
+
+OverlapChecker::OverlapChecker(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  // The shapes as the scene's kinematic model has them (cups with a mesh get the mesh).
+  const kin::Model full = buildKinematics(scene);
+  auto add = [&](const std::string& name, const Pose& pose) {
+    kin::Frame f;
+    f.name = name;
+    f.origin = pose;
+    f.shapes = full.frame(full.findFrame(name)).shapes;
+    m.kin.addFrame(std::move(f));
+    m.names.push_back(name);
+    m.start.push_back(pose);
+  };
+  for (const Table& t : scene.tables) add(t.name, t.pose);
+  for (const Object& o : scene.objects) add(o.name, o.pose);
+  m.placeable = static_cast<int>(m.names.size());
+  m.startSupporters.resize(static_cast<size_t>(m.placeable));
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    for (int b = 0; b < m.placeable; ++b)
+      if (m.names[static_cast<size_t>(b)] == scene.objects[i].on)
+        m.startSupporters[scene.tables.size() + i].push_back(b);
+  for (const Obstacle& o : scene.obstacles) add(o.name, o.shape.local);
+  m.collision = collision::Model(m.kin);
+}
+
+OverlapChecker::~OverlapChecker() = default;
+OverlapChecker::OverlapChecker(OverlapChecker&&) noexcept = default;
+OverlapChecker& OverlapChecker::operator=(OverlapChecker&&) noexcept = default;
+
+int OverlapChecker::numBodies() const { return static_cast<int>(impl_->names.size()); }
+
+const std::string& OverlapChecker::bodyName(int body) const { return impl_->names[body]; }
+
+std::optional<BodyOverlap> OverlapChecker::deepest(
+    const std::vector<Pose>& poses, const std::vector<std::vector<int>>& supporters) const {
+  const Impl& m = *impl_;
+  if (static_cast<int>(poses.size()) != m.placeable)
+    throw std::invalid_argument("OverlapChecker::deepest: " + std::to_string(poses.size()) +
+                                " poses for " + std::to_string(m.placeable) +
+                                " tables and objects");
+  kin::Data kd(m.kin);
+  kd.pose = m.start;
+  for (int i = 0; i < m.placeable; ++i) kd.pose[i] = poses[i];
+  collision::Data cd(m.collision);
+  collision::update(m.collision, cd, m.kin, kd);
+  collision::ProximityOptions o;  // margin 0: the penetrating pairs
+  std::vector<collision::Proximity> pairs;
+  collision::proximities(m.collision, cd, m.kin, kd, o, pairs);
+  std::optional<BodyOverlap> worst;
+  for (const collision::Proximity& p : pairs) {
+    const double depth = -p.result.distance;
+    if (depth <= kOverlapTolerance || (worst && depth <= worst->depth)) continue;
+    const int a = m.collision.frameOf(p.shapeA), b = m.collision.frameOf(p.shapeB);
+    if (restsOn(supporters, a, b) || restsOn(supporters, b, a)) continue;
+    worst = BodyOverlap{std::min(a, b), std::max(a, b), depth};
+  }
+  return worst;
+}
+
+std::optional<BodyOverlap> OverlapChecker::deepestAtStart() const {
+  return deepest(std::vector<Pose>(impl_->start.begin(), impl_->start.begin() + impl_->placeable),
+                 impl_->startSupporters);
+}
+
+}  // namespace lgp::scene
