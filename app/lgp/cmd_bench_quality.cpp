@@ -123,6 +123,10 @@ int benchQuality(QualityArgs& a) {
     }
     if (modes.empty()) throw InputError("--modes", "at least one mode is expected");
   }
+  if (a.check && std::find(modes.begin(), modes.end(), search::Mode::kGuided) == modes.end())
+    throw InputError("--check",
+                     "has no effect without guided in --modes (the targets are the "
+                     "guided search's)");
   TowerProblemSet set;
   set.domain = a.domain;
   const auto domain = set.validateAndLoadDomain();

@@ -163,6 +163,8 @@ void checkFlags(const Args& a, const CLI::App& app) {
              {"--threads"});
     if (app.count("--fps") > 0 && a.framesDir.empty() && a.video.empty())
       throw lgp::InputError("--fps", "has no effect without --frames or --video");
+    if (app.count("--time") > 0 && a.snapshot.empty())
+      throw lgp::InputError("--time", "has no effect without --snapshot (the moment it shows)");
     return;
   }
   rejectIn(

@@ -95,6 +95,8 @@ case $case in
       bench nlp --problems hs --steps 100
     refused --dofs "has no effect without the trajectory problem in --problems" \
       bench nlp --problems hs --dofs 4
+    refused --check "has no effect without guided in --modes" \
+      bench quality --objects 5 --seeds 1 --modes mcts --check
     # the same flags in their own mode are taken
     expect 0 plan "$tower3" --mode mcts --rollout-stop 0.5 --exploration 2 --levels 1 -q
     expect 0 plan "$tower3" --patience 3 --widening 2 --stacking-epsilon 0.2 --refine-top 2 -q
@@ -148,6 +150,8 @@ case $case in
       --snapshot "$work/x.png" --threads 2
     refused --fps "has no effect without --frames or --video" --headless "$tower6" \
       --snapshot "$work/x.png" --fps 10
+    refused --time "has no effect without --snapshot" --headless "$tower6" \
+      --frames "$work/f" --time 1
     for f in "--snapshot $work/x.png" "--time 1" "--frames $work/f" "--video $work/v.mp4" \
              "--fps 10" "--select 2" "--panel tree" --timings; do
       # shellcheck disable=SC2086
