@@ -74,7 +74,6 @@ struct Object {
   double mass() const;
 };
 
-
 /// Which NLP level 1 solves (docs/end-space.md).
 enum class Formulation {
   Stable,  // the paper's psi plus static stability and non-penetration with a clearance
