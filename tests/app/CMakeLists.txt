@@ -17,6 +17,7 @@ endforeach()
 # `lgp plan` and the smoke runs of `lgp bench endspace`, `rollout`, `quality` and `reach`
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
+             plan_exhaustion_b3
              bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
              bench_path_smoke)
   add_test(NAME lgp_cli_${case}
@@ -43,5 +44,22 @@ if(TARGET lgp-workbench)
                      $<TARGET_FILE:lgp> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/workbench_work
                      ${case})
     set_tests_properties(lgp_workbench_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
+
+# Usage errors of both tools (usage_test.sh, one ctest entry per case): output paths checked
+# before any work, unknown subcommands named, flags out of range or without effect refused.
+foreach(case unknown_command output_paths plan_ignored_flags)
+  add_test(NAME lgp_usage_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.sh $<TARGET_FILE:lgp> ""
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/usage_work ${case})
+endforeach()
+if(TARGET lgp-workbench)
+  foreach(case workbench_output_paths workbench_ignored_flags)
+    add_test(NAME lgp_usage_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/usage_test.sh $<TARGET_FILE:lgp>
+                     $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/usage_work ${case})
+    set_tests_properties(lgp_usage_${case} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
 endif()

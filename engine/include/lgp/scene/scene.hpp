@@ -74,7 +74,6 @@ struct Object {
   double mass() const;
 };
 
-
 /// Which NLP level 1 solves (docs/end-space.md).
 enum class Formulation {
   kStable,  // the paper's psi plus static stability and non-penetration with a clearance
@@ -212,8 +211,8 @@ Scene loadScene(const std::string& path);
 Scene parseScene(const std::string& yamlText, const std::string& path);
 
 /// Checks everything about a scene that does not need its file: names, sizes, references,
-/// supports (bottom on the supporter's top face within 1 mm, centre over it), footprints of
-/// objects on the same supporter not overlapping, one build site, robot links, objective,
+/// supports (bottom on the supporter's top face within 1 mm, centre over it), no bodies that
+/// interpenetrate (by > 1 mm, any pair: overlap.hpp), one build site, robot links, objective,
 /// planner options. Throws lgp::InputError with the field path (no file position).
 void validateScene(const Scene& scene);
 
