@@ -40,6 +40,21 @@ find_package(PkgConfig REQUIRED)
 # (Debian's BulletConfig-float64.cmake gives relative paths only).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
+# libFuzzer targets for the input readers (fuzz/, docs/fuzzing.md): clang only, everything built
+# with coverage instrumentation and AddressSanitizer + UBSan; scripts/fuzz.sh configures this.
+option(LGP_BUILD_FUZZERS "Build the libFuzzer targets into <build>/fuzz (clang only)" OFF)
+if(LGP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LGP_BUILD_FUZZERS needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure with "
+                        "CXX=clang++ (Debian packages clang and libclang-rt-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_compile_definitions(LGP_NO_MULTIVERSION)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Optional reference solver for `lgp bench nlp` (Debian coinor-libipopt-dev).
 pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
 
@@ -48,6 +63,9 @@ if(LGP_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(LGP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(LGP_BUILD_TESTS)
   enable_testing()

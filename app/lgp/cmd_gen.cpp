@@ -10,6 +10,8 @@
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
 #include "lgp/scene/generator.hpp"
 
 namespace lgp::app {
@@ -71,9 +73,13 @@ int gen(const GenArgs& a) {
 
   const scene::Scene s = scene::generateTowerProblem(o);
   const std::string text = scene::writeScene(s, a.output);
-  // Read it back as the file it becomes: the same checks as `lgp check`, domain and mesh
-  // resolved from the output's directory, before anything is written.
-  scene::parseScene(text, a.output);
+  // Read it back as the file it becomes, with the same checks as `lgp check` (domain and mesh
+  // resolved from the output's directory, the domain parsed and fit for the tower problem),
+  // before anything is written.
+  const scene::Scene back = scene::parseScene(text, a.output);
+  scene::buildKinematics(back);
+  const auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(back.domain));
+  levels::towerProblem(back, domain);
   writeFileAtomic(a.output, text);
 
   std::string kinds;

@@ -14,6 +14,15 @@ foreach(case gen_bad_flags gen_same_seed_same_bytes gen_reproduces_random100 che
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work ${case})
 endforeach()
 
+# The input readers through `lgp gen --domain` and `lgp check`: broken, deep, binary and special
+# files (readers_test.sh, one ctest entry per case).
+foreach(case gen_checks_the_domain check_deep_and_special_files)
+  add_test(NAME lgp_cli_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readers_test.sh $<TARGET_FILE:lgp>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readers_work ${case})
+  set_tests_properties(lgp_cli_${case} PROPERTIES TIMEOUT 120)
+endforeach()
+
 # `lgp plan` and the smoke runs of `lgp bench endspace`, `rollout`, `quality` and `reach`
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input

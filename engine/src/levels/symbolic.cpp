@@ -7,15 +7,26 @@
 namespace lgp::levels {
 namespace {
 
+// Names the domain file and the section where the missing declaration belongs (the (define ...)
+// where the domain has no such section).
+[[noreturn]] void failDomain(const logic::Domain& d, const logic::SourceLocation& section,
+                             const std::string& field, const std::string& message) {
+  const logic::SourceLocation& at = section.line > 0 ? section : d.sections().define;
+  throw InputError(d.fileName(), at.line, at.column, field, message);
+}
+
 logic::TypeId requireType(const logic::Domain& d, const char* name) {
   const auto t = d.findType(name);
-  if (!t) throw InputError("domain", std::string("the tower domain needs a type '") + name + "'");
+  if (!t)
+    failDomain(d, d.sections().types, "types",
+               std::string("the tower domain needs a type '") + name + "'");
   return *t;
 }
 
 void requirePredicate(const logic::Domain& d, const char* name) {
   if (!d.findPredicate(name))
-    throw InputError("domain", std::string("the tower domain needs a predicate '") + name + "'");
+    failDomain(d, d.sections().predicates, "predicates",
+               std::string("the tower domain needs a predicate '") + name + "'");
 }
 
 const char* typeOf(scene::ObjectKind k) {

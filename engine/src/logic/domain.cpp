@@ -3,7 +3,8 @@
 #include <cassert>
 #include <cctype>
 
-#include "lgp/core/file.hpp"
+#include "lgp/core/input_file.hpp"
+#include "lgp/logic/limits.hpp"
 
 namespace lgp::logic {
 
@@ -84,6 +85,8 @@ int Domain::addAction(Action a) {
   return id;
 }
 
-Domain loadDomain(const std::string& path) { return parseDomain(readFile(path), path); }
+Domain loadDomain(const std::string& path) {
+  return parseDomain(readTextFile(path, kMaxPddlBytes, "the domain file"), path);
+}
 
 }  // namespace lgp::logic

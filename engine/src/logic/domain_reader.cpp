@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "lgp/logic/domain.hpp"
+#include "lgp/logic/limits.hpp"
 #include "sexpr.hpp"
 
 namespace lgp::logic {
@@ -70,6 +71,11 @@ class DomainReader {
       }
       slot = &s;
     }
+    Domain::Sections where;
+    where.define = {root.line, root.column};
+    if (sections[1]) where.types = {sections[1]->line, sections[1]->column};
+    if (sections[3]) where.predicates = {sections[3]->line, sections[3]->column};
+    domain_.setSections(where);
     if (sections[0]) readRequirements(*sections[0]);
     if (sections[1]) readTypes(*sections[1]);
     if (sections[2]) readConstants(*sections[2]);
@@ -118,10 +124,18 @@ class DomainReader {
                  std::to_string(declared[name]->line) + ")");
       }
       declared.emplace(name, tn.name);
+      if (static_cast<int>(domain_.types().size()) >= kMaxTypes) {
+        fail(*tn.name, "types", "too many types (at most " + std::to_string(kMaxTypes) + ")");
+      }
       domain_.addType(name, 0);
     }
     for (const auto& tn : list) {
-      if (tn.type && !domain_.findType(tn.type->text)) domain_.addType(tn.type->text, 0);
+      if (tn.type && !domain_.findType(tn.type->text)) {
+        if (static_cast<int>(domain_.types().size()) >= kMaxTypes) {
+          fail(*tn.type, "types", "too many types (at most " + std::to_string(kMaxTypes) + ")");
+        }
+        domain_.addType(tn.type->text, 0);
+      }
     }
     for (const auto& tn : list) {
       if (!tn.type || tn.name->text == "object") continue;
@@ -152,6 +166,10 @@ class DomainReader {
         fail(*tn.name, "constants", "expected a name, got " + describe(*tn.name));
       if (domain_.findConstant(tn.name->text)) {
         fail(*tn.name, "constants", "constant '" + tn.name->text + "' is declared twice");
+      }
+      if (static_cast<int>(domain_.constants().size()) >= kMaxObjects) {
+        fail(*tn.name, "constants",
+             "too many constants (at most " + std::to_string(kMaxObjects) + ")");
       }
       domain_.addConstant(tn.name->text, typeOf(tn, "constants"));
     }
@@ -203,6 +221,9 @@ class DomainReader {
     a.name = s.items[1].text;
     a.where = {s.line, s.column};
     const std::string field = "action " + a.name;
+    if (static_cast<int>(domain_.actions().size()) >= kMaxActions) {
+      fail(s, field, "too many actions (at most " + std::to_string(kMaxActions) + ")");
+    }
     if (auto prev = domain_.findAction(a.name)) {
       fail(s.items[1], field,
            "action '" + a.name + "' is defined twice (first at line " +
@@ -317,8 +338,8 @@ class DomainReader {
                                                          : domain_.constants()[t.index].type;
       // In a test, a variable of a supertype may still match; disjoint types never can.
       const bool narrower = domain_.isSubtype(have, want);
-      const bool ok = narrower || (!add && t.kind != Term::Kind::Constant &&
-                                   domain_.isSubtype(want, have));
+      const bool ok =
+          narrower || (!add && t.kind != Term::Kind::Constant && domain_.isSubtype(want, have));
       if (!ok) {
         fail(arg, field,
              "'" + arg.text + "' is a " + domain_.types()[have].name + ", but argument " +
@@ -341,6 +362,8 @@ class DomainReader {
     }
   }
 
+  // readCondition and readEffect recurse into (and ...) and (not ...): parseSExpr bounds the
+  // depth of the tree by kMaxPddlNesting, and with it this recursion.
   void readCondition(const SExpr& e, Action& a, const std::string& field, bool negated) {
     if (!e.isList) fail(e, field, "expected a literal like (pred ?x), got " + describe(e));
     if (e.items.empty()) {

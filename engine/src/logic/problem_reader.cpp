@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-#include "lgp/core/file.hpp"
+#include "lgp/core/input_file.hpp"
+#include "lgp/logic/limits.hpp"
 #include "lgp/logic/problem.hpp"
 #include "sexpr.hpp"
 
@@ -189,7 +190,8 @@ Problem parseProblem(const std::string& text, const std::string& fileName, const
 }
 
 Problem loadProblem(const std::string& path, std::shared_ptr<const Domain> domain) {
-  return parseProblem(readFile(path), path, std::move(domain));
+  return parseProblem(readTextFile(path, kMaxPddlBytes, "the problem file"), path,
+                      std::move(domain));
 }
 
 }  // namespace lgp::logic

@@ -1,6 +1,10 @@
 #include "sexpr.hpp"
 
 #include <cctype>
+#include <cstdio>
+
+#include "lgp/core/input_file.hpp"
+#include "lgp/logic/limits.hpp"
 
 namespace lgp::logic::detail {
 
@@ -50,6 +54,7 @@ void fail(const std::string& file, const SExpr& at, const std::string& field,
 }
 
 SExpr parseSExpr(std::string_view text, const std::string& fileName) {
+  checkText(text, fileName, kMaxPddlBytes);
   // An explicit stack of open lists: the innermost unclosed '(' is what an error names.
   std::vector<SExpr> stack;
   std::vector<SExpr> top;
@@ -78,6 +83,12 @@ SExpr parseSExpr(std::string_view text, const std::string& fileName) {
     } else if (c == ';') {
       while (i < text.size() && text[i] != '\n') advance(text[i]);
     } else if (c == '(') {
+      // Bounded depth: the tree's destructor and the readers' walks recurse over it.
+      if (static_cast<int>(stack.size()) >= kMaxPddlNesting) {
+        throw InputError(fileName, line, column, "",
+                         "this '(' is nested more than " + std::to_string(kMaxPddlNesting) +
+                             " lists deep (the nesting limit of the PDDL reader)");
+      }
       SExpr list;
       list.isList = true;
       list.line = line;
@@ -98,7 +109,21 @@ SExpr parseSExpr(std::string_view text, const std::string& fileName) {
       sym.line = line;
       sym.column = column;
       while (i < text.size() && !isDelimiter(text[i])) {
-        sym.text.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
+        const unsigned char b = static_cast<unsigned char>(text[i]);
+        if (b >= 0x80) {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "0x%02x", b);
+          throw InputError(fileName, line, column, "",
+                           std::string("unexpected byte ") + hex +
+                               ": names are ASCII letters, digits and punctuation");
+        }
+        if (sym.text.size() >= kMaxPddlNameLength) {
+          throw InputError(fileName, sym.line, sym.column, "",
+                           "a name longer than " + std::to_string(kMaxPddlNameLength) +
+                               " characters (the name length limit): '" + printable(sym.text, 20) +
+                               "'");
+        }
+        sym.text.push_back(static_cast<char>(std::tolower(b)));
         advance(text[i]);
       }
       push(std::move(sym));
@@ -127,9 +152,9 @@ SExpr parseSExpr(std::string_view text, const std::string& fileName) {
 }
 
 std::string describe(const SExpr& e) {
-  if (!e.isList) return "'" + e.text + "'";
+  if (!e.isList) return "'" + printable(e.text) + "'";
   if (e.items.empty()) return "'()'";
-  if (e.items[0].isSymbol()) return "'(" + e.items[0].text + " ...)'";
+  if (e.items[0].isSymbol()) return "'(" + printable(e.items[0].text) + " ...)'";
   return "'(( ...) ...)'";
 }
 

@@ -26,7 +26,11 @@ struct SExpr {
 };
 
 /// Parses exactly one top-level s-expression. Throws InputError (empty field) for an unclosed
-/// '(' (at that '('), a stray ')', an empty text or text after the expression.
+/// '(' (at that '('), a stray ')', an empty text or text after the expression, and for input
+/// beyond the limits of lgp/logic/limits.hpp: more than kMaxPddlBytes, a byte no text has
+/// (checkText), a '(' nested deeper than kMaxPddlNesting (so the tree it returns is at most that
+/// deep, and recursion over it is bounded), a name longer than kMaxPddlNameLength or a non-ASCII
+/// byte in a name.
 SExpr parseSExpr(std::string_view text, const std::string& fileName);
 
 /// How an s-expression is shown in messages: a symbol's text or "(head ...)".

@@ -1,4 +1,4 @@
 # Scene format (load.cpp is the only file that includes yaml-cpp), validation, writer,
 # kinematic model of a scene, and the random tower problem generator.
 target_sources(lgp_engine PRIVATE scene.cpp load.cpp validate.cpp write.cpp kinematics.cpp
-                                  generator.cpp)
+                                  generator.cpp unclosed_quote.cpp)

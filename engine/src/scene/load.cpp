@@ -1,6 +1,7 @@
 // Scene loading: the only file that includes yaml-cpp. It checks syntax, fields and types,
 // resolves and reads the files a scene names (domain, meshes), and leaves the semantic checks
 // to validate.cpp, handing it the position of every field.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -10,8 +11,10 @@
 #include <limits>
 
 #include "lgp/core/error.hpp"
-#include "lgp/core/file.hpp"
+#include "lgp/core/input_file.hpp"
+#include "lgp/scene/limits.hpp"
 #include "source_map.hpp"
+#include "unclosed_quote.hpp"
 
 namespace lgp::scene {
 namespace {
@@ -38,8 +41,7 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Scalar:
       break;
   }
-  std::string s = n.Scalar();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  const std::string s = printable(n.Scalar(), 37);
   return (n.Tag() == "!" ? "the quoted string \"" : "'") + s + (n.Tag() == "!" ? "\"" : "'");
 }
 
@@ -87,9 +89,8 @@ const std::vector<std::string> kObjectiveKeys = {"type",
                                                  "clearance"};
 const std::vector<std::string> kTableKeys = {"name", "size", "position",
                                              "yaw",  "quat", "build_site"};
-const std::vector<std::string> kObjectKeys = {"name",     "kind", "size", "radius", "height",
-                                              "position", "yaw",  "quat", "on",     "mesh",
-                                              "density"};
+const std::vector<std::string> kObjectKeys = {
+    "name", "kind", "size", "radius", "height", "position", "yaw", "quat", "on", "mesh", "density"};
 const std::vector<std::string> kRobotKeys = {"links", "end_effector"};
 const std::vector<std::string> kEffectorKeys = {"link", "point"};
 const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
@@ -110,12 +111,22 @@ class Parser {
   }
 
   Scene parse(const std::string& yaml) {
+    checkText(yaml, file_, kMaxSceneBytes);
     YAML::Node root;
     try {
       root = YAML::Load(yaml);
+    } catch (const YAML::DeepRecursion& e) {
+      fail(e.mark, "", nestingMessage());
     } catch (const YAML::Exception& e) {
+      // yaml-cpp's message for a quote left open is misleading ("end of map not found").
+      if (const auto open = detail::findUnclosedQuote(yaml))
+        throw InputError(file_, open->line, open->column, "", unclosedQuoteMessage(*open));
       fail(e.mark, "", "malformed YAML: " + e.msg);
     }
+    // yaml-cpp 0.7 reads a double quote left open as a string to the end of the file.
+    if (const auto open = detail::findUnclosedQuote(yaml); open && open->runsOver == 0)
+      throw InputError(file_, open->line, open->column, "", unclosedQuoteMessage(*open));
+    checkShape(root);
     if (root.IsNull() || !root.IsDefined())
       throw InputError(file_, 1, 1, "",
                        "the scene is empty: expected a map with the fields " + joinKeys(kRootKeys));
@@ -124,17 +135,18 @@ class Parser {
     const Map m = map(top, kRootKeys, "");
 
     Scene s;
-    s.name = text(need(m, "name", "the scene's name"));
+    s.name = name(need(m, "name", "the scene's name"));
     s.domain = domainFile(need(m, "domain",
                                "the logic domain file (PDDL), e.g. "
                                "../domains/tower.pddl"));
     if (const Value* v = m.get("objective")) s.objective = objective(*v);
-    for (const Value& v : sequence(need(m, "tables", "a list of tables")))
+    for (const Value& v : sequence(need(m, "tables", "a list of tables"), kMaxTables, "tables"))
       s.tables.push_back(table(v));
     if (const Value* v = m.get("objects"))
-      for (const Value& o : sequence(*v)) s.objects.push_back(object(o));
+      for (const Value& o : sequence(*v, kMaxObjects, "objects")) s.objects.push_back(object(o));
     if (const Value* v = m.get("obstacles"))
-      for (const Value& o : sequence(*v)) s.obstacles.push_back(obstacle(o));
+      for (const Value& o : sequence(*v, kMaxObstacles, "obstacles"))
+        s.obstacles.push_back(obstacle(o));
     if (const Value* v = m.get("robot")) {
       s.robot = robot(*v);
       s.endEffector = endEffector(*v);
@@ -152,6 +164,41 @@ class Parser {
   }
   [[noreturn]] void fail(const Value& v, const std::string& message) const {
     fail(v.mark, v.path, message);
+  }
+
+  static std::string nestingMessage() {
+    return "the YAML is nested more than " + std::to_string(kMaxYamlNesting) +
+           " maps or lists deep here (the nesting limit of the scene reader)";
+  }
+  static std::string unclosedQuoteMessage(const detail::OpenQuote& q) {
+    if (q.runsOver == 0) return "this quoted string is never closed (a quote is missing)";
+    return "this quoted string is probably not closed where it should be: it runs on over line " +
+           std::to_string(q.runsOver) + ", which looks like a new field (a quote is missing)";
+  }
+
+  // Depth and size of the document, iteratively (aliases are walked where they point, so the
+  // count also bounds what an alias bomb expands to).
+  void checkShape(const YAML::Node& root) const {
+    std::vector<std::pair<YAML::Node, int>> stack{{root, 1}};
+    std::size_t values = 0;
+    while (!stack.empty()) {
+      const auto [n, depth] = stack.back();
+      stack.pop_back();
+      if (++values > kMaxYamlValues)
+        fail(n.Mark(), "",
+             "the YAML has more than " + std::to_string(kMaxYamlValues) +
+                 " values (aliases expanded; the size limit of the scene reader)");
+      if (!n.IsMap() && !n.IsSequence()) continue;
+      if (depth > kMaxYamlNesting) fail(n.Mark(), "", nestingMessage());
+      for (const auto& item : n) {
+        if (n.IsMap()) {
+          stack.emplace_back(item.first, depth + 1);
+          stack.emplace_back(item.second, depth + 1);
+        } else {
+          stack.emplace_back(item, depth + 1);
+        }
+      }
+    }
   }
 
   void record(const Value& v) {
@@ -223,6 +270,27 @@ class Parser {
     const std::string& s = scalar(v, "a text");
     if (s.empty()) fail(v, "expected a non-empty text");
     return s;
+  }
+
+  // A name (scene, table, object, obstacle, link): a text of at most kMaxNameLength characters.
+  std::string name(const Value& v) {
+    std::string s = text(v);
+    if (s.size() > kMaxNameLength)
+      fail(v, "the name is " + std::to_string(s.size()) + " characters long; the limit is " +
+                  std::to_string(kMaxNameLength));
+    return s;
+  }
+
+  // A list of at most `limit` items, e.g. the objects.
+  std::vector<Value> sequence(const Value& v, int limit, const char* what) {
+    if (v.node.IsSequence() && v.node.size() > static_cast<std::size_t>(limit)) {
+      const YAML::Node extra = v.node[static_cast<std::size_t>(limit)];
+      fail(extra.Mark().is_null() ? v.mark : extra.Mark(),
+           v.path + "[" + std::to_string(limit) + "]",
+           "too many " + std::string(what) + ": " + std::to_string(v.node.size()) +
+               "; the limit is " + std::to_string(limit));
+    }
+    return sequence(v);
   }
 
   double number(const Value& v) {
@@ -313,12 +381,14 @@ class Parser {
 
   std::string domainFile(const Value& v) {
     const fs::path p = resolve(text(v));
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec))
-      fail(v, "the domain file '" + p.string() +
+    // Named for what it is; a FIFO is never opened (that would block until a writer comes).
+    const std::string is = describeNonRegularFile(p.string());
+    if (is == "does not exist")
+      fail(v, "the domain file '" + printable(p.string(), 200) +
                   "' does not exist (relative paths start at the scene file's directory)");
+    if (!is.empty()) fail(v, "the domain file '" + printable(p.string(), 200) + "' " + is);
     std::ifstream in(p);
-    if (!in) fail(v, "the domain file '" + p.string() + "' cannot be read");
+    if (!in) fail(v, "the domain file '" + printable(p.string(), 200) + "' cannot be read");
     return p.string();
   }
 
@@ -390,7 +460,7 @@ class Parser {
   Table table(const Value& v) {
     const Map m = map(v, kTableKeys, "a table: a map");
     Table t;
-    t.name = text(need(m, "name", "the table's name"));
+    t.name = name(need(m, "name", "the table's name"));
     t.size = vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
     t.pose = pose(m, true);
     if (const Value* e = m.get("build_site")) t.buildSite = boolean(*e);
@@ -400,7 +470,7 @@ class Parser {
   Object object(const Value& v) {
     const Map m = map(v, kObjectKeys, "an object: a map");
     Object o;
-    o.name = text(need(m, "name", "the object's name"));
+    o.name = name(need(m, "name", "the object's name"));
     const Value kind = need(m, "kind", "block, cylinder, board or cup");
     const std::string k = text(kind);
     if (!parseObjectKind(k, &o.kind)) {
@@ -438,7 +508,8 @@ class Parser {
   std::vector<RobotLink> robot(const Value& v) {
     const Map m = map(v, kRobotKeys, "the robot: a map");
     std::vector<RobotLink> links;
-    for (const Value& l : sequence(need(m, "links", "the list of links, parents first")))
+    for (const Value& l :
+         sequence(need(m, "links", "the list of links, parents first"), kMaxRobotLinks, "links"))
       links.push_back(link(l));
     return links;
   }
@@ -457,7 +528,7 @@ class Parser {
   RobotLink link(const Value& v) {
     const Map m = map(v, kLinkKeys, "a link: a map");
     RobotLink l;
-    l.name = text(need(m, "name", "the link's name"));
+    l.name = name(need(m, "name", "the link's name"));
     if (const Value* e = m.get("parent")) l.parent = text(*e);
     const Value joint =
         need(m, "joint", "fixed, hinge, prismatic, trans3, transXYPhi, ball or free");
@@ -510,7 +581,7 @@ class Parser {
   Obstacle obstacle(const Value& v) {
     const Map m = map(v, kObstacleKeys, "an obstacle: a map");
     Obstacle o;
-    o.name = text(need(m, "name", "the obstacle's name"));
+    o.name = name(need(m, "name", "the obstacle's name"));
     o.shape = shapeFields(m, true);
     return o;
   }
@@ -599,10 +670,7 @@ Scene parseScene(const std::string& yamlText, const std::string& path) {
 }
 
 Scene loadScene(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw InputError(path, 0, 0, "", "the scene file does not exist or is not a regular file");
-  return parseScene(readFile(path), path);
+  return parseScene(readTextFile(path, kMaxSceneBytes, "the scene file"), path);
 }
 
 }  // namespace lgp::scene

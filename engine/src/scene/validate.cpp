@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "lgp/core/error.hpp"
+#include "lgp/core/input_file.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {
@@ -58,6 +59,13 @@ bool isIdentifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
+}
+
+// lvl<digits>: the logic problem names its depth levels so (levels/symbolic.cpp).
+bool isLevelName(const std::string& lower) {
+  return lower.size() > 3 && lower.compare(0, 3, "lvl") == 0 &&
+         std::all_of(lower.begin() + 3, lower.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 bool isUpright(const Quat& q) { return (q * Vec3::UnitZ()).z() >= 1.0 - kUprightTolerance; }
@@ -144,9 +152,12 @@ class Validator {
       fail(field, std::string(what) +
                       " name starts with a letter and has only letters, "
                       "digits, '_' and '-' (names become PDDL constants and frame names), got '" +
-                      n + "'");
+                      printable(n) + "'");
     const std::string key = lowercase(n);
     if (key == "world") fail(field, "'world' is reserved for the world frame");
+    if (isLevelName(key))
+      fail(field, "the name '" + n +
+                      "' is reserved: lvl0, lvl1, ... are the depth levels of the tower domain");
     auto [it, fresh] = names_.emplace(key, field);
     if (!fresh)
       fail(field, "duplicate name '" + n + "': " + ref(it->second) +
@@ -401,10 +412,9 @@ class Validator {
       for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
       const std::string close = closestMatch(e.link, candidates);
       fail("robot.end_effector.link",
-           scene_.robot.empty()
-               ? "an end effector needs a robot: the scene has no links"
-               : "no link named '" + e.link + "'" +
-                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+           scene_.robot.empty() ? "an end effector needs a robot: the scene has no links"
+                                : "no link named '" + e.link + "'" +
+                                      (close.empty() ? "" : " (did you mean '" + close + "'?)"));
     }
     if (!e.point.allFinite())
       fail("robot.end_effector.point", "the point must be three finite numbers");

@@ -53,9 +53,20 @@ struct Shape {
   double volume() const;
 };
 
+// The limits of a mesh file: the shipped cup is 7 KB and 192 triangles.
+inline constexpr std::size_t kMaxMeshBytes = std::size_t{64} << 20;  // bytes of the file
+inline constexpr std::size_t kMaxMeshTriangles = 1'000'000;          // triangles after import
+
 /// Loads a triangle mesh (any format assimp reads: OBJ, STL, PLY, ...), triangulated, with
-/// vertices joined. Throws lgp::InputError naming the file if it is unreadable or has no
-/// triangles. `scale` multiplies every vertex.
+/// vertices joined. Throws lgp::InputError naming the file if it is not a regular file, is larger
+/// than kMaxMeshBytes, is unreadable, has no triangles, more than kMaxMeshTriangles, or a vertex
+/// that is not finite. `scale` multiplies every vertex.
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, double scale = 1.0);
+
+/// The same for the bytes of a mesh file in memory; `formatHint` is its extension without the
+/// dot ("obj"), `name` names it in messages and in TriangleMesh::source.
+std::shared_ptr<const TriangleMesh> loadMeshFromMemory(const std::string& data,
+                                                       const std::string& formatHint,
+                                                       const std::string& name, double scale = 1.0);
 
 }  // namespace lgp::geom

@@ -107,6 +107,14 @@ class Domain {
   const std::string& fileName() const { return fileName_; }
   void setFileName(std::string f) { fileName_ = std::move(f); }
 
+  /// Where the (define ...), (:types ...) and (:predicates ...) lists start in fileName() ({0, 0}
+  /// where absent or built programmatically), for checks made later (e.g. the tower domain's).
+  struct Sections {
+    SourceLocation define, types, predicates;
+  };
+  const Sections& sections() const { return sections_; }
+  void setSections(const Sections& s) { sections_ = s; }
+
   const std::vector<std::string>& requirements() const { return requirements_; }
   const std::vector<Type>& types() const { return types_; }
   const std::vector<Predicate>& predicates() const { return predicates_; }
@@ -133,6 +141,7 @@ class Domain {
  private:
   std::string name_;
   std::string fileName_;
+  Sections sections_;
   std::vector<std::string> requirements_;
   std::vector<Type> types_;
   std::vector<Predicate> predicates_;
@@ -147,10 +156,13 @@ class Domain {
 /// Parses a domain from PDDL text; `fileName` is used in error messages only.
 /// Throws lgp::InputError for syntax errors (unbalanced parentheses, unexpected tokens), an
 /// unsupported requirement or construct, an unknown predicate, type or constant, a wrong number
-/// of arguments, an undeclared variable, a type clash and a duplicate name.
+/// of arguments, an undeclared variable, a type clash and a duplicate name, and for input beyond
+/// the limits of lgp/logic/limits.hpp (size, nesting, name length, numbers of types, constants,
+/// predicates and actions), naming the limit.
 Domain parseDomain(const std::string& text, const std::string& fileName);
 
-/// Reads and parses a domain file.
+/// Reads and parses a domain file: a regular text file of at most kMaxPddlBytes (a directory,
+/// FIFO or device is named as such and not opened).
 Domain loadDomain(const std::string& path);
 
 /// Lower-case copy (ASCII): how names are compared.

@@ -1,0 +1,34 @@
+# libFuzzer targets for the input readers (docs/fuzzing.md), built with -DLGP_BUILD_FUZZERS=ON
+# under clang into <build>/fuzz/. The whole project is compiled with
+# -fsanitize=fuzzer-no-link,address,undefined (the top-level CMakeLists.txt), so the readers are
+# instrumented for coverage; each target links -fsanitize=fuzzer for libFuzzer's main.
+#
+# The scene and mesh targets link a small library of exactly the sources the scene reader needs
+# (not lgp_engine, which would compile the whole planner with the sanitizers for nothing).
+add_library(lgp_fuzz_scene STATIC
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/load.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/validate.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/scene.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/unclosed_quote.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/geom/mesh.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/geom/shape.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/write.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/kin/model.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/kin/forward.cpp)
+target_include_directories(lgp_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
+target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp)
+
+set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh)
+add_executable(fuzz_scene scene_fuzzer.cpp)
+target_link_libraries(fuzz_scene PRIVATE lgp_fuzz_scene)
+add_executable(fuzz_mesh mesh_fuzzer.cpp)
+target_link_libraries(fuzz_mesh PRIVATE lgp_fuzz_scene)
+add_executable(fuzz_domain domain_fuzzer.cpp)
+target_link_libraries(fuzz_domain PRIVATE lgp_logic)
+add_executable(fuzz_problem problem_fuzzer.cpp)
+target_link_libraries(fuzz_problem PRIVATE lgp_logic)
+foreach(t ${LGP_FUZZERS})
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endforeach()
+add_custom_target(lgp_fuzzers DEPENDS ${LGP_FUZZERS})

@@ -1,0 +1,2 @@
+(define (problem e) (:domain fuzz) (:requirements :strips :typing) (:objects x - thing)
+  (:init) (:goal (and)))

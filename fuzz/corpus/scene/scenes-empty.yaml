@@ -1,0 +1,1 @@
+# Bad scene (test fixture): an empty file
