@@ -51,8 +51,7 @@ case $case in
     # A domain that parses but lacks what the tower problem needs: named with its position.
     sed 's/(movable ?o - object)//; s/(movable ?[a-z0-9]*)//g' "$domain" >"$work/no-movable.pddl"
     expect 2 gen --objects 5 --domain "$work/no-movable.pddl" -o "$out"
-    contains "$work/err" "no-movable.pddl:"
-    contains "$work/err" "'predicates': the tower domain needs a predicate 'movable'"
+    contains "$work/err" "no-movable.pddl:22:3: 'predicates': the tower domain needs a predicate 'movable'"
     nothing_written "lgp gen --domain without 'movable'"
 
     mkdir -p "$work/domains"

@@ -222,13 +222,13 @@ class Parser {
       if (m.get(k)) {
         const int first = where_.locate(fieldPath).first;
         fail(key.Mark(), fieldPath,
-             "duplicate field '" + k + "'" +
+             "duplicate field '" + printable(k) + "'" +
                  (first > 0 ? " (first given at line " + std::to_string(first) + ")" : ""));
       }
       if (std::find(known.begin(), known.end(), k) == known.end()) {
         const std::string close = detail::closestMatch(k, known);
         fail(key.Mark(), fieldPath,
-             "unknown field '" + k + "'" +
+             "unknown field '" + printable(k) + "'" +
                  (close.empty() ? "" : " (did you mean '" + close + "'?)") +
                  "; known fields here: " + joinKeys(known));
       }
@@ -418,7 +418,7 @@ class Parser {
       o.type = ObjectiveType::CupHeight;
     else {
       const std::string close = detail::closestMatch(t, {"tower", "cup_height"});
-      fail(type, "unknown objective type '" + t + "'" +
+      fail(type, "unknown objective type '" + printable(t) + "'" +
                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
                      "; expected tower or cup_height");
     }
@@ -438,7 +438,7 @@ class Parser {
         o.formulation = Formulation::Paper;
       else {
         const std::string close = detail::closestMatch(f, {"stable", "paper"});
-        fail(*e, "unknown formulation '" + f + "'" +
+        fail(*e, "unknown formulation '" + printable(f) + "'" +
                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
                      "; expected stable or paper");
       }
@@ -475,7 +475,7 @@ class Parser {
     const std::string k = text(kind);
     if (!parseObjectKind(k, &o.kind)) {
       const std::string close = detail::closestMatch(k, {"block", "cylinder", "board", "cup"});
-      fail(kind, "unknown object kind '" + k + "'" +
+      fail(kind, "unknown object kind '" + printable(k) + "'" +
                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
                      "; expected block, cylinder, board or cup");
     }
@@ -548,7 +548,7 @@ class Parser {
     }
     if (!found) {
       const std::string close = detail::closestMatch(j, names);
-      fail(joint, "unknown joint type '" + j + "'" +
+      fail(joint, "unknown joint type '" + printable(j) + "'" +
                       (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; expected " +
                       joinKeys(names));
     }
@@ -595,7 +595,7 @@ class Parser {
     const auto it = std::find(names.begin(), names.end(), t);
     if (it == names.end()) {
       const std::string close = detail::closestMatch(t, names);
-      fail(type, "unknown shape type '" + t + "'" +
+      fail(type, "unknown shape type '" + printable(t) + "'" +
                      (close.empty() ? "" : " (did you mean '" + close + "'?)") +
                      "; expected box, cylinder, sphere, capsule or mesh");
     }

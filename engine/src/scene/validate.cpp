@@ -269,7 +269,7 @@ class Validator {
         for (const Table& t : scene_.tables) candidates.push_back(t.name);
         for (const Object& x : scene_.objects) candidates.push_back(x.name);
         const std::string close = closestMatch(o.on, candidates);
-        fail(f, "no table or object named '" + o.on + "'" +
+        fail(f, "no table or object named '" + printable(o.on) + "'" +
                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
       }
     }
@@ -374,7 +374,7 @@ class Validator {
       if (l.parent != "world") {
         auto it = index.find(l.parent);
         if (it == index.end()) {
-          std::string what = "no link named '" + l.parent + "'";
+          std::string what = "no link named '" + printable(l.parent) + "'";
           if (scene_.findTable(l.parent) || scene_.findObject(l.parent))
             what = "'" + l.parent + "' is a table or object, not a robot link";
           std::vector<std::string> candidates{"world"};
@@ -413,7 +413,7 @@ class Validator {
       const std::string close = closestMatch(e.link, candidates);
       fail("robot.end_effector.link",
            scene_.robot.empty() ? "an end effector needs a robot: the scene has no links"
-                                : "no link named '" + e.link + "'" +
+                                : "no link named '" + printable(e.link) + "'" +
                                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
     }
     if (!e.point.allFinite())
@@ -461,7 +461,7 @@ class Validator {
     }
     if (!o.cup.empty()) {
       const Object* c = scene_.findObject(o.cup);
-      if (!c) fail("objective.cup", "no object named '" + o.cup + "'");
+      if (!c) fail("objective.cup", "no object named '" + printable(o.cup) + "'");
       if (c->kind != ObjectKind::Cup)
         fail("objective.cup", "'" + o.cup + "' is a " + objectKindName(c->kind) + ", not a cup");
       return;

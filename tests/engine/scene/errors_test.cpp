@@ -98,10 +98,16 @@ const BadCase kCases[] = {
     {"bad_limits", 39, 16, "robot.links[0].limits.upper",
      "expected a list of 3 numbers (one per coordinate of the trans3 joint), got 2 numbers"},
     {"bad_planner", 55, 13, "planner.rollouts", "expected a positive integer, got '0'"},
-    {"bad_density", 18, 14, "objects[0].density",
-     "the density must be a positive number (kg/m^3)"},
+    {"bad_density", 18, 14, "objects[0].density", "the density must be a positive number (kg/m^3)"},
     {"bad_formulation", 6, 16, "objective.formulation",
      "unknown formulation 'papr' (did you mean 'paper'?); expected stable or paper"},
+    {"reserved_name", 26, 11, "objects[2].name",
+     "the name 'lvl2' is reserved: lvl0, lvl1, ... are the depth levels of the tower domain"},
+    // Was "missing required field 'domain'" at 1:1 (issue 14, item 6).
+    {"unclosed_quote", 2, 7, "", "this quoted string is never closed (a quote is missing)"},
+    {"unclosed_single_quote", 2, 7, "",
+     "this quoted string is probably not closed where it should be: it runs on over line 3, "
+     "which looks like a new field"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, BadScene, ::testing::ValuesIn(kCases),
