@@ -11,6 +11,7 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/scene/overlap.hpp"
+#include "lgp/core/input_file.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {
@@ -61,6 +62,13 @@ bool isIdentifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
+}
+
+// lvl<digits>: the logic problem names its depth levels so (levels/symbolic.cpp).
+bool isLevelName(const std::string& lower) {
+  return lower.size() > 3 && lower.compare(0, 3, "lvl") == 0 &&
+         std::all_of(lower.begin() + 3, lower.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 bool isUpright(const Quat& q) { return (q * Vec3::UnitZ()).z() >= 1.0 - kUprightTolerance; }
@@ -148,9 +156,12 @@ class Validator {
       fail(field, std::string(what) +
                       " name starts with a letter and has only letters, "
                       "digits, '_' and '-' (names become PDDL constants and frame names), got '" +
-                      n + "'");
+                      printable(n) + "'");
     const std::string key = lowercase(n);
     if (key == "world") fail(field, "'world' is reserved for the world frame");
+    if (isLevelName(key))
+      fail(field, "the name '" + n +
+                      "' is reserved: lvl0, lvl1, ... are the depth levels of the tower domain");
     auto [it, fresh] = names_.emplace(key, field);
     if (!fresh)
       fail(field, "duplicate name '" + n + "': " + ref(it->second) +
@@ -262,7 +273,7 @@ class Validator {
         for (const Table& t : scene_.tables) candidates.push_back(t.name);
         for (const Object& x : scene_.objects) candidates.push_back(x.name);
         const std::string close = closestMatch(o.on, candidates);
-        fail(f, "no table or object named '" + o.on + "'" +
+        fail(f, "no table or object named '" + printable(o.on) + "'" +
                     (close.empty() ? "" : " (did you mean '" + close + "'?)"));
       }
     }
@@ -389,7 +400,7 @@ class Validator {
       if (l.parent != "world") {
         auto it = index.find(l.parent);
         if (it == index.end()) {
-          std::string what = "no link named '" + l.parent + "'";
+          std::string what = "no link named '" + printable(l.parent) + "'";
           if (scene_.findTable(l.parent) || scene_.findObject(l.parent))
             what = "'" + l.parent + "' is a table or object, not a robot link";
           std::vector<std::string> candidates{"world"};
@@ -428,7 +439,7 @@ class Validator {
       const std::string close = closestMatch(e.link, candidates);
       fail("robot.end_effector.link",
            scene_.robot.empty() ? "an end effector needs a robot: the scene has no links"
-                                : "no link named '" + e.link + "'" +
+                                : "no link named '" + printable(e.link) + "'" +
                                       (close.empty() ? "" : " (did you mean '" + close + "'?)"));
     }
     if (!e.point.allFinite())
@@ -476,7 +487,7 @@ class Validator {
     }
     if (!o.cup.empty()) {
       const Object* c = scene_.findObject(o.cup);
-      if (!c) fail("objective.cup", "no object named '" + o.cup + "'");
+      if (!c) fail("objective.cup", "no object named '" + printable(o.cup) + "'");
       if (c->kind != ObjectKind::kCup)
         fail("objective.cup", "'" + o.cup + "' is a " + objectKindName(c->kind) + ", not a cup");
       return;

@@ -104,6 +104,13 @@ const BadCase kCases[] = {
     {"bad_density", 18, 14, "objects[0].density", "the density must be a positive number (kg/m^3)"},
     {"bad_formulation", 6, 16, "objective.formulation",
      "unknown formulation 'papr' (did you mean 'paper'?); expected stable or paper"},
+    {"reserved_name", 26, 11, "objects[2].name",
+     "the name 'lvl2' is reserved: lvl0, lvl1, ... are the depth levels of the tower domain"},
+    // Was "missing required field 'domain'" at 1:1 (issue 14, item 6).
+    {"unclosed_quote", 2, 7, "", "this quoted string is never closed (a quote is missing)"},
+    {"unclosed_single_quote", 2, 7, "",
+     "this quoted string is probably not closed where it should be: it runs on over line 3, "
+     "which looks like a new field"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, BadScene, ::testing::ValuesIn(kCases),
