@@ -16,14 +16,52 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(LGP_BUILD_TESTS "Build the test suite" ON)
 option(LGP_BUILD_UI "Build the renderer, the panels and lgp-workbench" ON)
-option(LGP_SANITIZE "Sanitizer to build with: '', 'thread', 'address'" "")
+set(LGP_SANITIZE "" CACHE STRING
+    "Sanitizers to build with: address, undefined, thread, or address and undefined together \
+(address+undefined, address;undefined or address,undefined)")
+option(LGP_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(LGP_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# LGP_SANITIZE: '+', ',' and ';' all separate sanitizer names; each name at most once, from
+# address, undefined and thread, and thread alone (TSan cannot share a process with ASan).
 if(LGP_SANITIZE)
+  string(REGEX REPLACE "[+,;]" ";" lgp_sanitizers "${LGP_SANITIZE}")
+  set(lgp_known_sanitizers address undefined thread)
+  set(lgp_seen_sanitizers "")
+  foreach(name IN LISTS lgp_sanitizers)
+    if(NOT name IN_LIST lgp_known_sanitizers)
+      message(FATAL_ERROR "LGP_SANITIZE='${LGP_SANITIZE}': unknown sanitizer '${name}'; expected "
+                          "address, undefined, thread or address+undefined")
+    endif()
+    if(name IN_LIST lgp_seen_sanitizers)
+      message(FATAL_ERROR "LGP_SANITIZE='${LGP_SANITIZE}': '${name}' is given twice")
+    endif()
+    list(APPEND lgp_seen_sanitizers ${name})
+  endforeach()
+  if(NOT lgp_seen_sanitizers)
+    message(FATAL_ERROR "LGP_SANITIZE='${LGP_SANITIZE}' names no sanitizer; expected address, "
+                        "undefined, thread or address+undefined")
+  endif()
+  list(LENGTH lgp_seen_sanitizers lgp_sanitizer_count)
+  if("thread" IN_LIST lgp_seen_sanitizers AND lgp_sanitizer_count GREATER 1)
+    message(FATAL_ERROR "LGP_SANITIZE='${LGP_SANITIZE}': thread cannot be combined with another "
+                        "sanitizer; build ThreadSanitizer on its own (scripts/tsan.sh)")
+  endif()
+  list(JOIN lgp_seen_sanitizers "," lgp_sanitize_flag)
+  message(STATUS "Sanitizers: ${lgp_sanitize_flag}")
+  add_compile_options(-fsanitize=${lgp_sanitize_flag} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${lgp_sanitize_flag})
+  if("undefined" IN_LIST lgp_seen_sanitizers)
+    # A UBSan finding aborts the process, so the test that reached it fails.
+    add_compile_options(-fno-sanitize-recover=undefined)
+    add_link_options(-fno-sanitize-recover=undefined)
+  endif()
   # ifunc resolvers of function multi-versioning run before the sanitizer runtime is up.
-  add_compile_options(-fsanitize=${LGP_SANITIZE} -fno-omit-frame-pointer -g)
   add_compile_definitions(LGP_NO_MULTIVERSION)
-  add_link_options(-fsanitize=${LGP_SANITIZE})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
