@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs (when missing), configures and builds.
-# Used by scripts/run.sh and scripts/test.sh; safe to run again (incremental).
+# Used by scripts/run.sh and scripts/test.sh; safe to run again (incremental). LGP_WERROR=1:
+# warnings are errors (CI, .ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,5 +28,11 @@ fi
 build_dir="${LGP_BUILD_DIR:-build}"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+# LGP_WERROR=1 (CI): warnings are errors; LGP_WERROR=0 turns it off again; unset: as configured.
+werror=()
+case "${LGP_WERROR:-}" in
+  1) werror=(-DLGP_WERROR=ON) ;;
+  0) werror=(-DLGP_WERROR=OFF) ;;
+esac
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${werror[@]}" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

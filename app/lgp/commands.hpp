@@ -17,5 +17,6 @@ void registerGenCommand(CLI::App& app, Runner& run);     // lgp gen --objects N 
 void registerBenchCommand(CLI::App& app, Runner& run);   // lgp bench nlp|...
 void registerPlanCommand(CLI::App& app, Runner& run);    // lgp plan SCENE.yaml [--json F]
 void registerVerifyCommand(CLI::App& app, Runner& run);  // lgp verify PLAN.json [--json F]
+void registerSoakCommand(CLI::App& app, Runner& run);    // lgp soak --problems N --seed S
 
 }  // namespace lgp::app

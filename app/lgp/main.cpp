@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   lgp::app::registerBenchCommand(app, run);
   lgp::app::registerPlanCommand(app, run);
   lgp::app::registerVerifyCommand(app, run);
+  lgp::app::registerSoakCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -45,3 +45,11 @@ if(TARGET lgp-workbench)
     set_tests_properties(lgp_workbench_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
+
+# `lgp soak` (soak_test.sh, one ctest entry per case): a tiny soak, a time-out finding kept
+# with replayable flags, bad flags.
+foreach(case soak_tiny_passes soak_timeout_is_a_finding soak_bad_flags)
+  add_test(NAME lgp_cli_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:lgp>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_work ${case})
+endforeach()
