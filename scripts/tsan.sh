@@ -31,7 +31,12 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
   -DLGP_SANITIZE=thread -DLGP_BUILD_UI="$ui" -DLGP_WERROR="$werror" \
   -DLGP_TEST_MODULES="$modules" >/dev/null
 targets=(search_test search_alone_test planner_test komo_test io_test)
-[ "$ui" = ON ] && targets+=(workbench_test)
+not_built=()
+if [ "$ui" = ON ]; then
+  # workbench_test only: the renderer's other suites have no threads of their own.
+  targets+=(workbench_test)
+  not_built=(-E '^(render_test|video_test|panels_test)_NOT_BUILT$')
+fi
 cmake --build "$build_dir" -j"$jobs" --target "${targets[@]}"
 
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4\
@@ -41,4 +46,4 @@ export LP_NUM_THREADS=0
 # under kernels whose mmap randomization is too wide for GCC 12's TSan runtime.
 wrap=()
 command -v setarch >/dev/null && setarch "$(uname -m)" -R true 2>/dev/null && wrap=(setarch "$(uname -m)" -R)
-"${wrap[@]}" ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "$@"
+"${wrap[@]}" ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "${not_built[@]}" "$@"
