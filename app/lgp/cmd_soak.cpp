@@ -240,7 +240,7 @@ int soak(const SoakArgs& a) {
   std::fflush(stdout);
   Rng rng(seed);
   Stopwatch clock;
-  int feasible = 0, failing = 0, timeouts = 0;
+  int feasible = 0, infeasible = 0, failing = 0, timeouts = 0;  // the first three: a partition
   double slowest = 0;
   int slowestProblem = 0;
   const int width = static_cast<int>(std::to_string(a.problems).size());
@@ -251,7 +251,8 @@ int soak(const SoakArgs& a) {
     fs::create_directories(dir);
     const Problem p = drawProblem(rng, a);
     const Outcome o = runProblem(exe.string(), p, dir, a.timeout, a.levels);
-    feasible += o.feasible;
+    feasible += o.findings.empty() && o.feasible;
+    infeasible += o.findings.empty() && !o.feasible;
     timeouts += o.timedOut;
     if (o.seconds > slowest) slowest = o.seconds, slowestProblem = i;
     std::printf("%*d/%d  %-52s %s %6.2f s\n", width, i, a.problems, p.label.c_str(),
@@ -280,10 +281,10 @@ int soak(const SoakArgs& a) {
   }
   if (a.workDir.empty()) fs::remove_all(work, ec);
   std::printf(
-      "soak       %d problems, %d with findings; %d feasible, %d not; %d timed out; "
+      "soak       %d problems: %d with findings, %d feasible, %d infeasible; %d timed out; "
       "%.1f s (slowest: problem %d, %.2f s)\n",
-      a.problems, failing, feasible, a.problems - feasible - failing, timeouts, clock.seconds(),
-      slowestProblem, slowest);
+      a.problems, failing, feasible, infeasible, timeouts, clock.seconds(), slowestProblem,
+      slowest);
   return failing > 0 ? 1 : 0;
 }
 

@@ -16,7 +16,7 @@ case $case in
       grep -q -E "^$i/4  [1-6] objects?, cyl [0-9.]+ blk [0-9.]+.*, (guided|mcts|random) t[12] r[1-5] +(feasible|infeasible) " \
         "$work/out" || fail "no line for problem $i: $(cat "$work/out")"
     done
-    grep -q -E "^soak       4 problems, 0 with findings; [0-4] feasible, [0-4] not; 0 timed out" \
+    grep -q -E "^soak       4 problems: 0 with findings, [0-4] feasible, [0-4] infeasible; 0 timed out" \
       "$work/out" || fail "summary: $(cat "$work/out")"
     [ -z "$(ls -A "$work/keep")" ] || fail "a passing soak kept: $(ls "$work/keep")"
     [ -z "$(ls -A "$work/run")" ] || fail "a passing soak left: $(ls "$work/run")"
@@ -27,7 +27,7 @@ case $case in
     grep -q -E "^1/2  .* FINDING " "$work/out" || fail "no finding line: $(cat "$work/out")"
     contains "$work/out" "    lgp gen: timed out after"
     contains "$work/out" "    kept in $work/keep/problem-1"
-    contains "$work/out" "soak       2 problems, 2 with findings; 0 feasible, 0 not; 2 timed out"
+    contains "$work/out" "soak       2 problems: 2 with findings, 0 feasible, 0 infeasible; 2 timed out"
     for i in 1 2; do
       k=$work/keep/problem-$i
       contains "$k/findings.txt" "lgp gen: timed out after"
