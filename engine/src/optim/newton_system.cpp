@@ -12,8 +12,14 @@ void NewtonSystem::setupDense(int n) {
   n_ = n;
   h_dense_.setZero(n, n);
   a_dense_.setZero(n, n);
-  llt_ = Eigen::LLT<MatX>(n);
+  preallocateDenseFactor();
 }
+
+// Sizes the dense factor for n_ without a temporary Eigen::LLT(n), whose move-assignment copies
+// fields that constructor leaves uninitialized (GCC 12's -Wmaybe-uninitialized under the
+// sanitizers). Factorizing the zero matrix stops at the first pivot and leaves the factor's
+// storage at n_ x n_, so later factorizations do not allocate.
+void NewtonSystem::preallocateDenseFactor() { llt_.compute(a_dense_); }
 
 bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>& use_row,
                                const SparseHessian* extra, LinearSolver requested,
@@ -48,7 +54,7 @@ bool NewtonSystem::setupSparse(const SparseJacobian& J, const std::vector<char>&
       h_sparse_ = assembler_.pattern();
       h_dense_.setZero(n_, n_);
       a_dense_.setZero(n_, n_);
-      llt_ = Eigen::LLT<MatX>(n_);
+      preallocateDenseFactor();
       break;
   }
   return true;

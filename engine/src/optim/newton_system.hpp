@@ -44,6 +44,8 @@ class NewtonSystem {
              VecX& delta);
 
  private:
+  void preallocateDenseFactor();
+
   LinearSolver kind_ = LinearSolver::kDense;
   bool sparse_ = false;  // the problem is sparse (H assembled through assembler_)
   int n_ = 0;
