@@ -107,9 +107,12 @@ TEST(Median, OddEvenUnsortedAndEmpty) {
 
 }  // namespace
 // The allocator settings are within glibc's limits (mallopt refuses an M_MMAP_THRESHOLD above
-// 32 MiB on 64-bit systems, silently to a caller that ignores its result).
+// 32 MiB on 64-bit systems, silently to a caller that ignores its result). Under AddressSanitizer
+// or ThreadSanitizer malloc is the sanitizer's, whose mallopt applies nothing and says so.
 TEST(Memory, KeepFreedMemoryIsAccepted) {
-#if defined(__GLIBC__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  EXPECT_FALSE(keepFreedMemory());
+#elif defined(__GLIBC__)
   EXPECT_TRUE(keepFreedMemory());
 #else
   EXPECT_FALSE(keepFreedMemory());
