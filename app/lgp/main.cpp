@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   lgp::app::registerBenchCommand(app, run);
   lgp::app::registerPlanCommand(app, run);
   lgp::app::registerVerifyCommand(app, run);
+  lgp::app::registerSoakCommand(app, run);
   if (const std::optional<std::string> unknown = unknownSubcommand(app, argc, argv)) {
     std::cerr << *unknown << "\n";
     return 2;
