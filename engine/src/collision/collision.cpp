@@ -285,7 +285,47 @@ bool closedPolytope(ccd_pt_t* polytope) {
   return true;
 }
 
-// libccd_extension::__ccdEPA with an expansion limit (kMaxEpaExpansions) and the check above.
+// Whether the origin, which lies on the polytope's boundary to rounding (its nearest feature
+// el is within kTouching), also lies within kTouching of the boundary of the Minkowski
+// difference M = A - B itself: the shapes touch. The depth is at most M's support value h(n) in
+// any unit direction n, so a normal of a face at el (either orientation: the origin's side of a
+// plane through it says nothing) with h(n) <= kTouching proves it. FCL's EPA orients the faces
+// by the origin's side of their planes, and with the origin on a face it expanded across that
+// face and converged on a far one: a table top touching a cylinder's cap face to face got
+// -0.465 m with a horizontal normal instead of 0 with +z.
+bool touchingAt(const void* obj1, const void* obj2, const ccd_t* ccd, const ccd_pt_el_t* el) {
+  if (el->dist > kTouching * kTouching) return false;
+  const ccd_pt_face_t* faces[2] = {nullptr, nullptr};
+  if (el->type == CCD_PT_FACE) {
+    faces[0] = reinterpret_cast<const ccd_pt_face_t*>(el);
+  } else if (el->type == CCD_PT_EDGE) {
+    const auto* e = reinterpret_cast<const ccd_pt_edge_t*>(el);
+    faces[0] = e->faces[0];
+    faces[1] = e->faces[1];
+  } else {
+    return true;  // a vertex of the polytope is a point of M's boundary
+  }
+  for (const ccd_pt_face_t* f : faces) {
+    if (!f) continue;
+    ccd_vec3_t *a, *b, *c, ab, ac, dir;
+    ccdPtFaceVec3(f, &a, &b, &c);
+    ccdVec3Sub2(&ab, b, a);
+    ccdVec3Sub2(&ac, c, a);
+    ccdVec3Cross(&dir, &ab, &ac);
+    if (!(ccdVec3Len2(&dir) > 0)) continue;
+    ccdVec3Normalize(&dir);
+    for (int side = 0; side < 2; ++side) {
+      ccd_support_t w;
+      __ccdSupport(obj1, obj2, &dir, ccd, &w);
+      if (ccdVec3Dot(&w.v, &dir) <= kTouching) return true;
+      ccdVec3Scale(&dir, -CCD_ONE);
+    }
+  }
+  return false;
+}
+
+// libccd_extension::__ccdEPA with an expansion limit (kMaxEpaExpansions), the check above, and
+// touching contacts recognized (touchingAt) rather than expanded across.
 int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* simplex,
         ccd_pt_t* polytope, ccd_pt_el_t** nearest) {
   *nearest = nullptr;
@@ -305,7 +345,7 @@ int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* sim
       ccdx::validateNearestFeatureOfPolytopeBeingEdge(polytope);
       *nearest = ccdPtNearest(polytope);
     }
-    if (expansion == kMaxEpaExpansions) break;
+    if (expansion == kMaxEpaExpansions || touchingAt(obj1, obj2, ccd, *nearest)) break;
     ccd_support_t supp;
     if (ccdx::nextSupport(polytope, obj1, obj2, ccd, *nearest, &supp) != 0) break;
     if (!closedPolytope(polytope)) return -2;
