@@ -11,6 +11,9 @@
 //    points, handled below).
 //  - libccd's GJK distance loop stops too early in symmetric configurations (see gjkDistance);
 //    we use it with the standard termination test instead, and its EPA with an expansion limit.
+//  - GJK reports exactly touching shapes as intersecting, and EPA, which orients faces by the
+//    origin's side of their planes, then expanded across the face through the origin to a far
+//    face (a cylinder standing on a table: -0.465 m instead of 0); our EPA stops there (epa).
 //  - Spheres and capsules enter as a point / segment core plus a radius. GJK and EPA are exact
 //    on polytopes (boxes, mesh hulls, points, segments) but not on curved surfaces: on
 //    cylinders EPA's normal is off by up to ~1e-3, and GJK's by ~1e-3 when the shapes nearly

@@ -1,9 +1,10 @@
-// Face contact: a shape resting flat on another's face, exactly touching and within +-1e-9,
-// +-1e-6 and +-1e-4 m of it. The signed distance must be the gap (continuous through contact)
-// and the normal the face normal; the Jacobian must be that of the gap. A table top met in the
-// levels (box 0.95 x 1.09 x 0.05, a cylinder standing on it) gave -0.465 m at exact contact.
+// Face contact: a shape resting flat on another's face, exactly touching, within one ulp and
+// within +-1e-12 ... +-1e-4 m of it. The signed distance must be the gap (continuous through contact)
+// and the normal the face normal; the Jacobian must be that of the gap. The reported case (issue
+// #14): a table top (box 0.95 x 1.09 x 0.05) with a cylinder standing on it gave -0.465 m.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,8 @@ std::vector<FaceCase> faceCases() {
        Shape::cylinder(0.04, 0.12), 0.06, 0.1, onDisc},
       {"box_on_cylinder", Shape::cylinder(0.25, 0.1), Vec3(0.2, -0.1, 0.05),
        Shape::box(0.06, 0.05, 0.1), 0.05, 0.1, onDisc},
-      {"mesh_on_box", table, tableCentre,
-       Shape::fromMesh(test::boxMesh(Vec3(0.07, 0.09, 0.2))), 0.1, 0.6, onTable},
+      {"mesh_on_box", table, tableCentre, Shape::fromMesh(test::boxMesh(Vec3(0.07, 0.09, 0.2))),
+       0.1, 0.6, onTable},
       {"cylinder_on_mesh", Shape::fromMesh(test::boxMesh(Vec3(0.95, 1.09, 0.05))), tableCentre,
        Shape::cylinder(0.05, 0.2), 0.1, 0.6, onTable},
   };
@@ -57,9 +58,9 @@ constexpr double kNormalTolerance = 1e-5;
 
 // Upper pose for a case, offset and gap; `turn` rotates the upper shape about z.
 Pose upperPose(const FaceCase& c, const Vec2& xy, double gap, double turn) {
-  return Pose(Vec3(c.lowerCentre.x() + xy.x(), c.lowerCentre.y() + xy.y(),
-                   c.top + c.upperHalfHeight + gap),
-              test::axisAngle(turn, Vec3::UnitZ()));
+  return Pose(
+      Vec3(c.lowerCentre.x() + xy.x(), c.lowerCentre.y() + xy.y(), c.top + c.upperHalfHeight + gap),
+      test::axisAngle(turn, Vec3::UnitZ()));
 }
 
 // Both orders (upper as B: normal +z; upper as A: normal -z), the upper shape turned by 0 and
@@ -81,9 +82,9 @@ TEST(FaceContact, DistanceIsTheGapAndNormalTheFaceNormal) {
               upper = Pose(sceneTurn * upper.pos, sceneTurn * upper.rot);
             }
             const std::string where = c.name + " at (" + std::to_string(xy.x()) + ", " +
-                                      std::to_string(xy.y()) + "), turn " +
-                                      std::to_string(turn) + (turnScene ? ", scene turned" : "") +
-                                      ", gap " + std::to_string(gap * 1e6) + " um";
+                                      std::to_string(xy.y()) + "), turn " + std::to_string(turn) +
+                                      (turnScene ? ", scene turned" : "") + ", gap " +
+                                      std::to_string(gap * 1e6) + " um";
             SCOPED_TRACE(where);
             const collision::DistanceResult r = lowerFirst.at(lower, upper);
             EXPECT_NEAR(r.distance, gap, tolerance(gap));
@@ -117,14 +118,47 @@ TEST(FaceContact, CylinderOnTableIsContinuousThroughContact) {
   }
 }
 
-// Away from exact contact the distance is smooth in the translations: its Jacobian w.r.t. both
+// Exact contact and one unit in the last place either side (penetration at rounding level) over
+// a grid of 25 x 25 offsets across the table, the upper shape turned 0 and 0.7 rad: the far-face
+// answers came at 2-7% of such offsets.
+TEST(FaceContact, RoundingLevelContactOverAGridOfOffsets) {
+  const Shape table = Shape::box(0.95, 1.09, 0.05);
+  const Shape uppers[] = {Shape::cylinder(0.05, 0.2), Shape::cylinder(0.3, 0.2),
+                          Shape::box(0.08, 0.1, 0.2),
+                          Shape::fromMesh(test::boxMesh(Vec3(0.07, 0.09, 0.2)))};
+  for (const Shape& upper : uppers) {
+    test::PairScene scene(table, upper);
+    for (double z : {0.7, std::nextafter(0.7, 1.0), std::nextafter(0.7, 0.0)}) {
+      int wrong = 0;
+      for (int i = 0; i <= 24; ++i) {
+        for (int j = 0; j <= 24; ++j) {
+          for (double turn : {0.0, 0.7}) {
+            const Vec3 centre(-0.36 + 0.03 * i, -0.42 + 0.035 * j, z);
+            const collision::DistanceResult r =
+                scene.at(Pose(Vec3(0, 0, 0.575), Quat::Identity()),
+                         Pose(centre, test::axisAngle(turn, Vec3::UnitZ())));
+            const bool ok = std::abs(r.distance) <= 1e-9 &&
+                            (r.normal - Vec3::UnitZ()).norm() < kNormalTolerance;
+            if (!ok && ++wrong <= 3)
+              ADD_FAILURE() << geom::shapeTypeName(upper.type) << " at " << centre.transpose()
+                            << ", turn " << turn << ": distance " << r.distance << ", normal "
+                            << r.normal.transpose();
+          }
+        }
+      }
+      EXPECT_EQ(wrong, 0) << geom::shapeTypeName(upper.type) << " at height " << z;
+    }
+  }
+}
+
+// The distance is smooth in the translations, through contact too: its Jacobian w.r.t. both
 // shapes' positions is (0, 0, -1, 0, 0, 1) by finite differences (the distance is the gap).
 // Rotations about x or y are a kink at face contact (an edge dips), so they are not compared.
 TEST(FaceContact, JacobianOfTranslationsMatchesFiniteDifferences) {
   for (const FaceCase& c : faceCases()) {
     test::PairScene scene(c.lower, c.upper);
     for (const Vec2& xy : c.offsets) {
-      for (double gap : {1e-4, -1e-4, 1e-3, -1e-3}) {
+      for (double gap : {0.0, 1e-4, -1e-4, 1e-3, -1e-3}) {
         SCOPED_TRACE(c.name + " gap " + std::to_string(gap));
         const VecX q0 = test::PairScene::configuration(Pose(c.lowerCentre, Quat::Identity()),
                                                        upperPose(c, xy, gap, 0.3));
