@@ -1,7 +1,8 @@
-// Face contact: a shape resting flat on another's face, exactly touching, within one ulp and
-// within +-1e-12 ... +-1e-4 m of it. The signed distance must be the gap (continuous through contact)
-// and the normal the face normal; the Jacobian must be that of the gap. The reported case (issue
-// #14): a table top (box 0.95 x 1.09 x 0.05) with a cylinder standing on it gave -0.465 m.
+// Face contact: a shape resting flat on another's face, exactly touching, one ulp either side,
+// and +-1e-12 ... +-1e-4 m from it. The signed distance must be the gap (continuous through
+// contact) and the normal the face normal; the Jacobian must be that of the gap. The reported
+// case (issue #14): a table top (box 0.95 x 1.09 x 0.05) with a cylinder standing on it gave
+// -0.465 m.
 #include <gtest/gtest.h>
 
 #include <cmath>
