@@ -50,7 +50,7 @@ std::vector<Overlap> overlaps(const std::vector<planner::Body>& bodies, double t
     const geom::Shape shape = b.shape == geom::ShapeType::kCylinder
                                   ? geom::Shape::cylinder(b.size.x(), b.size.y())
                                   : geom::Shape::box(b.size.x(), b.size.y(), b.size.z());
-    f.shapes.push_back({shape, Pose::identity()});
+    f.shapes.push_back({shape, Pose()});  // identity
     km.addFrame(std::move(f));
   }
   kin::Data kd(km);

@@ -152,10 +152,22 @@ SExpr parseSExpr(std::string_view text, const std::string& fileName) {
 }
 
 std::string describe(const SExpr& e) {
-  if (!e.isList) return "'" + printable(e.text) + "'";
-  if (e.items.empty()) return "'()'";
-  if (e.items[0].isSymbol()) return "'(" + printable(e.items[0].text) + " ...)'";
-  return "'(( ...) ...)'";
+  // Appended, not `"'" + printable(...) + "'"`: GCC 12 warns falsely on that (-Wrestrict,
+  // its bug 105329), and CI builds with warnings as errors.
+  std::string out = "'";
+  if (!e.isList) {
+    out += printable(e.text);
+  } else if (e.items.empty()) {
+    out += "()";
+  } else if (e.items[0].isSymbol()) {
+    out += "(";
+    out += printable(e.items[0].text);
+    out += " ...)";
+  } else {
+    out += "(( ...) ...)";
+  }
+  out += "'";
+  return out;
 }
 
 std::vector<TypedName> parseTypedList(const std::string& file, const SExpr& list, size_t begin,

@@ -32,7 +32,7 @@ std::string playingAction(const UiState& ui) {
 // One action of a list, marked when the clip plays it.
 // Long actions wrap at spaces under their text, not under the number.
 void actionLine(std::size_t number, const std::string& action, const std::string& playing) {
-  char head[16];
+  char head[32];
   std::snprintf(head, sizeof head, "%2zu. ", number);
   const float indent = ImGui::CalcTextSize(head).x;
   if (!playing.empty() && action == playing)
