@@ -112,7 +112,7 @@ EOF2
     # the search's one check of its options, reported under the flag that set the field
     expect 2 plan "$tower3" --threads 300
     contains "$work/err" "'--threads': threads must be in 1..256, got 300 (--threads 0: all cores)"
-    expect 2 plan "$tower3" --rollout-stop 1
+    expect 2 plan "$tower3" --mode mcts --rollout-stop 1
     contains "$work/err" "'--rollout-stop': rolloutStop must be in [0, 1), got 1.000000"
     expect 2 plan "$tower3" --json "$work/no/such/dir/plan.json"
     nothing_written "unwritable output"
