@@ -218,8 +218,8 @@ int plan(const PlanArgs& a) {
   if (a.levels < 1 || a.levels > 3)
     throw InputError("--levels", "1, 2 or 3 expected, got " + std::to_string(a.levels));
   if (a.refineTop < 1)
-    throw InputError("--refine-top", "a positive integer is expected, got " +
-                                         std::to_string(a.refineTop));
+    throw InputError("--refine-top",
+                     "a positive integer is expected, got " + std::to_string(a.refineTop));
   checkOutputDirectory(a.json, "--json");  // before the search, not after it
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
@@ -244,15 +244,19 @@ int plan(const PlanArgs& a) {
   std::printf("search     %d iterations (stopped: %s), %d nodes, %lld cache hits, %.3f s\n",
               c.iterations, search::stopReasonName(report.stop), c.nodes,
               static_cast<long long>(c.cacheHits), c.seconds);
+  if (report.stop == search::StopReason::kSeconds)
+    std::printf("budget     the time budget of %g s ran out: %d solve%s stopped unfinished%s\n",
+                options.seconds, c.interrupted, c.interrupted == 1 ? "" : "s",
+                c.interrupted > 0 ? " (discarded)" : "");
   const search::LevelCounters& l1 = c.levels[0];
   std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", l1.evaluations,
               l1.feasible, ms(l1.medianSeconds).c_str(), ms(l1.maxSeconds).c_str());
   for (int level : {2, 3}) {
     const search::LevelCounters& n = c.levels[static_cast<size_t>(level - 1)];
     if (n.evaluations > 0)
-      std::printf("level %d    %d solve%s (%d feasible), median %s, max %s\n", level,
-                  n.evaluations, n.evaluations == 1 ? "" : "s", n.feasible,
-                  ms(n.medianSeconds).c_str(), ms(n.maxSeconds).c_str());
+      std::printf("level %d    %d solve%s (%d feasible), median %s, max %s\n", level, n.evaluations,
+                  n.evaluations == 1 ? "" : "s", n.feasible, ms(n.medianSeconds).c_str(),
+                  ms(n.maxSeconds).c_str());
   }
   const search::Candidate* best =
       planIndex >= 0 ? &report.candidates[static_cast<size_t>(planIndex)] : nullptr;

@@ -19,7 +19,11 @@ namespace lgp::planner {
 search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double seconds) {
   search::Level1Result e;
   const optim::Termination t = r.report.termination;
-  if (r.feasible) {
+  if (t == optim::Termination::kCancelled) {
+    e.status = search::LevelStatus::kInfeasible;
+    e.interrupted = true;
+    e.reason = "stopped unfinished (the time budget ran out or the search was paused)";
+  } else if (r.feasible) {
     e.status = search::LevelStatus::kFeasible;
   } else if (t == optim::Termination::kNumericalFailure || t == optim::Termination::kInvalidInput) {
     e.status = search::LevelStatus::kFailed;
@@ -47,6 +51,19 @@ search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double 
   return e;
 }
 
+namespace {
+
+search::Level1Result interruptedResult(double seconds) {
+  search::Level1Result e;
+  e.status = search::LevelStatus::kInfeasible;
+  e.interrupted = true;
+  e.reason = "not started: the time budget ran out or the search was paused";
+  e.seconds = seconds;
+  return e;
+}
+
+}  // namespace
+
 optim::Options searchEndSpaceSolverOptions() {
   optim::Options o = levels::defaultEndSpaceSolverOptions();
   o.recordTrace = false;
@@ -65,11 +82,21 @@ search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Proble
           throw std::invalid_argument("level1Evaluator: asked for level " +
                                       std::to_string(request.level));
         Stopwatch clock;
+        if (request.shouldStop()) return interruptedResult(clock.seconds());
         const levels::Structure structure =
             levels::structureFromState(scene, problem, request.finalState);
         Rng rng(request.seed);
+        // The request's deadline and cancel flag end the solve after the Newton iteration that
+        // sees them (optim::Termination::kCancelled): the slack of a budget is one iteration.
+        optim::Options o = solverOptions;
+        o.callback = [&request, inner = solverOptions.callback](const optim::IterationRecord& it) {
+          const optim::CallbackResult r = inner ? inner(it) : optim::CallbackResult::kContinue;
+          if (r == optim::CallbackResult::kContinue && request.shouldStop())
+            return optim::CallbackResult::kCancel;
+          return r;
+        };
         const levels::EndSpaceResult r =
-            levels::solveEndSpace(scene, structure, solverOptions, rng, endSpaceOptions);
+            levels::solveEndSpace(scene, structure, o, rng, endSpaceOptions);
         return fromEndSpaceResult(r, clock.seconds());
       };
 }

@@ -60,6 +60,7 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   evaluator_ = evaluator(*scene_, *problem_);
   model_ = sceneModel(*scene_);
   mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
+  mcts_->setInterrupt(&cancelSolves_);
   refineOptions_ = options_.refine;
   publish();  // the idle snapshot, before any reader can ask
   // Both threads at the search's niceness (taken at construction; 0 unless the workbench lowers
@@ -84,6 +85,7 @@ Planner::~Planner() {
     std::lock_guard<std::mutex> lock(commandMutex_);
     quit_ = true;
   }
+  cancelSolves_ = true;
   interrupt_ = true;
   commandCv_.notify_all();
   thread_.join();
@@ -99,6 +101,10 @@ Planner::~Planner() {
 void Planner::push(Command c) {
   {
     std::lock_guard<std::mutex> lock(commandMutex_);
+    // Pause, Stop and Reset do not wait for the solves in flight (they are solved again on
+    // resume); other commands (options, refinement results) let them finish.
+    using K = Command::Kind;
+    if (c.kind == K::kPause || c.kind == K::kStop || c.kind == K::kReset) cancelSolves_ = true;
     commands_.push_back(std::move(c));
   }
   interrupt_ = true;
@@ -157,6 +163,7 @@ void Planner::loop() {
       if (quit_) return;
       batch.swap(commands_);
       interrupt_ = false;
+      cancelSolves_ = false;
     }
     try {
       for (const Command& c : batch) apply(c);
@@ -443,6 +450,7 @@ void Planner::fail(const std::string& message) {
   // later reset() finds a consistent object. The failed snapshot keeps the last good tree.
   try {
     mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
+    mcts_->setInterrupt(&cancelSolves_);
   } catch (...) {
     // options_ were valid when set; nothing sensible is left to do but report the failure
   }

@@ -148,6 +148,7 @@ struct Mcts::Job {
   int slot = -1;             // cache slot (-1: not cached)
   bool cacheHit = false;     // the slot was made by an earlier job
   bool inlineResult = false;
+  int drop = -1;                     // simplification: the index of the action it drops
   Level1Result result;               // computed inline (threads == 1)
   std::future<Level1Result> future;  // computed on the pool
 };
@@ -178,6 +179,9 @@ struct Mcts::Impl {
   double vmax = -std::numeric_limits<double>::infinity();
   double secondsBefore = 0.0;  // of earlier run() calls
   const Stopwatch* runClock = nullptr;
+  // Of the current run(): when Options::seconds runs out (what requests carry).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const std::atomic<bool>* interrupt = nullptr;  // setInterrupt()
   int sinceImprovement = 0;  // iterations in a row that did not improve the best
   bool boundReached = false;
   Simplification simplification;
@@ -215,6 +219,8 @@ Mcts::~Mcts() {
     impl_->pool.reset();
   }
 }
+
+void Mcts::setInterrupt(const std::atomic<bool>* flag) { impl_->interrupt = flag; }
 
 void Mcts::setOptions(const Options& options) {
   std::string why;
@@ -256,7 +262,9 @@ void Mcts::reset() {
   candidates_.clear();
   lastStop_ = StopReason::kNone;
   auto pool = std::move(impl_->pool);
+  const std::atomic<bool>* interrupt = impl_->interrupt;
   impl_ = std::make_unique<Impl>(problem_);
+  impl_->interrupt = interrupt;
   tree_.node(0).stateHash = impl_->root.hash();
   if (options_.threads == oldThreads) impl_->pool = std::move(pool);
   if (options_.threads > 1 && !impl_->pool)
@@ -294,6 +302,7 @@ Report Mcts::report() const {
   m << stopReasonName(lastStop_) << ": " << r.counters.iterations << " iterations, "
     << r.counters.levels[0].evaluations << " level-1 solves, " << r.counters.cacheHits
     << " cache hits";
+  if (r.counters.interrupted > 0) m << ", " << r.counters.interrupted << " stopped unfinished";
   if (const Candidate* b = r.best())
     m << "; best score " << b->levels.level1.score
       << (b->levels.level1.feasible() ? "" : " (infeasible)");
@@ -520,6 +529,8 @@ void Mcts::dispatch(Job& job) {
     request.actionTexts.push_back(logic::toString(problem_, a));
   request.finalState = job.finalState;
   request.seed = evaluationSeed(options_.seed, job.finalState.hash());
+  request.deadline = s.deadline;
+  request.cancel = s.interrupt;
   if (s.pool) {
     job.future = s.pool->submit([this, request = std::move(request)] { return evaluate(request); });
   } else {
@@ -562,6 +573,7 @@ bool Mcts::submitSimplification(Job& job) {
     }
     if (!applicable) continue;
     job.simplification = true;
+    job.drop = drop;
     job.iteration = sim.iteration;
     job.target = sim.hash;
     job.finalState = state;
@@ -650,8 +662,21 @@ void Mcts::backup(Job& job) {
     // the slot is ready.
     assert(cache_.ready(job.slot));
     e = cache_.result(job.slot);
+    if (e.interrupted) {
+      discard(job);
+      return;
+    }
   } else {
     e = job.inlineResult ? std::move(job.result) : job.future.get();
+    if (e.interrupted) {
+      // Cache hits already dispatched read the slot (and are discarded too); new lookups miss.
+      if (job.slot >= 0) {
+        cache_.fulfil(job.slot, e);
+        cache_.forget(job.finalState);
+      }
+      discard(job);
+      return;
+    }
     LevelCounters& counted = counters_.levels[level];
     if (!job.simplification) {
       ++counted.evaluations;
@@ -741,6 +766,31 @@ void Mcts::backup(Job& job) {
   followBest();
 }
 
+// An interrupted evaluation (the deadline or the interrupt flag): as if its job had not been
+// submitted, but for the unvisited tree nodes its rollout added. A simplification tries the same
+// drop again at the next run().
+void Mcts::discard(Job& job) {
+  ++counters_.interrupted;
+  if (job.simplification) {
+    Simplification& sim = impl_->simplification;
+    sim.inFlight = false;
+    --counters_.simplifications;
+    if (job.target == sim.hash) {
+      sim.active = true;
+      sim.next = std::max(sim.next, job.drop);
+    }
+    return;
+  }
+  for (int id : job.path) --tree_.node(id).inFlight;
+  if (job.cacheHit) --counters_.cacheHits;
+  --counters_.rollouts;
+  counters_.rolloutSteps -= job.rolloutSteps;
+}
+
+bool Mcts::interrupted() const {
+  return impl_->interrupt && impl_->interrupt->load(std::memory_order_relaxed);
+}
+
 // Why the search must not start another iteration, or kNone. `submitted`: iterations this run()
 // has started; `iterations`: the most it may start (< 0: no limit); `elapsed`: seconds of all
 // run() calls.
@@ -762,6 +812,13 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
   Stopwatch clock;
   s.runClock = &clock;
   const size_t window = s.pool ? static_cast<size_t>(2 * s.pool->threads()) : 1;
+  // The time budget reaches into the evaluations: each request carries this deadline.
+  const double left = options_.seconds - s.secondsBefore;
+  s.deadline = std::chrono::steady_clock::time_point::max();
+  if (std::isfinite(left) && left < 1e9)
+    s.deadline = std::chrono::steady_clock::now() +
+                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(std::max(0.0, left)));
   int submitted = 0;
   StopReason reason = StopReason::kNone;
   auto finish = [&] {
@@ -773,13 +830,18 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
       while (s.pending.size() < window) {
         // The simplification goes first; a pause leaves it to the next run(), so that a run
         // split into several calls does the same work in the same order.
-        if (reason == StopReason::kNone || endsSearch(reason)) {
+        if (reason == StopReason::kNone && interrupted()) reason = StopReason::kStopped;
+        // The simplification too stops at the time budget (the plan is then not a fixed point).
+        const bool inTime = s.secondsBefore + clock.seconds() < options_.seconds;
+        if ((reason == StopReason::kNone || endsSearch(reason)) && inTime) {
           s.pending.emplace_back();
           if (submitSimplification(s.pending.back())) continue;
           s.pending.pop_back();
         }
         if (reason == StopReason::kNone)
           reason = budgetReason(submitted, iterations, s.secondsBefore + clock.seconds());
+        if (!inTime && endsSearch(reason) && s.simplification.active)
+          reason = StopReason::kSeconds;  // the budget cut the simplification short
         if (reason != StopReason::kNone) break;
         s.pending.emplace_back();
         s.pending.back().iteration = counters_.iterations + s.pendingSearch;

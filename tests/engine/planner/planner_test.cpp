@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/search/search_fixtures.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/levels/inspect.hpp"
 #include "lgp/logic/ground_action.hpp"
@@ -213,6 +214,91 @@ TEST(Planner, PauseHoldsAndStartResumes) {
   EXPECT_EQ(s->state, RunState::kFinished);
   EXPECT_EQ(s->message, "stopped");
   expectConsistent(*s);
+}
+
+// Solver options whose every Newton iteration sleeps 100 ms and whose steps are bounded by 1e-6
+// (the bound never grows): a solve runs to maxIterations unless something stops it.
+optim::Options slowSolverOptions(int ms) {
+  optim::Options o = searchEndSpaceSolverOptions();
+  o.maxStep = 1e-6;
+  o.stepIncrease = 1.0;
+  o.infeasibleStallIterations = 1000;
+  if (ms > 0)
+    o.callback = [ms](const optim::IterationRecord&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+      return optim::CallbackResult::kContinue;
+    };
+  return o;
+}
+
+// Polls (no snapshot is published while a solve runs).
+template <class F>
+void waitUntil(F done) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeout);
+  while (!done() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(done());
+}
+
+// Pause and the time budget do not wait for a solve in flight: with solves that take at least
+// 10x the bound asserted, Pause holds and a 0.3 s budget finishes within the bound, nothing
+// evaluated (the interrupted solves are discarded, not backed up as infeasible).
+TEST(PlannerTimeBudget, PauseAndTheBudgetStopASolveInFlight) {
+  const double bound = 2.0;  // s: the budget, one 100 ms iteration, a loaded machine
+  {
+    const search::test::TowerScene t;
+    const search::Evaluator fast = level1Evaluator(t.scene, *t.problem, slowSolverOptions(0));
+    for (const logic::State& s : t.terminalStates())
+      ASSERT_GE(fast(search::test::request(s, 1)).solverIterations * 0.1, 10 * bound);
+  }
+  auto started = std::make_shared<std::atomic<int>>(0);
+  auto interrupted = std::make_shared<std::atomic<int>>(0);
+  EvaluatorFactory slow = [started, interrupted](const scene::Scene& sc,
+                                                 const logic::Problem& problem) {
+    search::Evaluator inner = level1Evaluator(sc, problem, slowSolverOptions(100));
+    return [inner, started, interrupted](const search::EvaluationRequest& r) {
+      ++*started;
+      search::Level1Result e = inner(r);
+      if (e.interrupted) ++*interrupted;
+      return e;
+    };
+  };
+  using Clock = std::chrono::steady_clock;
+  {
+    Planner p(tower3(), randomOptions(1000), slow);
+    p.start();
+    waitUntil([&] { return started->load() > 0; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const auto t0 = Clock::now();
+    p.pause();
+    auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), bound);
+    ASSERT_EQ(s->state, RunState::kPaused) << s->message;
+    EXPECT_EQ(s->counters.iterations, 0);
+    EXPECT_TRUE(s->candidates.empty());
+    EXPECT_GE(interrupted->load(), 1);
+    // Start solves the interrupted state again; Stop does not wait for it either.
+    const int before = started->load();
+    p.start();
+    waitUntil([&] { return started->load() > before; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const auto t1 = Clock::now();
+    p.stop();
+    s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t1).count(), bound);
+    EXPECT_EQ(s->message, "stopped");
+  }
+  Options o = randomOptions(1000);
+  o.search.seconds = 0.3;
+  Planner p(tower3(), o, slow);
+  const auto t0 = Clock::now();
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), bound);
+  ASSERT_EQ(s->state, RunState::kFinished) << s->message;
+  EXPECT_EQ(s->stop, search::StopReason::kSeconds);
+  EXPECT_TRUE(s->candidates.empty());
+  EXPECT_EQ(s->counters.iterations, 0);
 }
 
 TEST(Planner, ResetAndOptions) {

@@ -412,6 +412,120 @@ TEST(Tower3, SecondsBudgetStopsTheSearch) {
   EXPECT_GE(search.counters().seconds, 0.2);
 }
 
+// Solver options whose every Newton iteration sleeps `ms` and whose steps are bounded by 1e-6
+// (the bound never grows): one solve runs to maxIterations, (its iterations) x ms, unless
+// something stops it.
+optim::Options slowSolverOptions(int ms) {
+  optim::Options o = planner::searchEndSpaceSolverOptions();
+  o.maxStep = 1e-6;
+  o.stepIncrease = 1.0;
+  o.infeasibleStallIterations = 1000;
+  o.callback = [ms](const optim::IterationRecord&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    return optim::CallbackResult::kContinue;
+  };
+  return o;
+}
+
+// The time budget reaches into a solve in flight: a search whose one solve takes far longer
+// than its budget returns within the budget and one Newton iteration, and the unfinished solve
+// becomes no candidate (nothing evaluated), on the search thread and on the pool alike.
+TEST(TimeBudget, StopsASolveInFlight) {
+  TowerScene t;
+  // The same solve, not slowed: it runs this many iterations; slowed by 100 ms each it would take
+  // at least 10x the bound asserted below.
+  optim::Options fast = slowSolverOptions(0);
+  fast.callback = nullptr;
+  const logic::State full = [&] {
+    std::vector<logic::State> all = t.terminalStates();
+    return *std::max_element(all.begin(), all.end(), [](const auto& a, const auto& b) {
+      return a.atoms().size() < b.atoms().size();
+    });
+  }();
+  const Level1Result reference =
+      planner::level1Evaluator(t.scene, *t.problem, fast)(test::request(full, 1));
+  const double bound = 2.0;  // s: the budget (0.2 s), one iteration (0.1 s), a loaded machine
+  ASSERT_GE(reference.solverIterations * 0.1, 10 * bound) << reference.termination;
+
+  for (int threads : {1, 2}) {
+    Options o = tower3Options(Mode::kRandom, 1000);
+    o.seconds = 0.2;
+    o.threads = threads;
+    o.maxDepth = 100;
+    Mcts search(*t.problem, planner::level1Evaluator(t.scene, *t.problem, slowSolverOptions(100)),
+                o);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(search.run(), StopReason::kSeconds);
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(took, bound) << threads << " threads";
+    const Report r = search.report();
+    EXPECT_TRUE(r.candidates.empty()) << threads << " threads";
+    EXPECT_EQ(r.counters.iterations, 0);
+    EXPECT_EQ(r.counters.levels[0].evaluations, 0);
+    EXPECT_GE(r.counters.interrupted, 1);
+    EXPECT_NE(r.message.find("stopped unfinished"), std::string::npos) << r.message;
+  }
+}
+
+// A request whose deadline has passed is not solved; one cancelled mid-solve is reported as
+// interrupted and infeasible, never feasible.
+TEST(TimeBudget, EvaluatorReportsAnInterruptedSolve) {
+  TowerScene t;
+  const logic::State s = t.terminalStates().front();
+  EvaluationRequest late = test::request(s, 1);
+  late.deadline = std::chrono::steady_clock::now();
+  const Level1Result e = t.evaluator()(late);
+  EXPECT_TRUE(e.interrupted);
+  EXPECT_FALSE(e.feasible());
+  EXPECT_EQ(e.solverIterations, 0);
+
+  std::atomic<bool> cancel{false};
+  EvaluationRequest paused = test::request(s, 1);
+  paused.cancel = &cancel;
+  optim::Options o = slowSolverOptions(0);
+  o.callback = [&cancel](const optim::IterationRecord& it) {
+    if (it.iteration == 2) cancel = true;  // a Pause during the third iteration: the last
+    return optim::CallbackResult::kContinue;
+  };
+  const Level1Result c = planner::level1Evaluator(t.scene, *t.problem, o)(paused);
+  EXPECT_TRUE(c.interrupted);
+  EXPECT_FALSE(c.feasible());
+  EXPECT_EQ(c.termination, "cancelled");
+  EXPECT_EQ(c.solverIterations, 3);
+  EXPECT_NE(c.reason.find("stopped unfinished"), std::string::npos) << c.reason;
+}
+
+// The simplification of the best plan stops at the time budget too: on random100, a sequence of
+// about 100 actions, each drop a 50 ms solve that ignores the deadline would take 5 s.
+TEST(TimeBudget, SimplificationStopsAtTheBudget) {
+  TowerScene t("assets/scenes/random100.yaml");
+  std::atomic<int> calls{0};
+  Evaluator synthetic = [&calls](const EvaluationRequest& r) {
+    ++calls;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    Level1Result e;
+    e.status = LevelStatus::kFeasible;
+    e.score = 1.0;  // every shorter sequence is as good: the scan drops action after action
+    e.reward = static_cast<double>(r.actions.size());
+    return e;
+  };
+  Options o = tower3Options(Mode::kRandom, 1);
+  o.seconds = 0.3;
+  Mcts search(*t.problem, synthetic, o);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(search.run(), StopReason::kSeconds);
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Report r = search.report();
+  ASSERT_EQ(r.candidates.size(), 1u);
+  ASSERT_GE(r.candidates.front().actions.size(), 40u);  // simplification was cut short
+  EXPECT_LT(took, 2.0);
+  EXPECT_LT(calls.load(), 20);
+  EXPECT_TRUE(r.candidates.front().levels.level1.feasible());
+  EXPECT_EQ(r.counters.iterations, 1);
+}
+
 TEST(Evaluator, ExceptionPropagatesFromTheSearchThreadAndThePool) {
   TowerScene t;
   for (int threads : {1, 2}) {

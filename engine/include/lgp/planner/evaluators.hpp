@@ -22,7 +22,9 @@ namespace lgp::planner {
 
 /// The level-1 evaluator of a tower scene: levels::structureFromState of the request's final
 /// state, then levels::solveEndSpace with these options (the solver's trace is only recorded if
-/// asked for) and an Rng seeded with the request's seed. Requests of level 2 or 3 are a
+/// asked for) and an Rng seeded with the request's seed. The request's deadline and cancel flag
+/// stop the solve after the current Newton iteration (the result then `interrupted`, never
+/// feasible; solverOptions.callback still runs). Requests of level 2 or 3 are a
 /// programmer error (std::invalid_argument). `scene` and `problem` must outlive the evaluator;
 /// calls from several threads are safe.
 search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Problem& problem,
@@ -34,9 +36,9 @@ search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Proble
 optim::Options searchEndSpaceSolverOptions();
 
 /// A level-1 result, converted from an end-space solve (`seconds` as measured by the caller):
-/// feasible; failed where the solver broke down (numerical failure, invalid input; the reason is
-/// its message); otherwise infeasible, the reason naming the largest violation and the solver's
-/// termination.
+/// interrupted (infeasible) where the solve was cancelled; feasible; failed where the solver broke
+/// down (numerical failure, invalid input; the reason is its message); otherwise infeasible, the
+/// reason naming the largest violation and the solver's termination.
 search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& result, double seconds);
 
 /// Makes the evaluator of final states for a scene and its logic problem (both outlive it).

@@ -147,6 +147,8 @@ class Planner {
   std::vector<Command> commands_;
   bool quit_ = false;
   std::atomic<bool> interrupt_{false};  // a command or quit is waiting: return from run()
+  // Pause, stop, reset or quit is waiting: the solves in flight stop (Mcts::setInterrupt).
+  std::atomic<bool> cancelSolves_{false};
 
   // Publication.
   mutable std::mutex snapshotMutex_;

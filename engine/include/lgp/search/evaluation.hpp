@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -51,6 +53,10 @@ struct LevelResult {
   std::string termination;        // optim::terminationName of the solve ("" when not solved)
   double maxEqViolation = 0.0;    // max |h| of the equalities (scaled units)
   double maxIneqViolation = 0.0;  // max(0, g) of the inequalities (scaled units)
+  /// The evaluation stopped unfinished because the request's deadline passed or its cancel flag
+  /// was set (status kInfeasible: never feasible). Says nothing of the state: the search
+  /// neither backs it up nor caches it.
+  bool interrupted = false;
 
   bool feasible() const { return status == LevelStatus::kFeasible; }
   /// Solved, feasible or not (a result the search can back up).
@@ -94,6 +100,18 @@ struct EvaluationRequest {
   std::uint64_t seed = 0;  // seeds the evaluation's own Rng (the NLP's start noise); the
                            // search derives it from its seed and the final state's hash
                            // (evaluationSeed), so the same state always gets the same seed
+  /// When the search's time budget runs out (time_point::max(): never). An evaluator should
+  /// stop its solve soon after (within one solver iteration) and return a result with
+  /// `interrupted` set.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// Set from any thread to stop the evaluation the same way (a pause); may be null.
+  const std::atomic<bool>* cancel = nullptr;
+
+  /// The deadline has passed or the cancel flag is set.
+  bool shouldStop() const {
+    return (cancel && cancel->load(std::memory_order_relaxed)) ||
+           std::chrono::steady_clock::now() >= deadline;
+  }
 };
 
 /// Evaluates a request of level 1 and returns its result (status feasible, infeasible or

@@ -29,10 +29,14 @@ class EvaluationCache {
   /// Marks a slot ready with its evaluation.
   void fulfil(int slot, Level1Result result);
 
+  /// Drops `state` from the index (an interrupted evaluation: the next lookup misses and solves
+  /// it again); its slot stays readable by the jobs that already hold it.
+  void forget(const logic::State& state) { index_.erase(state); }
+
   bool ready(int slot) const { return slots_[slot].ready; }
   const Level1Result& result(int slot) const { return slots_[slot].result; }
 
-  std::size_t size() const { return slots_.size(); }  // distinct states stored
+  std::size_t size() const { return index_.size(); }  // distinct states stored
   std::size_t capacity() const { return capacity_; }
   std::int64_t hits() const { return hits_; }
   std::int64_t misses() const { return misses_; }

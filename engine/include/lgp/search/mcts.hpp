@@ -182,6 +182,9 @@ struct Counters {
   double firstFeasibleSeconds = -1;  // run() time when the first feasible candidate came, s
   double bestSeconds = -1;           // run() time when the best candidate came, s (-1: none)
   int bestIteration = -1;            // the iteration whose backup made the current best
+  // Evaluations stopped unfinished at the time budget or by the interrupt flag
+  // (Level1Result::interrupted): discarded, neither iterations nor evaluations.
+  int interrupted = 0;
 };
 
 /// What a run did.
@@ -214,6 +217,12 @@ class Mcts {
   /// Exceptions of the evaluator propagate (after the workers have finished their tasks); the
   /// search is then in an unspecified but destructible state.
   StopReason run(int iterations = -1, const ProgressCallback& progress = {});
+
+  /// A flag that another thread sets to pause (a Pause or Stop button; may be null, must
+  /// outlive the search): the evaluations in flight stop within one solver iteration and are
+  /// discarded (a later run() solves them again), no further one starts, and run() returns
+  /// kStopped. The owner clears it before the next run().
+  void setInterrupt(const std::atomic<bool>* flag);
 
   /// Budgets and exploration may change between runs (rollouts, seconds, exploration,
   /// infeasiblePenalty, topK, threads); the other fields take effect only through reset().
@@ -259,6 +268,8 @@ class Mcts {
   void backupSimplification(Job& job, Level1Result e);
   void followBest();
   void backup(Job& job);
+  void discard(Job& job);
+  bool interrupted() const;  // the setInterrupt() flag is set
   bool offerCandidate(const Job& job, Level1Result e, int node);
   StopReason budgetReason(int submitted, int iterations, double elapsed) const;
 
