@@ -17,6 +17,7 @@ endforeach()
 # `lgp plan` and the smoke runs of `lgp bench endspace`, `rollout`, `quality` and `reach`
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
+             plan_time_budget
              bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
              bench_path_smoke)
   add_test(NAME lgp_cli_${case}

@@ -44,6 +44,21 @@ case $case in
     [ "$(json_get "$work/d.json" 'd["search"]["iterations"], d["seed"], d["options"]["threads"]')" = \
       "4 9 1" ] || fail "scene defaults not used: $(json_get "$work/d.json" 'd["options"]')"
     ;;
+  plan_time_budget)
+    # random100's end spaces take 0.1-0.7 s each and simplifying a 100-action rollout takes
+    # about 100 of them: the 1 s budget must stop both (within one Newton iteration) and say so.
+    start=$(date +%s.%N)
+    "$program" plan "$src/assets/scenes/random100.yaml" --mode random --rollouts 1000 --threads 2 \
+      --levels 1 --seconds 1 -q --json "$work/t.json" >"$work/out" 2>"$work/err"
+    got=$?
+    took=$(python3 -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$start" "$(date +%s.%N)")
+    [ "$got" -le 1 ] || fail "lgp plan exited $got; stderr: $(cat "$work/err")"
+    python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 10 else 1)" "$took" \
+      || fail "a 1 s budget took $took s"
+    contains "$work/out" "(stopped: seconds)"
+    contains "$work/out" "budget     the time budget of 1 s ran out: "
+    [ "$(json_get "$work/t.json" 'd["search"]["stop"]')" = seconds ] || fail "stop not seconds"
+    ;;
   plan_same_seed_same_plan)
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/a.json"
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/b.json"
