@@ -263,6 +263,10 @@ int plan(const PlanArgs& a) {
   std::printf("search     %d iterations (stopped: %s), %d nodes, %lld cache hits, %.3f s\n",
               c.iterations, search::stopReasonName(report.stop), c.nodes,
               static_cast<long long>(c.cacheHits), c.seconds);
+  if (report.stop == search::StopReason::kSeconds)
+    std::printf("budget     the time budget of %g s ran out: %d solve%s stopped unfinished%s\n",
+                options.seconds, c.interrupted, c.interrupted == 1 ? "" : "s",
+                c.interrupted > 0 ? " (discarded)" : "");
   const search::LevelCounters& l1 = c.levels[0];
   std::printf("level 1    %d solves (%d feasible), median %s, max %s\n", l1.evaluations,
               l1.feasible, ms(l1.medianSeconds).c_str(), ms(l1.maxSeconds).c_str());

@@ -21,7 +21,11 @@ namespace lgp::planner {
 search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& r, double seconds) {
   search::Level1Result e;
   const optim::Termination t = r.report.termination;
-  if (r.feasible) {
+  if (t == optim::Termination::kCancelled) {
+    e.status = search::LevelStatus::kInfeasible;
+    e.interrupted = true;
+    e.reason = "stopped unfinished (the time budget ran out or the search was paused)";
+  } else if (r.feasible) {
     e.status = search::LevelStatus::kFeasible;
   } else if (t == optim::Termination::kNumericalFailure || t == optim::Termination::kInvalidInput) {
     e.status = search::LevelStatus::kFailed;
@@ -66,6 +70,15 @@ void rejectOverlaps(const scene::OverlapChecker& overlaps, const levels::Structu
   e.reason = line;
 }
 
+search::Level1Result interruptedResult(double seconds) {
+  search::Level1Result e;
+  e.status = search::LevelStatus::kInfeasible;
+  e.interrupted = true;
+  e.reason = "not started: the time budget ran out or the search was paused";
+  e.seconds = seconds;
+  return e;
+}
+
 }  // namespace
 
 optim::Options searchEndSpaceSolverOptions() {
@@ -87,11 +100,21 @@ search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Proble
       throw std::invalid_argument("level1Evaluator: asked for level " +
                                   std::to_string(request.level));
     Stopwatch clock;
+    if (request.shouldStop()) return interruptedResult(clock.seconds());
     const levels::Structure structure =
         levels::structureFromState(scene, problem, request.finalState);
     Rng rng(request.seed);
+    // The request's deadline and cancel flag end the solve after the Newton iteration that
+    // sees them (optim::Termination::kCancelled): the slack of a budget is one iteration.
+    optim::Options o = solverOptions;
+    o.callback = [&request, inner = solverOptions.callback](const optim::IterationRecord& it) {
+      const optim::CallbackResult r = inner ? inner(it) : optim::CallbackResult::kContinue;
+      if (r == optim::CallbackResult::kContinue && request.shouldStop())
+        return optim::CallbackResult::kCancel;
+      return r;
+    };
     const levels::EndSpaceResult r =
-        levels::solveEndSpace(scene, structure, solverOptions, rng, endSpaceOptions);
+        levels::solveEndSpace(scene, structure, o, rng, endSpaceOptions);
     search::Level1Result e = fromEndSpaceResult(r, clock.seconds());
     if (e.feasible()) rejectOverlaps(*overlaps, structure, e);
     return e;
