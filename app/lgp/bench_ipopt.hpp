@@ -12,18 +12,18 @@ namespace lgp::app {
 
 struct IpoptSettings {
   double constraintTolerance = 1e-6;  // constr_viol_tol
-  double tolerance = 1e-6;             // tol (IPOPT's scaled optimality error)
+  double tolerance = 1e-6;            // tol (IPOPT's scaled optimality error)
   int maxIterations = 3000;           // max_iter
 };
 
 struct IpoptResult {
-  std::string status;          // IPOPT's ApplicationReturnStatus, e.g. "Solve_Succeeded"
-  bool succeeded = false;      // Solve_Succeeded or Solved_To_Acceptable_Level
-  double seconds = 0.0;        // wall time of OptimizeTNLP
-  int iterations = 0;          // IPOPT iterations
-  double cost = 0.0;           // sum f + sum sos^2 at the solution
+  std::string status;         // IPOPT's ApplicationReturnStatus, e.g. "Solve_Succeeded"
+  bool succeeded = false;     // Solve_Succeeded or Solved_To_Acceptable_Level
+  double seconds = 0.0;       // wall time of OptimizeTNLP
+  int iterations = 0;         // IPOPT iterations
+  double cost = 0.0;          // sum f + sum sos^2 at the solution
   double maxViolation = 0.0;  // max over |eq|, max(0, ineq) and bound violations
-  std::string hessian;         // "exact" (problem second derivatives) or "limited-memory"
+  std::string hessian;        // "exact" (problem second derivatives) or "limited-memory"
   VecX x;
 };
 

@@ -200,8 +200,8 @@ int benchNlp(const NlpArgs& a) {
     const Run ours = runOurs(name, a, o);
     bool ok = ours.ok;
     if (std::isfinite(ref.optimalCost))
-      ok = ok && std::abs(ours.cost - ref.optimalCost) <=
-                     1e-5 * std::max(1.0, std::abs(ref.optimalCost));
+      ok = ok &&
+           std::abs(ours.cost - ref.optimalCost) <= 1e-5 * std::max(1.0, std::abs(ref.optimalCost));
     all_ok = all_ok && ok;
 
     json entry = {{"name", name},

@@ -4,9 +4,8 @@
 // 0 success, 1 ran but found nothing feasible / a checked target missed / the plan falls, 2 bad
 // input or usage.
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace lgp::app {
 

@@ -28,7 +28,6 @@ struct VerifyFlags {
   physics::Options options(const std::string& prefix) const;
 };
 
-
 /// Prints one line per free body (displacement, tilt, MOVED) and the verdict line.
 void printVerification(const physics::Report& report, const std::vector<physics::Body>& bodies,
                        const physics::Options& options);

@@ -4,16 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace lgp::test {
 
 /// Central-difference Jacobian of f at x (rows = f(x).size(), cols = x.size()).
-inline Eigen::MatrixXd numericJacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                                       const Eigen::VectorXd& x, double eps = 1e-6) {
+inline Eigen::MatrixXd numericJacobian(
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& x,
+    double eps = 1e-6) {
   const Eigen::VectorXd f0 = f(x);
   Eigen::MatrixXd J(f0.size(), x.size());
   Eigen::VectorXd xp = x, xm = x;

@@ -7,11 +7,16 @@ namespace lgp::geom {
 
 const char* shapeTypeName(ShapeType t) {
   switch (t) {
-    case ShapeType::kBox: return "box";
-    case ShapeType::kCylinder: return "cylinder";
-    case ShapeType::kSphere: return "sphere";
-    case ShapeType::kCapsule: return "capsule";
-    case ShapeType::kMesh: return "mesh";
+    case ShapeType::kBox:
+      return "box";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kSphere:
+      return "sphere";
+    case ShapeType::kCapsule:
+      return "capsule";
+    case ShapeType::kMesh:
+      return "mesh";
   }
   return "?";
 }
@@ -66,11 +71,16 @@ Shape Shape::fromMesh(std::shared_ptr<const TriangleMesh> mesh) {
 
 Vec3 Shape::halfExtents() const {
   switch (type) {
-    case ShapeType::kBox: return 0.5 * size;
-    case ShapeType::kCylinder: return Vec3(size[0], size[0], 0.5 * size[1]);
-    case ShapeType::kSphere: return Vec3::Constant(size[0]);
-    case ShapeType::kCapsule: return Vec3(size[0], size[0], 0.5 * size[1] + size[0]);
-    case ShapeType::kMesh: return mesh->lower().cwiseAbs().cwiseMax(mesh->upper().cwiseAbs());
+    case ShapeType::kBox:
+      return 0.5 * size;
+    case ShapeType::kCylinder:
+      return Vec3(size[0], size[0], 0.5 * size[1]);
+    case ShapeType::kSphere:
+      return Vec3::Constant(size[0]);
+    case ShapeType::kCapsule:
+      return Vec3(size[0], size[0], 0.5 * size[1] + size[0]);
+    case ShapeType::kMesh:
+      return mesh->lower().cwiseAbs().cwiseMax(mesh->upper().cwiseAbs());
   }
   return Vec3::Zero();
 }
@@ -87,28 +97,35 @@ double Shape::bottomDepth() const {
 
 Vec2 Shape::supportHalfExtents() const {
   switch (type) {
-    case ShapeType::kBox: return Vec2(0.5 * size[0], 0.5 * size[1]);
+    case ShapeType::kBox:
+      return Vec2(0.5 * size[0], 0.5 * size[1]);
     // The inscribed square of the top disc: a conservative rectangular support area.
-    case ShapeType::kCylinder: return Vec2::Constant(size[0] * M_SQRT1_2);
+    case ShapeType::kCylinder:
+      return Vec2::Constant(size[0] * M_SQRT1_2);
     case ShapeType::kMesh: {
       const Vec3 lo = mesh->lower(), hi = mesh->upper();
       return Vec2(0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y()));
     }
     // Spheres and capsules have no flat top.
     case ShapeType::kSphere:
-    case ShapeType::kCapsule: return Vec2::Zero();
+    case ShapeType::kCapsule:
+      return Vec2::Zero();
   }
   return Vec2::Zero();
 }
 
 double Shape::volume() const {
   switch (type) {
-    case ShapeType::kBox: return size.prod();
-    case ShapeType::kCylinder: return M_PI * size[0] * size[0] * size[1];
-    case ShapeType::kSphere: return 4.0 / 3.0 * M_PI * std::pow(size[0], 3);
+    case ShapeType::kBox:
+      return size.prod();
+    case ShapeType::kCylinder:
+      return M_PI * size[0] * size[0] * size[1];
+    case ShapeType::kSphere:
+      return 4.0 / 3.0 * M_PI * std::pow(size[0], 3);
     case ShapeType::kCapsule:
       return M_PI * size[0] * size[0] * size[1] + 4.0 / 3.0 * M_PI * std::pow(size[0], 3);
-    case ShapeType::kMesh: return (mesh->upper() - mesh->lower()).prod();
+    case ShapeType::kMesh:
+      return (mesh->upper() - mesh->lower()).prod();
   }
   return 0;
 }

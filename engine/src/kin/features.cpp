@@ -84,7 +84,8 @@ Vec4 quaternion(const Model& model, const Data& data, int frame, Jacobian* J) {
     const std::vector<int>& cols = colsOf(model, frame);
     J->cols = cols;
     J->J.resize(4, static_cast<Eigen::Index>(cols.size()));
-    for (size_t c = 0; c < cols.size(); ++c) J->J.col(c) = quatRate(data.dofAngular.col(cols[c]), q);
+    for (size_t c = 0; c < cols.size(); ++c)
+      J->J.col(c) = quatRate(data.dofAngular.col(cols[c]), q);
   }
   return quatToWxyz(q);
 }

@@ -48,7 +48,9 @@ void forward(const Model& model, Data& d, const VecX& q) {
     const int k = f.joint.qIndex;
     Pose& out = d.pose[i];
     switch (f.joint.type) {
-      case JointType::kFixed: out = pre; break;
+      case JointType::kFixed:
+        out = pre;
+        break;
       case JointType::kHinge: {
         out = pre * Pose::rotation(Quat(Eigen::AngleAxisd(q[k], f.joint.axis)));
         const Vec3 w = pre.rot * f.joint.axis;

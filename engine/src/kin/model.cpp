@@ -10,34 +10,49 @@ namespace lgp::kin {
 
 int jointDim(JointType t) {
   switch (t) {
-    case JointType::kFixed: return 0;
+    case JointType::kFixed:
+      return 0;
     case JointType::kHinge:
-    case JointType::kPrismatic: return 1;
+    case JointType::kPrismatic:
+      return 1;
     case JointType::kTrans3:
-    case JointType::kTransXYPhi: return 3;
-    case JointType::kBall: return 4;
-    case JointType::kFree: return 7;
+    case JointType::kTransXYPhi:
+      return 3;
+    case JointType::kBall:
+      return 4;
+    case JointType::kFree:
+      return 7;
   }
   return 0;
 }
 
 int jointDof(JointType t) {
   switch (t) {
-    case JointType::kBall: return 3;
-    case JointType::kFree: return 6;
-    default: return jointDim(t);
+    case JointType::kBall:
+      return 3;
+    case JointType::kFree:
+      return 6;
+    default:
+      return jointDim(t);
   }
 }
 
 const char* jointTypeName(JointType t) {
   switch (t) {
-    case JointType::kFixed: return "fixed";
-    case JointType::kHinge: return "hinge";
-    case JointType::kPrismatic: return "prismatic";
-    case JointType::kTrans3: return "trans3";
-    case JointType::kTransXYPhi: return "transXYPhi";
-    case JointType::kBall: return "ball";
-    case JointType::kFree: return "free";
+    case JointType::kFixed:
+      return "fixed";
+    case JointType::kHinge:
+      return "hinge";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kTrans3:
+      return "trans3";
+    case JointType::kTransXYPhi:
+      return "transXYPhi";
+    case JointType::kBall:
+      return "ball";
+    case JointType::kFree:
+      return "free";
   }
   return "?";
 }

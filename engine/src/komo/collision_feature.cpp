@@ -39,8 +39,8 @@ class Collision final : public Feature {
       const Pose& pb = cd.worldPose(pair.shapeB);
       const Vec3 gap = pa.pos - pb.pos;
       if (gap.norm() - pair.radii >= margin) continue;
-      const Vec3 reach = pa.rotationMatrix().cwiseAbs() * pair.halfA +
-                         pb.rotationMatrix().cwiseAbs() * pair.halfB;
+      const Vec3 reach =
+          pa.rotationMatrix().cwiseAbs() * pair.halfA + pb.rotationMatrix().cwiseAbs() * pair.halfB;
       if ((gap.cwiseAbs() - reach).maxCoeff() >= margin) continue;
       const double dist = collision::signedDistance(cm, cd, pair.shapeA, pair.shapeB, &r);
       if (!(dist < margin)) {

@@ -83,8 +83,7 @@ std::vector<logic::GroundAction> bottomUpOrder(const scene::Scene& scene,
   const std::vector<Manipulation> m = manipulations(scene, problem, actions);
   logic::State s = problem.initialState();
   for (const logic::GroundAction& a : actions) s = logic::apply(problem, a, s);
-  const std::vector<int> depth =
-      constructionDepths(scene, structureFromState(scene, problem, s));
+  const std::vector<int> depth = constructionDepths(scene, structureFromState(scene, problem, s));
   std::vector<int> order(actions.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   // Objects outside the construction (depth -1) sort as if at the deepest level: they go last
@@ -289,9 +288,10 @@ class MotionBuilder {
     const VecX lo = w_.base->lowerLimits(), hi = w_.base->upperLimits();
     for (int t = 0; t < L_.T; ++t) {
       VecX q = q0;
-      const int k = static_cast<int>(std::find_if(L_.key.begin(), L_.key.end(),
-                                                  [&](int s) { return s >= t; }) -
-                                     L_.key.begin()) / 2;
+      const int k = static_cast<int>(
+                        std::find_if(L_.key.begin(), L_.key.end(), [&](int s) { return s >= t; }) -
+                        L_.key.begin()) /
+                    2;
       const int kk = std::min(k, static_cast<int>(manips_.size()) - 1);
       const Manipulation& m = manips_[kk];
       const bool placing = t > L_.pick(kk);
@@ -343,7 +343,7 @@ class MotionBuilder {
     // slice, and a child of the world at its level-1 pose (last place) or of its parking frame
     // on the slice after its place.
     std::map<int, std::vector<std::pair<int, int>>> events;  // slice -> (manipulation, 0 attach
-                                                              // / 1 release)
+                                                             // / 1 release)
     const int K = static_cast<int>(manips_.size());
     for (int k = 0; k < K; ++k) {
       events[L_.pick(k)].push_back({k, 0});
@@ -768,8 +768,8 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
     if (term.type == TermType::kIneq) r.maxIneqViolation = std::max(r.maxIneqViolation, v);
   }
   const bool cancelled = rep.solver.termination == optim::Termination::kCancelled;
-  r.feasible = !cancelled && r.maxEqViolation <= opt.tolerance &&
-               r.maxIneqViolation <= opt.tolerance;
+  r.feasible =
+      !cancelled && r.maxEqViolation <= opt.tolerance && r.maxIneqViolation <= opt.tolerance;
   // The reason, the worst rows and the per-slice record come from explain(), once for the kept
   // attempt.
   if (!r.feasible) r.reason = cancelled ? "cancelled" : "infeasible";
@@ -792,9 +792,12 @@ MotionResult finish(const MotionBuilder& B, const std::vector<Manipulation>& man
   }
   int start = 0;
   for (size_t k = 0; k < manips.size(); ++k) {
-    MotionPhase reach{static_cast<int>(k), manips[k].actionText, false, -1, start,
+    MotionPhase reach{static_cast<int>(k),        manips[k].actionText, false, -1, start,
                       L.pick(static_cast<int>(k))};
-    MotionPhase carry{static_cast<int>(k), manips[k].actionText, true, manips[k].body,
+    MotionPhase carry{static_cast<int>(k),
+                      manips[k].actionText,
+                      true,
+                      manips[k].body,
                       std::min(L.pick(static_cast<int>(k)) + 1, L.place(static_cast<int>(k))),
                       L.place(static_cast<int>(k))};
     r.phases.push_back(reach);
@@ -822,8 +825,9 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
   const int nq = path.nq();
   const int K2 = static_cast<int>(B.layout().key.size());
   if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
-    throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
-                                "manipulations");
+    throw std::invalid_argument(
+        "solvePath: the keyframes are not a level-2 result of these "
+        "manipulations");
   std::vector<komo::Keyframe> keys;
   const World& w = B.world();
   const kin::Frame& root = w.base->frame(w.robotFrames[0]);
@@ -849,21 +853,22 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
   // from the start configuration would slide a parked object over its supporter).
   for (int q : w.parkQ)
     if (q >= 0)
-      for (int t = 0; t < path.slices(); ++t)
-        x.segment<3>(t * nq + q) = keyframes.x.segment<3>(q);
+      for (int t = 0; t < path.slices(); ++t) x.segment<3>(t * nq + q) = keyframes.x.segment<3>(q);
   return x;
 }
 
 }  // namespace
 
-MotionPath buildMotionPath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+MotionPath buildMotionPath(const scene::Scene& scene,
+                           const std::vector<Manipulation>& manipulations,
                            const std::vector<Pose>& endPoses, const MotionOptions& options,
                            int level, const MotionResult* keyframes) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("MotionOptions: " + why);
   if (manipulations.empty()) throw std::invalid_argument("buildMotionPath: no manipulations");
   if (level != 2 && level != 3) throw std::invalid_argument("buildMotionPath: level 2 or 3");
-  if (level == 3 && !keyframes) throw std::invalid_argument("buildMotionPath: level 3 needs keyframes");
+  if (level == 3 && !keyframes)
+    throw std::invalid_argument("buildMotionPath: level 3 needs keyframes");
   MotionBuilder B(scene, manipulations, endPoses, options, level);
   MotionPath out;
   out.start = level == 2 ? B.keyframeStart() : pathStart(B, *keyframes, options);
@@ -898,9 +903,10 @@ MotionResult solveKeyframes(const scene::Scene& scene,
     iterations += r.iterations;
     curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
     curveViolation.insert(curveViolation.end(), r.solverViolation.begin(), r.solverViolation.end());
-    const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
-                        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
-                                               std::max(best.maxEqViolation, best.maxIneqViolation));
+    const bool better =
+        attempt == 0 || (r.feasible && !best.feasible) ||
+        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
+                               std::max(best.maxEqViolation, best.maxIneqViolation));
     if (better) best = std::move(r);
     if (best.feasible || r.termination == "cancelled") break;
   }
@@ -926,8 +932,9 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
   const int nq = path.nq();
   const int K2 = 2 * static_cast<int>(manipulations.size());
   if (keyframes.x.size() != static_cast<Eigen::Index>(K2) * nq)
-    throw std::invalid_argument("solvePath: the keyframes are not a level-2 result of these "
-                                "manipulations");
+    throw std::invalid_argument(
+        "solvePath: the keyframes are not a level-2 result of these "
+        "manipulations");
   // A path that ends infeasible (the start's straight lines through a neighbour left the solver
   // in a collision it could not climb out of) is tried again from a start lifted twice as high.
   MotionResult best;
@@ -942,9 +949,10 @@ MotionResult solvePath(const scene::Scene& scene, const std::vector<Manipulation
     iterations += r.iterations;
     curveCost.insert(curveCost.end(), r.solverCost.begin(), r.solverCost.end());
     curveViolation.insert(curveViolation.end(), r.solverViolation.begin(), r.solverViolation.end());
-    const bool better = attempt == 0 || (r.feasible && !best.feasible) ||
-                        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
-                                               std::max(best.maxEqViolation, best.maxIneqViolation));
+    const bool better =
+        attempt == 0 || (r.feasible && !best.feasible) ||
+        (!best.feasible && std::max(r.maxEqViolation, r.maxIneqViolation) <
+                               std::max(best.maxEqViolation, best.maxIneqViolation));
     if (better) best = std::move(r);
     if (best.feasible || r.termination == "cancelled") break;
   }

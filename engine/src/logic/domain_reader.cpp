@@ -335,11 +335,11 @@ class DomainReader {
       const TypeId want = p.parameterTypes[i];
       const TypeId have = t.kind == Term::Kind::kVariable ? a.parameterTypes[t.index]
                           : t.kind == Term::Kind::kAny    ? t.index
-                                                         : domain_.constants()[t.index].type;
+                                                          : domain_.constants()[t.index].type;
       // In a test, a variable of a supertype may still match; disjoint types never can.
       const bool narrower = domain_.isSubtype(have, want);
-      const bool ok = narrower || (!add && t.kind != Term::Kind::kConstant &&
-                                   domain_.isSubtype(want, have));
+      const bool ok =
+          narrower || (!add && t.kind != Term::Kind::kConstant && domain_.isSubtype(want, have));
       if (!ok) {
         fail(arg, field,
              "'" + arg.text + "' is a " + domain_.types()[have].name + ", but argument " +

@@ -124,7 +124,7 @@ void GramAssembler::setLayout(Layout layout) {
   const int* outer = jOuter_.data();
   const int* inner = jInner_.data();
   valueCount_ = layout_ == Layout::kBandLower ? static_cast<size_t>(n) * (bandwidth_ + 1)
-                                               : static_cast<size_t>(pattern_.nonZeros());
+                                              : static_cast<size_t>(pattern_.nonZeros());
   diagonal_.resize(n);
   for (int j = 0; j < n; ++j) diagonal_[j] = position(j, j);
 

@@ -93,7 +93,7 @@ class Solver {
 
   VecX gradWeight_;  // d merit / d phi
   VecX gnWeight_;    // Gauss-Newton weight per row
-  VecX g_;            // gradient of the merit
+  VecX g_;           // gradient of the merit
   VecX delta_;
   double lastGradient_ = kInf;  // projected gradient where the inner loop stopped
   int tinySteps_ = 0;           // consecutive steps accepted below rounding
@@ -126,8 +126,8 @@ bool Solver::setup(const VecX& x, const WarmStart* warm) {
   types_ = problem_.termTypes();
   m_ = static_cast<int>(types_.size());
   sparse_ = problem_.jacobianFormat() == JacobianFormat::kSparse;
-  if (!sparse_ && (opt_.linearSolver == LinearSolver::kSparse ||
-                   opt_.linearSolver == LinearSolver::kBanded)) {
+  if (!sparse_ &&
+      (opt_.linearSolver == LinearSolver::kSparse || opt_.linearSolver == LinearSolver::kBanded)) {
     finish(Termination::kInvalidInput,
            "linearSolver " + std::string(linearSolverName(opt_.linearSolver)) +
                " needs a problem with a sparse Jacobian (jacobianFormat() kSparse)");
@@ -296,8 +296,7 @@ bool Solver::termHessian(const Point& p) {
                          [](double v) { return std::isfinite(v); });
   } else {
     problem_.termHessian(p.x, hessianWeight_, hessianDense_);
-    finite =
-        hessianDense_.rows() == n_ && hessianDense_.cols() == n_ && hessianDense_.allFinite();
+    finite = hessianDense_.rows() == n_ && hessianDense_.cols() == n_ && hessianDense_.allFinite();
   }
   rep_.secondsEvaluate += sw.seconds();
   if (!finite) {
@@ -504,8 +503,8 @@ InnerEnd Solver::inner(int outer, double tolerance) {
     }
     tinySteps_ = accepted && below_rounding ? tinySteps_ + 1 : 0;
     smallDecreases_ = accepted && actual < opt_.costTolerance * (1.0 + std::abs(merit_now))
-                           ? smallDecreases_ + 1
-                           : 0;
+                          ? smallDecreases_ + 1
+                          : 0;
 
     // Levenberg-Marquardt damping from the gain ratio actual / predicted decrease (Nielsen's
     // rule); the step bound grows after good full steps that hit it and shrinks on failure.

@@ -213,10 +213,10 @@ class TrajectoryProblem final : public Problem {
   }
 
   int T_, d_;
-  double link_ = 0.1;         // metres per link
+  double link_ = 0.1;        // metres per link
   double jointAcc_ = 100.0;  // sos weight of a joint acceleration (rad per step^2)
   double eeAcc_ = 100.0;     // sos weight of an end-effector acceleration (m per step^2)
-  VecX start_;                // joint angles before the first step (and the one before)
+  VecX start_;               // joint angles before the first step (and the one before)
   Vec2 pStart_;
   std::vector<int> targetOfStep_;  // keyframe target index of each step, -1 for none
   Vec2 targets_[4];
@@ -228,8 +228,8 @@ class TrajectoryProblem final : public Problem {
   std::vector<TermType> types_;
   std::vector<int> eeRow_;        // row of slice t's end-effector acceleration (x; y follows)
   std::vector<int> obstacleRow_;  // row of slice t's obstacle term; keyframe rows follow it
-  SparseJacobian jac_;             // the Jacobian pattern (values zero)
-  SparseHessian hess_;             // the term-Hessian pattern: one upper block per slice
+  SparseJacobian jac_;            // the Jacobian pattern (values zero)
+  SparseHessian hess_;            // the term-Hessian pattern: one upper block per slice
   // Per-slice kinematics of the last evaluation.
   std::vector<double> sc_, ss_, gx_, gy_;
   std::vector<Vec2> p_;

@@ -59,8 +59,9 @@ search::LevelResult levelResult(const levels::MotionResult& m) {
   // infeasible.
   const bool failed = m.termination == "numerical failure" || m.termination == "invalid input" ||
                       m.termination == "cancelled";
-  r.status = m.feasible ? search::LevelStatus::kFeasible
-                        : (failed ? search::LevelStatus::kFailed : search::LevelStatus::kInfeasible);
+  r.status = m.feasible
+                 ? search::LevelStatus::kFeasible
+                 : (failed ? search::LevelStatus::kFailed : search::LevelStatus::kInfeasible);
   r.reason = m.feasible ? "" : m.reason;
   r.cost = m.cost;
   r.seconds = m.seconds;
@@ -94,8 +95,7 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
         levels::bottomUpOrder(scene, problem, candidate.actions);
     for (const logic::GroundAction& a : actions)
       out.executedActions.push_back(logic::toString(problem, a));
-    const std::vector<levels::Manipulation> manips =
-        levels::manipulations(scene, problem, actions);
+    const std::vector<levels::Manipulation> manips = levels::manipulations(scene, problem, actions);
     // A record wherever the solver ran to a path (feasible or not; not after a breakdown that
     // left no path).
     auto record = [](const levels::MotionResult& m) {

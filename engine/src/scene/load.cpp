@@ -12,9 +12,9 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
-#include "lgp/search/worker_pool.hpp"
 #include "lgp/core/input_file.hpp"
 #include "lgp/scene/limits.hpp"
+#include "lgp/search/worker_pool.hpp"
 #include "source_map.hpp"
 #include "unclosed_quote.hpp"
 

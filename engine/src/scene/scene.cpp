@@ -43,9 +43,7 @@ const char* objectiveTypeName(ObjectiveType type) {
   return "?";
 }
 
-const char* formulationName(Formulation f) {
-  return f == Formulation::kPaper ? "paper" : "stable";
-}
+const char* formulationName(Formulation f) { return f == Formulation::kPaper ? "paper" : "stable"; }
 
 double defaultDensity(ObjectKind kind) { return kind == ObjectKind::kCup ? 400.0 : 600.0; }
 
@@ -155,8 +153,7 @@ bool operator==(const Obstacle& a, const Obstacle& b) {
 bool operator==(const Scene& a, const Scene& b) {
   return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
          a.tables == b.tables && a.objects == b.objects && a.obstacles == b.obstacles &&
-         a.robot == b.robot &&
-         a.endEffector.link == b.endEffector.link &&
+         a.robot == b.robot && a.endEffector.link == b.endEffector.link &&
          a.endEffector.point == b.endEffector.point && a.planner == b.planner;
 }
 

@@ -10,8 +10,8 @@
 #include <unordered_map>
 
 #include "lgp/core/error.hpp"
-#include "lgp/scene/overlap.hpp"
 #include "lgp/core/input_file.hpp"
+#include "lgp/scene/overlap.hpp"
 #include "source_map.hpp"
 
 namespace lgp::scene {

@@ -2,6 +2,8 @@
 // configuration. Each property of a built tower is measured on the trajectory itself: the held
 // object rigid in the hand, every object at its level-1 pose at the end, the robot at rest at
 // every pick and place, the path smooth, no constraint violated.
+#include "lgp/levels/motion.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "lgp/kin/features.hpp"
 #include "lgp/komo/problem.hpp"
 #include "lgp/levels/end_space.hpp"
-#include "lgp/levels/motion.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
@@ -26,9 +27,8 @@ using motion_fixtures::plan;
 using motion_fixtures::Planned;
 
 double distance(const Pose& a, const Pose& b) {
-  return std::max((a.pos - b.pos).norm(), kin::rotationVector((a.rot.conjugate() * b.rot)
-                                                                  .toRotationMatrix())
-                                              .norm());
+  return std::max((a.pos - b.pos).norm(),
+                  kin::rotationVector((a.rot.conjugate() * b.rot).toRotationMatrix()).norm());
 }
 
 // The properties of a built tower, measured on a level-3 result.
@@ -195,10 +195,11 @@ TEST(MotionPath, JacobianMatchesFiniteDifferences) {
   for (int level : {2, 3})
     for (int variant = 0; variant < 2; ++variant) {
       const MotionPath mp =
-          variant == 0 ? buildMotionPath(p->scene, p->manips, p->level1.poses, o, level, &k)
-                       : buildMotionPath(p->scene, parked, end, o, level,
-                                         &static_cast<const MotionResult&>(
-                                             solveKeyframes(p->scene, parked, end, o)));
+          variant == 0
+              ? buildMotionPath(p->scene, p->manips, p->level1.poses, o, level, &k)
+              : buildMotionPath(
+                    p->scene, parked, end, o, level,
+                    &static_cast<const MotionResult&>(solveKeyframes(p->scene, parked, end, o)));
       komo::PathProblem prob(*mp.path);
       Rng rng(3 + level);
       VecX x = mp.start;

@@ -1,10 +1,11 @@
 // Level 1's reach bound: what levels::reachOf derives from a robot chain, and the reach rows of
 // the end space (exact Jacobians; towers out of reach are infeasible, within it untouched).
+#include "lgp/levels/reach.hpp"
+
 #include <gtest/gtest.h>
 
 #include "levels_fixtures.hpp"
 #include "lgp/levels/end_space.hpp"
-#include "lgp/levels/reach.hpp"
 #include "lgp/optim/solver.hpp"
 
 namespace lgp::levels {

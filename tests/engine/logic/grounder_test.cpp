@@ -347,7 +347,8 @@ TEST(GroundAction, ParseErrorsNameLineColumnAndWhy) {
 // Independent counts of the tower's applicable actions, from the rules as a user reads them:
 // levels never run out here (there are more levels than objects).
 // How many of `actions` each tower action schema has (every schema listed, zeros included).
-std::map<std::string, int> actionCounts(const Problem& p, const std::vector<GroundAction>& actions) {
+std::map<std::string, int> actionCounts(const Problem& p,
+                                        const std::vector<GroundAction>& actions) {
   std::map<std::string, int> counts;
   for (const auto& name : {"place-pillar-on-table", "place-pillar-on-board", "place-board-on-1",
                            "place-board-on-2", "place-cup-on-board", "place-cup-on-block"}) {
@@ -408,7 +409,8 @@ TEST(Grounder, HundredObjectRolloutsMatchTheRuleCounts) {
     int steps = 0, maxActions = 0;
     for (; steps < 200; ++steps) {
       g.applicable(s, actions);
-      ASSERT_EQ(actionCounts(p, actions), expectedTowerCounts(p, s)) << "seed " << seed << " step " << steps;
+      ASSERT_EQ(actionCounts(p, actions), expectedTowerCounts(p, s))
+          << "seed " << seed << " step " << steps;
       ASSERT_EQ(std::set<GroundAction>(actions.begin(), actions.end()).size(), actions.size());
       for (const auto& a : actions) ASSERT_TRUE(isApplicable(p, s, a)) << toString(p, a);
       maxActions = std::max(maxActions, static_cast<int>(actions.size()));

@@ -145,7 +145,7 @@ TEST(Solver, InfeasibleProblemIsReportedInfeasible) {
   solve(p, options, x, &report);
   EXPECT_EQ(report.termination, Termination::kInfeasible) << report.summary();
   EXPECT_LT(report.iterations, options.maxIterations);
-  EXPECT_LE(report.outerIterations, 10);     // a verdict, not a long wait for muMax
+  EXPECT_LE(report.outerIterations, 10);    // a verdict, not a long wait for muMax
   EXPECT_GT(report.maxIneqViolation, 0.5);  // the two constraints are 2 apart
   EXPECT_NE(report.message.find("violation"), std::string::npos) << report.message;
 }

@@ -225,8 +225,9 @@ TEST(LoadScene, EndEffectorDefaultsToTheLowestPointOfTheLastLink) {
 
 TEST(LoadScene, EndEffectorIsReadAndValidated) {
   const std::string text = readFile(fixture("valid"));
-  const std::string with = replaceLine(
-      text, 53, "          position: [0, 0, -0.2]\n  end_effector:\n    link: base\n    point: [0, 0, -0.05]");
+  const std::string with = replaceLine(text, 53,
+                                       "          position: [0, 0, -0.2]\n  end_effector:\n    "
+                                       "link: base\n    point: [0, 0, -0.05]");
   const Scene s = parseScene(with, fixture("inline"));
   EXPECT_EQ(s.endEffector.link, "base");
   EXPECT_EQ(s.effector().point, Vec3(0, 0, -0.05));

@@ -4,6 +4,8 @@
 // an infeasible node) and TextAudit (text_audit.hpp) lists every line whose characters a window,
 // a cell, a button or a canvas cuts off. Cuts at the edge of a window that scrolls that way are
 // allowed (a scrollbar shows there is more); every other cut fails with the window and the line.
+#include "lgp/ui/text_fit.hpp"
+
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -17,7 +19,6 @@
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/text_audit.hpp"
-#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/workbench.hpp"
 
 namespace lgp::ui {

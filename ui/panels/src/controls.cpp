@@ -104,9 +104,9 @@ void searchSection(const planner::Snapshot& s, UiState& ui) {
   // The state, then why (a message that starts with the state's name says both).
   const std::string state = planner::runStateName(s.state);
   const bool says = s.message.compare(0, state.size(), state) == 0;
-  textWrappedColoured(colour, says || s.message.empty() ? (says ? s.message : state)
-                                                         : state + " " + s.message,
-                      ImGui::GetFontSize());
+  textWrappedColoured(
+      colour, says || s.message.empty() ? (says ? s.message : state) : state + " " + s.message,
+      ImGui::GetFontSize());
 }
 
 // An input `preferred` pixels wide (at least `least`) with its label after it, narrower where the

@@ -1,5 +1,4 @@
 #include "lgp/ui/file_browser.hpp"
-#include "lgp/ui/text_fit.hpp"
 
 #include <imgui.h>
 
@@ -7,6 +6,8 @@
 #include <cctype>
 #include <filesystem>
 #include <system_error>
+
+#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {

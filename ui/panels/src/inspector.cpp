@@ -11,8 +11,8 @@
 #include "lgp/ui/explain.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/plot.hpp"
-#include "lgp/ui/tree_graph.hpp"
 #include "lgp/ui/text_fit.hpp"
+#include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -61,10 +61,10 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   if (cand)
     textWrappedf("candidate #%d (in the viewport)%s", k + 1,
-                       in ? " and this node's level-1 re-run" : "");
+                 in ? " and this node's level-1 re-run" : "");
   if (e.levels.empty())
     textWrappedf("%s", cand || in ? "Every level solved so far is feasible."
-                                        : "No candidate and no re-run to explain.");
+                                  : "No candidate and no re-run to explain.");
   ImGui::PopStyleColor();
   if (e.levels.empty()) return;
   const float line = ImGui::GetTextLineHeightWithSpacing();
@@ -153,8 +153,8 @@ void inspectionSection(const NodeInspection& in, UiState& ui) {
                r.report.iterations);
   if (ui.showTimings)
     textWrappedf("build %.3f ms, solve %.3f ms (evaluate %.3f, linear %.3f)",
-                in.level1.buildSeconds * 1e3, in.level1.solveSeconds * 1e3,
-                r.report.secondsEvaluate * 1e3, r.report.secondsLinear * 1e3);
+                 in.level1.buildSeconds * 1e3, in.level1.solveSeconds * 1e3,
+                 r.report.secondsEvaluate * 1e3, r.report.secondsLinear * 1e3);
   ImGui::Checkbox("only violated", &ui.inspectorOnlyViolated);
   if (ui.inspectorOnlyViolated &&
       std::none_of(in.level1.terms.begin(), in.level1.terms.end(),
@@ -246,7 +246,7 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
       const search::Candidate& cand = s.candidates[ui.selectedCandidate].candidate;
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
       textWrappedf("In the viewport: candidate #%d, %zu actions%s:", ui.selectedCandidate + 1,
-                         cand.actionTexts.size(), ui.candidateChosen ? "" : " (the best so far)");
+                   cand.actionTexts.size(), ui.candidateChosen ? "" : " (the best so far)");
       ImGui::PopStyleColor();
       const std::string playing = playingAction(ui);
       for (std::size_t i = 0; i < cand.actionTexts.size(); ++i)
@@ -259,14 +259,14 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   // The backed-up values (r - f, less the penalty where infeasible) are the search's; the
   // level-1 line is the best solve through the node, feasible or not.
   if (t.visits > 0)
-    textWrappedf("node %d: %d actions, %d visits, mean %.4g, best %.4g", t.id, t.depth,
-                       t.visits, t.mean, t.best);
+    textWrappedf("node %d: %d actions, %d visits, mean %.4g, best %.4g", t.id, t.depth, t.visits,
+                 t.mean, t.best);
   else
     textWrappedf("node %d: %d actions, not visited yet", t.id, t.depth);
   const search::LevelStats& l1 = t.levels[0];
   if (l1.evaluations > 0) {
     textWrappedf("level 1 (best of %d): %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
-                       l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
+                 l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
     if (ui.showTimings) ImGui::Text("solved in %.3f ms", l1.seconds * 1e3);
   }
   const SelectedNodeInfo* info =

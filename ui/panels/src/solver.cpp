@@ -101,9 +101,9 @@ void levelOneTab(UiState& ui) {
   const std::string at = "it " + std::to_string(k);  // the iteration
   PlotSpec c = spec(titled("cost", trace[k].cost, at.c_str()), cost, kCostColour);
   c.cursor = k;
-  PlotSpec v = spec(
-      titled("viol", std::max(trace[k].maxEqViolation, trace[k].maxIneqViolation), at.c_str()),
-      violation, kViolationColour);
+  PlotSpec v =
+      spec(titled("viol", std::max(trace[k].maxEqViolation, trace[k].maxIneqViolation), at.c_str()),
+           violation, kViolationColour);
   v.cursor = k;
   v.reference = std::log10(levels::EndSpaceOptions().feasibilityTolerance);
   v.referenceLabel = "tolerance";
@@ -118,8 +118,8 @@ void levelOneTab(UiState& ui) {
   ui.recordItem("solver.slider");
   const optim::IterationRecord& r = trace[k];
   char numbers[200];
-  std::snprintf(numbers, sizeof numbers, "outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g", r.outer, r.mu,
-                r.alpha, r.step, r.gradient);
+  std::snprintf(numbers, sizeof numbers, "outer %d, mu %.3g, alpha %.3g, step %.2g, |grad| %.2g",
+                r.outer, r.mu, r.alpha, r.step, r.gradient);
   textWrapped(numbers);
   if (ui.showTimings) ImGui::Text("%.3f ms into the solve", r.seconds * 1e3);
 }
@@ -171,8 +171,7 @@ void pathTab(UiState& ui) {
   const int f = frameAtTime(clip.times, ui.playback.time);
   char where[160];
   std::snprintf(where, sizeof where, "%s per slice, frame %d / %d, %.2f s",
-                clipSourceName(clip.source), f, clip.numFrames() - 1,
-                f >= 0 ? clip.times[f] : 0.0);
+                clipSourceName(clip.source), f, clip.numFrames() - 1, f >= 0 ? clip.times[f] : 0.0);
   textWrapped(where);
   const MotionRecord* r = clip.record.get();
   if (!r || r->sliceCost.empty()) {

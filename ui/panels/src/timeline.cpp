@@ -132,7 +132,6 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
   }
 }
 
-
 // The path / physics choice, once the candidate has a physics replay.
 void physicsChoice(UiState& ui) {
   Playback& p = ui.playback;

@@ -12,9 +12,9 @@
 
 #include "badge_draw.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/tree_graph.hpp"
 #include "lgp/ui/tree_view.hpp"
-#include "lgp/ui/text_fit.hpp"
 
 namespace lgp::ui {
 namespace {
@@ -285,7 +285,8 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
     // Per-level badges under the node, levels 1-3 left to right (badge_draw.hpp): level 1 from
     // the node's evaluations, levels 2 and 3 from the candidates through it.
     if (badges)
-      drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f, nodeLevelStatuses(t, c.candidateLevels), false);
+      drawLevelBadges(dl, ImVec2(p.x - radius, p.y + radius + 2), 5.f, 1.5f,
+                      nodeLevelStatuses(t, c.candidateLevels), false);
     ui.nodesOnScreen[gl.node] = NodeOnScreen{p.x, p.y, radius};
     const float dx = io.MousePos.x - p.x, dy = io.MousePos.y - p.y;
     if (hovered && dx * dx + dy * dy <= (radius + 2) * (radius + 2)) hoveredGlyph = i;

@@ -3,9 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdio>
-
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "badge_draw.hpp"
@@ -26,11 +25,13 @@ void treeList(const PanelContext& c, UiState& ui) {
   if (key != c.snapshot.version || keySize != nodes.size() || keyGeneration != ui.generation) {
     std::size_t longest = 0;
     for (std::size_t i = 0; i < nodes.size(); ++i)
-      if (nodes[i].action.size() + 2 * nodes[i].depth > nodes[longest].action.size() + 2 * nodes[longest].depth)
+      if (nodes[i].action.size() + 2 * nodes[i].depth >
+          nodes[longest].action.size() + 2 * nodes[longest].depth)
         longest = i;
-    actionWidth = nodes.empty() ? 60.f
-                                : std::max(60.f, ImGui::CalcTextSize(nodes[longest].action.c_str()).x +
-                                                     nodes[longest].depth * 8.f + 12.f);
+    actionWidth = nodes.empty()
+                      ? 60.f
+                      : std::max(60.f, ImGui::CalcTextSize(nodes[longest].action.c_str()).x +
+                                           nodes[longest].depth * 8.f + 12.f);
     std::vector<std::vector<int>> children(nodes.size());
     for (std::size_t i = 1; i < nodes.size(); ++i)
       if (nodes[i].parent >= 0) children[nodes[i].parent].push_back(static_cast<int>(i));
@@ -50,9 +51,9 @@ void treeList(const PanelContext& c, UiState& ui) {
   // A click on a header sorts by that column (again: the other way, a third time: back to the
   // tree's order); sorted, the rows are a flat list without the depth's indent.
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX |
-                                ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_Resizable |
-                                ImGuiTableFlags_Sortable | ImGuiTableFlags_SortTristate;
+                                ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter |
+                                ImGuiTableFlags_Resizable | ImGuiTableFlags_Sortable |
+                                ImGuiTableFlags_SortTristate;
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   // The numbers first, where they are seen without scrolling; the action last, as wide as it is.

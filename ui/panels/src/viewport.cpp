@@ -103,7 +103,8 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
     overlay(ImVec2(origin.x + 8, y), IM_COL32(255, 214, 90, 255), line);
   }
   if (!ui.hoveredBody.empty())
-    overlay(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255), ui.hoveredBody.c_str());
+    overlay(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(255, 230, 120, 255),
+            ui.hoveredBody.c_str());
   ImGui::End();
 }
 

@@ -13,8 +13,8 @@
 
 #include "lgp/core/timer.hpp"
 #include "lgp/ui/damage.hpp"
-#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/panels.hpp"
+#include "lgp/ui/text_fit.hpp"
 #include "lgp/ui/tree_graph.hpp"
 
 namespace lgp::ui {

@@ -22,8 +22,8 @@ class InputError : public std::runtime_error {
   const std::string& message() const { return message_; }
 
  private:
-  static std::string format(const std::string& file, int line, int column,
-                            const std::string& field, const std::string& message);
+  static std::string format(const std::string& file, int line, int column, const std::string& field,
+                            const std::string& message);
   std::string file_;
   int line_ = 0;
   int column_ = 0;

@@ -34,11 +34,11 @@ struct Violation {
 
 /// The closest points of two shapes at one slice (the collision rows' witnesses).
 struct ClosestPair {
-  std::string a, b;          // frame names (a body or a robot link)
-  int bodyA = -1, bodyB = -1;  // model body indices, -1 for a robot link
+  std::string a, b;                                   // frame names (a body or a robot link)
+  int bodyA = -1, bodyB = -1;                         // model body indices, -1 for a robot link
   Vec3 pointA = Vec3::Zero(), pointB = Vec3::Zero();  // world witness points, metres
-  double distance = 0.0;     // signed: negative when they penetrate, metres
-  double margin = 0.0;       // the margin the path had to keep between them, metres
+  double distance = 0.0;  // signed: negative when they penetrate, metres
+  double margin = 0.0;    // the margin the path had to keep between them, metres
 };
 
 /// A level-2 or level-3 solve as the workbench shows it.

@@ -6,8 +6,8 @@
 namespace lgp {
 
 struct Pose {
-  Vec3 pos = Vec3::Zero();       // metres, in the parent frame
-  Quat rot = Quat::Identity();   // unit quaternion, child-to-parent rotation
+  Vec3 pos = Vec3::Zero();      // metres, in the parent frame
+  Quat rot = Quat::Identity();  // unit quaternion, child-to-parent rotation
 
   Pose() = default;
   Pose(const Vec3& p, const Quat& q) : pos(p), rot(q) {}

@@ -12,10 +12,10 @@ class Rng {
  public:
   explicit Rng(uint64_t seed = 0);
 
-  uint64_t next();                        // 64 random bits
-  double uniform();                       // [0, 1), 53-bit resolution
-  double uniform(double lo, double hi);   // [lo, hi)
-  int integer(int n);                     // uniform in {0, ..., n-1}; n > 0
+  uint64_t next();                       // 64 random bits
+  double uniform();                      // [0, 1), 53-bit resolution
+  double uniform(double lo, double hi);  // [lo, hi)
+  int integer(int n);                    // uniform in {0, ..., n-1}; n > 0
   double normal(double mean = 0.0, double stddev = 1.0);
   bool bernoulli(double p) { return uniform() < p; }
 

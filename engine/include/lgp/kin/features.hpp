@@ -52,13 +52,13 @@ Eigen::Matrix<double, 6, 1> relativePose(const Model& model, const Data& data, i
                                          Jacobian* J = nullptr);
 
 /// Relative orientation quaternion q_a^* q_b (w, x, y, z). Jacobian 4 x k.
-Vec4 relativeQuaternion(const Model& model, const Data& data, int a, int b,
-                        Jacobian* J = nullptr);
+Vec4 relativeQuaternion(const Model& model, const Data& data, int a, int b, Jacobian* J = nullptr);
 
 /// SO(3) helpers: rotation vector (log map, |v| <= pi) and exponential.
 Vec3 rotationVector(const Mat3& R);
 Mat3 rotationFromVector(const Vec3& v);
-/// Inverse of the left Jacobian of SO(3) at rotation vector v: d(log(exp(w dt) exp(v)))/dt = Jl^{-1}(v) w.
+/// Inverse of the left Jacobian of SO(3) at rotation vector v: d(log(exp(w dt) exp(v)))/dt =
+/// Jl^{-1}(v) w.
 Mat3 leftJacobianInverse(const Vec3& v);
 
 }  // namespace lgp::kin

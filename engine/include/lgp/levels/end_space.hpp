@@ -31,7 +31,7 @@ enum class TermKind : std::uint8_t {
                     // heights
   kStability,       // ineq: the load's centre of mass inside the shrunk hull of the object's
                     // contact patches (x10)
-  kReach,           // ineq: the placed object's top face within the robot's reach (levels/reach.hpp)
+  kReach,  // ineq: the placed object's top face within the robot's reach (levels/reach.hpp)
 };
 const char* termKindName(TermKind kind);
 

@@ -63,23 +63,23 @@ std::vector<logic::GroundAction> bottomUpOrder(const scene::Scene& scene,
                                                const std::vector<logic::GroundAction>& actions);
 
 struct MotionOptions {
-  int stepsPerPhase = 20;      // level 3: slices per pick and per place (the paper's 20)
-  double dt = 0.1;             // seconds per slice (level 3; zero velocity at keyframes makes
-                               // the phases' durations independent, paper 4.2)
-  double margin = 0.01;        // robot links against tables and objects, metres
-  double heldMargin = 0.001;   // the held object against everything else, metres (below level
-                               // 1's clearance of 2 mm between neighbours)
-  double homingWeight = 0.1;   // the weak prior on the arm's joints (sos scale)
-  double tolerance = 1e-3;     // largest constraint violation of a feasible motion (metres,
-                               // radians)
-  double gripInset = 0.3;      // the end-effector point stays this fraction of the top face's
-                               // half size inside its edge
-  int maxEvaluations = 400;    // of the solver, per level (per attempt)
+  int stepsPerPhase = 20;     // level 3: slices per pick and per place (the paper's 20)
+  double dt = 0.1;            // seconds per slice (level 3; zero velocity at keyframes makes
+                              // the phases' durations independent, paper 4.2)
+  double margin = 0.01;       // robot links against tables and objects, metres
+  double heldMargin = 0.001;  // the held object against everything else, metres (below level
+                              // 1's clearance of 2 mm between neighbours)
+  double homingWeight = 0.1;  // the weak prior on the arm's joints (sos scale)
+  double tolerance = 1e-3;    // largest constraint violation of a feasible motion (metres,
+                              // radians)
+  double gripInset = 0.3;     // the end-effector point stays this fraction of the top face's
+                              // half size inside its edge
+  int maxEvaluations = 400;   // of the solver, per level (per attempt)
   // Level 2: further attempts from perturbed starts (the arm's joints and the carriage off the
   // straight-down start by N(0, 0.1), seeded by the attempt) when a solve ends infeasible: the
   // keyframe NLP is not convex (which way the arm bends, the hand's yaw among neighbours).
   int restarts = 2;
-  bool collisions = true;      // add the non-collision rows
+  bool collisions = true;  // add the non-collision rows
   std::atomic<bool>* cancel = nullptr;
 
   bool IsValid(std::string* why) const;
@@ -87,10 +87,10 @@ struct MotionOptions {
 
 /// A phase of a motion: reaching for an object (held = -1) or carrying it (held = the body).
 struct MotionPhase {
-  int manipulation = 0;  // index into the manipulations
-  std::string action;    // its action text
-  bool carry = false;    // false: reaching to pick; true: carrying to the place
-  int held = -1;         // body held during the phase, -1 while reaching
+  int manipulation = 0;     // index into the manipulations
+  std::string action;       // its action text
+  bool carry = false;       // false: reaching to pick; true: carrying to the place
+  int held = -1;            // body held during the phase, -1 while reaching
   int first = 0, last = 0;  // slices (inclusive); the keyframe (pick or place) is `last`
 };
 
@@ -98,16 +98,16 @@ struct MotionPhase {
 struct MotionResult {
   int level = 2;
   bool feasible = false;
-  std::string reason;          // why it is infeasible (the worst term and its slice) or failed
-  std::string termination;     // optim::terminationName
-  double cost = 0;             // the sum of the sos terms at the end
-  double maxEqViolation = 0;   // metres / radians, unscaled
+  std::string reason;         // why it is infeasible (the worst term and its slice) or failed
+  std::string termination;    // optim::terminationName
+  double cost = 0;            // the sum of the sos terms at the end
+  double maxEqViolation = 0;  // metres / radians, unscaled
   double maxIneqViolation = 0;
-  double seconds = 0;          // build + solve
-  int iterations = 0;          // Newton iterations
+  double seconds = 0;  // build + solve
+  int iterations = 0;  // Newton iterations
   int evaluations = 0;
-  int outerIterations = 0;     // augmented-Lagrangian updates
-  std::string solverSummary;   // optim::Report::summary of the solve
+  int outerIterations = 0;    // augmented-Lagrangian updates
+  std::string solverSummary;  // optim::Report::summary of the solve
   double kinematicsSeconds = 0, collisionSeconds = 0, featureSeconds = 0, linearSeconds = 0;
   int variables = 0;
   int slices = 0;
@@ -168,7 +168,8 @@ struct MotionPath {
   std::shared_ptr<const komo::Path> path;
   VecX start;
 };
-MotionPath buildMotionPath(const scene::Scene& scene, const std::vector<Manipulation>& manipulations,
+MotionPath buildMotionPath(const scene::Scene& scene,
+                           const std::vector<Manipulation>& manipulations,
                            const std::vector<Pose>& endPoses, const MotionOptions& options,
                            int level, const MotionResult* keyframes = nullptr);
 

@@ -46,10 +46,10 @@ struct Options {
   /// 0 (default): off.
   double costTolerance = 0.0;
   int costStallSteps = 3;
-  int maxIterations = 1000;       // Newton iterations in total (accepted and rejected)
-  int maxEvaluations = 1000;      // problem evaluations in total (rai: stopEvals 1000)
+  int maxIterations = 1000;      // Newton iterations in total (accepted and rejected)
+  int maxEvaluations = 1000;     // problem evaluations in total (rai: stopEvals 1000)
   int maxOuterIterations = 100;  // multiplier updates
-  int maxLineSearchSteps = 10;  // backtracking trials per iteration before it is rejected
+  int maxLineSearchSteps = 10;   // backtracking trials per iteration before it is rejected
 
   // --- Augmented Lagrangian -------------------------------------------------------------------
   double muInit = 1.0;      // initial penalty (rai muInit)
@@ -65,13 +65,13 @@ struct Options {
   int infeasibleStallIterations = 3;
 
   // --- Newton step ----------------------------------------------------------------------------
-  double damping = 1.0;        // initial Levenberg-Marquardt damping (added as damping * I)
+  double damping = 1.0;       // initial Levenberg-Marquardt damping (added as damping * I)
   double dampingMin = 1e-9;   // limits of the adaptive damping (gain-ratio rule)
   double dampingMax = 1e12;   // a rejected step above this ends the inner loop (stalled)
   double maxStep = 0.2;       // initial bound on |dx|_inf of one step (<= 0: no bound)
   double stepIncrease = 1.5;  // the bound grows by this after a good full step that hit it
   double stepDecrease = 0.5;  // backtracking factor; the bound shrinks by it on a rejection
-  double wolfe = 0.01;         // Armijo constant of the backtracking line search
+  double wolfe = 0.01;        // Armijo constant of the backtracking line search
   /// When the problem provides Problem::termHessian: add the second derivatives of all terms,
   /// weighted by d(merit)/d(phi_i) (sos: 2 phi_i, constraints: the first-order multiplier
   /// estimates), i.e. Newton on the augmented Lagrangian. false: Gauss-Newton as in rai.
@@ -86,8 +86,8 @@ struct Options {
   double bandedFillRatio = 4.0;
 
   // --- Monitoring -----------------------------------------------------------------------------
-  bool recordTrace = true;             // fill Report::trace
-  bool recordIterates = false;         // fill Report::iterates (x after every iteration)
+  bool recordTrace = true;              // fill Report::trace
+  bool recordIterates = false;          // fill Report::iterates (x after every iteration)
   IterationCallback callback;           // may be empty
   std::atomic<bool>* cancel = nullptr;  // read before every iteration and line-search trial
 

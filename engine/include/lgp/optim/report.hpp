@@ -35,40 +35,40 @@ std::string_view linearSolverName(LinearSolver s);  // "auto", "dense", "sparse"
 
 /// One Newton iteration (an accepted step, or a rejected one with alpha = 0).
 struct IterationRecord {
-  int iteration = 0;                // 0-based over the whole solve
-  int outer = 0;                    // augmented-Lagrangian outer iteration it belongs to
-  double cost = 0.0;                // sum f + sum sos^2 at the iterate
-  double merit = 0.0;               // augmented Lagrangian (the inner objective) at the iterate
+  int iteration = 0;              // 0-based over the whole solve
+  int outer = 0;                  // augmented-Lagrangian outer iteration it belongs to
+  double cost = 0.0;              // sum f + sum sos^2 at the iterate
+  double merit = 0.0;             // augmented Lagrangian (the inner objective) at the iterate
   double maxEqViolation = 0.0;    // max |phi_eq|
   double maxIneqViolation = 0.0;  // max(0, max phi_ineq)
-  double gradient = 0.0;  // inf-norm of the merit's projected gradient where the step began
-  double mu = 0.0;        // penalty parameter
-  double damping = 0.0;   // Levenberg-Marquardt damping used for the step
-  double alpha = 0.0;     // accepted line-search fraction (0: step rejected)
-  double step = 0.0;      // inf-norm of the accepted change of x
-  int evaluations = 0;    // problem evaluations so far
-  double seconds = 0.0;   // wall time since the solve started
+  double gradient = 0.0;          // inf-norm of the merit's projected gradient where the step began
+  double mu = 0.0;                // penalty parameter
+  double damping = 0.0;           // Levenberg-Marquardt damping used for the step
+  double alpha = 0.0;             // accepted line-search fraction (0: step rejected)
+  double step = 0.0;              // inf-norm of the accepted change of x
+  int evaluations = 0;            // problem evaluations so far
+  double seconds = 0.0;           // wall time since the solve started
 };
 
 struct Report {
   Termination termination = Termination::kInvalidInput;
   std::string message;  // one line that says why it stopped (names the term on NaN)
 
-  double cost = 0.0;                // final sum f + sum sos^2
+  double cost = 0.0;              // final sum f + sum sos^2
   double maxEqViolation = 0.0;    // final max |phi_eq|
   double maxIneqViolation = 0.0;  // final max(0, max phi_ineq)
 
   int outerIterations = 0;   // augmented-Lagrangian updates (multipliers, mu)
-  int iterations = 0;         // Newton iterations in total (accepted and rejected)
-  int evaluations = 0;        // problem evaluations (each with the Jacobian)
-  int factorizations = 0;     // numeric factorizations (including damping retries)
+  int iterations = 0;        // Newton iterations in total (accepted and rejected)
+  int evaluations = 0;       // problem evaluations (each with the Jacobian)
+  int factorizations = 0;    // numeric factorizations (including damping retries)
   int symbolicAnalyses = 0;  // sparsity analyses (1 unless the Jacobian pattern changed)
 
   LinearSolver linearSolver = LinearSolver::kAuto;  // what was actually used
-  int bandwidth = -1;              // half-bandwidth of the Newton matrix (sparse problems), else -1
+  int bandwidth = -1;            // half-bandwidth of the Newton matrix (sparse problems), else -1
   bool usedTermHessian = false;  // problem second derivatives entered the Newton matrix
 
-  double seconds = 0.0;           // wall time of the whole solve
+  double seconds = 0.0;          // wall time of the whole solve
   double secondsEvaluate = 0.0;  // of which in Problem::evaluate* and termHessian*
   double secondsLinear = 0.0;    // of which assembling and factorizing the Newton matrix
 

@@ -21,7 +21,7 @@ struct ReferenceProblem {
   std::string name;         // "hs071", "rosenbrock", "trajectory"
   std::string description;  // one line: what it is and its term counts
   std::unique_ptr<Problem> problem;
-  VecX x0;                  // the literature start point
+  VecX x0;                 // the literature start point
   double optimalCost = 0;  // literature optimum f(x*) (NaN when not known)
   VecX optimalX;           // literature minimiser (empty when unknown or not unique)
 };

@@ -45,11 +45,11 @@ struct BodyModel {
 /// One shape of a robot link, to draw (the robot is drawn at a configuration q by
 /// robotShapePoses).
 struct RobotShape {
-  int link = 0;                                  // index into RobotModel::links
+  int link = 0;                                   // index into RobotModel::links
   geom::ShapeType shape = geom::ShapeType::kBox;  // Box, Cylinder, Sphere, Capsule or Mesh
-  Vec3 size = Vec3::Zero();                      // as geom::Shape::size, metres
-  Pose local;                                    // the shape centre in its link's frame
-  std::string mesh;                              // Mesh: the file
+  Vec3 size = Vec3::Zero();                       // as geom::Shape::size, metres
+  Pose local;                                     // the shape centre in its link's frame
+  std::string mesh;                               // Mesh: the file
 };
 
 /// The scene's robot as the UI draws it: its links' shapes, its rest configuration and the

@@ -45,7 +45,7 @@ int frameAtTime(const std::vector<double>& times, double t);
 double log10Floor(double v, double floor);
 
 struct PlotSpec {
-  std::string title;           // drawn at the top left, e.g. "cost 0.0412 (final, log y)"
+  std::string title;  // drawn at the top left, e.g. "cost 0.0412 (final, log y)"
   // Shorter titles, longest first, for a plot too narrow for `title` (the first that fits is
   // drawn; the tooltip then shows the whole title).
   std::vector<std::string> shortTitles;

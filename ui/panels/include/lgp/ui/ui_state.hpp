@@ -167,7 +167,7 @@ struct UiState {
   int generateSeed = 0;
   bool generateCup = false;  // one object is a cup and the objective cup_height
   scene::ObjectiveType objective = scene::ObjectiveType::kTower;  // kApplyOptions; a change
-                                                                 // rebuilds the planner
+                                                                  // rebuilds the planner
   bool sceneHasCup = false;  // cup_height is only offered when the scene has a cup
 
   // --- Inspector / solver ------------------------------------------------------------------------

@@ -28,7 +28,7 @@ struct DrawItem {
   /// local z, centred. Mesh: per-axis scale of the mesh vertices, normally (1, 1, 1). Metres.
   Eigen::Vector3f size = Eigen::Vector3f::Ones();
   int mesh = -1;  // Renderer::addMesh id, Primitive::kMesh only
-  Eigen::Vector3f position = Eigen::Vector3f::Zero();  // world frame, metres, z up
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();               // world frame, metres, z up
   Eigen::Quaternionf rotation = Eigen::Quaternionf::Identity();     // local to world
   Eigen::Vector4f colour = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);  // linear RGBA, 0..1
   Style style = Style::kSolid;
