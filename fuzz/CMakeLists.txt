@@ -14,9 +14,16 @@ add_library(lgp_fuzz_scene STATIC
   ${PROJECT_SOURCE_DIR}/engine/src/geom/shape.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/write.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/kin/model.cpp
-  ${PROJECT_SOURCE_DIR}/engine/src/kin/forward.cpp)
+  ${PROJECT_SOURCE_DIR}/engine/src/kin/forward.cpp
+  # The validator checks the start scene for interpenetrating bodies with the collision module.
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/overlap.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/kinematics.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/kin/features.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/collision/collision.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/collision/model.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/collision/distance.cpp)
 target_include_directories(lgp_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
-target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp)
+target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp fcl)
 
 set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh)
 add_executable(fuzz_scene scene_fuzzer.cpp)
