@@ -327,7 +327,9 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   cmd->add_option("scene", a->scene, "The scene file (YAML, docs/scene-format.md)")->required();
   a->rolloutsFlag =
       cmd->add_option("--rollouts", a->rollouts, "Rollouts (iterations) to run (scene default)");
-  a->secondsFlag = cmd->add_option("--seconds", a->seconds, "Wall-clock budget (scene default)");
+  a->secondsFlag = cmd->add_option(
+      "--seconds", a->seconds,
+      "Wall-clock budget of the search (scene default); levels 2 and 3 run after it");
   cmd->add_option("--seed", a->seed, "Random seed, a non-negative integer (scene default)");
   a->threadsFlag = cmd->add_option("--threads", a->threads,
                                    "Level-1 evaluation threads; 0: all cores (scene default)");

@@ -58,6 +58,9 @@ case $case in
     contains "$work/out" "(stopped: seconds)"
     contains "$work/out" "budget     the time budget of 1 s ran out: "
     [ "$(json_get "$work/t.json" 'd["search"]["stop"]')" = seconds ] || fail "stop not seconds"
+    # The solves the budget stopped: the same count in the JSON as on the budget line.
+    n=$(json_get "$work/t.json" 'd["search"]["interrupted"]')
+    contains "$work/out" "ran out: $n solve"
     ;;
   plan_same_seed_same_plan)
     expect 0 plan "$tower3" --mode random --rollouts 30 --seed 5 --json "$work/a.json"

@@ -95,6 +95,7 @@ json searchJson(const search::Counters& c, search::StopReason stop, const std::s
           {"cache_entries", c.cacheEntries},
           {"evaluations", c.levels[0].evaluations},
           {"feasible_evaluations", c.levels[0].feasible},
+          {"interrupted", c.interrupted},
           {"seconds", c.seconds},
           {"stop", search::stopReasonName(stop)},
           {"exhausted", c.exhausted},

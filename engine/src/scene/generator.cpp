@@ -215,8 +215,13 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   s.tables = {big, site};
 
   // The carriage flies 1 m above the table tops and can reach over both tables, and high
-  // enough to hold the tallest piece above the tallest tower the pieces allow.
-  const Vec3 base(0, 0, kTableTop + kCarriageHeight);
+  // enough to hold the tallest piece above the tallest tower the pieces allow. It starts over
+  // the middle of the gap between the tables: the arm hanging down reaches 0.78 m, below the
+  // top of a 0.2 m piece on the table (0.8 m), so over the table it could start inside one;
+  // over the gap it is clear of every piece and both tables (validateScene checks the start
+  // posture).
+  const double baseX = cm(big.size.x() / 2 + kSiteDistance / 2);
+  const Vec3 base(baseX, 0, kTableTop + kCarriageHeight);
   const double reachY = cm(std::max(big.size.y(), kSiteSize) / 2 + 0.2);
   double tallestPiece = 0;
   for (const Object& o : s.objects) tallestPiece = std::max(tallestPiece, o.height());
@@ -224,8 +229,9 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
                                                  kArmReach + kReachMargin - kCarriageHeight) *
                                                 100) /
                                           100);
-  s.robot = paperRobot(base, Vec3(cm(-big.size.x() / 2 - 0.2), -reachY, -0.8),
-                       Vec3(cm(siteX + kSiteSize / 2 + 0.2), reachY, reachZ));
+  // The limits are relative to the start: the reach in the world spans both tables.
+  s.robot = paperRobot(base, Vec3(cm(-big.size.x() / 2 - 0.2 - baseX), -reachY, -0.8),
+                       Vec3(cm(siteX + kSiteSize / 2 + 0.2 - baseX), reachY, reachZ));
   return s;
 }
 

@@ -92,4 +92,36 @@ std::optional<BodyOverlap> OverlapChecker::deepestAtStart() const {
                  impl_->startSupporters);
 }
 
+std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene) {
+  if (scene.robot.empty()) return std::nullopt;
+  const kin::Model model = buildKinematics(scene);
+  std::vector<int> linkOfFrame(static_cast<size_t>(model.numFrames()), -1);
+  for (size_t i = 0; i < scene.robot.size(); ++i)
+    linkOfFrame[static_cast<size_t>(model.findFrame(scene.robot[i].name))] = static_cast<int>(i);
+  collision::Model cm(model);
+  for (int f = 0; f < model.numFrames(); ++f) {
+    const int p = model.frame(f).parent;
+    if (linkOfFrame[static_cast<size_t>(f)] >= 0 && p >= 0) cm.excludeFramePair(f, p);
+  }
+  kin::Data kd(model);
+  kin::forward(model, kd, model.neutralConfiguration());
+  collision::Data cd(cm);
+  collision::update(cm, cd, model, kd);
+  collision::ProximityOptions o;  // margin 0: the penetrating pairs
+  std::vector<collision::Proximity> pairs;
+  collision::proximities(cm, cd, model, kd, o, pairs);
+  std::optional<RobotOverlap> worst;
+  for (const collision::Proximity& p : pairs) {
+    const double depth = -p.result.distance;
+    if (depth <= kOverlapTolerance || (worst && depth <= worst->depth)) continue;
+    int a = cm.frameOf(p.shapeA), b = cm.frameOf(p.shapeB);
+    int la = linkOfFrame[static_cast<size_t>(a)], lb = linkOfFrame[static_cast<size_t>(b)];
+    if (la < 0 && lb < 0) continue;  // two bodies: validateScene's OverlapChecker
+    // The link reported is the robot's one, the later of two links (the earlier is `other`).
+    if (la < 0 || lb > la) std::swap(a, b), std::swap(la, lb);
+    worst = RobotOverlap{la, model.frame(b).name, lb, depth};
+  }
+  return worst;
+}
+
 }  // namespace lgp::scene

@@ -138,6 +138,7 @@ class Validator {
     objectiveCup();
     planner();
     interpenetration();
+    robotStart();
   }
 
  private:
@@ -390,6 +391,31 @@ class Validator {
                               num(kOverlapTolerance * 1e3) + " mm) in the start scene");
   }
 
+  // The robot in its start posture, against the bodies and its own links (overlap.hpp): a
+  // robot that starts inside a piece would begin every path of levels 2 and 3 there.
+  void robotStart() {
+    const std::optional<RobotOverlap> o = robotOverlapAtStart(scene_);
+    if (!o) return;
+    std::string other = "robot.links[" + std::to_string(o->otherLink) + "]";
+    if (o->otherLink < 0) {
+      for (size_t i = 0; i < scene_.tables.size(); ++i)
+        if (scene_.tables[i].name == o->other) other = "tables[" + std::to_string(i) + "].position";
+      for (size_t i = 0; i < scene_.objects.size(); ++i)
+        if (scene_.objects[i].name == o->other)
+          other = "objects[" + std::to_string(i) + "].position";
+      for (size_t i = 0; i < scene_.obstacles.size(); ++i)
+        if (scene_.obstacles[i].name == o->other) other = "obstacles[" + std::to_string(i) + "]";
+    }
+    char depth[32];
+    std::snprintf(depth, sizeof depth, "%.3g mm", o->depth * 1e3);
+    const RobotLink& l = scene_.robot[static_cast<size_t>(o->link)];
+    fail("robot.links[" + std::to_string(o->link) + "]",
+         "link '" + l.name + "' overlaps '" + o->other + "' (" + ref(other) + ") by " + depth +
+             " in the robot's start posture (q = 0, where levels 2 and 3 begin): the robot must "
+             "start clear of every body and of its own links (by more than " +
+             num(kOverlapTolerance * 1e3) + " mm)");
+  }
+
   void robot() {
     std::unordered_map<std::string, size_t> index;
     for (size_t i = 0; i < scene_.robot.size(); ++i) index.emplace(scene_.robot[i].name, i);
@@ -427,6 +453,21 @@ class Validator {
           fail(f + ".limits.lower[" + std::to_string(k) + "]",
                "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
                    std::to_string(k) + "] = " + num(l.upper[k]));
+      // The robot starts at q = 0 (each joint's neutral value: the identity rotation for ball
+      // and free joints), where levels 2 and 3 set out from: the limits must hold it.
+      if (l.lower.size() == dim) {
+        VecX neutral = VecX::Zero(dim);
+        if (l.joint == kin::JointType::kBall) neutral[0] = 1;
+        if (l.joint == kin::JointType::kFree) neutral[3] = 1;
+        for (int k = 0; k < dim; ++k)
+          if (neutral[k] < l.lower[k] || neutral[k] > l.upper[k])
+            fail(f + (neutral[k] < l.lower[k] ? ".limits.lower[" : ".limits.upper[") +
+                     std::to_string(k) + "]",
+                 "the limits [" + num(l.lower[k]) + ", " + num(l.upper[k]) + "] of coordinate " +
+                     std::to_string(k) + " exclude its start value " + num(neutral[k]) +
+                     " (the robot starts at q = 0, the joint's neutral value; place the link "
+                     "with its 'position' and give limits relative to it)");
+      }
       pose(l.origin, f, false, "links");
       for (size_t k = 0; k < l.shapes.size(); ++k)
         shape(l.shapes[k], f + ".shapes[" + std::to_string(k) + "]");

@@ -47,6 +47,7 @@ TEST_F(Tower3Plan, TopLevelFields) {
   EXPECT_EQ(s["nodes"], report.counters.nodes);
   EXPECT_EQ(s["cache_hits"], report.counters.cacheHits);
   EXPECT_EQ(s["stop"], "exhausted");
+  EXPECT_EQ(s["interrupted"], 0);  // no budget ran out
   const json& l1 = doc["levels"]["1"];
   EXPECT_EQ(l1["evaluations"], report.counters.levels[0].evaluations);
   EXPECT_GT(l1["median_seconds"].get<double>(), 0.0);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "lgp/core/rng.hpp"
+#include "lgp/scene/overlap.hpp"
 #include "lgp/scene/scene.hpp"
 #include "scene_test_util.hpp"
 
@@ -94,6 +95,12 @@ const BadCase kCases[] = {
     {"interpenetrating", 31, 15, "objects[2].position",
      "'block1' overlaps 'board1' (objects[1].position at line 26) by 70 mm: bodies must not "
      "interpenetrate (more than 1 mm) in the start scene"},
+    {"robot_start_overlap", 50, 7, "robot.links[1]",
+     "link 'arm' overlaps 'lamp' (obstacles[0] at line 34) by 30 mm in the robot's start posture "
+     "(q = 0, where levels 2 and 3 begin)"},
+    {"robot_start_limits", 40, 23, "robot.links[0].limits.upper[2]",
+     "the limits [-0.8, -0.1] of coordinate 2 exclude its start value 0 (the robot starts at q = "
+     "0"},
     {"tilted", 20, 11, "objects[0].quat",
      "objects stand upright: only a rotation about the vertical"},
     {"bad_joint", 45, 14, "robot.links[1].joint",
@@ -124,6 +131,29 @@ TEST(BadScene, EveryFixtureIsCovered) {
     if (entry.path().extension() == ".yaml") {
       EXPECT_TRUE(covered.count(entry.path().stem().string())) << entry.path() << " is untested";
     }
+}
+
+// Links are checked against each other as levels 2 and 3 count them: a link and its parent
+// touch at the joint (valid.yaml's arm sphere sits on the carriage's bottom face, half inside
+// it), any other pair must be clear.
+TEST(RobotStart, ALinkMayTouchItsParentNotASibling) {
+  Scene s = loadScene(fixture("valid"));
+  ASSERT_EQ(s.robot.size(), 2u);
+  EXPECT_FALSE(robotOverlapAtStart(s));
+  RobotLink sibling = s.robot[1];  // a second arm on the carriage, through the first
+  sibling.name = "arm2";
+  sibling.shapes.resize(1);  // the sphere
+  sibling.origin.pos.x() += 0.06;
+  s.robot.push_back(sibling);
+  const std::optional<RobotOverlap> o = robotOverlapAtStart(s);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->link, 2);
+  EXPECT_EQ(o->other, "arm");
+  EXPECT_EQ(o->otherLink, 1);
+  EXPECT_NEAR(o->depth, 0.04, 1e-6);  // two 0.05 m spheres 0.06 m apart
+  const InputError e = expectInputError([&] { validateScene(s); });
+  EXPECT_CONTAINS(e.message(), "link 'arm2' overlaps 'arm' (robot.links[1]");
+  EXPECT_EQ(e.field(), "robot.links[2]");
 }
 
 TEST(BadScene, MissingMeshNamesTheResolvedFile) {

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
+#include "lgp/scene/overlap.hpp"
 #include "scene_test_util.hpp"
 
 namespace lgp::scene {
@@ -135,6 +137,23 @@ TEST(Generator, ScenesAreValidForAnySizeAndSeed) {
       const Table& big = s.tables[0];
       const Table& site = s.buildSite();
       EXPECT_GT(site.pose.pos.x() - site.size.x() / 2, big.pose.pos.x() + big.size.x() / 2);
+    }
+}
+
+// The arm hanging down reaches below the top of a 0.2 m piece: a carriage that started over the
+// big table had its gripper inside the piece under it (`lgp gen --objects 1 --seed 60`, and 7 of
+// 300 scenes of 1-60 objects), so every path of levels 2 and 3 began inside it. It starts over
+// the gap between the tables.
+TEST(Generator, TheRobotStartsClearOfEveryPiece) {
+  for (int n : {1, 2, 3, 40})
+    for (uint64_t seed = 0; seed < (n < 40 ? 100u : 5u); ++seed) {
+      GeneratorOptions o = options(n, seed);
+      o.blockFraction = seed % 2 ? 0.4 : 0.0;  // blocks up to 0.2 m tall too
+      const Scene s = generateTowerProblem(o);
+      const std::optional<RobotOverlap> overlap = robotOverlapAtStart(s);
+      EXPECT_FALSE(overlap) << n << " objects, seed " << seed << ": '"
+                            << s.robot[static_cast<size_t>(overlap->link)].name << "' in '"
+                            << overlap->other << "' by " << overlap->depth;
     }
 }
 

@@ -3,7 +3,8 @@
 // module's signed distance (FCL) behind its AABB broad phase: at the start poses (validateScene
 // rejects a scene whose bodies overlap, wherever they rest) and at the end configuration of a
 // plan (level 1 reports no candidate feasible while two bodies overlap, moved or not). The
-// robot is left out: its start configuration is no pose a plan holds.
+// robot's links are checked once, in the start posture levels 2 and 3 set out from
+// (robotOverlapAtStart): the start configuration is no pose a level-1 plan holds.
 
 #include <memory>
 #include <optional>
@@ -53,5 +54,20 @@ class OverlapChecker {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// A robot link that interpenetrates a body or another link in the robot's start posture.
+struct RobotOverlap {
+  int link = -1;       // index into Scene::robot
+  std::string other;   // the name of the table, object, obstacle or link it penetrates
+  int otherLink = -1;  // index into Scene::robot when `other` is a link; -1: a body
+  double depth = 0;    // penetration depth, metres (> kOverlapTolerance)
+};
+
+/// The deepest overlap of a robot link, in the start posture (q = 0: kin::Model::
+/// neutralConfiguration, where levels 2 and 3 begin and the workbench shows the robot), with a
+/// table, object or obstacle at its start pose, or with a link other than its parent (the pairs
+/// levels 2 and 3 count: motion.cpp); nothing when none is deeper than kOverlapTolerance or the
+/// scene has no robot. The scene must be valid otherwise.
+std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene);
 
 }  // namespace lgp::scene

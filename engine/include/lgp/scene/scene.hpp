@@ -212,8 +212,9 @@ Scene parseScene(const std::string& yamlText, const std::string& path);
 
 /// Checks everything about a scene that does not need its file: names, sizes, references,
 /// supports (bottom on the supporter's top face within 1 mm, centre over it), no bodies that
-/// interpenetrate (by > 1 mm, any pair: overlap.hpp), one build site, robot links, objective,
-/// planner options. Throws lgp::InputError with the field path (no file position).
+/// interpenetrate (by > 1 mm, any pair: overlap.hpp), one build site, robot links and a start
+/// posture (q = 0) within the limits and clear of the bodies and itself, objective, planner
+/// options. Throws lgp::InputError with the field path (no file position).
 void validateScene(const Scene& scene);
 
 /// The scene as YAML text that parseScene reads back into an equal Scene. Numbers are written
