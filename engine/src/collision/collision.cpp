@@ -37,6 +37,7 @@
 #include <limits>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 #include "workspace.hpp"
 
@@ -274,16 +275,44 @@ ccd_real_t gjkDistance(const void* obj1, const void* obj2, const ccd_t* ccd, ccd
   return -CCD_ONE;
 }
 
-// Whether every edge of the polytope has a face on both sides. FCL 0.7's expandPolytope walks
-// from face to face across edges (ComputeVisiblePatchRecursive) and dereferences the face on the
-// other side, which is null once a degenerate support point has left an edge with one face
-// (fcl issue #428: an assert in debug builds, a segfault in Debian's release build; met on
-// penetrating boxes of a KOMO path's start). EPA stops there and reports a failure, and the
-// caller falls back to its refinement by translated queries.
-bool closedPolytope(ccd_pt_t* polytope) {
+// Whether the polytope is whole: its faces, edges and vertices name only live elements of it
+// and each other (a face's edge has the face among its two, an edge's face has the edge among
+// its three), and every edge has a face on both sides. FCL 0.7's expandPolytope breaks this in
+// two ways, and EPA then stops and reports a failure (the caller falls back to its refinement
+// by translated queries):
+// - It walks from face to face across edges (ComputeVisiblePatchRecursive) and dereferences the
+//   face on the other side, which is null once a degenerate support point has left an edge with
+//   one face (fcl issue #428: an assert in debug builds, a segfault in Debian's release build;
+//   met on penetrating boxes of a KOMO path's start).
+// - When rounding makes the patch visible from the new vertex inconsistent (its sanity check
+//   runs in debug builds only), it frees an edge that a face it keeps still names; reading that
+//   face is a use-after-free (ThreadSanitizer found it in a level-3 path: the cup's mesh resting
+//   on a board, FaceContact.CupMeshOnABoardWhereFclsEpaBreaksItsPolytope).
+// Pointers are only compared until they are known live. Sorted vectors, not hash sets: a
+// polytope has tens of elements.
+bool consistentPolytope(ccd_pt_t* polytope) {
+  std::vector<const void*> vertices, edges, faces;
+  ccd_pt_vertex_t* v;
+  ccdListForEachEntry(&polytope->vertices, v, ccd_pt_vertex_t, list) { vertices.push_back(v); }
   ccd_pt_edge_t* e;
+  ccdListForEachEntry(&polytope->edges, e, ccd_pt_edge_t, list) { edges.push_back(e); }
+  ccd_pt_face_t* f;
+  ccdListForEachEntry(&polytope->faces, f, ccd_pt_face_t, list) { faces.push_back(f); }
+  for (std::vector<const void*>* set : {&vertices, &edges, &faces})
+    std::sort(set->begin(), set->end());
+  auto live = [](const std::vector<const void*>& set, const void* p) {
+    return p && std::binary_search(set.begin(), set.end(), p);
+  };
   ccdListForEachEntry(&polytope->edges, e, ccd_pt_edge_t, list) {
-    if (!e->faces[0] || !e->faces[1]) return false;
+    for (int i = 0; i < 2; ++i) {
+      const ccd_pt_face_t* g = e->faces[i];
+      if (!live(vertices, e->vertex[i]) || !live(faces, g)) return false;
+      if (g->edge[0] != e && g->edge[1] != e && g->edge[2] != e) return false;
+    }
+  }
+  ccdListForEachEntry(&polytope->faces, f, ccd_pt_face_t, list) {
+    for (const ccd_pt_edge_t* x : f->edge)
+      if (!live(edges, x) || (x->faces[0] != f && x->faces[1] != f)) return false;
   }
   return true;
 }
@@ -342,6 +371,7 @@ int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* sim
     ret = ccdx::simplexToPolytope2(obj1, obj2, ccd, simplex, polytope, nearest);
   if (ret == -1) return 0;   // touching contact
   if (ret == -2) return -2;  // allocation failed
+  if (!consistentPolytope(polytope)) return -2;
   for (int expansion = 0;; ++expansion) {
     *nearest = ccdPtNearest(polytope);
     if (polytope->nearest_type == CCD_PT_EDGE) {
@@ -351,8 +381,11 @@ int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* sim
     if (expansion == kMaxEpaExpansions || touchingAt(obj1, obj2, ccd, *nearest)) break;
     ccd_support_t supp;
     if (ccdx::nextSupport(polytope, obj1, obj2, ccd, *nearest, &supp) != 0) break;
-    if (!closedPolytope(polytope)) return -2;
     if (ccdx::expandPolytope(polytope, *nearest, &supp) != 0) return -2;
+    if (!consistentPolytope(polytope)) {  // broken by the expansion: no answer (failure)
+      *nearest = nullptr;
+      return -2;
+    }
   }
   return 0;
 }

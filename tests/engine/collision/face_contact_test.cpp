@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "collision_fixtures.hpp"
+#include "lgp/geom/shape.hpp"
 #include "support/finite_difference.hpp"
 
 namespace lgp {
@@ -182,6 +183,38 @@ TEST(FaceContact, JacobianOfTranslationsMatchesFiniteDifferences) {
         EXPECT_TRUE(test::jacobianNear(analytic, expected, 1e-5));
       }
     }
+  }
+}
+
+// The cup's mesh (assets/meshes/cup.obj: a hull of 130 vertices, its bottom a ring of coplanar
+// ones) resting on a board, tilted by about 1e-9 rad: poses from a level-3 path of tower12 in
+// the workbench's tests. There FCL's expandPolytope, on a visible patch that rounding made
+// inconsistent, freed an edge that a face it kept still named, and the next EPA step read it
+// (ThreadSanitizer reported the heap-use-after-free). In the release build these poses break
+// the polytope the same way (a face names an edge whose two faces are others); epa() now checks
+// the polytope after each expansion and ends the query there, and the fallback answers:
+// touching, normal +z. (Whether the polytope breaks depends on rounding: other builds may take
+// another path on these poses.)
+TEST(FaceContact, CupMeshOnABoardWhereFclsEpaBreaksItsPolytope) {
+  test::PairScene s(Shape::box(0.4, 0.3, 0.02),
+                    Shape::fromMesh(geom::loadMesh(LGP_SOURCE_DIR "/assets/meshes/cup.obj")));
+  const Pose board(Vec3(0.45, 0.35, 0.61), Quat::Identity());
+  const Pose cups[] = {
+      Pose(Vec3(0.4500000023947211, 0.35000000044599161, 0.66999996380047699),
+           Quat(1.0000000000000002, 1.0033078816653594e-09, -6.7411159521483559e-10,
+                -3.2072207086300542e-11)),
+      Pose(Vec3(0.45000000265179962, 0.35000000052901747, 0.66999996378413607),
+           Quat(1, 9.8341249081434003e-10, -6.0929305141484117e-10, -3.1175775069142153e-11)),
+      Pose(Vec3(0.45000000250929351, 0.35000000100581219, 0.66999996361240644),
+           Quat(1, 8.7329958998583712e-10, -6.6183769311147556e-10, -3.4128917140302528e-11)),
+  };
+  for (Pose cup : cups) {
+    cup.rot.normalize();
+    const collision::DistanceResult r = s.at(board, cup);
+    const double gap = cup.pos.z() - 0.67;  // the cup's bottom is 0.05 m below its centre
+    EXPECT_NEAR(r.distance, gap, 1e-6);
+    EXPECT_NEAR(r.normal.z(), 1.0, 1e-4);
+    EXPECT_TRUE(r.pointA.allFinite() && r.pointB.allFinite());
   }
 }
 
