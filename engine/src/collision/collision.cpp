@@ -284,12 +284,17 @@ ccd_real_t gjkDistance(const void* obj1, const void* obj2, const ccd_t* ccd, ccd
 //   face on the other side, which is null once a degenerate support point has left an edge with
 //   one face (fcl issue #428: an assert in debug builds, a segfault in Debian's release build;
 //   met on penetrating boxes of a KOMO path's start).
-// - When rounding makes the patch visible from the new vertex inconsistent (its sanity check
-//   runs in debug builds only), it frees an edge that a face it keeps still names; reading that
-//   face is a use-after-free (ThreadSanitizer found it in a level-3 path: the cup's mesh resting
-//   on a board, FaceContact.CupMeshOnABoardWhereFclsEpaBreaksItsPolytope).
-// Pointers are only compared until they are known live. Sorted vectors, not hash sets: a
-// polytope has tens of elements.
+// - When the silhouette of the patch visible from the new vertex passes a vertex twice
+//   (rounding on near-coplanar faces), one new edge gets three new faces; ccdPtAddFace keeps
+//   two of them in the edge, and the third names an edge that does not name it back. A later
+//   expansion deletes the edge's two faces, frees the edge, and keeps the third face, which
+//   still names it: a use-after-free (ThreadSanitizer found it in a level-3 path, the cup's
+//   mesh resting on a board: FaceContact.CupMeshOnABoardWhereFclsEpaBreaksItsPolytope).
+// consistentPolytope checks the whole polytope (pointers are only compared until they are known
+// live); it runs once, on the initial polytope. After each expansion, expansionConsistent checks
+// what the expansion made: by induction that keeps the whole polytope consistent, at the cost
+// of the new vertex's faces instead of all of them (checking everything every expansion made
+// the path benchmark's collision time 55 % longer).
 bool consistentPolytope(ccd_pt_t* polytope) {
   std::vector<const void*> vertices, edges, faces;
   ccd_pt_vertex_t* v;
@@ -315,6 +320,25 @@ bool consistentPolytope(ccd_pt_t* polytope) {
       if (!live(edges, x) || (x->faces[0] != f && x->faces[1] != f)) return false;
   }
   return true;
+}
+
+// After expandPolytope on a consistent polytope: the faces it added (libccd appends them: the
+// tail of the face list, each with the new vertex, which is the tail of the vertex list) are at
+// least three, and each of their edges (new, or the kept border) has two faces, this one among
+// them.
+bool expansionConsistent(ccd_pt_t* polytope) {
+  const ccd_pt_vertex_t* added = ccdListEntry(polytope->vertices.prev, ccd_pt_vertex_t, list);
+  int faces = 0;
+  for (ccd_list_t* item = polytope->faces.prev; item != &polytope->faces; item = item->prev) {
+    const ccd_pt_face_t* f = ccdListEntry(item, ccd_pt_face_t, list);
+    bool isNew = false;
+    for (const ccd_pt_edge_t* x : f->edge) isNew |= x->vertex[0] == added || x->vertex[1] == added;
+    if (!isNew) break;
+    ++faces;
+    for (const ccd_pt_edge_t* x : f->edge)
+      if (!x->faces[0] || !x->faces[1] || (x->faces[0] != f && x->faces[1] != f)) return false;
+  }
+  return faces >= 3;
 }
 
 // Whether the origin, which lies on the polytope's boundary to rounding (its nearest feature
@@ -382,7 +406,7 @@ int epa(const void* obj1, const void* obj2, const ccd_t* ccd, ccd_simplex_t* sim
     ccd_support_t supp;
     if (ccdx::nextSupport(polytope, obj1, obj2, ccd, *nearest, &supp) != 0) break;
     if (ccdx::expandPolytope(polytope, *nearest, &supp) != 0) return -2;
-    if (!consistentPolytope(polytope)) {  // broken by the expansion: no answer (failure)
+    if (!expansionConsistent(polytope)) {  // broken by the expansion: no answer (failure)
       *nearest = nullptr;
       return -2;
     }
