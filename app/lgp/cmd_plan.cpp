@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -183,49 +185,17 @@ std::string ms(double seconds) {
   return b;
 }
 
-// Levels 2 and 3 of the best level-1-feasible candidates, in rank order, until one passes every
-// requested level (the plan) or `top` have been tried. A line per level on stderr.
-int refineCandidates(const scene::Scene& s, const logic::Problem& problem, search::Report& report,
-                     const planner::RefineOptions& ro, bool quiet) {
-  if (ro.levels < 2) return report.candidates.empty() ? -1 : 0;
-  std::vector<std::vector<double>> times(2);
-  int tried = 0, plan = -1;
-  for (size_t i = 0; i < report.candidates.size() && tried < ro.top && plan < 0; ++i) {
-    search::Candidate& c = report.candidates[i];
-    if (!c.levels.level1.feasible()) continue;
-    ++tried;
-    const planner::Refinement r = planner::refine(
-        s, problem, c, ro, nullptr, [&](int level, const planner::Refinement& sofar) {
-          const search::LevelResult& l = level == 2 ? sofar.level2 : sofar.level3;
-          if (!quiet)
-            std::fprintf(stderr, "level %d    candidate %zu (%zu actions): %s in %.3f s%s%s\n",
-                         level, i + 1, c.actions.size(), search::levelStatusName(l.status),
-                         l.seconds, l.reason.empty() ? "" : ": ", l.reason.c_str());
-        });
-    c.levels.level2 = r.level2;
-    c.levels.level3 = r.level3;
-    c.trajectory = r.trajectory;
-    c.motions = {r.motion2, r.motion3};
-    for (int level : {2, 3}) {
-      const search::LevelResult& l = c.levels.at(level);
-      if (!l.solved()) continue;
-      search::LevelCounters& n = report.counters.levels[static_cast<size_t>(level - 1)];
-      ++n.evaluations;
-      n.feasible += l.feasible();
-      n.seconds += l.seconds;
-      n.maxSeconds = std::max(n.maxSeconds, l.seconds);
-      times[static_cast<size_t>(level - 2)].push_back(l.seconds);
-    }
-    if (planner::bestPlan({c}, ro.levels) == 0) plan = static_cast<int>(i);
+// Prints a line per refined level on stderr: the refiner's answer for one candidate.
+void printRefinement(const search::Candidate& c, const search::Refinement& r, int levels) {
+  for (int level = 2; level <= levels; ++level) {
+    const search::LevelResult& l = level == 2 ? r.level2 : r.level3;
+    if (l.status == search::LevelStatus::kNotRequested) continue;
+    std::fprintf(stderr,
+                 "level %d    candidate from iteration %d (%zu actions): %s in %.3f s%s%s\n", level,
+                 c.iteration, c.actions.size(), search::levelStatusName(l.status), l.seconds,
+                 l.reason.empty() ? "" : ": ", l.reason.c_str());
   }
-  for (int level : {2, 3}) {
-    std::vector<double>& t = times[static_cast<size_t>(level - 2)];
-    if (t.empty()) continue;
-    std::sort(t.begin(), t.end());
-    report.counters.levels[static_cast<size_t>(level - 1)].medianSeconds =
-        t.size() % 2 ? t[t.size() / 2] : (t[t.size() / 2 - 1] + t[t.size() / 2]) / 2;
-  }
-  return plan;
+  for (const std::string& line : r.repairs) std::fprintf(stderr, "  repair   %s\n", line.c_str());
 }
 
 int plan(const PlanArgs& a) {
@@ -246,6 +216,20 @@ int plan(const PlanArgs& a) {
   search::Mcts mcts(problem,
                     planner::level1Evaluator(s, problem, planner::searchEndSpaceSolverOptions()),
                     options);
+  // Levels 2 and 3 inside the search: the candidate at the bound is refined before the search
+  // stops there, and a refuted one lets it go on; when a budget ends it, the best are refined
+  // until one passes (docs/search.md, the multi-bound search).
+  if (a.levels >= 2) {
+    mcts.setRefiner(
+        [&, inner = planner::refiner(s, problem, refineOptions)](
+            const search::Candidate& c, std::chrono::steady_clock::time_point deadline,
+            const std::atomic<bool>* cancel) {
+          search::Refinement r = inner(c, deadline, cancel);
+          if (!a.quiet) printRefinement(c, r, a.levels);
+          return r;
+        },
+        a.refineTop);
+  }
   ProgressBar bar(options);
   if (a.quiet) {
     mcts.run();
@@ -254,8 +238,14 @@ int plan(const PlanArgs& a) {
     bar.finish(mcts);
   }
   search::Report report = mcts.report();
-  const int planIndex = refineCandidates(s, problem, report, refineOptions, a.quiet);
+  const int planIndex = a.levels < 2 ? (report.candidates.empty() ? -1 : 0)
+                                     : planner::bestPlan(report.candidates, a.levels);
   const search::Counters& c = report.counters;
+  if (a.levels >= 2 && !a.quiet)
+    std::fprintf(stderr,
+                 "refined    %d candidate%s: %d refuted (the search went on), %d passed after a "
+                 "near-miss repair\n",
+                 c.refinements, c.refinements == 1 ? "" : "s", c.refuted, c.repaired);
 
   std::printf("lgp plan %s: %s search, seed %llu, %d thread%s\n", s.name.c_str(),
               search::modeName(options.mode), static_cast<unsigned long long>(options.seed),
@@ -329,7 +319,8 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
       cmd->add_option("--rollouts", a->rollouts, "Rollouts (iterations) to run (scene default)");
   a->secondsFlag = cmd->add_option(
       "--seconds", a->seconds,
-      "Wall-clock budget of the search (scene default); levels 2 and 3 run after it");
+      "Wall-clock budget of the search (scene default); the best candidates get levels 2 and "
+      "3 after it when no plan has passed them yet");
   cmd->add_option("--seed", a->seed, "Random seed, a non-negative integer (scene default)");
   a->threadsFlag = cmd->add_option("--threads", a->threads,
                                    "Level-1 evaluation threads; 0: all cores (scene default)");
@@ -362,7 +353,8 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
                   "Levels a plan must pass: 1 (end configuration), 2 (+ keyframes), 3 (+ the full "
                   "path; default)");
   cmd->add_option("--refine-top", a->refineTop,
-                  "Candidates (best first) that get levels 2 and 3 at most (default 3)");
+                  "Candidates (best first) that get levels 2 and 3 when a budget ends the search "
+                  "(default 3; the one at the bound is always refined)");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
 }

@@ -17,7 +17,10 @@ case $case in
     # The full path: 3 actions, 20 slices per pick and per place, every body in every slice.
     [ "$(json_get "$work/plan.json" 'len(d["best"]["trajectory"]["slices"]), len(d["best"]["trajectory"]["phases"]), len(d["best"]["trajectory"]["slices"][0]["bodies"])')" = \
       "120 6 5" ] || fail "unexpected trajectory: $(json_get "$work/plan.json" 'd["best"]["trajectory"]["phases"]')"
-    contains "$work/err" "level 3    candidate 1 (3 actions): feasible"
+    contains "$work/err" "level 3    candidate from iteration 0 (3 actions): feasible"
+    contains "$work/err" "refined    1 candidate: 0 refuted"
+    [ "$(json_get "$work/plan.json" 'd["search"]["refinements"], d["best"]["refinement"]["refuted"], d["best"]["refinement"]["failed_level"]')" = \
+      "1 False None" ] || fail "refinement fields: $(json_get "$work/plan.json" 'd["search"]')"
     contains "$work/out" "path       120 slices of 0.1 s"
     # Level 1 only: no levels 2 and 3, no trajectory.
     expect 0 plan "$tower3" --seed 1 --levels 1 --json "$work/l1.json"

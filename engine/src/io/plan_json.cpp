@@ -87,19 +87,24 @@ json optionsJson(const search::Options& o) {
 }
 
 json searchJson(const search::Counters& c, search::StopReason stop, const std::string& message) {
-  return {{"iterations", c.iterations},
-          {"rollouts", c.rollouts},
-          {"rollout_steps", c.rolloutSteps},
-          {"nodes", c.nodes},
-          {"cache_hits", c.cacheHits},
-          {"cache_entries", c.cacheEntries},
-          {"evaluations", c.levels[0].evaluations},
-          {"feasible_evaluations", c.levels[0].feasible},
-          {"interrupted", c.interrupted},
-          {"seconds", c.seconds},
-          {"stop", search::stopReasonName(stop)},
-          {"exhausted", c.exhausted},
-          {"message", message}};
+  json j = {{"iterations", c.iterations},
+            {"rollouts", c.rollouts},
+            {"rollout_steps", c.rolloutSteps},
+            {"nodes", c.nodes},
+            {"cache_hits", c.cacheHits},
+            {"cache_entries", c.cacheEntries},
+            {"evaluations", c.levels[0].evaluations},
+            {"feasible_evaluations", c.levels[0].feasible},
+            {"interrupted", c.interrupted},
+            {"refinements", c.refinements},
+            {"refuted", c.refuted},
+            {"repaired", c.repaired},
+            {"seconds", c.seconds},
+            {"stop", search::stopReasonName(stop)},
+            {"exhausted", c.exhausted},
+            {"message", message}};
+  if (c.firstPlanSeconds >= 0) j["first_plan_seconds"] = c.firstPlanSeconds;
+  return j;
 }
 
 // Timings per level: "1" always, "2" and "3" once they have run.
@@ -155,6 +160,15 @@ json candidateJson(const search::Candidate& c, const planner::SceneModel& model,
               {"2", levelJson(l.level2, nullptr)},
               {"3", levelJson(l.level3, nullptr)}}},
             {"objects", bodiesJson(model, poses)}};
+  if (c.refined) {
+    const int failed = search::Refinement::refutes(l.level2)   ? 2
+                       : search::Refinement::refutes(l.level3) ? 3
+                                                               : 0;
+    j["refinement"] = {{"refuted", c.refuted()},
+                       {"failed_level", failed > 0 ? json(failed) : json(nullptr)},
+                       {"repair", c.repair},
+                       {"repairs", c.repairs}};
+  }
   if (c.trajectory) j["trajectory"] = trajectoryJson(*c.trajectory);
   return j;
 }

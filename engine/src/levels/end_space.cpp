@@ -42,6 +42,9 @@ bool EndSpaceOptions::IsValid(std::string* why) const {
   if (!(penetrationScale > 0)) return fail("penetrationScale must be > 0");
   if (!(nearMargin >= 0)) return fail("nearMargin must be >= 0");
   if (!(feasibilityTolerance > 0)) return fail("feasibilityTolerance must be > 0");
+  for (const PairClearance& p : pairClearance)
+    if (p.a < 0 || p.b < 0 || p.a == p.b || !(p.clearance >= 0) || !std::isfinite(p.clearance))
+      return fail("pairClearance: two distinct bodies and a finite clearance >= 0 expected");
   return true;
 }
 

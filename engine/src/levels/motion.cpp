@@ -35,6 +35,7 @@ bool MotionOptions::IsValid(std::string* why) const {
   if (!(gripInset >= 0 && gripInset < 1)) return fail("gripInset must be in [0, 1)");
   if (maxEvaluations < 1) return fail("maxEvaluations must be >= 1");
   if (restarts < 0) return fail("restarts must be >= 0");
+  if (restartSeed < 0) return fail("restartSeed must be >= 0");
   return true;
 }
 
@@ -546,6 +547,11 @@ komo::Options solverOptions(const MotionOptions& o) {
   // The record's solver curve (MotionResult::solverCost): one IterationRecord per Newton step.
   s.recordTrace = true;
   s.cancel = o.cancel;
+  if (o.deadline != std::chrono::steady_clock::time_point::max())
+    s.callback = [deadline = o.deadline](const optim::IterationRecord&) {
+      return std::chrono::steady_clock::now() >= deadline ? optim::CallbackResult::kCancel
+                                                          : optim::CallbackResult::kContinue;
+    };
   return k;
 }
 
@@ -891,7 +897,7 @@ MotionResult solveKeyframes(const scene::Scene& scene,
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     VecX x = start;
     if (attempt > 0) {
-      Rng rng(static_cast<uint64_t>(attempt));
+      Rng rng(static_cast<uint64_t>(options.restartSeed + attempt));
       const int nq = B.path().nq();
       for (int t = 0; t < B.path().slices(); ++t)
         for (int k : B.world().robotCoords) x[t * nq + k] += rng.normal(0.0, 0.1);

@@ -13,6 +13,7 @@ namespace lgp::levels::detail {
 // circle gap, a lower bound.
 void TermWriter::nonPenetration(const PairTerm& pt) {
   const double scale = opt.penetrationScale;
+  const double clearance = clearanceOf(pt);
   const BodyGeometry &ga = geo(pt.a), &gb = geo(pt.b);
   Vec2 w;
   const Vec2 l = rel(pt.b, Vec2::Zero(), pt.a, &w);  // b's centre in a's frame
@@ -22,14 +23,14 @@ void TermWriter::nonPenetration(const PairTerm& pt) {
   const double gap =
       dist - (circles ? ga.radius + gb.radius : ga.circumradius() + gb.circumradius());
   if (circles || gap > opt.nearMargin) {
-    begin(-scale * (gap - clearance_));
+    begin(-scale * (gap - clearance));
     emit(pt.b, pt.a, w, u, -scale);
   } else if (ga.round != gb.round) {
     const int box = ga.round ? pt.b : pt.a, disc = ga.round ? pt.a : pt.b;
     const Vec2 ld = rel(disc, Vec2::Zero(), box, &w);
     Vec2 g;
     const double d = pointBoxDistance(ld, geo(box).half, &g) - geo(disc).radius;
-    begin(-scale * (d - clearance_));
+    begin(-scale * (d - clearance));
     emit(disc, box, w, g, -scale);
   } else {
     boxBox(pt, scale);
@@ -37,6 +38,7 @@ void TermWriter::nonPenetration(const PairTerm& pt) {
 }
 
 void TermWriter::boxBox(const PairTerm& pt, double scale) {
+  const double clearance = clearanceOf(pt);
   struct Corner {
     int host, guest;
     Vec2 w;
@@ -77,11 +79,11 @@ void TermWriter::boxBox(const PairTerm& pt, double scale) {
   }
   if (sat < 0) {  // penetrating: minus the smallest overlap over the four axes
     const Corner& c = corners[satK];
-    begin(-scale * (sat - clearance_));
+    begin(-scale * (sat - clearance));
     emit(c.guest, c.host, c.w, Vec2::Unit(satAxis), -scale * satSign);
   } else {  // apart: the nearest corner is one end of the closest pair
     const Corner& c = corners[nearK];
-    begin(-scale * (nearest - clearance_));
+    begin(-scale * (nearest - clearance));
     emit(c.guest, c.host, c.w, nearGrad, -scale);
   }
 }

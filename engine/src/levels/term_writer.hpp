@@ -8,6 +8,7 @@
 // Files: psi_terms.cpp (the paper's psi: support area, equal heights, spread, centring, load
 // centring), stability.cpp (static stability), non_penetration.cpp.
 
+#include <algorithm>
 #include <vector>
 
 #include "footprint.hpp"
@@ -153,6 +154,14 @@ class TermWriter {
   void emitLoadJacobian(const Vec2& a, double coef);
   void clearLoadJacobian();
   void boxBox(const PairTerm& pt, double scale);
+  // The clearance of a pair: the scene's, or EndSpaceOptions::pairClearance where larger.
+  double clearanceOf(const PairTerm& pt) const {
+    double c = clearance_;
+    for (const EndSpaceOptions::PairClearance& p : opt.pairClearance)
+      if ((p.a == pt.a && p.b == pt.b) || (p.a == pt.b && p.b == pt.a))
+        c = std::max(c, p.clearance);
+    return c;
+  }
 
   const PlanarChain& K;
   const Structure& S;

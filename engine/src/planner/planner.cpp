@@ -1,5 +1,6 @@
 #include "lgp/planner/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <latch>
@@ -53,8 +54,11 @@ std::unique_ptr<const logic::Problem> buildProblem(const scene::Scene& scene) {
 
 }  // namespace
 
-Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory evaluator)
-    : scene_(std::make_unique<const scene::Scene>(std::move(scene))), options_(options) {
+Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory evaluator,
+                 search::Refiner refiner)
+    : scene_(std::make_unique<const scene::Scene>(std::move(scene))),
+      customRefiner_(std::move(refiner)),
+      options_(options) {
   validate(options);
   problem_ = buildProblem(*scene_);
   evaluator_ = evaluator(*scene_, *problem_);
@@ -185,6 +189,7 @@ void Planner::apply(const Command& c) {
       stepRemaining_ = 0;
       if (mcts_->finished()) {
         state_ = RunState::kFinished;
+        finishedAtBound_ = mcts_->boundReached();
         message_ = "the budget is spent (raise it with new options, or reset)";
       } else {
         state_ = RunState::kRunning;
@@ -200,6 +205,7 @@ void Planner::apply(const Command& c) {
     case K::kStep:
       if (mcts_->finished()) {
         state_ = RunState::kFinished;
+        finishedAtBound_ = mcts_->boundReached();
         message_ = "the budget is spent (raise it with new options, or reset)";
       } else {
         // Steps given while one runs add up: ten quick taps of S are ten iterations.
@@ -211,6 +217,7 @@ void Planner::apply(const Command& c) {
       break;
     case K::kStop:
       state_ = RunState::kFinished;
+      finishedAtBound_ = false;
       stepRemaining_ = 0;
       message_ = "stopped";
       break;
@@ -240,7 +247,8 @@ void Planner::apply(const Command& c) {
       mcts_->setOptions(c.options.search);
       break;
     case K::kRefined:
-      break;  // a refinement result: the loop publishes after the batch
+      recordRefinements();  // the loop publishes after the batch
+      break;
   }
 }
 
@@ -267,6 +275,7 @@ void Planner::runOnce() {
   // Otherwise kStopped by a command (applied next), or kIterations of a step still going.
   if (search::endsSearch(r)) {
     state_ = RunState::kFinished;
+    finishedAtBound_ = r == search::StopReason::kBound;
     stepRemaining_ = 0;
     message_ = mcts_->report().message;
   }
@@ -327,6 +336,12 @@ void Planner::publish() {
       s->candidates.push_back({c, poses.empty() ? model_->initialPoses : poses});
     }
     s->refining = mergeRefinements(s->candidates);
+    // A verdict the search has not recorded yet (it arrived after the last command point)
+    // reorders the views as the search will.
+    std::stable_sort(s->candidates.begin(), s->candidates.end(),
+                     [](const CandidateView& a, const CandidateView& b) {
+                       return search::betterCandidate(a.candidate, b.candidate);
+                     });
     {
       std::lock_guard<std::mutex> lock(refineMutex_);
       s->levels = refineOptions_.levels;
@@ -360,20 +375,30 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
     search::Candidate& c = view.candidate;
     if (!c.levels.level1.feasible()) continue;
     const std::uint64_t key = candidateKey(c);
-    if (feasible < ro.top) refineWanted_.insert(key);
     auto it = refined_.find(key);
+    // A refuted candidate is done (the search ranks it last); the next one takes its place.
+    if (c.refined && c.refuted() && it != refined_.end() && it->second.done) continue;
+    if (feasible < ro.top) refineWanted_.insert(key);
     if (it == refined_.end() && feasible < ro.top) {
-      it = refined_.emplace(key, Refined{}).first;
+      Refined fresh;
+      fresh.stateHash = c.stateHash;
+      it = refined_.emplace(key, std::move(fresh)).first;
       refineQueue_.push_back({key, refineGeneration_, c});
       refineCv_.notify_one();
     }
     ++feasible;
     if (it == refined_.end()) continue;
     const Refined& r = it->second;
+    if (r.result.level1.solved()) {  // a repair moved the end configuration
+      c.levels.level1 = r.result.level1;
+      if (!c.levels.level1.poses.empty()) view.poses = c.levels.level1.poses;
+    }
     c.levels.level2 = r.result.level2;
     c.levels.level3 = r.result.level3;
     c.trajectory = r.result.trajectory;
     c.motions = {r.result.motion2, r.result.motion3};  // shared, immutable
+    c.repairs = r.result.repairs;
+    c.repair = r.result.repair;
     if (!r.done) {
       ++open;
       using S = search::LevelStatus;
@@ -386,6 +411,25 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
     }
   }
   return open;
+}
+
+void Planner::recordRefinements() {
+  std::vector<std::pair<std::uint64_t, Refinement>> done;
+  {
+    std::lock_guard<std::mutex> lock(refineMutex_);
+    for (auto& [key, r] : refined_) {
+      if (!r.done || r.recorded) continue;
+      r.recorded = true;
+      done.emplace_back(r.stateHash, r.result);
+    }
+  }
+  for (const auto& [hash, r] : done) mcts_->recordRefinement(hash, r);
+  // The candidate that stopped the search at the bound was refuted: the search goes on.
+  if (state_ == RunState::kFinished && finishedAtBound_ && !mcts_->finished()) {
+    state_ = RunState::kRunning;
+    finishedAtBound_ = false;
+    message_.clear();
+  }
 }
 
 // The refinement thread: takes the queued candidates in order (best first at the time they were
@@ -425,12 +469,16 @@ void Planner::refineLoop() {
     Refinement result;
     try {
       // After each level: its result and record (level 2's is shown while level 3 runs).
-      result = refine(*scene_, *problem_, job.candidate, ro, &refineCancel_,
-                      [&](int, const Refinement& sofar) {
-                        partial = sofar;
-                        store(partial, false);
-                        push(Command(Command::Kind::kRefined));
-                      });
+      if (customRefiner_)
+        result = customRefiner_(job.candidate, std::chrono::steady_clock::time_point::max(),
+                                &refineCancel_);
+      else
+        result = refine(*scene_, *problem_, job.candidate, ro, &refineCancel_,
+                        [&](int, const Refinement& sofar) {
+                          partial = sofar;
+                          store(partial, false);
+                          push(Command(Command::Kind::kRefined));
+                        });
     } catch (const std::exception& e) {
       result = partial;
       search::LevelResult& r = result.level2.solved() ? result.level3 : result.level2;

@@ -1,10 +1,15 @@
 #include "lgp/planner/refine.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <stdexcept>
 
 #include "lgp/core/timer.hpp"
 #include "lgp/logic/ground_action.hpp"
+#include "lgp/planner/evaluators.hpp"
+#include "lgp/search/rollout.hpp"
 
 namespace lgp::planner {
 
@@ -15,6 +20,11 @@ bool RefineOptions::IsValid(std::string* why) const {
   }
   if (top < 1) {
     if (why) *why = "top must be >= 1, got " + std::to_string(top);
+    return false;
+  }
+  if (!(nearMiss >= 0) || !(repairClearance >= 0) || !(marginBoost >= 0) ||
+      !std::isfinite(nearMiss + repairClearance + marginBoost)) {
+    if (why) *why = "nearMiss, repairClearance and marginBoost must be finite and >= 0";
     return false;
   }
   return motion.IsValid(why);
@@ -57,12 +67,14 @@ search::LevelResult levelResult(const levels::MotionResult& m) {
   search::LevelResult r;
   // The solve broke down (or was cancelled): failed; it ran but a constraint stays violated:
   // infeasible.
-  const bool failed = m.termination == "numerical failure" || m.termination == "invalid input" ||
-                      m.termination == "cancelled";
+  const bool cancelled = m.termination == "cancelled";
+  const bool failed =
+      m.termination == "numerical failure" || m.termination == "invalid input" || cancelled;
   r.status = m.feasible
                  ? search::LevelStatus::kFeasible
                  : (failed ? search::LevelStatus::kFailed : search::LevelStatus::kInfeasible);
   r.reason = m.feasible ? "" : m.reason;
+  r.interrupted = cancelled;  // says nothing of the candidate
   r.cost = m.cost;
   r.seconds = m.seconds;
   r.solverIterations = m.iterations;
@@ -72,9 +84,100 @@ search::LevelResult levelResult(const levels::MotionResult& m) {
   return r;
 }
 
+namespace {
+
+// Levels 2 and (options.levels 3) 3 of `manips` ending in `end`, into `out`'s level and record
+// fields; `onLevel` (may be empty) after each level.
+void solveLevels(const scene::Scene& scene, const std::vector<levels::Manipulation>& manips,
+                 const std::vector<Pose>& end, const levels::MotionOptions& motion,
+                 int levelsWanted, Refinement& out, const LevelCallback& onLevel) {
+  // A record wherever the solver ran to a path (feasible or not; not after a breakdown that
+  // left no path).
+  auto record = [](const levels::MotionResult& m) {
+    return m.sliceViolation.empty() ? nullptr
+                                    : std::make_shared<const MotionRecord>(motionRecord(m));
+  };
+  out.level3 = search::LevelResult();
+  out.motion3 = nullptr;
+  out.trajectory = nullptr;
+  const levels::MotionResult keyframes = levels::solveKeyframes(scene, manips, end, motion);
+  out.level2 = levelResult(keyframes);
+  out.motion2 = record(keyframes);
+  if (onLevel) onLevel(2, out);
+  if (levelsWanted < 3 || !keyframes.feasible) return;
+  const levels::MotionResult path = levels::solvePath(scene, manips, end, keyframes, motion);
+  out.level3 = levelResult(path);
+  out.motion3 = record(path);
+  // The plan's path is the record's (an aliasing pointer: one copy of the slices).
+  if (path.feasible)
+    out.trajectory = out.motion3
+                         ? std::shared_ptr<const Trajectory>(out.motion3, &out.motion3->trajectory)
+                         : std::make_shared<const Trajectory>(toTrajectory(path));
+  if (onLevel) onLevel(3, out);
+}
+
+const std::string& bodyName(const scene::Scene& scene, int body) {
+  const size_t tables = scene.tables.size();
+  const size_t b = static_cast<size_t>(body);
+  return b < tables ? scene.tables[b].name : scene.objects[b - tables].name;
+}
+
+const search::LevelResult& levelOf(const Refinement& r, int level) {
+  return level == 2 ? r.level2 : r.level3;
+}
+
+// The level that refuted `r` (2 or 3) and its record; 0 when none did.
+int failedLevel(const Refinement& r) {
+  if (Refinement::refutes(r.level2)) return 2;
+  if (Refinement::refutes(r.level3)) return 3;
+  return 0;
+}
+
+std::string mm(double metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f mm", metres * 1e3);
+  return b;
+}
+
+// The pairs of bodies the failing level's worst rows name: two objects in collision, or an
+// object and a robot link, paired with the object the robot handles at that slice. Each with
+// the room it should get: the scene's clearance plus max(minimum, twice the miss).
+std::vector<levels::EndSpaceOptions::PairClearance> crowdedPairs(
+    const scene::Scene& scene, const std::vector<levels::Manipulation>& manips,
+    const MotionRecord& failed, double minimum) {
+  const int tables = static_cast<int>(scene.tables.size());
+  std::vector<levels::EndSpaceOptions::PairClearance> pairs;
+  auto add = [&](int a, int b, double miss) {
+    if (a < tables || b < tables || a == b) return;
+    const double room = scene.objective.clearance + std::max(minimum, 2 * miss);
+    for (auto& p : pairs)
+      if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) {
+        p.clearance = std::max(p.clearance, room);
+        return;
+      }
+    pairs.push_back({a, b, room});
+  };
+  for (const Violation& v : failed.worst) {
+    if (v.term != "collision") continue;
+    if (v.bodies.size() >= 2) {
+      add(v.bodies[0], v.bodies[1], v.value);
+    } else if (v.bodies.size() == 1 && v.slice >= 0) {
+      // A robot link at a neighbour: the robot is at the object of the phase holding the slice.
+      for (const TrajectoryPhase& ph : failed.trajectory.phases)
+        if (v.slice >= ph.firstSlice && v.slice <= ph.lastSlice)
+          for (const levels::Manipulation& m : manips)
+            if (m.actionText == ph.action) add(v.bodies[0], m.body, v.value);
+    }
+  }
+  return pairs;
+}
+
+}  // namespace
+
 Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
                   const search::Candidate& candidate, const RefineOptions& options,
-                  std::atomic<bool>* cancel, const LevelCallback& onLevel) {
+                  const std::atomic<bool>* cancel, const LevelCallback& onLevel,
+                  std::chrono::steady_clock::time_point deadline) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("RefineOptions: " + why);
   Refinement out;
@@ -90,32 +193,86 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
   }
   levels::MotionOptions motion = options.motion;
   motion.cancel = cancel;
+  motion.deadline = deadline;
   try {
     const std::vector<logic::GroundAction> actions =
         levels::bottomUpOrder(scene, problem, candidate.actions);
     for (const logic::GroundAction& a : actions)
       out.executedActions.push_back(logic::toString(problem, a));
     const std::vector<levels::Manipulation> manips = levels::manipulations(scene, problem, actions);
-    // A record wherever the solver ran to a path (feasible or not; not after a breakdown that
-    // left no path).
-    auto record = [](const levels::MotionResult& m) {
-      return m.sliceViolation.empty() ? nullptr
-                                      : std::make_shared<const MotionRecord>(motionRecord(m));
+    solveLevels(scene, manips, end, motion, options.levels, out, onLevel);
+    const int failed = failedLevel(out);
+    if (!options.repair || failed == 0 || out.cancelled()) return out;
+    const search::LevelResult& miss = levelOf(out, failed);
+    const std::shared_ptr<const MotionRecord> record = failed == 2 ? out.motion2 : out.motion3;
+    if (!(miss.maxViolation() <= options.nearMiss)) {
+      out.repairs.push_back("none tried: level " + std::to_string(failed) + " misses by " +
+                            mm(miss.maxViolation()) + ", beyond the near miss of " +
+                            mm(options.nearMiss));
+      return out;
+    }
+    out.repairs.push_back("first attempt: level " + std::to_string(failed) + " " +
+                          search::levelStatusName(miss.status) + " by " + mm(miss.maxViolation()) +
+                          " (" + miss.reason + ")");
+    // Each repair is one more attempt from the same sequence; the first that passes every
+    // level is the result, otherwise the first attempt's failure stands.
+    auto attempt = [&](const std::string& name, const std::vector<Pose>& poses,
+                       const levels::MotionOptions& m, const search::Level1Result* level1) {
+      Refinement a;
+      a.executedActions = out.executedActions;
+      solveLevels(scene, manips, poses, m, options.levels, a, {});
+      if (a.cancelled()) return false;
+      const int f = failedLevel(a);
+      out.repairs.push_back(name + ": " +
+                            (f == 0 ? "levels 2-" + std::to_string(options.levels) + " feasible"
+                                    : "level " + std::to_string(f) + " " +
+                                          search::levelStatusName(levelOf(a, f).status) + " by " +
+                                          mm(levelOf(a, f).maxViolation())));
+      if (f != 0) return false;
+      a.repairs = std::move(out.repairs);
+      a.repair = name;
+      if (level1) a.level1 = *level1;
+      out = std::move(a);
+      if (onLevel) onLevel(options.levels, out);
+      return true;
     };
-    const levels::MotionResult keyframes = levels::solveKeyframes(scene, manips, end, motion);
-    out.level2 = levelResult(keyframes);
-    out.motion2 = record(keyframes);
-    if (onLevel) onLevel(2, out);
-    if (options.levels < 3 || !keyframes.feasible) return out;
-    const levels::MotionResult path = levels::solvePath(scene, manips, end, keyframes, motion);
-    out.level3 = levelResult(path);
-    out.motion3 = record(path);
-    // The plan's path is the record's (an aliasing pointer: one copy of the slices).
-    if (path.feasible)
-      out.trajectory =
-          out.motion3 ? std::shared_ptr<const Trajectory>(out.motion3, &out.motion3->trajectory)
-                      : std::make_shared<const Trajectory>(toTrajectory(path));
-    if (onLevel) onLevel(3, out);
+    // 1. Other initializations.
+    levels::MotionOptions starts = motion;
+    starts.restarts = motion.restarts + 2;
+    starts.restartSeed = motion.restartSeed + 100;
+    starts.maxEvaluations = 2 * motion.maxEvaluations;
+    if (attempt("starts", end, starts, nullptr)) return out;
+    // 2. More room between the bodies the failure names: level 1 again.
+    if (record) {
+      levels::EndSpaceOptions roomy;
+      roomy.pairClearance = crowdedPairs(scene, manips, *record, options.repairClearance);
+      if (!roomy.pairClearance.empty()) {
+        std::string name = "clearance";
+        for (const auto& p : roomy.pairClearance)
+          name += std::string(name.size() > 9 ? ", " : " ") + bodyName(scene, p.a) + " / " +
+                  bodyName(scene, p.b) + " " + mm(p.clearance);
+        search::EvaluationRequest request;
+        request.finalState = candidate.finalState;
+        request.actions = candidate.actions;
+        request.seed = search::deriveSeed(candidate.stateHash, 3, 1);
+        request.deadline = deadline;
+        request.cancel = cancel;
+        const search::Level1Result level1 =
+            level1Evaluator(scene, problem, searchEndSpaceSolverOptions(), roomy)(request);
+        if (level1.interrupted) return out;
+        if (!level1.feasible()) {
+          out.repairs.push_back(name + ": level 1 " + search::levelStatusName(level1.status) +
+                                " (" + level1.reason + ")");
+        } else if (attempt(name, level1.poses, motion, &level1)) {
+          return out;
+        }
+      }
+    }
+    // 3. Larger margins.
+    levels::MotionOptions margins = motion;
+    margins.margin += options.marginBoost;
+    margins.heldMargin += options.marginBoost / 2;
+    if (attempt("margins +" + mm(options.marginBoost), end, margins, nullptr)) return out;
   } catch (const std::exception& e) {
     // A sequence the motion levels cannot read (an action that moves no object) or a broken
     // solve: the candidate is not a plan, and the planner goes on.
@@ -125,6 +282,17 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     if (onLevel) onLevel(&r == &out.level2 ? 2 : 3, out);
   }
   return out;
+}
+
+search::Refiner refiner(const scene::Scene& scene, const logic::Problem& problem,
+                        const RefineOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("RefineOptions: " + why);
+  return [&scene, &problem, options](const search::Candidate& c,
+                                     std::chrono::steady_clock::time_point deadline,
+                                     const std::atomic<bool>* cancel) {
+    return refine(scene, problem, c, options, cancel, {}, deadline);
+  };
 }
 
 int bestPlan(const std::vector<search::Candidate>& candidates, int levels) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -128,6 +129,8 @@ uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash) {
 bool betterCandidate(const Candidate& a, const Candidate& b) {
   const Level1Result& ea = a.levels.level1;
   const Level1Result& eb = b.levels.level1;
+  const bool pa = ea.feasible() && !a.refuted(), pb = eb.feasible() && !b.refuted();
+  if (pa != pb) return pa;
   if (ea.feasible() != eb.feasible()) return ea.feasible();
   if (ea.score != eb.score) return ea.score > eb.score;
   if (a.actions.size() != b.actions.size()) return a.actions.size() < b.actions.size();
@@ -188,6 +191,11 @@ struct Mcts::Impl {
   bool boundReached = false;
   Simplification simplification;
   std::unordered_set<std::uint64_t> superseded;  // states replaced by a shorter sequence
+  // Levels 2 and 3 recorded so far, by final state (recordRefinement): a candidate that leaves
+  // the top K and returns gets them again, and a refuted state's later evaluations are backed
+  // up as infeasible.
+  std::unordered_map<std::uint64_t, Refinement> refinements;
+  std::array<std::vector<double>, 2> motionTimes;  // levels 2 and 3, per solve
 
   // Scratch of the tree policy.
   std::vector<logic::GroundAction> applicable;
@@ -249,10 +257,7 @@ void Mcts::setOptions(const Options& options) {
   if (static_cast<int>(candidates_.size()) > options_.topK)
     candidates_.resize(static_cast<size_t>(options_.topK));
   // A raised bound or patience lets the search go on.
-  const Candidate* b = candidates_.empty() ? nullptr : &candidates_.front();
-  impl_->boundReached = b && b->levels.level1.feasible() &&
-                        ((options_.stopDepth > 0 && b->levels.level1.depth >= options_.stopDepth) ||
-                         b->levels.level1.reward >= options_.stopReward);
+  updateBound();
   if (options_.patience == 0) impl_->sinceImprovement = 0;
 }
 
@@ -287,6 +292,11 @@ Counters Mcts::counters() const {
   l1.maxSeconds = impl_->level1Times.empty()
                       ? 0.0
                       : *std::max_element(impl_->level1Times.begin(), impl_->level1Times.end());
+  for (size_t l = 0; l < 2; ++l) {
+    const std::vector<double>& t = impl_->motionTimes[l];
+    c.levels[l + 1].medianSeconds = median(t);
+    c.levels[l + 1].maxSeconds = t.empty() ? 0.0 : *std::max_element(t.begin(), t.end());
+  }
   c.rolloutMedianSeconds = median(impl_->rolloutTimes);
   c.rolloutMaxSeconds = impl_->rolloutTimes.empty() ? 0.0
                                                     : *std::max_element(impl_->rolloutTimes.begin(),
@@ -663,6 +673,8 @@ bool Mcts::offerCandidate(const Job& job, Level1Result e, int node) {
   c.iteration = job.iteration;
   c.node = node;
   c.actions = job.actions;
+  if (const auto r = impl_->refinements.find(h); r != impl_->refinements.end())
+    applyRefinement(c, r->second);
   const bool full = static_cast<int>(candidates_.size()) >= options_.topK;
   if (full && !betterCandidate(c, candidates_.back())) return false;
   c.actionTexts.reserve(c.actions.size());
@@ -712,7 +724,10 @@ void Mcts::backup(Job& job) {
   if (job.simplification) {
     backupSimplification(job, std::move(e));
   } else {
-    const double value = e.score - (e.feasible() ? 0.0 : options_.infeasiblePenalty);
+    // A state that levels 2 or 3 refuted is worth as much as an infeasible one.
+    const auto refined = s.refinements.find(job.finalState.hash());
+    const bool refuted = refined != s.refinements.end() && refined->second.refuted();
+    const double value = e.score - (e.feasible() && !refuted ? 0.0 : options_.infeasiblePenalty);
     s.vmin = std::min(s.vmin, value);
     s.vmax = std::max(s.vmax, value);
     // The evaluation is logged once, when it first raises a node's best (the leaf's, while the
@@ -785,15 +800,152 @@ void Mcts::backup(Job& job) {
       counters_.bestIteration = job.iteration;
     }
   }
-  if (!candidates_.empty()) {
-    const Level1Result& best = candidates_.front().levels.level1;
-    if (best.feasible() && counters_.firstFeasibleSeconds < 0)
-      counters_.firstFeasibleSeconds = s.now();
-    s.boundReached =
-        best.feasible() && ((options_.stopDepth > 0 && best.depth >= options_.stopDepth) ||
-                            best.reward >= options_.stopReward);
-  }
+  if (!candidates_.empty() && candidates_.front().levels.level1.feasible() &&
+      counters_.firstFeasibleSeconds < 0)
+    counters_.firstFeasibleSeconds = s.now();
+  updateBound();
   followBest();
+}
+
+// ---- Levels 2 and 3 (the multi-bound search) -------------------------------------------------
+
+bool Mcts::atBound(const Candidate& c) const {
+  const Level1Result& e = c.levels.level1;
+  return e.feasible() && !c.refuted() &&
+         ((options_.stopDepth > 0 && e.depth >= options_.stopDepth) ||
+          e.reward >= options_.stopReward);
+}
+
+void Mcts::updateBound() {
+  impl_->boundReached = !candidates_.empty() && atBound(candidates_.front());
+}
+
+bool Mcts::boundReached() const { return impl_->boundReached; }
+
+void Mcts::setRefiner(Refiner refiner, int top) {
+  if (top < 1) throw std::invalid_argument("search: refine top must be >= 1");
+  refiner_ = std::move(refiner);
+  refineTop_ = top;
+}
+
+void Mcts::applyRefinement(Candidate& c, const Refinement& r) const {
+  c.refined = true;
+  if (r.level1.solved()) c.levels.level1 = r.level1;  // a repair moved the end configuration
+  c.levels.level2 = r.level2;
+  c.levels.level3 = r.level3;
+  c.trajectory = r.trajectory;
+  c.motions = {r.motion2, r.motion3};
+  c.repairs = r.repairs;
+  c.repair = r.repair;
+}
+
+// The tree nodes of a sequence, from the root, as far as the tree holds it.
+std::vector<int> Mcts::treePathOf(const std::vector<logic::GroundAction>& actions) const {
+  std::vector<int> path(1, 0);
+  logic::State state = impl_->root;
+  for (const logic::GroundAction& a : actions) {
+    state = logic::apply(problem_, a, state);
+    const int child = tree_.findChild(path.back(), state.hash());
+    if (child < 0) break;
+    path.push_back(child);
+  }
+  return path;
+}
+
+void Mcts::recordRefinement(std::uint64_t stateHash, const Refinement& r) {
+  if (r.cancelled()) return;
+  Impl& s = *impl_;
+  const auto old = s.refinements.find(stateHash);
+  const bool wasRefuted = old != s.refinements.end() && old->second.refuted();
+  s.refinements.insert_or_assign(stateHash, r);
+  const bool refuted = r.refuted();
+  ++counters_.refinements;
+  counters_.refuted += refuted && !wasRefuted;
+  counters_.repaired += !refuted && !r.repair.empty();
+  for (int level : {2, 3}) {
+    const LevelResult& l = level == 2 ? r.level2 : r.level3;
+    if (!l.solved() || l.interrupted) continue;
+    LevelCounters& n = counters_.levels[static_cast<size_t>(level - 1)];
+    ++n.evaluations;
+    n.feasible += l.feasible();
+    n.seconds += l.seconds;
+    s.motionTimes[static_cast<size_t>(level - 2)].push_back(l.seconds);
+  }
+  if (!refuted && r.level2.feasible() && counters_.firstPlanSeconds < 0)
+    counters_.firstPlanSeconds = s.now();
+  const auto c = std::find_if(candidates_.begin(), candidates_.end(),
+                              [stateHash](const Candidate& x) { return x.stateHash == stateHash; });
+  if (c != candidates_.end()) {
+    applyRefinement(*c, r);
+    // The verdicts reach every tree node of the sequence: its levels[1], levels[2] keep the best
+    // (feasible first, then the lowest cost), and a refutation lowers its mean as the backup of
+    // an infeasible end would have.
+    const double penalty = refuted && !wasRefuted ? options_.infeasiblePenalty : 0.0;
+    if (penalty > 0) s.vmin = std::min(s.vmin, c->levels.level1.score - penalty);
+    for (int id : treePathOf(c->actions)) {
+      Node& n = tree_.node(id);
+      if (n.visits > 0) n.valueSum -= penalty;
+      for (int level : {2, 3}) {
+        const LevelResult& l = level == 2 ? r.level2 : r.level3;
+        if (!l.solved() || l.interrupted) continue;
+        LevelStats& st = n.levels[static_cast<size_t>(level - 1)];
+        const bool better = st.evaluations == 0 || (l.feasible() && !st.feasible) ||
+                            (l.feasible() == st.feasible && l.cost < st.cost);
+        ++st.evaluations;
+        if (!better) continue;
+        st.feasible = l.feasible();
+        st.cost = l.cost;
+        st.violation = l.maxViolation();
+        st.seconds = l.seconds;
+      }
+    }
+    std::stable_sort(candidates_.begin(), candidates_.end(), betterCandidate);
+  }
+  updateBound();
+  followBest();
+}
+
+// Levels 2 and 3 of candidates_[index] by the refiner, recorded; false when the refinement was
+// cut short (the interrupt flag, the deadline): nothing is recorded then.
+bool Mcts::refineCandidate(size_t index) {
+  const Candidate& c = candidates_[index];
+  const std::uint64_t hash = c.stateHash;
+  const Refinement r = refiner_(c, impl_->deadline, impl_->interrupt);
+  if (r.cancelled()) return false;
+  recordRefinement(hash, r);
+  return true;
+}
+
+// The bound is reached: the best is refined until one at the bound passes every level (the
+// bound then holds) or none at the bound is left (the search goes on).
+void Mcts::refineAtBound() {
+  Impl& s = *impl_;
+  while (s.boundReached && !candidates_.front().refined) {
+    if (interrupted() || s.now() >= options_.seconds) return;
+    if (!refineCandidate(0)) return;
+  }
+}
+
+// A budget ended the search: the best candidates not yet refined, in rank order, until one
+// passes (a plan) or refineTop_ were tried. Not cut by the time budget (it has run out); the
+// interrupt flag ends it.
+void Mcts::refineBest() {
+  const auto deadline = impl_->deadline;
+  impl_->deadline = std::chrono::steady_clock::time_point::max();
+  int tried = 0;
+  for (size_t i = 0; i < candidates_.size() && tried < refineTop_ && !interrupted();) {
+    const Candidate& c = candidates_[i];
+    if (!c.levels.level1.feasible()) break;  // ranked: the rest are infeasible too
+    if (c.refined && !c.refuted()) break;    // a plan
+    if (c.refined) {
+      ++i;
+      continue;
+    }
+    if (!refineCandidate(i)) break;
+    ++tried;
+    i = 0;  // the ranking may have changed
+  }
+  impl_->deadline = deadline;
 }
 
 // An interrupted evaluation (the deadline or the interrupt flag): as if its job had not been
@@ -879,7 +1031,22 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
         submitIteration(s.pending.back());
         ++submitted;
       }
-      if (s.pending.empty()) break;
+      if (s.pending.empty()) {
+        // The multi-bound search: a candidate at the bound is refined before the search stops;
+        // when it is refuted the search goes on.
+        if (refiner_ && reason == StopReason::kBound) {
+          refineAtBound();
+          if (!s.boundReached) {
+            reason = interrupted()                 ? StopReason::kStopped
+                     : s.now() >= options_.seconds ? StopReason::kSeconds
+                                                   : StopReason::kNone;
+            if (reason == StopReason::kNone) continue;
+          } else if (!candidates_.front().refined) {
+            reason = interrupted() ? StopReason::kStopped : StopReason::kSeconds;
+          }
+        }
+        break;
+      }
       Job& job = s.pending.front();
       if (!job.simplification) --s.pendingSearch;
       backup(job);
@@ -899,7 +1066,17 @@ StopReason Mcts::run(int iterations, const ProgressCallback& progress) {
   // A budget reached exactly as the iterations asked for ran out names the budget.
   if (reason == StopReason::kIterations || reason == StopReason::kStopped) {
     const StopReason budget = budgetReason(0, -1, -std::numeric_limits<double>::infinity());
-    if (budget != StopReason::kNone) reason = budget;
+    if (budget != StopReason::kNone &&
+        !(refiner_ && budget == StopReason::kBound && !candidates_.front().refined))
+      reason = budget;
+  }
+  if (refiner_ && endsSearch(reason) && reason != StopReason::kBound) {
+    try {
+      refineBest();
+    } catch (...) {
+      finish();
+      throw;
+    }
   }
   finish();
   lastStop_ = reason;

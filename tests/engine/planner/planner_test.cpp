@@ -491,6 +491,68 @@ TEST(PlannerRefinement, TheBestCandidateGetsKeyframesAndAPath) {
     }
 }
 
+// The multi-bound search in the planner service: the refinement thread refutes the candidate
+// that stopped the search at the bound; the search runs again and finishes with another plan at
+// the bound, and the verdict is in the tree and in every later snapshot (the anytime plan: once
+// one passed, the snapshot names it).
+TEST(PlannerRefinement, ARefutedCandidateAtTheBoundSetsTheSearchGoingAgain) {
+  scene::GeneratorOptions g;
+  g.objects = 12;
+  g.seed = 100;
+  g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+  const scene::Scene scene = scene::generateTowerProblem(g);
+  Options o;
+  o.search = searchOptionsFromScene(scene);
+  o.publishSeconds = 0.005;
+  ASSERT_GT(o.search.stopDepth, 0);
+  auto seen = std::make_shared<std::vector<std::uint64_t>>();  // the refinement thread's
+  search::Refiner refiner = [seen](const search::Candidate& c,
+                                   std::chrono::steady_clock::time_point,
+                                   const std::atomic<bool>*) {
+    seen->push_back(c.stateHash);
+    search::Refinement r;
+    const bool pass = seen->size() > 1;
+    r.level2.status = pass ? search::LevelStatus::kFeasible : search::LevelStatus::kInfeasible;
+    r.level2.reason = pass ? "" : "a scripted refutation";
+    if (pass) r.level3.status = search::LevelStatus::kFeasible;
+    return r;
+  };
+  Planner p(scene, o, level1EvaluatorFactory(), refiner);
+  p.start();
+  auto s = p.waitFor(
+      [&](const Snapshot& x) {
+        return isState(x, RunState::kFinished) && x.refining == 0 && x.plan >= 0 &&
+               x.counters.refuted == 1 &&
+               x.candidates[static_cast<size_t>(x.plan)].candidate.levels.level1.depth ==
+                   o.search.stopDepth;
+      },
+      kTimeout);
+  ASSERT_GE(s->plan, 0) << s->message;
+  EXPECT_EQ(s->counters.refuted, 1);
+  ASSERT_FALSE(seen->empty());
+  const std::uint64_t refuted = seen->front();
+  const search::Candidate& plan = s->candidates[static_cast<size_t>(s->plan)].candidate;
+  EXPECT_NE(plan.stateHash, refuted);
+  EXPECT_EQ(plan.levels.level1.depth, o.search.stopDepth);
+  EXPECT_EQ(s->stop, search::StopReason::kBound);
+  bool found = false;
+  for (const CandidateView& v : s->candidates)
+    if (v.candidate.stateHash == refuted) {
+      found = true;
+      EXPECT_TRUE(v.candidate.refuted());
+      EXPECT_EQ(v.candidate.levels.level2.reason, "a scripted refutation");
+    }
+  EXPECT_TRUE(found);
+  // The tree saw the verdict: the root has level-2 results, the best of which is feasible.
+  EXPECT_GE(s->nodes[0].levels[1].evaluations, 2);
+  EXPECT_TRUE(s->nodes[0].levels[1].feasible);
+  bool infeasibleNode = false;
+  for (const TreeNode& n : s->nodes)
+    infeasibleNode = infeasibleNode || (n.levels[1].evaluations > 0 && !n.levels[1].feasible);
+  EXPECT_TRUE(infeasibleNode);
+  expectConsistent(*s);
+}
+
 // Every snapshot carries the motion records of what has been refined so far: level 2's as soon
 // as it is solved (also while level 3 runs), level 3's once it is; none for candidates not
 // refined (yet). Checked on every snapshot the test gets to see, then on the final one.

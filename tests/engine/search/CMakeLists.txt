@@ -1,4 +1,5 @@
-lgp_add_test(search_test mcts_test.cpp guided_test.cpp evaluation_log_test.cpp exhaustion_test.cpp)
+lgp_add_test(search_test mcts_test.cpp guided_test.cpp evaluation_log_test.cpp exhaustion_test.cpp
+              multi_bound_test.cpp)
 
 # The layering of the search (docs/architecture.md): it builds, links and runs against logic and
 # core alone (search_alone_test links lgp_search and nothing of the rest of the engine), and no

@@ -15,23 +15,8 @@
 namespace lgp::search {
 namespace {
 
+using test::Generated;
 using test::TowerScene;
-
-struct Generated {
-  Generated(int objects, uint64_t seed, bool cup = false) {
-    scene::GeneratorOptions g;
-    g.objects = objects;
-    g.seed = seed;
-    g.cup = cup;
-    g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
-    scene = scene::generateTowerProblem(g);
-    domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
-    problem = std::make_unique<logic::Problem>(levels::towerProblem(scene, domain));
-  }
-  scene::Scene scene;
-  std::shared_ptr<const logic::Domain> domain;
-  std::unique_ptr<logic::Problem> problem;
-};
 
 // No reachable state of tower3 is deeper than the bound, and the deepest one reaches it.
 TEST(RewardBound, IsTheDeepestReachableStateOfTower3) {

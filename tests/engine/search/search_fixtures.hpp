@@ -14,6 +14,7 @@
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/grounder.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/evaluation.hpp"
 #include "lgp/search/mcts.hpp"
@@ -49,6 +50,26 @@ struct TowerScene {
 
   scene::Scene scene;
   std::shared_ptr<logic::Domain> domain;
+  std::unique_ptr<logic::Problem> problem;
+};
+
+/// A problem of the default generator (`lgp gen`) with its logic problem.
+struct Generated {
+  Generated(int objects, uint64_t seed, bool cup = false) {
+    scene::GeneratorOptions g;
+    g.objects = objects;
+    g.seed = seed;
+    g.cup = cup;
+    g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+    scene = scene::generateTowerProblem(g);
+    domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
+    problem = std::make_unique<logic::Problem>(levels::towerProblem(scene, domain));
+  }
+  Evaluator evaluator() const {
+    return planner::level1Evaluator(scene, *problem, planner::searchEndSpaceSolverOptions());
+  }
+  scene::Scene scene;
+  std::shared_ptr<const logic::Domain> domain;
   std::unique_ptr<logic::Problem> problem;
 };
 

@@ -59,6 +59,14 @@ struct EndSpaceOptions {
                                        // than this use the circle gap (a lower bound, metres)
   double feasibilityTolerance = 1e-3;  // max violation (units of the scaled terms) to count as
                                        // feasible
+  /// More room between particular bodies (Structure numbering): their non-penetration rows keep
+  /// this clearance where it is larger than the scene's. The planner's near-miss repair gives it
+  /// to two neighbours that levels 2 or 3 could not pass between (planner/refine.hpp).
+  struct PairClearance {
+    int a = -1, b = -1;
+    double clearance = 0;  // metres, >= 0
+  };
+  std::vector<PairClearance> pairClearance;
   bool IsValid(std::string* why) const;
 };
 

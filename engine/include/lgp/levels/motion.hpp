@@ -19,6 +19,7 @@
 // a weak homing prior on the arm.
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,8 +80,13 @@ struct MotionOptions {
   // straight-down start by N(0, 0.1), seeded by the attempt) when a solve ends infeasible: the
   // keyframe NLP is not convex (which way the arm bends, the hand's yaw among neighbours).
   int restarts = 2;
+  // Level 2: the seed of restart k is restartSeed + k (other initializations: the planner's
+  // near-miss repair raises it).
+  int restartSeed = 0;
   bool collisions = true;  // add the non-collision rows
-  std::atomic<bool>* cancel = nullptr;
+  const std::atomic<bool>* cancel = nullptr;
+  // The solve stops (cancelled) after the Newton iteration that sees this time pass.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 
   bool IsValid(std::string* why) const;
 };

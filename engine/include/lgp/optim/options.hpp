@@ -86,10 +86,10 @@ struct Options {
   double bandedFillRatio = 4.0;
 
   // --- Monitoring -----------------------------------------------------------------------------
-  bool recordTrace = true;              // fill Report::trace
-  bool recordIterates = false;          // fill Report::iterates (x after every iteration)
-  IterationCallback callback;           // may be empty
-  std::atomic<bool>* cancel = nullptr;  // read before every iteration and line-search trial
+  bool recordTrace = true;                    // fill Report::trace
+  bool recordIterates = false;                // fill Report::iterates (x after every iteration)
+  IterationCallback callback;                 // may be empty
+  const std::atomic<bool>* cancel = nullptr;  // read before every iteration and line-search trial
 
   /// False, with a sentence in *why (may be null) naming the first bad field and the rule.
   bool IsValid(std::string* why) const;

@@ -17,11 +17,14 @@
 // escapes the thread: the state becomes failed with the exception's message; reset() recovers.
 //
 // Levels 2 and 3 run as an anytime refinement on a second thread: whenever the search thread
-// publishes, the best Options::refine.top candidates that are feasible at level 1 and not yet
-// refined are queued (status pending); the refinement thread solves their keyframes and paths
-// one after another, best first, and each result reaches the next snapshot (the refinement
-// thread asks the search thread to publish; neither waits for the other beyond a mutex held to
-// copy a few values). reset() cancels the running refinement and forgets every result.
+// publishes, the best Options::refine.top candidates that are feasible at level 1, not refuted
+// and not yet refined are queued (status pending); the refinement thread solves their keyframes
+// and paths one after another, best first (with the near-miss repairs of refine.hpp), and each
+// result reaches the next snapshot (the refinement thread asks the search thread to publish;
+// neither waits for the other beyond a mutex held to copy a few values). Finished results go
+// into the search (Mcts::recordRefinement): a refuted candidate ranks after the others, the tree
+// sees the verdict, and a search that stopped at the bound with it goes on (the multi-bound
+// search, docs/search.md). reset() cancels the running refinement and forgets every result.
 
 #include <atomic>
 #include <condition_variable>
@@ -62,8 +65,11 @@ class Planner {
   /// Loads the scene's domain and builds its logic problem on the calling thread (throws
   /// lgp::InputError for a bad domain, std::invalid_argument for invalid options), then starts
   /// the search thread, idle.
+  /// `refiner` (may be empty: planner::refine with Options::refine) computes levels 2 and 3 on
+  /// the refinement thread; tests inject scripted ones.
   explicit Planner(scene::Scene scene, const Options& options = Options(),
-                   EvaluatorFactory evaluator = level1EvaluatorFactory());
+                   EvaluatorFactory evaluator = level1EvaluatorFactory(),
+                   search::Refiner refiner = {});
   /// Ends the search (pending evaluations finish) and joins the thread.
   ~Planner();
   Planner(const Planner&) = delete;
@@ -125,11 +131,15 @@ class Planner {
   // Queues refinements of the candidates that need one and copies the results so far into
   // them; returns the number of refinements queued or running. Search thread.
   int mergeRefinements(std::vector<CandidateView>& candidates);
+  // Hands the finished refinements to the search (Mcts::recordRefinement): a refuted candidate
+  // at the bound lets a search that stopped there go on. Search thread.
+  void recordRefinements();
 
   // Constant after construction; shared read-only with the search thread.
   std::unique_ptr<const scene::Scene> scene_;
   std::unique_ptr<const logic::Problem> problem_;
   search::Evaluator evaluator_;
+  search::Refiner customRefiner_;            // empty: refine() with refineOptions_
   std::shared_ptr<const SceneModel> model_;  // the scene's bodies, shared by every snapshot
 
   // Owned by the search thread once it runs.
@@ -137,7 +147,8 @@ class Planner {
   Options options_;
   RunState state_ = RunState::kIdle;
   std::string message_;
-  int stepRemaining_ = 0;  // > 0: iterations left of a step command
+  int stepRemaining_ = 0;         // > 0: iterations left of a step command
+  bool finishedAtBound_ = false;  // finished because a candidate reached the bound
   std::uint64_t version_ = 0;
   std::shared_ptr<const Snapshot> lastGood_;  // for the failed state's tree and candidates
 
@@ -159,8 +170,10 @@ class Planner {
   // refinement thread solves them; everything below under refineMutex_.
   struct Refined {
     Refinement result;
+    std::uint64_t stateHash = 0;  // the candidate's final state (Mcts::recordRefinement)
     bool running = false;
     bool done = false;
+    bool recorded = false;  // handed to the search
   };
   struct RefineJob {
     std::uint64_t key = 0;

@@ -6,6 +6,7 @@
 // anytime refinement while the search goes on (planner.hpp).
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -23,35 +24,50 @@ namespace lgp::planner {
 
 struct RefineOptions {
   int levels = 3;  // the highest level a plan must pass: 1 (level 1 only), 2 or 3
-  int top = 3;     // how many of the best level-1-feasible candidates get levels 2 and 3
+  int top = 3;     // how many of the best level-1-feasible candidates get levels 2 and 3 when a
+                   // budget ends the search (the one at the bound is refined in any case)
   levels::MotionOptions motion;
+  /// Near-miss repair: when level 2 or 3 ends infeasible with its largest violation at most
+  /// `nearMiss` (metres / radians), the strategies below are tried in turn, each with one more
+  /// solve of levels 2 (and 3), before the candidate is given up (docs/search.md):
+  ///   starts     level 2 again from other initializations (more restarts, other seeds, twice
+  ///              the evaluations), level 3 from its keyframes;
+  ///   clearance  level 1 again with more room (repairClearance, or twice the miss if more)
+  ///              between the bodies the failing rows name (a collision of two objects; the
+  ///              hand and a neighbour of the object it handles), then levels 2 and 3 from the
+  ///              new end configuration;
+  ///   margins    levels 2 and 3 with the collision margins raised by marginBoost (a path that
+  ///              keeps the larger margins keeps the scene's).
+  bool repair = true;
+  double nearMiss = 0.02;
+  double repairClearance = 0.005;
+  double marginBoost = 0.004;
 
   bool IsValid(std::string* why) const;
 };
 
-/// Levels 2 and 3 of one candidate.
-struct Refinement {
-  search::LevelResult level2, level3;  // kNotRequested where not run
-  // The order in which the robot builds it (levels::bottomUpOrder of the candidate's actions).
-  std::vector<std::string> executedActions;
-  // Level 3's path when it is feasible; null otherwise.
-  std::shared_ptr<const Trajectory> trajectory;
-  // Levels 2 and 3 as the workbench shows them (motion_record.hpp), whenever the level was
-  // solved, feasible or not; null where it was not run or broke down before a path existed.
-  std::shared_ptr<const MotionRecord> motion2, motion3;
-};
+/// Levels 2 and 3 of one candidate (search::Refinement: results, records, repairs).
+using Refinement = search::Refinement;
 
 /// Called after each level with the level (2 or 3) and the refinement so far: that level's
 /// result and, where it was solved, its record (motion2 / motion3) filled, later ones not yet.
 using LevelCallback = std::function<void(int level, const Refinement& sofar)>;
 
 /// Runs level 2 and, if it is feasible and options.levels is 3, level 3 of `candidate` (which
-/// must be feasible at level 1, with its end poses). Outcomes (infeasible, failed, cancelled) are
-/// in the results; `cancel` (may be null) ends a running solve. `onLevel` (may be empty) is
-/// called after each level, so that level 2's record can be shown while level 3 runs.
-Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
-                  const search::Candidate& candidate, const RefineOptions& options,
-                  std::atomic<bool>* cancel = nullptr, const LevelCallback& onLevel = {});
+/// must be feasible at level 1, with its end poses), then the near-miss repairs where a level
+/// missed by little (RefineOptions). Outcomes (infeasible, failed, cancelled) are in the
+/// results; `cancel` (may be null) and `deadline` end a running solve (that level is then
+/// `interrupted`). `onLevel` (may be empty) is called after each level of the first attempt, so
+/// that level 2's record can be shown while level 3 runs, and once more with a repair's result.
+Refinement refine(
+    const scene::Scene& scene, const logic::Problem& problem, const search::Candidate& candidate,
+    const RefineOptions& options, const std::atomic<bool>* cancel = nullptr,
+    const LevelCallback& onLevel = {},
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+
+/// refine() as the search's Refiner (Mcts::setRefiner): `scene` and `problem` must outlive it.
+search::Refiner refiner(const scene::Scene& scene, const logic::Problem& problem,
+                        const RefineOptions& options);
 
 /// A level-2 or level-3 motion as a trajectory (slice times from its dt; level 2: one slice per
 /// keyframe).

@@ -18,10 +18,13 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "lgp/core/motion_record.hpp"
 #include "lgp/core/pose.hpp"
+#include "lgp/core/trajectory.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/logic/state.hpp"
 
@@ -89,6 +92,37 @@ struct LevelResults {
   /// The result of `level` (1, 2 or 3); for level 1 its LevelResult part.
   const LevelResult& at(int level) const;
   LevelResult& at(int level);
+};
+
+/// Levels 2 and 3 of one candidate, as a Refiner returns them (planner::refine computes them;
+/// the search records them: mcts.hpp). Plain values.
+struct Refinement {
+  LevelResult level2, level3;  // kNotRequested where not run
+  /// Status kNotRequested, unless a near-miss repair re-solved level 1 (the end configuration
+  /// moved, e.g. two neighbours given more room): then the new level-1 result, which replaces
+  /// the candidate's, and levels 2 and 3 are those of the new end configuration.
+  Level1Result level1;
+  /// Every near-miss repair tried, in order, one line each with its outcome ("clearance
+  /// cyl3 / cyl4 +5 mm: level 2 feasible"); empty when the first solves passed or nothing
+  /// was close enough to repair. `repair` names the one that made it pass ("" none).
+  std::vector<std::string> repairs;
+  std::string repair;
+  // The order in which the robot builds it (the planner's bottom-up order of the actions).
+  std::vector<std::string> executedActions;
+  // Level 3's path when it is feasible; null otherwise.
+  std::shared_ptr<const Trajectory> trajectory;
+  // Levels 2 and 3 as the workbench shows them (motion_record.hpp), whenever the level was
+  // solved, feasible or not; null where it was not run or broke down before a path existed.
+  std::shared_ptr<const MotionRecord> motion2, motion3;
+
+  /// A level that ran to its end was infeasible or failed: the candidate cannot be executed
+  /// (as it is). A cancelled level (LevelResult::interrupted) refutes nothing.
+  bool refuted() const { return refutes(level2) || refutes(level3); }
+  /// Cancelled before a verdict (a pause, reset or the time budget): says nothing.
+  bool cancelled() const { return level2.interrupted || level3.interrupted || level1.interrupted; }
+  static bool refutes(const LevelResult& r) {
+    return r.solved() && !r.feasible() && !r.interrupted;
+  }
 };
 
 /// What an Evaluator is asked: evaluate this action sequence at this level.

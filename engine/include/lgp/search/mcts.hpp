@@ -30,6 +30,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -126,13 +127,31 @@ struct Candidate {
   // What levels 2 and 3 ended at, feasible or not (motions[0]: level 2's keyframes, motions[1]:
   // level 3's path), for the workbench to animate, plot and explain; null until solved.
   std::array<std::shared_ptr<const MotionRecord>, 2> motions;
+  // Levels 2 and 3 were run on it (Mcts::recordRefinement), with the near-miss repairs tried
+  // (Refinement::repairs) and the one that made it pass.
+  bool refined = false;
+  std::vector<std::string> repairs;
+  std::string repair;
+
+  /// Level 2 or 3 ran to an infeasible or failed end (Refinement::refuted): not a plan. The
+  /// search ranks it after every candidate that is feasible at level 1 and not refuted.
+  bool refuted() const {
+    return Refinement::refutes(levels.level2) || Refinement::refutes(levels.level3);
+  }
 };
+
+/// Levels 2 and 3 of a candidate that is feasible at level 1 (planner::refine is the real one).
+/// Called on the search thread; should return soon after `deadline` or once `cancel` (may be
+/// null) is set, with the levels cut short marked interrupted. May throw (as an Evaluator).
+using Refiner = std::function<Refinement(const Candidate& candidate,
+                                         std::chrono::steady_clock::time_point deadline,
+                                         const std::atomic<bool>* cancel)>;
 
 /// The seed the search passes to the Evaluator for a final state with this State::hash().
 uint64_t evaluationSeed(uint64_t seed, std::uint64_t stateHash);
 
-/// Ranking of candidates: feasible first, then higher score, then fewer actions, then earlier
-/// iteration.
+/// Ranking of candidates: feasible at level 1 and not refuted by level 2 or 3 first, then
+/// feasible at level 1 (refuted), then higher score, then fewer actions, then earlier iteration.
 bool betterCandidate(const Candidate& a, const Candidate& b);
 
 enum class StopReason : std::uint8_t {
@@ -185,6 +204,13 @@ struct Counters {
   // Evaluations stopped unfinished at the time budget or by the interrupt flag
   // (Level1Result::interrupted): discarded, neither iterations nor evaluations.
   int interrupted = 0;
+  // Levels 2 and 3 (recordRefinement, the refiner): candidates refined, of which refuted (a
+  // level ended infeasible or failed: the search went on) and passed after a near-miss repair;
+  // the run() time when the first candidate passed every level it was refined at (-1: none).
+  int refinements = 0;
+  int refuted = 0;
+  int repaired = 0;
+  double firstPlanSeconds = -1;
 };
 
 /// What a run did.
@@ -223,6 +249,24 @@ class Mcts {
   /// discarded (a later run() solves them again), no further one starts, and run() returns
   /// kStopped. The owner clears it before the next run().
   void setInterrupt(const std::atomic<bool>* flag);
+
+  /// Levels 2 and 3 inside the search (the multi-bound search, docs/search.md). When the best
+  /// candidate reaches the bound (Options::stopDepth / stopReward) the search refines it before
+  /// it stops: the stop holds only when it passes; when it is refuted, the verdict is backed up
+  /// (recordRefinement) and the search goes on. When a budget ends the search, the best
+  /// candidates not yet refined are refined in rank order until one passes or `top` (> 0) were
+  /// tried. Null: the search runs level 1 only (the caller may refine and record).
+  void setRefiner(Refiner refiner, int top);
+  /// Records levels 2 and 3 of the candidate whose final state has this hash (a Refiner's
+  /// answer, or one computed elsewhere: the planner's refinement thread) and backs it up: the
+  /// candidate's levels (a repair's new level 1 replaces its own), the tree nodes of its sequence
+  /// (Node::levels[1], [2]; a refutation costs each of them Options::infeasiblePenalty once, and
+  /// later evaluations of that state are backed up as infeasible), the counters, the ranking
+  /// and the bound. A cancelled refinement (Refinement::cancelled) records nothing. Also a state
+  /// no longer among the candidates: it is remembered for when it returns. Search thread only.
+  void recordRefinement(std::uint64_t stateHash, const Refinement& refinement);
+  /// A feasible, not refuted candidate reaches the bound (what ends the search with kBound).
+  bool boundReached() const;
 
   /// Budgets and exploration may change between runs (rollouts, seconds, exploration,
   /// infeasiblePenalty, topK, threads); the other fields take effect only through reset().
@@ -271,10 +315,19 @@ class Mcts {
   void discard(Job& job);
   bool interrupted() const;  // the setInterrupt() flag is set
   bool offerCandidate(const Job& job, Level1Result e, int node);
+  bool atBound(const Candidate& c) const;
+  void updateBound();
+  void refineAtBound();
+  void refineBest();
+  bool refineCandidate(size_t index);  // false when interrupted (nothing recorded)
+  void applyRefinement(Candidate& c, const Refinement& r) const;
+  std::vector<int> treePathOf(const std::vector<logic::GroundAction>& actions) const;
   StopReason budgetReason(int submitted, int iterations, double elapsed) const;
 
   const logic::Problem& problem_;
   Evaluator evaluator_;
+  Refiner refiner_;    // may be empty: level 1 only
+  int refineTop_ = 3;  // candidates refined when a budget ends the search
   Options options_;    // in effect
   Options requested_;  // the last setOptions(); becomes options_ at reset()
   Tree tree_;
