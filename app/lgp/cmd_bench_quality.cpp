@@ -1,14 +1,20 @@
-// `lgp bench quality`: the plans the planner modes find on generated tower problems (issue #10,
-// part 4). For every object count and seed it generates `lgp gen --objects N --seed S` and runs
-// each mode (the default `guided`, UCT `mcts`, the paper's `random`) on it with the same
-// budgets, one thread: best reward, depth, the bound of the pieces (levels::rewardBound),
-// actions, time to the first feasible plan and to the final best, and whether the best plan's end
-// configuration stands in the physics verifier (engine/physics: Bullet, docs/verify.md). Medians
-// per object count and mode; --check exits 1 when the guided search misses a target: median depth
-// >= 90 % of the bound up to 30 objects, >= 75 % above, and >= 95 % of its plans standing.
+// `lgp bench quality`: the plans the planner modes find on generated tower problems (issues #10
+// and #21). For every generator variant (the default one; blocks and a cup: `--blocks 0.4
+// --cylinders 0.3 --cup`), object count and seed it generates the problem and runs each mode
+// (the default `guided`, UCT `mcts`, the paper's `random`) on it as `lgp plan` does, one thread,
+// levels 1-3 by default (the multi-bound search, docs/search.md): whether a plan passed every
+// level, best reward, depth, the bound of the pieces (levels::rewardBound), actions, time to the
+// first feasible level-1 candidate, to the first plan and to the end, refinements, and whether
+// the plan's end configuration stands in the physics verifier (engine/physics: Bullet,
+// docs/verify.md). Medians per variant, object count and mode; --check exits 1 when the guided
+// search misses a target: median depth >= 90 % of the bound up to 30 objects, >= 75 % above,
+// >= 95 % of its plans standing, and with levels 2-3 a plan on >= 99 % of the problems, the
+// median first plan within 1 s at 20 objects and 5 s at 50, the whole run within 10 s at 50.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -26,6 +32,7 @@
 #include "lgp/logic/domain.hpp"
 #include "lgp/physics/simulate.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/planner/refine.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/search/mcts.hpp"
 
@@ -39,6 +46,20 @@ double depthTarget(int objects) { return objects <= 30 ? 0.9 : 0.75; }
 
 // The stand-rate target of the issue: the share of the guided search's plans that stand.
 constexpr double kStandTarget = 0.95;
+// Issue #21: the share of problems with a plan that passes every requested level, and the
+// medians of the time to the first plan (<= 20 objects: 1 s; <= 50: 5 s) and of the whole run
+// (50 objects: 10 s).
+constexpr double kPlanTarget = 0.99;
+double firstPlanTarget(int objects) { return objects <= 20 ? 1.0 : objects <= 50 ? 5.0 : 60.0; }
+constexpr double kRunTarget50 = 10.0;
+
+// A generator variant: the default (cylinders 0.6, boards) or blocks and a cup.
+struct Variant {
+  std::string name;
+  double cylinders, blocks;
+  bool cup;
+};
+const Variant kVariants[] = {{"default", 0.6, 0.0, false}, {"blocks-cup", 0.3, 0.4, true}};
 
 /// Whether the best plan's end configuration stands (nullopt: not checked, "-" in the table):
 /// the physics verifier with its default options, unless --no-verify.
@@ -50,6 +71,8 @@ struct QualityArgs {
   int seeds = 6;
   int firstSeed = 100;
   std::string modes = "guided,mcts,random";
+  std::string variants = "default,blocks-cup";
+  int levels = 3;       // levels a plan must pass (lgp plan --levels)
   double seconds = 10;  // per problem and mode
   int rollouts = 0;     // 0: the scene's planner block (lgp plan's default)
   std::string domain;
@@ -62,6 +85,7 @@ struct QualityArgs {
 };
 
 struct Run {
+  std::string variant;
   int objects = 0;
   uint64_t seed = 0;
   search::Mode mode{};
@@ -70,6 +94,9 @@ struct Run {
   double reward = 0, score = 0;
   int depth = 0, actions = 0, iterations = 0, simplifications = 0;
   double seconds = 0, firstFeasible = -1, best = -1;
+  bool plan = false;      // a candidate passed every requested level
+  double firstPlan = -1;  // search time of the first plan (levels >= 2), s
+  int refinements = 0, refuted = 0, repaired = 0;
   std::string stop;
   std::optional<bool> stands;
 };
@@ -127,145 +154,226 @@ int benchQuality(QualityArgs& a) {
     throw InputError("--check",
                      "has no effect without guided in --modes (the targets are the "
                      "guided search's)");
+  if (a.levels < 1 || a.levels > 3) throw InputError("--levels", "1, 2 or 3 expected");
+  std::vector<Variant> variants;
+  {
+    std::stringstream in(a.variants);
+    std::string name;
+    while (std::getline(in, name, ',')) {
+      const Variant* v = nullptr;
+      for (const Variant& k : kVariants)
+        if (k.name == name) v = &k;
+      if (!v) throw InputError("--variants", "default or blocks-cup expected, got '" + name + "'");
+      variants.push_back(*v);
+    }
+    if (variants.empty()) throw InputError("--variants", "at least one variant is expected");
+  }
   TowerProblemSet set;
   set.domain = a.domain;
   const auto domain = set.validateAndLoadDomain();
 
-  std::printf("lgp bench quality: objects %s x %d seeds (from %d), modes %s, %g s per run%s; %s\n",
-              a.objects.c_str(), a.seeds, a.firstSeed, a.modes.c_str(), a.seconds,
-              a.rollouts > 0 ? (", " + std::to_string(a.rollouts) + " rollouts").c_str()
-                             : ", the scene's rollouts",
-              cpuModel().c_str());
+  std::printf(
+      "lgp bench quality: variants %s, objects %s x %d seeds (from %d), modes %s, levels 1-%d, "
+      "%g s per run%s; %s\n",
+      a.variants.c_str(), a.objects.c_str(), a.seeds, a.firstSeed, a.modes.c_str(), a.levels,
+      a.seconds,
+      a.rollouts > 0 ? (", " + std::to_string(a.rollouts) + " rollouts").c_str()
+                     : ", the scene's rollouts",
+      cpuModel().c_str());
   std::fflush(stdout);
   std::vector<Run> runs;
-  for (int n : counts) {
-    for (int k = 0; k < a.seeds; ++k) {
-      scene::GeneratorOptions g;
-      g.objects = n;
-      g.seed = static_cast<uint64_t>(a.firstSeed + k);
-      g.domain = set.domain;
-      scene::Scene sc = scene::generateTowerProblem(g);
-      if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
-      if (a.clearance >= 0) sc.objective.clearance = a.clearance;
-      const logic::Problem problem = levels::towerProblem(sc, domain);
-      for (search::Mode mode : modes) {
-        // What `lgp plan SCENE --mode M --seconds S` does.
-        search::Options o = planner::searchOptionsFromScene(sc);
-        o.mode = mode;
-        o.seconds = a.seconds;
-        if (a.rollouts > 0) o.rollouts = a.rollouts;
-        search::Mcts mcts(
-            problem, planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()),
-            o);
-        Stopwatch clock;
-        mcts.run();
-        const search::Report rep = mcts.report();
-        Run r;
-        r.objects = n;
-        r.seed = g.seed;
-        r.mode = mode;
-        r.bound = levels::rewardBound(sc);
-        r.seconds = clock.seconds();
-        r.iterations = rep.counters.iterations;
-        r.simplifications = rep.counters.simplifications;
-        r.firstFeasible = rep.counters.firstFeasibleSeconds;
-        r.best = rep.counters.bestSeconds;
-        r.stop = search::stopReasonName(rep.stop);
-        if (const search::Candidate* b = rep.best()) {
-          r.found = true;
-          const search::Level1Result& e = b->levels.level1;
-          r.feasible = e.feasible();
-          // An infeasible plan counts as depth 0: it does not stand.
-          r.depth = r.feasible ? e.depth : 0;
-          r.reward = r.feasible ? e.reward : 0;
-          r.score = e.score;
-          r.actions = static_cast<int>(b->actions.size());
-          if (a.stands) r.stands = a.stands(sc, *b);
+  for (const Variant& variant : variants) {
+    for (int n : counts) {
+      for (int k = 0; k < a.seeds; ++k) {
+        scene::GeneratorOptions g;
+        g.objects = n;
+        g.seed = static_cast<uint64_t>(a.firstSeed + k);
+        g.domain = set.domain;
+        g.cylinderFraction = variant.cylinders;
+        g.blockFraction = variant.blocks;
+        g.cup = variant.cup;
+        scene::Scene sc = scene::generateTowerProblem(g);
+        if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
+        if (a.clearance >= 0) sc.objective.clearance = a.clearance;
+        const logic::Problem problem = levels::towerProblem(sc, domain);
+        for (search::Mode mode : modes) {
+          // What `lgp plan SCENE --mode M --seconds S` does.
+          search::Options o = planner::searchOptionsFromScene(sc);
+          o.mode = mode;
+          o.seconds = a.seconds;
+          if (a.rollouts > 0) o.rollouts = a.rollouts;
+          search::Mcts mcts(
+              problem,
+              planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), o);
+          planner::RefineOptions ro;
+          ro.levels = a.levels;
+          if (a.levels >= 2) mcts.setRefiner(planner::refiner(sc, problem, ro), ro.top);
+          Stopwatch clock;
+          mcts.run();
+          const search::Report rep = mcts.report();
+          Run r;
+          r.variant = variant.name;
+          r.objects = n;
+          r.seed = g.seed;
+          r.mode = mode;
+          r.bound = levels::rewardBound(sc);
+          r.seconds = clock.seconds();
+          r.iterations = rep.counters.iterations;
+          r.simplifications = rep.counters.simplifications;
+          r.firstFeasible = rep.counters.firstFeasibleSeconds;
+          r.best = rep.counters.bestSeconds;
+          r.stop = search::stopReasonName(rep.stop);
+          r.refinements = rep.counters.refinements;
+          r.refuted = rep.counters.refuted;
+          r.repaired = rep.counters.repaired;
+          r.firstPlan = a.levels >= 2 ? rep.counters.firstPlanSeconds : r.firstFeasible;
+          // The plan: the best candidate that passed every requested level (lgp plan's).
+          const int planIndex = planner::bestPlan(rep.candidates, a.levels);
+          r.plan = planIndex >= 0;
+          const search::Candidate* b =
+              a.levels >= 2 ? (r.plan ? &rep.candidates[static_cast<size_t>(planIndex)] : nullptr)
+                            : rep.best();
+          if (b) {
+            r.found = true;
+            const search::Level1Result& e = b->levels.level1;
+            r.feasible = e.feasible();
+            // An infeasible plan counts as depth 0: it does not stand.
+            r.depth = r.feasible ? e.depth : 0;
+            r.reward = r.feasible ? e.reward : 0;
+            r.score = e.score;
+            r.actions = static_cast<int>(b->actions.size());
+            if (a.stands) r.stands = a.stands(sc, *b);
+          }
+          runs.push_back(r);
+          std::fprintf(stderr, "\r  %s, %d objects, seed %llu, %s: depth %d of %d%s   ",
+                       variant.name.c_str(), n, static_cast<unsigned long long>(g.seed),
+                       search::modeName(mode), r.depth, r.bound.depth,
+                       a.levels >= 2 && !r.plan ? ", no plan" : "");
+          std::fflush(stderr);
         }
-        runs.push_back(r);
-        std::fprintf(stderr, "\r  %d objects, seed %llu, %s: depth %d of %d   ", n,
-                     static_cast<unsigned long long>(g.seed), search::modeName(mode), r.depth,
-                     r.bound.depth);
-        std::fflush(stderr);
       }
     }
   }
   std::fprintf(stderr, "\r%60s\r", "");
 
   std::printf(
-      "\n| objects | mode | problems | feasible | median depth | bound | %% of bound | median "
-      "reward | reward bound | actions | first feasible | best found | time | stands |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "\n| variant | objects | mode | problems | plans | median depth | bound | %% of bound | "
+      "median reward | reward bound | actions | first feasible | first plan | time | "
+      "refinements | refuted | repaired | stands |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool met = true;
   int guidedChecked = 0, guidedStanding = 0;  // the stand rate over all of the guided plans
+  int guidedRuns = 0, guidedPlans = 0;        // problems and plans of the guided search
   json rows = json::array();
-  for (int n : counts) {
-    for (search::Mode mode : modes) {
-      std::vector<Run> group;
-      for (const Run& r : runs)
-        if (r.objects == n && r.mode == mode) group.push_back(r);
-      const double depth = medianOf(group, [](const Run& r) { return r.depth; });
-      const double bound = medianOf(group, [](const Run& r) { return r.bound.depth; });
-      const double share = bound > 0 ? depth / bound : 1.0;
-      const double reward = medianOf(group, [](const Run& r) { return r.reward; });
-      const double rewardBound = medianOf(group, [](const Run& r) { return r.bound.reward; });
-      const double actions = medianOf(group, [](const Run& r) { return r.actions; });
-      const double first = medianOf(group, [](const Run& r) { return r.firstFeasible; });
-      const double best = medianOf(group, [](const Run& r) { return r.best; });
-      const double time = medianOf(group, [](const Run& r) { return r.seconds; });
-      int feasible = 0, standsChecked = 0, standing = 0;
-      for (const Run& r : group) {
-        feasible += r.feasible ? 1 : 0;
-        if (r.stands) {
-          ++standsChecked;
-          standing += *r.stands ? 1 : 0;
+  for (const Variant& variant : variants) {
+    for (int n : counts) {
+      for (search::Mode mode : modes) {
+        std::vector<Run> group;
+        for (const Run& r : runs)
+          if (r.variant == variant.name && r.objects == n && r.mode == mode) group.push_back(r);
+        const double depth = medianOf(group, [](const Run& r) { return r.depth; });
+        const double bound = medianOf(group, [](const Run& r) { return r.bound.depth; });
+        const double share = bound > 0 ? depth / bound : 1.0;
+        const double reward = medianOf(group, [](const Run& r) { return r.reward; });
+        const double rewardBound = medianOf(group, [](const Run& r) { return r.bound.reward; });
+        const double actions = medianOf(group, [](const Run& r) { return r.actions; });
+        const double first = medianOf(group, [](const Run& r) { return r.firstFeasible; });
+        // A problem without a plan counts as never: +inf in the median.
+        const double firstPlan = medianOf(group, [](const Run& r) {
+          return r.plan && r.firstPlan >= 0 ? r.firstPlan : std::numeric_limits<double>::infinity();
+        });
+        const double time = medianOf(group, [](const Run& r) { return r.seconds; });
+        int feasible = 0, plans = 0, standsChecked = 0, standing = 0, refinements = 0, refuted = 0,
+            repaired = 0;
+        for (const Run& r : group) {
+          feasible += r.feasible ? 1 : 0;
+          plans += r.plan ? 1 : 0;
+          refinements += r.refinements;
+          refuted += r.refuted;
+          repaired += r.repaired;
+          if (r.stands) {
+            ++standsChecked;
+            standing += *r.stands ? 1 : 0;
+          }
         }
+        const std::string stands =
+            standsChecked ? std::to_string(standing) + "/" + std::to_string(standsChecked) : "-";
+        const bool guided = mode == search::Mode::kGuided;
+        if (guided) {
+          guidedChecked += standsChecked;
+          guidedStanding += standing;
+          guidedRuns += static_cast<int>(group.size());
+          guidedPlans += a.levels >= 2 ? plans : feasible;
+        }
+        // The depth targets are the tower objective's (cup_height rewards the cup's height).
+      const bool ok = !guided || variant.cup || share >= depthTarget(n) - 1e-12;
+        // With levels 2-3: the time targets of the first plan and of the whole run.
+        const bool timeOk = !guided || a.levels < 2 ||
+                            (firstPlan <= firstPlanTarget(n) && (n != 50 || time <= kRunTarget50));
+        met = met && ok && timeOk;
+        std::printf(
+            "| %s | %d | %s | %zu | %d | %.1f | %.0f | %.0f%%%s | %.1f | %.1f | %.1f | %s | %s%s | "
+            "%s | %d | %d | %d | %s |\n",
+            variant.name.c_str(), n, search::modeName(mode), group.size(),
+            a.levels >= 2 ? plans : feasible, depth, bound, 100 * share, ok ? "" : " (missed)",
+            reward, rewardBound, actions, secondsText(first).c_str(),
+            std::isfinite(firstPlan) ? secondsText(firstPlan).c_str() : "never",
+            timeOk ? "" : " (missed)", secondsText(time).c_str(), refinements, refuted, repaired,
+            stands.c_str());
+        json samples = json::array();
+        for (const Run& r : group)
+          samples.push_back({{"seed", r.seed},
+                             {"feasible", r.feasible},
+                             {"plan", r.plan},
+                             {"first_plan_seconds", r.firstPlan},
+                             {"refinements", r.refinements},
+                             {"refuted", r.refuted},
+                             {"repaired", r.repaired},
+                             {"depth", r.depth},
+                             {"bound_depth", r.bound.depth},
+                             {"reward", r.reward},
+                             {"score", r.score},
+                             {"actions", r.actions},
+                             {"iterations", r.iterations},
+                             {"simplifications", r.simplifications},
+                             {"first_feasible_seconds", r.firstFeasible},
+                             {"best_seconds", r.best},
+                             {"seconds", r.seconds},
+                             {"stop", r.stop},
+                             {"stands", r.stands ? json(*r.stands) : json(nullptr)}});
+        rows.push_back({{"variant", variant.name},
+                        {"objects", n},
+                        {"mode", search::modeName(mode)},
+                        {"plans", a.levels >= 2 ? plans : feasible},
+                        {"median_first_plan_seconds",
+                         std::isfinite(firstPlan) ? json(firstPlan) : json(nullptr)},
+                        {"median_depth", depth},
+                        {"bound_depth", bound},
+                        {"share_of_bound", share},
+                        {"median_reward", reward},
+                        {"median_seconds", time},
+                        {"target_met", ok && timeOk},
+                        {"runs", samples}});
       }
-      const std::string stands =
-          standsChecked ? std::to_string(standing) + "/" + std::to_string(standsChecked) : "-";
-      if (mode == search::Mode::kGuided) {
-        guidedChecked += standsChecked;
-        guidedStanding += standing;
-      }
-      const bool ok = mode != search::Mode::kGuided || share >= depthTarget(n) - 1e-12;
-      met = met && ok;
-      std::printf(
-          "| %d | %s | %zu | %d | %.1f | %.0f | %.0f%%%s | %.1f | %.1f | %.1f | %s | %s | "
-          "%s | %s |\n",
-          n, search::modeName(mode), group.size(), feasible, depth, bound, 100 * share,
-          ok ? "" : " (missed)", reward, rewardBound, actions, secondsText(first).c_str(),
-          secondsText(best).c_str(), secondsText(time).c_str(), stands.c_str());
-      json samples = json::array();
-      for (const Run& r : group)
-        samples.push_back({{"seed", r.seed},
-                           {"feasible", r.feasible},
-                           {"depth", r.depth},
-                           {"bound_depth", r.bound.depth},
-                           {"reward", r.reward},
-                           {"score", r.score},
-                           {"actions", r.actions},
-                           {"iterations", r.iterations},
-                           {"simplifications", r.simplifications},
-                           {"first_feasible_seconds", r.firstFeasible},
-                           {"best_seconds", r.best},
-                           {"seconds", r.seconds},
-                           {"stop", r.stop},
-                           {"stands", r.stands ? json(*r.stands) : json(nullptr)}});
-      rows.push_back({{"objects", n},
-                      {"mode", search::modeName(mode)},
-                      {"median_depth", depth},
-                      {"bound_depth", bound},
-                      {"share_of_bound", share},
-                      {"median_reward", reward},
-                      {"median_seconds", time},
-                      {"target_met", ok},
-                      {"runs", samples}});
     }
   }
   std::printf(
-      "\ndepth targets of the guided search (>= 90%% of the bound up to 30 objects, "
-      ">= 75%% above): %s\n",
+      "\ndepth targets of the guided search (tower objective: >= 90%% of the bound up to 30 "
+      "objects, >= 75%% above): %s\n",
       met ? "met" : "MISSED");
+  if (guidedRuns > 0) {
+    const double rate = static_cast<double>(guidedPlans) / guidedRuns;
+    const bool planMet = rate >= kPlanTarget - 1e-12;
+    std::printf(
+        "plans of the guided search (levels 1-%d, >= %.0f%% of the problems): %d/%d = %.1f%%: %s\n",
+        a.levels, 100 * kPlanTarget, guidedPlans, guidedRuns, 100 * rate,
+        planMet ? "met" : "MISSED");
+    if (a.levels >= 2)
+      std::printf(
+          "time targets (median first plan <= 1 s up to 20 objects, <= 5 s up to 50; whole run "
+          "<= 10 s at 50): see the first plan and time columns\n");
+    met = met && planMet;
+  }
   if (guidedChecked > 0) {
     const double rate = static_cast<double>(guidedStanding) / guidedChecked;
     const bool standMet = rate >= kStandTarget - 1e-12;
@@ -282,6 +390,8 @@ int benchQuality(QualityArgs& a) {
         {"first_seed", a.firstSeed},
         {"seconds", a.seconds},
         {"rollouts", a.rollouts},
+        {"levels", a.levels},
+        {"variants", a.variants},
         {"verified", !a.noVerify},
         {"guided_stand_rate",
          guidedChecked ? json(static_cast<double>(guidedStanding) / guidedChecked) : json(nullptr)},
@@ -305,13 +415,19 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
                   "Generator seed of the first problem (default 100)");
   cmd->add_option("--modes", a->modes,
                   "Planner modes, comma-separated (default guided,mcts,random)");
+  cmd->add_option("--variants", a->variants,
+                  "Generator variants, comma-separated: default (cylinders and boards), "
+                  "blocks-cup (--blocks 0.4 --cylinders 0.3 --cup) (default both)");
+  cmd->add_option("--levels", a->levels,
+                  "Levels a plan must pass, as lgp plan --levels (default 3)");
   cmd->add_option("--seconds", a->seconds, "Wall-clock budget per problem and mode (default 10)");
   cmd->add_option("--rollouts", a->rollouts,
                   "Iteration budget per run (default 0: the scene's, as lgp plan)");
   cmd->add_option("--domain", a->domain, "The tower domain (default: assets/domains/tower.pddl)");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->add_flag("--check", a->check,
-                "Exit 1 when the guided search misses a target (depth, stand rate)");
+                "Exit 1 when the guided search misses a target (depth, stand rate, plans, time "
+                "to the first plan, run time)");
   cmd->add_option("--stability-margin", a->margin,
                   "The objective's stability_margin in metres (default: the scene format's)")
       ->check(CLI::Range(0.0, 0.1));

@@ -188,14 +188,25 @@ EOF2
     ;;
   bench_quality_smoke)
     # not a timing test: the guided search reaches the bound of 8 objects (depth 7) and its plan
-    # stands in the verifier; the paper's random rollouts run beside it; --check passes
+    # stands in the verifier; the paper's random rollouts run beside it; --check passes (level 1
+    # only: with levels 2-3 --check has time targets, which a test must not have)
     expect 0 bench quality --objects 8 --seeds 1 --modes guided,random --seconds 5 --check \
-      --domain "$src/assets/domains/tower.pddl" --json "$work/quality.json"
-    contains "$work/out" "| 8 | guided | 1 | 1 | 7.0 | 7 | 100% |"
+      --variants default --levels 1 --domain "$src/assets/domains/tower.pddl" \
+      --json "$work/quality.json"
+    contains "$work/out" "| default | 8 | guided | 1 | 1 | 7.0 | 7 | 100% |"
     contains "$work/out" "stand rate of the guided search's plans (>= 95%): 1/1 = 100.0%: met"
     [ "$(json_get "$work/quality.json" 'd["benchmark"], len(d["rows"]), d["rows"][0]["runs"][0]["stands"]')" = \
       "quality 2 True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
     rm "$work/quality.json"
+    # Levels 1-3 on both generator variants: a plan that passed every level on each problem.
+    expect 0 bench quality --objects 8 --seeds 1 --modes guided --seconds 5 \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/quality.json"
+    contains "$work/out" "plans of the guided search (levels 1-3, >= 99% of the problems): 2/2 = 100.0%: met"
+    [ "$(json_get "$work/quality.json" '[r["variant"] for r in d["rows"]], d["rows"][1]["runs"][0]["plan"], d["rows"][0]["runs"][0]["refinements"] >= 1')" = \
+      "['default', 'blocks-cup'] True True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
+    rm "$work/quality.json"
+    expect 2 bench quality --variants tall --json "$work/quality.json"
+    expect 2 bench quality --levels 0 --json "$work/quality.json"
     expect 2 bench quality --modes guided,fast --json "$work/quality.json"
     expect 2 bench quality --stability-margin 0.5 --json "$work/quality.json"
     [ ! -e "$work/quality.json" ] || fail "a refused run wrote its JSON"
