@@ -77,6 +77,13 @@ find_package(PkgConfig REQUIRED)
 # build: pkg-config's bullet-float64 carries -DBT_USE_DOUBLE_PRECISION with the -float64 libraries
 # (Debian's BulletConfig-float64.cmake gives relative paths only).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# GLPK for the static-equilibrium margin's linear programs (engine/physics/equilibrium.cpp,
+# Debian libglpk-dev, which ships neither a CMake nor a pkg-config file).
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(glpk::glpk UNKNOWN IMPORTED)
+set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
+                                            INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
 
 # libFuzzer targets for the input readers (fuzz/, docs/fuzzing.md): clang only, everything built
 # with coverage instrumentation and AddressSanitizer + UBSan; scripts/fuzz.sh configures this.

@@ -30,6 +30,7 @@
 #include "lgp/levels/bound.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/physics/equilibrium.hpp"
 #include "lgp/physics/simulate.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/planner/refine.hpp"
@@ -61,10 +62,17 @@ struct Variant {
 };
 const Variant kVariants[] = {{"default", 0.6, 0.0, false}, {"blocks-cup", 0.3, 0.4, true}};
 
-/// Whether the best plan's end configuration stands (nullopt: not checked, "-" in the table):
-/// the physics verifier with its default options, unless --no-verify.
+/// What the physics says of the plan's end configuration: does it stand (the verifier with its
+/// default options), and its static-equilibrium margin (physics/equilibrium.hpp; -1: none).
+struct Verified {
+  bool stands = false;
+  double margin = -1;
+};
+/// The check (nullopt: not checked, "-" in the table), unless --no-verify.
 using StandCheck =
-    std::function<std::optional<bool>(const scene::Scene&, const search::Candidate& best)>;
+    std::function<std::optional<Verified>(const scene::Scene&, const search::Candidate& best)>;
+// Issue #21: every plan's equilibrium margin at least this (m).
+constexpr double kMarginTarget = 0.005;
 
 struct QualityArgs {
   std::string objects = "8,12,20,30,50";
@@ -99,6 +107,7 @@ struct Run {
   int refinements = 0, refuted = 0, repaired = 0;
   std::string stop;
   std::optional<bool> stands;
+  double margin = -1;  // of the plan's end configuration (-1: not in equilibrium or not checked)
 };
 
 std::vector<int> parseInts(const std::string& text, const char* flag) {
@@ -124,6 +133,21 @@ std::string secondsText(double s) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f s", s);
   return b;
+}
+
+// "min / median" of margins in mm ("-" when none; "none" for -1: not in equilibrium).
+std::string marginText(std::vector<double> m) {
+  if (m.empty()) return "-";
+  std::sort(m.begin(), m.end());
+  auto mm = [](double v) {
+    char b[32];
+    if (v < 0)
+      std::snprintf(b, sizeof b, "none");
+    else
+      std::snprintf(b, sizeof b, "%.1f mm", v * 1e3);
+    return std::string(b);
+  };
+  return mm(m.front()) + " / " + mm(median(m));
 }
 
 double medianOf(const std::vector<Run>& runs, const std::function<double(const Run&)>& f) {
@@ -205,6 +229,7 @@ int benchQuality(QualityArgs& a) {
           search::Mcts mcts(
               problem,
               planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), o);
+          mcts.setStructureKey(planner::structureKey(sc, problem));  // as lgp plan
           planner::RefineOptions ro;
           ro.levels = a.levels;
           if (a.levels >= 2) mcts.setRefiner(planner::refiner(sc, problem, ro), ro.top);
@@ -242,7 +267,11 @@ int benchQuality(QualityArgs& a) {
             r.reward = r.feasible ? e.reward : 0;
             r.score = e.score;
             r.actions = static_cast<int>(b->actions.size());
-            if (a.stands) r.stands = a.stands(sc, *b);
+            if (a.stands)
+              if (const std::optional<Verified> v = a.stands(sc, *b)) {
+                r.stands = v->stands;
+                r.margin = v->margin;
+              }
           }
           runs.push_back(r);
           std::fprintf(stderr, "\r  %s, %d objects, seed %llu, %s: depth %d of %d%s   ",
@@ -259,11 +288,12 @@ int benchQuality(QualityArgs& a) {
   std::printf(
       "\n| variant | objects | mode | problems | plans | median depth | bound | %% of bound | "
       "median reward | reward bound | actions | first feasible | first plan | time | "
-      "refinements | refuted | repaired | stands |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "refinements | refuted | repaired | stands | margin (min / median) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool met = true;
-  int guidedChecked = 0, guidedStanding = 0;  // the stand rate over all of the guided plans
-  int guidedRuns = 0, guidedPlans = 0;        // problems and plans of the guided search
+  int guidedChecked = 0, guidedStanding = 0;    // the stand rate over all of the guided plans
+  int guidedMargins = 0, guidedMarginsMet = 0;  // plans checked, with margin >= the target
+  int guidedRuns = 0, guidedPlans = 0;          // problems and plans of the guided search
   json rows = json::array();
   for (const Variant& variant : variants) {
     for (int n : counts) {
@@ -284,8 +314,13 @@ int benchQuality(QualityArgs& a) {
         });
         const double time = medianOf(group, [](const Run& r) { return r.seconds; });
         int feasible = 0, plans = 0, standsChecked = 0, standing = 0, refinements = 0, refuted = 0,
-            repaired = 0;
+            repaired = 0, marginsMet = 0;
+        std::vector<double> margins;
         for (const Run& r : group) {
+          if (r.stands) {
+            margins.push_back(r.margin);
+            marginsMet += r.margin >= kMarginTarget - 1e-9;
+          }
           feasible += r.feasible ? 1 : 0;
           plans += r.plan ? 1 : 0;
           refinements += r.refinements;
@@ -303,23 +338,25 @@ int benchQuality(QualityArgs& a) {
           guidedChecked += standsChecked;
           guidedStanding += standing;
           guidedRuns += static_cast<int>(group.size());
+          guidedMargins += static_cast<int>(margins.size());
+          guidedMarginsMet += marginsMet;
           guidedPlans += a.levels >= 2 ? plans : feasible;
         }
         // The depth targets are the tower objective's (cup_height rewards the cup's height).
-      const bool ok = !guided || variant.cup || share >= depthTarget(n) - 1e-12;
+        const bool ok = !guided || variant.cup || share >= depthTarget(n) - 1e-12;
         // With levels 2-3: the time targets of the first plan and of the whole run.
         const bool timeOk = !guided || a.levels < 2 ||
                             (firstPlan <= firstPlanTarget(n) && (n != 50 || time <= kRunTarget50));
         met = met && ok && timeOk;
         std::printf(
             "| %s | %d | %s | %zu | %d | %.1f | %.0f | %.0f%%%s | %.1f | %.1f | %.1f | %s | %s%s | "
-            "%s | %d | %d | %d | %s |\n",
+            "%s | %d | %d | %d | %s | %s |\n",
             variant.name.c_str(), n, search::modeName(mode), group.size(),
             a.levels >= 2 ? plans : feasible, depth, bound, 100 * share, ok ? "" : " (missed)",
             reward, rewardBound, actions, secondsText(first).c_str(),
             std::isfinite(firstPlan) ? secondsText(firstPlan).c_str() : "never",
             timeOk ? "" : " (missed)", secondsText(time).c_str(), refinements, refuted, repaired,
-            stands.c_str());
+            stands.c_str(), marginText(margins).c_str());
         json samples = json::array();
         for (const Run& r : group)
           samples.push_back({{"seed", r.seed},
@@ -340,7 +377,8 @@ int benchQuality(QualityArgs& a) {
                              {"best_seconds", r.best},
                              {"seconds", r.seconds},
                              {"stop", r.stop},
-                             {"stands", r.stands ? json(*r.stands) : json(nullptr)}});
+                             {"stands", r.stands ? json(*r.stands) : json(nullptr)},
+                             {"margin", r.stands ? json(r.margin) : json(nullptr)}});
         rows.push_back({{"variant", variant.name},
                         {"objects", n},
                         {"mode", search::modeName(mode)},
@@ -373,6 +411,12 @@ int benchQuality(QualityArgs& a) {
           "time targets (median first plan <= 1 s up to 20 objects, <= 5 s up to 50; whole run "
           "<= 10 s at 50): see the first plan and time columns\n");
     met = met && planMet;
+  }
+  if (guidedMargins > 0) {
+    const bool marginMet = guidedMarginsMet == guidedMargins;
+    std::printf("equilibrium margin of the guided search's plans (>= %.0f mm): %d/%d: %s\n",
+                kMarginTarget * 1e3, guidedMarginsMet, guidedMargins, marginMet ? "met" : "MISSED");
+    met = met && marginMet;
   }
   if (guidedChecked > 0) {
     const double rate = static_cast<double>(guidedStanding) / guidedChecked;
@@ -438,10 +482,15 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
                 "Do not simulate the best plans (the stand-rate column stays empty)");
   cmd->callback([&run, a] {
     if (!a->noVerify)
-      a->stands = [](const scene::Scene& sc, const search::Candidate& best) -> std::optional<bool> {
+      a->stands = [](const scene::Scene& sc,
+                     const search::Candidate& best) -> std::optional<Verified> {
         const std::vector<Pose>& poses = best.levels.level1.poses;
         if (poses.empty()) return std::nullopt;
-        return physics::simulate(physics::bodiesFromScene(sc, poses)).stands();
+        const std::vector<physics::Body> bodies = physics::bodiesFromScene(sc, poses);
+        Verified v;
+        v.stands = physics::simulate(bodies).stands();
+        v.margin = physics::equilibriumMargin(bodies).margin;
+        return v;
       };
     run = [a] { return benchQuality(*a); };
   });

@@ -216,6 +216,7 @@ int plan(const PlanArgs& a) {
   search::Mcts mcts(problem,
                     planner::level1Evaluator(s, problem, planner::searchEndSpaceSolverOptions()),
                     options);
+  mcts.setStructureKey(planner::structureKey(s, problem));  // diverse candidates
   // Levels 2 and 3 inside the search: the candidate at the bound is refined before the search
   // stops there, and a refuted one lets it go on; when a budget ends it, the best are refined
   // until one passes (docs/search.md, the multi-bound search).

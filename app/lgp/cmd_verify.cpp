@@ -49,8 +49,11 @@ int verify(const VerifyArgs& a) {
               a.candidate < 0 ? "best" : ("candidate " + std::to_string(a.candidate)).c_str(),
               c->actions.size(), fixed, fixed == 1 ? "" : "s", bodies.size() - fixed);
   printVerification(r, bodies, options);
+  const physics::MarginResult margin = physics::equilibriumMargin(bodies);
+  printMargin(margin);
   if (!a.json.empty()) {
-    writeFileAtomic(a.json, io::withVerification(doc.text, r, options, std::max(0, a.candidate)));
+    writeFileAtomic(a.json,
+                    io::withVerification(doc.text, r, options, std::max(0, a.candidate), &margin));
     std::printf("wrote %s\n", a.json.c_str());
   }
   return r.stands() ? 0 : 1;

@@ -73,6 +73,21 @@ void printVerification(const physics::Report& r, const std::vector<physics::Body
               o.maxTiltDegrees, o.friction);
 }
 
+void printMargin(const physics::MarginResult& m) {
+  const std::string limiting = m.limiting.empty() ? "" : "; limiting: " + m.limiting;
+  if (!m.message.empty())
+    std::printf("margin     not computed: %s\n", m.message.c_str());
+  else if (!m.equilibrium)
+    std::printf("margin     none: compressive contact forces cannot balance every object%s%s\n",
+                m.unsupported.empty() ? "" : " (some rest on nothing)", limiting.c_str());
+  else
+    std::printf(
+        "margin     %s of static equilibrium (every contact patch shrunk by it still carries "
+        "its load%s%s)\n",
+        length(m.margin).c_str(), m.margin >= physics::MarginOptions().maxMargin ? ", or more" : "",
+        limiting.c_str());
+}
+
 int verifyBest(const scene::Scene& scene, const search::Candidate* best,
                std::string* planDocument) {
   if (!best) {
@@ -88,7 +103,9 @@ int verifyBest(const scene::Scene& scene, const search::Candidate* best,
   std::printf("verify     the best end configuration, %g s of rigid-body physics\n",
               r.simulatedSeconds);
   printVerification(r, bodies, options);
-  if (planDocument) *planDocument = io::withVerification(*planDocument, r, options, 0);
+  const physics::MarginResult margin = physics::equilibriumMargin(bodies);
+  printMargin(margin);
+  if (planDocument) *planDocument = io::withVerification(*planDocument, r, options, 0, &margin);
   return r.stands() ? 0 : 1;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lgp/physics/body.hpp"
+#include "lgp/physics/equilibrium.hpp"
 #include "lgp/physics/options.hpp"
 #include "lgp/physics/report.hpp"
 #include "lgp/scene/scene.hpp"
@@ -31,6 +32,9 @@ struct VerifyFlags {
 /// Prints one line per free body (displacement, tilt, MOVED) and the verdict line.
 void printVerification(const physics::Report& report, const std::vector<physics::Body>& bodies,
                        const physics::Options& options);
+
+/// Prints the static-equilibrium margin line (physics/equilibrium.hpp).
+void printMargin(const physics::MarginResult& margin);
 
 /// `lgp plan --verify`: simulates `best`'s end configuration in `scene` with the default
 /// options, prints the table and the verdict, and sets `verification` in `*planDocument` (the

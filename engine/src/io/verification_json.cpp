@@ -40,9 +40,16 @@ json verificationJson(const physics::Report& r, const physics::Options& o, int c
 }  // namespace
 
 std::string withVerification(const std::string& planText, const physics::Report& report,
-                             const physics::Options& options, int candidate) {
+                             const physics::Options& options, int candidate,
+                             const physics::MarginResult* margin) {
   json doc = json::parse(planText);
   doc["verification"] = verificationJson(report, options, candidate);
+  if (margin)
+    doc["verification"]["equilibrium"] = {
+        {"in_equilibrium", margin->equilibrium},
+        {"margin", margin->margin},
+        {"limiting", margin->limiting.empty() ? json(nullptr) : json(margin->limiting)},
+        {"contacts", margin->contacts.size()}};
   return doc.dump(2) + "\n";
 }
 

@@ -1,13 +1,16 @@
 #include "lgp/planner/evaluators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "lgp/core/rng.hpp"
 #include "lgp/core/timer.hpp"
@@ -118,6 +121,34 @@ search::Evaluator level1Evaluator(const scene::Scene& scene, const logic::Proble
     search::Level1Result e = fromEndSpaceResult(r, clock.seconds());
     if (e.feasible()) rejectOverlaps(*overlaps, structure, e);
     return e;
+  };
+}
+
+search::StructureKey structureKey(const scene::Scene& scene, const logic::Problem& problem) {
+  // Each logic object's class: the first object of its kind and size.
+  std::vector<logic::ObjectId> cls(static_cast<size_t>(problem.numObjects()));
+  for (int o = 0; o < problem.numObjects(); ++o)
+    cls[static_cast<size_t>(o)] = static_cast<logic::ObjectId>(o);
+  std::map<std::tuple<int, long, long, long>, logic::ObjectId> first;
+  for (const scene::Object& obj : scene.objects) {
+    const std::optional<logic::ObjectId> id = problem.findObject(obj.name);
+    if (!id) continue;
+    const auto mm = [](double v) { return std::lround(v * 1e3); };
+    const auto key = std::make_tuple(static_cast<int>(obj.kind), mm(obj.size.x()), mm(obj.size.y()),
+                                     mm(obj.size.z()));
+    cls[*id] = first.emplace(key, *id).first->second;
+  }
+  return [cls](const logic::State& state) {
+    std::uint64_t h = 0;  // a sum: the atoms' order does not matter, repeats count
+    for (const logic::Atom& a : state.atoms()) {
+      std::array<logic::ObjectId, logic::kMaxArity> args;
+      for (int i = 0; i < logic::kMaxArity; ++i) {
+        const logic::ObjectId o = a.arg(i);
+        args[static_cast<size_t>(i)] = o < cls.size() ? cls[o] : o;
+      }
+      h += logic::atomHash(logic::Atom::make(a.predicate(), args));
+    }
+    return h;
   };
 }
 

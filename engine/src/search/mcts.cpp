@@ -669,12 +669,22 @@ bool Mcts::offerCandidate(const Job& job, Level1Result e, int node) {
   if (known) return false;
   Candidate c;
   c.stateHash = h;
+  c.structure = structureKey_ ? structureKey_(job.finalState) : 0;
   c.levels.level1 = std::move(e);
   c.iteration = job.iteration;
   c.node = node;
   c.actions = job.actions;
   if (const auto r = impl_->refinements.find(h); r != impl_->refinements.end())
     applyRefinement(c, r->second);
+  // One candidate per structure: a better one replaces the one of its structure.
+  if (structureKey_) {
+    const auto twin = std::find_if(candidates_.begin(), candidates_.end(),
+                                   [&c](const Candidate& x) { return x.structure == c.structure; });
+    if (twin != candidates_.end()) {
+      if (!betterCandidate(c, *twin)) return false;
+      candidates_.erase(twin);
+    }
+  }
   const bool full = static_cast<int>(candidates_.size()) >= options_.topK;
   if (full && !betterCandidate(c, candidates_.back())) return false;
   c.actionTexts.reserve(c.actions.size());

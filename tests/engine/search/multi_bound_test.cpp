@@ -4,12 +4,14 @@
 // exactly. The level-1 evaluator is the real one, on generated problems.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <string>
 #include <unordered_set>
 #include <vector>
 
+#include "lgp/logic/atom.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "search_fixtures.hpp"
 
@@ -212,6 +214,76 @@ TEST(MultiBound, ARefutedStateThatReturnsKeepsItsVerdict) {
   const Candidate& now = mcts.candidates().front();
   if (now.stateHash == first.stateHash) {
     EXPECT_TRUE(now.refuted());
+  }
+}
+
+// Diverse candidates: with the planner's structure key the top K hold one candidate per
+// structure (the best of it), where without it equal cylinders swapped fill the list.
+TEST(DiverseCandidates, TheTopKAreDistinctStructures) {
+  const Generated g(12, 104);
+  Options o = planner::searchOptionsFromScene(g.scene);
+  o.boundStop = false;
+  o.stopDepth = 0;
+  o.rollouts = 150;
+  const StructureKey key = planner::structureKey(g.scene, *g.problem);
+  auto structures = [&](const std::vector<Candidate>& cs) {
+    std::unordered_set<std::uint64_t> out;
+    for (const Candidate& c : cs) out.insert(key(c.finalState));
+    return out.size();
+  };
+  Mcts plain(*g.problem, g.evaluator(), o);
+  plain.run();
+  Mcts diverse(*g.problem, g.evaluator(), o);
+  diverse.setStructureKey(key);
+  diverse.run();
+  ASSERT_EQ(diverse.candidates().size(), static_cast<size_t>(o.topK));
+  EXPECT_EQ(structures(diverse.candidates()), diverse.candidates().size());
+  EXPECT_LT(structures(plain.candidates()), plain.candidates().size());  // twins without it
+  for (const Candidate& c : diverse.candidates()) EXPECT_EQ(c.structure, key(c.finalState));
+  // The best is the same structure's best: the key only thins the list out.
+  EXPECT_EQ(key(diverse.candidates().front().finalState),
+            key(plain.candidates().front().finalState));
+}
+
+// The key sees through interchangeable objects only: two equal cylinders swapped are one
+// structure, a cylinder for a board is another.
+TEST(DiverseCandidates, TheKeyIdentifiesEqualObjectsOnly) {
+  const Generated g(8, 100);
+  const StructureKey key = planner::structureKey(g.scene, *g.problem);
+  std::vector<std::string> cylinders, boards;
+  for (const scene::Object& o : g.scene.objects) {
+    if (o.kind == scene::ObjectKind::kCylinder) cylinders.push_back(o.name);
+    if (o.kind == scene::ObjectKind::kBoard) boards.push_back(o.name);
+  }
+  ASSERT_GE(cylinders.size(), 2u);
+  ASSERT_GE(boards.size(), 1u);
+  const logic::Problem& p = *g.problem;
+  // A tower: the best final state of a short search (pillars and boards alternate in it).
+  Mcts mcts(p, g.evaluator(), planner::searchOptionsFromScene(g.scene));
+  mcts.run();
+  const logic::State tower = mcts.candidates().front().finalState;
+  // The state with two objects' names swapped in every atom.
+  auto swapped = [&](const std::string& a, const std::string& b) {
+    const logic::ObjectId ia = *p.findObject(a), ib = *p.findObject(b);
+    std::vector<logic::Atom> atoms;
+    for (const logic::Atom& x : tower.atoms()) {
+      std::array<logic::ObjectId, logic::kMaxArity> args;
+      for (int i = 0; i < logic::kMaxArity; ++i) {
+        const logic::ObjectId o = x.arg(i);
+        args[static_cast<size_t>(i)] = o == ia ? ib : o == ib ? ia : o;
+      }
+      atoms.push_back(logic::Atom::make(x.predicate(), args));
+    }
+    return logic::State(std::move(atoms));
+  };
+  // Every pair of equal cylinders swapped: one structure, another state (when either is used).
+  const logic::State twin = swapped(cylinders[0], cylinders[1]);
+  EXPECT_EQ(key(tower), key(twin));
+  // A cylinder and a board swapped: what stands on what changes kind.
+  for (const std::string& b : boards) {
+    const logic::State mixed = swapped(cylinders[0], b);
+    ASSERT_FALSE(mixed == tower);
+    EXPECT_NE(key(tower), key(mixed)) << b;
   }
 }
 

@@ -41,6 +41,13 @@ optim::Options searchEndSpaceSolverOptions();
 /// reason naming the largest violation and the solver's termination.
 search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& result, double seconds);
 
+/// The structure of a final state (search::StructureKey, Mcts::setStructureKey): its atoms with
+/// every object replaced by the first object of the same kind and size (to the millimetre), so
+/// that two towers that differ only in which of two equal cylinders stands where are one
+/// structure. Tables and the other objects of the problem (levels) keep their identity.
+/// `scene` and `problem` need not outlive it.
+search::StructureKey structureKey(const scene::Scene& scene, const logic::Problem& problem);
+
 /// Makes the evaluator of final states for a scene and its logic problem (both outlive it).
 using EvaluatorFactory =
     std::function<search::Evaluator(const scene::Scene&, const logic::Problem&)>;

@@ -116,6 +116,7 @@ struct Candidate {
   std::vector<logic::GroundAction> actions;
   std::vector<std::string> actionTexts;  // logic::toString of each, PDDL style
   std::uint64_t stateHash = 0;           // State::hash() of the final state
+  std::uint64_t structure = 0;           // Mcts::setStructureKey's key of it (0: none set)
   logic::State finalState;               // the state after the last action
   std::vector<std::string> facts;        // logic::facts of it
   LevelResults levels;                   // level 1 from the search; 2 and 3 not requested yet
@@ -139,6 +140,10 @@ struct Candidate {
     return Refinement::refutes(levels.level2) || Refinement::refutes(levels.level3);
   }
 };
+
+/// What a final state builds, up to interchangeable objects (the planner's key: the state with
+/// every object replaced by its kind and size). Two states with one key are one structure.
+using StructureKey = std::function<std::uint64_t(const logic::State& finalState)>;
 
 /// Levels 2 and 3 of a candidate that is feasible at level 1 (planner::refine is the real one).
 /// Called on the search thread; should return soon after `deadline` or once `cancel` (may be
@@ -265,6 +270,11 @@ class Mcts {
   /// and the bound. A cancelled refinement (Refinement::cancelled) records nothing. Also a state
   /// no longer among the candidates: it is remembered for when it returns. Search thread only.
   void recordRefinement(std::uint64_t stateHash, const Refinement& refinement);
+  /// Diverse candidates: with a key, the top K hold one candidate per structure (the best; a
+  /// better one of the same structure replaces it), so that they are distinct structures, not
+  /// one structure built from interchangeable pieces. Empty (the default): distinct final
+  /// states. Set before the first run().
+  void setStructureKey(StructureKey key) { structureKey_ = std::move(key); }
   /// A feasible, not refuted candidate reaches the bound (what ends the search with kBound).
   bool boundReached() const;
 
@@ -326,10 +336,11 @@ class Mcts {
 
   const logic::Problem& problem_;
   Evaluator evaluator_;
-  Refiner refiner_;    // may be empty: level 1 only
-  int refineTop_ = 3;  // candidates refined when a budget ends the search
-  Options options_;    // in effect
-  Options requested_;  // the last setOptions(); becomes options_ at reset()
+  Refiner refiner_;            // may be empty: level 1 only
+  StructureKey structureKey_;  // may be empty: candidates are distinct final states
+  int refineTop_ = 3;          // candidates refined when a budget ends the search
+  Options options_;            // in effect
+  Options requested_;          // the last setOptions(); becomes options_ at reset()
   Tree tree_;
   std::shared_ptr<EvaluationLog> log_;  // never null; one per tree (reset() starts a new one)
   EvaluationCache cache_;
