@@ -290,7 +290,7 @@ int benchQuality(QualityArgs& a) {
       "median reward | reward bound | actions | first feasible | first plan | time | "
       "refinements | refuted | repaired | stands | margin (min / median) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  bool met = true;
+  bool met = true, depthMet = true, timeMet = true;
   int guidedChecked = 0, guidedStanding = 0;    // the stand rate over all of the guided plans
   int guidedMargins = 0, guidedMarginsMet = 0;  // plans checked, with margin >= the target
   int guidedRuns = 0, guidedPlans = 0;          // problems and plans of the guided search
@@ -347,6 +347,8 @@ int benchQuality(QualityArgs& a) {
         // With levels 2-3: the time targets of the first plan and of the whole run.
         const bool timeOk = !guided || a.levels < 2 ||
                             (firstPlan <= firstPlanTarget(n) && (n != 50 || time <= kRunTarget50));
+        depthMet = depthMet && ok;
+        timeMet = timeMet && timeOk;
         met = met && ok && timeOk;
         std::printf(
             "| %s | %d | %s | %zu | %d | %.1f | %.0f | %.0f%%%s | %.1f | %.1f | %.1f | %s | %s%s | "
@@ -398,7 +400,7 @@ int benchQuality(QualityArgs& a) {
   std::printf(
       "\ndepth targets of the guided search (tower objective: >= 90%% of the bound up to 30 "
       "objects, >= 75%% above): %s\n",
-      met ? "met" : "MISSED");
+      depthMet ? "met" : "MISSED");
   if (guidedRuns > 0) {
     const double rate = static_cast<double>(guidedPlans) / guidedRuns;
     const bool planMet = rate >= kPlanTarget - 1e-12;
@@ -409,7 +411,8 @@ int benchQuality(QualityArgs& a) {
     if (a.levels >= 2)
       std::printf(
           "time targets (median first plan <= 1 s up to 20 objects, <= 5 s up to 50; whole run "
-          "<= 10 s at 50): see the first plan and time columns\n");
+          "<= 10 s at 50): %s\n",
+          timeMet ? "met" : "MISSED (see the rows marked missed)");
     met = met && planMet;
   }
   if (guidedMargins > 0) {

@@ -287,10 +287,13 @@ class Balance {
     glp_smcp parm;
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
-    if (glp_simplex(lp.get(), &parm) != 0) {
-      // A singular or ill-conditioned start: once more from the standard basis.
+    if (glp_simplex(lp.get(), &parm) == 0 && glp_get_prim_stat(lp.get()) == GLP_FEAS) return true;
+    // The floating-point simplex misjudges these degenerate systems (a centred column of 32-gon
+    // patches: hundreds of forces for a few equations, measured "infeasible" where it is not):
+    // its "no" is checked in exact rational arithmetic, from its last basis.
+    if (glp_exact(lp.get(), &parm) != 0) {
       glp_std_basis(lp.get());
-      if (glp_simplex(lp.get(), &parm) != 0) return false;
+      if (glp_exact(lp.get(), &parm) != 0) return false;
     }
     return glp_get_prim_stat(lp.get()) == GLP_FEAS;
   }

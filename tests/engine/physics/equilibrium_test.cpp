@@ -246,6 +246,67 @@ TEST(EquilibriumMargin, WideBlockHoldsOverTheWholeRange) {
   EXPECT_EQ(tables.margin, MarginOptions{}.maxMargin);
 }
 
+// The end configuration of a generated tower (lgp gen --objects 30 --seed 103 --blocks 0.4
+// --cylinders 0.3 --cup, its plan's column): centred to 1e-9 m, 18 bodies, hundreds of vertex
+// forces for 54 equations. GLPK's floating-point simplex called it infeasible at every shrink
+// (it stands in the simulation); the margin is the smallest patch's: block5's 0.066 m side on
+// board3, 0.033 m.
+TEST(EquilibriumMargin, AGeneratedColumnIsInEquilibrium) {
+  const std::vector<Body> bodies = {
+      {"build_table", geom::Shape::box(0.6, 0.6, 0.05), Pose::translation({1.47, 0.0, 0.575}), 0.0},
+      {"cyl7", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.5336040687177162, -0.10118268399563701, 0.7}), 0.9424777960769382},
+      {"board6", geom::Shape::box(0.118, 0.457, 0.02),
+       Pose::translation({1.5336041169467398, -0.1011826839062063, 0.8099999999999999}),
+       0.6471120000000001},
+      {"cyl5", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.5336040908534847, -0.10118268504272626, 0.9199999999999999}),
+       0.9424777960769382},
+      {"board4", geom::Shape::box(0.379, 0.455, 0.02),
+       Pose::translation({1.5336040895259981, -0.10118268377967093, 1.03}), 2.0693400000000004},
+      {"cyl6", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.533604089906794, -0.10118268387948712, 1.1400000000000001}),
+       0.9424777960769382},
+      {"board1", geom::Shape::box(0.165, 0.483, 0.02),
+       Pose::translation({1.5336040902916794, -0.10118268390603312, 1.2500000000000002}),
+       0.9563400000000001},
+      {"cyl2", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.5336040926844856, -0.10118268503724505, 1.3600000000000003}),
+       0.9424777960769382},
+      {"board5", geom::Shape::box(0.359, 0.657, 0.02),
+       Pose::translation({1.533604091085953, -0.10118268424957214, 1.4700000000000004}), 2.830356},
+      {"cyl1", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.5336040899161076, -0.10118268332807415, 1.5800000000000005}),
+       0.9424777960769382},
+      {"board3", geom::Shape::box(0.161, 0.589, 0.02),
+       Pose::translation({1.533604091801926, -0.10118268465140683, 1.6900000000000006}), 1.137948},
+      {"block5", geom::Shape::box(0.088, 0.066, 0.189),
+       Pose::translation({1.5336040912076099, -0.1011826834945938, 1.7945000000000007}), 0.6586272},
+      {"board2", geom::Shape::box(0.247, 0.219, 0.02),
+       Pose::translation({1.5336040916972, -0.10118268414372074, 1.8990000000000007}), 0.649116},
+      {"cyl9", geom::Shape::cylinder(0.05, 0.2),
+       Pose::translation({1.533604090289551, -0.10118268508162803, 2.009000000000001}),
+       0.9424777960769382},
+      {"board8", geom::Shape::box(0.168, 0.687, 0.02),
+       Pose::translation({1.5336040915410507, -0.10118268371672878, 2.1190000000000007}),
+       1.3849920000000002},
+      {"block12", geom::Shape::box(0.073, 0.087, 0.182),
+       Pose::translation({1.5336040912971916, -0.10118268397261088, 2.2200000000000006}),
+       0.6935291999999998},
+      {"board7", geom::Shape::box(0.361, 0.458, 0.02),
+       Pose::translation({1.5336040911567914, -0.101182684137246, 2.3210000000000006}), 1.984056},
+      {"block3", geom::Shape::box(0.088, 0.08, 0.179),
+       Pose::translation({1.5336040911629778, -0.10118268414260524, 2.4205000000000005}),
+       0.7560959999999999},
+      {"cup", geom::Shape::cylinder(0.04, 0.1),
+       Pose::translation({1.533604091116853, -0.10118268416020788, 2.5600000000000005}),
+       0.20106192982974677},
+  };
+  const MarginResult r = equilibriumMargin(bodies);
+  EXPECT_TRUE(r.equilibrium) << r.message;
+  expectMargin(r, 0.033);
+}
+
 // A column of 100 boards: every patch goes at once, and two runs answer the same.
 TEST(EquilibriumMargin, TallColumnIsDeterministic) {
   Stack s;

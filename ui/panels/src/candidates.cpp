@@ -87,8 +87,15 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
         ImGui::Text("%2zu. %s", k + 1, cand.actionTexts[k].c_str());
       if (cand.actionTexts.empty()) ImGui::TextUnformatted("(no action)");
       const LevelStatuses st = candidateLevelStatuses(cand);
-      for (int l = 0; l < search::kNumLevels; ++l)
-        ImGui::TextDisabled("level %d: %s", l + 1, search::levelStatusName(st[l]));
+      for (int l = 0; l < search::kNumLevels; ++l) {
+        const search::LevelResult& r = cand.levels.at(l + 1);
+        ImGui::TextDisabled("level %d: %s%s%s", l + 1, search::levelStatusName(st[l]),
+                            r.reason.empty() ? "" : ": ", r.reason.c_str());
+      }
+      if (cand.refuted())
+        ImGui::TextDisabled("refuted: the search went on without it (ranked after the others)");
+      // The near-miss repairs tried, with their outcomes (docs/search.md).
+      for (const std::string& line : cand.repairs) ImGui::TextDisabled("repair: %s", line.c_str());
       ImGui::EndTooltip();
     }
     // Two short lines so the labels stay within the thumbnail's width.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "lgp/search/worker_pool.hpp"
 #include "lgp/ui/file_browser.hpp"
@@ -192,6 +193,25 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
   row("level-1 solves", "%d (%d feasible)", l1.evaluations, l1.feasible);
   if (ui.showTimings) row("median solve", "%.3g ms", l1.medianSeconds * 1e3);
   row("best r - f", "%s", bestScoreText(s).c_str());
+  if (s.levels >= 2) {
+    // Levels 2 and 3 (the multi-bound search): what was refined, and the queue in rank order.
+    row("refined", "%d (%d refuted, %d repaired)", c.refinements, c.refuted, c.repaired);
+    std::string running, queued;
+    for (size_t i = 0; i < s.candidates.size(); ++i) {
+      const search::LevelResults& l = s.candidates[i].candidate.levels;
+      char id[24];  // snprintf, not "#" + to_string: GCC 12's -Wrestrict false positive
+      std::snprintf(id, sizeof id, "#%zu", i + 1);
+      using S = search::LevelStatus;
+      if (l.level2.status == S::kRunning || l.level3.status == S::kRunning)
+        running += std::string(running.empty() ? "" : " ") + id +
+                   (l.level2.status == S::kRunning ? " (level 2)" : " (level 3)");
+      else if (l.level2.status == S::kPending)
+        queued += std::string(queued.empty() ? "" : " ") + id;
+    }
+    if (!running.empty() || !queued.empty())
+      row("refining", "%s%s%s", running.empty() ? "-" : running.c_str(),
+          queued.empty() ? "" : "; queued ", queued.c_str());
+  }
   row("threads", "%d", s.options.threads);
   if (ui.showTimings)
     row("frame", "%.1f ms, %.0f fps", ui.frameMs, static_cast<double>(ImGui::GetIO().Framerate));
