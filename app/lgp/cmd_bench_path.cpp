@@ -19,6 +19,7 @@
 #include "lgp/levels/motion.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/planner/refine.hpp"
 
 namespace lgp::app {
 namespace {
@@ -39,6 +40,10 @@ struct Row {
   int objects = 0, seed = 0, actions = 0;
   levels::MotionResult keyframes, path;
   bool ranPath = false;
+  // When the first solves missed: the planner's refinement with its near-miss repairs
+  // (planner::refine), "" when not needed; else the repair that passed or "none".
+  std::string repair;
+  bool repaired = false;
 };
 
 double median(std::vector<double> v) {
@@ -122,10 +127,18 @@ int benchPath(PathArgs& a) {
           r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
           r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
           r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
-      if (!r.keyframes.feasible || (r.ranPath && !p.feasible))
+      if (!r.keyframes.feasible || (r.ranPath && !p.feasible)) {
         std::printf("|   | | | %s |\n", (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason
                                                                : "path: " + p.reason)
                                             .c_str());
+        // What the planner does with such a miss: the near-miss repairs (docs/search.md).
+        const planner::Refinement fixed =
+            planner::refine(s, problem, *best, planner::RefineOptions());
+        r.repaired = !fixed.refuted() && fixed.level3.feasible();
+        r.repair = r.repaired ? fixed.repair : "none";
+        std::printf("|   | | | repaired by the planner: %s |\n",
+                    r.repaired ? fixed.repair.c_str() : "no");
+      }
       std::fflush(stdout);
       rows.push_back(std::move(r));
     }
@@ -137,8 +150,9 @@ int benchPath(PathArgs& a) {
   const double keyMedian = median(keyTimes), pathMedian = median(pathTimes);
   const bool keyMet = keyTimes.empty() || keyMedian <= kKeyframeTarget;
   const bool pathMet = pathTimes.empty() || pathMedian <= kPathTarget;
-  int keyFeasible = 0, pathFeasible = 0, paths = 0;
+  int keyFeasible = 0, pathFeasible = 0, paths = 0, repaired = 0;
   for (const Row& r : rows) {
+    repaired += r.repaired;
     keyFeasible += r.keyframes.feasible;
     paths += r.ranPath;
     pathFeasible += r.ranPath && r.path.feasible;
@@ -156,6 +170,10 @@ int benchPath(PathArgs& a) {
       benchTime(kPathTarget).c_str(),
       pathTimes.empty() ? "no problem of that size" : (pathMet ? "met" : "MISSED"), pathFeasible,
       paths);
+  std::printf(
+      "plans:     %d of %zu problems with feasible keyframes and path, %d of them after the "
+      "planner's near-miss repair (not in the times above)\n",
+      pathFeasible + repaired, rows.size(), repaired);
   // What the workbench's record (levels::MotionResult::sliceCost .. closest) costs, included in
   // the times above.
   double keyRecord = 0, keySeconds = 0, pathRecord = 0, pathSeconds = 0;
@@ -184,6 +202,7 @@ int benchPath(PathArgs& a) {
                   {"actions", r.actions},
                   {"keyframes", motionJson(r.keyframes)}};
       if (r.ranPath) row["path"] = motionJson(r.path);
+      if (!r.repair.empty()) row["repair"] = r.repair;
       j["rows"].push_back(row);
     }
     writeFileAtomic(a.json, j.dump(2) + "\n");

@@ -411,6 +411,10 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
       }
     }
   }
+  // The scheduler: a refinement whose candidate fell out of the best refine.top (better ones
+  // came) is cancelled; its candidate is queued again should it return among them.
+  for (const auto& [key, r] : refined_)
+    if (r.running && !refineWanted_.count(key)) refineCancel_ = true;
   return open;
 }
 
@@ -486,7 +490,14 @@ void Planner::refineLoop() {
       r.status = search::LevelStatus::kFailed;
       r.reason = e.what();
     }
-    store(result, true);
+    if (result.cancelled()) {
+      // Cancelled by the scheduler or a reset: forgotten, so that it is queued again when it
+      // returns among the best.
+      std::lock_guard<std::mutex> lock(refineMutex_);
+      if (job.generation == refineGeneration_) refined_.erase(job.key);
+    } else {
+      store(result, true);
+    }
     push(Command(Command::Kind::kRefined));
   }
 }

@@ -13,6 +13,7 @@
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
 #include "lgp/planner/evaluators.hpp"
+#include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::planner {
@@ -118,6 +119,85 @@ TEST(RefineRecords, LevelOneOnlyLeavesNoRecords) {
   EXPECT_FALSE(r.motion2);
   EXPECT_FALSE(r.motion3);
 }
+
+}  // namespace
+}  // namespace lgp::planner
+
+// Near-miss repair (RefineOptions): generated problems whose best candidate missed level 2 or
+// 3 by a few millimetres (lgp bench quality, issue #21), each repaired by one strategy. The
+// candidate is what the default search hands over (level 1, deterministic); refine() with
+// repair off reproduces the miss, with repair on the named strategy makes it pass.
+namespace lgp::planner {
+namespace {
+
+struct NearMiss {
+  int objects;
+  std::uint64_t seed;
+  bool blocksAndCup;
+  int failedLevel;       // of the first attempt
+  const char* strategy;  // the repair that makes it pass
+};
+
+class RefineRepair : public ::testing::TestWithParam<NearMiss> {};
+
+TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
+  const NearMiss& m = GetParam();
+  scene::GeneratorOptions g;
+  g.objects = m.objects;
+  g.seed = m.seed;
+  if (m.blocksAndCup) {
+    g.cylinderFraction = 0.3;
+    g.blockFraction = 0.4;
+    g.cup = true;
+  }
+  g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
+  const scene::Scene s = scene::generateTowerProblem(g);
+  const search::Report report = planScene(s, searchOptionsFromScene(s));
+  ASSERT_NE(report.best(), nullptr);
+  const search::Candidate& best = *report.best();
+  ASSERT_TRUE(best.levels.level1.feasible());
+  auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
+  const logic::Problem problem = levels::towerProblem(s, domain);
+
+  RefineOptions plain;
+  plain.repair = false;
+  const Refinement missed = refine(s, problem, best, plain);
+  ASSERT_TRUE(missed.refuted());
+  const search::LevelResult& miss = m.failedLevel == 2 ? missed.level2 : missed.level3;
+  EXPECT_EQ(miss.status, search::LevelStatus::kInfeasible);
+  EXPECT_LE(miss.maxViolation(), RefineOptions().nearMiss);
+  EXPECT_TRUE(missed.repairs.empty());
+
+  const Refinement repaired = refine(s, problem, best, RefineOptions());
+  EXPECT_FALSE(repaired.refuted()) << repaired.level2.reason << repaired.level3.reason;
+  EXPECT_TRUE(repaired.level2.feasible());
+  EXPECT_TRUE(repaired.level3.feasible());
+  ASSERT_TRUE(repaired.trajectory);
+  EXPECT_EQ(repaired.repair.rfind(m.strategy, 0), 0u) << repaired.repair;
+  ASSERT_GE(repaired.repairs.size(), 2u);
+  EXPECT_EQ(
+      repaired.repairs.front().rfind("first attempt: level " + std::to_string(m.failedLevel), 0),
+      0u)
+      << repaired.repairs.front();
+  EXPECT_NE(repaired.repairs.back().find("feasible"), std::string::npos);
+  // Clearance moves the end configuration: a new level 1, feasible, with the poses levels 2
+  // and 3 were solved for; the other strategies keep the candidate's.
+  if (std::string(m.strategy) == "clearance") {
+    EXPECT_TRUE(repaired.level1.feasible());
+    EXPECT_EQ(repaired.level1.poses.size(), best.levels.level1.poses.size());
+  } else {
+    EXPECT_EQ(repaired.level1.status, search::LevelStatus::kNotRequested);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
+                         ::testing::Values(NearMiss{20, 104, false, 2, "starts"},
+                                           NearMiss{25, 25000, false, 2, "clearance"},
+                                           NearMiss{30, 102, true, 3, "clearance"}),
+                         [](const auto& info) {
+                           return std::to_string(info.param.objects) + "objects_seed" +
+                                  std::to_string(info.param.seed);
+                         });
 
 }  // namespace
 }  // namespace lgp::planner

@@ -21,8 +21,15 @@ namespace {
 using test::Generated;
 
 // Levels 2 and 3 as a refiner answers them: level 2 feasible or infeasible, level 3 feasible
-// when level 2 is.
-Refinement verdict(bool pass) {
+// when level 2 is; `level3Fails`: level 2 feasible and level 3 infeasible.
+Refinement verdict(bool pass, bool level3Fails = false) {
+  if (level3Fails) {
+    Refinement r = verdict(true);
+    r.level3.status = LevelStatus::kInfeasible;
+    r.level3.reason = "collision at slice 22: a / b (a test's refutation of the path)";
+    r.level3.maxIneqViolation = 0.0016;
+    return r;
+  }
   Refinement r;
   r.level2.status = pass ? LevelStatus::kFeasible : LevelStatus::kInfeasible;
   r.level2.reason = pass ? "" : "collision at slice 3: a / b (a test's refutation)";
@@ -43,7 +50,9 @@ struct ScriptedRefiner {
                              const std::atomic<bool>*) {
       seen.push_back(c.stateHash);
       atBoundWhenAsked.push_back(c.levels.level1.depth >= stopDepth);
-      return verdict(static_cast<int>(seen.size()) > refute);
+      // The first refutation is the path's (level 3), the others the keyframes'.
+      const int n = static_cast<int>(seen.size());
+      return verdict(n > refute, n == 1 && refute > 0);
     };
   }
 };
@@ -54,8 +63,8 @@ const Candidate* find(const std::vector<Candidate>& cs, std::uint64_t hash) {
   return nullptr;
 }
 
-// The first candidate at the bound fails level 2 (twice over): the search does not stop there,
-// it goes on to another structure at the bound, and that one is the plan.
+// The first candidate at the bound fails level 3, the second level 2: the search does not stop
+// there, it goes on to another structure at the bound, and that one is the plan.
 TEST(MultiBound, ARefutedCandidateAtTheBoundLetsTheSearchGoOn) {
   const Generated g(12, 100);
   const Options o = planner::searchOptionsFromScene(g.scene);
@@ -79,7 +88,9 @@ TEST(MultiBound, ARefutedCandidateAtTheBoundLetsTheSearchGoOn) {
   EXPECT_EQ(r.counters.refinements, 3);
   EXPECT_EQ(r.counters.refuted, 2);
   EXPECT_EQ(r.counters.levels[1].evaluations, 3);
-  EXPECT_EQ(r.counters.levels[1].feasible, 1);
+  EXPECT_EQ(r.counters.levels[1].feasible, 2);  // the path's refutation had feasible keyframes
+  EXPECT_EQ(r.counters.levels[2].evaluations, 2);
+  EXPECT_EQ(r.counters.levels[2].feasible, 1);
   EXPECT_GE(r.counters.firstPlanSeconds, 0.0);
   // The plan is first; the refuted ones are kept, ranked after every unrefuted feasible one.
   ASSERT_NE(r.best(), nullptr);
@@ -98,7 +109,9 @@ TEST(MultiBound, ARefutedCandidateAtTheBoundLetsTheSearchGoOn) {
     const Candidate* c = find(r.candidates, script.seen[static_cast<size_t>(i)]);
     ASSERT_NE(c, nullptr);
     EXPECT_TRUE(c->refuted());
-    EXPECT_EQ(c->levels.level2.status, LevelStatus::kInfeasible);
+    EXPECT_EQ(c->levels.level2.status, i == 0 ? LevelStatus::kFeasible : LevelStatus::kInfeasible);
+    EXPECT_EQ(c->levels.level3.status,
+              i == 0 ? LevelStatus::kInfeasible : LevelStatus::kNotRequested);
   }
 }
 
