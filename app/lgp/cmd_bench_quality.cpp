@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -105,6 +106,9 @@ struct Run {
   bool plan = false;      // a candidate passed every requested level
   double firstPlan = -1;  // search time of the first plan (levels >= 2), s
   int refinements = 0, refuted = 0, repaired = 0;
+  // The near-miss repairs that made refined candidates pass (their first word: starts,
+  // clearance, margins), one entry per repaired candidate.
+  std::vector<std::string> repairs;
   std::string stop;
   std::optional<bool> stands;
   double margin = -1;  // of the plan's end configuration (-1: not in equilibrium or not checked)
@@ -251,6 +255,9 @@ int benchQuality(QualityArgs& a) {
           r.refinements = rep.counters.refinements;
           r.refuted = rep.counters.refuted;
           r.repaired = rep.counters.repaired;
+          for (const search::Candidate& c : rep.candidates)
+            if (c.refined && !c.refuted() && !c.repair.empty())
+              r.repairs.push_back(c.repair.substr(0, c.repair.find(' ')));
           r.firstPlan = a.levels >= 2 ? rep.counters.firstPlanSeconds : r.firstFeasible;
           // The plan: the best candidate that passed every requested level (lgp plan's).
           const int planIndex = planner::bestPlan(rep.candidates, a.levels);
@@ -368,6 +375,7 @@ int benchQuality(QualityArgs& a) {
                              {"refinements", r.refinements},
                              {"refuted", r.refuted},
                              {"repaired", r.repaired},
+                             {"repairs", r.repairs},
                              {"depth", r.depth},
                              {"bound_depth", r.bound.depth},
                              {"reward", r.reward},
@@ -414,6 +422,21 @@ int benchQuality(QualityArgs& a) {
           "<= 10 s at 50): %s\n",
           timeMet ? "met" : "MISSED (see the rows marked missed)");
     met = met && planMet;
+  }
+  {
+    // Which near-miss repairs made candidates pass, over every run (docs/search.md).
+    std::map<std::string, int> byStrategy;
+    int refutedAll = 0;
+    for (const Run& r : runs) {
+      refutedAll += r.refuted;
+      for (const std::string& name : r.repairs) ++byStrategy[name];
+    }
+    std::string list;
+    for (const auto& [name, n] : byStrategy)
+      list += (list.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    if (a.levels >= 2)
+      std::printf("near-miss repairs that passed: %s; refuted candidates: %d\n",
+                  list.empty() ? "none" : list.c_str(), refutedAll);
   }
   if (guidedMargins > 0) {
     const bool marginMet = guidedMarginsMet == guidedMargins;

@@ -306,6 +306,18 @@ class MotionBuilder {
       }
       q.segment<3>(w_.graspQ) = Vec3(0, 0, -g.top);
       q.segment<4>(w_.graspQ + 3) << 1, 0, 0, 0;
+      // While carrying, the hand turned about the vertical by the object's yaw from pick to
+      // place: the rigid grasp then meets the place pose's orientation from the start. Level 1
+      // turns placed objects freely (at 100 objects by 60 degrees on average); a start at the
+      // home yaw missed the place by as much, and the solver, turning the arm on its way, came
+      // down with the hand on a neighbour of the picked object, 3.3 mm short at three rows.
+      const kin::Frame& hand = w_.base->frame(w_.eeFrame);
+      if (placing && hand.joint.type == kin::JointType::kBall) {
+        const Quat turn = placePose(kk).rot * pickPose(kk).rot.inverse();
+        const double yaw = std::atan2(2 * (turn.w() * turn.z() + turn.x() * turn.y()),
+                                      1 - 2 * (turn.y() * turn.y() + turn.z() * turn.z()));
+        q.segment<4>(hand.joint.qIndex) << std::cos(yaw / 2), 0, 0, std::sin(yaw / 2);
+      }
       x.segment(t * nq, nq) = q;
     }
     return x;

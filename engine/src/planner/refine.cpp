@@ -216,12 +216,23 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
                           " (" + miss.reason + ")");
     // Each repair is one more attempt from the same sequence; the first that passes every
     // level is the result, otherwise the first attempt's failure stands.
+    // A repair cut short (the deadline, a cancel) leaves the verdict open: the failing level is
+    // marked interrupted, so that the search records nothing and may refine it again.
+    bool cut = false;
+    auto unfinished = [&] {
+      (failed == 2 ? out.level2 : out.level3).interrupted = true;
+      out.repairs.push_back("cut short: the repairs did not finish (a pause or the time budget)");
+      return out;
+    };
     auto attempt = [&](const std::string& name, const std::vector<Pose>& poses,
                        const levels::MotionOptions& m, const search::Level1Result* level1) {
       Refinement a;
       a.executedActions = out.executedActions;
       solveLevels(scene, manips, poses, m, options.levels, a, {});
-      if (a.cancelled()) return false;
+      if (a.cancelled()) {
+        cut = true;
+        return false;
+      }
       const int f = failedLevel(a);
       out.repairs.push_back(name + ": " +
                             (f == 0 ? "levels 2-" + std::to_string(options.levels) + " feasible"
@@ -242,6 +253,7 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     starts.restartSeed = motion.restartSeed + 100;
     starts.maxEvaluations = 2 * motion.maxEvaluations;
     if (attempt("starts", end, starts, nullptr)) return out;
+    if (cut) return unfinished();
     // 2. More room between the bodies the failure names: level 1 again.
     if (record) {
       levels::EndSpaceOptions roomy;
@@ -259,13 +271,14 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
         request.cancel = cancel;
         const search::Level1Result level1 =
             level1Evaluator(scene, problem, searchEndSpaceSolverOptions(), roomy)(request);
-        if (level1.interrupted) return out;
+        if (level1.interrupted) return unfinished();
         if (!level1.feasible()) {
           out.repairs.push_back(name + ": level 1 " + search::levelStatusName(level1.status) +
                                 " (" + level1.reason + ")");
         } else if (attempt(name, level1.poses, motion, &level1)) {
           return out;
         }
+        if (cut) return unfinished();
       }
     }
     // 3. Larger margins.
@@ -273,6 +286,7 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     margins.margin += options.marginBoost;
     margins.heldMargin += options.marginBoost / 2;
     if (attempt("margins +" + mm(options.marginBoost), end, margins, nullptr)) return out;
+    if (cut) return unfinished();
   } catch (const std::exception& e) {
     // A sequence the motion levels cannot read (an action that moves no object) or a broken
     // solve: the candidate is not a plan, and the planner goes on.

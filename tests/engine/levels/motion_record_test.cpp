@@ -185,14 +185,16 @@ TEST(MotionRecord, CollisionRowsNameTheLinkAndTheBody) {
   ASSERT_FALSE(r.feasible);
   expectRecordMatchesResult(r);
   const MotionPath mp = buildMotionPath(p->scene, p->manips, p->level1.poses, o, 2);
-  int collisions = 0, links = 0;
+  int collisions = 0, links = 0, violated = 0;
   for (const Violation& w : r.worst) {
     if (w.term != "collision") continue;
     ++collisions;
     SCOPED_TRACE(w.label);
     EXPECT_EQ(w.type, "ineq");
     ASSERT_EQ(w.names.size(), 2u);
-    EXPECT_GT(w.value, o.tolerance);
+    // Listed: violated, or within a hundredth of the tolerance of it (MotionResult::worst).
+    EXPECT_GE(w.value, 0.0);
+    violated += w.value > o.tolerance;
     EXPECT_NE(w.label.find("collision: " + w.names[0] + " / " + w.names[1] + " at slice " +
                            std::to_string(w.slice)),
               std::string::npos);
@@ -218,6 +220,7 @@ TEST(MotionRecord, CollisionRowsNameTheLinkAndTheBody) {
     EXPECT_NEAR(w.value, margin - nearest - 1e-4, 1e-9);
   }
   EXPECT_GT(collisions, 0);
+  EXPECT_GT(violated, 0);
   EXPECT_GT(links, 0);
 }
 

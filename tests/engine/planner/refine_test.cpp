@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -136,6 +137,7 @@ struct NearMiss {
   bool blocksAndCup;
   int failedLevel;       // of the first attempt
   const char* strategy;  // the repair that makes it pass
+  int iteration = -1;    // the candidate first reached in this iteration; -1: the best
 };
 
 class RefineRepair : public ::testing::TestWithParam<NearMiss> {};
@@ -154,7 +156,11 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   const scene::Scene s = scene::generateTowerProblem(g);
   const search::Report report = planScene(s, searchOptionsFromScene(s));
   ASSERT_NE(report.best(), nullptr);
-  const search::Candidate& best = *report.best();
+  const search::Candidate* pick = report.best();
+  for (const search::Candidate& c : report.candidates)
+    if (c.iteration == m.iteration) pick = &c;
+  ASSERT_TRUE(m.iteration < 0 || pick->iteration == m.iteration);
+  const search::Candidate& best = *pick;
   ASSERT_TRUE(best.levels.level1.feasible());
   auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(s.domain));
   const logic::Problem problem = levels::towerProblem(s, domain);
@@ -180,6 +186,18 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
       0u)
       << repaired.repairs.front();
   EXPECT_NE(repaired.repairs.back().find("feasible"), std::string::npos);
+  // Cut short once the first attempt has failed (the cancel flag set from the level callback,
+  // as a pause would): no verdict, so that the search records nothing and may try again.
+  std::atomic<bool> cancel{false};
+  const Refinement cut =
+      refine(s, problem, best, RefineOptions(), &cancel, [&](int level, const Refinement& sofar) {
+        const search::LevelResult& l = level == 2 ? sofar.level2 : sofar.level3;
+        if (l.solved() && !l.feasible()) cancel = true;
+      });
+  EXPECT_TRUE(cut.cancelled());
+  EXPECT_FALSE(cut.refuted());
+  ASSERT_FALSE(cut.repairs.empty());
+  EXPECT_EQ(cut.repairs.back().rfind("cut short", 0), 0u) << cut.repairs.back();
   // Clearance moves the end configuration: a new level 1, feasible, with the poses levels 2
   // and 3 were solved for; the other strategies keep the candidate's.
   if (std::string(m.strategy) == "clearance") {
@@ -191,11 +209,14 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
-                         ::testing::Values(NearMiss{20, 104, false, 2, "starts"},
-                                           NearMiss{25, 25000, false, 2, "clearance"},
-                                           NearMiss{30, 102, true, 3, "clearance"}),
+                         ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
+                                           NearMiss{30, 105, true, 2, "starts"},
+                                           NearMiss{30, 105, false, 2, "clearance"},
+                                           NearMiss{20, 102, true, 3, "clearance"},
+                                           NearMiss{18, 126, true, 3, "margins", 12}),
                          [](const auto& info) {
-                           return std::to_string(info.param.objects) + "objects_seed" +
+                           return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +
+                                  std::to_string(info.param.objects) + "objects_seed" +
                                   std::to_string(info.param.seed);
                          });
 
