@@ -91,7 +91,12 @@ struct QualityArgs {
   double margin = -1;     // >= 0: the objective's stability_margin instead of the default
   double clearance = -1;  // >= 0: the objective's clearance instead of the default
   StandCheck stands;      // optional; see StandCheck
+  // > 0: the guided search again with this many times the iterations and seconds, level 1 only,
+  // the reward of its best feasible end configuration the reference of each problem.
+  int reference = 0;
 };
+// Issue #21: the blocks-and-cup plans' reward against a 50x budget's.
+constexpr double kReferenceTarget = 0.97;
 
 struct Run {
   std::string variant;
@@ -112,6 +117,7 @@ struct Run {
   std::string stop;
   std::optional<bool> stands;
   double margin = -1;  // of the plan's end configuration (-1: not in equilibrium or not checked)
+  double referenceReward = -1;  // the --reference run's best feasible reward (-1: not run)
 };
 
 std::vector<int> parseInts(const std::string& text, const char* flag) {
@@ -280,6 +286,21 @@ int benchQuality(QualityArgs& a) {
                 r.margin = v->margin;
               }
           }
+          if (a.reference > 0 && mode == search::Mode::kGuided) {
+            // The same search with `reference` times the budget, level 1 (the reward is its).
+            search::Options big = o;
+            big.rollouts = o.rollouts * a.reference;
+            big.seconds = o.seconds * a.reference;
+            search::Mcts ref(
+                problem,
+                planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), big);
+            ref.setStructureKey(planner::structureKey(sc, problem));
+            ref.run();
+            r.referenceReward = 0;
+            for (const search::Candidate& c : ref.candidates())
+              if (c.levels.level1.feasible())
+                r.referenceReward = std::max(r.referenceReward, c.levels.level1.reward);
+          }
           runs.push_back(r);
           std::fprintf(stderr, "\r  %s, %d objects, seed %llu, %s: depth %d of %d%s   ",
                        variant.name.c_str(), n, static_cast<unsigned long long>(g.seed),
@@ -388,7 +409,9 @@ int benchQuality(QualityArgs& a) {
                              {"seconds", r.seconds},
                              {"stop", r.stop},
                              {"stands", r.stands ? json(*r.stands) : json(nullptr)},
-                             {"margin", r.stands ? json(r.margin) : json(nullptr)}});
+                             {"margin", r.stands ? json(r.margin) : json(nullptr)},
+                             {"reference_reward",
+                              r.referenceReward >= 0 ? json(r.referenceReward) : json(nullptr)}});
         rows.push_back({{"variant", variant.name},
                         {"objects", n},
                         {"mode", search::modeName(mode)},
@@ -437,6 +460,23 @@ int benchQuality(QualityArgs& a) {
     if (a.levels >= 2)
       std::printf("near-miss repairs that passed: %s; refuted candidates: %d\n",
                   list.empty() ? "none" : list.c_str(), refutedAll);
+  }
+  if (a.reference > 0) {
+    // Per variant: the median over its guided runs of reward / the reference's reward.
+    for (const Variant& variant : variants) {
+      std::vector<double> ratios;
+      for (const Run& r : runs)
+        if (r.variant == variant.name && r.referenceReward > 0)
+          ratios.push_back(r.reward / r.referenceReward);
+      if (ratios.empty()) continue;
+      const double m = median(ratios);
+      const bool refMet = !variant.cup || m >= kReferenceTarget - 1e-12;
+      std::printf(
+          "reward against %dx the budget (%s): median %.1f%%, lowest %.1f%%%s\n", a.reference,
+          variant.name.c_str(), 100 * m, 100 * *std::min_element(ratios.begin(), ratios.end()),
+          variant.cup ? (refMet ? " (target >= 97%: met)" : " (target >= 97%: MISSED)") : "");
+      met = met && refMet;
+    }
   }
   if (guidedMargins > 0) {
     const bool marginMet = guidedMarginsMet == guidedMargins;
@@ -504,6 +544,10 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
   cmd->add_option("--clearance", a->clearance,
                   "The objective's clearance in metres (default: the scene format's)")
       ->check(CLI::Range(0.0, 0.05));
+  cmd->add_option("--reference", a->reference,
+                  "Also run the guided search with K times the budget (level 1) and report the "
+                  "plans' reward against it (issue #21: blocks-cup >= 97% of 50x; default 0: off)")
+      ->check(CLI::Range(0, 1000));
   cmd->add_flag("--no-verify", a->noVerify,
                 "Do not simulate the best plans (the stand-rate column stays empty)");
   cmd->callback([&run, a] {

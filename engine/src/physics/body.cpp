@@ -1,6 +1,7 @@
 #include "lgp/physics/body.hpp"
 
 #include <cassert>
+#include <cmath>
 #include <map>
 
 #include "lgp/core/error.hpp"
@@ -46,6 +47,42 @@ std::vector<Body> bodiesFromViews(const std::vector<planner::Body>& views) {
     out.push_back(std::move(b));
   }
   return out;
+}
+
+std::string invalidBody(const Body& b, std::size_t i) {
+  const std::string who = "body " + std::to_string(i) + " '" + b.name + "': ";
+  if (!(b.mass >= 0) || !std::isfinite(b.mass)) return who + "mass must be >= 0 kg";
+  if (!b.pose.pos.allFinite() || !b.pose.rot.coeffs().allFinite() || b.pose.rot.norm() < 1e-9)
+    return who + "the pose must be finite with a non-zero quaternion";
+  const Vec3& s = b.shape.size;
+  switch (b.shape.type) {
+    case geom::ShapeType::kBox:
+      if (!(s.minCoeff() > 0) || !s.allFinite()) return who + "a box needs three positive extents";
+      break;
+    case geom::ShapeType::kCylinder:
+    case geom::ShapeType::kCapsule:
+      if (!(s.x() > 0 && s.y() > 0) || !s.allFinite())
+        return who + "a cylinder or capsule needs a positive radius and height";
+      break;
+    case geom::ShapeType::kSphere:
+      if (!(s.x() > 0) || !std::isfinite(s.x())) return who + "a sphere needs a positive radius";
+      break;
+    case geom::ShapeType::kMesh:
+      if (!b.shape.mesh || b.shape.mesh->vertices.size() < 4)
+        return who + "a mesh needs at least 4 vertices";
+      for (const Vec3& v : b.shape.mesh->vertices)
+        if (!v.allFinite()) return who + "a mesh vertex is not finite";
+      break;
+  }
+  return "";
+}
+
+std::string firstInvalidBody(const std::vector<Body>& bodies) {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    std::string why = invalidBody(bodies[i], i);
+    if (!why.empty()) return why;
+  }
+  return "";
 }
 
 }  // namespace lgp::physics

@@ -114,33 +114,6 @@ Polygon eroded(const Polygon& poly, double d) {
 }
 
 // Rejects what cannot be measured; empty when the body is fine.
-std::string badBody(const Body& b, size_t i) {
-  const std::string who = "body " + std::to_string(i) + " '" + b.name + "': ";
-  if (!(b.mass >= 0) || !std::isfinite(b.mass)) return who + "mass must be >= 0 kg";
-  if (!b.pose.pos.allFinite() || !b.pose.rot.coeffs().allFinite() || b.pose.rot.norm() < 1e-9)
-    return who + "the pose must be finite with a non-zero quaternion";
-  const Vec3& s = b.shape.size;
-  switch (b.shape.type) {
-    case geom::ShapeType::kBox:
-      if (!(s.minCoeff() > 0) || !s.allFinite()) return who + "a box needs three positive extents";
-      break;
-    case geom::ShapeType::kCylinder:
-    case geom::ShapeType::kCapsule:
-      if (!(s.x() > 0 && s.y() > 0) || !s.allFinite())
-        return who + "a cylinder or capsule needs a positive radius and height";
-      break;
-    case geom::ShapeType::kSphere:
-      if (!(s.x() > 0) || !std::isfinite(s.x())) return who + "a sphere needs a positive radius";
-      break;
-    case geom::ShapeType::kMesh:
-      if (!b.shape.mesh || b.shape.mesh->vertices.empty()) return who + "a mesh needs vertices";
-      for (const Vec3& v : b.shape.mesh->vertices)
-        if (!v.allFinite()) return who + "a mesh vertex is not finite";
-      break;
-  }
-  return "";
-}
-
 // The flat faces of an upright body in the world: footprints (empty: no flat face) and heights.
 struct Faces {
   bool upright = false;
@@ -348,12 +321,10 @@ MarginResult equilibriumMargin(const std::vector<Body>& bodies, const MarginOpti
     r.message = "no bodies";
     return r;
   }
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    why = badBody(bodies[i], i);
-    if (!why.empty()) {
-      r.message = "invalid body: " + why;
-      return r;
-    }
+  why = firstInvalidBody(bodies);
+  if (!why.empty()) {
+    r.message = "invalid body: " + why;
+    return r;
   }
 
   const int n = static_cast<int>(bodies.size());

@@ -30,35 +30,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kMultipointIterations = 3;
 constexpr int kMultipointThreshold = 3;
 
-bool finite(const Vec3& v) { return v.allFinite(); }
-
-// Checks one body; empty when it can be simulated.
-std::string badBody(const Body& b, size_t i) {
-  const std::string who = "body " + std::to_string(i) + " '" + b.name + "': ";
-  if (!(b.mass >= 0) || !std::isfinite(b.mass)) return who + "mass must be >= 0 kg";
-  if (!finite(b.pose.pos) || !b.pose.rot.coeffs().allFinite() || b.pose.rot.norm() < 1e-9)
-    return who + "the pose must be finite with a non-zero quaternion";
-  const Vec3& s = b.shape.size;
-  switch (b.shape.type) {
-    case geom::ShapeType::kBox:
-      if (!(s.minCoeff() > 0) || !finite(s)) return who + "a box needs three positive extents";
-      break;
-    case geom::ShapeType::kCylinder:
-    case geom::ShapeType::kCapsule:
-      if (!(s.x() > 0 && s.y() > 0) || !finite(s))
-        return who + "a cylinder or capsule needs a positive radius and height";
-      break;
-    case geom::ShapeType::kSphere:
-      if (!(s.x() > 0) || !std::isfinite(s.x())) return who + "a sphere needs a positive radius";
-      break;
-    case geom::ShapeType::kMesh:
-      if (!b.shape.mesh || b.shape.mesh->vertices.size() < 4)
-        return who + "a mesh needs at least 4 vertices";
-      break;
-  }
-  return "";
-}
-
 btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 
 btTransform bt(const Pose& p) {
@@ -267,12 +238,10 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
     r.message = "invalid options: " + why;
     return r;
   }
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    why = badBody(bodies[i], i);
-    if (!why.empty()) {
-      r.message = "invalid body: " + why;
-      return r;
-    }
+  why = firstInvalidBody(bodies);
+  if (!why.empty()) {
+    r.message = "invalid body: " + why;
+    return r;
   }
 
   World w(options);

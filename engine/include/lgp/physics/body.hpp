@@ -3,6 +3,7 @@
 // Built from a scene and an end configuration (bodiesFromScene) or from the plain bodies of a
 // plan document (bodiesFromViews).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,12 @@ std::vector<Body> bodiesFromScene(const scene::Scene& scene, const std::vector<P
 /// the convex hull of that mesh, loaded here. Throws lgp::InputError naming the mesh file when
 /// it cannot be loaded.
 std::vector<Body> bodiesFromViews(const std::vector<planner::Body>& views);
+
+/// Why body `index` cannot be simulated or balanced, as "body 3 'cyl2': <the rule>" (a negative
+/// or non-finite mass, a non-finite pose or zero quaternion, a shape without positive finite
+/// extents, a mesh of fewer than 4 vertices or a non-finite one); "" when it is fine. The first
+/// such body of `bodies` is what physics::simulate and physics::equilibriumMargin reject.
+std::string invalidBody(const Body& body, std::size_t index);
+std::string firstInvalidBody(const std::vector<Body>& bodies);
 
 }  // namespace lgp::physics
