@@ -38,17 +38,21 @@ case $case in
   plan_goes_on_after_a_refutation)
     # A generated problem whose best candidate fails level 3 (a carried block through a
     # neighbour, 9 mm, beyond every near-miss repair): the search goes on, and when its budget
-    # ends the next best is refined, repaired (larger margins) and is the plan (docs/search.md,
-    # the multi-bound search).
+    # ends the next best is refined and is the plan (docs/search.md, the multi-bound search).
     expect 0 gen --objects 18 --seed 126 --blocks 0.4 --cylinders 0.3 --cup -o "$work/b18.yaml"
     expect 0 plan "$work/b18.yaml" --json "$work/b18.json"
-    contains "$work/err" "refined    2 candidates: 1 refuted (the search went on), 1 passed after a near-miss repair"
-    contains "$work/err" "repair   margins +4.0 mm: levels 2-3 feasible"
-    [ "$(json_get "$work/b18.json" 'd["search"]["refuted"], d["best_index"] is not None, d["best"]["levels"]["3"]["status"], d["best"]["refinement"]["repair"]')" = \
-      "1 True feasible margins +4.0 mm" ] || fail "no plan after the refutation: $(json_get "$work/b18.json" 'd["search"]')"
+    [ "$(json_get "$work/b18.json" 'd["search"]["refuted"] >= 1, d["best_index"] is not None, d["best"]["levels"]["3"]["status"]')" = \
+      "True True feasible" ] || fail "no plan after the refutation: $(json_get "$work/b18.json" 'd["search"]')"
     # The refuted candidate is kept, ranked after the plan, with the level that failed.
-    [ "$(json_get "$work/b18.json" '[c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]]')" = \
+    [ "$(json_get "$work/b18.json" 'sorted(set(c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]))')" = \
       "[3]" ] || fail "the refuted candidate: $(json_get "$work/b18.json" '[c.get("refinement") for c in d["candidates"]]')"
+    # In the Release build (the arithmetic the miss was recorded with; an AddressSanitizer
+    # build rounds along other paths) the plan is the second candidate, repaired by larger
+    # margins.
+    if ! ldd "$program" | grep -q libasan; then
+      contains "$work/err" "refined    2 candidates: 1 refuted (the search went on), 1 passed after a near-miss repair"
+      contains "$work/err" "repair   margins +4.0 mm: levels 2-3 feasible"
+    fi
     ;;
   plan_flags_override_scene)
     expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --no-bound-stop \

@@ -521,8 +521,10 @@ TEST(PlannerRefinement, ARefutedCandidateAtTheBoundSetsTheSearchGoingAgain) {
   p.start();
   auto s = p.waitFor(
       [&](const Snapshot& x) {
+        // Both verdicts recorded by the search (the snapshot's plan may come from the
+        // refinement thread's results a command point earlier).
         return isState(x, RunState::kFinished) && x.refining == 0 && x.plan >= 0 &&
-               x.counters.refuted == 1 &&
+               x.counters.refuted == 1 && x.counters.refinements >= 2 &&
                x.candidates[static_cast<size_t>(x.plan)].candidate.levels.level1.depth ==
                    o.search.stopDepth;
       },
