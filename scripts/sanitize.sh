@@ -30,6 +30,8 @@ cmake --build "$build_dir" -j"$jobs"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:print_stacktrace=1:\
 check_initialization_order=1:strict_init_order=1:detect_odr_violation=2:\
 strict_string_checks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+# Leaks of third-party code with the input that shows each (scripts/lsan.supp).
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:report_error_type=1\
 ${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "$@"
