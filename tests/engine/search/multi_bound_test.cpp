@@ -57,6 +57,16 @@ struct ScriptedRefiner {
   }
 };
 
+// The default search of a generated problem without the stop at the bound: `rollouts`
+// iterations.
+Options budgetOnly(const Generated& g, int rollouts) {
+  Options o = planner::searchOptionsFromScene(g.scene);
+  o.boundStop = false;
+  o.stopDepth = 0;
+  o.rollouts = rollouts;
+  return o;
+}
+
 const Candidate* find(const std::vector<Candidate>& cs, std::uint64_t hash) {
   for (const Candidate& c : cs)
     if (c.stateHash == hash) return &c;
@@ -181,10 +191,7 @@ TEST(MultiBound, ACancelledRefinementRecordsNothing) {
 // passes or `top` were tried.
 TEST(MultiBound, ABudgetEndRefinesTheBestUntilOnePasses) {
   const Generated g(12, 102);
-  Options o = planner::searchOptionsFromScene(g.scene);
-  o.boundStop = false;
-  o.stopDepth = 0;
-  o.rollouts = 20;
+  Options o = budgetOnly(g, 20);
   for (int refute : {1, 5}) {
     Mcts mcts(*g.problem, g.evaluator(), o);
     ScriptedRefiner script;
@@ -234,10 +241,7 @@ TEST(MultiBound, ARefutedStateThatReturnsKeepsItsVerdict) {
 // structure (the best of it), where without it equal cylinders swapped fill the list.
 TEST(DiverseCandidates, TheTopKAreDistinctStructures) {
   const Generated g(12, 104);
-  Options o = planner::searchOptionsFromScene(g.scene);
-  o.boundStop = false;
-  o.stopDepth = 0;
-  o.rollouts = 150;
+  Options o = budgetOnly(g, 150);
   const StructureKey key = planner::structureKey(g.scene, *g.problem);
   auto structures = [&](const std::vector<Candidate>& cs) {
     std::unordered_set<std::uint64_t> out;
