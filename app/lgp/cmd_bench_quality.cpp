@@ -239,7 +239,7 @@ int benchQuality(QualityArgs& a) {
           search::Mcts mcts(
               problem,
               planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), o);
-          mcts.setStructureKey(planner::structureKey(sc, problem));  // as lgp plan
+          planner::configureSearch(mcts, sc, problem);  // as lgp plan
           planner::RefineOptions ro;
           ro.levels = a.levels;
           if (a.levels >= 2) mcts.setRefiner(planner::refiner(sc, problem, ro), ro.top);
@@ -294,7 +294,7 @@ int benchQuality(QualityArgs& a) {
             search::Mcts ref(
                 problem,
                 planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), big);
-            ref.setStructureKey(planner::structureKey(sc, problem));
+            planner::configureSearch(ref, sc, problem);
             ref.run();
             r.referenceReward = 0;
             for (const search::Candidate& c : ref.candidates())

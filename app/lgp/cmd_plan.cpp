@@ -53,6 +53,7 @@ struct PlanArgs {
   bool verify = false;  // simulate the best end configuration (docs/verify.md)
   int levels = 3;       // the levels a plan must pass
   int refineTop = planner::RefineOptions().top;
+  bool noRepair = false;  // a level-2/3 near-miss refutes its candidate at once
   // which flags were given (the rest come from the scene's planner block)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* secondsFlag = nullptr;
@@ -94,6 +95,8 @@ void rejectIgnoredFlags(const PlanArgs& a, search::Mode mode) {
     throw InputError("--exploration", in + " (random rollouts select nothing)");
   if (a.levels == 1 && a.cmd->count("--refine-top") > 0)
     throw InputError("--refine-top", "has no effect with --levels 1 (nothing is refined)");
+  if (a.levels == 1 && a.noRepair)
+    throw InputError("--no-repair", "has no effect with --levels 1 (nothing is refined)");
 }
 
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
@@ -205,6 +208,7 @@ int plan(const PlanArgs& a) {
   planner::RefineOptions refineOptions;
   refineOptions.levels = a.levels;
   refineOptions.top = a.refineTop;
+  refineOptions.repair = !a.noRepair;
   if (a.levels < 1 || a.levels > 3)
     throw InputError("--levels", "1, 2 or 3 expected, got " + std::to_string(a.levels));
   if (a.refineTop < 1)
@@ -216,7 +220,7 @@ int plan(const PlanArgs& a) {
   search::Mcts mcts(problem,
                     planner::level1Evaluator(s, problem, planner::searchEndSpaceSolverOptions()),
                     options);
-  mcts.setStructureKey(planner::structureKey(s, problem));  // diverse candidates
+  planner::configureSearch(mcts, s, problem);  // diverse candidates, the cup's tallest pieces
   // Levels 2 and 3 inside the search: the candidate at the bound is refined before the search
   // stops there, and a refuted one lets it go on; when a budget ends it, the best are refined
   // until one passes (docs/search.md, the multi-bound search).
@@ -356,6 +360,9 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--refine-top", a->refineTop,
                   "Candidates (best first) that get levels 2 and 3 when a budget ends the search "
                   "(default 3; the one at the bound is always refined)");
+  cmd->add_flag("--no-repair", a->noRepair,
+                "Refine without the near-miss repairs: a candidate whose keyframes or path miss "
+                "is refuted at once (docs/search.md)");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
 }

@@ -36,22 +36,27 @@ case $case in
       "['kind', 'mass', 'name', 'position', 'quaternion', 'shape']" ] || fail "object fields"
     ;;
   plan_goes_on_after_a_refutation)
-    # A generated problem whose best candidate fails level 3 (a carried block through a
-    # neighbour, 9 mm, beyond every near-miss repair): the search goes on, and when its budget
-    # ends the next best is refined and is the plan (docs/search.md, the multi-bound search).
-    expect 0 gen --objects 18 --seed 126 --blocks 0.4 --cylinders 0.3 --cup -o "$work/b18.yaml"
-    expect 0 plan "$work/b18.yaml" --json "$work/b18.json"
-    [ "$(json_get "$work/b18.json" 'd["search"]["refuted"] >= 1, d["best_index"] is not None, d["best"]["levels"]["3"]["status"]')" = \
-      "True True feasible" ] || fail "no plan after the refutation: $(json_get "$work/b18.json" 'd["search"]')"
-    # The refuted candidate is kept, ranked after the plan, with the level that failed.
-    [ "$(json_get "$work/b18.json" 'sorted(set(c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]))')" = \
-      "[3]" ] || fail "the refuted candidate: $(json_get "$work/b18.json" '[c.get("refinement") for c in d["candidates"]]')"
+    # A generated problem whose best candidate misses level 2 by 3.3 mm (a grasp on a board
+    # beside another): without the near-miss repairs it is refuted, the search goes on, and
+    # when its budget ends the next best is refined and is the plan (docs/search.md, the
+    # multi-bound search). With them the first candidate is repaired by clearance.
+    expect 0 gen --objects 20 --seed 107 --blocks 0.4 --cylinders 0.3 --cup -o "$work/b20.yaml"
+    expect 0 plan "$work/b20.yaml" --no-repair --json "$work/b20.json"
+    [ "$(json_get "$work/b20.json" 'd["search"]["refuted"] >= 1, d["best_index"] is not None, d["best"]["levels"]["3"]["status"]')" = \
+      "True True feasible" ] || fail "no plan after the refutation: $(json_get "$work/b20.json" 'd["search"]')"
+    # The refuted candidate is kept, ranked after the plan, with the level that failed, and no
+    # repair was tried.
+    [ "$(json_get "$work/b20.json" 'sorted(set(c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]))')" = \
+      "[2]" ] || fail "the refuted candidate: $(json_get "$work/b20.json" '[c.get("refinement") for c in d["candidates"]]')"
+    ! grep -q -F "repair   " "$work/err" || fail "a repair was tried: $(cat "$work/err")"
+    expect 2 plan "$work/b20.yaml" --levels 1 --no-repair
+    contains "$work/err" "'--no-repair': has no effect with --levels 1"
     # In the Release build (the arithmetic the miss was recorded with; an AddressSanitizer
-    # build rounds along other paths) the plan is the second candidate, repaired by larger
-    # margins.
+    # build rounds along other paths) the repairs make the first candidate the plan.
     if ! ldd "$program" | grep -q libasan; then
-      contains "$work/err" "refined    2 candidates: 1 refuted (the search went on), 1 passed after a near-miss repair"
-      contains "$work/err" "repair   margins +4.0 mm: levels 2-3 feasible"
+      expect 0 plan "$work/b20.yaml" --json "$work/b20r.json"
+      contains "$work/err" "1 passed after a near-miss repair"
+      contains "$work/err" "repair   clearance board5 / board4 8.5 mm: levels 2-3 feasible"
     fi
     ;;
   plan_flags_override_scene)

@@ -834,9 +834,13 @@ MotionResult empty(int level) {
   return r;
 }
 
-// Level 3's start: keyframes from level 2, and between each pair a via point lifted over what
-// lies between (the carriage's height raised by 0.3 m, within its limits) so that the
-// interpolation does not start through the tower.
+// Level 3's start: keyframes from level 2, and between each pair three via points. The middle
+// one is lifted over what lies between (the carriage's height raised by `lift` over the higher
+// keyframe, within its limits) so that the interpolation does not start through the tower. The
+// other two leave and reach each keyframe vertically (a fifth of the phase away, raised by the
+// tallest object's height and 5 cm): a straight line from a pick to the middle dragged the held
+// object sideways through its neighbours on the table (at 100 objects by 15-27 mm, deeper than
+// the solver climbed out of).
 VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const MotionOptions& options,
                double lift = 0.3) {
   const komo::Path& path = B.path();
@@ -850,20 +854,34 @@ VecX pathStart(const MotionBuilder& B, const MotionResult& keyframes, const Moti
   const World& w = B.world();
   const kin::Frame& root = w.base->frame(w.robotFrames[0]);
   const bool stage = root.joint.type == kin::JointType::kTrans3;
+  const int zi = root.joint.qIndex + 2;
   const VecX hi = w.base->upperLimits();
-  VecX prev = path.initial();
+  double tallest = 0;
+  for (const detail::BodyGeometry& g : w.geo) tallest = std::max(tallest, g.top + g.bottom);
+  const double clearance = std::min(tallest + 0.05, lift);
   const int S = options.stepsPerPhase;
+  const int off = S / 5;
+  const bool vertical = stage && off >= 1 && off < S / 2;
+  VecX prev = path.initial();
   for (int j = 0; j < K2; ++j) {
     const VecX q = keyframes.x.segment(j * nq, nq);
+    const int key = B.layout().key[j];
+    // The manipulation joint keeps the grasp while carrying (odd j, a carry to its place).
+    auto held = [&](VecX v) {
+      if (j % 2 == 1) v.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
+      return v;
+    };
+    auto raised = [&](VecX v, double h) {
+      v[zi] = std::min(v[zi] + h, std::max(v[zi], hi[zi]));
+      return v;
+    };
     VecX mid = (prev + q) / 2;
-    if (stage) {
-      const int zi = root.joint.qIndex + 2;
-      mid[zi] = std::min(std::max(prev[zi], q[zi]) + lift, hi[zi]);
-    }
-    // The manipulation joint keeps the grasp while carrying (the second half of a carry).
-    if (j % 2 == 1) mid.segment(w.graspQ, 7) = q.segment(w.graspQ, 7);
-    keys.push_back({B.layout().key[j] - S / 2, mid});
-    keys.push_back({B.layout().key[j], q});
+    if (stage) mid[zi] = std::min(std::max(prev[zi], q[zi]) + lift, hi[zi]);
+    // The first phase leaves the robot's start configuration, which holds nothing.
+    if (vertical && j > 0) keys.push_back({key - S + off, held(raised(prev, clearance))});
+    keys.push_back({key - S / 2, held(mid)});
+    if (vertical) keys.push_back({key - off, held(raised(q, clearance))});
+    keys.push_back({key, q});
     prev = q;
   }
   VecX x = komo::interpolate(path, keys);

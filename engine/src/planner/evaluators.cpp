@@ -152,6 +152,20 @@ search::StructureKey structureKey(const scene::Scene& scene, const logic::Proble
   };
 }
 
+std::vector<double> piecePreference(const scene::Scene& scene, const logic::Problem& problem) {
+  if (scene.objective.type != scene::ObjectiveType::kCupHeight) return {};
+  std::vector<double> out(static_cast<size_t>(problem.numObjects()), 0.0);
+  for (const scene::Object& obj : scene.objects)
+    if (const std::optional<logic::ObjectId> id = problem.findObject(obj.name))
+      out[*id] = obj.height();
+  return out;
+}
+
+void configureSearch(search::Mcts& mcts, const scene::Scene& scene, const logic::Problem& problem) {
+  mcts.setStructureKey(structureKey(scene, problem));
+  mcts.setPiecePreference(piecePreference(scene, problem));
+}
+
 EvaluatorFactory level1EvaluatorFactory() {
   return [](const scene::Scene& scene, const logic::Problem& problem) {
     return level1Evaluator(scene, problem, searchEndSpaceSolverOptions());
@@ -200,6 +214,7 @@ search::Report planScene(const scene::Scene& scene, const search::Options& optio
   const logic::Problem problem = levels::towerProblem(scene, domain);
   search::Mcts mcts(problem, level1Evaluator(scene, problem, searchEndSpaceSolverOptions()),
                     options);
+  configureSearch(mcts, scene, problem);
   mcts.run(-1, progress);
   return mcts.report();
 }

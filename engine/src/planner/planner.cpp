@@ -65,7 +65,7 @@ Planner::Planner(scene::Scene scene, const Options& options, EvaluatorFactory ev
   model_ = sceneModel(*scene_);
   mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
   mcts_->setInterrupt(&cancelSolves_);
-  mcts_->setStructureKey(structureKey(*scene_, *problem_));
+  configureSearch(*mcts_, *scene_, *problem_);
   refineOptions_ = options_.refine;
   publish();  // the idle snapshot, before any reader can ask
   // Both threads at the search's niceness (taken at construction; 0 unless the workbench lowers
@@ -511,7 +511,7 @@ void Planner::fail(const std::string& message) {
   try {
     mcts_ = std::make_unique<search::Mcts>(*problem_, evaluator_, options_.search);
     mcts_->setInterrupt(&cancelSolves_);
-    mcts_->setStructureKey(structureKey(*scene_, *problem_));
+    configureSearch(*mcts_, *scene_, *problem_);
   } catch (...) {
     // options_ were valid when set; nothing sensible is left to do but report the failure
   }

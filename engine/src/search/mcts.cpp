@@ -74,6 +74,11 @@ void Mcts::setOptions(const Options& options) {
   if (options_.patience == 0) impl_->sinceImprovement = 0;
 }
 
+void Mcts::setPiecePreference(std::vector<double> perObject) {
+  impl_->policy.setPreference(perObject);  // validates
+  piecePreference_ = std::move(perObject);
+}
+
 void Mcts::reset() {
   assert(impl_->pending.empty());
   const int oldThreads = options_.threads;
@@ -88,6 +93,7 @@ void Mcts::reset() {
   const std::atomic<bool>* interrupt = impl_->interrupt;
   impl_ = std::make_unique<Impl>(problem_);
   impl_->interrupt = interrupt;
+  impl_->policy.setPreference(piecePreference_);
   tree_.node(0).stateHash = impl_->root.hash();
   if (options_.threads == oldThreads) impl_->pool = std::move(pool);
   if (options_.threads > 1 && !impl_->pool)

@@ -1,6 +1,8 @@
 #include "lgp/search/stacking.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "lgp/logic/domain.hpp"
 
@@ -61,6 +63,23 @@ int StackingPolicy::priority(const logic::GroundAction& a) const {
   return 2 * depth(a) + (m >= 0 && canCarry_[a.args[m]] ? 1 : 0);
 }
 
+void StackingPolicy::setPreference(std::vector<double> perObject) {
+  if (!perObject.empty() && perObject.size() != levelOf_.size())
+    throw std::invalid_argument(
+        "StackingPolicy::setPreference: " + std::to_string(perObject.size()) + " values for " +
+        std::to_string(levelOf_.size()) + " objects");
+  for (double v : perObject)
+    if (!std::isfinite(v))
+      throw std::invalid_argument("StackingPolicy::setPreference: a value is not finite");
+  preference_ = std::move(perObject);
+}
+
+double StackingPolicy::preference(const logic::GroundAction& a) const {
+  if (preference_.empty()) return 0.0;
+  const int m = movedParameter_[a.action];
+  return m < 0 ? 0.0 : preference_[a.args[m]];
+}
+
 int StackingPolicy::top(const logic::State& state) const {
   if (depthPredicate_ < 0) return 0;
   int t = 0;
@@ -93,15 +112,18 @@ int stackingRollout(logic::State& state, int maxSteps, double epsilon, const Sta
       break;
     }
     int highest = -1;
+    double preferred = 0;
     best.clear();
     for (int i = 0; i < static_cast<int>(ws.applicable.size()); ++i) {
       const logic::GroundAction& a = ws.applicable[static_cast<size_t>(i)];
       const int p = policy.priority(a);
-      if (p > highest) {
+      const double pref = policy.preference(a);
+      if (p > highest || (p == highest && policy.preferred(pref, preferred))) {
         highest = p;
+        preferred = pref;
         best.clear();
       }
-      if (p == highest) best.push_back(i);
+      if (p == highest && policy.tie(pref, preferred)) best.push_back(i);
       if (p == 2 * (top + 1)) {
         capStep = steps;
         capTop = top + 1;

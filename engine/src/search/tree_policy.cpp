@@ -51,19 +51,25 @@ void Mcts::expandNode(int id, const logic::State& st) {
   n.terminal = n.untried.empty();
 }
 
-// MCTS: a uniformly random untried successor. Guided: one of those placing an object highest.
+// MCTS: a uniformly random untried successor. Guided: one of those placing an object highest
+// (of those, one of the most preferred pieces).
 int Mcts::pickUntried(const Node& n, Rng& rng) const {
   if (options_.mode != Mode::kGuided) return rng.integer(static_cast<int>(n.untried.size()));
   std::vector<int>& ties = impl_->ties;
   ties.clear();
+  const StackingPolicy& policy = impl_->policy;
   int highest = std::numeric_limits<int>::min();
+  double preferred = 0;
   for (int i = 0; i < static_cast<int>(n.untried.size()); ++i) {
-    const int p = impl_->policy.priority(n.untried[static_cast<size_t>(i)]);
-    if (p > highest) {
+    const logic::GroundAction& a = n.untried[static_cast<size_t>(i)];
+    const int p = policy.priority(a);
+    const double pref = policy.preference(a);
+    if (p > highest || (p == highest && policy.preferred(pref, preferred))) {
       highest = p;
+      preferred = pref;
       ties.clear();
     }
-    if (p == highest) ties.push_back(i);
+    if (p == highest && policy.tie(pref, preferred)) ties.push_back(i);
   }
   return ties[static_cast<size_t>(rng.integer(static_cast<int>(ties.size())))];
 }

@@ -217,10 +217,9 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
                          ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
-                                           NearMiss{30, 105, true, 2, "starts"},
                                            NearMiss{30, 105, false, 2, "clearance"},
-                                           NearMiss{20, 102, true, 3, "clearance"},
-                                           NearMiss{18, 126, true, 3, "margins", 12}),
+                                           NearMiss{30, 102, false, 3, "clearance"},
+                                           NearMiss{20, 103, true, 3, "clearance", 62}),
                          [](const auto& info) {
                            return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +
                                   std::to_string(info.param.objects) + "objects_seed" +

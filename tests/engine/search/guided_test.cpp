@@ -4,6 +4,8 @@
 // pruned, no action of a returned plan is redundant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -47,6 +49,63 @@ TEST(Stacking, RolloutBuildsTheAlternatingColumn) {
     }
     EXPECT_EQ(replay, state);
   }
+}
+
+// The cup objective's preference (planner::piecePreference, the pieces' heights): the rollout
+// without random steps places, at every level, the tallest piece of those that fit there, so
+// the pillars and boards of its column are the tallest of the scene (blocks of random heights
+// and 0.2 m cylinders). Without the preference some rollout takes a shorter piece.
+TEST(Stacking, PreferenceBuildsTheColumnOfTheTallestPieces) {
+  const Generated g(Generated::blocksAndCup(20, 104));
+  StackingPolicy uniform(*g.problem);
+  StackingPolicy tallest(*g.problem);
+  tallest.setPreference(planner::piecePreference(g.scene, *g.problem));
+  RolloutWorkspace ws(*g.problem);
+  // Per kind (pillars: cylinders and blocks; boards), the scene's heights, tallest first.
+  std::vector<double> pillars, boards;
+  for (const scene::Object& o : g.scene.objects) {
+    if (o.kind == scene::ObjectKind::kBoard) boards.push_back(o.height());
+    if (o.kind == scene::ObjectKind::kCylinder || o.kind == scene::ObjectKind::kBlock)
+      pillars.push_back(o.height());
+  }
+  for (auto* v : {&pillars, &boards}) std::sort(v->begin(), v->end(), std::greater<>());
+  // The column's pillars and boards, tallest first: the first action argument is what moves.
+  auto column = [&](const std::vector<logic::GroundAction>& actions, scene::ObjectKind kind) {
+    std::vector<double> h;
+    for (const logic::GroundAction& a : actions) {
+      const scene::Object* o = g.scene.findObject(g.problem->objectName(a.args[0]));
+      EXPECT_NE(o, nullptr);
+      const bool pillar =
+          o && (o->kind == scene::ObjectKind::kCylinder || o->kind == scene::ObjectKind::kBlock);
+      if (o && (o->kind == kind || (kind == scene::ObjectKind::kCylinder && pillar)))
+        h.push_back(o->height());
+    }
+    std::sort(h.begin(), h.end(), std::greater<>());
+    return h;
+  };
+  auto prefix = [](const std::vector<double>& all, size_t n) {
+    return std::vector<double>(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  int shorter = 0;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    for (const StackingPolicy* policy : {&tallest, &uniform}) {
+      Rng rng(seed);
+      logic::State state = g.problem->initialState();
+      std::vector<logic::GroundAction> actions;
+      stackingRollout(state, 100, 0.0, *policy, rng, ws, actions);
+      const std::vector<double> p = column(actions, scene::ObjectKind::kCylinder);
+      const std::vector<double> b = column(actions, scene::ObjectKind::kBoard);
+      ASSERT_FALSE(p.empty());
+      if (policy == &tallest) {
+        EXPECT_EQ(p, prefix(pillars, p.size())) << "seed " << seed;
+        EXPECT_EQ(b, prefix(boards, b.size())) << "seed " << seed;
+      } else if (p != prefix(pillars, p.size()) || b != prefix(boards, b.size())) {
+        ++shorter;
+      }
+    }
+  }
+  EXPECT_GT(shorter, 0) << "the uniform rollouts happened to take the tallest pieces too";
+  EXPECT_THROW(tallest.setPreference({1.0, 2.0}), std::invalid_argument);
 }
 
 // The default search of generated problems of 8 and 12 objects reaches the bound, feasibly,

@@ -55,15 +55,27 @@ struct TowerScene {
 
 /// A problem of the default generator (`lgp gen`) with its logic problem.
 struct Generated {
-  Generated(int objects, uint64_t seed, bool cup = false) {
-    scene::GeneratorOptions g;
-    g.objects = objects;
-    g.seed = seed;
-    g.cup = cup;
+  Generated(int objects, uint64_t seed, bool cup = false)
+      : Generated(options(objects, seed, cup)) {}
+  explicit Generated(scene::GeneratorOptions g) {
     g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
     scene = scene::generateTowerProblem(g);
     domain = std::make_shared<const logic::Domain>(logic::loadDomain(g.domain));
     problem = std::make_unique<logic::Problem>(levels::towerProblem(scene, domain));
+  }
+  static scene::GeneratorOptions options(int objects, uint64_t seed, bool cup) {
+    scene::GeneratorOptions g;
+    g.objects = objects;
+    g.seed = seed;
+    g.cup = cup;
+    return g;
+  }
+  /// The generator's blocks-and-cup variant (lgp gen --blocks 0.4 --cylinders 0.3 --cup).
+  static scene::GeneratorOptions blocksAndCup(int objects, uint64_t seed) {
+    scene::GeneratorOptions g = options(objects, seed, true);
+    g.blockFraction = 0.4;
+    g.cylinderFraction = 0.3;
+    return g;
   }
   Evaluator evaluator() const {
     return planner::level1Evaluator(scene, *problem, planner::searchEndSpaceSolverOptions());

@@ -48,6 +48,17 @@ search::Level1Result fromEndSpaceResult(const levels::EndSpaceResult& result, do
 /// `scene` and `problem` need not outlive it.
 search::StructureKey structureKey(const scene::Scene& scene, const logic::Problem& problem);
 
+/// The guided search's preference among pieces placed at the same level
+/// (Mcts::setPiecePreference), per logic object: for the cup objective each piece's height
+/// (the reward is the cup's height, and the column of the tallest pillars and the thickest
+/// boards is its bound, levels::rewardBound); empty for the tower objective, whose reward counts
+/// levels and pieces, not metres.
+std::vector<double> piecePreference(const scene::Scene& scene, const logic::Problem& problem);
+
+/// What every search of a scene is set up with beyond its options (lgp plan, the planner
+/// service, the benchmarks): structureKey and piecePreference. Call before the first run().
+void configureSearch(search::Mcts& mcts, const scene::Scene& scene, const logic::Problem& problem);
+
 /// Makes the evaluator of final states for a scene and its logic problem (both outlive it).
 using EvaluatorFactory =
     std::function<search::Evaluator(const scene::Scene&, const logic::Problem&)>;

@@ -275,6 +275,11 @@ class Mcts {
   /// one structure built from interchangeable pieces. Empty (the default): distinct final
   /// states. Set before the first run().
   void setStructureKey(StructureKey key) { structureKey_ = std::move(key); }
+  /// The guided search's preference among pieces placed at the same level (per problem object,
+  /// StackingPolicy::setPreference: the cup objective prefers the tallest pieces); empty, the
+  /// default: ties at random. Kept by reset(). Set before the first run(); throws
+  /// std::invalid_argument unless empty or one finite value per object.
+  void setPiecePreference(std::vector<double> perObject);
   /// A feasible, not refuted candidate reaches the bound (what ends the search with kBound).
   bool boundReached() const;
 
@@ -336,11 +341,12 @@ class Mcts {
 
   const logic::Problem& problem_;
   Evaluator evaluator_;
-  Refiner refiner_;            // may be empty: level 1 only
-  StructureKey structureKey_;  // may be empty: candidates are distinct final states
-  int refineTop_ = 3;          // candidates refined when a budget ends the search
-  Options options_;            // in effect
-  Options requested_;          // the last setOptions(); becomes options_ at reset()
+  Refiner refiner_;                      // may be empty: level 1 only
+  StructureKey structureKey_;            // may be empty: candidates are distinct final states
+  std::vector<double> piecePreference_;  // may be empty: guided ties at random
+  int refineTop_ = 3;                    // candidates refined when a budget ends the search
+  Options options_;                      // in effect
+  Options requested_;                    // the last setOptions(); becomes options_ at reset()
   Tree tree_;
   std::shared_ptr<EvaluationLog> log_;  // never null; one per tree (reset() starts a new one)
   EvaluationCache cache_;

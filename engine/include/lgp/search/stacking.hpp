@@ -36,6 +36,18 @@ class StackingPolicy {
   /// The deepest level of any object in `state` (the top of the highest construction).
   int top(const logic::State& state) const;
 
+  /// Per problem object, how much placing it is preferred among actions of equal priority
+  /// (the cup objective: a piece's height, so that the column of the tallest pieces comes
+  /// first); empty, the default: ties are broken at random. Throws std::invalid_argument
+  /// unless empty or one finite value per object.
+  void setPreference(std::vector<double> perObject);
+  /// The preference of the object the action places (0 without preferences).
+  double preference(const logic::GroundAction& a) const;
+  /// Of two actions of equal priority, whether `a` is preferred to one of preference `than`
+  /// (`tie`: as much, to within 1e-9).
+  bool preferred(double pa, double than) const { return pa > than + 1e-9; }
+  bool tie(double pa, double than) const { return !(pa > than + 1e-9) && !(than > pa + 1e-9); }
+
  private:
   const logic::Problem& problem_;
   int depthPredicate_ = -1;
@@ -43,18 +55,19 @@ class StackingPolicy {
   std::vector<int> movedParameter_;  // per schema: the parameter of the placed object, or -1
   std::vector<int> levelOf_;         // per object: its level number, -1 if it is no level
   std::vector<char> canCarry_;       // per object: some schema may put something on it
+  std::vector<double> preference_;   // per object, or empty
 };
 
 /// The stacking rollout: from `state`, at most `maxSteps` actions. Each step lists the
 /// applicable actions; when none applies, or when none places an object above the current top
 /// (the construction cannot grow any higher), it stops. Otherwise it takes, with probability
-/// `epsilon`, a uniformly random applicable action, else one of the highest priority (uniform
-/// among them). A piece that cannot carry (the cup) thus waits while the column grows; when the
-/// rollout stops with it unplaced, the column may have outgrown every top that takes it (a
-/// cylinder on top), so the actions after the last step at which it could cap the top are
-/// replaced by that cap if it reaches at least the same level. Appends the actions to `actions`
-/// and returns how many were taken; `*terminal` (may be null) says whether no action applies at
-/// the end.
+/// `epsilon`, a uniformly random applicable action, else one of the highest priority (of
+/// those, one of the highest preference, uniform among them). A piece that cannot carry (the cup)
+/// thus waits while the column grows; when the rollout stops with it unplaced, the column may have
+/// outgrown every top that takes it (a cylinder on top), so the actions after the last step at
+/// which it could cap the top are replaced by that cap if it reaches at least the same level.
+/// Appends the actions to `actions` and returns how many were taken; `*terminal` (may be null) says
+/// whether no action applies at the end.
 int stackingRollout(logic::State& state, int maxSteps, double epsilon, const StackingPolicy& policy,
                     Rng& rng, RolloutWorkspace& ws, std::vector<logic::GroundAction>& actions,
                     bool* terminal = nullptr);
