@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "lgp/logic/domain.hpp"
+#include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::app {
@@ -20,11 +22,26 @@ void registerBenchRollout(CLI::App& bench, Runner& run);   // lgp bench rollout
 void registerBenchQuality(CLI::App& bench, Runner& run);   // lgp bench quality
 void registerBenchReach(CLI::App& bench, Runner& run);     // lgp bench reach
 void registerBenchPath(CLI::App& bench, Runner& run);      // lgp bench path
+void registerBenchRepairs(CLI::App& bench, Runner& run);   // lgp bench repairs
 
 /// The CPU's model name from /proc/cpuinfo ("" where there is none), for benchmark headers.
 std::string cpuModel();
 /// A duration for a table: "12.3 us" below a millisecond, else "4.56 ms".
 std::string benchTime(double seconds);
+
+/// A generator variant of the benchmarks on generated problems: "default" (cylinders 0.6,
+/// boards) or "blocks-cup" (lgp gen --blocks 0.4 --cylinders 0.3 --cup).
+struct GeneratorVariant {
+  std::string name;
+  double cylinders, blocks;
+  bool cup;
+  /// The generator's options of problem (objects, seed) of this variant.
+  scene::GeneratorOptions options(int objects, std::uint64_t seed, const std::string& domain) const;
+};
+/// A comma-separated list of variant names; throws InputError naming `flag`.
+std::vector<GeneratorVariant> parseVariants(const std::string& text, const char* flag);
+/// A comma-separated list of object counts (1..1000); throws InputError naming `flag`.
+std::vector<int> parseInts(const std::string& text, const char* flag);
 
 /// The random tower problems that `lgp bench endspace` and `lgp bench rollout` share: object
 /// counts min..max by step, `seeds` problems each (generator seed 1000 n + k), rollouts of at

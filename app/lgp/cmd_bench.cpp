@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "assets.hpp"
@@ -21,6 +22,56 @@ void registerBenchCommand(CLI::App& app, Runner& run) {
   registerBenchQuality(*bench, run);
   registerBenchReach(*bench, run);
   registerBenchPath(*bench, run);
+  registerBenchRepairs(*bench, run);
+}
+
+namespace {
+const GeneratorVariant kVariants[] = {{"default", 0.6, 0.0, false}, {"blocks-cup", 0.3, 0.4, true}};
+}  // namespace
+
+scene::GeneratorOptions GeneratorVariant::options(int objects, std::uint64_t seed,
+                                                  const std::string& domain) const {
+  scene::GeneratorOptions g;
+  g.objects = objects;
+  g.seed = seed;
+  g.domain = domain;
+  g.cylinderFraction = cylinders;
+  g.blockFraction = blocks;
+  g.cup = cup;
+  return g;
+}
+
+std::vector<GeneratorVariant> parseVariants(const std::string& text, const char* flag) {
+  std::vector<GeneratorVariant> out;
+  std::stringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    const GeneratorVariant* v = nullptr;
+    for (const GeneratorVariant& k : kVariants)
+      if (k.name == name) v = &k;
+    if (!v) throw InputError(flag, "default or blocks-cup expected, got '" + name + "'");
+    out.push_back(*v);
+  }
+  if (out.empty()) throw InputError(flag, "at least one variant is expected");
+  return out;
+}
+
+std::vector<int> parseInts(const std::string& text, const char* flag) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      out.push_back(std::stoi(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError(flag, "a comma-separated list of integers is expected, got '" + text + "'");
+    }
+    if (out.back() < 1 || out.back() > 1000) throw InputError(flag, "1..1000 objects expected");
+  }
+  if (out.empty()) throw InputError(flag, "at least one object count is expected");
+  return out;
 }
 
 std::string cpuModel() {

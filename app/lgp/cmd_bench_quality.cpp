@@ -55,14 +55,6 @@ constexpr double kPlanTarget = 0.99;
 double firstPlanTarget(int objects) { return objects <= 20 ? 1.0 : objects <= 50 ? 5.0 : 60.0; }
 constexpr double kRunTarget50 = 10.0;
 
-// A generator variant: the default (cylinders 0.6, boards) or blocks and a cup.
-struct Variant {
-  std::string name;
-  double cylinders, blocks;
-  bool cup;
-};
-const Variant kVariants[] = {{"default", 0.6, 0.0, false}, {"blocks-cup", 0.3, 0.4, true}};
-
 /// What the physics says of the plan's end configuration: does it stand (the verifier with its
 /// default options), and its static-equilibrium margin (physics/equilibrium.hpp; -1: none).
 struct Verified {
@@ -120,24 +112,6 @@ struct Run {
   double referenceReward = -1;  // the --reference run's best feasible reward (-1: not run)
 };
 
-std::vector<int> parseInts(const std::string& text, const char* flag) {
-  std::vector<int> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      out.push_back(std::stoi(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError(flag, "a comma-separated list of integers is expected, got '" + text + "'");
-    }
-    if (out.back() < 1 || out.back() > 1000) throw InputError(flag, "1..1000 objects expected");
-  }
-  if (out.empty()) throw InputError(flag, "at least one object count is expected");
-  return out;
-}
-
 std::string secondsText(double s) {
   if (s < 0) return "-";
   char b[32];
@@ -189,19 +163,7 @@ int benchQuality(QualityArgs& a) {
                      "has no effect without guided in --modes (the targets are the "
                      "guided search's)");
   if (a.levels < 1 || a.levels > 3) throw InputError("--levels", "1, 2 or 3 expected");
-  std::vector<Variant> variants;
-  {
-    std::stringstream in(a.variants);
-    std::string name;
-    while (std::getline(in, name, ',')) {
-      const Variant* v = nullptr;
-      for (const Variant& k : kVariants)
-        if (k.name == name) v = &k;
-      if (!v) throw InputError("--variants", "default or blocks-cup expected, got '" + name + "'");
-      variants.push_back(*v);
-    }
-    if (variants.empty()) throw InputError("--variants", "at least one variant is expected");
-  }
+  const std::vector<GeneratorVariant> variants = parseVariants(a.variants, "--variants");
   TowerProblemSet set;
   set.domain = a.domain;
   const auto domain = set.validateAndLoadDomain();
@@ -216,16 +178,11 @@ int benchQuality(QualityArgs& a) {
       cpuModel().c_str());
   std::fflush(stdout);
   std::vector<Run> runs;
-  for (const Variant& variant : variants) {
+  for (const GeneratorVariant& variant : variants) {
     for (int n : counts) {
       for (int k = 0; k < a.seeds; ++k) {
-        scene::GeneratorOptions g;
-        g.objects = n;
-        g.seed = static_cast<uint64_t>(a.firstSeed + k);
-        g.domain = set.domain;
-        g.cylinderFraction = variant.cylinders;
-        g.blockFraction = variant.blocks;
-        g.cup = variant.cup;
+        const scene::GeneratorOptions g =
+            variant.options(n, static_cast<uint64_t>(a.firstSeed + k), set.domain);
         scene::Scene sc = scene::generateTowerProblem(g);
         if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
         if (a.clearance >= 0) sc.objective.clearance = a.clearance;
@@ -323,7 +280,7 @@ int benchQuality(QualityArgs& a) {
   int guidedMargins = 0, guidedMarginsMet = 0;  // plans checked, with margin >= the target
   int guidedRuns = 0, guidedPlans = 0;          // problems and plans of the guided search
   json rows = json::array();
-  for (const Variant& variant : variants) {
+  for (const GeneratorVariant& variant : variants) {
     for (int n : counts) {
       for (search::Mode mode : modes) {
         std::vector<Run> group;
@@ -463,7 +420,7 @@ int benchQuality(QualityArgs& a) {
   }
   if (a.reference > 0) {
     // Per variant: the median over its guided runs of reward / the reference's reward.
-    for (const Variant& variant : variants) {
+    for (const GeneratorVariant& variant : variants) {
       std::vector<double> ratios;
       for (const Run& r : runs)
         if (r.variant == variant.name && r.referenceReward > 0)

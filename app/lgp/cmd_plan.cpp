@@ -53,7 +53,7 @@ struct PlanArgs {
   bool verify = false;  // simulate the best end configuration (docs/verify.md)
   int levels = 3;       // the levels a plan must pass
   int refineTop = planner::RefineOptions().top;
-  bool noRepair = false;  // a level-2/3 near-miss refutes its candidate at once
+  std::string repairs;  // --repairs: "none" or a comma-separated list; empty: the default
   // which flags were given (the rest come from the scene's planner block)
   CLI::Option* rolloutsFlag = nullptr;
   CLI::Option* secondsFlag = nullptr;
@@ -95,8 +95,29 @@ void rejectIgnoredFlags(const PlanArgs& a, search::Mode mode) {
     throw InputError("--exploration", in + " (random rollouts select nothing)");
   if (a.levels == 1 && a.cmd->count("--refine-top") > 0)
     throw InputError("--refine-top", "has no effect with --levels 1 (nothing is refined)");
-  if (a.levels == 1 && a.noRepair)
-    throw InputError("--no-repair", "has no effect with --levels 1 (nothing is refined)");
+  if (a.levels == 1 && a.cmd->count("--repairs") > 0)
+    throw InputError("--repairs", "has no effect with --levels 1 (nothing is refined)");
+}
+
+std::vector<planner::Repair> parseRepairs(const std::string& text) {
+  std::vector<planner::Repair> out;
+  if (text == "none") return out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const std::optional<planner::Repair> r = planner::parseRepair(name);
+    if (!r)
+      throw InputError("--repairs", "'" + name +
+                                        "' is no repair: none, or a comma-separated list of "
+                                        "starts, clearance, margins");
+    if (std::find(out.begin(), out.end(), *r) != out.end())
+      throw InputError("--repairs", "'" + name + "' is named twice");
+    out.push_back(*r);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
 }
 
 search::Options searchOptions(const PlanArgs& a, const scene::Scene& s) {
@@ -208,7 +229,7 @@ int plan(const PlanArgs& a) {
   planner::RefineOptions refineOptions;
   refineOptions.levels = a.levels;
   refineOptions.top = a.refineTop;
-  refineOptions.repair = !a.noRepair;
+  if (a.cmd->count("--repairs") > 0) refineOptions.repairs = parseRepairs(a.repairs);
   if (a.levels < 1 || a.levels > 3)
     throw InputError("--levels", "1, 2 or 3 expected, got " + std::to_string(a.levels));
   if (a.refineTop < 1)
@@ -360,9 +381,10 @@ void registerPlanCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--refine-top", a->refineTop,
                   "Candidates (best first) that get levels 2 and 3 when a budget ends the search "
                   "(default 3; the one at the bound is always refined)");
-  cmd->add_flag("--no-repair", a->noRepair,
-                "Refine without the near-miss repairs: a candidate whose keyframes or path miss "
-                "is refuted at once (docs/search.md)");
+  cmd->add_option("--repairs", a->repairs,
+                  "Near-miss repairs to try, in order: a comma-separated list of starts, "
+                  "clearance, margins (default: all three), or none (a candidate whose keyframes "
+                  "or path miss is refuted at once; docs/search.md)");
   cmd->add_option("--json", a->json, "Write the plan as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return plan(*a); }; });
 }

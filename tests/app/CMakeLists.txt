@@ -29,7 +29,7 @@ foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same
              plan_exhaustion_b3
              plan_time_budget plan_goes_on_after_a_refutation
              bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
-             bench_path_smoke)
+             bench_path_smoke bench_repairs_smoke)
   add_test(NAME lgp_cli_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.sh $<TARGET_FILE:lgp>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plan_work ${case})

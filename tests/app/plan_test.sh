@@ -41,7 +41,7 @@ case $case in
     # when its budget ends the next best is refined and is the plan (docs/search.md, the
     # multi-bound search). With them the first candidate is repaired by clearance.
     expect 0 gen --objects 20 --seed 107 --blocks 0.4 --cylinders 0.3 --cup -o "$work/b20.yaml"
-    expect 0 plan "$work/b20.yaml" --no-repair --json "$work/b20.json"
+    expect 0 plan "$work/b20.yaml" --repairs none --json "$work/b20.json"
     [ "$(json_get "$work/b20.json" 'd["search"]["refuted"] >= 1, d["best_index"] is not None, d["best"]["levels"]["3"]["status"]')" = \
       "True True feasible" ] || fail "no plan after the refutation: $(json_get "$work/b20.json" 'd["search"]')"
     # The refuted candidate is kept, ranked after the plan, with the level that failed, and no
@@ -49,8 +49,14 @@ case $case in
     [ "$(json_get "$work/b20.json" 'sorted(set(c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]))')" = \
       "[2]" ] || fail "the refuted candidate: $(json_get "$work/b20.json" '[c.get("refinement") for c in d["candidates"]]')"
     ! grep -q -F "repair   " "$work/err" || fail "a repair was tried: $(cat "$work/err")"
-    expect 2 plan "$work/b20.yaml" --levels 1 --no-repair
-    contains "$work/err" "'--no-repair': has no effect with --levels 1"
+    expect 2 plan "$work/b20.yaml" --levels 1 --repairs none
+    contains "$work/err" "'--repairs': has no effect with --levels 1"
+    expect 2 plan "$work/b20.yaml" --repairs starts,bogus
+    contains "$work/err" "'--repairs': 'bogus' is no repair"
+    expect 2 plan "$work/b20.yaml" --repairs clearance,clearance
+    contains "$work/err" "'clearance' is named twice"
+    expect 2 plan "$work/b20.yaml" --repairs ""
+    contains "$work/err" "'' is no repair"
     # In the Release build (the arithmetic the miss was recorded with; an AddressSanitizer
     # build rounds along other paths) the repairs make the first candidate the plan.
     if ! ldd "$program" | grep -q libasan; then
@@ -209,6 +215,24 @@ EOF2
     expect 2 bench path --min-objects 0 --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
     expect 2 bench path --domain "$src/assets/domains/tower.pddl" --json "$work/no/such/dir/p.json"
     [ ! -e "$work/path.json" ] || fail "a refused bench wrote its JSON"
+    ;;
+  bench_repairs_smoke)
+    # One blocks-and-cup problem whose best candidate misses level 2 by 3.3 mm (the CLI's
+    # plan_goes_on_after_a_refutation): a row for it, the summary, the JSON.
+    expect 0 bench repairs --objects 20 --seeds 1 --first-seed 107 --variants blocks-cup \
+      --top 1 --domain "$src/assets/domains/tower.pddl" --json "$work/repairs.json"
+    contains "$work/out" "| variant | objects | seed | iteration | level | miss | starts | clearance | margins | all, in order |"
+    contains "$work/out" "1 problems, 1 candidates refined: "
+    [ "$(json_get "$work/repairs.json" 'd["benchmark"], d["problems"], d["refined"]')" = \
+      "repairs 1 1" ] || fail "bench JSON: $(head -c 400 "$work/repairs.json")"
+    if ! ldd "$program" | grep -q libasan; then
+      contains "$work/out" "| blocks-cup | 20 | 107 | 17 | 2 | 3.3 mm | no | yes | yes | clearance |"
+      contains "$work/out" "repaired alone: starts 0, clearance 1, margins 1; all three in order: 1 of 1"
+    fi
+    expect 2 bench repairs --variants bogus
+    contains "$work/err" "'--variants': default or blocks-cup expected, got 'bogus'"
+    expect 2 bench repairs --top 0
+    contains "$work/err" "'--top': 1..100 expected"
     ;;
   bench_quality_smoke)
     # not a timing test: the guided search reaches the bound of 8 objects (depth 7) and its plan

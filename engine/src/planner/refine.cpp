@@ -13,6 +13,24 @@
 
 namespace lgp::planner {
 
+const char* repairName(Repair r) {
+  switch (r) {
+    case Repair::kStarts:
+      return "starts";
+    case Repair::kClearance:
+      return "clearance";
+    case Repair::kMargins:
+      return "margins";
+  }
+  return "?";
+}
+
+std::optional<Repair> parseRepair(std::string_view name) {
+  for (Repair r : {Repair::kStarts, Repair::kClearance, Repair::kMargins})
+    if (name == repairName(r)) return r;
+  return std::nullopt;
+}
+
 bool RefineOptions::IsValid(std::string* why) const {
   if (levels < 1 || levels > 3) {
     if (why) *why = "levels must be 1, 2 or 3, got " + std::to_string(levels);
@@ -22,6 +40,12 @@ bool RefineOptions::IsValid(std::string* why) const {
     if (why) *why = "top must be >= 1, got " + std::to_string(top);
     return false;
   }
+  for (size_t i = 0; i < repairs.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (repairs[i] == repairs[j]) {
+        if (why) *why = std::string("repairs names ") + repairName(repairs[i]) + " twice";
+        return false;
+      }
   if (!(nearMiss >= 0) || !(repairClearance >= 0) || !(marginBoost >= 0) ||
       !std::isfinite(nearMiss + repairClearance + marginBoost)) {
     if (why) *why = "nearMiss, repairClearance and marginBoost must be finite and >= 0";
@@ -202,7 +226,7 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     const std::vector<levels::Manipulation> manips = levels::manipulations(scene, problem, actions);
     solveLevels(scene, manips, end, motion, options.levels, out, onLevel);
     const int failed = failedLevel(out);
-    if (!options.repair || failed == 0 || out.cancelled()) return out;
+    if (options.repairs.empty() || failed == 0 || out.cancelled()) return out;
     const search::LevelResult& miss = levelOf(out, failed);
     const std::shared_ptr<const MotionRecord> record = failed == 2 ? out.motion2 : out.motion3;
     if (!(miss.maxViolation() <= options.nearMiss)) {
@@ -247,46 +271,57 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
       if (onLevel) onLevel(options.levels, out);
       return true;
     };
-    // 1. Other initializations.
-    levels::MotionOptions starts = motion;
-    starts.restarts = motion.restarts + 2;
-    starts.restartSeed = motion.restartSeed + 100;
-    starts.maxEvaluations = 2 * motion.maxEvaluations;
-    if (attempt("starts", end, starts, nullptr)) return out;
-    if (cut) return unfinished();
-    // 2. More room between the bodies the failure names: level 1 again.
-    if (record) {
+    // Other initializations.
+    auto starts = [&] {
+      levels::MotionOptions m = motion;
+      m.restarts = motion.restarts + 2;
+      m.restartSeed = motion.restartSeed + 100;
+      m.maxEvaluations = 2 * motion.maxEvaluations;
+      return attempt("starts", end, m, nullptr);
+    };
+    // More room between the bodies the failure names: level 1 again.
+    auto clearance = [&] {
+      if (!record) return false;
       levels::EndSpaceOptions roomy;
       roomy.pairClearance = crowdedPairs(scene, manips, *record, options.repairClearance);
-      if (!roomy.pairClearance.empty()) {
-        std::string name = "clearance";
-        for (const auto& p : roomy.pairClearance)
-          name += std::string(name.size() > 9 ? ", " : " ") + bodyName(scene, p.a) + " / " +
-                  bodyName(scene, p.b) + " " + mm(p.clearance);
-        search::EvaluationRequest request;
-        request.finalState = candidate.finalState;
-        request.actions = candidate.actions;
-        request.seed = search::deriveSeed(candidate.stateHash, 3, 1);
-        request.deadline = deadline;
-        request.cancel = cancel;
-        const search::Level1Result level1 =
-            level1Evaluator(scene, problem, searchEndSpaceSolverOptions(), roomy)(request);
-        if (level1.interrupted) return unfinished();
-        if (!level1.feasible()) {
-          out.repairs.push_back(name + ": level 1 " + search::levelStatusName(level1.status) +
-                                " (" + level1.reason + ")");
-        } else if (attempt(name, level1.poses, motion, &level1)) {
-          return out;
-        }
-        if (cut) return unfinished();
+      if (roomy.pairClearance.empty()) return false;
+      std::string name = "clearance";
+      for (const auto& p : roomy.pairClearance)
+        name += std::string(name.size() > 9 ? ", " : " ") + bodyName(scene, p.a) + " / " +
+                bodyName(scene, p.b) + " " + mm(p.clearance);
+      search::EvaluationRequest request;
+      request.finalState = candidate.finalState;
+      request.actions = candidate.actions;
+      request.seed = search::deriveSeed(candidate.stateHash, 3, 1);
+      request.deadline = deadline;
+      request.cancel = cancel;
+      const search::Level1Result level1 =
+          level1Evaluator(scene, problem, searchEndSpaceSolverOptions(), roomy)(request);
+      if (level1.interrupted) {
+        cut = true;
+        return false;
       }
+      if (!level1.feasible()) {
+        out.repairs.push_back(name + ": level 1 " + search::levelStatusName(level1.status) + " (" +
+                              level1.reason + ")");
+        return false;
+      }
+      return attempt(name, level1.poses, motion, &level1);
+    };
+    // Larger margins.
+    auto margins = [&] {
+      levels::MotionOptions m = motion;
+      m.margin += options.marginBoost;
+      m.heldMargin += options.marginBoost / 2;
+      return attempt("margins +" + mm(options.marginBoost), end, m, nullptr);
+    };
+    for (Repair r : options.repairs) {
+      const bool passed = r == Repair::kStarts      ? starts()
+                          : r == Repair::kClearance ? clearance()
+                                                    : margins();
+      if (passed) return out;
+      if (cut) return unfinished();
     }
-    // 3. Larger margins.
-    levels::MotionOptions margins = motion;
-    margins.margin += options.marginBoost;
-    margins.heldMargin += options.marginBoost / 2;
-    if (attempt("margins +" + mm(options.marginBoost), end, margins, nullptr)) return out;
-    if (cut) return unfinished();
   } catch (const std::exception& e) {
     // A sequence the motion levels cannot read (an action that moves no object) or a broken
     // solve: the candidate is not a plan, and the planner goes on.

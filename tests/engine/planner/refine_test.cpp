@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -173,7 +174,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   const logic::Problem problem = levels::towerProblem(s, domain);
 
   RefineOptions plain;
-  plain.repair = false;
+  plain.repairs.clear();
   const Refinement missed = refine(s, problem, best, plain);
   ASSERT_TRUE(missed.refuted());
   const search::LevelResult& miss = m.failedLevel == 2 ? missed.level2 : missed.level3;
@@ -181,7 +182,12 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   EXPECT_LE(miss.maxViolation(), RefineOptions().nearMiss);
   EXPECT_TRUE(missed.repairs.empty());
 
-  const Refinement repaired = refine(s, problem, best, RefineOptions());
+  // The named strategy alone repairs it (and so does the default order of all three).
+  RefineOptions alone;
+  const std::optional<Repair> strategy = parseRepair(m.strategy);
+  ASSERT_TRUE(strategy);
+  alone.repairs = {*strategy};
+  const Refinement repaired = refine(s, problem, best, alone);
   EXPECT_FALSE(repaired.refuted()) << repaired.level2.reason << repaired.level3.reason;
   EXPECT_TRUE(repaired.level2.feasible());
   EXPECT_TRUE(repaired.level3.feasible());
@@ -193,6 +199,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
       0u)
       << repaired.repairs.front();
   EXPECT_NE(repaired.repairs.back().find("feasible"), std::string::npos);
+  EXPECT_FALSE(refine(s, problem, best, RefineOptions()).refuted());
   // Cut short once the first attempt has failed (the cancel flag set from the level callback,
   // as a pause would): no verdict, so that the search records nothing and may try again.
   std::atomic<bool> cancel{false};
@@ -218,8 +225,8 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
                          ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
                                            NearMiss{30, 105, false, 2, "clearance"},
-                                           NearMiss{30, 102, false, 3, "clearance"},
-                                           NearMiss{20, 103, true, 3, "clearance", 62}),
+                                           NearMiss{20, 103, true, 3, "clearance", 62},
+                                           NearMiss{25, 110, false, 2, "margins"}),
                          [](const auto& info) {
                            return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +
                                   std::to_string(info.param.objects) + "objects_seed" +

@@ -9,7 +9,9 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lgp/core/motion_record.hpp"
@@ -22,14 +24,21 @@
 
 namespace lgp::planner {
 
+/// A near-miss repair (RefineOptions::repairs).
+enum class Repair { kStarts, kClearance, kMargins };
+/// "starts", "clearance", "margins".
+const char* repairName(Repair r);
+/// The repair of that name; nullopt for any other text.
+std::optional<Repair> parseRepair(std::string_view name);
+
 struct RefineOptions {
   int levels = 3;  // the highest level a plan must pass: 1 (level 1 only), 2 or 3
   int top = 3;     // how many of the best level-1-feasible candidates get levels 2 and 3 when a
                    // budget ends the search (the one at the bound is refined in any case)
   levels::MotionOptions motion;
   /// Near-miss repair: when level 2 or 3 ends infeasible with its largest violation at most
-  /// `nearMiss` (metres / radians), the strategies below are tried in turn, each with one more
-  /// solve of levels 2 (and 3), before the candidate is given up (docs/search.md):
+  /// `nearMiss` (metres / radians), the strategies of `repairs` are tried in their order, each
+  /// with one more solve of levels 2 (and 3), before the candidate is given up (docs/search.md):
   ///   starts     level 2 again from other initializations (more restarts, other seeds, twice
   ///              the evaluations), level 3 from its keyframes;
   ///   clearance  level 1 again with more room (repairClearance, or twice the miss if more)
@@ -38,7 +47,8 @@ struct RefineOptions {
   ///              new end configuration;
   ///   margins    levels 2 and 3 with the collision margins raised by marginBoost (a path that
   ///              keeps the larger margins keeps the scene's).
-  bool repair = true;
+  /// Empty: no repair, a miss refutes its candidate at once. Each strategy at most once.
+  std::vector<Repair> repairs = {Repair::kStarts, Repair::kClearance, Repair::kMargins};
   double nearMiss = 0.02;
   double repairClearance = 0.005;
   double marginBoost = 0.004;
