@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/core/signals.hpp"
 #include "lgp/core/timer.hpp"
 #include "lgp/io/plan_json.hpp"
 #include "lgp/levels/symbolic.hpp"
@@ -256,6 +257,14 @@ int plan(const PlanArgs& a) {
         },
         a.refineTop);
   }
+  // The first SIGINT/SIGTERM stops the search (and a running refinement) at its next check;
+  // the best plan so far is then reported and written, and the exit status says which signal.
+  std::atomic<bool> stop{false};
+  mcts.setInterrupt(&stop);
+  signals::setGracefulStop(&stop);
+  struct Ungraceful {
+    ~Ungraceful() { signals::setGracefulStop(nullptr); }
+  } ungraceful;
   ProgressBar bar(options);
   if (a.quiet) {
     mcts.run();
@@ -322,13 +331,26 @@ int plan(const PlanArgs& a) {
   // otherwise the best is the candidate that passed every level.
   const int bestIndex = a.levels == 1 ? (report.candidates.empty() ? -1 : 0) : planIndex;
   if (a.levels == 1 && !report.candidates.empty()) best = &report.candidates.front();
+  const int signal = signals::received();
   std::string doc =
-      a.json.empty() ? ""
-                     : io::planJson(s, io::PlanRun{a.scene, options, a.levels, bestIndex}, report);
-  const int verified = a.verify ? verifyBest(s, best, a.json.empty() ? nullptr : &doc) : 0;
+      a.json.empty()
+          ? ""
+          : io::planJson(s,
+                         io::PlanRun{a.scene, options, a.levels, bestIndex, signals::name(signal)},
+                         report);
+  const int verified =
+      a.verify && signal == 0 ? verifyBest(s, best, a.json.empty() ? nullptr : &doc) : 0;
   if (!a.json.empty()) {
     writeFileAtomic(a.json, doc);
     std::printf("wrote %s\n", a.json.c_str());
+  }
+  if (signal != 0) {
+    std::fprintf(
+        stderr, "lgp plan: %s: the search was interrupted; %s\n", signals::name(signal).c_str(),
+        a.json.empty()
+            ? "the best plan so far is above (no --json to write it to)"
+            : ("the best plan so far is in " + a.json + " (search.stop: interrupted)").c_str());
+    return signals::exitStatus(signal);
   }
   return best && best->levels.level1.feasible() && verified == 0 ? 0 : 1;
 }

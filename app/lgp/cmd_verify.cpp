@@ -69,7 +69,12 @@ void registerVerifyCommand(CLI::App& app, Runner& run) {
       ->required();
   cmd->add_option("--candidate", a->candidate,
                   "Verify candidates[K] instead of best (0 is the best)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return !v.empty() && v[0] == '-' ? "a candidate index K >= 0 is expected, got " + v
+                                             : std::string();
+          },
+          "K >= 0"));
   a->flags.add(cmd, "");
   cmd->add_option("--json", a->json,
                   "Write the plan document again with `verification` added (atomically)");

@@ -5,9 +5,11 @@
 #include <optional>
 #include <string>
 
+#include "../cli_common.hpp"
 #include "commands.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/memory.hpp"
+#include "lgp/core/signals.hpp"
 
 namespace {
 
@@ -41,6 +43,8 @@ std::optional<std::string> unknownSubcommand(CLI::App& app, int argc, char** arg
 
 int main(int argc, char** argv) {
   lgp::keepFreedMemory();  // level-1 solves reuse their buffers instead of faulting them in anew
+  // SIGINT/SIGTERM leave no temporary file (lgp plan stops gracefully on the first one).
+  lgp::signals::installTerminationHandlers();
   CLI::App app{"lgp: Logic-Geometric Programming planner (Toussaint, IJCAI 2015)", "lgp"};
   app.require_subcommand(1);
   lgp::app::Runner run;
@@ -59,7 +63,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // CLI11's own message, in the tool's one error format.
+    std::cerr << "lgp: error: " << e.what() << " (try --help)\n";
     return 2;
   }
   if (!run) {
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    lgp::app::rejectEmptyValues(app);
     return run();
   } catch (const lgp::InputError& e) {
     std::cerr << "lgp: error: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 // `lgp-workbench`: the interactive LGP workbench, or with --headless a PNG snapshot of it
 // rendered on an EGL surfaceless context (docs/workbench.md).
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -11,9 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "../cli_common.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
+#include "lgp/core/input_file.hpp"
 #include "lgp/core/memory.hpp"
+#include "lgp/core/signals.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/scene/generator.hpp"
 #include "lgp/scene/scene.hpp"
@@ -99,10 +103,16 @@ std::uint64_t parseSeed(const std::string& text) {
 }
 
 // --time: seconds, a finite number >= 0 written whole ("2", "0.5", "1e1"; not "2s" or "nan").
+// A plain decimal number ("5", "0.25", "1e3"): no hexadecimal, no spaces, no sign but '-'.
+bool decimal(const std::string& text, double* v) {
+  const char* e = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), e, *v, std::chars_format::general);
+  return !text.empty() && r.ec == std::errc() && r.ptr == e;
+}
+
 double parseTime(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+  double v = 0;
+  if (!decimal(text, &v) || !std::isfinite(v) || v < 0)
     throw lgp::InputError(
         "--time", "a time in seconds (a finite number >= 0) is expected, got '" + text + "'");
   return v;
@@ -110,9 +120,8 @@ double parseTime(const std::string& text) {
 
 // --seconds: a finite number of seconds > 0.
 double parseSeconds(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0))
+  double v = 0;
+  if (!decimal(text, &v) || !std::isfinite(v) || !(v > 0))
     throw lgp::InputError(
         "--seconds",
         "a time budget in seconds (a finite number > 0) is expected, got '" + text + "'");
@@ -180,7 +189,17 @@ void checkFlags(const Args& a, const CLI::App& app) {
 }
 
 int run(const Args& a, const CLI::App& app) {
+  lgp::app::rejectEmptyValues(app);
   checkFlags(a, app);
+  if (!a.video.empty()) {
+    lgp::checkOutputFile(a.video, "--video");  // a directory or a FIFO is named as such first
+    std::string ext = std::filesystem::path(a.video).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".mp4")
+      throw lgp::InputError("--video", "'" + lgp::printable(a.video, 400) +
+                                           "': an .mp4 file name is expected (the video is "
+                                           "MP4, H.264)");
+  }
   int width = 0, height = 0;
   parseSize(a.size, &width, &height);
   lgp::ui::PanelSet panels;
@@ -280,6 +299,8 @@ int run(const Args& a, const CLI::App& app) {
 
 int main(int argc, char** argv) {
   lgp::keepFreedMemory();  // level-1 solves reuse their buffers instead of faulting them in anew
+  // SIGINT/SIGTERM leave no temporary file behind (a snapshot, a frame, a video being written).
+  lgp::signals::installTerminationHandlers();
   CLI::App app{"lgp-workbench: the LGP planner workbench (interactive, or --headless snapshots)",
                "lgp-workbench"};
   Args a;
@@ -325,7 +346,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "lgp-workbench: error: " << e.what() << " (try --help)\n";
     return 2;
   }
   try {

@@ -81,3 +81,22 @@ foreach(case soak_tiny_passes soak_timeout_is_a_finding soak_bad_flags)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:lgp>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak_work ${case})
 endforeach()
+
+# Issue #22 (hardening_test.sh, one ctest entry per case): full disks, signals, the plan reader's
+# limits and numbers, the range policy of scenes, the actionless plan, empty and odd flags.
+foreach(case full_disk_keeps_old_files signal_stops_plan_and_keeps_the_best
+             plan_reader_limits_and_numbers scene_magnitudes plan_without_actions_reads_back
+             empty_and_odd_flag_values)
+  add_test(NAME lgp_hardening_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
+                   "$<$<TARGET_EXISTS:lgp-workbench>:$<TARGET_FILE:lgp-workbench>>"
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hardening_work ${case})
+endforeach()
+if(TARGET lgp-workbench)
+  add_test(NAME lgp_hardening_workbench_full_disk_keeps_old_files
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
+                   $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hardening_work workbench_full_disk_keeps_old_files)
+  set_tests_properties(lgp_hardening_workbench_full_disk_keeps_old_files
+                       PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -56,7 +56,7 @@ case $case in
     expect 2 plan "$work/b20.yaml" --repairs clearance,clearance
     contains "$work/err" "'clearance' is named twice"
     expect 2 plan "$work/b20.yaml" --repairs ""
-    contains "$work/err" "'' is no repair"
+    contains "$work/err" "'--repairs': an empty value was given"
     # In the Release build (the arithmetic the miss was recorded with; an AddressSanitizer
     # build rounds along other paths) the repairs make the first candidate the plan.
     if ! ldd "$program" | grep -q libasan; then

@@ -35,12 +35,12 @@ target_include_directories(lgp_render
 target_compile_definitions(lgp_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(lgp_render
   PUBLIC Eigen3::Eigen
-  PRIVATE OpenGL::OpenGL OpenGL::EGL PkgConfig::STB)
+  PRIVATE lgp_core OpenGL::OpenGL OpenGL::EGL PkgConfig::STB)
 set_target_properties(lgp_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # lgp_video: MP4 encoding of rendered frames (video.hpp) with Debian's FFmpeg libraries, a
 # library of its own so that only the workbench and its tests link libav*.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 add_library(lgp_video STATIC src/video.cpp)
-target_link_libraries(lgp_video PUBLIC lgp_render PRIVATE PkgConfig::LIBAV)
+target_link_libraries(lgp_video PUBLIC lgp_render PRIVATE lgp_core PkgConfig::LIBAV)
 set_target_properties(lgp_video PROPERTIES POSITION_INDEPENDENT_CODE ON)

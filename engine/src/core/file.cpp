@@ -1,8 +1,12 @@
 #include "lgp/core/file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,28 +76,70 @@ void checkOutputDir(const std::string& dir, const std::string& flag, MissingDir 
   checkParentDir(parentOf(named), dir, flag);
 }
 
-void writeFileAtomic(const std::string& path, const std::string& contents) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path tmp = target;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, 0, 0, "output", "cannot open for writing");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path, 0, 0, "output", "write failed");
+namespace {
+
+// The registry of temporary files: fixed slots, so that a signal handler can walk it without
+// locks or allocation. A slot is 0 (free), 1 (being filled) or 2 (a path to remove).
+constexpr int kTempSlots = 32;
+constexpr std::size_t kTempPathMax = 4096;
+std::atomic<int> gTempState[kTempSlots];
+char gTempPath[kTempSlots][kTempPathMax];
+
+[[noreturn]] void writeFailed(const std::string& path, const std::string& what, int err) {
+  throw InputError(path, 0, 0, "output", what + ": " + std::strerror(err));
+}
+
+}  // namespace
+
+TempFileGuard::TempFileGuard(const std::string& path) {
+  if (path.size() + 1 > kTempPathMax) return;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int expected = 0;
+    if (gTempState[i].compare_exchange_strong(expected, 1)) {
+      std::memcpy(gTempPath[i], path.c_str(), path.size() + 1);
+      gTempState[i].store(2);
+      slot_ = i;
+      return;
     }
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path, 0, 0, "output", "cannot rename temporary file into place");
+}
+
+TempFileGuard::~TempFileGuard() {
+  if (slot_ >= 0) gTempState[slot_].store(0);
+}
+
+void removeRegisteredTempFiles() noexcept {
+  for (int i = 0; i < kTempSlots; ++i)
+    if (gTempState[i].load() == 2) ::unlink(gTempPath[i]);
+}
+
+void writeFileAtomic(const std::string& path, const std::string& contents) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const TempFileGuard guard(tmp);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) writeFailed(path, "cannot open '" + tmp + "' for writing", errno);
+  auto fail = [&](const char* what, int err) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    writeFailed(path, what, err);
+  };
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("write failed", n < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) fail("write failed (fsync)", errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    writeFailed(path, "write failed (close)", err);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    writeFailed(path, "cannot rename the temporary file into place", err);
   }
 }
 

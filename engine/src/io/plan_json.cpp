@@ -169,7 +169,9 @@ json candidateJson(const search::Candidate& c, const planner::SceneModel& model,
                        {"repair", c.repair},
                        {"repairs", c.repairs}};
   }
-  if (c.trajectory) j["trajectory"] = trajectoryJson(*c.trajectory);
+  // A plan without actions has no motion: no trajectory (the reader requires a slice and dt).
+  if (c.trajectory && !c.trajectory->slices.empty())
+    j["trajectory"] = trajectoryJson(*c.trajectory);
   return j;
 }
 
@@ -203,6 +205,10 @@ std::string planJson(const scene::Scene& scene, const PlanRun& run, const search
             {"candidates", candidates},
             {"levels", levelsJson(report.counters)},
             {"rollout_times", rolloutTimesJson(report.counters)}};
+  if (!run.interruptedBy.empty()) {
+    j["search"]["stop"] = "interrupted";
+    j["search"]["interrupted_by"] = run.interruptedBy;
+  }
   return dump(j);
 }
 

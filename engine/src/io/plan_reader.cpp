@@ -1,10 +1,16 @@
 #include "lgp/io/plan_reader.hpp"
 
+#include <climits>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "lgp/core/error.hpp"
-#include "lgp/core/file.hpp"
+#include "lgp/core/input_file.hpp"
+#include "lgp/core/magnitudes.hpp"
+#include "lgp/io/limits.hpp"
 #include "lgp/io/plan_json.hpp"
 #include "lgp/scene/scene.hpp"
 
@@ -12,6 +18,114 @@ namespace lgp::io {
 namespace {
 
 using json = nlohmann::json;
+
+// The 1-based line and column of byte offset `byte` (1-based, as nlohmann reports it).
+std::pair<int, int> lineAndColumn(const std::string& text, std::size_t byte) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// A first pass over the text (nlohmann's SAX interface) that the document tree never sees: the
+// nesting limit (the tree, and every recursive walk of it such as dump(), would otherwise go
+// as deep as the text), duplicate keys (the tree keeps the last one silently), and numbers
+// beyond the range of a double, each with the field it is in.
+class Checker final : public nlohmann::json_sax<json> {
+ public:
+  explicit Checker(const std::string& text) : text_(text) {}
+
+  // The error found, or "" with the field empty.
+  const std::string& what() const { return what_; }
+  const std::string& field() const { return field_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(true); }
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    if (!f.keys.insert(k).second) {
+      f.key = k;
+      return error("the key \"" + printable(k) + "\" appears twice in this object");
+    }
+    f.key = k;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(false); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
+    std::tie(line_, column_) = lineAndColumn(text_, position);
+    field_ = path();
+    // 406: a number that overflows a double (1e999, 400 digits).
+    what_ = ex.id == 406 ? "a number beyond the range of a double (about 1.8e308)"
+                         : "not valid JSON (" + printable(ex.what(), 200) + ")";
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index = 0;  // arrays: the element being read
+  };
+  bool value() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+  bool open(bool object) {
+    if (static_cast<int>(stack_.size()) >= kMaxPlanNesting)
+      return error("the JSON is nested more than " + std::to_string(kMaxPlanNesting) +
+                   " deep (the limit of the plan reader)");
+    stack_.push_back(Frame{});
+    stack_.back().object = object;
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+  bool error(std::string what) {
+    field_ = path();
+    what_ = std::move(what);
+    return false;
+  }
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : stack_) {
+      if (f.object) {
+        if (f.key.empty()) continue;
+        if (!p.empty()) p += '.';
+        p += printable(f.key);
+      } else {
+        p += '[';
+        p += std::to_string(f.index);
+        p += ']';
+      }
+    }
+    return p;
+  }
+
+  const std::string& text_;
+  std::vector<Frame> stack_;
+  std::string what_, field_;
+  int line_ = 0, column_ = 0;
+};
 
 // Every error names the file and the field path, e.g. "best.objects[3].position".
 class Reader {
@@ -77,12 +191,16 @@ class Reader {
       const std::vector<double> v = numbers(s, sf, "size", 3);
       if (!(v[0] > 0 && v[1] > 0 && v[2] > 0))
         fail(join(sf, "size"), "expected 3 positive numbers");
+      for (size_t k = 0; k < 3; ++k)
+        inRange(v[k], index(join(sf, "size"), k), magnitudes::lengthProblem, "a size");
       b.shape = geom::ShapeType::kBox;
       b.size = Vec3(v[0], v[1], v[2]);
       shape = geom::Shape::box(v[0], v[1], v[2]);
     } else if (type == "cylinder") {
       b.shape = geom::ShapeType::kCylinder;
       b.size = Vec3(positive(s, sf, "radius"), positive(s, sf, "height"), 0);
+      inRange(b.size.x(), join(sf, "radius"), magnitudes::lengthProblem, "the radius");
+      inRange(b.size.y(), join(sf, "height"), magnitudes::lengthProblem, "the height");
       shape = geom::Shape::cylinder(b.size.x(), b.size.y());
     } else {
       fail(join(sf, "type"), "expected box or cylinder, got '" + type + "'");
@@ -90,6 +208,9 @@ class Reader {
     if (s.contains("mesh")) b.mesh = string(s, sf, "mesh");
 
     const std::vector<double> p = numbers(o, field, "position", 3);
+    for (size_t k = 0; k < 3; ++k)
+      inRange(p[k], index(join(field, "position"), k), magnitudes::coordinateProblem,
+              "a coordinate");
     const std::vector<double> q = numbers(o, field, "quaternion", 4);
     const Quat rot(q[0], q[1], q[2], q[3]);
     if (!(rot.norm() > 1e-9)) fail(join(field, "quaternion"), "expected a non-zero quaternion");
@@ -99,10 +220,33 @@ class Reader {
       b.mass = 0;
     } else if (o.contains("mass")) {
       b.mass = positive(o, field, "mass");
+      inRange(b.mass, join(field, "mass"), magnitudes::massProblem, "the mass");
     } else {
       b.mass = scene::defaultDensity(kind) * shape.volume();  // documents before `mass`
     }
     return b;
+  }
+
+  void inRange(double x, const std::string& field, std::string (*problem)(double),
+               const char* what) const {
+    if (const std::string why = problem(x); !why.empty())
+      fail(field, std::string(what) + " " + why);
+  }
+
+  // An integer that fits an int (a larger one is refused, never truncated).
+  static bool fitsInt(const json& v) {
+    if (v.is_number_unsigned())
+      return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX);
+    if (v.is_number_integer())
+      return v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+    return false;
+  }
+
+  // An array of at most `limit` entries (the plan reader's limits, io/limits.hpp).
+  void atMost(const json& a, const std::string& field, std::size_t limit, const char* what) const {
+    if (a.size() > limit)
+      fail(field,
+           std::to_string(a.size()) + " " + what + "; the limit is " + std::to_string(limit));
   }
 
   // An optional number of the right kind: absent keeps *out.
@@ -118,6 +262,9 @@ class Reader {
     const auto it = obj.find(key);
     if (it == obj.end()) return;
     if (!it->is_number_integer()) fail(join(field, key), "expected an integer");
+    if (!fitsInt(*it))
+      fail(join(field, key), "expected an integer between " + std::to_string(INT_MIN) + " and " +
+                                 std::to_string(INT_MAX) + ", got " + it->dump());
     *out = it->get<int>();
   }
   void optionalString(const json& obj, const std::string& field, const char* key,
@@ -205,6 +352,7 @@ class Reader {
     const std::string pf = join(field, "phases");
     const json& phases = member(t, field, "phases", "an array of phases");
     if (!phases.is_array()) fail(pf, "expected an array of phases");
+    atMost(phases, pf, kMaxPlanActions, "phases");
     for (size_t i = 0; i < phases.size(); ++i) {
       const std::string f = index(pf, i);
       const json& p = phases[i];
@@ -222,6 +370,7 @@ class Reader {
     const std::string sf = join(field, "slices");
     const json& slices = member(t, field, "slices", "an array of slices");
     if (!slices.is_array()) fail(sf, "expected an array of slices");
+    atMost(slices, sf, kMaxPlanSlices, "slices");
     for (size_t i = 0; i < slices.size(); ++i) {
       const std::string f = index(sf, i);
       const json& s = slices[i];
@@ -231,6 +380,7 @@ class Reader {
       optionalNumber(s, f, "time", &sl.time);
       const json& q = member(s, f, "robot", "an array of numbers");
       if (!q.is_array()) fail(join(f, "robot"), "expected an array of numbers");
+      atMost(q, join(f, "robot"), kMaxRobotCoordinates, "robot coordinates");
       sl.robot.resize(static_cast<Eigen::Index>(q.size()));
       for (size_t k = 0; k < q.size(); ++k) {
         if (!q[k].is_number()) fail(index(join(f, "robot"), k), "expected a number");
@@ -238,6 +388,7 @@ class Reader {
       }
       const json& b = member(s, f, "bodies", "an array of poses");
       if (!b.is_array()) fail(join(f, "bodies"), "expected an array of poses");
+      atMost(b, join(f, "bodies"), kMaxPlanBodies, "body poses");
       for (size_t k = 0; k < b.size(); ++k)
         sl.bodies.push_back(pose7(b[k], index(join(f, "bodies"), k)));
       sl.manipulationFrame =
@@ -254,6 +405,7 @@ class Reader {
     PlanCandidate out;
     if (const auto a = c.find("actions"); a != c.end()) {
       if (!a->is_array()) fail(join(field, "actions"), "expected an array of strings");
+      atMost(*a, join(field, "actions"), kMaxPlanActions, "actions");
       for (size_t i = 0; i < a->size(); ++i) {
         if (!(*a)[i].is_string()) fail(index(join(field, "actions"), i), "expected a string");
         out.actions.push_back((*a)[i].get<std::string>());
@@ -262,6 +414,7 @@ class Reader {
     const json& objects = member(c, field, "objects", "an array of objects");
     if (!objects.is_array() || objects.empty())
       fail(join(field, "objects"), "expected a non-empty array of objects");
+    atMost(objects, join(field, "objects"), kMaxPlanBodies, "objects");
     for (size_t i = 0; i < objects.size(); ++i)
       out.objects.push_back(body(objects[i], index(join(field, "objects"), i)));
     levels(c, field, &out.levels);
@@ -286,22 +439,14 @@ class Reader {
 }  // namespace
 
 PlanDocument parsePlan(const std::string& text, const std::string& path) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte: the 1-based offset where parsing failed; turn it into line and column.
-    int line = 1, column = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError(path, line, column, "", "not valid JSON (" + std::string(e.what()) + ")");
+  checkText(text, path, kMaxPlanBytes);
+  Checker checker(text);
+  if (!json::sax_parse(text, &checker)) {
+    if (checker.what().empty())  // the SAX parser stopped without a reason: not JSON
+      throw InputError(path, 0, 0, "", "not valid JSON");
+    throw InputError(path, checker.line(), checker.column(), checker.field(), checker.what());
   }
+  const json doc = json::parse(text);
   if (!doc.is_object())
     throw InputError(path, 0, 0, "", "expected a JSON object (an lgp-plan document)");
   const auto format = doc.find("format");
@@ -309,8 +454,8 @@ PlanDocument parsePlan(const std::string& text, const std::string& path) {
     throw InputError(path, 0, 0, "format",
                      "expected \"lgp-plan\" (a document written by `lgp plan --json`)");
   const auto version = doc.find("version");
-  if (version == doc.end() || !version->is_number_integer() || version->get<int>() < 1 ||
-      version->get<int>() > kPlanFormatVersion)
+  if (version == doc.end() || !version->is_number_integer() || !Reader::fitsInt(*version) ||
+      version->get<int>() < 1 || version->get<int>() > kPlanFormatVersion)
     throw InputError(path, 0, 0, "version",
                      "expected 1 or " + std::to_string(kPlanFormatVersion) +
                          " (this build reads plan documents of those versions)");
@@ -326,12 +471,15 @@ PlanDocument parsePlan(const std::string& text, const std::string& path) {
   if (!best.is_null()) out.best = r.candidate(best, "best");
   if (const auto c = doc.find("candidates"); c != doc.end()) {
     if (!c->is_array()) r.fail("candidates", "expected an array of candidates");
+    r.atMost(*c, "candidates", kMaxPlanCandidates, "candidates");
     for (size_t i = 0; i < c->size(); ++i)
       out.candidates.push_back(r.candidate((*c)[i], Reader::index("candidates", i)));
   }
   return out;
 }
 
-PlanDocument readPlan(const std::string& path) { return parsePlan(readFile(path), path); }
+PlanDocument readPlan(const std::string& path) {
+  return parsePlan(readTextFile(path, kMaxPlanBytes, "the plan file"), path);
+}
 
 }  // namespace lgp::io

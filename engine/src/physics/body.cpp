@@ -5,6 +5,7 @@
 #include <map>
 
 #include "lgp/core/error.hpp"
+#include "lgp/core/magnitudes.hpp"
 
 namespace lgp::physics {
 
@@ -54,7 +55,23 @@ std::string invalidBody(const Body& b, std::size_t i) {
   if (!(b.mass >= 0) || !std::isfinite(b.mass)) return who + "mass must be >= 0 kg";
   if (!b.pose.pos.allFinite() || !b.pose.rot.coeffs().allFinite() || b.pose.rot.norm() < 1e-9)
     return who + "the pose must be finite with a non-zero quaternion";
+  // The range policy (core/magnitudes.hpp): Bullet crashed on a cylinder of radius 1e-100 and
+  // overflowed to NaN with a mass of 1e308.
+  if (b.mass > 0)
+    if (const std::string why = magnitudes::massProblem(b.mass); !why.empty())
+      return who + "the mass " + why;
+  for (int k = 0; k < 3; ++k)
+    if (const std::string why = magnitudes::coordinateProblem(b.pose.pos[k]); !why.empty())
+      return who + "a coordinate of the position " + why;
   const Vec3& s = b.shape.size;
+  const int lengths = b.shape.type == geom::ShapeType::kBox      ? 3
+                      : b.shape.type == geom::ShapeType::kSphere ? 1
+                      : b.shape.type == geom::ShapeType::kMesh   ? 0
+                                                                 : 2;
+  for (int k = 0; k < lengths; ++k)
+    if (std::isfinite(s[k]) && s[k] > 0)
+      if (const std::string why = magnitudes::lengthProblem(s[k]); !why.empty())
+        return who + "a dimension of the shape " + why;
   switch (b.shape.type) {
     case geom::ShapeType::kBox:
       if (!(s.minCoeff() > 0) || !s.allFinite()) return who + "a box needs three positive extents";

@@ -11,6 +11,7 @@
 
 #include "lgp/core/error.hpp"
 #include "lgp/core/input_file.hpp"
+#include "lgp/core/magnitudes.hpp"
 #include "lgp/scene/overlap.hpp"
 #include "source_map.hpp"
 
@@ -169,20 +170,33 @@ class Validator {
                       " has it already (names are compared ignoring case, as in PDDL)");
   }
 
+  // A length within the range policy (core/magnitudes.hpp).
   void positive(double x, const std::string& field, const std::string& what) {
     if (!(x > 0) || !std::isfinite(x))
       fail(field, what + " must be a positive number of metres, got " + num(x));
+    if (const std::string why = magnitudes::lengthProblem(x); !why.empty())
+      fail(field, "the " + what + " " + why);
   }
 
   void positiveSize(const Vec3& s, const std::string& field) {
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
+      const std::string f = field + "[" + std::to_string(k) + "]";
       if (!(s[k] > 0) || !std::isfinite(s[k]))
-        fail(field + "[" + std::to_string(k) + "]",
-             "sizes must be positive numbers of metres, got " + vec(s));
+        fail(f, "sizes must be positive numbers of metres, got " + vec(s));
+      if (const std::string why = magnitudes::lengthProblem(s[k]); !why.empty())
+        fail(f, "a size " + why);
+    }
+  }
+
+  void point(const Vec3& p, const std::string& field, const char* what) {
+    if (!finite(p)) fail(field, std::string(what) + " must be finite");
+    for (int k = 0; k < 3; ++k)
+      if (const std::string why = magnitudes::coordinateProblem(p[k]); !why.empty())
+        fail(field + "[" + std::to_string(k) + "]", "a coordinate " + why);
   }
 
   void pose(const Pose& p, const std::string& base, bool upright, const char* what) {
-    if (!finite(p.pos)) fail(base + ".position", "position must be finite");
+    point(p.pos, base + ".position", "position");
     const std::string rotField = where_.pick({base + ".quat", base + ".yaw"});
     if (!p.rot.coeffs().allFinite() || std::abs(p.rot.norm() - 1.0) > 1e-6)
       fail(rotField, "the rotation quaternion must have unit length");
@@ -258,6 +272,9 @@ class Validator {
       if (!o.mesh.empty() && o.kind != ObjectKind::kCup) fail(f + ".mesh", "only cups have a mesh");
       if (o.density < 0 || !std::isfinite(o.density))
         fail(f + ".density", "must be a positive number (kg/m^3), got " + num(o.density));
+      if (o.density > 0)
+        if (const std::string why = magnitudes::densityProblem(o.density); !why.empty())
+          fail(f + ".density", "the density " + why);
       pose(o.pose, f, true, "objects");
     }
     // References and cycles after every name is known (names are unique by now).
@@ -448,11 +465,16 @@ class Validator {
         fail(f + ".limits", std::string("a ") + kin::jointTypeName(l.joint) + " joint has " +
                                 std::to_string(dim) + " coordinates: 'lower' and 'upper' need " +
                                 std::to_string(dim) + " numbers each");
-      for (int k = 0; k < l.lower.size(); ++k)
+      for (int k = 0; k < l.lower.size(); ++k) {
+        for (const auto& [bound, key] : {std::pair{l.lower[k], "lower"}, {l.upper[k], "upper"}})
+          if (const std::string why = magnitudes::coordinateProblem(bound);
+              std::isfinite(bound) && !why.empty())
+            fail(f + ".limits." + key + "[" + std::to_string(k) + "]", "a limit " + why);
         if (!std::isfinite(l.lower[k]) || !std::isfinite(l.upper[k]) || l.lower[k] > l.upper[k])
           fail(f + ".limits.lower[" + std::to_string(k) + "]",
                "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
                    std::to_string(k) + "] = " + num(l.upper[k]));
+      }
       // The robot starts at q = 0 (each joint's neutral value: the identity rotation for ball
       // and free joints), where levels 2 and 3 set out from: the limits must hold it.
       if (l.lower.size() == dim) {
@@ -485,6 +507,7 @@ class Validator {
     }
     if (!e.point.allFinite())
       fail("robot.end_effector.point", "the point must be three finite numbers");
+    point(e.point, "robot.end_effector.point", "the point");
   }
 
   // Obstacles: named like everything else, a valid shape, posed in the world (any rotation).

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lgp/core/error.hpp"
+#include "lgp/io/limits.hpp"
 #include "lgp/io/plan_json.hpp"
 #include "lgp/io/verification_json.hpp"
 #include "lgp/physics/simulate.hpp"
@@ -221,6 +222,75 @@ TEST_F(Tower3Document, RoundTripOfNestedLevelsAndATrajectory) {
 }
 
 // Version 1 (flat level-1 fields, written before the levels were nested) is still read.
+// The reader's limits (io/limits.hpp), at the limit and one past it: objects per candidate,
+// candidates, nesting. Beyond them the document is refused before any walk of its tree.
+TEST_F(Tower3Document, LimitsHoldAtTheLimitAndRefuseOnePast) {
+  json doc = json::parse(text);
+  doc.erase("candidates");
+  json best = doc["best"];
+  best.erase("trajectory");  // its slices hold a pose per object
+  const json object = best["objects"][2];
+  auto withObjects = [&](std::size_t n) {
+    json d = doc;
+    d["best"] = best;
+    d["best"]["objects"] = json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+      json o = object;
+      std::string name = "o";
+      name += std::to_string(i);
+      o["name"] = name;
+      d["best"]["objects"].push_back(o);
+    }
+    return d;
+  };
+  EXPECT_EQ(error(withObjects(kMaxPlanBodies)), "(no error)");
+  EXPECT_NE(error(withObjects(kMaxPlanBodies + 1))
+                .find("'best.objects': 2065 objects; the limit is 2064"),
+            std::string::npos);
+  auto withCandidates = [&](std::size_t n) {
+    json d = doc;
+    d["best"] = best;
+    d["candidates"] = json::array();
+    for (std::size_t i = 0; i < n; ++i) d["candidates"].push_back(best);
+    return d;
+  };
+  EXPECT_EQ(error(withCandidates(kMaxPlanCandidates)), "(no error)");
+  EXPECT_NE(error(withCandidates(kMaxPlanCandidates + 1))
+                .find("'candidates': 1001 candidates; the limit is 1000"),
+            std::string::npos);
+  // Nesting: the document is one deep, "extra" adds n - 1 more.
+  auto nested = [&](int n) {
+    std::string t = doc.dump();
+    t.pop_back();
+    t += ", \"extra\": " + std::string(static_cast<size_t>(n - 1), '[') +
+         std::string(static_cast<size_t>(n - 1), ']') + "}";
+    try {
+      parsePlan(t, "plan.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(nested(kMaxPlanNesting), "(no error)");
+  EXPECT_NE(nested(kMaxPlanNesting + 1).find("nested more than 32 deep"), std::string::npos);
+  // A duplicate key and a number beyond a double: the field, and the line and column.
+  std::string dup = doc.dump();
+  dup.pop_back();
+  dup += ", \"scene_name\": \"x\"}";
+  EXPECT_THROW(parsePlan(dup, "plan.json"), InputError);
+  std::string huge = text;
+  huge.replace(huge.find("\"version\": 2"), 12, "\"version\": 1e999");
+  try {
+    parsePlan(huge, "plan.json");
+    ADD_FAILURE() << "1e999 read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'version': a number beyond the range of a double"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();
+  }
+}
+
 TEST_F(Tower3Document, ReadsVersionOne) {
   json v1 = json::parse(text);
   ASSERT_GE(v1["candidates"].size(), 3u);

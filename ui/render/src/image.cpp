@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "lgp/core/file.hpp"
+
 namespace lgp::render {
 
 void writePng(const std::string& path, const Image& img) {
@@ -16,7 +18,6 @@ void writePng(const std::string& path, const Image& img) {
     throw std::runtime_error("writePng " + path + ": image is empty or has " +
                              std::to_string(img.rgba.size()) + " bytes for " +
                              std::to_string(img.width) + "x" + std::to_string(img.height));
-  const std::string temp = path + ".tmp";
   // Opaque images (every render) are stored as RGB: a quarter smaller, and readPng gives the
   // same RGBA bytes back.
   bool opaque = true;
@@ -29,16 +30,17 @@ void writePng(const std::string& path, const Image& img) {
   }
   const int channels = opaque ? 3 : 4;
   const std::uint8_t* data = opaque ? rgb.data() : img.rgba.data();
-  if (!stbi_write_png(temp.c_str(), img.width, img.height, channels, data, img.width * channels)) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("writePng " + path + ": cannot write " + temp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("writePng " + path + ": rename failed: " + ec.message());
-  }
+  // Encoded in memory, then written by the one checked writer (a full disk is an error, never
+  // a truncated file in place of the old one).
+  std::string png;
+  auto append = [](void* context, void* bytes, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(bytes),
+                                               static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, img.width, img.height, channels, data,
+                              img.width * channels))
+    throw std::runtime_error("writePng " + path + ": the PNG encoder failed");
+  writeFileAtomic(path, png);
 }
 
 Image readPng(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 extern "C" {
@@ -13,6 +14,9 @@ extern "C" {
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
+
+#include "lgp/core/error.hpp"
+#include "lgp/core/file.hpp"
 
 namespace lgp::render {
 namespace {
@@ -38,9 +42,11 @@ struct VideoWriter::Impl {
   AVPacket* packet = nullptr;
   SwsContext* scale = nullptr;
 
+  // Every failure is the output's (a full disk, an unwritable directory, bad options): an
+  // InputError naming the file, exit code 2 in the tools.
   [[noreturn]] void fail(const std::string& what, int code = 0) const {
-    throw std::runtime_error("video " + path + ": " + what +
-                             (code != 0 ? ": " + averror(code) : std::string()));
+    throw InputError(path, 0, 0, "output",
+                     "video: " + what + (code != 0 ? ": " + averror(code) : std::string()));
   }
 
   // Sends `f` (null: flush) and writes every packet the encoder returns.
@@ -69,6 +75,7 @@ struct VideoWriter::Impl {
     }
     if (!finished && !temp.empty()) std::remove(temp.c_str());
   }
+  std::unique_ptr<TempFileGuard> guard;
 };
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height,
@@ -106,6 +113,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height,
   v.codecName = codec->name;
 
   v.temp = path + ".tmp";
+  v.guard = std::make_unique<TempFileGuard>(v.temp);  // removed should a signal end the process
   int rc = avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.temp.c_str());
   if (rc < 0 || !v.format) v.fail("cannot create an MP4 muxer", rc);
   v.format->flags |= AVFMT_FLAG_BITEXACT;  // no library version or clock in the header
@@ -193,6 +201,7 @@ void VideoWriter::finish() {
   std::filesystem::rename(v.temp, v.path, ec);
   if (ec) v.fail("rename of " + v.temp + " failed: " + ec.message());
   v.finished = true;
+  v.guard.reset();
 }
 
 int VideoWriter::frames() const { return impl_->frames; }

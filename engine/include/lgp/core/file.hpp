@@ -6,9 +6,29 @@
 
 namespace lgp {
 
-/// Writes `contents` to `path` atomically. Throws InputError (field "output") if the
-/// directory is not writable.
+/// Writes `contents` to `path` atomically, the one writer of every output file: into
+/// "<path>.tmp.<pid>" (registered with TempFileGuard while it exists), every write checked,
+/// fsync'ed, closed (checked), then renamed over `path`. On any failure the temporary file is
+/// removed, `path` is left as it was, and InputError (field "output") says why ("write failed:
+/// No space left on device").
 void writeFileAtomic(const std::string& path, const std::string& contents);
+
+/// Registers a temporary file for removal should the process end on a signal
+/// (signals::installTerminationHandlers) while the guard lives; the guard does not remove the
+/// file itself. At most 32 at a time (further ones are not registered).
+class TempFileGuard {
+ public:
+  explicit TempFileGuard(const std::string& path);
+  ~TempFileGuard();
+  TempFileGuard(const TempFileGuard&) = delete;
+  TempFileGuard& operator=(const TempFileGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+/// Unlinks every registered temporary file; async-signal-safe (the signal handlers call it).
+void removeRegisteredTempFiles() noexcept;
 
 /// Checks, before any work, that `file` could be written later (by writeFileAtomic): throws
 /// InputError (field `flag`, e.g. "--json", the message naming `file`) when it is a directory, a

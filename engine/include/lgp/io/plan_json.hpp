@@ -25,6 +25,9 @@ struct PlanRun {
   // Index into report.candidates of the plan: the best candidate that passed every requested
   // level; -1: none did (best is null). With levels = 1: the first candidate.
   int best = 0;
+  // The signal that stopped the run ("SIGINT", "SIGTERM"), "" none: the search's `stop` is then
+  // "interrupted" and `interrupted_by` names it.
+  std::string interruptedBy{};
 };
 
 /// The `lgp plan` document: scene, objective, seed, options, search counters, the best plan

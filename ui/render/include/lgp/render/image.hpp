@@ -27,9 +27,10 @@ struct Image {
   }
 };
 
-/// Writes img as an RGBA PNG. Atomic: writes "<path>.tmp" then renames, so a failure leaves no
-/// half file. Throws std::runtime_error naming the path when the image is empty/inconsistent or
-/// the file cannot be written.
+/// Writes img as a PNG (RGB when opaque) with lgp::writeFileAtomic: a failure (a full disk)
+/// leaves no half file and the old one in place. Throws std::runtime_error naming the path when
+/// the image is empty or inconsistent, lgp::InputError (field "output") when the file cannot be
+/// written.
 void writePng(const std::string& path, const Image& img);
 
 /// Reads any PNG stb understands, converted to RGBA8. Throws std::runtime_error naming the path
