@@ -25,7 +25,14 @@ add_library(lgp_fuzz_scene STATIC
 target_include_directories(lgp_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
 target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp fcl)
 
-set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh)
+# The plan reader (io::parsePlan) with what it reads into: search's level statuses, the
+# trajectory value (lgp_core), the scene's kinds and default densities (lgp_fuzz_scene).
+add_library(lgp_fuzz_plan STATIC ${PROJECT_SOURCE_DIR}/engine/src/io/plan_reader.cpp)
+target_include_directories(lgp_fuzz_plan PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
+target_link_libraries(lgp_fuzz_plan PUBLIC lgp_fuzz_scene lgp_search lgp_core
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh fuzz_plan)
 add_executable(fuzz_scene scene_fuzzer.cpp)
 target_link_libraries(fuzz_scene PRIVATE lgp_fuzz_scene)
 add_executable(fuzz_mesh mesh_fuzzer.cpp)
@@ -34,6 +41,8 @@ add_executable(fuzz_domain domain_fuzzer.cpp)
 target_link_libraries(fuzz_domain PRIVATE lgp_logic)
 add_executable(fuzz_problem problem_fuzzer.cpp)
 target_link_libraries(fuzz_problem PRIVATE lgp_logic)
+add_executable(fuzz_plan plan_fuzzer.cpp)
+target_link_libraries(fuzz_plan PRIVATE lgp_fuzz_plan)
 foreach(t ${LGP_FUZZERS})
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

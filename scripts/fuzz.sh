@@ -5,7 +5,7 @@
 #   scripts/fuzz.sh [--seconds S] [--build-dir D] [--jobs J] [target...]
 #
 # S: seconds per target (default 60). D: the clang build directory (default build-fuzz).
-# J: how many targets run at the same time (default 1). Targets: scene domain problem mesh
+# J: how many targets run at the same time (default 1). Targets: scene domain problem mesh plan
 # (default all). Exits 1 on any finding (crash, leak, timeout, out of memory, sanitizer report),
 # leaving the input that caused it in D/fuzz/findings/<target>/ and naming it; exits 2 when clang
 # or the libFuzzer runtime is missing. Installs nothing.
@@ -29,7 +29,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -gt 0 ]] || { echo "fuzz.sh: --seconds must be a positive integer, got '$seconds'" >&2; exit 2; }
 [[ "$jobs" =~ ^[0-9]+$ && "$jobs" -gt 0 ]] || { echo "fuzz.sh: --jobs must be a positive integer, got '$jobs'" >&2; exit 2; }
-all=(scene domain problem mesh)
+all=(scene domain problem mesh plan)
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2; }

@@ -77,10 +77,21 @@ int gen(const GenArgs& a) {
   // Read it back as the file it becomes, with the same checks as `lgp check` (domain and mesh
   // resolved from the output's directory, the domain parsed and fit for the tower problem),
   // before anything is written.
-  const scene::Scene back = scene::parseScene(text, a.output);
-  scene::buildKinematics(back);
-  const auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(back.domain));
-  levels::towerProblem(back, domain);
+  try {
+    const scene::Scene back = scene::parseScene(text, a.output);
+    scene::buildKinematics(back);
+    const auto domain = std::make_shared<const logic::Domain>(logic::loadDomain(back.domain));
+    levels::towerProblem(back, domain);
+  } catch (const InputError& e) {
+    // The scene's own failures are cited as the generated text's, never as the output file's
+    // (it was not written); the domain's and the mesh's name their files.
+    if (e.file() != a.output) throw;
+    throw InputError(
+        e.field().empty() ? "--output" : e.field(),
+        "the generated scene fails its check" +
+            (e.line() > 0 ? " at its line " + std::to_string(e.line()) : std::string()) + " (" +
+            e.message() + "); nothing was written to '" + a.output + "'");
+  }
   writeFileAtomic(a.output, text);
 
   std::string kinds;

@@ -7,6 +7,7 @@
 
 #include "lgp/collision/collision.hpp"
 #include "lgp/core/error.hpp"
+#include "lgp/core/input_file.hpp"
 #include "lgp/io/plan_reader.hpp"
 #include "lgp/kin/data.hpp"
 #include "lgp/kin/model.hpp"
@@ -17,10 +18,14 @@ namespace {
 using json = nlohmann::json;
 
 // The fields docs/plan-json.md allows to be null (a JSON pointer each): no plan, no candidate
-// passed, an unlimited time budget. A null anywhere else is a non-finite number.
-const std::set<std::string>& nullableFields() {
+// passed, an unlimited time budget, and per candidate a refinement without a failed level. A
+// null anywhere else is a non-finite number.
+bool nullable(const std::string& where) {
   static const std::set<std::string> fields{"/best", "/best_index", "/options/seconds"};
-  return fields;
+  static const std::string failedLevel = "/refinement/failed_level";
+  return fields.count(where) > 0 ||
+         (where.size() > failedLevel.size() &&
+          where.compare(where.size() - failedLevel.size(), failedLevel.size(), failedLevel) == 0);
 }
 
 void findNonFinite(const json& j, const std::string& where, std::vector<std::string>* out) {
@@ -28,7 +33,7 @@ void findNonFinite(const json& j, const std::string& where, std::vector<std::str
     for (auto it = j.begin(); it != j.end(); ++it) findNonFinite(*it, where + "/" + it.key(), out);
   } else if (j.is_array()) {
     for (size_t i = 0; i < j.size(); ++i) findNonFinite(j[i], where + "/" + std::to_string(i), out);
-  } else if (j.is_null() && !nullableFields().count(where)) {
+  } else if (j.is_null() && !nullable(where)) {
     out->push_back("null (a non-finite number) at " + where);
   } else if (j.is_number_float() && !std::isfinite(j.get<double>())) {
     out->push_back("non-finite number at " + where);
@@ -112,6 +117,39 @@ PlanCheck checkPlan(const std::string& text, const std::string& path, int levels
                          (c.feasible ? "feasible" : "not feasible") + " at levels 1-" +
                          std::to_string(levels) + " (expected exit " + std::to_string(expected) +
                          ")");
+  if (c.feasible && levels >= 3) {
+    // The path (read back, so its slices, times and phases are consistent already): present
+    // exactly when there are actions, a reach and a carry per action, each naming an action of
+    // the plan, and its last slice is the end configuration that level 1 found.
+    const io::PlanCandidate& b = *doc.best;
+    if (b.actions.empty() != !b.trajectory.has_value())
+      c.findings.push_back(b.actions.empty() ? "a plan without actions has a trajectory"
+                                             : "a feasible level-3 plan has no trajectory");
+    if (b.trajectory && !b.actions.empty()) {
+      const Trajectory& t = *b.trajectory;
+      if (t.phases.size() != 2 * b.actions.size())
+        c.findings.push_back("the trajectory has " + std::to_string(t.phases.size()) +
+                             " phases for " + std::to_string(b.actions.size()) +
+                             " actions (expected a reach and a carry each)");
+      for (const TrajectoryPhase& ph : t.phases)
+        if (std::find(b.actions.begin(), b.actions.end(), ph.action) == b.actions.end()) {
+          c.findings.push_back("a trajectory phase names '" + printable(ph.action, 80) +
+                               "', which is not an action of the plan");
+          break;
+        }
+      const TrajectorySlice& last = t.slices.back();
+      for (size_t k = 0; k < b.objects.size() && k < last.bodies.size(); ++k) {
+        const double d = (last.bodies[k].pos - b.objects[k].pose.pos).norm();
+        if (d > 1e-3) {
+          char miss[32];
+          std::snprintf(miss, sizeof miss, "%.2f mm", d * 1e3);
+          c.findings.push_back("the path ends with " + b.objects[k].name + " " + miss +
+                               " from its place in the end configuration");
+          break;
+        }
+      }
+    }
+  }
   if (c.feasible) {
     for (const Overlap& o : overlaps(doc.best->objects, overlapTolerance)) {
       char depth[32];

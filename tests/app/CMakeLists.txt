@@ -86,7 +86,7 @@ endforeach()
 # limits and numbers, the range policy of scenes, the actionless plan, empty and odd flags.
 foreach(case full_disk_keeps_old_files signal_stops_plan_and_keeps_the_best
              plan_reader_limits_and_numbers scene_magnitudes plan_without_actions_reads_back
-             empty_and_odd_flag_values)
+             empty_and_odd_flag_values gen_failure_cites_no_unwritten_file)
   add_test(NAME lgp_hardening_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
                    "$<$<TARGET_EXISTS:lgp-workbench>:$<TARGET_FILE:lgp-workbench>>"
@@ -97,6 +97,10 @@ if(TARGET lgp-workbench)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
                    $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/hardening_work workbench_full_disk_keeps_old_files)
+  add_test(NAME lgp_hardening_workbench_relative_export
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
+                   $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hardening_work workbench_relative_export)
   set_tests_properties(lgp_hardening_workbench_full_disk_keeps_old_files
-                       PROPERTIES SKIP_RETURN_CODE 77)
+                       lgp_hardening_workbench_relative_export PROPERTIES SKIP_RETURN_CODE 77)
 endif()

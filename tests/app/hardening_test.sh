@@ -79,6 +79,25 @@ case $case in
     [ ! -e "$work/v.mp4" ] || fail "a partial video was left"
     no_debris
     ;;
+  workbench_relative_export)
+    # --export into a relative directory (not "."): the scene names its copied domain relative
+    # to itself, and lgp plan runs it from anywhere.
+    program=$wb
+    mkdir -p "$work/wb/exp1"
+    cd "$work" || fail "no work directory"
+    "$wb" --headless "$tower3" --export wb/exp1 --snapshot wb/s.png --rollouts 5 \
+      >"$work/out" 2>"$work/err"
+    got=$?
+    if [ $got -ne 0 ]; then
+      grep -q "EGL) unavailable" "$work/err" && { echo "SKIP [$case]: no EGL"; exit 77; }
+      fail "export exited $got: $(cat "$work/err")"
+    fi
+    contains "$work/out" "wrote wb/exp1/tower3-scene.yaml"
+    contains "$work/wb/exp1/tower3-scene.yaml" "domain: tower3-tower.pddl"
+    cd / || fail "cd /"
+    "$lgp" plan "$work/wb/exp1/tower3-scene.yaml" --levels 1 -q >"$work/out" 2>"$work/err" ||
+      fail "the exported scene does not plan: $(cat "$work/err")"
+    ;;
   signal_stops_plan_and_keeps_the_best)
     # The first SIGINT stops the search: the best plan so far is written, with search.stop
     # "interrupted", and lgp plan exits 130 (SIGTERM: 143). Two signals exit at once. No
@@ -132,6 +151,10 @@ k = next(i for i, o in enumerate(e["best"]["objects"]) if o["shape"]["type"] == 
 e["best"]["objects"][k]["shape"]["radius"] = 1e-100
 put("tiny.json", json.dumps(e))
 open(w + "/cyl.txt", "w").write(str(k))
+e = json.loads(text); e["best"]["objects"][1]["name"] = "\x1b[31mred\x1b[0m"
+put("escape.json", json.dumps(e))
+e = json.loads(text); e["best"]["objects"][1]["name"] = "n" * 10000000
+put("long.json", json.dumps(e))
 EOF
     expect 0 verify "$work/deep32.json"
     refusedplan deep33.json "extra[0][0][0]" "the JSON is nested more than 32 deep"
@@ -142,6 +165,10 @@ EOF
     refusedplan held.json best.trajectory.phases[0].held_body "expected an integer between -2147483648 and 2147483647, got 4294967298"
     refusedplan mass.json "best.objects[3].mass" "the mass must be between 1e-06 and 1e+06 kg, got 1e+308"
     refusedplan tiny.json "best.objects[$(cat "$work/cyl.txt")].shape.radius" "the radius must be between 0.0001 and 1000 m, got 1e-100"
+    # Names reach terminals: no control character, no 10 MB echo.
+    refusedplan escape.json "best.objects[1].name" "a name with a control character: '\\x1b[31mred"
+    refusedplan long.json "best.objects[1].name" "a name of 10000000 characters; the limit is 128"
+    [ "$(wc -c <"$work/err")" -lt 400 ] || fail "a long message: $(head -c 400 "$work/err")"
     # Not regular files, and a file past the size limit (sparse: no disk used): refused before
     # reading, never a hang.
     mkfifo "$work/fifo"
@@ -178,6 +205,16 @@ EOF
     [ "$(json_get "$work/two.json" 'len(d["best"]["actions"]), "trajectory" in d["best"]')" = "0 False" ] ||
       fail "the actionless plan: $(json_get "$work/two.json" 'd["best"]')"
     expect 0 verify "$work/two.json"
+    ;;
+  gen_failure_cites_no_unwritten_file)
+    # A generated scene that fails its check (a cup mesh that is no mesh) is cited as the
+    # generated text, not as the output file it never wrote.
+    echo "not a mesh" >"$work/bad.obj"
+    expect 2 gen --objects 5 --cup --cup-mesh "$work/bad.obj" -o "$work/g.yaml" --domain "$domain"
+    contains "$work/err" "the generated scene fails its check at its line"
+    contains "$work/err" "nothing was written to '$work/g.yaml'"
+    ! grep -q -F "$work/g.yaml:" "$work/err" || fail "cites the unwritten file: $(cat "$work/err")"
+    [ ! -e "$work/g.yaml" ] || fail "g.yaml was written"
     ;;
   empty_and_odd_flag_values)
     # An empty value is refused, never read as absent; CLI11's own errors carry the prefix.

@@ -26,8 +26,9 @@ void onSignal(int sig) {
   std::atomic<bool>* flag = gGraceful.load();
   if (first && flag) {
     flag->store(true);
-    say(sig == SIGTERM ? "\nlgp: SIGTERM: stopping; the result so far is kept (again to quit now)\n"
-                       : "\nlgp: SIGINT: stopping; the result so far is kept (again to quit now)\n");
+    say(sig == SIGTERM
+            ? "\nlgp: SIGTERM: stopping; the result so far is kept (again to quit now)\n"
+            : "\nlgp: SIGINT: stopping; the result so far is kept (again to quit now)\n");
     return;
   }
   removeRegisteredTempFiles();

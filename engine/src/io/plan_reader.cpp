@@ -12,6 +12,7 @@
 #include "lgp/core/magnitudes.hpp"
 #include "lgp/io/limits.hpp"
 #include "lgp/io/plan_json.hpp"
+#include "lgp/scene/limits.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::io {
@@ -176,6 +177,7 @@ class Reader {
     planner::Body b;
     b.name = string(o, field, "name");
     if (b.name.empty()) fail(join(field, "name"), "expected a non-empty name");
+    text(b.name, join(field, "name"), scene::kMaxNameLength, "a name");
     b.kind = string(o, field, "kind");
     scene::ObjectKind kind = scene::ObjectKind::kBlock;
     if (b.kind != "table" && !scene::parseObjectKind(b.kind, &kind))
@@ -225,6 +227,18 @@ class Reader {
       b.mass = scene::defaultDensity(kind) * shape.volume();  // documents before `mass`
     }
     return b;
+  }
+
+  // Text that reaches terminals and the UI (names, actions): printable ASCII or UTF-8 only (no
+  // control character, no terminal escape), at most `limit` bytes.
+  void text(const std::string& t, const std::string& field, std::size_t limit,
+            const char* what) const {
+    if (t.size() > limit)
+      fail(field, std::string(what) + " of " + std::to_string(t.size()) +
+                      " characters; the limit is " + std::to_string(limit));
+    for (unsigned char c : t)
+      if (c < 0x20 || c == 0x7f)
+        fail(field, std::string(what) + " with a control character: '" + printable(t) + "'");
   }
 
   void inRange(double x, const std::string& field, std::string (*problem)(double),
@@ -359,6 +373,7 @@ class Reader {
       if (!p.is_object()) fail(f, "expected an object");
       TrajectoryPhase ph;
       ph.action = string(p, f, "action");
+      text(ph.action, join(f, "action"), kMaxActionText, "an action");
       member(p, f, "first_slice", "an integer");
       member(p, f, "last_slice", "an integer");
       member(p, f, "held_body", "an integer (-1: none)");
@@ -409,6 +424,7 @@ class Reader {
       for (size_t i = 0; i < a->size(); ++i) {
         if (!(*a)[i].is_string()) fail(index(join(field, "actions"), i), "expected a string");
         out.actions.push_back((*a)[i].get<std::string>());
+        text(out.actions.back(), index(join(field, "actions"), i), kMaxActionText, "an action");
       }
     }
     const json& objects = member(c, field, "objects", "an array of objects");
@@ -465,8 +481,10 @@ PlanDocument parsePlan(const std::string& text, const std::string& path) {
   out.path = path;
   out.version = version->get<int>();
   out.text = text;
-  if (const auto n = doc.find("scene_name"); n != doc.end() && n->is_string())
+  if (const auto n = doc.find("scene_name"); n != doc.end() && n->is_string()) {
     out.sceneName = n->get<std::string>();
+    r.text(out.sceneName, "scene_name", scene::kMaxNameLength, "a name");
+  }
   const json& best = r.member(doc, "", "best", "a candidate object or null");
   if (!best.is_null()) out.best = r.candidate(best, "best");
   if (const auto c = doc.find("candidates"); c != doc.end()) {

@@ -283,16 +283,20 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
       }
       std::string name = fs::path(file).filename().string();
       std::string copy = stem + "-" + name;
-      for (int k = 2; std::any_of(copies.begin(), copies.end(),
-                                  [&](const auto& c) { return c.second == copy; });
+      for (int k = 2; std::any_of(
+               copies.begin(), copies.end(),
+               [&](const auto& c) { return c.second == fs::path(copy).filename().string(); });
            ++k)
         copy = stem + "-" + std::to_string(k) + "-" + name;
       std::ifstream in(file, std::ios::binary);
       if (!in) throw InputError("export", "cannot read '" + file + "' to copy it beside the scene");
       writeFileAtomic(copy, std::string(std::istreambuf_iterator<char>(in), {}));
       files.push_back(copy);
-      copies[file] = copy;
-      file = copy;
+      // The scene names its copies relative to itself (scene paths resolve against the scene's
+      // directory): the copy's file name, wherever the export directory is.
+      const std::string besideScene = fs::path(copy).filename().string();
+      copies[file] = besideScene;
+      file = besideScene;
     };
     beside(exported.domain);
     for (scene::Object& o : exported.objects) beside(o.mesh);
@@ -300,7 +304,12 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
       for (scene::LinkShape& sh : l.shapes) beside(sh.mesh);
   }
   const std::string yaml = scene::writeScene(exported, scenePath);
-  scene::parseScene(yaml, scenePath);  // what `lgp plan` will read: fail before writing
+  try {
+    scene::parseScene(yaml, scenePath);  // what `lgp plan` will read: fail before writing
+  } catch (...) {
+    for (const std::string& f : files) fs::remove(f, ec);  // no copy left without its scene
+    throw;
+  }
   writeFileAtomic(scenePath, yaml);
   files.insert(files.begin(), scenePath);
 

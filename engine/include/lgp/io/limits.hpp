@@ -19,5 +19,8 @@ inline constexpr std::size_t kMaxPlanSlices = 200'000;   // trajectory.slices[] 
 inline constexpr std::size_t kMaxPlanCandidates = 1000;  // candidates[]
 inline constexpr std::size_t kMaxPlanActions = 10'000;   // actions[] of a candidate
 inline constexpr std::size_t kMaxRobotCoordinates = 1000;  // slices[].robot
+// Text: object names as the scene reader's (scene::kMaxNameLength, 128), actions and phase
+// names at most this many bytes (an action names its schema and up to 8 objects).
+inline constexpr std::size_t kMaxActionText = 2048;
 
 }  // namespace lgp::io
