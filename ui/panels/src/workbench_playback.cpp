@@ -42,6 +42,11 @@ void Workbench::updateClip() {
   } else if (!sameCandidate) {
     p.playing = false;
     p.time = ui_.clip->duration();
+  } else if (!p.playing && p.time >= playedClip_->duration() - 1e-9) {
+    // Paused at the old clip's end (the finished structure, as a selection shows it): the end
+    // of the new one. Keeping the time would open a longer level-3 path mid-motion (issue #23:
+    // 8.50 of 32 s, the level-2 clip's length).
+    p.time = ui_.clip->duration();
   } else {
     p.time = std::clamp(p.time, 0.0, ui_.clip->duration());
   }
