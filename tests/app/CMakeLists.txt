@@ -101,6 +101,11 @@ if(TARGET lgp-workbench)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
                    $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/hardening_work workbench_relative_export)
+  add_test(NAME lgp_hardening_workbench_signal_leaves_no_temporary
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.sh $<TARGET_FILE:lgp>
+                   $<TARGET_FILE:lgp-workbench> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hardening_work workbench_signal_leaves_no_temporary)
   set_tests_properties(lgp_hardening_workbench_full_disk_keeps_old_files
-                       lgp_hardening_workbench_relative_export PROPERTIES SKIP_RETURN_CODE 77)
+                       lgp_hardening_workbench_relative_export
+                       lgp_hardening_workbench_signal_leaves_no_temporary PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -98,6 +98,28 @@ case $case in
     "$lgp" plan "$work/wb/exp1/tower3-scene.yaml" --levels 1 -q >"$work/out" 2>"$work/err" ||
       fail "the exported scene does not plan: $(cat "$work/err")"
     ;;
+  workbench_signal_leaves_no_temporary)
+    # SIGINT while the video is being encoded: exit 130, no OUT.mp4.tmp (nor a partial OUT.mp4).
+    "$wb" --headless "$src/assets/scenes/tower12.yaml" --video "$work/v.mp4" --size 640x480 \
+      --fps 60 >"$work/out" 2>"$work/err" &
+    pid=$!
+    for _ in $(seq 100); do
+      [ -e "$work/v.mp4.tmp" ] && break
+      kill -0 $pid 2>/dev/null || break
+      sleep 0.2
+    done
+    if [ ! -e "$work/v.mp4.tmp" ]; then
+      wait $pid
+      grep -q "EGL) unavailable" "$work/err" && { echo "SKIP [$case]: no EGL"; exit 77; }
+      fail "the video was never being written: $(cat "$work/err")"
+    fi
+    kill -INT $pid
+    wait $pid
+    got=$?
+    [ "$got" -eq 130 ] || fail "SIGINT: exit $got, expected 130; stderr: $(cat "$work/err")"
+    [ ! -e "$work/v.mp4" ] || fail "a partial video was left"
+    no_debris
+    ;;
   signal_stops_plan_and_keeps_the_best)
     # The first SIGINT stops the search: the best plan so far is written, with search.stop
     # "interrupted", and lgp plan exits 130 (SIGTERM: 143). Two signals exit at once. No
