@@ -57,8 +57,10 @@ void treeList(const PanelContext& c, UiState& ui) {
   if (!ImGui::BeginTable("nodes", 7, flags)) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   // The numbers first, where they are seen without scrolling; the action last, as wide as it is.
-  // Each as wide as its header with the sort arrow, or as "-00.000" (a number at 3 digits).
-  const float number = ImGui::CalcTextSize("-00.000").x;
+  // Each as wide as its header with the sort arrow, or as "-0.00e-00": every number that "%.3g"
+  // prints but the exponents of three digits (a mean of -1.68e-10 read "-1.68e-1" in a column
+  // sized for "-00.000").
+  const float number = ImGui::CalcTextSize("-0.00e-00").x;
   auto width = [number](const char* header, bool sorts) {
     return std::max(number, ImGui::CalcTextSize(header).x + (sorts ? ImGui::GetFontSize() : 0.f));
   };
