@@ -1,6 +1,7 @@
 // The per-frame loop of the workbench (see workbench.hpp): snapshot, views, panels, commands.
 #include "lgp/ui/workbench.hpp"
 
+#include <filesystem>
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -8,6 +9,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -356,7 +359,15 @@ void Workbench::frame(const FrameInput& in) {
       if (exportRequested_) {
         files = exportAll(shot);
       } else {
-        const std::string path = exportStem() + "-screenshot.png";
+        // Its own numbered name: never the export's screenshot, never an earlier one.
+        std::string path;
+        for (int k = 1;; ++k) {
+          char suffix[32];
+          std::snprintf(suffix, sizeof suffix, "-shot-%03d.png", k);
+          path = exportStem() + suffix;
+          std::error_code ec;
+          if (!std::filesystem::exists(path, ec) || k >= 100000) break;
+        }
         render::writePng(path, shot);
         files.push_back(path);
       }
