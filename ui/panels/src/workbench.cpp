@@ -1,7 +1,6 @@
 // The per-frame loop of the workbench (see workbench.hpp): snapshot, views, panels, commands.
 #include "lgp/ui/workbench.hpp"
 
-#include <filesystem>
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_opengl3.h>
