@@ -112,8 +112,23 @@ case $case in
     contains "$work/out" "wrote $work/tower6-scene.yaml"
     "$lgp" plan "$work/tower6-scene.yaml" -q --json "$work/cli.json" >"$work/plan.out" 2>&1 ||
       fail "lgp plan of the exported scene failed: $(cat "$work/plan.out")"
+    # The scene's rollouts are the iterations the workbench ran (its budget was 40; the default
+    # search stops at tower6's bound before), and the printed command reruns the same search.
     [ "$(json_get "$work/cli.json" 'd["options"]["rollouts"], d["seed"], d["options"]["threads"]')" = \
-      "40 7 1" ] || fail "exported options not used: $(json_get "$work/cli.json" 'd["options"]')"
+      "$(json_get "$work/tower6-plan.json" 'd["search"]["iterations"]') 7 1" ] ||
+      fail "exported options not used: $(json_get "$work/cli.json" 'd["options"]')"
+    contains "$work/out" "rerun it: lgp plan $work/tower6-scene.yaml"
+    mkdir -p "$work/mcts"
+    expect 0 --headless "$tower6" --snapshot "$work/m.png" --rollouts 25 --seed 7 --mode mcts \
+      --no-bound-stop --export "$work/mcts"
+    contains "$work/out" "rerun it: lgp plan $work/mcts/tower6-scene.yaml --mode mcts --no-bound-stop"
+    command=$(sed -n 's/^rerun it: lgp //p' "$work/out")
+    # shellcheck disable=SC2086
+    "$lgp" $command -q --json "$work/mcts.json" >"$work/plan.out" 2>&1 ||
+      fail "the printed command failed: $(cat "$work/plan.out")"
+    [ "$(json_get "$work/mcts.json" 'd["search"]["iterations"], d["best"]["actions"]')" = \
+      "$(json_get "$work/mcts/tower6-plan.json" 'd["search"]["iterations"], d["best"]["actions"]')" ] ||
+      fail "the printed command ran another search than the workbench"
     [ "$(json_get "$work/cli.json" 'd["search"]["iterations"]')" = \
       "$(json_get "$work/tower6-plan.json" 'd["search"]["iterations"]')" ] ||
       fail "the CLI ran another number of iterations than the workbench"

@@ -247,6 +247,12 @@ void exportWindow(UiState& ui) {
               "workbench did."
             : "The scene names its domain and meshes by paths relative to the export directory: "
               "moved elsewhere it no longer finds them (tick self-contained to copy them).");
+    if (!ui.exportedCommand.empty()) {
+      textWrappedf("To rerun it: %s", ui.exportedCommand.c_str());
+      if (ImGui::Button("Copy command")) ImGui::SetClipboardText(ui.exportedCommand.c_str());
+      ui.recordItem("exported.copy");
+      ImGui::SameLine();
+    }
     if (ImGui::Button("OK")) ui.showExported = false;
     ui.recordItem("exported.ok");
   }

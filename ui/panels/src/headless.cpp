@@ -210,7 +210,10 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   }
   r.image = target.read();
   wb.ui().exportSelfContained = o.exportSelfContained;
-  if (!o.exportDir.empty()) r.exported = wb.exportAll(r.image);
+  if (!o.exportDir.empty()) {
+    r.exported = wb.exportAll(r.image);
+    r.exportedCommand = wb.ui().exportedCommand;
+  }
   if (animate) writeAnimation(o, wb, target, in, &r);
   r.iterations = wb.snapshot().counters.iterations;
   r.nodes = wb.snapshot().totalNodes;
@@ -229,6 +232,7 @@ int runHeadless(const HeadlessOptions& o) {
   const HeadlessResult r = renderHeadless(o);
   for (const std::string& n : r.notes) std::fprintf(stderr, "lgp-workbench: note: %s\n", n.c_str());
   for (const std::string& f : r.exported) std::printf("wrote %s\n", f.c_str());
+  if (!r.exportedCommand.empty()) std::printf("rerun it: %s\n", r.exportedCommand.c_str());
   if (!o.framesDir.empty())
     std::printf("wrote %d frames of the %s into %s (%d fps)\n", r.animationFrames,
                 r.animationSource.c_str(), o.framesDir.c_str(), o.fps);

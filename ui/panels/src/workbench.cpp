@@ -371,6 +371,8 @@ void Workbench::frame(const FrameInput& in) {
         files.push_back(path);
       }
       for (const std::string& f : files) ui_.addLog(LogLevel::kInfo, "wrote " + f);
+      if (exportRequested_ && !ui_.exportedCommand.empty())
+        ui_.addLog(LogLevel::kInfo, "rerun it: " + ui_.exportedCommand);
       if (exportRequested_) {
         ui_.exported = files;
         ui_.exportedSelfContained = ui_.exportSelfContained;

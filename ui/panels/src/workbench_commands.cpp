@@ -259,6 +259,21 @@ scene::Scene Workbench::sceneWithOptions() const {
   return s;
 }
 
+std::string reproduceCommand(const search::Options& o, const std::string& scenePath) {
+  // The scene carries rollouts, seed, threads, max depth and seconds; the rest are flags.
+  const search::Options defaults;
+  std::string cmd = "lgp plan " + scenePath;
+  if (o.mode != defaults.mode) cmd += std::string(" --mode ") + search::modeName(o.mode);
+  if (o.mode != search::Mode::kRandom && o.exploration != defaults.exploration) {
+    char b[48];
+    std::snprintf(b, sizeof b, " --exploration %.17g", o.exploration);
+    cmd += b;
+  }
+  if (o.topK != defaults.topK) cmd += " --top " + std::to_string(o.topK);
+  if (!o.boundStop) cmd += " --no-bound-stop";
+  return cmd;
+}
+
 std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -270,6 +285,9 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
 
   const std::string scenePath = stem + "-scene.yaml";
   scene::Scene exported = sceneWithOptions();
+  // The iterations the search ran, not the window's budget (a billion): `lgp plan` reruns the
+  // same search (one thread: the same tree and plan; the search is deterministic).
+  if (s.counters.iterations > 0) exported.planner.rollouts = s.counters.iterations;
   if (ui_.exportSelfContained) {
     // The domain and every mesh copied beside the scene (NAME-FILE), the scene pointing at the
     // copies: the directory can be moved or sent as a whole. Each source is copied once; two
@@ -312,6 +330,7 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   }
   writeFileAtomic(scenePath, yaml);
   files.insert(files.begin(), scenePath);
+  ui_.exportedCommand = reproduceCommand(s.options, scenePath);
 
   search::Report report;
   report.stop = s.stop;

@@ -46,6 +46,7 @@ struct HeadlessOptions {
 struct HeadlessResult {
   render::Image image;                // the last frame, top row first
   std::vector<std::string> exported;  // files written by HeadlessOptions::exportDir
+  std::string exportedCommand;        // the `lgp plan` line that reruns the exported scene
   int iterations = 0, nodes = 0;
   std::string best;  // r - f of the best candidate, "-" when none
   // The selected candidate's clip when the frames were drawn (duration < 0: none): its source,

@@ -218,6 +218,7 @@ struct UiState {
   std::vector<std::string> exported;  // the files the last export wrote (the Exported window)
   bool showExported = false;
   bool exportedSelfContained = false;  // how the last export was written
+  std::string exportedCommand;         // the `lgp plan` line that reruns the exported scene
   double frameMs = 0;  // the UI thread's work in the last frames (median of 30), milliseconds
   // Changes with every new planner and every reset, unique across Workbench instances: the
   // panels' caches (tree layout, list order) key on it with the snapshot version.

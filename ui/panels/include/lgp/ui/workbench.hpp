@@ -79,6 +79,11 @@ struct FrameTimes {
   long long uiPixels = 0;  // UI pixels cleared and drawn again (damage.hpp; all of them: w x h)
 };
 
+/// The `lgp plan` line that reruns an exported scene (the scene holds rollouts, seed, threads,
+/// max depth and seconds; mode, exploration, top K and the bound stop become flags where they
+/// differ from the defaults).
+std::string reproduceCommand(const search::Options& options, const std::string& scenePath);
+
 class Workbench {
  public:
   /// Needs a current GL 3.3 core context for its whole life. Creates the ImGui context and its
