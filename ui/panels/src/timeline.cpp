@@ -35,6 +35,8 @@ double bandEnd(const Clip& clip, int lastFrame) {
 std::string shortLabel(const planner::Snapshot& s, const ClipPhase& ph) {
   if (ph.held >= 0 && ph.held < s.model->size()) return "carry " + s.model->bodies[ph.held].name;
   const std::string& a = ph.label;
+  // Not an action ("physics: stands"): the label itself (it read "reach stands").
+  if (a.empty() || a.front() != '(') return a;
   const std::size_t from = a.find(' ');
   if (from == std::string::npos) return a;
   const std::size_t to = a.find_first_of(" )", from + 1);
@@ -101,8 +103,13 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
     // The longest label that fits the band: "carry cyl3", "carry", "c" (the tooltip has the
     // whole action).
     const bool carry = ph.held >= 0;
-    const std::string label = firstThatFits(
-        {shortLabel(s, ph), carry ? "carry" : "reach", carry ? "c" : "r"}, x1 - x0 - 6);
+    const bool action = !ph.label.empty() && ph.label.front() == '(';
+    const std::string word = ph.label.substr(
+        ph.label.find(": ") == std::string::npos ? 0 : ph.label.find(": ") + 2);  // "stands"
+    const std::string label =
+        action ? firstThatFits({shortLabel(s, ph), carry ? "carry" : "reach", carry ? "c" : "r"},
+                               x1 - x0 - 6)
+               : firstThatFits({ph.label, word, word.substr(0, 1)}, x1 - x0 - 6);
     if (!label.empty())
       dl->AddText(ImVec2(x0 + 4, a.y + 0.5f * (kBarHeight - ImGui::GetFontSize())),
                   IM_COL32(230, 232, 236, 255), label.c_str());
