@@ -109,5 +109,50 @@ TEST_F(WorkbenchControls, BrowseOpensTheFileBrowser) {
   EXPECT_EQ(fs::path(ui.browseDir), fs::path(LGP_SOURCE_DIR) / "assets" / "scenes");
 }
 
+// One click on Load must not throw a search away: with more than the root in the tree, Load
+// asks first (Cancel keeps the search and its scene); with none, it loads at once.
+TEST_F(WorkbenchControls, LoadAsksBeforeItDiscardsASearch) {
+  UiState& ui = wb_->ui();
+  frame();
+  frame();
+  auto click = [&](const std::string& item) {
+    ASSERT_TRUE(ui.itemRects.count(item)) << item;
+    const ItemRect r = ui.itemRects.at(item);
+    wb_->queueInput(clickAt(r.cx(), r.cy()));
+    for (int i = 0; i < 6; ++i) frame();
+  };
+  // No search yet: the root alone. Load goes ahead.
+  ui.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";
+  click("controls.load");
+  EXPECT_FALSE(ui.discardPending.has_value());
+  EXPECT_EQ(wb_->snapshot().sceneName, "tower6");
+  // A search of 5 iterations, then Load of another scene: the question, no load.
+  wb_->apply(Command{Command::Kind::kRun});
+  wb_->planner().waitFor(
+      [](const planner::Snapshot& s) {
+        return s.totalNodes > 1 && s.state != planner::RunState::kRunning;
+      },
+      60);
+  for (int i = 0; i < 3; ++i) frame();
+  ASSERT_GT(wb_->snapshot().totalNodes, 1);
+  const int nodes = wb_->snapshot().totalNodes;
+  ui.scenePath = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower3.yaml";
+  click("controls.load");
+  ASSERT_TRUE(ui.discardPending.has_value());
+  EXPECT_EQ(wb_->snapshot().sceneName, "tower6");
+  EXPECT_EQ(wb_->snapshot().totalNodes, nodes);
+  // Cancel: the search stays.
+  click("discard.cancel");
+  EXPECT_FALSE(ui.discardPending.has_value());
+  EXPECT_EQ(wb_->snapshot().sceneName, "tower6");
+  EXPECT_EQ(wb_->snapshot().totalNodes, nodes);
+  // Again, and yes: tower3 is loaded.
+  click("controls.load");
+  ASSERT_TRUE(ui.discardPending.has_value());
+  click("discard.yes");
+  EXPECT_FALSE(ui.discardPending.has_value());
+  EXPECT_EQ(wb_->snapshot().sceneName, "tower3");
+}
+
 }  // namespace
 }  // namespace lgp::ui

@@ -152,7 +152,16 @@ TEST_F(WorkbenchSmoke, EveryPanelWithScriptedInput) {
     EXPECT_EQ(ui.solverIteration, 0);
   }
 
-  // Candidates: click the second, overlay the first as ghosts.
+  // Candidates: click the second, overlay the first as ghosts. The refinement thread goes on
+  // while the search is paused and may reorder the candidates (a refuted one moves down, the
+  // picked one is followed to its new place): wait until it is done, so that the thumbnail
+  // clicked is the one read.
+  wb_->planner().waitFor(
+      [](const planner::Snapshot& x) {
+        return x.state != planner::RunState::kRunning && x.refining == 0;
+      },
+      120);
+  drain(2);
   const int candidates = static_cast<int>(wb_->snapshot().candidates.size());
   ASSERT_GE(candidates, 2);
   const ItemRect c1 = ui.itemRects["candidate.1"];

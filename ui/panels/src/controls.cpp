@@ -38,7 +38,7 @@ void problemSection(UiState& ui) {
   fieldScrollsText(ui.scenePath);
   ui.recordItem("controls.scenePath");
   ImGui::SameLine();
-  if (ImGui::Button("Load")) ui.request(Command::Kind::kLoadScene);
+  if (ImGui::Button("Load")) ui.requestDiscarding(Command::Kind::kLoadScene);
   ui.recordItem("controls.load");
   ImGui::SameLine();
   if (ImGui::Button("Browse")) {
@@ -62,7 +62,7 @@ void problemSection(UiState& ui) {
   ui.generateSeed = std::max(0, ui.generateSeed);
   ImGui::Checkbox("with a cup", &ui.generateCup);
   sameLineIfFits(buttonWidth("Generate"));
-  if (ImGui::Button("Generate")) ui.request(Command::Kind::kGenerate);
+  if (ImGui::Button("Generate")) ui.requestDiscarding(Command::Kind::kGenerate);
   if (ImGui::Button("Export")) ui.request(Command::Kind::kExport);
   ui.recordItem("controls.export");
   if (ImGui::IsItemHovered())
@@ -218,14 +218,43 @@ void countersSection(const planner::Snapshot& s, const UiState& ui) {
   ImGui::EndTable();
 }
 
+// The yes or no before a Load or Generate replaces a search (UiState::requestDiscarding).
+void discardWindow(UiState& ui) {
+  if (!ui.discardPending) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x / 2, display.y / 2), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(520.f, display.x - 40), 0), ImGuiCond_Appearing);
+  bool open = true;
+  if (ImGui::Begin("Discard the search?", &open,
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
+    const bool load = *ui.discardPending == Command::Kind::kLoadScene;
+    textWrappedf(
+        "%s replaces the current search (%d nodes), its candidates and paths. Export "
+        "first to keep them.",
+        load ? ("Loading " + ui.discardTarget).c_str() : "Generating a problem", ui.searchNodes);
+    if (ImGui::Button(load ? "Discard and load" : "Discard and generate")) {
+      ui.request(*ui.discardPending);
+      ui.discardPending.reset();
+    }
+    ui.recordItem("discard.yes");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ui.discardPending.reset();
+    ui.recordItem("discard.cancel");
+  }
+  ImGui::End();
+  if (!open) ui.discardPending.reset();
+}
+
 }  // namespace
 
 void browserWindows(UiState& ui) {
   std::string picked;
   if (fileBrowser("Open a scene", &ui.browsingScene, ui.browseDir, {".yaml", ".yml"}, &picked)) {
     ui.scenePath = picked;
-    ui.request(Command::Kind::kLoadScene);
+    ui.requestDiscarding(Command::Kind::kLoadScene);
   }
+  discardWindow(ui);
   if (fileBrowser("Export directory", &ui.browsingExport, ui.browseExportDir, {}, &picked))
     ui.exportDir = picked;
 }

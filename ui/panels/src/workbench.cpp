@@ -242,6 +242,7 @@ void Workbench::drawPanels(int width, int height) {
       {PanelId::kCandidates, candidatesPanel}, {PanelId::kTree, treePanel},
       {PanelId::kSolver, solverPanel},         {PanelId::kLog, logPanel},
   };
+  ui_.searchNodes = snapshot_->totalNodes;  // what a Load or Generate would discard
   for (const auto& [id, draw] : panels) {
     const Rect& r = rects[static_cast<int>(id)];
     if (r.empty()) continue;

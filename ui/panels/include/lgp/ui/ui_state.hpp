@@ -219,6 +219,11 @@ struct UiState {
   bool showExported = false;
   bool exportedSelfContained = false;  // how the last export was written
   std::string exportedCommand;         // the `lgp plan` line that reruns the exported scene
+  // A Load, Generate or Browse pick that would discard a search of more than the root, waiting
+  // for the user's yes (the Discard window); the nodes of the current search, per frame.
+  std::optional<Command::Kind> discardPending;
+  std::string discardTarget;  // what it would load ("" for Generate)
+  int searchNodes = 0;
   double frameMs = 0;  // the UI thread's work in the last frames (median of 30), milliseconds
   // Changes with every new planner and every reset, unique across Workbench instances: the
   // panels' caches (tree layout, list order) key on it with the snapshot version.
@@ -235,6 +240,16 @@ struct UiState {
   std::map<std::string, ItemRect> itemRects;
   void recordItem(const std::string& name);  // the last ImGui item's rectangle (help.cpp)
   void request(Command::Kind kind, int count = 0) { commands.push_back(Command{kind, count}); }
+  /// A Load or Generate: at once when there is no search to lose, else after the Discard
+  /// window's yes (one click must not throw away a search of 43,000 nodes).
+  void requestDiscarding(Command::Kind kind) {
+    if (searchNodes > 1) {
+      discardPending = kind;
+      discardTarget = kind == Command::Kind::kLoadScene ? scenePath : "";
+    } else {
+      request(kind);
+    }
+  }
   void addLog(LogLevel level, std::string text);
 };
 
