@@ -279,7 +279,17 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
       textElided(clip->caption);
       ImGui::PopStyleColor();
     } else if (s.phase >= 0) {
-      textElided(std::to_string(s.phase + 1) + ". " + clip->phases[s.phase].label);
+      // Numbered as the inspector numbers the candidate's actions (a phase is half of one: its
+      // reach or its carry; the path may execute them in another order, bottom-up).
+      const std::string& label = clip->phases[s.phase].label;
+      std::string number;
+      const int k = ui.selectedCandidate;
+      if (k >= 0 && k < static_cast<int>(c.snapshot.candidates.size())) {
+        const std::vector<std::string>& a = c.snapshot.candidates[k].candidate.actionTexts;
+        const auto it = std::find(a.begin(), a.end(), label);
+        if (it != a.end()) number = std::to_string(it - a.begin() + 1) + ". ";
+      }
+      textElided(number + label);
     }
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
