@@ -200,9 +200,9 @@ EOF
     timeout 20 "$lgp" verify /dev/zero >"$work/out" 2>"$work/err"
     [ $? -eq 2 ] || fail "verify /dev/zero: $(cat "$work/err")"
     contains "$work/err" "the plan file is a character device"
-    truncate -s 129M "$work/big.json"
+    truncate -s 257M "$work/big.json"
     expect 2 verify "$work/big.json"
-    contains "$work/err" "the file is 129 MB; the limit is 128 MB"
+    contains "$work/err" "the file is 257 MB; the limit is 256 MB"
     ;;
   scene_magnitudes)
     # The range policy (core/magnitudes.hpp) in scenes: refused with the line and field, where

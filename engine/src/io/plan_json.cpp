@@ -3,6 +3,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "document_text.hpp"
+#include "lgp/io/limits.hpp"
+
 namespace lgp::io {
 namespace {
 
@@ -175,7 +178,7 @@ json candidateJson(const search::Candidate& c, const planner::SceneModel& model,
   return j;
 }
 
-std::string dump(const json& j) { return j.dump(2) + "\n"; }
+std::string dump(const json& j) { return detail::documentText(j); }
 
 }  // namespace
 
@@ -209,7 +212,20 @@ std::string planJson(const scene::Scene& scene, const PlanRun& run, const search
     j["search"]["stop"] = "interrupted";
     j["search"]["interrupted_by"] = run.interruptedBy;
   }
-  return dump(j);
+  std::string text = dump(j);
+  // What is written is read back (io::readPlan's size limit): past it, the other candidates
+  // lose their paths (the plan's stays, in best and in its candidate), and the document says so.
+  if (text.size() > kMaxPlanBytes) {
+    int dropped = 0;
+    for (std::size_t i = 0; i < j["candidates"].size(); ++i)
+      if (static_cast<int>(i) != run.best && j["candidates"][i].contains("trajectory")) {
+        j["candidates"][i].erase("trajectory");
+        ++dropped;
+      }
+    j["trajectories_dropped"] = dropped;
+    text = dump(j);
+  }
+  return text;
 }
 
 std::string snapshotJson(const planner::Snapshot& s) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "document_text.hpp"
+
 namespace lgp::io {
 namespace {
 
@@ -50,7 +52,7 @@ std::string withVerification(const std::string& planText, const physics::Report&
         {"margin", margin->margin},
         {"limiting", margin->limiting.empty() ? json(nullptr) : json(margin->limiting)},
         {"contacts", margin->contacts.size()}};
-  return doc.dump(2) + "\n";
+  return detail::documentText(doc);
 }
 
 }  // namespace lgp::io

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "lgp/levels/symbolic.hpp"
@@ -109,6 +110,23 @@ TEST_F(Tower3Plan, BestPlanAndEndConfiguration) {
   // floor + 0.2 (cylinder) = 0.81... shape centres, world frame
   EXPECT_NEAR(objects[4]["position"][0].get<double>(), 1.3, 0.3);
   EXPECT_NEAR(objects[4]["position"][2].get<double>(), 0.6 + 0.2 + 0.01, 1e-9);
+}
+
+// The text: indented, but an array of numbers on one line (a 100-object plan with its path was
+// 147 MB with a line per number, past the reader's limit; 41 MB so). Same document either way.
+TEST_F(Tower3Plan, ArraysOfNumbersStayOnOneLine) {
+  const std::string text = planJson(scene, PlanRun{"assets/scenes/tower3.yaml", options}, report);
+  EXPECT_EQ(json::parse(text), doc);
+  EXPECT_EQ(text.rfind("{\n  \"format\": \"lgp-plan\",\n", 0), 0u) << text.substr(0, 80);
+  int poses = 0;
+  for (std::size_t at = text.find("\"position\": ["); at != std::string::npos;
+       at = text.find("\"position\": [", at + 1)) {
+    const std::size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end - at);
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 3) << line;  // 3 numbers, a trailing ','
+    ++poses;
+  }
+  EXPECT_GT(poses, 0);
 }
 
 TEST(PlanJson, NothingEvaluatedGivesNullBest) {

@@ -7,9 +7,11 @@
 
 namespace lgp::io {
 
-// `lgp plan --json` writes about 2 MB for a 100-object plan with its level-3 path (3440
-// slices), 6-8 MB with four candidates' paths.
-inline constexpr std::size_t kMaxPlanBytes = std::size_t{128} << 20;  // bytes of a plan file
+// `lgp plan --json` writes about 41 MB for a 100-object plan with its level-3 path (3520
+// slices, written twice: in best and in its candidate), 25 MB more per other candidate with a
+// path. A document that would pass the limit is written without the other candidates' paths
+// (planJson, `trajectories_dropped`), so that every plan written is one that reads back.
+inline constexpr std::size_t kMaxPlanBytes = std::size_t{256} << 20;  // bytes of a plan file
 // Objects and arrays inside each other: candidates[i].trajectory.slices[j].bodies[k] is 6 deep.
 inline constexpr int kMaxPlanNesting = 32;
 // Counts per candidate (lgp gen writes at most 1000 objects; a scene holds at most 2000 objects
