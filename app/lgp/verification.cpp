@@ -68,9 +68,11 @@ void printVerification(const physics::Report& r, const std::vector<physics::Body
     std::printf("  %-*s  moved %10s  tilted %6.1f deg%s\n", static_cast<int>(width), b.name.c_str(),
                 length(b.displacement).c_str(), b.tiltDegrees, b.moved ? "  MOVED" : "");
   }
-  std::printf("verdict    %s (%.3g s simulated in %.3f s; limits %s, %g deg; friction %g)\n",
-              r.message.c_str(), r.simulatedSeconds, r.seconds, length(o.maxDisplacement).c_str(),
-              o.maxTiltDegrees, o.friction);
+  std::printf(
+      "verdict    %s (%.3g s simulated in %.3f s, steps of 1/%.0f s for %d levels; limits %s, %g "
+      "deg; friction %g)\n",
+      r.message.c_str(), r.simulatedSeconds, r.seconds, 1.0 / r.timeStep, r.stackLevels,
+      length(o.maxDisplacement).c_str(), o.maxTiltDegrees, o.friction);
 }
 
 void printMargin(const physics::MarginResult& m) {

@@ -300,6 +300,27 @@ int limitingBody(const std::vector<Body>& bodies, const std::vector<Faces>& face
   return order.empty() ? -1 : order[hi - 1];
 }
 
+// Every pair (lower, upper) where upright `upper` rests on upright `lower` and one of them is
+// free, ordered by (upper, lower).
+std::vector<Contact> contactsOf(const std::vector<Body>& bodies, const std::vector<Faces>& faces,
+                                const MarginOptions& options) {
+  std::vector<Contact> contacts;
+  const int n = static_cast<int>(bodies.size());
+  for (int upper = 0; upper < n; ++upper) {
+    for (int lower = 0; lower < n; ++lower) {
+      const Faces &a = faces[lower], &b = faces[upper];
+      if (lower == upper || !a.upright || !b.upright) continue;
+      if (bodies[lower].isStatic() && bodies[upper].isStatic()) continue;
+      if (!(std::abs(b.bottomZ - a.topZ) <= options.touchTolerance)) continue;
+      if (a.top.empty() || b.bottom.empty()) continue;
+      Polygon patch = intersect(b.bottom, a.top);
+      if (patch.empty()) continue;
+      contacts.push_back({lower, upper, std::move(patch)});
+    }
+  }
+  return contacts;
+}
+
 }  // namespace
 
 bool MarginOptions::IsValid(std::string* why) const {
@@ -330,20 +351,9 @@ MarginResult equilibriumMargin(const std::vector<Body>& bodies, const MarginOpti
   const int n = static_cast<int>(bodies.size());
   std::vector<Faces> faces;
   for (const Body& b : bodies) faces.push_back(facesOf(b, options));
+  r.contacts = contactsOf(bodies, faces, options);
   std::vector<bool> supported(n, false);
-  for (int upper = 0; upper < n; ++upper) {
-    for (int lower = 0; lower < n; ++lower) {
-      const Faces &a = faces[lower], &b = faces[upper];
-      if (lower == upper || !a.upright || !b.upright) continue;
-      if (bodies[lower].isStatic() && bodies[upper].isStatic()) continue;
-      if (!(std::abs(b.bottomZ - a.topZ) <= options.touchTolerance)) continue;
-      if (a.top.empty() || b.bottom.empty()) continue;
-      Polygon patch = intersect(b.bottom, a.top);
-      if (patch.empty()) continue;
-      r.contacts.push_back({lower, upper, std::move(patch)});
-      supported[upper] = true;
-    }
-  }
+  for (const Contact& c : r.contacts) supported[c.upper] = true;
   for (int i = 0; i < n; ++i)
     if (!faces[i].upright || (!bodies[i].isStatic() && !supported[i])) r.unsupported.push_back(i);
   if (!r.unsupported.empty()) return r;
@@ -372,6 +382,40 @@ MarginResult equilibriumMargin(const std::vector<Body>& bodies, const MarginOpti
   r.margin = lo;
   r.limiting = name(hi);
   return r;
+}
+
+std::vector<Contact> restingContacts(const std::vector<Body>& bodies, const MarginOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("invalid margin options: " + why);
+  if (!firstInvalidBody(bodies).empty()) return {};
+  std::vector<Faces> faces;
+  for (const Body& b : bodies) faces.push_back(facesOf(b, options));
+  return contactsOf(bodies, faces, options);
+}
+
+int stackLevels(const std::vector<Body>& bodies, const MarginOptions& options) {
+  const std::vector<Contact> contacts = restingContacts(bodies, options);
+  // levels[i]: the free bodies in the longest chain that ends at body i, i included. Bodies
+  // are relaxed from the bottom up (ordered by height), so each sees its supporters' values.
+  const size_t n = bodies.size();
+  std::vector<std::vector<int>> below(n);
+  for (const Contact& c : contacts) below[static_cast<size_t>(c.upper)].push_back(c.lower);
+  std::vector<int> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return bodies[static_cast<size_t>(a)].pose.pos.z() < bodies[static_cast<size_t>(b)].pose.pos.z();
+  });
+  std::vector<int> levels(n, 0);
+  int deepest = 0;
+  for (int i : order) {
+    const size_t u = static_cast<size_t>(i);
+    if (bodies[u].isStatic()) continue;
+    int best = 0;
+    for (int l : below[u]) best = std::max(best, levels[static_cast<size_t>(l)]);
+    levels[u] = best + 1;
+    deepest = std::max(deepest, levels[u]);
+  }
+  return deepest;
 }
 
 }  // namespace lgp::physics

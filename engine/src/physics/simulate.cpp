@@ -13,6 +13,7 @@
 #include <string>
 
 #include "lgp/core/timer.hpp"
+#include "lgp/physics/equilibrium.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "simulate.cpp must be compiled with BT_USE_DOUBLE_PRECISION (bullet-float64)");
@@ -110,6 +111,22 @@ void keepMax(double v, double* m) {
   if (!(v <= *m)) *m = v;
 }
 
+// Sequential impulses stop early when an iteration's squared velocity corrections sum to less
+// than this ((m/s)^2). A resting single piece converges in a few iterations and a tall stack
+// never does, so the towers keep every iteration and the pieces lying about stop early: on the
+// ten 100-object plans the excursions were the same to 0.1 mm and the wall time -25 %.
+constexpr double kResidualThreshold = 1e-8;
+
+// A chain of resting contacts is as stiff as the solver makes each contact: with a fixed
+// number of iterations per step, a deeper stack sags more per step, and a tall column on
+// offset pieces starts to rock. So the step is divided by ceil(levels / kLevelsPerStep), at
+// most kMaxStepDivision times. Measured on a 60-level column of boards 4 cm off their
+// cylinders' axes (statics: it stands, margin 20 mm): at 1/480 s it fell (1 m at the top), at
+// 1/960 s the top swayed 24 mm, at 1/1440 s 9.5 mm; 100-object blocks-cup plans (margin 25.5
+// mm) rocked their cups 24-50 mm at 1/480 s, 1.2-5.8 mm at 1/960 s.
+constexpr int kLevelsPerStep = 20;
+constexpr int kMaxStepDivision = 4;
+
 // One Bullet world. Members are declared in construction order: the collision configuration
 // must have its multipoint settings before the dispatcher reads its algorithms.
 struct World {
@@ -132,6 +149,7 @@ struct World {
     // the column 9.1 mm off at the end, Baumgarte 0.5 mm; a board placed 0.5 mm into its
     // cylinder is pushed out by 0.5 mm and stays (test OverlapIsPushedApartWithoutKick).
     info.m_splitImpulse = 1;
+    info.m_leastSquaresResidualThreshold = kResidualThreshold;
   }
   ~World() {
     for (auto& b : bodies) world->removeRigidBody(b.get());
@@ -244,6 +262,12 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
     return r;
   }
 
+  r.stackLevels = stackLevels(bodies);
+  const int division =
+      std::clamp((r.stackLevels + kLevelsPerStep - 1) / kLevelsPerStep, 1, kMaxStepDivision);
+  const double dt = options.timeStep / division;
+  r.timeStep = dt;
+
   World w(options);
   std::vector<btRigidBody*> rigid;
   rigid.reserve(bodies.size());
@@ -266,21 +290,21 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
     r.bodies[i].name = bodies[i].name;
     r.bodies[i].isStatic = bodies[i].isStatic();
   }
-  const int steps = std::max(1, static_cast<int>(std::lround(options.seconds / options.timeStep)));
+  const int steps = std::max(1, static_cast<int>(std::lround(options.seconds / dt)));
   const int stride =
       options.recordHz > 0
-          ? std::max(1, static_cast<int>(std::lround(1.0 / (options.recordHz * options.timeStep))))
+          ? std::max(1, static_cast<int>(std::lround(1.0 / (options.recordHz * dt))))
           : steps;
   std::vector<Pose> now(n);
   auto record = [&](int step) {
-    r.times.push_back(step * options.timeStep);
+    r.times.push_back(step * dt);
     r.trajectory.push_back(now);
   };
   now = start;
   record(0);
   for (int step = 1; step <= steps; ++step) {
     // maxSubSteps = 0: exactly one step of timeStep (no interpolation, no accumulated time).
-    w.world->stepSimulation(options.timeStep, 0);
+    w.world->stepSimulation(dt, 0);
     for (size_t i = 0; i < n; ++i) {
       now[i] = pose(rigid[i]->getWorldTransform());
       BodyResult& b = r.bodies[i];
@@ -292,7 +316,7 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
     if (step % stride == 0 || step == steps) record(step);
   }
   r.steps = steps;
-  r.simulatedSeconds = steps * options.timeStep;
+  r.simulatedSeconds = steps * dt;
   finish(bodies, options, &r);
   r.seconds = clock.seconds();
   return r;

@@ -45,6 +45,34 @@ TEST(Calibration, CentredColumnOf12LevelsStandsWithoutDrift) {
               worstMm, worstDeg, r.message.c_str());
 }
 
+// A column as tall as a 100-object tower: 29 cylinders (r 0.05, h 0.2) and 29 boards
+// alternating, every board 4 cm off its cylinder's axis (1 cm inside the rim), and a
+// cup-sized block (0.08 x 0.08 x 0.1) on top: 59 levels, 6.5 m. Statics says it stands (the
+// load on each cylinder has its centre of mass about 2 cm off the axis). With one step for
+// every depth, the chain of 59 contacts sagged and the column fell, 1 m at the top in 3 s
+// (1/480 s, 150 iterations); the verifier divides the step for deep stacks, and the column
+// must end within 1 cm of where it was put.
+TEST(Calibration, OffsetColumnOf59LevelsStands) {
+  Stack s;
+  for (int i = 0; i < 29; ++i) {
+    s.cylinder("cyl" + std::to_string(i), 0, 0);
+    s.board("board" + std::to_string(i), 0.04, 0);
+  }
+  s.box("top", 0, 0, 0.08, 0.08, 0.1);
+  const Report r = simulate(s.bodies());
+  EXPECT_EQ(r.stackLevels, 59);
+  EXPECT_DOUBLE_EQ(r.timeStep, Options{}.timeStep / 3);
+  ASSERT_EQ(r.verdict, Verdict::kStands) << r.message;
+  double worstMm = 0, worstDeg = 0;
+  for (const BodyResult& b : r.bodies) {
+    EXPECT_LT(b.displacement, 0.01) << b.name;
+    worstMm = std::max(worstMm, 1e3 * b.maxDisplacement);
+    worstDeg = std::max(worstDeg, b.maxTiltDegrees);
+  }
+  std::printf("[calibration] offset 59-level column: at most %.3f mm and %.3f deg over the run; %s\n",
+              worstMm, worstDeg, r.message.c_str());
+}
+
 // A board (0.3 x 0.3 x 0.02) on one cylinder (r 0.05) with its centre offset by d along x.
 Report boardOnCylinder(double d) {
   Stack s;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -113,6 +114,26 @@ TEST(EquilibriumMargin, BridgeHoldsWhileBothPatchesLast) {
   expectNoEquilibrium(over);
   EXPECT_EQ(over.limiting, "board");
   EXPECT_EQ(over.contacts.size(), 4u);
+}
+
+TEST(StackLevels, CountsTheLongestChainOfRestingFreeBodies) {
+  EXPECT_EQ(stackLevels({test::table()}), 0);  // nothing free
+  Stack loose;
+  loose.cylinder("a", -0.3, 0).at(test::kTableTop).cylinder("b", 0.3, 0);
+  EXPECT_EQ(stackLevels(loose.bodies()), 1);
+  Stack column;
+  for (int i = 0; i < 6; ++i) column.cylinder("c" + std::to_string(i), 0, 0).board("b" + std::to_string(i), 0, 0);
+  EXPECT_EQ(stackLevels(column.bodies()), 12);
+  // The bridge's board rests on two pillars: one chain of 2 below the load.
+  EXPECT_EQ(stackLevels(bridge(0, 0.5).bodies()), 2);
+  EXPECT_EQ(restingContacts(bridge(0, 0.5).bodies()).size(), 4u);
+  // Shuffled input order changes nothing: the chain is found from the heights.
+  std::vector<Body> shuffled = column.bodies();
+  std::reverse(shuffled.begin(), shuffled.end());
+  EXPECT_EQ(stackLevels(shuffled), 12);
+  // A piece hovering 1 cm above the column is not part of it.
+  column.at(column.top() + 0.01).board("hover", 0, 0);
+  EXPECT_EQ(stackLevels(column.bodies()), 12);
 }
 
 TEST(EquilibriumMargin, FloatingBodyIsUnsupported) {

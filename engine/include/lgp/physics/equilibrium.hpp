@@ -85,4 +85,15 @@ struct MarginResult {
 /// `message` set; invalid options throw std::invalid_argument.
 MarginResult equilibriumMargin(const std::vector<Body>& bodies, const MarginOptions& options = {});
 
+/// The contacts of MarginResult::contacts alone (no balance is solved): every pair where an
+/// upright body rests on another and one of them is free. Empty for invalid bodies; invalid
+/// options throw std::invalid_argument.
+std::vector<Contact> restingContacts(const std::vector<Body>& bodies,
+                                     const MarginOptions& options = {});
+
+/// The number of free bodies in the longest chain of restingContacts, each resting on the
+/// next: 1 for pieces on a table, 12 for a 12-level column; 0 without free bodies. A body
+/// supported by two others counts the longer chain below it.
+int stackLevels(const std::vector<Body>& bodies, const MarginOptions& options = {});
+
 }  // namespace lgp::physics

@@ -10,9 +10,11 @@ namespace lgp::physics {
 struct Options {
   // --- What is simulated ---------------------------------------------------------------------
   double seconds = 3.0;  // simulated time, s (> 0)
-  // Fixed integration step, s (0 < timeStep <= 0.02). 1/480: the 12-level column's largest
-  // excursion was 3.4 mm and 0.23 deg at 1/240 s, 0.9 mm and 0.04 deg at 1/480 s, 0.25 mm at
-  // 1/1000 s (2.1 x the wall time of 1/480); the critical offset 49.48, 49.8, 49.92 mm.
+  // Fixed integration step for stacks of up to 20 levels, s (0 < timeStep <= 0.02); deeper
+  // stacks divide it by ceil(levels / 20), at most 4 times (Report::timeStep; simulate.cpp).
+  // 1/480: the 12-level column's largest excursion was 3.4 mm and 0.23 deg at 1/240 s, 0.9 mm
+  // and 0.04 deg at 1/480 s, 0.25 mm at 1/1000 s (2.1 x the wall time of 1/480); the critical
+  // offset 49.48, 49.8, 49.92 mm.
   double timeStep = 1.0 / 480;
   double gravity = 9.81;  // m/s^2, along -z (>= 0)
   // Coulomb friction coefficient of every contact (the combined value, not per body). 0.5:
