@@ -62,11 +62,14 @@ std::unique_ptr<btCollisionShape> hullShape(const std::vector<Vec3>& points, dou
 }
 
 // A cylinder is simulated as a prism of kCylinderSides sides whose faces touch the cylinder
-// (its edges stick out by r (1 / cos(pi / 64) - 1) = 0.06 mm at r = 0.05). Measured against
+// (its edges stick out by r (1 / cos(pi / 32) - 1) = 0.24 mm at r = 0.05). Measured against
 // btCylinderShapeZ (same margin and solver): the critical offset of a board on one cylinder
-// was 49.8 mm with the prism and 48.63 mm with btCylinderShapeZ (static prediction 50 mm),
-// and the 12-level column drifted alike (0.9 vs 1.1 mm at most).
-constexpr int kCylinderSides = 64;
+// was 49.8 mm with a 64-sided prism and 48.63 mm with btCylinderShapeZ (static prediction 50
+// mm), and the 12-level column drifted alike (0.9 vs 1.1 mm at most). 32 sides against 64:
+// the critical offset 49.79 against 49.65 mm, the 12-level column 0.65 against 0.70 mm, and
+// 250 cylinders on a table verify in 5.6 s against 8.5 s (GJK's support search is linear in
+// the hull's points, and collisions were 80 % of that run).
+constexpr int kCylinderSides = 32;
 
 std::unique_ptr<btCollisionShape> cylinderShape(double radius, double height, double margin) {
   std::vector<Vec3> points;
