@@ -16,6 +16,7 @@ constexpr double kMinArea = 1e-10;       // m^2: a patch below this has no area
 constexpr double kSamePoint = 1e-10;     // m: consecutive polygon vertices closer are merged
 constexpr double kMeshFaceBand = 0.001;  // m: mesh vertices this close to the bottom or top
 constexpr double kTinyArm = 1e-12;       // m: a lever arm this short is rounding, taken as 0
+constexpr double kSlackTolerance = 1e-9;  // see Balance::feasible
 const double kUprightCos = std::cos(1.0 * M_PI / 180.0);  // z axis within 1 degree
 
 bool fail(std::string* why, const std::string& text) {
@@ -243,6 +244,22 @@ class Balance {
       ar.push_back(value);
     }
 
+    // Phase one by hand: every row gets a slack of either sign, and the simplex minimizes
+    // their sum. That LP is always feasible and bounded, so the floating-point simplex never
+    // has to prove infeasibility: it judged these degenerate systems (a centred column of
+    // 32-gon patches: hundreds of forces for a few equations) "infeasible" where they are not.
+    // The exact rational simplex that checked its "no" before had not finished after 6 minutes
+    // on an 81-level tower (the rationals grow down the chain). Balance holds when the slacks sum below kSlackTolerance,
+    // in the units of the rows (weights of the heaviest body, moments of the longest arm): a
+    // patch 0.1 mm (the bisection's resolution) too small leaves about 1e-4 per row.
+    const int forces = cols;
+    for (int r = 0; r < 3 * rows; ++r) {
+      for (double sign : {1.0, -1.0}) {
+        ia.push_back(r + 1);
+        ja.push_back(++cols);
+        ar.push_back(sign);
+      }
+    }
     std::unique_ptr<glp_prob, GlpDeleter> lp(glp_create_prob());
     glp_set_obj_dir(lp.get(), GLP_MIN);
     glp_add_rows(lp.get(), 3 * rows);
@@ -254,21 +271,20 @@ class Balance {
       glp_set_row_bnds(lp.get(), row[i] + 3, GLP_FX, 0, 0);
     }
     glp_add_cols(lp.get(), cols);
-    for (int j = 1; j <= cols; ++j) glp_set_col_bnds(lp.get(), j, GLP_LO, 0, 0);
+    for (int j = 1; j <= cols; ++j) {
+      glp_set_col_bnds(lp.get(), j, GLP_LO, 0, 0);
+      glp_set_obj_coef(lp.get(), j, j > forces ? 1.0 : 0.0);
+    }
     glp_load_matrix(lp.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
 
     glp_smcp parm;
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
-    if (glp_simplex(lp.get(), &parm) == 0 && glp_get_prim_stat(lp.get()) == GLP_FEAS) return true;
-    // The floating-point simplex misjudges these degenerate systems (a centred column of 32-gon
-    // patches: hundreds of forces for a few equations, measured "infeasible" where it is not):
-    // its "no" is checked in exact rational arithmetic, from its last basis.
-    if (glp_exact(lp.get(), &parm) != 0) {
-      glp_std_basis(lp.get());
-      if (glp_exact(lp.get(), &parm) != 0) return false;
+    if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) {
+      glp_std_basis(lp.get());  // a singular basis on the way: once more from the slack basis
+      if (glp_simplex(lp.get(), &parm) != 0 || glp_get_status(lp.get()) != GLP_OPT) return false;
     }
-    return glp_get_prim_stat(lp.get()) == GLP_FEAS;
+    return glp_get_obj_val(lp.get()) <= kSlackTolerance;
   }
 
  private:

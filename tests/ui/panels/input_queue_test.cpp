@@ -84,5 +84,42 @@ TEST(InputQueue, ButtonsAndKeysAreSeparateAndOrderIsKept) {
   EXPECT_EQ(f[1].kind, K::kKey);
 }
 
+// A click that comes with its pointer move (xdotool "mousemove X Y click 1", a fast hand)
+// reaches ImGui in two frames: the move, then the press where the pointer already is. A tab
+// takes a click only where the pointer hovered in the frame before.
+TEST(InputQueue, AClickAwayFromThePointerWaitsForTheMove) {
+  InputQueue q;
+  q.push(key(65, true));
+  q.push({K::kMouseButton, 0, true, 0, 300.f, 40.f});
+  q.push({K::kMouseButton, 0, false, 0, 300.f, 40.f});
+  bool moved = true;
+  float x = 0, y = 0;
+  // The key goes at once; the press waits, as it is away from the pointer at (10, 10).
+  std::vector<QueuedInput> f = q.takeFrame(10.f, 10.f, &moved, &x, &y);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].kind, K::kKey);
+  EXPECT_FALSE(moved);  // a key was taken: the move comes with the next frame
+  // Now the press is first: nothing is taken, the pointer moves to it.
+  f = q.takeFrame(10.f, 10.f, &moved, &x, &y);
+  EXPECT_TRUE(f.empty());
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(x, 300.f);
+  EXPECT_EQ(y, 40.f);
+  // With the pointer there, the press and (next frame) the release are taken.
+  f = q.takeFrame(300.f, 40.f, &moved, &x, &y);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_TRUE(f[0].down);
+  EXPECT_FALSE(moved);
+  f = q.takeFrame(300.f, 40.f, &moved, &x, &y);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_FALSE(f[0].down);
+  EXPECT_TRUE(q.empty());
+  // A click where the pointer is (within half a pixel) takes one frame.
+  q.push({K::kMouseButton, 1, true, 0, 300.3f, 40.f});
+  f = q.takeFrame(300.f, 40.f, &moved, &x, &y);
+  EXPECT_EQ(f.size(), 1u);
+  EXPECT_FALSE(moved);
+}
+
 }  // namespace
 }  // namespace lgp::ui

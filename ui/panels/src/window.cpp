@@ -41,6 +41,7 @@ render::Image grabWindow(int w, int h) {
 struct WindowInput {
   InputQueue queue;
   bool buttons[ImGuiMouseButton_COUNT] = {};  // as the queued events have left them
+  float pointerX = -1e9f, pointerY = -1e9f;   // io.MousePos in the last frame
 };
 
 WindowInput& inputOf(GLFWwindow* w) {
@@ -87,9 +88,13 @@ void removeInputCallbacks(GLFWwindow* win) {
 // The platform's part of a frame: this frame's queued events, then the backend's new frame
 // (display size, time, cursor), then the buttons as the events left them, at the position of
 // the last button event when there was one (where the click happened, not where the cursor is
-// by now).
+// by now). A button event away from the last frame's pointer waits: this frame moves the
+// pointer to it, the next one takes it (input_queue.hpp).
 void newFrame(GLFWwindow* win, WindowInput& input) {
-  const std::vector<QueuedInput> events = input.queue.takeFrame();
+  bool moved = false;
+  float moveX = 0, moveY = 0;
+  const std::vector<QueuedInput> events =
+      input.queue.takeFrame(input.pointerX, input.pointerY, &moved, &moveX, &moveY);
   const QueuedInput* click = nullptr;
   for (const QueuedInput& e : events) {
     if (e.kind == QueuedInput::Kind::kKey) {
@@ -102,7 +107,12 @@ void newFrame(GLFWwindow* win, WindowInput& input) {
   ImGui_ImplGlfw_NewFrame();
   ImGuiIO& io = ImGui::GetIO();
   for (int b = 0; b < ImGuiMouseButton_COUNT; ++b) io.MouseDown[b] = input.buttons[b];
-  if (click) io.MousePos = ImVec2(click->x, click->y);
+  if (click)
+    io.MousePos = ImVec2(click->x, click->y);
+  else if (moved)
+    io.MousePos = ImVec2(moveX, moveY);
+  input.pointerX = io.MousePos.x;
+  input.pointerY = io.MousePos.y;
 }
 
 }  // namespace

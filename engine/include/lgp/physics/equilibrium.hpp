@@ -12,7 +12,9 @@
 // f >= 0 per patch vertex, A pushing B up and B pushing A down, and each free body gives three
 // linear equations: the vertical forces sum to its weight, and their moments about its centre
 // of mass (the pose's position) vanish in x and y. Balance is the feasibility of that linear
-// program (GLPK, objective 0).
+// system, decided by GLPK's simplex on its phase-one program: a slack of either sign on every
+// equation, their sum minimized; it balances when the sum is below 1e-9 (in weights of the
+// heaviest body and moments of the longest arm).
 //
 // The margin. Shrinking by d erodes every patch by d (each edge moved inward by d); a patch
 // that erodes to nothing is gone. Eroded patches nest, so feasibility is monotone in d, and the

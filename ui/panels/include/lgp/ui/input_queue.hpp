@@ -5,7 +5,12 @@
 // The window's callbacks queue the events here instead, and each frame takes, in order, the
 // events up to the first one for a key or button that already changed in that frame: every
 // press is seen for at least one frame, in the order it came, a frame or two late at worst.
+// A button event away from where the pointer was in the last frame waits one frame more: ImGui
+// first sees the pointer arrive, then the click. (A tab, like every widget that allows
+// overlap, takes a click only where the pointer hovered in the frame before; a click that came
+// with its move went unseen.)
 
+#include <cmath>
 #include <deque>
 #include <vector>
 
@@ -26,10 +31,17 @@ class InputQueue {
   /// The events of the next frame: in order, up to (not including) the first event for a key or
   /// button that already has an event in this frame. Empty when nothing is queued.
   std::vector<QueuedInput> takeFrame();
+  /// The same, where the pointer was at (x, y) in the last frame: the events stop before the
+  /// first button event at another position. When that event is the first queued one,
+  /// nothing is taken and *moveX, *moveY (when not null) get its position, where the pointer
+  /// goes in this frame; *moved says whether they were set.
+  std::vector<QueuedInput> takeFrame(float x, float y, bool* moved, float* moveX, float* moveY);
   bool empty() const { return queue_.empty(); }
   int size() const { return static_cast<int>(queue_.size()); }
 
  private:
+  std::vector<QueuedInput> take(bool atPointer, float x, float y, bool* moved,
+                                float* moveX, float* moveY);
   std::deque<QueuedInput> queue_;
 };
 
