@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <algorithm>
 #include <string>
 
 #include "lgp/render/context.hpp"
@@ -183,6 +184,74 @@ TEST_F(WorkbenchAnalysis, RerunOfANodeOffTheCandidatesPathsSolvesItsInfeasibleBe
     EXPECT_NEAR(in.level1.result.score - s.options.infeasiblePenalty, t.best, 1e-6)
         << "the re-run reproduces the node's value";
   }
+}
+
+// Issue #23 item 2: selecting a node shows its configuration, and everything that refers to
+// "the configuration on display" (the caption, the explain rows, Simulate) refers to it. A
+// node off the candidates' paths is solved on demand (its best evaluation re-run); the viewport
+// then shows that end configuration, the caption names the node, and Simulate simulates it
+// (the replay starts from its poses, not candidate #1's). Picking a candidate again shows it.
+TEST_F(WorkbenchAnalysis, SelectingANodeShowsItsConfigurationEverywhere) {
+  plan("tower6.yaml", 60, search::Mode::kMcts, false);
+  UiState& ui = wb_->ui();
+  const planner::Snapshot& s = wb_->snapshot();
+  const std::vector<int> nodes = infeasibleOffThePaths(s);
+  ASSERT_FALSE(nodes.empty()) << "no infeasible node off the candidates' paths";
+  ASSERT_FALSE(s.candidates.empty());
+  const int id = nodes.front();
+  ui.selectedNode = id;
+  frame();  // the inspector asks for the node; the display asks for its re-run
+  EXPECT_EQ(ui.display.source, DisplaySource::kCandidate) << "shown before its solve is in";
+  EXPECT_EQ(ui.display.note, "solving node " + std::to_string(id) + " ...");
+  wb_->finishInspection();
+  frame();
+  ASSERT_TRUE(ui.inspection);
+  ASSERT_EQ(ui.inspection->node, id);
+  EXPECT_EQ(ui.display.source, DisplaySource::kNode);
+  EXPECT_EQ(ui.display.node, id);
+  EXPECT_EQ(ui.display.label.rfind("node " + std::to_string(id) + ": r - f = ", 0), 0u)
+      << ui.display.label;
+  EXPECT_NE(ui.display.label.find("(infeasible)"), std::string::npos) << ui.display.label;
+  EXPECT_TRUE(ui.display.note.empty()) << ui.display.note;
+  // The explain rows are the node's re-run alone (no candidate's levels 2 and 3 mixed in).
+  for (const ExplainRow& r : explainRows(nullptr, &*ui.inspection)) EXPECT_EQ(r.level, 1);
+  // Simulate simulates what is shown: the replay starts from the node's end configuration.
+  frame();
+  click("inspector.simulate");
+  wb_->finishPhysics();
+  frame();
+  ASSERT_TRUE(ui.physicsClip) << "no replay";
+  EXPECT_TRUE(logged("physics replay of node " + std::to_string(id) + ": "));
+  const std::vector<Pose>& shown = ui.inspection->level1.iteratePoses.back();
+  const std::vector<Pose>& start = ui.physicsClip->bodies.front();
+  ASSERT_EQ(start.size(), shown.size());
+  double off = 0;  // from the node's poses, and from candidate #1's
+  double offBest = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    off = std::max(off, (start[i].pos - shown[i].pos).norm());
+    offBest = std::max(offBest, (start[i].pos - s.candidates[0].poses[i].pos).norm());
+  }
+  EXPECT_LT(off, 1e-9);
+  EXPECT_GT(offBest, 0.01) << "the node's configuration is candidate #1's: a weak test";
+  // The solver slider (with the replay paused: playing leaves the slider): an iterate of the
+  // node, named as such.
+  ui.playback.playing = false;
+  ui.solverScrubbed = true;
+  ui.solverIteration = 0;
+  frame();
+  EXPECT_EQ(ui.display.source, DisplaySource::kIterate);
+  EXPECT_EQ(ui.display.label.rfind("level-1 re-run of node " + std::to_string(id) +
+                                       " after iteration 0 of ",
+                                   0),
+            0u)
+      << ui.display.label;
+  // A candidate picked in the strip is shown again, and the node's replay is dropped.
+  click("candidate.0");
+  frame();
+  EXPECT_EQ(ui.display.source, DisplaySource::kCandidate);
+  EXPECT_EQ(ui.display.candidate, 0);
+  EXPECT_EQ(ui.display.label, "candidate #1");
+  EXPECT_FALSE(ui.physicsClip) << "the node's replay outlived its selection";
 }
 
 TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {

@@ -51,8 +51,12 @@ bool fittedTreeNode(const char* id, std::initializer_list<std::string> labels) {
 
 // "Why infeasible": each failed level's reason, then its worst terms as two-line rows; a click
 // selects a row (highlight its bodies, jump the timeline to its slice).
+// The rows explain the configuration on display (their bodies are highlighted on it): a
+// candidate's levels (with the node's re-run when the node is the candidate's), or a node's
+// re-run alone.
 void explainSection(const planner::Snapshot& s, UiState& ui) {
-  const int k = ui.selectedCandidate;
+  const Display& d = ui.display;
+  const int k = d.source == DisplaySource::kCandidate ? d.candidate : -1;
   const planner::CandidateView* cand =
       k >= 0 && k < static_cast<int>(s.candidates.size()) ? &s.candidates[k] : nullptr;
   const NodeInspection* in =
@@ -62,6 +66,8 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   if (cand)
     textWrappedf("candidate #%d (in the viewport)%s", k + 1,
                  in ? " and this node's level-1 re-run" : "");
+  else if (in && d.node == in->node)
+    textWrappedf("node %d's level-1 re-run (in the viewport)", in->node);
   if (e.levels.empty())
     textWrappedf("%s", cand || in ? "Every level solved so far is feasible."
                                   : "No candidate and no re-run to explain.");
@@ -108,9 +114,9 @@ void explainSection(const planner::Snapshot& s, UiState& ui) {
   }
 }
 
-void physicsLine(const planner::Snapshot& s, UiState& ui) {
-  const int k = ui.selectedCandidate;
-  const bool can = k >= 0 && k < static_cast<int>(s.candidates.size()) && !ui.physicsPending;
+void physicsLine(const planner::Snapshot&, UiState& ui) {
+  // Simulate takes the configuration on display (ui.display), which the line above names.
+  const bool can = ui.display.source != DisplaySource::kScene && !ui.physicsPending;
   if (!can) ImGui::BeginDisabled();
   if (ImGui::Button(ui.physicsPending ? "Simulating ..." : "Simulate"))
     ui.request(Command::Kind::kSimulate);
@@ -118,9 +124,10 @@ void physicsLine(const planner::Snapshot& s, UiState& ui) {
   if (!can) ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip(
-        "Let go of the shown candidate's end configuration under gravity for 3 s\n"
+        "Let go of the configuration on display under gravity for 3 s\n"
         "(the physics verifier) and replay it on the timeline.");
-  if (ui.physicsClip && ui.physicsClip->candidate == k) {
+  // A replay belongs to what is on display (the Workbench drops it when that changes).
+  if (ui.physicsClip) {
     const Clip& c = *ui.physicsClip;
     sameLineIfFits(ImGui::CalcTextSize(c.caption.c_str()).x);
     ImGui::TextColored(c.caption == "stands" ? kGreen : kRed, "%s", c.caption.c_str());
@@ -268,6 +275,14 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
     textWrappedf("level 1 (best of %d): %s, r %.4g, f %.3g, violation %.2g", l1.evaluations,
                  l1.feasible ? "feasible" : "INFEASIBLE", l1.reward, l1.cost, l1.violation);
     if (ui.showTimings) ImGui::Text("solved in %.3f ms", l1.seconds * 1e3);
+  }
+  // What the viewport, the explain rows' highlights and Simulate refer to.
+  {
+    const Display& d = ui.display;
+    const std::string shown = "In the viewport: " + d.label + (d.note.empty() ? "" : " (" + d.note + ")");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    textWrappedf("%s", shown.c_str());
+    ImGui::PopStyleColor();
   }
   const SelectedNodeInfo* info =
       ui.nodeInfo && ui.nodeInfo->answer.node == id ? &*ui.nodeInfo : nullptr;

@@ -69,17 +69,25 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   auto overlay = [dl, room](ImVec2 at, ImU32 colour, const char* text) {
     dl->AddText(at, colour, elide(text, room).c_str());
   };
+  // The configuration on display (ui.display), then why a selected node is not shown yet.
   char line[256];
-  if (ui.selectedCandidate >= 0 && ui.selectedCandidate < static_cast<int>(s.candidates.size())) {
-    const search::Level1Result& e = s.candidates[ui.selectedCandidate].candidate.levels.level1;
+  const Display& d = ui.display;
+  if (d.source == DisplaySource::kCandidate && d.candidate >= 0 &&
+      d.candidate < static_cast<int>(s.candidates.size())) {
+    const search::Level1Result& e = s.candidates[d.candidate].candidate.levels.level1;
     std::snprintf(line, sizeof line, "candidate #%d: r - f = %.4g, %d levels, height %.3f m%s",
-                  ui.selectedCandidate + 1, e.score, e.depth, e.height,
-                  e.feasible() ? "" : " (infeasible)");
+                  d.candidate + 1, e.score, e.depth, e.height, e.feasible() ? "" : " (infeasible)");
   } else {
-    std::snprintf(line, sizeof line, "%s: initial configuration", s.sceneName.c_str());
+    std::snprintf(line, sizeof line, "%s", d.label.c_str());
   }
-  overlay(ImVec2(origin.x + 8, origin.y + 6), IM_COL32(235, 235, 235, 255), line);
+  const ImU32 captionColour = d.source == DisplaySource::kIterate ? IM_COL32(120, 220, 255, 255)
+                                                                   : IM_COL32(235, 235, 235, 255);
+  overlay(ImVec2(origin.x + 8, origin.y + 6), captionColour, line);
   float y = origin.y + 22;
+  if (!d.note.empty()) {
+    overlay(ImVec2(origin.x + 8, y), IM_COL32(170, 170, 170, 255), d.note.c_str());
+    y += 16;
+  }
   if (ui.ghostCandidate >= 0 && ui.ghostCandidate < static_cast<int>(s.candidates.size())) {
     std::snprintf(line, sizeof line, "ghost: candidate #%d", ui.ghostCandidate + 1);
     overlay(ImVec2(origin.x + 8, y), IM_COL32(140, 200, 255, 255), line);
@@ -88,14 +96,9 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   // While a clip plays or waits before its end, what the picture is (the Workbench draws the
   // clip's frame then, else the end configuration).
   const Clip* clip = ui.clip && !ui.clip->empty() ? ui.clip.get() : nullptr;
-  const int iterations =
-      ui.inspection ? static_cast<int>(ui.inspection->level1.iteratePoses.size()) : 0;
-  if (ui.solverScrubbed && !ui.playback.playing && ui.solverIteration >= 0 &&
-      ui.solverIteration < iterations) {
-    std::snprintf(line, sizeof line, "level-1 re-run of node %d after iteration %d of %d",
-                  ui.inspection->node, ui.solverIteration, iterations);
-    overlay(ImVec2(origin.x + 8, y), IM_COL32(120, 220, 255, 255), line);
-  } else if (clip && (ui.playback.playing || ui.playback.time < clip->duration())) {
+  const bool ofNode = d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate;
+  if (clip && (ui.playback.playing || ui.playback.time < clip->duration()) &&
+      (!ofNode || ui.playback.playing || clip->source == ClipSource::kPhysics)) {
     const ClipSample sample = sampleClip(*clip, ui.playback.time);
     std::snprintf(line, sizeof line, "%s at %.2f s%s%s", clipSourceName(clip->source),
                   ui.playback.time, sample.phase >= 0 ? ": " : "",

@@ -288,9 +288,10 @@ void Workbench::frame(const FrameInput& in) {
   takeSnapshot();
   updateClip();
   pollInspection(config_.headless);
+  updateNodeInfo();
+  updateDisplay();
   pollPhysics(config_.headless);
   followSelection();
-  updateNodeInfo();
   times_.snapshot = clock.seconds() * 1e3;
   clock.reset();
   renderViews();

@@ -1,5 +1,5 @@
-// The physics replay (Command::kSimulate): the physics verifier simulates the selected
-// candidate's end configuration under gravity on std::async, with copies of the scene and the
+// The physics replay (Command::kSimulate): the physics verifier simulates the configuration on
+// display (ui.display: a candidate's end configuration, a node's level-1 one) under gravity on std::async, with copies of the scene and the
 // poses (the planner may be replaced meanwhile), on demand only, so the search is not slowed.
 // The finished report becomes ui.physicsClip, which the timeline plays with the body that moved
 // most highlighted. A new selection drops it, and the explain list's selected row.
@@ -15,18 +15,19 @@ namespace lgp::ui {
 
 void Workbench::startPhysics() {
   const planner::Snapshot& s = *snapshot_;
-  const int k = ui_.selectedCandidate;
-  if (k < 0 || k >= static_cast<int>(s.candidates.size()) || ui_.physicsPending) return;
-  const planner::CandidateView& view = s.candidates[k];
-  physicsFor_.candidate = k;
-  physicsFor_.hash = view.candidate.stateHash;
-  // The robot stands where the plan left it (the last keyframe of level 3 or 2), else at home.
-  physicsFor_.robot = endRobot(view);
+  const Display& d = ui_.display;
+  if (ui_.physicsPending || d.source == DisplaySource::kScene) return;
+  // What is on display: a candidate (the robot where its plan left it: the last keyframe of
+  // level 3 or 2, else home), or a node's level-1 end configuration (the robot at home).
+  physicsFor_.candidate = d.source == DisplaySource::kCandidate ? d.candidate : -1;
+  physicsFor_.hash = displayKey();
+  physicsFor_.label = d.label;
+  physicsFor_.robot = shownRobot();
   if (physicsFor_.robot.size() != s.model->robot.coordinates()) physicsFor_.robot = VecX();
   ui_.physicsPending = true;
   ui_.physicsClip.reset();
   ui_.playback.showPhysics = false;
-  physics_ = std::async(std::launch::async, [scene = scene_, poses = view.poses]() {
+  physics_ = std::async(std::launch::async, [scene = scene_, poses = shownPoses()]() {
     try {
       return physics::simulate(physics::bodiesFromScene(scene, poses));
     } catch (const std::exception& e) {
@@ -44,17 +45,13 @@ void Workbench::pollPhysics(bool wait) {
   if (!wait && physics_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   const physics::Report report = physics_.get();
   ui_.physicsPending = false;
-  const planner::Snapshot& s = *snapshot_;
-  const int k = ui_.selectedCandidate;
-  const bool current = k >= 0 && k < static_cast<int>(s.candidates.size()) &&
-                       s.candidates[k].candidate.stateHash == physicsFor_.hash;
-  char line[320];
-  std::snprintf(line, sizeof line, "physics replay of candidate #%d: %s", physicsFor_.candidate + 1,
-                report.message.c_str());
+  // The display may have moved on while it ran (updateDisplay runs before the panels).
+  const bool current = displayKey() == physicsFor_.hash;
+  const std::string line = "physics replay of " + physicsFor_.label + ": " + report.message;
   ui_.addLog(report.verdict == physics::Verdict::kStands ? LogLevel::kInfo : LogLevel::kWarning,
              line);
   if (!current) return;  // the user moved on while it ran
-  auto clip = std::make_shared<Clip>(physicsClip(report, physicsFor_.robot, k));
+  auto clip = std::make_shared<Clip>(physicsClip(report, physicsFor_.robot, physicsFor_.candidate));
   clip->key = physicsFor_.hash;
   Playback& p = ui_.playback;
   if (!clip->empty()) {
@@ -72,10 +69,7 @@ void Workbench::pollPhysics(bool wait) {
 void Workbench::finishPhysics() { pollPhysics(true); }
 
 void Workbench::followSelection() {
-  const planner::Snapshot& s = *snapshot_;
-  const int k = ui_.selectedCandidate;
-  const std::uint64_t hash =
-      k >= 0 && k < static_cast<int>(s.candidates.size()) ? s.candidates[k].candidate.stateHash : 0;
+  const std::uint64_t hash = displayKey();
   const std::uint64_t key =
       hash * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(ui_.selectedNode + 1);
   Playback& p = ui_.playback;

@@ -62,18 +62,117 @@ int Workbench::meshId(const std::string& file) {
   return id;
 }
 
+void Workbench::updateDisplay() {
+  const planner::Snapshot& s = *snapshot_;
+  // The Level 1 solver slider scrubbed (and nothing playing): the re-run's end configuration
+  // after that Newton iteration, the robot at home (it has not moved yet at level 1).
+  // Playing, or another candidate or node selected, leaves it.
+  if (ui_.playback.playing || ui_.selectedCandidate != scrubCandidate_ ||
+      (ui_.inspection && ui_.inspection->node != ui_.selectedNode))
+    ui_.solverScrubbed = false;
+  scrubCandidate_ = ui_.selectedCandidate;
+  const int n = static_cast<int>(s.candidates.size());
+  const int k = ui_.selectedCandidate >= 0 && ui_.selectedCandidate < n ? ui_.selectedCandidate : -1;
+  Display d;
+  if (k >= 0) {
+    d.source = DisplaySource::kCandidate;
+    d.candidate = k;
+    d.label = "candidate #" + std::to_string(k + 1);
+  } else {
+    d.label = s.sceneName + ": initial configuration";
+  }
+  const int node = ui_.selectedNode;
+  const bool nodeOfCandidate = k >= 0 && s.candidates[k].candidate.node == node;
+  const NodeInspection* in = ui_.inspection ? &*ui_.inspection : nullptr;
+  const bool rerun = in && in->node == node && in->error.empty() &&
+                     !in->level1.iteratePoses.empty() &&
+                     static_cast<int>(in->level1.iteratePoses.back().size()) == s.model->size();
+  const int iterations = rerun ? static_cast<int>(in->level1.iteratePoses.size()) : 0;
+  if (rerun && ui_.solverScrubbed && ui_.solverIteration >= 0 && ui_.solverIteration < iterations) {
+    d.source = DisplaySource::kIterate;
+    d.node = node;
+    d.iteration = ui_.solverIteration;
+    d.candidate = -1;
+    d.label = "level-1 re-run of node " + std::to_string(node) + " after iteration " +
+              std::to_string(ui_.solverIteration) + " of " + std::to_string(iterations);
+  } else if (node >= 0 && node < static_cast<int>(s.nodes.size()) && !nodeOfCandidate) {
+    if (rerun) {
+      d.source = DisplaySource::kNode;
+      d.node = node;
+      d.candidate = -1;
+      const levels::EndSpaceResult& r = in->level1.result;
+      char line[160];
+      std::snprintf(line, sizeof line, "node %d: r - f = %.4g, %d levels, height %.3f m%s", node,
+                    r.score, r.depth, r.height, r.feasible ? "" : " (infeasible)");
+      d.label = line;
+    } else {
+      // Solved on demand: the node's best evaluation is re-run once per selection (the
+      // inspector's "Re-run level 1" does the same).
+      const bool asked = autoInspected_ == node && autoInspectedGeneration_ == ui_.generation;
+      if (!asked && !ui_.inspectionPending && ui_.nodeInfo && ui_.nodeInfo->answer.node == node &&
+          ui_.nodeInfo->answer.evaluated) {
+        autoInspected_ = node;
+        autoInspectedGeneration_ = ui_.generation;
+        startInspection();
+      }
+      if (ui_.nodeInfo && ui_.nodeInfo->answer.node == node && !ui_.nodeInfo->answer.evaluated)
+        d.note = "node " + std::to_string(node) + " has no end configuration yet";
+      else if (in && in->node == node && !in->error.empty())
+        d.note = "node " + std::to_string(node) + " could not be solved";
+      else
+        d.note = "solving node " + std::to_string(node) + " ...";
+    }
+  }
+  ui_.display = std::move(d);
+}
+
 const std::vector<Pose>& Workbench::shownPoses() const {
   const planner::Snapshot& s = *snapshot_;
-  if (ui_.selectedCandidate >= 0 && ui_.selectedCandidate < static_cast<int>(s.candidates.size()))
-    return s.candidates[ui_.selectedCandidate].poses;
+  const Display& d = ui_.display;
+  switch (d.source) {
+    case DisplaySource::kCandidate:
+      if (d.candidate >= 0 && d.candidate < static_cast<int>(s.candidates.size()))
+        return s.candidates[d.candidate].poses;
+      break;
+    case DisplaySource::kNode:
+    case DisplaySource::kIterate:
+      if (ui_.inspection && ui_.inspection->node == d.node) {
+        const auto& all = ui_.inspection->level1.iteratePoses;
+        const int i = d.source == DisplaySource::kIterate ? d.iteration
+                                                          : static_cast<int>(all.size()) - 1;
+        if (i >= 0 && i < static_cast<int>(all.size())) return all[i];
+      }
+      break;
+    case DisplaySource::kScene:
+      break;
+  }
   return s.model->initialPoses;
 }
 
 VecX Workbench::shownRobot() const {
   const planner::Snapshot& s = *snapshot_;
-  if (ui_.selectedCandidate >= 0 && ui_.selectedCandidate < static_cast<int>(s.candidates.size()))
-    return endRobot(s.candidates[ui_.selectedCandidate]);
-  return VecX();
+  const Display& d = ui_.display;
+  if (d.source == DisplaySource::kCandidate && d.candidate >= 0 &&
+      d.candidate < static_cast<int>(s.candidates.size()))
+    return endRobot(s.candidates[d.candidate]);
+  return VecX();  // level 1 does not move the robot: home
+}
+
+std::uint64_t Workbench::displayKey() const {
+  const planner::Snapshot& s = *snapshot_;
+  const Display& d = ui_.display;
+  if (d.source == DisplaySource::kCandidate && d.candidate >= 0 &&
+      d.candidate < static_cast<int>(s.candidates.size()))
+    return s.candidates[d.candidate].candidate.stateHash;
+  if ((d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate) &&
+      ui_.inspection && ui_.inspection->node == d.node) {
+    // A node's end configuration is its best evaluation's final state; each iterate another.
+    const std::uint64_t h = ui_.inspection->evaluation.finalState.hash() ^ 0x5bd1e995ull;
+    return d.source == DisplaySource::kIterate
+               ? h * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(d.iteration + 1)
+               : h;
+  }
+  return 0;
 }
 
 namespace {
@@ -105,27 +204,17 @@ void Workbench::renderViews() {
   ClipSample sample;
   if (clip) sample = sampleClip(*clip, animating ? playback.time : clip->duration());
   const bool sampledBodies = animating && static_cast<int>(sample.bodies.size()) == model.size();
-  // The Level 1 solver slider scrubbed (and nothing playing): the re-run's end configuration
-  // after that Newton iteration, the robot at home (it has not moved yet at level 1).
-  // Playing, or another candidate or node selected, leaves it.
-  if (playback.playing || ui_.selectedCandidate != scrubCandidate_ ||
-      (ui_.inspection && ui_.inspection->node != ui_.selectedNode))
-    ui_.solverScrubbed = false;
-  scrubCandidate_ = ui_.selectedCandidate;
-  const std::vector<Pose>* iterate = nullptr;
-  if (ui_.solverScrubbed && ui_.inspection && ui_.solverIteration >= 0) {
-    const auto& all = ui_.inspection->level1.iteratePoses;
-    if (ui_.solverIteration < static_cast<int>(all.size()) &&
-        static_cast<int>(all[ui_.solverIteration].size()) == model.size())
-      iterate = &all[ui_.solverIteration];
-  }
-  const std::vector<Pose>& poses =
-      iterate ? *iterate : (sampledBodies ? sample.bodies : shownPoses());
+  // A node or an iterate on display is shown unless a clip plays (a paused path clip is the
+  // candidate's, not the node's); its physics replay is its own.
+  const bool ofNode = ui_.display.source == DisplaySource::kNode ||
+                      ui_.display.source == DisplaySource::kIterate;
+  const bool clipShown =
+      sampledBodies &&
+      (!ofNode || playback.playing || (clip && clip->source == ClipSource::kPhysics));
+  const std::vector<Pose>& poses = clipShown ? sample.bodies : shownPoses();
   std::vector<Pose> robotPoses;
   if (playback.showRobot)
-    robotPoses = robotAt(model, iterate                                ? VecX()
-                                : animating && sample.robot.size() > 0 ? sample.robot
-                                                                       : shownRobot());
+    robotPoses = robotAt(model, clipShown && sample.robot.size() > 0 ? sample.robot : shownRobot());
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
   options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
@@ -135,7 +224,7 @@ void Workbench::renderViews() {
   if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].poses;
   // The closest pairs of the frame shown (the record's slice of it).
   const std::vector<ClosestPair>* pairs = nullptr;
-  if (clip && clip->record && playback.markers &&
+  if (clip && clip->record && playback.markers && (!ofNode || clipShown) &&
       sample.frame < static_cast<int>(clip->slice.size())) {
     const int slice = clip->slice[sample.frame];
     if (slice >= 0 && slice < static_cast<int>(clip->record->closest.size()))
@@ -160,7 +249,8 @@ void Workbench::renderViews() {
         it.moving =
             robotShapeOfItem(model, it.id) >= 0 ||
             std::find(movingBodies.begin(), movingBodies.end(), it.id) != movingBodies.end();
-    if (clip && playback.trails) addTrails(viewportList_, model, *clip, sample);
+    if (clip && playback.trails && (!ofNode || clipShown))
+      addTrails(viewportList_, model, *clip, sample);
     if (pairs) addContactMarkers(viewportList_, *pairs);
   };
   buildViewport();
@@ -223,7 +313,9 @@ void Workbench::renderViews() {
                 static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
                 playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
   std::string viewKey = std::string(key) + cameraKey(ui_.camera);
-  if (iterate) viewKey += " iteration " + std::to_string(ui_.solverIteration);
+  // What is on display (a node, an iterate) and whether a clip's frame replaces it.
+  viewKey += " d" + std::to_string(static_cast<unsigned long long>(displayKey())) +
+             (clipShown ? " clip" : "");
   for (int b : options.highlight) viewKey += " h" + std::to_string(b);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);

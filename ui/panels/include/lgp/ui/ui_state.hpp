@@ -94,6 +94,25 @@ struct NodeInspection {
   std::string error;  // non-empty when the re-run failed (the message)
 };
 
+/// What the viewport shows when no clip plays: one explicit configuration, which the viewport's
+/// caption, the inspector, the highlights of the explain rows and Simulate all refer to
+/// (docs/workbench.md, "The configuration on display"). The Workbench sets it every frame
+/// before the panels run.
+enum class DisplaySource {
+  kScene,      // the scene's initial configuration (no candidate yet)
+  kCandidate,  // Snapshot::candidates[candidate]'s end configuration
+  kNode,       // tree node `node`'s level-1 end configuration (its re-run: UiState::inspection)
+  kIterate,    // that re-run after Newton iteration `iteration` (the solver slider)
+};
+struct Display {
+  DisplaySource source = DisplaySource::kScene;
+  int candidate = -1;  // kCandidate: the index
+  int node = -1;       // kNode, kIterate: the tree node
+  int iteration = -1;  // kIterate
+  std::string label;   // "candidate #2", "node 17", "node 17 after iteration 4 of 9", ...
+  std::string note;    // why a selected node is not shown yet ("solving node 17 ..."), or ""
+};
+
 /// The Solver panel's tabs.
 enum class SolverTab { kNone = -1, kLevel1, kLevel2, kLevel3, kPath };
 
@@ -183,6 +202,7 @@ struct UiState {
   bool inspectorOnlyViolated = false;
 
   // --- Viewport ----------------------------------------------------------------------------------
+  Display display;  // what the viewport shows when no clip plays (set every frame)
   render::Camera camera;
   bool cameraFrameRequested = true;            // fit the camera to the scene on the next frame
   std::string hoveredBody;                     // name under the mouse in the viewport

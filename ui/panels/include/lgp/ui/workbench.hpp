@@ -159,8 +159,14 @@ class Workbench {
   void drawPanels(int width, int height);
   void applyInput();
   int meshId(const std::string& file);
-  const std::vector<Pose>& shownPoses() const;  // of the selected candidate, else initial
-  VecX shownRobot() const;  // its end configuration's robot (endRobot), empty: home
+  // ui_.display from the selection: a selected node that is not the shown candidate's is shown
+  // once its level-1 re-run is in (asked for here when it was never run).
+  void updateDisplay();
+  const std::vector<Pose>& shownPoses() const;  // of ui_.display
+  VecX shownRobot() const;  // the candidate's end robot (endRobot); empty (home) otherwise
+  // The final state of what ui_.display shows (0: the scene): a physics replay or an explain
+  // row belongs to it.
+  std::uint64_t displayKey() const;
 
   WorkbenchConfig config_;
   scene::Scene scene_;
@@ -214,10 +220,13 @@ class Workbench {
   std::future<NodeInspection> inspection_;
   std::future<physics::Report> physics_;  // the simulation of physicsFor_'s end configuration
   struct PhysicsTarget {
-    int candidate = -1;      // Snapshot::candidates index when it was asked for
-    std::uint64_t hash = 0;  // its final state (the selection it belongs to)
+    int candidate = -1;      // Snapshot::candidates index when it was asked for (-1: a node)
+    std::uint64_t hash = 0;  // displayKey() then (the configuration it belongs to)
+    std::string label;       // Display::label then
     VecX robot;              // its last keyframe configuration (empty: home)
   } physicsFor_;
+  int autoInspected_ = -1;  // the node updateDisplay last asked a re-run for, in that generation
+  std::uint64_t autoInspectedGeneration_ = 0;
   std::uint64_t selectionKey_ = 0;  // selected candidate's hash and node, to see them change
   std::deque<InputEvent> input_;
   std::vector<int> keysUp_;  // scripted keys to release next frame
