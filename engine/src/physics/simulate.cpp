@@ -23,13 +23,17 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Convex-convex pairs that are not box-box (a board on a cylinder, a cylinder on a board, the
-// cup's hull) get one contact point per step from GJK; a face resting on a face then collects
-// its manifold over several steps and rocks meanwhile. Bullet's perturbation adds points in the
-// same step: 3 iterations while a manifold has fewer than 3 points. Measured on the 12-level
-// column (480 Hz): the largest excursion 0.88 mm with it, 1.13 mm without.
-constexpr int kMultipointIterations = 3;
-constexpr int kMultipointThreshold = 3;
+// Bullet can add contact points in one step by perturbing a pair's orientation ("multi-point"
+// iterations) where GJK gives one point per step. For the floor (a plane) it does, 3 iterations
+// while a manifold has fewer than 3 points: a fallen piece comes to rest on a face. Between
+// convex shapes it does not: for a small board turned over part of a cylinder's top (2 mm from
+// another cylinder) the perturbed query reported a 14 mm penetration where the two only
+// touched, and the cylinder was kicked out at 2.7 m/s in the first step (test
+// BoardOverPartOfASecondPillarDoesNotKickIt; one of ten 100-object plans fell from it).
+// Without it the calibration holds (the 12-level column 0.63 mm at most, the critical offset
+// 49.75 mm), and 250 cylinders verify in 3.0 s instead of 5.6 s.
+constexpr int kPlaneMultipointIterations = 3;
+constexpr int kPlaneMultipointThreshold = 3;
 
 btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 
@@ -158,8 +162,7 @@ struct World {
     for (auto& b : bodies) world->removeRigidBody(b.get());
   }
   static btDefaultCollisionConfiguration& configure(btDefaultCollisionConfiguration& c) {
-    c.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
-    c.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointThreshold);
+    c.setPlaneConvexMultipointIterations(kPlaneMultipointIterations, kPlaneMultipointThreshold);
     return c;
   }
 

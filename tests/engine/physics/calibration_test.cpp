@@ -73,6 +73,33 @@ TEST(Calibration, OffsetColumnOf59LevelsStands) {
               worstMm, worstDeg, r.message.c_str());
 }
 
+// A small board (0.152 x 0.108 x 0.02, turned 27.4 deg) resting on two cylinders 2 mm apart:
+// its centre 6 mm from the first one's axis, one corner over part of the second's top (the
+// geometry of a generated 100-object plan, lgp gen --objects 100 --seed 244, level 44 of 81).
+// Bullet's multi-point contacts perturb the board's orientation to collect more points, and
+// for this pair they reported a 14 mm penetration where the two only touch: the second
+// cylinder was kicked sideways at 2.7 m/s in the first step and the 81-level tower above fell.
+// Every piece must stay within a millimetre.
+TEST(Calibration, BoardOverPartOfASecondPillarDoesNotKickIt) {
+  auto yawed = [](double x, double y, double z, double degrees) {
+    const double a = degrees * test::kPi / 360;  // half the angle
+    return Pose(Vec3(x, y, z), Quat(std::cos(a), 0, 0, std::sin(a)));
+  };
+  const double r = 0.05, h = 0.2, top = test::kTableTop + h;
+  std::vector<Body> bodies = {test::table()};
+  bodies.push_back({"first", geom::Shape::cylinder(r, h), yawed(0, 0, test::kTableTop + h / 2, 31.6),
+                    test::kWood * test::kPi * r * r * h});
+  bodies.push_back({"second", geom::Shape::cylinder(r, h),
+                    yawed(0.0802, -0.0630, test::kTableTop + h / 2, 40.5),
+                    test::kWood * test::kPi * r * r * h});
+  bodies.push_back({"board", geom::Shape::box(0.152, 0.108, 0.02),
+                    yawed(0.0057, -0.0016, top + 0.01, 27.36), test::kWood * 0.152 * 0.108 * 0.02});
+  const Report rep = simulate(bodies);
+  EXPECT_TRUE(rep.stands()) << rep.message;
+  for (const BodyResult& b : rep.bodies) EXPECT_LT(b.maxDisplacement, 1e-3) << b.name;
+  std::printf("[calibration] board over part of a second pillar: %s\n", rep.message.c_str());
+}
+
 // A board (0.3 x 0.3 x 0.02) on one cylinder (r 0.05) with its centre offset by d along x.
 Report boardOnCylinder(double d) {
   Stack s;
