@@ -306,7 +306,10 @@ void Planner::publish() {
     const search::Tree& tree = m.tree();
     s->totalNodes = tree.size();
     s->evaluations = m.sharedEvaluationLog();
-    const int n = std::min(tree.size(), options_.snapshotNodes);
+    // While the search runs, the first snapshotNodes nodes (a copy every publishSeconds);
+    // paused, finished or idle, the whole tree (one copy).
+    const int n = state_ == RunState::kRunning ? std::min(tree.size(), options_.snapshotNodes)
+                                               : tree.size();
     s->nodes.reserve(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       const search::Node& src = tree.node(i);

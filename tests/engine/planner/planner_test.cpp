@@ -216,6 +216,37 @@ TEST(Planner, PauseHoldsAndStartResumes) {
   expectConsistent(*s);
 }
 
+// Issue #23 item 3: a running search's snapshots hold the first snapshotNodes nodes; paused or
+// finished, the whole tree (the workbench's tree and its export showed 20,000 of 43,109).
+TEST(Planner, APausedOrFinishedSnapshotHoldsTheWholeTree) {
+  SyntheticEvaluator ev;
+  ev.delay = std::chrono::microseconds(200);
+  Options o = randomOptions(1000000);
+  o.snapshotNodes = 7;
+  Planner p(scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml"), o,
+            ev.factory());
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return x.totalNodes > 20; }, kTimeout);
+  ASSERT_GT(s->totalNodes, 20);
+  if (s->state == RunState::kRunning) {
+    EXPECT_EQ(static_cast<int>(s->nodes.size()), 7);
+  }
+  p.pause();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kPaused); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kPaused);
+  EXPECT_EQ(static_cast<int>(s->nodes.size()), s->totalNodes);
+  expectConsistent(*s);
+  p.start();
+  s = p.waitFor([&](const Snapshot& x) { return x.state == RunState::kRunning && x.version > s->version; },
+                kTimeout);
+  EXPECT_LE(static_cast<int>(s->nodes.size()), 7);
+  p.stop();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_EQ(s->state, RunState::kFinished);
+  EXPECT_EQ(static_cast<int>(s->nodes.size()), s->totalNodes);
+  for (int i = 0; i < s->totalNodes; ++i) EXPECT_EQ(s->nodes[static_cast<size_t>(i)].id, i);
+}
+
 // Solver options whose every Newton iteration sleeps 100 ms and whose steps are bounded by 1e-6
 // (the bound never grows): a solve runs to maxIterations unless something stops it.
 optim::Options slowSolverOptions(int ms) {

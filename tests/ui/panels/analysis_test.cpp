@@ -6,8 +6,10 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
+#include "lgp/core/file.hpp"
 #include "lgp/render/context.hpp"
 #include "lgp/render/framebuffer.hpp"
 #include "lgp/ui/explain.hpp"
@@ -252,6 +254,54 @@ TEST_F(WorkbenchAnalysis, SelectingANodeShowsItsConfigurationEverywhere) {
   EXPECT_EQ(ui.display.candidate, 0);
   EXPECT_EQ(ui.display.label, "candidate #1");
   EXPECT_FALSE(ui.physicsClip) << "the node's replay outlived its selection";
+}
+
+// Issue #23 item 3: the tree export holds every node, also while the search runs (whose
+// snapshots hold only the first snapshotNodes): the export pauses it for one whole snapshot,
+// writes that, and the search goes on.
+TEST_F(WorkbenchAnalysis, TheTreeExportHoldsEveryNodeWhileTheSearchRuns) {
+  planner::Options o;
+  o.search.threads = 1;
+  o.search.rollouts = 100000000;
+  o.search.seed = 1;
+  o.search.mode = search::Mode::kMcts;
+  o.search.boundStop = false;
+  o.search.seconds = 1e9;
+  o.snapshotNodes = 5;
+  WorkbenchConfig config;
+  config.headless = true;
+  const auto dir = std::filesystem::path(LGP_BINARY_DIR) / "tests" / "workbench_tree_export";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  config.exportDir = dir.string();
+  const std::string path = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";
+  wb_ = std::make_unique<Workbench>(scene::loadScene(path), path, o, config);
+  wb_->planner().start();
+  const auto running = wb_->planner().waitFor(
+      [](const planner::Snapshot& x) { return x.totalNodes > 30; }, 60);
+  ASSERT_GT(running->totalNodes, 30);
+  frame();
+  ASSERT_EQ(wb_->snapshot().state, planner::RunState::kRunning);
+  ASSERT_EQ(wb_->snapshot().nodes.size(), 5u);
+  const std::vector<std::string> files = wb_->exportAll(render::Image());
+  const std::string tree = (dir / "tower6-tree.json").string();
+  ASSERT_TRUE(std::find(files.begin(), files.end(), tree) != files.end());
+  const std::string text = readFile(tree);
+  std::size_t ids = 0;
+  for (std::size_t at = text.find("\"parent\""); at != std::string::npos;
+       at = text.find("\"parent\"", at + 1))
+    ++ids;
+  EXPECT_GT(ids, 30u) << "the export holds only the running snapshot's nodes";
+  EXPECT_NE(text.find("\"total_nodes\": " + std::to_string(ids)), std::string::npos)
+      << "every node of the tree it was taken from";
+  // The search goes on.
+  const auto after = wb_->planner().waitFor(
+      [&](const planner::Snapshot& x) {
+        return x.state == planner::RunState::kRunning && x.totalNodes > static_cast<int>(ids);
+      },
+      60);
+  EXPECT_EQ(after->state, planner::RunState::kRunning);
+  wb_->planner().stop();
 }
 
 TEST_F(WorkbenchAnalysis, ExplainRowHighlightsTheBodiesOfAnInfeasibleLevelOne) {

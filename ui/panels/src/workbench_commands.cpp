@@ -280,7 +280,18 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   if (!fs::is_directory(ui_.exportDir, ec))
     throw InputError("export", "the export directory '" + ui_.exportDir + "' does not exist");
   const std::string stem = exportStem();
-  const planner::Snapshot& s = *snapshot_;
+  // The export holds every node: a running search's snapshot has only the first
+  // snapshotNodes, so the search pauses for one whole snapshot and goes on. Everything below
+  // (the scene's iterations, the plan, the tree) is of that one snapshot.
+  std::shared_ptr<const planner::Snapshot> whole = snapshot_;
+  if (whole->state == planner::RunState::kRunning &&
+      whole->totalNodes > static_cast<int>(whole->nodes.size())) {
+    planner_->pause();
+    whole = planner_->waitFor(
+        [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
+    if (whole->state == planner::RunState::kPaused) planner_->start();
+  }
+  const planner::Snapshot& s = *whole;
   std::vector<std::string> files;
 
   const std::string scenePath = stem + "-scene.yaml";

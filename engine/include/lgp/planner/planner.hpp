@@ -50,8 +50,9 @@ namespace lgp::planner {
 struct Options {
   search::Options search;
   double publishSeconds = 0.05;  // least time between two snapshots while running, > 0
-  int snapshotNodes = 20000;     // tree nodes copied into a snapshot at most (the first ones:
-                                 // parents before children), >= 1
+  // Tree nodes copied into a snapshot at most while the search runs (the first ones: parents
+  // before children), >= 1. A snapshot of a paused, finished or idle search holds every node.
+  int snapshotNodes = 20000;
   // Levels 2 and 3 of the best `refine.top` level-1-feasible candidates, on a thread of their
   // own while the search goes on (refine.levels = 1: none).
   RefineOptions refine;
