@@ -142,6 +142,7 @@ void Mcts::backup(Job& job) {
     }
     ++counters_.iterations;
     const int last = job.path.back();
+    counters_.lastLeaf = last;
     if (job.finalState.hash() == tree_.node(last).stateHash) {
       s.ownStateEvaluated.resize(static_cast<size_t>(tree_.size()), 0);
       s.ownStateEvaluated[static_cast<size_t>(last)] = 1;

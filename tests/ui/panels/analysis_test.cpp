@@ -294,6 +294,20 @@ TEST_F(WorkbenchAnalysis, TheTreeExportHoldsEveryNodeWhileTheSearchRuns) {
   EXPECT_GT(ids, 30u) << "the export holds only the running snapshot's nodes";
   EXPECT_NE(text.find("\"total_nodes\": " + std::to_string(ids)), std::string::npos)
       << "every node of the tree it was taken from";
+  // Issue #23 item 10: the latest iteration lights one path, root to the leaf its backup
+  // ended at, however many iterations ran between two snapshots.
+  wb_->planner().pause();
+  wb_->planner().waitFor(
+      [](const planner::Snapshot& x) { return x.state == planner::RunState::kPaused; }, 60);
+  frame();
+  const planner::Snapshot& paused = wb_->snapshot();
+  const std::vector<int>& lit = wb_->ui().lastPath;
+  ASSERT_FALSE(lit.empty());
+  EXPECT_EQ(lit.front(), 0);
+  EXPECT_EQ(lit.back(), paused.counters.lastLeaf);
+  for (std::size_t k = 1; k < lit.size(); ++k)
+    EXPECT_EQ(paused.nodes[static_cast<std::size_t>(lit[k])].parent, lit[k - 1]) << "not one path";
+  wb_->planner().start();
   // The search goes on.
   const auto after = wb_->planner().waitFor(
       [&](const planner::Snapshot& x) {

@@ -95,10 +95,15 @@ void Workbench::takeSnapshot() {
   const planner::Snapshot& now = *snapshot_;
   candidateLevels_ = candidateStatusesByNode(now);  // candidates x depth, not nodes
 
-  // The path touched by the latest iteration: every iteration expands at most one node, so
-  // when the tree grew it is the path to the newest node; otherwise (revisits of terminal
-  // nodes) the nodes whose visits changed since the previous snapshot.
-  if (previous && previous->nodes.size() < now.nodes.size()) {
+  // The path of the latest iteration: to the leaf its backup ended at (Counters::lastLeaf;
+  // one path, however many iterations ran since the previous snapshot). Without it (a
+  // snapshot of another kind of search): when the tree grew, the path to the newest node;
+  // otherwise the nodes whose visits changed since the previous snapshot.
+  const int leaf = now.counters.lastLeaf;
+  if (leaf >= 0 && leaf < static_cast<int>(now.nodes.size())) {
+    if (!previous || previous->counters.iterations != now.counters.iterations)
+      ui_.lastPath = pathTo(now, leaf);
+  } else if (previous && previous->nodes.size() < now.nodes.size()) {
     ui_.lastPath = pathTo(now, static_cast<int>(now.nodes.size()) - 1);
   } else if (previous && previous->nodes.size() == now.nodes.size()) {
     std::vector<int> touched;

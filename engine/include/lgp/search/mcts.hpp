@@ -206,6 +206,7 @@ struct Counters {
   double firstFeasibleSeconds = -1;  // run() time when the first feasible candidate came, s
   double bestSeconds = -1;           // run() time when the best candidate came, s (-1: none)
   int bestIteration = -1;            // the iteration whose backup made the current best
+  int lastLeaf = -1;  // the tree node the latest backed-up iteration's path ended at (-1: none)
   // Evaluations stopped unfinished at the time budget or by the interrupt flag
   // (Level1Result::interrupted): discarded, neither iterations nor evaluations.
   int interrupted = 0;
