@@ -12,10 +12,10 @@ namespace {
 
 using Polygon = std::vector<Vec2>;
 
-constexpr double kMinArea = 1e-10;       // m^2: a patch below this has no area
-constexpr double kSamePoint = 1e-10;     // m: consecutive polygon vertices closer are merged
-constexpr double kMeshFaceBand = 0.001;  // m: mesh vertices this close to the bottom or top
-constexpr double kTinyArm = 1e-12;       // m: a lever arm this short is rounding, taken as 0
+constexpr double kMinArea = 1e-10;        // m^2: a patch below this has no area
+constexpr double kSamePoint = 1e-10;      // m: consecutive polygon vertices closer are merged
+constexpr double kMeshFaceBand = 0.001;   // m: mesh vertices this close to the bottom or top
+constexpr double kTinyArm = 1e-12;        // m: a lever arm this short is rounding, taken as 0
 constexpr double kSlackTolerance = 1e-9;  // see Balance::feasible
 const double kUprightCos = std::cos(1.0 * M_PI / 180.0);  // z axis within 1 degree
 
@@ -249,9 +249,10 @@ class Balance {
     // has to prove infeasibility: it judged these degenerate systems (a centred column of
     // 32-gon patches: hundreds of forces for a few equations) "infeasible" where they are not.
     // The exact rational simplex that checked its "no" before had not finished after 6 minutes
-    // on an 81-level tower (the rationals grow down the chain). Balance holds when the slacks sum below kSlackTolerance,
-    // in the units of the rows (weights of the heaviest body, moments of the longest arm): a
-    // patch 0.1 mm (the bisection's resolution) too small leaves about 1e-4 per row.
+    // on an 81-level tower (the rationals grow down the chain). Balance holds when the slacks sum
+    // below kSlackTolerance, in the units of the rows (weights of the heaviest body, moments of the
+    // longest arm): a patch 0.1 mm (the bisection's resolution) too small leaves about 1e-4 per
+    // row.
     const int forces = cols;
     for (int r = 0; r < 3 * rows; ++r) {
       for (double sign : {1.0, -1.0}) {
@@ -400,7 +401,8 @@ MarginResult equilibriumMargin(const std::vector<Body>& bodies, const MarginOpti
   return r;
 }
 
-std::vector<Contact> restingContacts(const std::vector<Body>& bodies, const MarginOptions& options) {
+std::vector<Contact> restingContacts(const std::vector<Body>& bodies,
+                                     const MarginOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("invalid margin options: " + why);
   if (!firstInvalidBody(bodies).empty()) return {};
@@ -419,7 +421,8 @@ int stackLevels(const std::vector<Body>& bodies, const MarginOptions& options) {
   std::vector<int> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return bodies[static_cast<size_t>(a)].pose.pos.z() < bodies[static_cast<size_t>(b)].pose.pos.z();
+    return bodies[static_cast<size_t>(a)].pose.pos.z() <
+           bodies[static_cast<size_t>(b)].pose.pos.z();
   });
   std::vector<int> levels(n, 0);
   int deepest = 0;

@@ -297,10 +297,9 @@ Report simulate(const std::vector<Body>& bodies, const Options& options) {
     r.bodies[i].isStatic = bodies[i].isStatic();
   }
   const int steps = std::max(1, static_cast<int>(std::lround(options.seconds / dt)));
-  const int stride =
-      options.recordHz > 0
-          ? std::max(1, static_cast<int>(std::lround(1.0 / (options.recordHz * dt))))
-          : steps;
+  const int stride = options.recordHz > 0
+                         ? std::max(1, static_cast<int>(std::lround(1.0 / (options.recordHz * dt))))
+                         : steps;
   std::vector<Pose> now(n);
   auto record = [&](int step) {
     r.times.push_back(step * dt);

@@ -308,8 +308,8 @@ void Planner::publish() {
     s->evaluations = m.sharedEvaluationLog();
     // While the search runs, the first snapshotNodes nodes (a copy every publishSeconds);
     // paused, finished or idle, the whole tree (one copy).
-    const int n = state_ == RunState::kRunning ? std::min(tree.size(), options_.snapshotNodes)
-                                               : tree.size();
+    const int n =
+        state_ == RunState::kRunning ? std::min(tree.size(), options_.snapshotNodes) : tree.size();
     s->nodes.reserve(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       const search::Node& src = tree.node(i);

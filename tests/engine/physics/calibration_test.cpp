@@ -69,8 +69,9 @@ TEST(Calibration, OffsetColumnOf59LevelsStands) {
     worstMm = std::max(worstMm, 1e3 * b.maxDisplacement);
     worstDeg = std::max(worstDeg, b.maxTiltDegrees);
   }
-  std::printf("[calibration] offset 59-level column: at most %.3f mm and %.3f deg over the run; %s\n",
-              worstMm, worstDeg, r.message.c_str());
+  std::printf(
+      "[calibration] offset 59-level column: at most %.3f mm and %.3f deg over the run; %s\n",
+      worstMm, worstDeg, r.message.c_str());
 }
 
 // A small board (0.152 x 0.108 x 0.02, turned 27.4 deg) resting on two cylinders 2 mm apart:
@@ -87,7 +88,8 @@ TEST(Calibration, BoardOverPartOfASecondPillarDoesNotKickIt) {
   };
   const double r = 0.05, h = 0.2, top = test::kTableTop + h;
   std::vector<Body> bodies = {test::table()};
-  bodies.push_back({"first", geom::Shape::cylinder(r, h), yawed(0, 0, test::kTableTop + h / 2, 31.6),
+  bodies.push_back({"first", geom::Shape::cylinder(r, h),
+                    yawed(0, 0, test::kTableTop + h / 2, 31.6),
                     test::kWood * test::kPi * r * r * h});
   bodies.push_back({"second", geom::Shape::cylinder(r, h),
                     yawed(0.0802, -0.0630, test::kTableTop + h / 2, 40.5),

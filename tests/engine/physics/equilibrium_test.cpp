@@ -122,7 +122,8 @@ TEST(StackLevels, CountsTheLongestChainOfRestingFreeBodies) {
   loose.cylinder("a", -0.3, 0).at(test::kTableTop).cylinder("b", 0.3, 0);
   EXPECT_EQ(stackLevels(loose.bodies()), 1);
   Stack column;
-  for (int i = 0; i < 6; ++i) column.cylinder("c" + std::to_string(i), 0, 0).board("b" + std::to_string(i), 0, 0);
+  for (int i = 0; i < 6; ++i)
+    column.cylinder("c" + std::to_string(i), 0, 0).board("b" + std::to_string(i), 0, 0);
   EXPECT_EQ(stackLevels(column.bodies()), 12);
   // The bridge's board rests on two pillars: one chain of 2 below the load.
   EXPECT_EQ(stackLevels(bridge(0, 0.5).bodies()), 2);

@@ -237,8 +237,9 @@ TEST(Planner, APausedOrFinishedSnapshotHoldsTheWholeTree) {
   EXPECT_EQ(static_cast<int>(s->nodes.size()), s->totalNodes);
   expectConsistent(*s);
   p.start();
-  s = p.waitFor([&](const Snapshot& x) { return x.state == RunState::kRunning && x.version > s->version; },
-                kTimeout);
+  s = p.waitFor(
+      [&](const Snapshot& x) { return x.state == RunState::kRunning && x.version > s->version; },
+      kTimeout);
   EXPECT_LE(static_cast<int>(s->nodes.size()), 7);
   p.stop();
   s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);

@@ -242,9 +242,8 @@ TEST_F(WorkbenchAnalysis, SelectingANodeShowsItsConfigurationEverywhere) {
   ui.solverIteration = 0;
   frame();
   EXPECT_EQ(ui.display.source, DisplaySource::kIterate);
-  EXPECT_EQ(ui.display.label.rfind("level-1 re-run of node " + std::to_string(id) +
-                                       " after iteration 0 of ",
-                                   0),
+  EXPECT_EQ(ui.display.label.rfind(
+                "level-1 re-run of node " + std::to_string(id) + " after iteration 0 of ", 0),
             0u)
       << ui.display.label;
   // A candidate picked in the strip is shown again, and the node's replay is dropped.
@@ -277,8 +276,8 @@ TEST_F(WorkbenchAnalysis, TheTreeExportHoldsEveryNodeWhileTheSearchRuns) {
   const std::string path = std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6.yaml";
   wb_ = std::make_unique<Workbench>(scene::loadScene(path), path, o, config);
   wb_->planner().start();
-  const auto running = wb_->planner().waitFor(
-      [](const planner::Snapshot& x) { return x.totalNodes > 30; }, 60);
+  const auto running =
+      wb_->planner().waitFor([](const planner::Snapshot& x) { return x.totalNodes > 30; }, 60);
   ASSERT_GT(running->totalNodes, 30);
   frame();
   ASSERT_EQ(wb_->snapshot().state, planner::RunState::kRunning);

@@ -279,7 +279,8 @@ void inspectorPanel(const PanelContext& c, UiState& ui) {
   // What the viewport, the explain rows' highlights and Simulate refer to.
   {
     const Display& d = ui.display;
-    const std::string shown = "In the viewport: " + d.label + (d.note.empty() ? "" : " (" + d.note + ")");
+    const std::string shown =
+        "In the viewport: " + d.label + (d.note.empty() ? "" : " (" + d.note + ")");
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     textWrappedf("%s", shown.c_str());
     ImGui::PopStyleColor();

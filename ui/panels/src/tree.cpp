@@ -423,8 +423,8 @@ void treePanel(const PanelContext& c, UiState& ui) {
   }
   toolbar(ui, g, static_cast<int>(nodes.size()));
   if (c.snapshot.totalNodes > static_cast<int>(nodes.size()))
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "first %zu of %d nodes while it runs", nodes.size(),
-                       c.snapshot.totalNodes);
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "first %zu of %d nodes while it runs",
+                       nodes.size(), c.snapshot.totalNodes);
   if (ui.treeAsList)
     treeList(c, ui);
   else

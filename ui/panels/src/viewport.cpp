@@ -81,7 +81,7 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
     std::snprintf(line, sizeof line, "%s", d.label.c_str());
   }
   const ImU32 captionColour = d.source == DisplaySource::kIterate ? IM_COL32(120, 220, 255, 255)
-                                                                   : IM_COL32(235, 235, 235, 255);
+                                                                  : IM_COL32(235, 235, 235, 255);
   overlay(ImVec2(origin.x + 8, origin.y + 6), captionColour, line);
   float y = origin.y + 22;
   if (!d.note.empty()) {

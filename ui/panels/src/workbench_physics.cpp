@@ -1,8 +1,9 @@
 // The physics replay (Command::kSimulate): the physics verifier simulates the configuration on
-// display (ui.display: a candidate's end configuration, a node's level-1 one) under gravity on std::async, with copies of the scene and the
-// poses (the planner may be replaced meanwhile), on demand only, so the search is not slowed.
-// The finished report becomes ui.physicsClip, which the timeline plays with the body that moved
-// most highlighted. A new selection drops it, and the explain list's selected row.
+// display (ui.display: a candidate's end configuration, a node's level-1 one) under gravity on
+// std::async, with copies of the scene and the poses (the planner may be replaced meanwhile), on
+// demand only, so the search is not slowed. The finished report becomes ui.physicsClip, which the
+// timeline plays with the body that moved most highlighted. A new selection drops it, and the
+// explain list's selected row.
 #include <chrono>
 #include <cstdio>
 #include <future>

@@ -72,7 +72,8 @@ void Workbench::updateDisplay() {
     ui_.solverScrubbed = false;
   scrubCandidate_ = ui_.selectedCandidate;
   const int n = static_cast<int>(s.candidates.size());
-  const int k = ui_.selectedCandidate >= 0 && ui_.selectedCandidate < n ? ui_.selectedCandidate : -1;
+  const int k =
+      ui_.selectedCandidate >= 0 && ui_.selectedCandidate < n ? ui_.selectedCandidate : -1;
   Display d;
   if (k >= 0) {
     d.source = DisplaySource::kCandidate;
@@ -138,8 +139,8 @@ const std::vector<Pose>& Workbench::shownPoses() const {
     case DisplaySource::kIterate:
       if (ui_.inspection && ui_.inspection->node == d.node) {
         const auto& all = ui_.inspection->level1.iteratePoses;
-        const int i = d.source == DisplaySource::kIterate ? d.iteration
-                                                          : static_cast<int>(all.size()) - 1;
+        const int i =
+            d.source == DisplaySource::kIterate ? d.iteration : static_cast<int>(all.size()) - 1;
         if (i >= 0 && i < static_cast<int>(all.size())) return all[i];
       }
       break;
@@ -164,8 +165,8 @@ std::uint64_t Workbench::displayKey() const {
   if (d.source == DisplaySource::kCandidate && d.candidate >= 0 &&
       d.candidate < static_cast<int>(s.candidates.size()))
     return s.candidates[d.candidate].candidate.stateHash;
-  if ((d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate) &&
-      ui_.inspection && ui_.inspection->node == d.node) {
+  if ((d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate) && ui_.inspection &&
+      ui_.inspection->node == d.node) {
     // A node's end configuration is its best evaluation's final state; each iterate another.
     const std::uint64_t h = ui_.inspection->evaluation.finalState.hash() ^ 0x5bd1e995ull;
     return d.source == DisplaySource::kIterate
@@ -206,11 +207,10 @@ void Workbench::renderViews() {
   const bool sampledBodies = animating && static_cast<int>(sample.bodies.size()) == model.size();
   // A node or an iterate on display is shown unless a clip plays (a paused path clip is the
   // candidate's, not the node's); its physics replay is its own.
-  const bool ofNode = ui_.display.source == DisplaySource::kNode ||
-                      ui_.display.source == DisplaySource::kIterate;
-  const bool clipShown =
-      sampledBodies &&
-      (!ofNode || playback.playing || (clip && clip->source == ClipSource::kPhysics));
+  const bool ofNode =
+      ui_.display.source == DisplaySource::kNode || ui_.display.source == DisplaySource::kIterate;
+  const bool clipShown = sampledBodies && (!ofNode || playback.playing ||
+                                           (clip && clip->source == ClipSource::kPhysics));
   const std::vector<Pose>& poses = clipShown ? sample.bodies : shownPoses();
   std::vector<Pose> robotPoses;
   if (playback.showRobot)

@@ -40,9 +40,9 @@ struct Report {
   double simulatedSeconds = 0.0;  // steps x timeStep, s
   // The step taken, s: Options::timeStep, divided for deep stacks (docs/verify.md).
   double timeStep = 0.0;
-  int stackLevels = 0;  // physics::stackLevels of the input: its deepest chain of resting bodies
-  int steps = 0;                  // integration steps taken
-  double seconds = 0.0;           // wall time of the simulation, s
+  int stackLevels = 0;   // physics::stackLevels of the input: its deepest chain of resting bodies
+  int steps = 0;         // integration steps taken
+  double seconds = 0.0;  // wall time of the simulation, s
 
   bool stands() const { return verdict == Verdict::kStands; }
 };

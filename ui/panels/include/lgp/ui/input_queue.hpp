@@ -40,8 +40,8 @@ class InputQueue {
   int size() const { return static_cast<int>(queue_.size()); }
 
  private:
-  std::vector<QueuedInput> take(bool atPointer, float x, float y, bool* moved,
-                                float* moveX, float* moveY);
+  std::vector<QueuedInput> take(bool atPointer, float x, float y, bool* moved, float* moveX,
+                                float* moveY);
   std::deque<QueuedInput> queue_;
 };
 
