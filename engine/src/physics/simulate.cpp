@@ -127,8 +127,9 @@ constexpr double kResidualThreshold = 1e-8;
 // A chain of resting contacts is as stiff as the solver makes each contact: with a fixed
 // number of iterations per step, a deeper stack sags more per step, and a tall column on
 // offset pieces starts to rock. So the step is divided by ceil(levels / kLevelsPerStep), at
-// most kMaxStepDivision times. Measured on a 60-level column of boards 4 cm off their
-// cylinders' axes (statics: it stands, margin 20 mm): at 1/480 s it fell (1 m at the top), at
+// most kMaxStepDivision times. Measured on the 59-level column of boards 4 cm off their
+// cylinders' axes (test OffsetColumnOf59LevelsStands; statics: it stands): at 1/480 s it fell
+// (1 m at the top), with or without the convex multi-point contacts (below); with them, at
 // 1/960 s the top swayed 24 mm, at 1/1440 s 9.5 mm; 100-object blocks-cup plans (margin 25.5
 // mm) rocked their cups 24-50 mm at 1/480 s, 1.2-5.8 mm at 1/960 s.
 constexpr int kLevelsPerStep = 20;

@@ -96,9 +96,8 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   // While a clip plays or waits before its end, what the picture is (the Workbench draws the
   // clip's frame then, else the end configuration).
   const Clip* clip = ui.clip && !ui.clip->empty() ? ui.clip.get() : nullptr;
-  const bool ofNode = d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate;
   if (clip && (ui.playback.playing || ui.playback.time < clip->duration()) &&
-      (!ofNode || ui.playback.playing || clip->source == ClipSource::kPhysics)) {
+      (!d.ofNode() || ui.playback.playing || clip->source == ClipSource::kPhysics)) {
     const ClipSample sample = sampleClip(*clip, ui.playback.time);
     std::snprintf(line, sizeof line, "%s at %.2f s%s%s", clipSourceName(clip->source),
                   ui.playback.time, sample.phase >= 0 ? ": " : "",

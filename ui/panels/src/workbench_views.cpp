@@ -165,8 +165,7 @@ std::uint64_t Workbench::displayKey() const {
   if (d.source == DisplaySource::kCandidate && d.candidate >= 0 &&
       d.candidate < static_cast<int>(s.candidates.size()))
     return s.candidates[d.candidate].candidate.stateHash;
-  if ((d.source == DisplaySource::kNode || d.source == DisplaySource::kIterate) && ui_.inspection &&
-      ui_.inspection->node == d.node) {
+  if (d.ofNode() && ui_.inspection && ui_.inspection->node == d.node) {
     // A node's end configuration is its best evaluation's final state; each iterate another.
     const std::uint64_t h = ui_.inspection->evaluation.finalState.hash() ^ 0x5bd1e995ull;
     return d.source == DisplaySource::kIterate
@@ -207,8 +206,7 @@ void Workbench::renderViews() {
   const bool sampledBodies = animating && static_cast<int>(sample.bodies.size()) == model.size();
   // A node or an iterate on display is shown unless a clip plays (a paused path clip is the
   // candidate's, not the node's); its physics replay is its own.
-  const bool ofNode =
-      ui_.display.source == DisplaySource::kNode || ui_.display.source == DisplaySource::kIterate;
+  const bool ofNode = ui_.display.ofNode();
   const bool clipShown = sampledBodies && (!ofNode || playback.playing ||
                                            (clip && clip->source == ClipSource::kPhysics));
   const std::vector<Pose>& poses = clipShown ? sample.bodies : shownPoses();

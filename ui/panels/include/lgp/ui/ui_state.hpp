@@ -111,6 +111,12 @@ struct Display {
   int iteration = -1;  // kIterate
   std::string label;   // "candidate #2", "node 17", "node 17 after iteration 4 of 9", ...
   std::string note;    // why a selected node is not shown yet ("solving node 17 ..."), or ""
+
+  /// A node's configuration (or an iterate of it): shown even while the candidate's path clip
+  /// waits paused mid-way; only playing, or the node's own physics replay, replaces it.
+  bool ofNode() const {
+    return source == DisplaySource::kNode || source == DisplaySource::kIterate;
+  }
 };
 
 /// The Solver panel's tabs.
