@@ -49,6 +49,9 @@ struct Args {
   std::string framesDir;  // --frames DIR: the animation as numbered PNGs
   std::string video;      // --video OUT.mp4
   int fps = 30;
+  std::string camera;  // --camera VIEW ("" the default)
+  bool follow = false, trails = false, noCaption = false;
+  std::string hold;     // --hold SECONDS ("" the default)
   int objects = 0;      // > 0: generate a problem instead of loading SCENE
   std::string time;     // headless: seconds into the best candidate's clip ("" none)
   std::string seconds;  // window: Run's wall-clock budget ("" the default)
@@ -148,9 +151,10 @@ void checkFlags(const Args& a, const CLI::App& app) {
       throw lgp::InputError("--bench-frames", "a positive number of frames is expected, got " +
                                                   std::to_string(a.benchFrames));
     rejectIn(app, "has no effect with --bench-frames (it measures frames and writes nothing)",
-             {"--headless", "--snapshot", "--rollouts", "--mode", "--no-bound-stop", "--select",
-              "--panel", "--frame-count", "--frames", "--video", "--fps", "--export", "--run",
-              "--play", "--timings", "--time"});
+             {"--headless", "--snapshot",    "--rollouts", "--mode",  "--no-bound-stop", "--select",
+              "--panel",    "--frame-count", "--frames",   "--video", "--fps",           "--export",
+              "--run",      "--play",        "--timings",  "--time",  "--camera",        "--follow",
+              "--trails",   "--no-caption",  "--hold"});
     if (app.count("--objects") > 0) {
       if (a.objects < 1 || a.objects > 1000)
         throw lgp::InputError("--objects",
@@ -174,11 +178,15 @@ void checkFlags(const Args& a, const CLI::App& app) {
       throw lgp::InputError("--fps", "has no effect without --frames or --video");
     if (app.count("--time") > 0 && a.snapshot.empty())
       throw lgp::InputError("--time", "has no effect without --snapshot (the moment it shows)");
+    if (app.count("--follow") > 0 && a.framesDir.empty() && a.video.empty())
+      throw lgp::InputError("--follow", "has no effect without --frames or --video");
+    if (app.count("--hold") > 0 && a.video.empty())
+      throw lgp::InputError("--hold", "has no effect without --video");
     return;
   }
-  rejectIn(
-      app, "only with --headless",
-      {"--snapshot", "--time", "--frames", "--video", "--fps", "--select", "--panel", "--timings"});
+  rejectIn(app, "only with --headless",
+           {"--snapshot", "--time", "--frames", "--video", "--fps", "--select", "--panel",
+            "--timings", "--camera", "--follow", "--trails", "--no-caption", "--hold"});
   if (app.count("--frame-count") > 0 && a.frames < 1)
     throw lgp::InputError("--frame-count",
                           "the window closes after N >= 1 frames, got " + std::to_string(a.frames));
@@ -203,7 +211,11 @@ int run(const Args& a, const CLI::App& app) {
   int width = 0, height = 0;
   parseSize(a.size, &width, &height);
   lgp::ui::PanelSet panels;
-  if (!lgp::ui::parsePanelSet(a.panel, &panels))
+  // An animation without --panel is the viewport alone (a slide's video); else the whole UI.
+  const std::string panel = app.count("--panel") == 0 && (!a.video.empty() || !a.framesDir.empty())
+                                ? "viewport"
+                                : a.panel;
+  if (!lgp::ui::parsePanelSet(panel, &panels))
     throw lgp::InputError("--panel",
                           "all, viewport, tree or candidates expected, got '" + a.panel + "'");
   if (a.threads < 0 || a.threads > lgp::search::kMaxThreads)
@@ -255,6 +267,21 @@ int run(const Args& a, const CLI::App& app) {
     h.framesDir = a.framesDir;
     h.video = a.video;
     h.fps = a.fps;
+    if (!a.camera.empty()) {
+      lgp::ui::CameraView view;
+      std::string why;
+      if (!lgp::ui::parseCameraView(a.camera, &view, &why)) throw lgp::InputError("--camera", why);
+      h.camera = view;
+    }
+    h.follow = a.follow;
+    h.trails = a.trails;
+    h.caption = !a.noCaption;
+    if (!a.hold.empty()) {
+      double v = 0;
+      if (!decimal(a.hold, &v) || !(v >= 0 && v <= 60))
+        throw lgp::InputError("--hold", "seconds in 0..60 expected, got '" + a.hold + "'");
+      h.holdSeconds = v;
+    }
     if (!a.time.empty()) h.time = parseTime(a.time);
     return lgp::ui::runHeadless(h);
   }
@@ -322,10 +349,20 @@ int main(int argc, char** argv) {
   a.framesFlag = app.add_option("--frame-count", a.frames,
                                 "Frames to draw: headless >= 3 (default 3); window: close after N");
   app.add_option("--frames", a.framesDir,
-                 "Headless: write the selected candidate's animation as DIR/frame-NNNNN.png");
+                 "Headless: write the selected candidate's animation as DIR/frame-NNNNN.png "
+                 "(the viewport alone unless --panel)");
   app.add_option("--video", a.video,
-                 "Headless: encode the selected candidate's animation into OUT.mp4 (H.264)");
+                 "Headless: encode the selected candidate's animation into OUT.mp4 (H.264; the "
+                 "viewport alone unless --panel)");
   app.add_option("--fps", a.fps, "With --frames / --video: frames per second (default 30)");
+  app.add_option("--camera", a.camera,
+                 "Headless: workspace, tower or scene[:front|back|left|right|top|three-quarter], "
+                 "or AZ,EL,DIST,X,Y,Z (default: the workspace for --frames / --video)");
+  app.add_flag("--follow", a.follow, "With --frames / --video: the camera follows the hand");
+  app.add_flag("--trails", a.trails, "Headless: draw the hand's and the moved bodies' paths");
+  app.add_flag("--no-caption", a.noCaption, "Headless: no caption lines over the viewport");
+  app.add_option("--hold", a.hold,
+                 "With --video: seconds the last frame is held (default 1, 0..60)");
   app.add_option("--export", a.exportDir,
                  "Directory for exports (Ctrl+E; headless: written after the snapshot)");
   app.add_flag("--run", a.run, "Window: start the search at once");

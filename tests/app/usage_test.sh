@@ -133,7 +133,8 @@ case $case in
     refused --seed "only for --objects" --bench-frames 5 "$tower6" --seed 3
     for f in "--snapshot $work/x.png" "--rollouts 5" "--mode mcts" "--select 2" "--panel tree" \
              "--frame-count 4" "--frames $work/f" "--video $work/v.mp4" "--fps 10" \
-             "--export $work" --run --play --timings "--time 1" --headless --no-bound-stop; do
+             "--export $work" --run --play --timings "--time 1" --headless --no-bound-stop \
+             "--camera top" --follow --trails --no-caption "--hold 2"; do
       # shellcheck disable=SC2086
       refused "${f%% *}" "has no effect with --bench-frames" --bench-frames 5 --objects 3 $f
     done
@@ -152,8 +153,21 @@ case $case in
       --snapshot "$work/x.png" --fps 10
     refused --time "has no effect without --snapshot" --headless "$tower6" \
       --frames "$work/f" --time 1
+    refused --follow "has no effect without --frames or --video" --headless "$tower6" \
+      --snapshot "$work/x.png" --follow
+    refused --hold "has no effect without --video" --headless "$tower6" \
+      --frames "$work/f" --hold 2
+    refused --hold "seconds in 0..60 expected, got '61'" --headless "$tower6" \
+      --video "$work/v.mp4" --hold 61
+    refused --camera "the direction after ':' must be three-quarter, front, back, left, right or top, got 'below'" \
+      --headless "$tower6" --snapshot "$work/x.png" --camera tower:below
+    refused --camera "the elevation EL must be in -89..89 degrees" --headless "$tower6" \
+      --snapshot "$work/x.png" --camera 0,90,2,0,0,0
+    refused --trails "has no effect without the viewport" --headless "$tower6" \
+      --snapshot "$work/x.png" --panel tree --trails
     for f in "--snapshot $work/x.png" "--time 1" "--frames $work/f" "--video $work/v.mp4" \
-             "--fps 10" "--select 2" "--panel tree" --timings; do
+             "--fps 10" "--select 2" "--panel tree" --timings "--camera top" --follow --trails \
+             --no-caption "--hold 1"; do
       # shellcheck disable=SC2086
       DISPLAY= WAYLAND_DISPLAY= refused "${f%% *}" "only with --headless" "$tower6" $f
     done

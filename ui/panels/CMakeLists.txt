@@ -7,6 +7,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 
 add_library(lgp_ui STATIC
   src/badge_draw.cpp
+  src/camera_view.cpp
   src/candidates.cpp
   src/clip.cpp
   src/clip_physics.cpp

@@ -2,6 +2,7 @@
 # golden, smoke and export tests skip with a message where no EGL context can be created.
 # Goldens: tests/golden/workbench_*.png; LGP_UPDATE_GOLDENS=1 rewrites them (docs/workbench.md).
 lgp_add_test(panels_test
+  camera_view_test.cpp
   clip_physics_test.cpp
   clip_test.cpp
   explain_test.cpp

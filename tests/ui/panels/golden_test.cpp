@@ -3,6 +3,7 @@
 // Update: LGP_UPDATE_GOLDENS=1 ctest -R WorkbenchGolden, review the PNGs, commit them.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "lgp/render/context.hpp"
@@ -70,6 +71,21 @@ TEST_F(WorkbenchGolden, PathAtStartGraspAndEnd) {
   ASSERT_EQ(past.notes.size(), 1u);
   EXPECT_NE(past.notes[0].find("past the end of the clip"), std::string::npos) << past.notes[0];
   EXPECT_EQ(test::compareImages(past.image, end.image, 0).differingFraction, 0.0);
+}
+
+// A slide video's last frame (issue 23 item 6): the viewport alone, no title bar, no caption,
+// the plan's workspace framed, the trails on.
+TEST_F(WorkbenchGolden, VideoEndFramesTheWorkspace) {
+  HeadlessOptions o = options(PanelSet::kViewport, 320, 180);
+  o.framesDir = (std::filesystem::temp_directory_path() / "lgp_golden_video_frames").string();
+  std::filesystem::remove_all(o.framesDir);
+  o.fps = 2;
+  o.caption = false;
+  o.trails = true;
+  const HeadlessResult r = renderHeadless(o);
+  ASSERT_EQ(r.animationSource, "path (level 3)");
+  EXPECT_TRUE(test::matchesGolden(r.image, "workbench_video_end.png"));
+  std::filesystem::remove_all(o.framesDir);
 }
 
 TEST_F(WorkbenchGolden, CandidatesStrip) {

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "lgp/render/draw_list.hpp"
 
@@ -129,6 +131,51 @@ TEST(Camera, CentreOnKeepsViewDirection) {
   c.centreOn({1.f, 2.f, 0.5f});
   EXPECT_EQ(c.target, Eigen::Vector3f(1.f, 2.f, 0.5f));
   EXPECT_NEAR((c.eye() - c.target - dir).norm(), 0.f, 1e-5f);
+}
+
+// fit(): every point inside the margin, the tightest such view (a point touches the margin on
+// the limiting axis), centred, the direction kept; for several directions and aspects.
+TEST(Camera, FitIsTightCentredAndKeepsTheDirection) {
+  const std::vector<Eigen::Vector3f> points = {
+      {0.2f, -0.3f, 0.f}, {1.4f, 0.5f, 0.1f}, {0.9f, -0.1f, 1.3f}, {0.3f, 0.6f, 0.4f}};
+  for (const float aspect : {16.f / 9.f, 1.f, 0.5f}) {
+    for (const float azimuth : {-0.75f, 0.f, 2.f}) {
+      for (const float elevation : {0.1f, 0.6f, 1.4f}) {
+        Camera c;
+        c.azimuth = azimuth;
+        c.elevation = elevation;
+        c.fit(points, aspect, 0.1f);
+        EXPECT_FLOAT_EQ(c.azimuth, azimuth);
+        EXPECT_FLOAT_EQ(c.elevation, elevation);
+        const int h = 480, w = static_cast<int>(std::lround(480 * aspect));
+        float lo[2] = {1e9f, 1e9f}, hi[2] = {-1e9f, -1e9f};
+        for (const Eigen::Vector3f& p : points) {
+          const Eigen::Vector3f q = c.project(p, w, h);
+          ASSERT_GT(q.z(), -1.f);
+          ASSERT_LT(q.z(), 1.f);
+          // In normalized coordinates of the half-extent: within [-0.9, 0.9].
+          const float nx = 2.f * q.x() / static_cast<float>(w) - 1.f;
+          const float ny = 2.f * q.y() / static_cast<float>(h) - 1.f;
+          EXPECT_LE(std::abs(nx), 0.9f + 1e-3f) << aspect << " " << azimuth << " " << elevation;
+          EXPECT_LE(std::abs(ny), 0.9f + 1e-3f) << aspect << " " << azimuth << " " << elevation;
+          lo[0] = std::min(lo[0], nx);
+          hi[0] = std::max(hi[0], nx);
+          lo[1] = std::min(lo[1], ny);
+          hi[1] = std::max(hi[1], ny);
+        }
+        // Tight: the limiting axis reaches the margin; centred: symmetric on both axes.
+        EXPECT_NEAR(std::max({-lo[0], hi[0], -lo[1], hi[1]}), 0.9f, 0.01f)
+            << aspect << " " << azimuth << " " << elevation;
+        EXPECT_NEAR(lo[0] + hi[0], 0.f, 0.02f) << aspect << " " << azimuth << " " << elevation;
+        EXPECT_NEAR(lo[1] + hi[1], 0.f, 0.02f) << aspect << " " << azimuth << " " << elevation;
+      }
+    }
+  }
+  Camera unchanged;
+  const Camera before = unchanged;
+  unchanged.fit({}, 1.f);
+  EXPECT_EQ(unchanged.target, before.target);
+  EXPECT_EQ(unchanged.distance, before.distance);
 }
 
 TEST(Camera, FrameFitsTheSceneInView) {

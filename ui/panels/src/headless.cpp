@@ -69,9 +69,23 @@ void writeAnimation(const HeadlessOptions& o, Workbench& wb, render::Framebuffer
   }
   if (!o.framesDir.empty()) std::filesystem::create_directories(o.framesDir);
   Playback& play = wb.ui().playback;
+  // The follow eases by the video's frame time (the playback's would ease by the frames drawn).
+  play.follow = false;
+  const bool follow = o.follow && static_cast<int>(clip->hand.size()) == clip->numFrames();
+  if (o.follow && !follow)
+    r->notes.push_back(std::string("--follow: the ") + clipSourceName(clip->source) +
+                       " has no hand to follow; the camera stays");
+  Eigen::Vector3f followed =
+      follow ? Eigen::Vector3f(clip->hand.front().pos.cast<float>()) : Eigen::Vector3f::Zero();
+  const float ease = static_cast<float>(1.0 - std::exp(-1.0 / (o.fps * kFollowSeconds)));
+  render::Image last;
   for (int k = 0; k < n; ++k) {
     play.playing = false;
     play.time = std::min(clip->duration(), static_cast<double>(k) / o.fps);
+    if (follow) {
+      followed += ease * (sampleClip(*clip, play.time).hand.pos.cast<float>() - followed);
+      wb.ui().camera.target = followed;
+    }
     // Two frames per time: the first renders the viewport at the new time, the second shows
     // it settled in every panel (the timeline's cursor, the plots).
     for (int f = 0; f < 2; ++f) {
@@ -85,9 +99,15 @@ void writeAnimation(const HeadlessOptions& o, Workbench& wb, render::Framebuffer
       render::writePng((std::filesystem::path(o.framesDir) / name).string(), img);
     }
     if (video) video->add(img);
-    if (k == n - 1) r->image = img;
+    if (k == n - 1) last = img;
   }
-  if (video) video->finish();
+  // The finished construction held, so a slide's video does not end on the last motion.
+  if (video) {
+    r->holdFrames = static_cast<int>(std::lround(o.holdSeconds * o.fps));
+    for (int k = 0; k < r->holdFrames; ++k) video->add(last);
+    video->finish();
+  }
+  r->image = std::move(last);
   r->animationFrames = n;
   r->animationSource = clipSourceName(clip->source);
 }
@@ -107,6 +127,15 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   const bool animate = !o.framesDir.empty() || !o.video.empty();
   if (o.fps < 1 || o.fps > 120)
     throw InputError("--fps", "frames per second in 1..120 expected, got " + std::to_string(o.fps));
+  if (!(o.holdSeconds >= 0 && o.holdSeconds <= 60))
+    throw InputError("--hold", "seconds in 0..60 expected");
+  if ((o.camera || o.follow || o.trails || !o.caption) && o.panels != PanelSet::kAll &&
+      o.panels != PanelSet::kViewport)
+    throw InputError(o.camera   ? "--camera"
+                     : o.follow ? "--follow"
+                     : o.trails ? "--trails"
+                                : "--no-caption",
+                     "has no effect without the viewport (--panel all or viewport)");
   checkOutputFile(o.video, "--video");
   checkOutputDir(o.framesDir, "--frames", MissingDir::kCreate);
   checkOutputDir(o.exportDir, "--export", MissingDir::kReject);
@@ -134,6 +163,8 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   config.exportDir = o.exportDir.empty() ? "." : o.exportDir;
   Workbench wb(std::move(scene), o.scenePath, po, config);
   wb.ui().showTimings = o.timings;  // measured times would make the PNG differ per run
+  wb.ui().viewportCaption = o.caption;
+  wb.ui().playback.trails = o.trails;
   if (o.rollouts > 0) {
     wb.planner().start();
     auto done = [](const planner::Snapshot& s) {
@@ -178,6 +209,18 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
   HeadlessResult r;
   target.bind();
   wb.frame(in);  // builds the selected candidate's clip
+  // The camera: the one asked for, else for an animation the plan's workspace, fitted to the
+  // viewport's aspect (the panel sized it in the frame above).
+  if (const std::optional<CameraView> view = o.camera  ? o.camera
+                                             : animate ? std::optional<CameraView>(CameraView{})
+                                                       : std::nullopt) {
+    UiState& ui = wb.ui();
+    const float aspect = ui.viewportWidth > 0 && ui.viewportHeight > 0
+                             ? static_cast<float>(ui.viewportWidth) / ui.viewportHeight
+                             : static_cast<float>(o.width) / o.height;
+    ui.camera = cameraFor(*view, wb.framingPoints(view->frame), aspect);
+    ui.cameraFrameRequested = false;
+  }
   if (o.time) {
     const std::shared_ptr<const Clip>& clip = wb.ui().pathClip;
     const int best = wb.ui().selectedCandidate;
@@ -215,6 +258,8 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
     r.exportedCommand = wb.ui().exportedCommand;
   }
   if (animate) writeAnimation(o, wb, target, in, &r);
+  r.camera = wb.ui().camera;
+  r.itemRects = wb.ui().itemRects;
   r.iterations = wb.snapshot().counters.iterations;
   r.nodes = wb.snapshot().totalNodes;
   r.best = bestScoreText(wb.snapshot());
@@ -237,8 +282,9 @@ int runHeadless(const HeadlessOptions& o) {
     std::printf("wrote %d frames of the %s into %s (%d fps)\n", r.animationFrames,
                 r.animationSource.c_str(), o.framesDir.c_str(), o.fps);
   if (!o.video.empty())
-    std::printf("wrote %s (%d frames of the %s, %d fps, %s)\n", o.video.c_str(), r.animationFrames,
-                r.animationSource.c_str(), o.fps, r.videoCodec.c_str());
+    std::printf("wrote %s (%d frames of the %s and %d of its end held, %d fps, %s)\n",
+                o.video.c_str(), r.animationFrames, r.animationSource.c_str(), r.holdFrames, o.fps,
+                r.videoCodec.c_str());
   if (o.snapshot.empty()) return 0;
   render::writePng(o.snapshot, r.image);
   std::printf("wrote %s (%dx%d, %d iterations, %d nodes, best r - f %s)\n", o.snapshot.c_str(),

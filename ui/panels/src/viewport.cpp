@@ -20,7 +20,9 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
                                      ImGuiWindowFlags_NoScrollWithMouse |
                                      // the image covers it: one full fill less for the
                                      // software rasterizer
-                                     ImGuiWindowFlags_NoBackground);
+                                     ImGuiWindowFlags_NoBackground |
+                                     // the viewport alone is a picture, not a window
+                                     (ui.viewportAlone ? ImGuiWindowFlags_NoTitleBar : 0));
   ImGui::PopStyleVar();
   if (!open) {
     ImGui::End();
@@ -62,6 +64,10 @@ void viewportPanel(const PanelContext& c, UiState& ui) {
   }
 
   // Overlay: what is shown, and the body under the mouse.
+  if (!ui.viewportCaption) {
+    ImGui::End();
+    return;
+  }
   const planner::Snapshot& s = c.snapshot;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   // Each line of the overlay elided to the picture's width.

@@ -55,6 +55,7 @@ Workbench::Workbench(scene::Scene scene, std::string scenePath, const planner::O
   damage_ = std::make_unique<DrawDamage>();
   ui_.options = options_.search;
   ui_.exportDir = config_.exportDir;
+  ui_.viewportAlone = config_.panels == PanelSet::kViewport;
   replacePlanner(std::move(scene), std::move(scenePath));
 }
 

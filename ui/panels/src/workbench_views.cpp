@@ -185,6 +185,99 @@ std::vector<Pose> robotAt(const planner::SceneModel& model, const VecX& q) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3f> Workbench::framingPoints(CameraView::Frame frame) {
+  const planner::Snapshot& s = *snapshot_;
+  const planner::SceneModel& model = *s.model;
+  const MeshLookup lookup = [this](const std::string& f) { return meshId(f); };
+  const int n = model.size();
+  const std::vector<Pose>& end = shownPoses();
+  const Clip* clip = ui_.clip && !ui_.clip->empty() && ui_.clip->source != ClipSource::kPhysics
+                         ? ui_.clip.get()
+                         : nullptr;
+  auto listAt = [&](const std::vector<Pose>& poses) {
+    render::DrawList list = sceneDrawList(model, poses, SceneDrawOptions{}, lookup);
+    for (const auto& m : meshes_) list.meshes.push_back(m.get());
+    return list;
+  };
+  const render::DrawList endList = listAt(end);
+  std::vector<Eigen::Vector3f> points;
+  auto body = [n](const render::DrawItem& item) { return item.id >= 0 && item.id < n; };
+  if (frame == CameraView::Frame::kScene) {
+    addItemCorners(endList, body, &points);
+    return points;
+  }
+  std::vector<char> keep(n, 0);
+  for (int i = 0; i < n && i < static_cast<int>(end.size()); ++i)
+    keep[i] = (end[i].pos - model.initialPoses[i].pos).norm() > 1e-4 ||
+              end[i].rot.angularDistance(model.initialPoses[i].rot) > 1e-4;
+  if (clip)
+    for (int b : clip->movedBodies)
+      if (b >= 0 && b < n) keep[b] = 1;
+  if (std::find(keep.begin(), keep.end(), 1) == keep.end()) {  // nothing moves: the scene
+    addItemCorners(endList, body, &points);
+    return points;
+  }
+  // What the moved bodies end on (a board or cylinder left where it was, not a table, which
+  // spans the scene): its top within 2 cm below a moved body's bottom, overlapping it in x and y.
+  std::vector<render::Bounds> bounds(n);
+  for (const render::DrawItem& item : endList.items) {
+    if (!body(item)) continue;
+    render::DrawList one;
+    one.items = {item};
+    one.meshes = endList.meshes;
+    const render::Bounds b = one.bounds();
+    bounds[item.id].extend(b.min);
+    bounds[item.id].extend(b.max);
+  }
+  std::vector<char> support(n, 0);
+  for (int i = 0; i < n; ++i) {
+    if (!keep[i] || bounds[i].empty()) continue;
+    for (int j = 0; j < n; ++j) {
+      const render::Bounds& a = bounds[i];
+      const render::Bounds& u = bounds[j];
+      if (keep[j] || u.empty() || model.bodies[j].kind == "table") continue;
+      const bool over = a.min.x() < u.max.x() && u.min.x() < a.max.x() && a.min.y() < u.max.y() &&
+                        u.min.y() < a.max.y();
+      if (over && u.max.z() > a.min.z() - 0.02f && u.max.z() < a.min.z() + 0.01f) support[j] = 1;
+    }
+  }
+  auto kept = [&](const std::vector<char>& which) {
+    return [&, which](const render::DrawItem& item) { return body(item) && which[item.id]; };
+  };
+  addItemCorners(endList, kept(support), &points);
+  if (frame == CameraView::Frame::kTower) {
+    addItemCorners(endList, kept(keep), &points);
+    return points;
+  }
+  // The workspace: the moved bodies along the clip (about 80 frames and every keyframe) and the
+  // hand there (a 4 cm cube around it; the robot's arm and base may leave the picture, the
+  // construction does not); without a clip, where the moved bodies start and end.
+  if (clip && static_cast<int>(clip->bodies.size()) == clip->numFrames()) {
+    const int count = clip->numFrames();
+    const int step = std::max(1, count / 80);
+    std::vector<char> sampled(count, 0);
+    for (int f = 0; f < count; f += step) sampled[f] = 1;
+    for (int f : clip->keyframes)
+      if (f >= 0 && f < count) sampled[f] = 1;
+    sampled.back() = 1;  // count >= 1: the clip is not empty
+    const bool hand = static_cast<int>(clip->hand.size()) == count;
+    for (int f = 0; f < count; ++f) {
+      if (!sampled[f]) continue;
+      addItemCorners(listAt(clip->bodies[f]), kept(keep), &points);
+      if (!hand) continue;
+      const Eigen::Vector3f h = clip->hand[f].pos.cast<float>();
+      for (int corner = 0; corner < 8; ++corner)
+        points.push_back(h + 0.04f * Eigen::Vector3f(corner & 1 ? 1.f : -1.f,
+                                                     corner & 2 ? 1.f : -1.f,
+                                                     corner & 4 ? 1.f : -1.f));
+    }
+  } else {
+    addItemCorners(listAt(model.initialPoses), kept(keep), &points);
+    addItemCorners(endList, kept(keep), &points);
+  }
+  return points;
+}
+
 void Workbench::renderViews() {
   const planner::Snapshot& s = *snapshot_;
   const MeshLookup lookup = [this](const std::string& f) { return meshId(f); };
@@ -256,8 +349,7 @@ void Workbench::renderViews() {
     ui_.camera.frame(viewportList_);
     ui_.cameraFrameRequested = false;
   }
-  // Follow: the camera's target eases towards the hand (a time constant of a quarter second,
-  // so a grasp's small moves do not shake the view), then stays on it.
+  // Follow: the camera's target eases towards the hand (kFollowSeconds), then stays on it.
   if (clip && playback.follow && static_cast<int>(clip->hand.size()) == clip->numFrames()) {
     const Eigen::Vector3f goal = sample.hand.pos.cast<float>();
     const Eigen::Vector3f d = goal - ui_.camera.target;
@@ -265,7 +357,7 @@ void Workbench::renderViews() {
     if (d.norm() < 1e-4f)
       ui_.camera.target = goal;
     else
-      ui_.camera.target += (1.f - std::exp(-dt / 0.25f)) * d;
+      ui_.camera.target += (1.f - std::exp(-dt / static_cast<float>(kFollowSeconds))) * d;
   }
   // Picking uses last frame's mouse position and click, in viewport pixels.
   const int w = ui_.viewportWidth > 0 ? ui_.viewportWidth : viewport_->width();

@@ -34,6 +34,54 @@ void Camera::frame(const DrawList& scene, float aspect) {
   distance = 1.15f * radius / std::sin(halfFov);
 }
 
+void Camera::fit(const std::vector<Eigen::Vector3f>& points, float aspect, float margin) {
+  if (points.empty()) return;
+  const Eigen::Matrix4f V = view();
+  const Eigen::Vector3f right = V.block<1, 3>(0, 0).transpose();
+  const Eigen::Vector3f up = V.block<1, 3>(1, 0).transpose();
+  const Eigen::Vector3f back = V.block<1, 3>(2, 0).transpose();  // from the target to the eye
+  const float m = std::clamp(margin, 0.f, 0.9f);
+  const float tanY = std::tan(0.5f * fovy) * (1.f - m);
+  const float tanX = std::tan(0.5f * fovy) * std::max(aspect, 1e-3f) * (1.f - m);
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const Eigen::Vector3f& p : points) centre += p;
+  target = centre / static_cast<float>(points.size());
+  // A point p (relative to the target) is at depth distance - p.back and lateral offsets p.right,
+  // p.up: inside the frustum when |p.right| <= tanX * depth and |p.up| <= tanY * depth. The
+  // smallest distance with every point inside, then the target moved so the projection's extreme
+  // angles are symmetric; a few rounds settle both (each moves the other only slightly).
+  for (int round = 0; round < 16; ++round) {
+    float need = znear;
+    for (const Eigen::Vector3f& q : points) {
+      const Eigen::Vector3f p = q - target;
+      const float along = p.dot(back);
+      need = std::max({need, std::abs(p.dot(right)) / tanX + along,
+                       std::abs(p.dot(up)) / tanY + along, along + 2.f * znear});
+    }
+    distance = need;
+    float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
+    for (const Eigen::Vector3f& q : points) {
+      const Eigen::Vector3f p = q - target;
+      const float depth = distance - p.dot(back);
+      const float sx = p.dot(right) / depth, sy = p.dot(up) / depth;
+      lo[0] = std::min(lo[0], sx);
+      hi[0] = std::max(hi[0], sx);
+      lo[1] = std::min(lo[1], sy);
+      hi[1] = std::max(hi[1], sy);
+    }
+    // Shift the target sideways by the centre of the projected extent, at the target's depth.
+    target += distance * (0.5f * (lo[0] + hi[0]) * right + 0.5f * (lo[1] + hi[1]) * up);
+  }
+  float need = znear;
+  for (const Eigen::Vector3f& q : points) {
+    const Eigen::Vector3f p = q - target;
+    const float along = p.dot(back);
+    need = std::max({need, std::abs(p.dot(right)) / tanX + along,
+                     std::abs(p.dot(up)) / tanY + along, along + 2.f * znear});
+  }
+  distance = need;
+}
+
 void Camera::centreOn(const Eigen::Vector3f& point) { target = point; }
 
 void Camera::orbit(double dxPixels, double dyPixels) {

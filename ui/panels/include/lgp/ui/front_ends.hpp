@@ -4,6 +4,7 @@
 // drawn and the last frame is written as a PNG.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +13,9 @@
 #include "lgp/render/image.hpp"
 #include "lgp/scene/scene.hpp"
 #include "lgp/search/mcts.hpp"
+#include "lgp/ui/camera_view.hpp"
 #include "lgp/ui/layout.hpp"
+#include "lgp/ui/ui_state.hpp"
 
 namespace lgp::ui {
 
@@ -40,6 +43,13 @@ struct HeadlessOptions {
   std::string framesDir;
   std::string video;
   int fps = 30;  // 1..120
+  // Where the viewport looks from (parseCameraView). Unset: the workbench's camera (the scene
+  // framed) for a snapshot, the plan's workspace for --frames / --video.
+  std::optional<CameraView> camera;
+  bool follow = false;     // the animation's camera follows the hand (kFollowSeconds)
+  bool trails = false;     // the hand's and the moved bodies' paths drawn
+  bool caption = true;     // the viewport's caption lines over the picture
+  double holdSeconds = 1;  // the video shows its last frame this long more (0..60)
 };
 
 /// What a headless run drew.
@@ -55,9 +65,12 @@ struct HeadlessResult {
   double clipDuration = -1;
   std::vector<double> keyframeTimes;
   std::vector<std::string> notes;  // said on stderr by runHeadless ("--time 40 is past the end")
-  int animationFrames = 0;         // frames written to framesDir / video
+  int animationFrames = 0;         // frames of the clip written to framesDir / video
+  int holdFrames = 0;              // the video's copies of the last frame after them
   std::string animationSource;     // clipSourceName of what was animated
   std::string videoCodec;          // the encoder used for `video`
+  render::Camera camera;           // the viewport's camera in the last frame
+  std::map<std::string, ItemRect> itemRects;  // UiState::itemRects of the last frame
 };
 
 /// Renders headless without writing the snapshot (the PNG is image): for tests. Throws as

@@ -132,6 +132,10 @@ struct ItemRect {
 /// The timeline's state (issue 12): what plays, where, how. The Workbench builds the clip from
 /// the selected candidate (level 3's path, else level 2's keyframes) or from a physics replay
 /// and keeps `time` inside it.
+/// Time constant of the camera's follow: its target closes 63 % of the way to the hand in this
+/// many seconds, so a grasp's small moves do not shake the view.
+inline constexpr double kFollowSeconds = 0.25;
+
 struct Playback {
   double time = 0;  // seconds into the clip
   bool playing = false;
@@ -139,7 +143,7 @@ struct Playback {
   bool loop = true;
   bool showRobot = true;             // draw the robot in the viewport and the thumbnails
   bool trails = false;               // the hand's and the moved objects' paths
-  bool follow = false;               // the camera follows the hand
+  bool follow = false;               // the camera follows the hand (kFollowSeconds)
   bool markers = true;               // witness segments of the closest pairs at the current frame
   bool physicsRequested = false;     // the panel asked for the physics replay of the candidate
   bool showPhysics = false;          // the timeline plays the physics replay instead of the path
@@ -210,7 +214,11 @@ struct UiState {
   // --- Viewport ----------------------------------------------------------------------------------
   Display display;  // what the viewport shows when no clip plays (set every frame)
   render::Camera camera;
-  bool cameraFrameRequested = true;            // fit the camera to the scene on the next frame
+  bool cameraFrameRequested = true;  // fit the camera to the scene on the next frame
+  // The viewport is the whole picture (--panel viewport: slides, videos): no title bar. And
+  // whether it writes its caption lines over the picture (--no-caption: none).
+  bool viewportAlone = false;
+  bool viewportCaption = true;
   std::string hoveredBody;                     // name under the mouse in the viewport
   std::array<float, 2> viewportMouse{-1, -1};  // mouse in viewport pixels, -1: not over it
   bool viewportClicked = false;                // a click (no drag) this frame: pick

@@ -29,6 +29,7 @@
 #include "lgp/render/image.hpp"
 #include "lgp/render/renderer.hpp"
 #include "lgp/scene/scene.hpp"
+#include "lgp/ui/camera_view.hpp"
 #include "lgp/ui/layout.hpp"
 #include "lgp/ui/level_badges.hpp"
 #include "lgp/ui/text_audit.hpp"
@@ -133,6 +134,13 @@ class Workbench {
   std::string exportStem() const;
   /// The scene with the planner options in effect, as the scene file the export writes.
   scene::Scene sceneWithOptions() const;
+  /// World points (corners of bounding boxes) of what `frame` shows for the configuration on
+  /// display (ui().display) and the selected candidate's clip: the camera fits them
+  /// (cameraFor). kWorkspace: the bodies the plan moves at sampled frames of the clip and the
+  /// hand there (without a clip: the moved bodies where they start and end); kTower: the moved
+  /// bodies where they end; both with what those end on (not a table). kScene, and a plan that
+  /// moves nothing: every body. Needs a frame drawn first.
+  std::vector<Eigen::Vector3f> framingPoints(CameraView::Frame frame);
   /// Waits for a pending level-1 re-run (headless and tests).
   void finishInspection();
   /// Waits for a pending physics replay (Command::kSimulate) and shows it (headless and tests).

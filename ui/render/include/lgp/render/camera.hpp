@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace lgp::render {
 
@@ -35,6 +36,11 @@ class Camera {
   /// Resets to the default 3/4 view from above and moves target and distance so the scene's
   /// bounds fit a viewport of the given width/height aspect (empty scene: reset() only).
   void frame(const DrawList& scene, float aspect = 1.f);
+  /// Keeps azimuth and elevation and moves target and distance so every point projects inside
+  /// the viewport of the given width/height aspect, a `margin` fraction of each half-extent
+  /// from its border (0.05: 5 %), and the points' projection is centred: the tight view a
+  /// video or a slide wants, where frame() fits a bounding sphere. No points: unchanged.
+  void fit(const std::vector<Eigen::Vector3f>& points, float aspect, float margin = 0.05f);
   /// Moves the target to point, keeping direction and distance (double-click to centre).
   void centreOn(const Eigen::Vector3f& point);
 
