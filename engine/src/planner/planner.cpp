@@ -228,6 +228,7 @@ void Planner::apply(const Command& c) {
       refineQueue_.clear();
       refined_.clear();
       refineWanted_.clear();
+      refineAsked_.clear();
       refineCancel_ = true;  // the running refinement ends; its result is dropped
     }
       mcts_->reset();
@@ -369,10 +370,19 @@ void Planner::publish() {
   snapshotCv_.notify_all();
 }
 
+void Planner::refineCandidate(std::uint64_t stateHash) {
+  {
+    std::lock_guard<std::mutex> lock(refineMutex_);
+    refineAsked_.insert(stateHash);
+  }
+  push(Command(Command::Kind::kRefined));  // the next publication queues it
+}
+
 int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
   std::lock_guard<std::mutex> lock(refineMutex_);
   const RefineOptions& ro = refineOptions_;
-  if (ro.levels < 2) return 0;
+  const bool automatic = ro.levels >= 2;
+  if (!automatic && refineAsked_.empty()) return 0;
   int open = 0, feasible = 0;
   refineWanted_.clear();
   for (CandidateView& view : candidates) {
@@ -382,12 +392,20 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
     auto it = refined_.find(key);
     // A refuted candidate is done (the search ranks it last); the next one takes its place.
     if (c.refined && c.refuted() && it != refined_.end() && it->second.done) continue;
-    if (feasible < ro.top) refineWanted_.insert(key);
-    if (it == refined_.end() && feasible < ro.top) {
+    const bool asked = refineAsked_.count(c.stateHash) > 0;
+    const bool wanted = asked || (automatic && feasible < ro.top);
+    const int levels = asked ? std::max(3, ro.levels) : ro.levels;
+    if (wanted) refineWanted_.insert(key);
+    if (it == refined_.end() && wanted) {
       Refined fresh;
       fresh.stateHash = c.stateHash;
       it = refined_.emplace(key, std::move(fresh)).first;
-      refineQueue_.push_back({key, refineGeneration_, c});
+      // One asked for goes first: a user is waiting for it.
+      RefineJob job{key, refineGeneration_, c, levels};
+      if (asked)
+        refineQueue_.insert(refineQueue_.begin(), std::move(job));
+      else
+        refineQueue_.push_back(std::move(job));
       refineCv_.notify_one();
     }
     ++feasible;
@@ -408,8 +426,8 @@ int Planner::mergeRefinements(std::vector<CandidateView>& candidates) {
       using S = search::LevelStatus;
       if (!c.levels.level2.solved()) {
         c.levels.level2.status = r.running ? S::kRunning : S::kPending;
-        if (ro.levels >= 3) c.levels.level3.status = S::kPending;
-      } else if (ro.levels >= 3 && c.levels.level2.feasible() && !c.levels.level3.solved()) {
+        if (levels >= 3) c.levels.level3.status = S::kPending;
+      } else if (levels >= 3 && c.levels.level2.feasible() && !c.levels.level3.solved()) {
         c.levels.level3.status = S::kRunning;
       }
     }
@@ -462,6 +480,7 @@ void Planner::refineLoop() {
       it->second.running = true;
       refineCancel_ = false;
       ro = refineOptions_;
+      ro.levels = job.levels;
     }
     push(Command(Command::Kind::kRefined));
     auto store = [&](const Refinement& r, bool done) {

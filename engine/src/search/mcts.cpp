@@ -106,6 +106,8 @@ Counters Mcts::counters() const {
   c.cacheEntries = static_cast<int>(cache_.size());
   c.exhausted = tree_.root().exhausted && options_.mode != Mode::kRandom;
   c.seconds = impl_->now();
+  c.valueMin = impl_->vmin;
+  c.valueMax = impl_->vmax;
   LevelCounters& l1 = c.levels[0];
   l1.medianSeconds = median(impl_->level1Times);
   l1.maxSeconds = impl_->level1Times.empty()

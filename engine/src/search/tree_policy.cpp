@@ -74,29 +74,36 @@ int Mcts::pickUntried(const Node& n, Rng& rng) const {
   return ties[static_cast<size_t>(rng.integer(static_cast<int>(ties.size())))];
 }
 
-// UCT over the children that can still teach something. Values are normalized by the range seen
-// so far; pending rollouts count as visits worth the worst value (virtual loss), so that
-// concurrent iterations spread over the tree. -1 when every child is exhausted.
+double UctTerms::score() const {
+  return unvisited ? std::numeric_limits<double>::infinity() : exploitation + exploration;
+}
+
+UctTerms uctTerms(double valueSum, int visits, int inFlight, int parentVisits, int parentInFlight,
+                  double valueMin, double valueMax, double exploration) {
+  UctTerms t;
+  const int n = visits + inFlight;
+  if (n <= 0) return t;
+  t.unvisited = false;
+  const double range = valueMax > valueMin ? valueMax - valueMin : 0.0;
+  const double mean = (valueSum + inFlight * (std::isfinite(valueMin) ? valueMin : 0.0)) / n;
+  t.exploitation = range > 0 ? (mean - valueMin) / range : 0.5;
+  const double logN = std::log(static_cast<double>(std::max(1, parentVisits + parentInFlight)));
+  t.exploration = exploration * std::sqrt(logN / n);
+  return t;
+}
+
+// UCT over the children that can still teach something (uctTerms). -1 when every child is
+// exhausted.
 int Mcts::selectChild(const Node& n) const {
   const Impl& s = *impl_;
-  const double range = s.vmax > s.vmin ? s.vmax - s.vmin : 0.0;
-  const double parentVisits = std::max(1, n.visits + n.inFlight);
-  const double logN = std::log(parentVisits);
   int bestChild = -1;
   double bestUct = -std::numeric_limits<double>::infinity();
   for (int c : n.children) {
     const Node& ch = tree_.node(c);
     if (ch.exhausted) continue;
-    const int visits = ch.visits + ch.inFlight;
-    double uct;
-    if (visits == 0) {
-      uct = std::numeric_limits<double>::infinity();
-    } else {
-      const double mean =
-          (ch.valueSum + ch.inFlight * (std::isfinite(s.vmin) ? s.vmin : 0.0)) / visits;
-      const double q = range > 0 ? (mean - s.vmin) / range : 0.5;
-      uct = q + options_.exploration * std::sqrt(logN / visits);
-    }
+    const double uct = uctTerms(ch.valueSum, ch.visits, ch.inFlight, n.visits, n.inFlight, s.vmin,
+                                s.vmax, options_.exploration)
+                           .score();
     if (uct > bestUct) {
       bestUct = uct;
       bestChild = c;

@@ -686,6 +686,56 @@ TEST(PlannerRefinement, LevelOneOnlyAndResetForgetsResults) {
 namespace lgp::planner {
 namespace {
 
+// "Refine" (issue 23 item 11): levels 2 and 3 for a candidate the refinement would not take,
+// here with the automatic refinement off (refine.levels 1) and for the second candidate; the
+// others stay unrefined, and a reset forgets the request.
+TEST(PlannerRefinement, ACandidateAskedForIsRefinedWhateverTheLevels) {
+  Options o;
+  o.search.rollouts = 20;
+  o.search.seed = 1;
+  o.publishSeconds = 0.005;
+  o.refine.levels = 1;
+  Planner p(tower3(), o);
+  p.start();
+  auto s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  int feasible = 0, asked = -1;
+  for (int i = 0; i < static_cast<int>(s->candidates.size()); ++i)
+    if (s->candidates[i].candidate.levels.level1.feasible() && ++feasible == 2) asked = i;
+  ASSERT_GE(asked, 0) << "tower3 seed 1 has fewer than two feasible candidates";
+  const std::uint64_t hash = s->candidates[static_cast<size_t>(asked)].candidate.stateHash;
+  p.refineCandidate(hash);
+  auto refined = [hash](const Snapshot& x) {
+    for (const CandidateView& v : x.candidates)
+      if (v.candidate.stateHash == hash)
+        return x.refining == 0 && v.candidate.levels.level3.solved();
+    return false;
+  };
+  s = p.waitFor(refined, kTimeout);
+  ASSERT_TRUE(refined(*s));
+  for (const CandidateView& v : s->candidates) {
+    if (v.candidate.stateHash == hash) {
+      EXPECT_TRUE(v.candidate.levels.level2.solved());
+      EXPECT_TRUE(v.candidate.motions[0]);  // its keyframes' record
+    } else {
+      EXPECT_EQ(v.candidate.levels.level2.status, search::LevelStatus::kNotRequested);
+    }
+  }
+  p.reset();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kIdle); }, kTimeout);
+  EXPECT_TRUE(s->candidates.empty());
+  p.start();
+  s = p.waitFor([](const Snapshot& x) { return isState(x, RunState::kFinished); }, kTimeout);
+  ASSERT_FALSE(s->candidates.empty());
+  for (const CandidateView& v : s->candidates)
+    EXPECT_EQ(v.candidate.levels.level2.status, search::LevelStatus::kNotRequested);
+}
+
+}  // namespace
+}  // namespace lgp::planner
+
+namespace lgp::planner {
+namespace {
+
 // Niceness of every thread of this process, from /proc (Linux): field 19 of task/*/stat.
 std::vector<int> taskNiceValues() {
   std::vector<int> out;

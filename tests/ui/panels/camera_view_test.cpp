@@ -38,9 +38,9 @@ TEST(CameraView, PresetsDirectionsAndPoses) {
 TEST(CameraView, BadValuesSayWhy) {
   CameraView v;
   std::string why;
-  for (const char* bad : {"", "tower:", "tower:below", "closeup", "1,2,3", "1,2,3,4,5,6,7",
-                          "0,95,2,0,0,0", "0,30,0,0,0,0", "0,30,2,0,0,nan", "0,30,2,0,0,x",
-                          "0,30,-1,0,0,0", ":front"}) {
+  for (const char* bad :
+       {"", "tower:", "tower:below", "closeup", "1,2,3", "1,2,3,4,5,6,7", "0,95,2,0,0,0",
+        "0,30,0,0,0,0", "0,30,2,0,0,nan", "0,30,2,0,0,x", "0,30,-1,0,0,0", ":front"}) {
     why.clear();
     EXPECT_FALSE(parseCameraView(bad, &v, &why)) << bad;
     EXPECT_FALSE(why.empty()) << bad;

@@ -727,3 +727,62 @@ TEST(TreeListSort, ByAColumnStablyWithTheUnvisitedLast) {
 
 }  // namespace
 }  // namespace lgp::ui
+
+namespace lgp::ui {
+namespace {
+
+// The node tooltip's selection lines (issue 23 item 11): the UCT terms as the search computes
+// them, hand-checked, the rank among the open siblings, the one chosen next, the widening and
+// the missing prior said as such.
+TEST(SelectionLines, UctTermsRankAndWidening) {
+  planner::Snapshot s;
+  s.options.mode = search::Mode::kGuided;
+  s.options.exploration = 1.0;
+  s.options.widening = 0.5;
+  s.counters.valueMin = 0.0;
+  s.counters.valueMax = 10.0;
+  auto node = [&](int id, int parent, int visits, double mean) {
+    planner::TreeNode n;
+    n.id = id;
+    n.parent = parent;
+    n.visits = visits;
+    n.mean = mean;
+    s.nodes.push_back(n);
+  };
+  node(0, -1, 16, 5.0);
+  node(1, 0, 10, 8.0);  // value 0.8, exploration sqrt(ln 16 / 10) = 0.5266: 1.3266
+  node(2, 0, 4, 6.0);   // value 0.6, exploration sqrt(ln 16 / 4) = 0.8326: 1.4326, the best
+  node(3, 0, 2, 2.0);   // value 0.2, exploration sqrt(ln 16 / 2) = 1.1774: 1.3774
+  s.nodes[0].children = 3;
+  s.nodes[0].untried = 2;
+  const search::UctTerms u = search::uctTerms(8.0 * 10, 10, 0, 16, 0, 0.0, 10.0, 1.0);
+  EXPECT_NEAR(u.exploitation, 0.8, 1e-12);
+  EXPECT_NEAR(u.exploration, std::sqrt(std::log(16.0) / 10), 1e-12);
+  const std::vector<std::string> one = selectionLines(s, 1);
+  ASSERT_GE(one.size(), 4u);
+  EXPECT_NE(one[0].find("UCT 1.327 = value 0.8 + exploration 0.5266 (c = 1)"), std::string::npos)
+      << one[0];
+  EXPECT_NE(one[2].find("rank 3 of 3 open children of node 0; next: node 2"), std::string::npos)
+      << one[2];
+  // 1 + 0.5 sqrt(16) = 3: three children at most, no more growth now.
+  EXPECT_NE(one[3].find("has 3 children, 3 allowed now"), std::string::npos) << one[3];
+  EXPECT_NE(one.back().find("prior: none"), std::string::npos);
+  EXPECT_NE(selectionLines(s, 2)[2].find("rank 1 of 3 open children of node 0: chosen next"),
+            std::string::npos);
+  // Exhausted: skipped, and the others rank without it.
+  s.nodes[2].exhausted = true;
+  EXPECT_NE(selectionLines(s, 2)[2].find("exhausted"), std::string::npos);
+  EXPECT_NE(selectionLines(s, 3)[2].find("chosen next"), std::string::npos);
+  // Never visited: +inf, first.
+  node(4, 0, 0, 0.0);
+  EXPECT_NE(selectionLines(s, 4)[0].find("UCT +inf"), std::string::npos);
+  EXPECT_NE(selectionLines(s, 1)[2].find("next: node 4"), std::string::npos);
+  // The root has no selection above it; random mode selects nothing.
+  EXPECT_TRUE(selectionLines(s, 0).empty());
+  s.options.mode = search::Mode::kRandom;
+  ASSERT_EQ(selectionLines(s, 1).size(), 1u);
+  EXPECT_NE(selectionLines(s, 1)[0].find("random mode"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lgp::ui

@@ -43,8 +43,8 @@ bool parseCameraView(const std::string& text, CameraView* view, std::string* why
     while (n < 6 && !last) {
       const std::size_t comma = rest.find(',');
       if (!number(rest.substr(0, comma), &x[n])) {
-        *why = "AZ,EL,DIST,X,Y,Z expected (six numbers: degrees, degrees, metres), got '" + text +
-               "'";
+        *why =
+            "AZ,EL,DIST,X,Y,Z expected (six numbers: degrees, degrees, metres), got '" + text + "'";
         return false;
       }
       ++n;
@@ -90,17 +90,19 @@ bool parseCameraView(const std::string& text, CameraView* view, std::string* why
   else if (what == "scene")
     v.frame = CameraView::Frame::kScene;
   else {
-    *why = "workspace, tower or scene (optionally :front, :back, :left, :right, :top or "
-           ":three-quarter), a direction alone, or AZ,EL,DIST,X,Y,Z expected, got '" +
-           text + "'";
+    *why =
+        "workspace, tower or scene (optionally :front, :back, :left, :right, :top or "
+        ":three-quarter), a direction alone, or AZ,EL,DIST,X,Y,Z expected, got '" +
+        text + "'";
     return false;
   }
   if (!direction.empty() || colon != std::string::npos) {
     const Direction* d = findDirection(direction);
     if (!d) {
-      *why = "the direction after ':' must be three-quarter, front, back, left, right or top, "
-             "got '" +
-             direction + "'";
+      *why =
+          "the direction after ':' must be three-quarter, front, back, left, right or top, "
+          "got '" +
+          direction + "'";
       return false;
     }
     v.azimuth = d->azimuth;

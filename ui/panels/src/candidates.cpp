@@ -1,6 +1,7 @@
 // Candidates: the top-K end configurations as rendered thumbnails with their scores, side by
 // side, with the level badges (L1 L2 L3). Click shows one in the viewport (and selects its tree
-// node); "ghost" overlays a second.
+// node); "ghost" overlays a second, whose motion plays in sync; "refine" runs levels 2 and 3 for
+// one the refinement did not take.
 #include <imgui.h>
 
 #include <algorithm>
@@ -105,6 +106,16 @@ void candidatesPanel(const PanelContext& c, UiState& ui) {
     bool g = ghost;
     if (ImGui::Checkbox("ghost", &g)) ui.ghostCandidate = g ? i : -1;
     ui.recordItem("ghost." + std::to_string(i));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("overlay #%d translucent; its motion plays in sync with the shown one's",
+                        i + 1);
+    // Levels 2 and 3 on demand for one the refinement did not take.
+    if (e.feasible() && cand.levels.level2.status == search::LevelStatus::kNotRequested) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("refine")) ui.request(Command::Kind::kRefine, i);
+      ui.recordItem("refine." + std::to_string(i));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("run levels 2 and 3 for #%d", i + 1);
+    }
     ImGui::EndGroup();
     ImGui::PopID();
   }

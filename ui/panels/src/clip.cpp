@@ -191,12 +191,15 @@ ClipSample sampleClip(const Clip& clip, double t) {
 }
 
 Clip pathClip(const planner::CandidateView& view, int candidateIndex,
-              const planner::SceneModel* model) {
+              const planner::SceneModel* model, bool keyframes) {
   const search::Candidate& cand = view.candidate;
   const std::shared_ptr<const MotionRecord>& path = cand.motions[1];
   const std::shared_ptr<const MotionRecord>& keys = cand.motions[0];
   Clip c;
-  if (path && path->trajectory.numSlices() > 0) {
+  if (keyframes && keys && keys->trajectory.numSlices() > 0) {
+    c = clipOf(keys->trajectory, keys->keyframes, ClipSource::kKeyframes, model);
+    c.record = keys;
+  } else if (path && path->trajectory.numSlices() > 0) {
     c = clipOf(path->trajectory, path->keyframes, ClipSource::kPath, model);
     c.record = path;
   } else if (keys && keys->trajectory.numSlices() > 0) {

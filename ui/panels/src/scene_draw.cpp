@@ -177,6 +177,14 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
       list.items.push_back(it);
     }
   }
+  if (options.ghostRobot && options.ghostRobot->size() == shapes.size()) {
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      render::DrawItem it = robotItemOf(shapes[k], (*options.ghostRobot)[k], meshes);
+      it.id = -1;  // not picked: the ghost's robot is only there to compare motions
+      it.style = render::Style::kGhost;
+      list.items.push_back(it);
+    }
+  }
   return list;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/text_fit.hpp"
@@ -57,7 +58,8 @@ std::string motionStatusText(const planner::Snapshot& s, int index) {
   using S = search::LevelStatus;
   if (!l.level1.feasible()) return "Level 1 is infeasible: levels 2 and 3 do not run for it.";
   if (l.level2.status == S::kNotRequested)
-    return "Not refined (only the best level-1-feasible candidates get levels 2 and 3).";
+    return "Not refined (only the best level-1-feasible candidates get levels 2 and 3 by "
+           "themselves; Refine asks for them).";
   if (!l.level2.solved()) return std::string("Level 2 ") + search::levelStatusName(l.level2.status);
   if (!l.level2.feasible())
     return std::string("Level 2 ") + search::levelStatusName(l.level2.status) + ": " +
@@ -140,21 +142,85 @@ void scrubBar(const planner::Snapshot& s, UiState& ui, const Clip* clip) {
 }
 
 // The path / physics choice, once the candidate has a physics replay.
-void physicsChoice(UiState& ui) {
+// What the timeline plays, where there is a choice: level 3's path, level 2's keyframes (a
+// stepped view, once the path replaced them) and the physics replay.
+void sourceChoice(const planner::Snapshot& s, UiState& ui) {
   Playback& p = ui.playback;
-  if (!ui.physicsClip || ui.physicsClip->empty()) return;
+  const int k = ui.selectedCandidate;
+  const search::Candidate* cand =
+      k >= 0 && k < static_cast<int>(s.candidates.size()) ? &s.candidates[k].candidate : nullptr;
+  const bool keyframes = cand && cand->motions[0] && cand->motions[0]->trajectory.numSlices() > 0;
+  const bool path = cand && ((cand->motions[1] && cand->motions[1]->trajectory.numSlices() > 0) ||
+                             (cand->trajectory && cand->trajectory->numSlices() > 0));
+  const bool physics = ui.physicsClip && !ui.physicsClip->empty();
+  if (!physics && !(keyframes && path)) return;
+  enum { kPathChoice, kKeyframesChoice, kPhysicsChoice };
+  const int now = p.showPhysics && physics               ? kPhysicsChoice
+                  : p.showKeyframes && keyframes && path ? kKeyframesChoice
+                                                         : kPathChoice;
+  int choice = now;
+  struct Option {
+    int value;
+    const char* label;
+    const char* name;
+    const char* tip;
+  };
+  std::vector<Option> options{{kPathChoice, "path", "timeline.path",
+                               "the motion: level 3's path, else level 2's keyframes"}};
+  if (keyframes && path)
+    options.push_back({kKeyframesChoice, "keyframes", "timeline.keyframes",
+                       "level 2's keyframes, each held (the solution level 3 started from)"});
+  if (physics)
+    options.push_back({kPhysicsChoice, "physics", "timeline.physics",
+                       "the physics verifier's replay of the end configuration"});
+  // Radio buttons where they fit on the line, else a combo box (a narrow window).
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float radios = 0;
+  for (const Option& o : options) radios += style.ItemSpacing.x + checkboxWidth(o.label);
+  const float room =
+      ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - ImGui::GetItemRectMax().x;
   ImGui::SameLine();
-
-  bool physics = p.showPhysics;
-  if (ImGui::RadioButton("path", !physics)) physics = false;
-  ui.recordItem("timeline.path");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("physics", physics)) physics = true;
-  ui.recordItem("timeline.physics");
-  if (physics != p.showPhysics) {
-    p.showPhysics = physics;
+  if (radios + 80 <= room) {  // leaves the phase label a few words
+    for (size_t i = 0; i < options.size(); ++i) {
+      if (i > 0) ImGui::SameLine();
+      if (ImGui::RadioButton(options[i].label, choice == options[i].value))
+        choice = options[i].value;
+      ui.recordItem(options[i].name);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", options[i].tip);
+    }
+  } else {
+    const char* shown = options.front().label;
+    for (const Option& o : options)
+      if (o.value == choice) shown = o.label;
+    ImGui::SetNextItemWidth(buttonWidth("keyframes") + ImGui::GetFrameHeight());
+    if (ImGui::BeginCombo("##source", shown)) {
+      for (const Option& o : options)
+        if (ImGui::Selectable(o.label, o.value == choice)) choice = o.value;
+      ImGui::EndCombo();
+    }
+    ui.recordItem("timeline.source");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("what the timeline plays");
+  }
+  if (choice != now) {
+    p.showPhysics = choice == kPhysicsChoice;
+    p.showKeyframes = choice == kKeyframesChoice;
     p.time = 0;  // each starts from its beginning
   }
+}
+
+// "Refine": levels 2 and 3 for a level-1-feasible candidate the refinement did not take (only
+// the best refine.top get them by themselves).
+void refineButton(const planner::Snapshot& s, UiState& ui) {
+  const int k = ui.selectedCandidate;
+  if (k < 0 || k >= static_cast<int>(s.candidates.size())) return;
+  const search::LevelResults& l = s.candidates[k].candidate.levels;
+  if (!l.level1.feasible() || l.level2.status != search::LevelStatus::kNotRequested) return;
+  if (ImGui::SmallButton("Refine")) ui.request(Command::Kind::kRefine, k);
+  ui.recordItem("timeline.refine");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("run levels 2 and 3 for candidate #%d (after the refinement running now)",
+                      k + 1);
+  ImGui::SameLine();
 }
 
 }  // namespace
@@ -271,7 +337,7 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
     const bool feasible = !clip->record || clip->record->feasible;
     ImGui::TextColored(feasible ? ImVec4(0.6f, 0.8f, 1.f, 1.f) : ImVec4(1.f, 0.5f, 0.45f, 1.f),
                        "%s%s", clipSourceName(clip->source), feasible ? "" : ", infeasible");
-    physicsChoice(ui);
+    sourceChoice(c.snapshot, ui);
     // What plays, in what is left of the line (the whole of it in the tooltip).
     ImGui::SameLine();
     if (!clip->caption.empty()) {
@@ -292,10 +358,11 @@ void timelinePanel(const PanelContext& c, UiState& ui) {
       textElided(number + label);
     }
   } else {
+    refineButton(c.snapshot, ui);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     textElided(motionStatusText(c.snapshot, ui.selectedCandidate));
     ImGui::PopStyleColor();
-    physicsChoice(ui);
+    sourceChoice(c.snapshot, ui);
   }
   ImGui::End();
 }

@@ -107,11 +107,13 @@ void toolbar(UiState& ui, const TreeGraph& g, int total) {
                       g.hiddenNodes, g.numAggregates);
 }
 
-void nodeTooltip(const planner::TreeNode& t, const LevelStatuses& levels) {
+void nodeTooltip(const planner::Snapshot& s, const planner::TreeNode& t,
+                 const LevelStatuses& levels) {
   ImGui::Text("node %d, depth %d", t.id, t.depth);
   ImGui::TextUnformatted(t.action.empty() ? "(root)" : t.action.c_str());
   ImGui::Text("visits %d, in flight %d", t.visits, t.inFlight);
   if (t.visits > 0) ImGui::Text("mean %.4g, best %.4g", t.mean, t.best);
+  for (const std::string& line : selectionLines(s, t.id)) ImGui::TextUnformatted(line.c_str());
   ImGui::Text("children %d, untried %d%s%s", t.children, t.untried, t.terminal ? ", terminal" : "",
               t.exhausted ? ", exhausted" : "");
   const search::LevelStats& l1 = t.levels[0];
@@ -354,7 +356,7 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
   if (h.aggregate)
     aggregateTooltip(h, nodes[h.node]);
   else
-    nodeTooltip(nodes[h.node], nodeLevelStatuses(nodes[h.node], c.candidateLevels));
+    nodeTooltip(c.snapshot, nodes[h.node], nodeLevelStatuses(nodes[h.node], c.candidateLevels));
   tipSize = ImGui::GetWindowSize();
   ui.itemRects["tree.tooltip"] = ItemRect{at[0], at[1], at[0] + tipSize.x, at[1] + tipSize.y};
   ImGui::EndTooltip();

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 namespace lgp::ui {
 namespace {
@@ -402,6 +404,77 @@ void compactCount(int count, char* out, int size) {
     std::snprintf(out, size, "%dk", static_cast<int>(std::lround(count / 1000.0)));
   else
     std::snprintf(out, size, "%.1fM", count / 1e6);
+}
+
+}  // namespace lgp::ui
+
+namespace lgp::ui {
+
+std::vector<std::string> selectionLines(const planner::Snapshot& s, int id) {
+  std::vector<std::string> out;
+  const std::vector<planner::TreeNode>& nodes = s.nodes;
+  if (id < 0 || id >= static_cast<int>(nodes.size())) return out;
+  const search::Options& o = s.options;
+  if (o.mode == search::Mode::kRandom) {
+    out.push_back("random mode: no selection (every iteration is a random sequence)");
+    return out;
+  }
+  const planner::TreeNode& t = nodes[id];
+  if (t.parent < 0 || t.parent >= static_cast<int>(nodes.size())) return out;
+  const planner::TreeNode& parent = nodes[t.parent];
+  const double vmin = s.counters.valueMin, vmax = s.counters.valueMax;
+  auto terms = [&](const planner::TreeNode& n) {
+    return search::uctTerms(n.mean * n.visits, n.visits, n.inFlight, parent.visits, parent.inFlight,
+                            vmin, vmax, o.exploration);
+  };
+  const search::UctTerms u = terms(t);
+  char line[200];
+  if (u.unvisited)
+    std::snprintf(line, sizeof line, "UCT +inf: never visited, so tried before any sibling");
+  else
+    std::snprintf(line, sizeof line, "UCT %.4g = value %.4g + exploration %.4g (c = %g)", u.score(),
+                  u.exploitation, u.exploration, o.exploration);
+  out.push_back(line);
+  if (!u.unvisited) {
+    std::snprintf(line, sizeof line,
+                  "  value: (mean - %.4g) / (%.4g - %.4g); exploration: c sqrt(ln %d / %d)", vmin,
+                  vmax, vmin, std::max(1, parent.visits + parent.inFlight), t.visits + t.inFlight);
+    out.push_back(line);
+  }
+  // Its rank among the siblings the selection can still choose (in this snapshot).
+  int rank = 1, open = 0, next = -1;
+  double nextScore = -std::numeric_limits<double>::infinity();
+  for (const planner::TreeNode& n : nodes) {
+    if (n.parent != t.parent || n.exhausted) continue;
+    ++open;
+    const double score = terms(n).score();
+    if (n.id != t.id && score > u.score()) ++rank;
+    if (score > nextScore) nextScore = score, next = n.id;
+  }
+  if (t.exhausted)
+    std::snprintf(line, sizeof line, "exhausted: the selection skips it (%d of its siblings open)",
+                  open);
+  else if (next == t.id)
+    std::snprintf(line, sizeof line, "rank 1 of %d open children of node %d: chosen next", open,
+                  t.parent);
+  else
+    std::snprintf(line, sizeof line, "rank %d of %d open children of node %d; next: node %d", rank,
+                  open, t.parent, next);
+  out.push_back(line);
+  if (o.mode == search::Mode::kGuided) {
+    const int allowed =
+        static_cast<int>(std::ceil(1.0 + o.widening * std::sqrt(std::max(0, parent.visits))));
+    std::snprintf(line, sizeof line,
+                  "widening: node %d has %d children, %d allowed now (fewer than 1 + %g sqrt(%d)), "
+                  "%d untried",
+                  t.parent, parent.children, allowed, o.widening, parent.visits, parent.untried);
+    out.push_back(line);
+    out.push_back(
+        "prior: none in UCB1; guided mode expands the untried action placing highest first");
+  } else {
+    out.push_back("prior: none in UCB1; MCTS expands untried actions in random order");
+  }
+  return out;
 }
 
 }  // namespace lgp::ui

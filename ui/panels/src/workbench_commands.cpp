@@ -154,6 +154,20 @@ void Workbench::apply(const Command& c) {
       case K::kSimulate:
         startPhysics();
         break;
+      case K::kRefine: {
+        const planner::Snapshot& s = *snapshot_;
+        if (c.count < 0 || c.count >= static_cast<int>(s.candidates.size())) break;
+        const search::Candidate& cand = s.candidates[c.count].candidate;
+        if (!cand.levels.level1.feasible()) {
+          ui_.addLog(LogLevel::kWarning, "candidate #" + std::to_string(c.count + 1) +
+                                             " is infeasible at level 1: nothing to refine");
+          break;
+        }
+        planner_->refineCandidate(cand.stateHash);
+        ui_.addLog(LogLevel::kInfo,
+                   "refining candidate #" + std::to_string(c.count + 1) + " (levels 2 and 3)");
+        break;
+      }
       case K::kScreenshot:
         screenshotRequested_ = true;
         break;

@@ -20,13 +20,36 @@ void Workbench::updateClip() {
     key.path = c.motions[1].get();
     key.keyframes = c.motions[0].get();
     key.trajectory = c.trajectory.get();
+    key.keyframesFirst = ui_.playback.showKeyframes;
   }
   if (!(key == clipSource_)) {
     clipSource_ = key;
     ui_.pathClip.reset();
     if (index >= 0) {
-      auto clip = std::make_shared<Clip>(pathClip(s.candidates[index], index, s.model.get()));
+      auto clip = std::make_shared<Clip>(
+          pathClip(s.candidates[index], index, s.model.get(), key.keyframesFirst));
       if (!clip->empty()) ui_.pathClip = std::move(clip);
+    }
+  }
+  // The ghost candidate's clip, played at the same time as the shown one's.
+  const int g = ui_.ghostCandidate;
+  ClipSourceKey ghostKey;
+  if (g >= 0 && g < n && g != index) {
+    const search::Candidate& c = s.candidates[g].candidate;
+    ghostKey = {g,
+                c.stateHash,
+                c.motions[1].get(),
+                c.motions[0].get(),
+                c.trajectory.get(),
+                ui_.playback.showKeyframes};
+  }
+  if (!(ghostKey == ghostSource_)) {
+    ghostSource_ = ghostKey;
+    ui_.ghostClip.reset();
+    if (ghostKey.candidate >= 0) {
+      auto clip = std::make_shared<Clip>(
+          pathClip(s.candidates[g], g, s.model.get(), ghostKey.keyframesFirst));
+      if (!clip->empty()) ui_.ghostClip = std::move(clip);
     }
   }
   Playback& p = ui_.playback;

@@ -312,7 +312,25 @@ void Workbench::renderViews() {
   options.robot = &robotPoses;
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
-  if (ghost) options.ghost = &s.candidates[ui_.ghostCandidate].poses;
+  // The ghost plays its own clip at the shown clip's time (its end while the shown one rests at
+  // its end, or has none), so two motions compare frame by frame; without a clip its end
+  // configuration.
+  const Clip* ghostClip =
+      ghost && ui_.ghostClip && !ui_.ghostClip->empty() ? ui_.ghostClip.get() : nullptr;
+  ClipSample ghostSample;
+  std::vector<Pose> ghostRobot;
+  if (ghostClip) {
+    ghostSample = sampleClip(*ghostClip, animating ? playback.time : ghostClip->duration());
+    if (static_cast<int>(ghostSample.bodies.size()) != model.size()) ghostClip = nullptr;
+  }
+  if (ghostClip) {
+    options.ghost = &ghostSample.bodies;
+    if (playback.showRobot && ghostSample.robot.size() > 0)
+      ghostRobot = robotAt(model, ghostSample.robot);
+    options.ghostRobot = &ghostRobot;
+  } else if (ghost) {
+    options.ghost = &s.candidates[ui_.ghostCandidate].poses;
+  }
   // The closest pairs of the frame shown (the record's slice of it).
   const std::vector<ClosestPair>* pairs = nullptr;
   if (clip && clip->record && playback.markers && (!ofNode || clipShown) &&
@@ -403,6 +421,11 @@ void Workbench::renderViews() {
                 static_cast<const void*>(clip), animating ? 1 : 0, sample.frame, sample.fraction,
                 playback.showRobot ? 1 : 0, playback.trails ? 1 : 0, pairs ? 1 : 0);
   std::string viewKey = std::string(key) + cameraKey(ui_.camera);
+  if (ghostClip) {
+    std::snprintf(key, sizeof key, " g%p %d %a", static_cast<const void*>(ghostClip),
+                  ghostSample.frame, ghostSample.fraction);
+    viewKey += key;
+  }
   // What is on display (a node, an iterate) and whether a clip's frame replaces it.
   viewKey += " d" + std::to_string(static_cast<unsigned long long>(displayKey())) +
              (clipShown ? " clip" : "");

@@ -93,6 +93,14 @@ class Planner {
   /// limits at the next reset(). Throws std::invalid_argument when invalid.
   void setOptions(const Options& options);
 
+  /// Levels 2 and 3 for the candidate whose final state hashes to `stateHash`
+  /// (search::Candidate::stateHash), whether or not it is among the best refine.top and
+  /// whatever refine.levels says: queued first, run once the refinement running now is done,
+  /// never cancelled for ranking, its results in the snapshots like every refinement's. A
+  /// candidate that is not (or no longer) level-1 feasible in the search is not refined; the
+  /// request lasts until reset(). Any thread; returns at once.
+  void refineCandidate(std::uint64_t stateHash);
+
   /// The latest snapshot (never null). Takes a mutex only to copy the pointer.
   std::shared_ptr<const Snapshot> snapshot() const;
   /// Waits until a published snapshot satisfies `pred` or `timeoutSeconds` pass; returns the
@@ -180,12 +188,14 @@ class Planner {
     std::uint64_t key = 0;
     std::uint64_t generation = 0;
     search::Candidate candidate;
+    int levels = 3;  // refine.levels, or 3 for one asked for (refineCandidate)
   };
   mutable std::mutex refineMutex_;
   std::condition_variable refineCv_;
   std::vector<RefineJob> refineQueue_;
   std::unordered_map<std::uint64_t, Refined> refined_;  // by candidate key
   std::unordered_set<std::uint64_t> refineWanted_;      // keys among the best refine.top now
+  std::unordered_set<std::uint64_t> refineAsked_;       // state hashes (refineCandidate)
   std::uint64_t refineGeneration_ = 0;                  // reset() starts a new one
   RefineOptions refineOptions_;                         // in effect (the search thread sets it)
   std::atomic<bool> refineCancel_{false};               // ends the running refinement

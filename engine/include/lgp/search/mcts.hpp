@@ -184,6 +184,20 @@ struct LevelCounters {
   double maxSeconds = 0.0;
 };
 
+/// The two terms of a child's UCT score (Mcts's selection, UCB1 of Kocsis and Szepesvari): its
+/// mean value normalized by the range of values backed up so far, plus
+/// exploration * sqrt(ln(parent visits) / visits). Rollouts in flight count as visits worth
+/// the worst value seen (virtual loss), so concurrent iterations spread over the tree. A child
+/// never visited scores +infinity (it is tried first); with no range yet every mean is 0.5.
+struct UctTerms {
+  bool unvisited = true;
+  double exploitation = 0.0;  // (mean - min) / (max - min), in [0, 1]
+  double exploration = 0.0;   // exploration * sqrt(ln(max(1, parent visits)) / visits)
+  double score() const;       // their sum, +infinity when unvisited
+};
+UctTerms uctTerms(double valueSum, int visits, int inFlight, int parentVisits, int parentInFlight,
+                  double valueMin, double valueMax, double exploration);
+
 /// Counters and timings of a search so far (plain values, cheap to copy).
 struct Counters {
   int iterations = 0;             // completed iterations (each backed up one evaluation)
@@ -207,6 +221,9 @@ struct Counters {
   double bestSeconds = -1;           // run() time when the best candidate came, s (-1: none)
   int bestIteration = -1;            // the iteration whose backup made the current best
   int lastLeaf = -1;  // the tree node the latest backed-up iteration's path ended at (-1: none)
+  // The range of the values backed up so far, which UCT normalizes by (+inf / -inf: none yet).
+  double valueMin = std::numeric_limits<double>::infinity();
+  double valueMax = -std::numeric_limits<double>::infinity();
   // Evaluations stopped unfinished at the time budget or by the interrupt flag
   // (Level1Result::interrupted): discarded, neither iterations nor evaluations.
   int interrupted = 0;

@@ -4,10 +4,9 @@
 // explicit orbit pose. The framing is tight (render::Camera::fit), not a bounding sphere, so a
 // slide shows the construction, not the floor around it.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lgp/render/camera.hpp"
 #include "lgp/render/draw_list.hpp"

@@ -104,8 +104,10 @@ inline constexpr double kKeyframeHoldSeconds = 0.5;
 /// initial configuration (home robot, initial poses) at t = 0 and knows the robot's quaternion
 /// coordinates; without it the first slice is frame 0. Phases carry the actions and held bodies;
 /// keyframes are the frames of the picks and places. `candidateIndex` is stored in the clip.
+/// With `keyframes`, level 2's keyframes come first (the stepped view of a candidate whose
+/// level 3 exists; the path when it has no keyframes).
 Clip pathClip(const planner::CandidateView& view, int candidateIndex,
-              const planner::SceneModel* model = nullptr);
+              const planner::SceneModel* model = nullptr, bool keyframes = false);
 
 /// The robot's configuration in a candidate's end configuration: the last keyframe of its
 /// level-3 record, else of its level-2 record, else the last slice of its trajectory; empty

@@ -32,6 +32,8 @@ struct SceneDrawOptions {
   // The robot's shapes at these world poses (robotShapePoses: one per RobotModel::shapes entry);
   // null or a vector of another size: no robot.
   const std::vector<Pose>* robot = nullptr;
+  // The ghost's robot (its clip's frame), drawn translucent like the ghost bodies, not picked.
+  const std::vector<Pose>* ghostRobot = nullptr;
 };
 
 /// Linear RGBA of the robot's links: a grey metal, bluish and darker than any body kind (the

@@ -110,6 +110,14 @@ std::vector<int> sortedNodeOrder(const std::vector<planner::TreeNode>& nodes,
 /// The node ids from the root to `id` within the snapshot's nodes (empty if id is not there).
 std::vector<int> pathTo(const planner::Snapshot& s, int id);
 
+/// Why the search's selection would or would not go through node `id` (the node tooltip): its
+/// UCT score as the search computes it (search::uctTerms: the normalized value plus the
+/// exploration term, with the exploration constant), its rank among its parent's children that
+/// are not exhausted and the one chosen next, and in guided mode the progressive widening of
+/// the parent. UCB1 has no prior: the lines say so, and how guided mode orders new children
+/// instead. Random mode: one line, it does not select. The root: its own visits only.
+std::vector<std::string> selectionLines(const planner::Snapshot& s, int id);
+
 /// Colour of a value on the scale [low, high]: dark blue (low) through teal to yellow (high);
 /// unvisited nodes are grey. RGBA in 0..1.
 std::array<float, 4> valueColour(double value, double low, double high, bool visited);

@@ -37,6 +37,7 @@ struct Command {
     kGenerate,      // a random problem of UiState::generateObjects, generateSeed
     kRerunLevel1,   // re-run level 1 for the selected node (inspector)
     kSimulate,      // physics replay of the selected candidate's end configuration
+    kRefine,        // levels 2 and 3 for candidate `count` (Snapshot::candidates index)
     kScreenshot,    // PNG of the whole window into the export directory
     kExport,        // plan JSON, tree JSON, scene file (+ screenshot) into the export directory
     kQuit,
@@ -147,6 +148,7 @@ struct Playback {
   bool markers = true;               // witness segments of the closest pairs at the current frame
   bool physicsRequested = false;     // the panel asked for the physics replay of the candidate
   bool showPhysics = false;          // the timeline plays the physics replay instead of the path
+  bool showKeyframes = false;        // ... level 2's keyframes (stepped) instead of level 3's path
   int violation = -1;                // selected row of the explain list, -1 none
   std::vector<int> highlightBodies;  // model bodies highlighted in the viewport (explain)
 };
@@ -157,7 +159,8 @@ struct UiState {
   int hoveredNode = -1;          // under the mouse this frame
   int selectedCandidate = -1;    // index into Snapshot::candidates shown in the viewport, -1: scene
   bool candidateChosen = false;  // the user picked one; else the viewport follows the best
-  int ghostCandidate = -1;       // second candidate overlaid as ghosts, -1 none
+  int ghostCandidate = -1;       // second candidate overlaid as ghosts, -1 none; its clip plays
+                                 // in sync with the shown one's (the same time)
   int selectedBody = -1;         // body picked in the viewport (Snapshot body index), -1 none
   std::vector<int> lastPath;     // node ids of the path touched by the latest iteration
 
@@ -230,6 +233,7 @@ struct UiState {
   // physics replay when playback.showPhysics and one exists, else the selected candidate's
   // path or keyframes; null: nothing to play).
   std::shared_ptr<const Clip> clip;
+  std::shared_ptr<const Clip> ghostClip;    // the ghost candidate's (level 3, else 2), or null
   std::shared_ptr<const Clip> pathClip;     // the selected candidate's level 3 / level 2 clip
   std::shared_ptr<const Clip> physicsClip;  // its physics replay, once made (null: none yet)
   bool physicsPending = false;              // a physics replay is being simulated

@@ -215,9 +215,11 @@ class Workbench {
     const void* path = nullptr;
     const void* keyframes = nullptr;
     const void* trajectory = nullptr;
+    bool keyframesFirst = false;  // Playback::showKeyframes
     bool operator==(const ClipSourceKey&) const = default;
   };
   ClipSourceKey clipSource_;
+  ClipSourceKey ghostSource_;               // what ui_.ghostClip was built from
   std::shared_ptr<const Clip> playedClip_;  // ui_.clip of the previous frame
   std::uint64_t playedHash_ = 0;            // the final state of its candidate
   std::map<std::string, int> meshIds_;
