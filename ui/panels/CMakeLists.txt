@@ -39,6 +39,7 @@ add_library(lgp_ui STATIC
   src/workbench_commands.cpp
   src/workbench_physics.cpp
   src/workbench_playback.cpp
+  src/workbench_session.cpp
   src/workbench_views.cpp)
 target_include_directories(lgp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_ui

@@ -1,2 +1,2 @@
 target_sources(lgp_engine PRIVATE plan_json.cpp plan_reader.cpp verification_json.cpp
-                                  document_text.cpp)
+                                  session_json.cpp document_text.cpp)

@@ -466,9 +466,22 @@ PlanDocument parsePlan(const std::string& text, const std::string& path) {
   if (!doc.is_object())
     throw InputError(path, 0, 0, "", "expected a JSON object (an lgp-plan document)");
   const auto format = doc.find("format");
+  // A workbench session (session_json.hpp) carries its plan as the member "plan": that plan,
+  // its fields named from the session's top ("plan.best.objects[3]").
+  if (format != doc.end() && format->is_string() && *format == "lgp-session") {
+    const auto plan = doc.find("plan");
+    if (plan == doc.end() || !plan->is_object())
+      throw InputError(path, 0, 0, "plan", "expected the session's plan (an lgp-plan document)");
+    try {
+      return parsePlan(plan->dump(), path);
+    } catch (const InputError& e) {
+      throw InputError(path, 0, 0, e.field().empty() ? "plan" : "plan." + e.field(), e.message());
+    }
+  }
   if (format == doc.end() || !format->is_string() || *format != "lgp-plan")
     throw InputError(path, 0, 0, "format",
-                     "expected \"lgp-plan\" (a document written by `lgp plan --json`)");
+                     "expected \"lgp-plan\" (a document written by `lgp plan --json`) or "
+                     "\"lgp-session\" (a workbench session)");
   const auto version = doc.find("version");
   if (version == doc.end() || !version->is_number_integer() || !Reader::fitsInt(*version) ||
       version->get<int>() < 1 || version->get<int>() > kPlanFormatVersion)

@@ -21,6 +21,7 @@ lgp_add_test(workbench_test
   damage_test.cpp
   export_test.cpp
   golden_test.cpp
+  session_test.cpp
   smoke_test.cpp
   text_fit_test.cpp)
 target_link_libraries(workbench_test PRIVATE lgp_ui lgp_render)

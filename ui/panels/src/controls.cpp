@@ -87,6 +87,23 @@ void problemSection(UiState& ui) {
   fieldScrollsText("The directory exports and screenshots go to: " + ui.exportDir);
   ImGui::SameLine();
   if (ImGui::Button("Browse##export")) ui.browsingExport = true;
+  // Sessions: the search and the view, to open again (the search replayed: the same tree).
+  if (ImGui::Button("Save session")) ui.request(Command::Kind::kSaveSession);
+  ui.recordItem("controls.saveSession");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Ctrl+S: the scene, the iterations run, the candidates refined, the view, and the\n"
+        "plan and tree, as one JSON file in %s (lgp verify reads its plan)",
+        ui.exportDir.c_str());
+  sameLineIfFits(buttonWidth("Open session"));
+  if (ImGui::Button("Open session")) {
+    ui.browsingSession = true;
+    if (ui.browseSessionDir.empty()) ui.browseSessionDir = ui.exportDir;
+  }
+  ui.recordItem("controls.openSession");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Ctrl+O: runs a saved session's search again and restores its view");
+  if (!ui.sessionStatus.empty()) textWrappedColoured(ImVec4(0.6f, 0.8f, 1.f, 1), ui.sessionStatus);
 }
 
 void searchSection(const planner::Snapshot& s, UiState& ui) {
@@ -228,10 +245,11 @@ void discardWindow(UiState& ui) {
   bool open = true;
   if (ImGui::Begin("Discard the search?", &open,
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
-    const bool load = *ui.discardPending == Command::Kind::kLoadScene;
+    const bool load = *ui.discardPending == Command::Kind::kLoadScene ||
+                      *ui.discardPending == Command::Kind::kOpenSession;
     textWrappedf(
-        "%s replaces the current search (%d nodes), its candidates and paths. Export "
-        "first to keep them.",
+        "%s replaces the current search (%d nodes), its candidates and paths. Export or Save "
+        "session first to keep them.",
         load ? ("Loading " + ui.discardTarget).c_str() : "Generating a problem", ui.searchNodes);
     if (ImGui::Button(load ? "Discard and load" : "Discard and generate")) {
       ui.request(*ui.discardPending);
@@ -257,6 +275,10 @@ void browserWindows(UiState& ui) {
   discardWindow(ui);
   if (fileBrowser("Export directory", &ui.browsingExport, ui.browseExportDir, {}, &picked))
     ui.exportDir = picked;
+  if (fileBrowser("Open a session", &ui.browsingSession, ui.browseSessionDir, {".json"}, &picked)) {
+    ui.sessionPath = picked;
+    ui.requestDiscarding(Command::Kind::kOpenSession);
+  }
 }
 
 void exportWindow(UiState& ui) {

@@ -21,6 +21,8 @@ const Shortcut kShortcuts[] = {
     {"R", "reset the search (new options take full effect)"},
     {"Ctrl+P", "screenshot (PNG) into the export directory"},
     {"Ctrl+E", "export plan JSON, tree JSON, scene file and a screenshot"},
+    {"Ctrl+S", "save the session (search, candidates, view) into the export directory"},
+    {"Ctrl+O", "open a saved session: its search runs again, its view is restored"},
     {"Ctrl+Q", "quit (a running search is stopped cleanly)"},
     {"F1", "this help"},
     {"Viewport: left drag", "orbit the camera"},

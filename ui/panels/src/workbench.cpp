@@ -200,6 +200,11 @@ void Workbench::handleShortcuts() {
   if (io.KeyCtrl) {
     if (ImGui::IsKeyPressed(GLFW_KEY_P, false)) ui_.request(Command::Kind::kScreenshot);
     if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) ui_.request(Command::Kind::kExport);
+    if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) ui_.request(Command::Kind::kSaveSession);
+    if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
+      ui_.browsingSession = true;
+      if (ui_.browseSessionDir.empty()) ui_.browseSessionDir = ui_.exportDir;
+    }
     if (ImGui::IsKeyPressed(GLFW_KEY_Q, false)) ui_.request(Command::Kind::kQuit);
     return;
   }
@@ -292,6 +297,7 @@ void Workbench::frame(const FrameInput& in) {
   Stopwatch clock;
   times_ = FrameTimes{};
   takeSnapshot();
+  advanceReplay();
   updateClip();
   pollInspection(config_.headless);
   updateNodeInfo();

@@ -171,6 +171,14 @@ void Workbench::apply(const Command& c) {
       case K::kScreenshot:
         screenshotRequested_ = true;
         break;
+      case K::kSaveSession: {
+        const std::string file = saveSession(sessionFileName());
+        ui_.addLog(LogLevel::kInfo, "session saved: " + file);
+        break;
+      }
+      case K::kOpenSession:
+        openSession(ui_.sessionPath);
+        break;
       case K::kExport:
         exportRequested_ = true;
         break;
@@ -182,7 +190,8 @@ void Workbench::apply(const Command& c) {
     // Bad input from the UI (a scene file, options) is reported, never fatal: in the log, and
     // beside the field it came from.
     ui_.addLog(LogLevel::kError, e.what());
-    if (c.kind == K::kLoadScene || c.kind == K::kGenerate) ui_.problemError = e.what();
+    if (c.kind == K::kLoadScene || c.kind == K::kGenerate || c.kind == K::kOpenSession)
+      ui_.problemError = e.what();
   }
 }
 
@@ -288,15 +297,9 @@ std::string reproduceCommand(const search::Options& o, const std::string& sceneP
   return cmd;
 }
 
-std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_directory(ui_.exportDir, ec))
-    throw InputError("export", "the export directory '" + ui_.exportDir + "' does not exist");
-  const std::string stem = exportStem();
-  // The export holds every node: a running search's snapshot has only the first
-  // snapshotNodes, so the search pauses for one whole snapshot and goes on. Everything below
-  // (the scene's iterations, the plan, the tree) is of that one snapshot.
+std::shared_ptr<const planner::Snapshot> Workbench::wholeSnapshot() {
+  // A running search's snapshot has only the first snapshotNodes: the search pauses for one
+  // whole snapshot and goes on.
   std::shared_ptr<const planner::Snapshot> whole = snapshot_;
   if (whole->state == planner::RunState::kRunning &&
       whole->totalNodes > static_cast<int>(whole->nodes.size())) {
@@ -305,6 +308,18 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
         [](const planner::Snapshot& x) { return x.state != planner::RunState::kRunning; }, 60);
     if (whole->state == planner::RunState::kPaused) planner_->start();
   }
+  return whole;
+}
+
+std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(ui_.exportDir, ec))
+    throw InputError("export", "the export directory '" + ui_.exportDir + "' does not exist");
+  const std::string stem = exportStem();
+  // The export holds every node (wholeSnapshot). Everything below (the scene's iterations, the
+  // plan, the tree) is of that one snapshot.
+  const std::shared_ptr<const planner::Snapshot> whole = wholeSnapshot();
   const planner::Snapshot& s = *whole;
   std::vector<std::string> files;
 

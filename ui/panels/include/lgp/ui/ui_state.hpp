@@ -38,6 +38,8 @@ struct Command {
     kRerunLevel1,   // re-run level 1 for the selected node (inspector)
     kSimulate,      // physics replay of the selected candidate's end configuration
     kRefine,        // levels 2 and 3 for candidate `count` (Snapshot::candidates index)
+    kSaveSession,   // the session file into the export directory (Ctrl+S)
+    kOpenSession,   // UiState::sessionPath: replay its search, restore its view
     kScreenshot,    // PNG of the whole window into the export directory
     kExport,        // plan JSON, tree JSON, scene file (+ screenshot) into the export directory
     kQuit,
@@ -195,7 +197,11 @@ struct UiState {
   std::string browseDir;        // the directory it shows ("": the scene path's, else the cwd)
   bool browsingExport = false;  // the directory browser for the export directory is open
   std::string browseExportDir;
-  int generateObjects = 12;  // kGenerate
+  bool browsingSession = false;  // the file browser for Open session (.json) is open
+  std::string browseSessionDir;
+  std::string sessionPath;    // the session file to open (kOpenSession)
+  std::string sessionStatus;  // "replaying the session's 25027 iterations ..." ("" none)
+  int generateObjects = 12;   // kGenerate
   int generateSeed = 0;
   bool generateCup = false;  // one object is a cup and the objective cup_height
   scene::ObjectiveType objective = scene::ObjectiveType::kTower;  // kApplyOptions; a change
@@ -283,7 +289,9 @@ struct UiState {
   void requestDiscarding(Command::Kind kind) {
     if (searchNodes > 1) {
       discardPending = kind;
-      discardTarget = kind == Command::Kind::kLoadScene ? scenePath : "";
+      discardTarget = kind == Command::Kind::kLoadScene     ? scenePath
+                      : kind == Command::Kind::kOpenSession ? sessionPath
+                                                            : "";
     } else {
       request(kind);
     }

@@ -17,11 +17,13 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <unordered_map>
 #include <vector>
 
+#include "lgp/io/session_json.hpp"
 #include "lgp/physics/report.hpp"
 #include "lgp/planner/planner.hpp"
 #include "lgp/render/draw_list.hpp"
@@ -141,6 +143,21 @@ class Workbench {
   /// bodies where they end; both with what those end on (not a table). kScene, and a plan that
   /// moves nothing: every body. Needs a frame drawn first.
   std::vector<Eigen::Vector3f> framingPoints(CameraView::Frame frame);
+  /// Writes the session file (io::Session: the scene with the options, the iterations run, the
+  /// candidates refined, the view, and the plan and tree documents) to `path`, atomically; the
+  /// search pauses for a whole snapshot when it runs, as the export does. Returns the path.
+  /// Throws lgp::InputError when it cannot be written.
+  std::string saveSession(const std::string& path);
+  /// exportDir/<scene>-session.json.
+  std::string sessionFileName() const;
+  /// Reads a session file and starts its replay: its scene loaded, the search run again for
+  /// its iterations, its candidates refined, then its view restored and the result compared
+  /// with the one recorded (the log says whether they match). Throws lgp::InputError for a bad
+  /// file (the current search is kept).
+  void openSession(const std::string& path);
+  bool sessionReplaying() const { return replay_.has_value(); }
+  /// Waits until the replay is done, drawing nothing (headless and tests).
+  void finishSession();
   /// Waits for a pending level-1 re-run (headless and tests).
   void finishInspection();
   /// Waits for a pending physics replay (Command::kSimulate) and shows it (headless and tests).
@@ -155,6 +172,9 @@ class Workbench {
   // ui_.nodeInfo asked of the planner again when the selection or its best evaluation changed.
   void updateNodeInfo();
   void startPhysics();  // workbench_physics.cpp
+  // The session replay's next step once the snapshot allows it (workbench_session.cpp).
+  void advanceReplay();
+  std::shared_ptr<const planner::Snapshot> wholeSnapshot();  // pauses a running search for one
   void pollPhysics(bool wait);
   void followSelection();  // a new selection drops the physics clip and the explain row
   void renderViews();
@@ -235,6 +255,13 @@ class Workbench {
     std::string label;       // Display::label then
     VecX robot;              // its last keyframe configuration (empty: home)
   } physicsFor_;
+  // A session being replayed: searching its iterations, then refining, then its view.
+  struct Replay {
+    io::Session session;
+    std::string path;
+    bool refining = false;  // the search is done; waiting for levels 2 and 3
+  };
+  std::optional<Replay> replay_;
   int autoInspected_ = -1;  // the node updateDisplay last asked a re-run for, in that generation
   std::uint64_t autoInspectedGeneration_ = 0;
   std::uint64_t selectionKey_ = 0;  // selected candidate's hash and node, to see them change
