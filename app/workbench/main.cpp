@@ -44,6 +44,7 @@ struct Args {
   bool run = false;
   bool play = false;
   bool fullRedraw = false;  // --full-redraw: no damage tracking (the reference it is measured to)
+  bool check = false;       // --check: --bench-frames exits 1 when a pass misses its targets
   int threads = 0;          // 0: the scene's
   int benchFrames = 0;
   std::string framesDir;  // --frames DIR: the animation as numbered PNGs
@@ -169,7 +170,7 @@ void checkFlags(const Args& a, const CLI::App& app) {
     }
     return;
   }
-  rejectIn(app, "only with --bench-frames", {"--objects", "--full-redraw"});
+  rejectIn(app, "only with --bench-frames", {"--objects", "--full-redraw", "--check"});
   if (a.headless) {
     rejectIn(app, "only in the window, not with --headless", {"--run", "--play", "--seconds"});
     rejectIn(app, "has no effect with --headless (it searches on one thread, reproducibly)",
@@ -242,7 +243,7 @@ int run(const Args& a, const CLI::App& app) {
       s = lgp::scene::loadScene(path);
     }
     return lgp::ui::benchmarkFrames(path, s, width, height, a.benchFrames,
-                                    a.threads > 0 ? a.threads : 1, !a.fullRedraw);
+                                    a.threads > 0 ? a.threads : 1, !a.fullRedraw, a.check);
   }
 
   const std::string scenePath = a.scene.empty() ? defaultScene() : a.scene;
@@ -376,6 +377,12 @@ int main(int argc, char** argv) {
                "With --bench-frames: draw the whole UI every frame (the reference for the damage "
                "tracking)");
   app.add_option("--objects", a.objects, "With --bench-frames: a generated problem of N objects");
+  char checkHelp[160];
+  std::snprintf(checkHelp, sizeof checkHelp,
+                "With --bench-frames: exit 1 when a pass's median frame passes %g ms or its 95th "
+                "percentile %g ms",
+                lgp::ui::kFrameMedianTargetMs, lgp::ui::kFrameP95TargetMs);
+  app.add_flag("--check", a.check, checkHelp);
   app.add_option("--time", a.time,
                  "Headless: draw the best candidate's motion (level 3, else level 2) at T s");
   try {

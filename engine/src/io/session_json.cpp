@@ -55,9 +55,7 @@ class Reader {
     std::uint64_t h = 0;
     bool ok = s.size() == 16;
     for (char c : s) {
-      const int d = c >= '0' && c <= '9'   ? c - '0'
-                    : c >= 'a' && c <= 'f' ? c - 'a' + 10
-                                           : -1;
+      const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
       ok = ok && d >= 0;
       h = h * 16 + static_cast<std::uint64_t>(d < 0 ? 0 : d);
     }
@@ -177,39 +175,38 @@ Session parseSession(const std::string& text, const std::string& path) {
   const auto format = doc.find("format");
   if (format == doc.end() || !format->is_string() || *format != "lgp-session")
     r.fail("format", "expected \"lgp-session\" (a file written by the workbench's Save session)");
-  r.integer(r.member(doc, "", "version", "a version number"), "version", 1,
-            kSessionFormatVersion);
+  r.integer(r.member(doc, "", "version", "a version number"), "version", 1, kSessionFormatVersion);
   Session s;
   s.scenePath = r.text(r.member(doc, "", "scene_path", "a path (\"\" for a generated scene)"),
                        "scene_path", 4096);
-  s.sceneYaml = r.text(r.member(doc, "", "scene", "the scene's YAML text"), "scene",
-                       std::size_t{64} << 20);
+  s.sceneYaml =
+      r.text(r.member(doc, "", "scene", "the scene's YAML text"), "scene", std::size_t{64} << 20);
   const json& search = r.member(doc, "", "search", "the search's options and iterations");
   if (!search.is_object()) r.fail("search", "expected an object");
-  const std::string mode = r.text(r.member(search, "search", "mode", "guided, mcts or random"),
-                                  "search.mode", 32);
+  const std::string mode =
+      r.text(r.member(search, "search", "mode", "guided, mcts or random"), "search.mode", 32);
   if (!search::parseMode(mode, &s.mode))
     r.fail("search.mode", "expected guided, mcts or random, got '" + mode + "'");
-  s.exploration = r.number(r.member(search, "search", "exploration", "a number"),
-                           "search.exploration", 0, 1e6);
+  s.exploration =
+      r.number(r.member(search, "search", "exploration", "a number"), "search.exploration", 0, 1e6);
   s.topK = r.integer(r.member(search, "search", "top_k", "an integer"), "search.top_k", 1, 1000);
-  s.boundStop = r.boolean(r.member(search, "search", "bound_stop", "true or false"),
-                          "search.bound_stop");
+  s.boundStop =
+      r.boolean(r.member(search, "search", "bound_stop", "true or false"), "search.bound_stop");
   s.levels = r.integer(r.member(search, "search", "levels", "1, 2 or 3"), "search.levels", 1, 3);
   s.iterations = r.integer(r.member(search, "search", "iterations", "an integer"),
                            "search.iterations", 0, std::numeric_limits<int>::max());
   const json& refined = r.member(search, "search", "refined", "an array of state hashes");
   if (!refined.is_array() || refined.size() > kMaxPlanCandidates)
-    r.fail("search.refined", "expected an array of at most " +
-                                 std::to_string(kMaxPlanCandidates) + " state hashes");
+    r.fail("search.refined",
+           "expected an array of at most " + std::to_string(kMaxPlanCandidates) + " state hashes");
   for (std::size_t i = 0; i < refined.size(); ++i)
     s.refined.push_back(r.hash(refined[i], "search.refined[" + std::to_string(i) + "]"));
 
   const json& view = r.member(doc, "", "view", "what the workbench showed");
   if (!view.is_object()) r.fail("view", "expected an object");
   SessionView& v = s.view;
-  v.candidate = r.optionalHash(r.member(view, "view", "candidate", "a state hash or null"),
-                               "view.candidate");
+  v.candidate =
+      r.optionalHash(r.member(view, "view", "candidate", "a state hash or null"), "view.candidate");
   v.ghost = r.optionalHash(r.member(view, "view", "ghost", "a state hash or null"), "view.ghost");
   v.node = r.integer(r.member(view, "view", "node", "a node id or -1"), "view.node", -1,
                      std::numeric_limits<int>::max());
@@ -232,11 +229,10 @@ Session parseSession(const std::string& text, const std::string& path) {
     if (!t.is_array() || t.size() != 3) r.fail("view.camera.target", "expected 3 numbers");
     for (int k = 0; k < 3; ++k)
       v.target[k] = r.number(t[k], "view.camera.target[" + std::to_string(k) + "]", -1e6, 1e6);
-    v.distance =
-        r.number(r.member(*c, "view.camera", "distance", "metres"), "view.camera.distance", 1e-4,
-                 1e6);
-    v.azimuth = r.number(r.member(*c, "view.camera", "azimuth", "radians"),
-                         "view.camera.azimuth", -1e3, 1e3);
+    v.distance = r.number(r.member(*c, "view.camera", "distance", "metres"), "view.camera.distance",
+                          1e-4, 1e6);
+    v.azimuth = r.number(r.member(*c, "view.camera", "azimuth", "radians"), "view.camera.azimuth",
+                         -1e3, 1e3);
     v.elevation = r.number(r.member(*c, "view.camera", "elevation", "radians"),
                            "view.camera.elevation", -1.56, 1.56);
     v.camera = true;
@@ -261,8 +257,7 @@ Session parseSession(const std::string& text, const std::string& path) {
                                 : r.number(score, f + ".score", -1e300, 1e300);
     out.feasible = r.boolean(r.member(c, f, "feasible", "true or false"), f + ".feasible");
     for (const char* level : {"level2", "level3"}) {
-      const std::string name = r.text(r.member(c, f, level, "a level status"),
-                                      f + "." + level, 32);
+      const std::string name = r.text(r.member(c, f, level, "a level status"), f + "." + level, 32);
       search::LevelStatus st;
       if (!search::parseLevelStatus(name, &st))
         r.fail(f + "." + level, "expected a level status (\"feasible\", \"not requested\", ...)");

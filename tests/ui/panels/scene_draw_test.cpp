@@ -99,5 +99,32 @@ TEST(SceneDraw, HighlightedBodiesAreFlaggedOverTheSelection) {
   EXPECT_EQ(l.items[2].style, render::Style::kSolid);
 }
 
+// An explain row naming a robot link ("cyl1 / hand"): the link's shapes are flagged like the
+// bodies (issue 23 item 10: the hand was not tinted), the other links are not.
+TEST(SceneDraw, HighlightedLinksAreFlagged) {
+  planner::SceneModel m = model();
+  m.robot.links = {"arm", "hand"};
+  m.robot.shapes.resize(3);
+  m.robot.shapes[0].link = 0;
+  m.robot.shapes[1].link = 1;
+  m.robot.shapes[2].link = 1;
+  for (planner::RobotShape& sh : m.robot.shapes) sh.size = Vec3(0.05, 0.05, 0.05);
+  const std::vector<Pose> robot(3);
+  SceneDrawOptions o;
+  o.robot = &robot;
+  o.highlight = {1};
+  o.highlightLinks = {1};
+  const render::DrawList l = sceneDrawList(m, m.initialPoses, o, {});
+  ASSERT_EQ(l.items.size(), 6u);
+  EXPECT_EQ(l.items[1].style, render::Style::kFlagged);  // cyl1
+  for (const render::DrawItem& it : l.items) {
+    const int shape = robotShapeOfItem(m, it.id);
+    if (shape < 0) continue;
+    EXPECT_EQ(it.style,
+              m.robot.shapes[shape].link == 1 ? render::Style::kFlagged : render::Style::kSolid)
+        << shape;
+  }
+}
+
 }  // namespace
 }  // namespace lgp::ui

@@ -100,8 +100,7 @@ TEST_F(WorkbenchSession, OpenReplaysTheSearchAndRestoresTheView) {
   if (third) wb_->apply(Command{Command::Kind::kRefine, 2});
   wb_->planner().waitFor(
       [&](const planner::Snapshot& x) {
-        return x.refining == 0 &&
-               (!third || x.candidates[2].candidate.levels.level3.solved());
+        return x.refining == 0 && (!third || x.candidates[2].candidate.levels.level3.solved());
       },
       600);
   for (int i = 0; i < 3; ++i) frame();

@@ -39,6 +39,7 @@ ExplainRow rowOf(int level, const Violation& v) {
   r.term = v.term;
   r.names = joined(v.names);
   r.bodies = v.bodies;
+  r.nameList = v.names;
   r.slice = level == 1 ? -1 : v.slice;
   r.value = v.value;
   r.tolerance = v.tolerance;
@@ -171,11 +172,13 @@ void selectExplainRow(UiState& ui, const std::vector<ExplainRow>& rows, int inde
   if (index < 0 || index >= static_cast<int>(rows.size())) {
     p.violation = -1;
     p.highlightBodies.clear();
+    p.highlightLinks.clear();
     return;
   }
   const ExplainRow& row = rows[index];
   p.violation = index;
   p.highlightBodies = row.bodies;
+  p.highlightLinks = row.nameList;  // the viewport tints the robot links among them
   const double t = ui.pathClip ? explainRowTime(*ui.pathClip, row) : -1;
   if (t >= 0) {
     // Leave the physics replay at once (ui.clip too, as the Workbench would choose it next

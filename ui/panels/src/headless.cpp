@@ -293,7 +293,8 @@ int runHeadless(const HeadlessOptions& o) {
 }
 
 int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
-                    int frames, int threads, bool damageTracking) {
+                    int frames, int threads, bool damageTracking, bool check) {
+  std::vector<std::string> missed;
   render::HeadlessContext context;
   planner::Options po;
   po.search = planner::searchOptionsFromScene(scene);
@@ -435,6 +436,12 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
                                  : "");
     std::printf("\n");
     std::printf("  frame time ms: median %.2f, p95 %.2f, max %.2f\n", at(0.5), at(0.95), ms.back());
+    if (at(0.5) > kFrameMedianTargetMs || at(0.95) > kFrameP95TargetMs) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%s%s: median %.2f ms, p95 %.2f ms", what,
+                    playing ? ", playing" : "", at(0.5), at(0.95));
+      missed.push_back(line);
+    }
     std::printf("  UI thread CPU ms: median %.2f, p95 %.2f\n", quantile(cpu, 0.5),
                 quantile(cpu, 0.95));
     std::printf(
@@ -445,7 +452,16 @@ int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int
         sum.draw / frames, sum.vertices / frames,
         100.0 * static_cast<double>(sum.uiPixels) / (static_cast<double>(frames) * width * height));
   }
-  return 0;
+  if (!check) return 0;
+  if (missed.empty()) {
+    std::printf("check: every pass within a median of %.0f ms and a p95 of %.0f ms\n",
+                kFrameMedianTargetMs, kFrameP95TargetMs);
+    return 0;
+  }
+  for (const std::string& m : missed)
+    std::printf("check FAILED: %s (targets: median %.0f ms, p95 %.0f ms)\n", m.c_str(),
+                kFrameMedianTargetMs, kFrameP95TargetMs);
+  return 1;
 }
 
 }  // namespace lgp::ui

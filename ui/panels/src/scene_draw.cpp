@@ -174,6 +174,9 @@ render::DrawList sceneDrawList(const planner::SceneModel& model, const std::vect
     for (size_t k = 0; k < shapes.size(); ++k) {
       render::DrawItem it = robotItemOf(shapes[k], (*options.robot)[k], meshes);
       it.id = robotItemId(model, static_cast<int>(k));
+      if (std::find(options.highlightLinks.begin(), options.highlightLinks.end(), shapes[k].link) !=
+          options.highlightLinks.end())
+        it.style = render::Style::kFlagged;
       list.items.push_back(it);
     }
   }

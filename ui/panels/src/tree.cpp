@@ -248,17 +248,24 @@ void graph(const PanelContext& c, UiState& ui, const TreeGraph& g) {
       if (gl.selection)
         dl->AddRect(ImVec2(lo.x - 3, lo.y - 3), ImVec2(hi.x + 3, hi.y + 3),
                     IM_COL32(255, 255, 255, 255), hh + 3, 0, 2.f);
-      // The count, at the font's size where it fits, smaller down to 9 px, else not at all
-      // (the tooltip has it).
-      char label[16];
+      // The count, at the font's size where it fits, smaller down to 9 px, else rounded to
+      // thousands ("3k" for 3.1k), else not at all (the tooltip has it). Inside the rounded
+      // ends: the outline's arcs and its 1.5 px line take part of each side (the full width
+      // put the first and last digits under them).
+      char label[16], rounded[16];
       compactCount(gl.hidden, label, sizeof label);
-      const ImVec2 ts = ImGui::CalcTextSize(label);
-      const float fontSize = std::min(1.f, (2 * hw - 2) / ts.x) * ImGui::GetFontSize();
-      if (fontSize >= 9.f) {
+      std::snprintf(rounded, sizeof rounded, "%dk", (gl.hidden + 500) / 1000);
+      const float room = 2 * hw - 0.6f * hh - 3;
+      for (const char* text : {static_cast<const char*>(label), gl.hidden >= 1000 ? rounded : ""}) {
+        if (!*text) break;
+        const ImVec2 ts = ImGui::CalcTextSize(text);
+        const float fontSize = std::min(1.f, room / ts.x) * ImGui::GetFontSize();
+        if (fontSize < 9.f) continue;
         const float k = fontSize / ImGui::GetFontSize();
         dl->AddText(ImGui::GetFont(), fontSize,
                     ImVec2(p.x - 0.5f * k * ts.x, p.y - 0.5f * k * ts.y),
-                    IM_COL32(255, 255, 255, 255), label);
+                    IM_COL32(255, 255, 255, 255), text);
+        break;
       }
       ui.aggregatesOnScreen[gl.node] = NodeOnScreen{p.x, p.y, hh};
       if (hovered && io.MousePos.x >= lo.x - 2 && io.MousePos.x <= hi.x + 2 &&

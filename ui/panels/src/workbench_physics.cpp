@@ -61,6 +61,7 @@ void Workbench::pollPhysics(bool wait) {
     p.playing = true;
     p.violation = -1;
     p.highlightBodies.clear();
+    p.highlightLinks.clear();
     // Only a body that fell is flagged: in a tower that stands the "worst" one barely moved.
     if (clip->markedBody >= 0 && !report.stands()) p.highlightBodies.push_back(clip->markedBody);
   }
@@ -82,10 +83,12 @@ void Workbench::followSelection() {
     // The explain rows belong to the old selection.
     p.violation = -1;
     p.highlightBodies.clear();
+    p.highlightLinks.clear();
     selectionKey_ = key;
   }
   // The fallen body stays highlighted only while its replay is what plays.
   if (!p.showPhysics && p.violation < 0 && !p.highlightBodies.empty()) p.highlightBodies.clear();
+  if (p.violation < 0) p.highlightLinks.clear();
 }
 
 }  // namespace lgp::ui

@@ -36,7 +36,8 @@ std::string Workbench::saveSession(const std::string& path) {
   for (const planner::CandidateView& v : s.candidates) {
     const search::Candidate& c = v.candidate;
     // Every candidate with a level 2 (asked for or among the best) is refined again.
-    if (c.levels.level2.status != search::LevelStatus::kNotRequested) out.refined.push_back(c.stateHash);
+    if (c.levels.level2.status != search::LevelStatus::kNotRequested)
+      out.refined.push_back(c.stateHash);
     out.candidates.push_back({c.stateHash, c.levels.level1.score, c.levels.level1.feasible(),
                               search::levelStatusName(c.levels.level2.status),
                               search::levelStatusName(c.levels.level3.status)});
@@ -102,8 +103,8 @@ void Workbench::openSession(const std::string& path) {
   ui_.problemError.clear();
   replay_ = Replay{std::move(session), path, false};
   if (replay_->session.iterations > 0) planner_->start();
-  ui_.sessionStatus = "replaying the session's " + std::to_string(replay_->session.iterations) +
-                      " iterations";
+  ui_.sessionStatus =
+      "replaying the session's " + std::to_string(replay_->session.iterations) + " iterations";
   ui_.addLog(LogLevel::kInfo, "opening session " + path + ": " + ui_.sessionStatus);
 }
 
@@ -159,9 +160,9 @@ void Workbench::advanceReplay() {
   p.markers = v.pairs;
   ui_.treeAsList = v.treeAsList;
   if (v.camera) {
-    ui_.camera.target = Eigen::Vector3f(static_cast<float>(v.target[0]),
-                                        static_cast<float>(v.target[1]),
-                                        static_cast<float>(v.target[2]));
+    ui_.camera.target =
+        Eigen::Vector3f(static_cast<float>(v.target[0]), static_cast<float>(v.target[1]),
+                        static_cast<float>(v.target[2]));
     ui_.camera.distance = static_cast<float>(v.distance);
     ui_.camera.azimuth = static_cast<float>(v.azimuth);
     ui_.camera.elevation = static_cast<float>(v.elevation);
@@ -208,13 +209,11 @@ void Workbench::advanceReplay() {
     ui_.addLog(LogLevel::kInfo, "session " + replay_->path + " restored: the same " +
                                     std::to_string(s.counters.iterations) + " iterations, " +
                                     std::to_string(s.totalNodes) + " nodes and " +
-                                    std::to_string(s.candidates.size()) +
-                                    " candidates as saved");
+                                    std::to_string(s.candidates.size()) + " candidates as saved");
     ui_.sessionStatus.clear();
   } else {
     std::string line = "session " + replay_->path + " replayed with differences: ";
-    for (std::size_t i = 0; i < differences.size(); ++i)
-      line += (i ? "; " : "") + differences[i];
+    for (std::size_t i = 0; i < differences.size(); ++i) line += (i ? "; " : "") + differences[i];
     ui_.addLog(LogLevel::kWarning, line);
     ui_.sessionStatus = "replayed with differences (see the log)";
   }

@@ -309,6 +309,9 @@ void Workbench::renderViews() {
   SceneDrawOptions options;
   options.selectedBody = ui_.selectedBody;
   options.highlight = ui_.playback.highlightBodies;  // the explain row's bodies, a fallen one
+  for (const std::string& name : ui_.playback.highlightLinks)
+    for (int l = 0; l < static_cast<int>(model.robot.links.size()); ++l)
+      if (model.robot.links[l] == name) options.highlightLinks.push_back(l);
   options.robot = &robotPoses;
   const bool ghost = ui_.ghostCandidate >= 0 && ui_.ghostCandidate != ui_.selectedCandidate &&
                      ui_.ghostCandidate < static_cast<int>(s.candidates.size());
@@ -430,6 +433,7 @@ void Workbench::renderViews() {
   viewKey += " d" + std::to_string(static_cast<unsigned long long>(displayKey())) +
              (clipShown ? " clip" : "");
   for (int b : options.highlight) viewKey += " h" + std::to_string(b);
+  for (int l : options.highlightLinks) viewKey += " l" + std::to_string(l);
   if (viewKey != viewportKey_) {
     viewport_->resize(w, h);
     renderer_->render(viewportList_, ui_.camera, *viewport_);

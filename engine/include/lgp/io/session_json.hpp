@@ -40,7 +40,7 @@ struct SessionView {
 struct SessionCandidate {
   std::uint64_t stateHash = 0;
   double score = 0;
-  bool feasible = false;  // level 1
+  bool feasible = false;                                           // level 1
   std::string level2 = "not requested", level3 = "not requested";  // levelStatusName
 };
 

@@ -21,10 +21,12 @@ struct ExplainRow {
   std::string term;         // the feature: "collision", "support area", ...
   std::string names;        // what it concerns: "arm2 / board1" (bodies and links)
   std::vector<int> bodies;  // model body indices, highlighted in the viewport when selected
-  int slice = -1;           // level 2: the keyframe, level 3: the path slice; -1: level 1
-  double value = 0;         // how far it is violated, unscaled (metres, radians)
-  double tolerance = 0;     // the level's tolerance, the same unit
-  std::string valueText;    // value with its unit, 3 significant digits ("35.1 mm")
+  std::vector<std::string> nameList;  // the names one by one: robot links among them are
+                                      // highlighted too ("cyl22 / hand": the hand)
+  int slice = -1;                     // level 2: the keyframe, level 3: the path slice; -1: level 1
+  double value = 0;                   // how far it is violated, unscaled (metres, radians)
+  double tolerance = 0;               // the level's tolerance, the same unit
+  std::string valueText;              // value with its unit, 3 significant digits ("35.1 mm")
   std::string toleranceText;
   std::string label;  // the term's one-line label
 };

@@ -84,11 +84,16 @@ HeadlessResult renderHeadless(const HeadlessOptions& options);
 /// std::runtime_error when no EGL context can be made.
 int runHeadless(const HeadlessOptions& options);
 
+/// The frame-time targets of `--bench-frames --check` (issue 23): in every pass, milliseconds.
+inline constexpr double kFrameMedianTargetMs = 16.0;
+inline constexpr double kFrameP95TargetMs = 25.0;
+
 /// Frame-time benchmark: the full workbench at width x height on EGL while the search runs
 /// (`threads` evaluation threads, budget large enough not to finish), `frames` frames after a
-/// warm-up. Prints the frame times (median, 95th percentile, max) and returns 0.
+/// warm-up. Prints the frame times (median, 95th percentile, max) and returns 0; with `check`,
+/// 1 when a pass misses kFrameMedianTargetMs or kFrameP95TargetMs (saying which).
 int benchmarkFrames(const std::string& scenePath, const scene::Scene& scene, int width, int height,
-                    int frames, int threads, bool damageTracking = true);
+                    int frames, int threads, bool damageTracking = true, bool check = false);
 
 struct WindowOptions {
   int width = 1280, height = 720;

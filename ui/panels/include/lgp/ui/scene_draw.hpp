@@ -23,8 +23,9 @@ Eigen::Vector4f kindColour(const std::string& kind);
 using MeshLookup = std::function<int(const std::string& file)>;
 
 struct SceneDrawOptions {
-  int selectedBody = -1;       // index into the model's bodies drawn Style::kSelected, -1 none
-  std::vector<int> highlight;  // model bodies drawn Style::kFlagged (over the selection)
+  int selectedBody = -1;            // index into the model's bodies drawn Style::kSelected, -1 none
+  std::vector<int> highlight;       // model bodies drawn Style::kFlagged (over the selection)
+  std::vector<int> highlightLinks;  // robot links (RobotModel::links indices) drawn kFlagged
   // A second configuration (a pose per body) drawn as ghosts where it differs from `poses` by
   // more than ghostTolerance (metres, or that much rotation), so unmoved bodies do not z-fight.
   const std::vector<Pose>* ghost = nullptr;

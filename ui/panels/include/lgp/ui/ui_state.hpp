@@ -153,6 +153,7 @@ struct Playback {
   bool showKeyframes = false;        // ... level 2's keyframes (stepped) instead of level 3's path
   int violation = -1;                // selected row of the explain list, -1 none
   std::vector<int> highlightBodies;  // model bodies highlighted in the viewport (explain)
+  std::vector<std::string> highlightLinks;  // robot links by name, highlighted the same way
 };
 
 struct UiState {
