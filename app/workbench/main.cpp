@@ -194,7 +194,7 @@ void checkFlags(const Args& a, const CLI::App& app) {
   if (a.rolloutsFlag->count() > 0 && a.rollouts < 1)
     throw lgp::InputError(
         "--rollouts", "a positive iteration budget is expected, got " + std::to_string(a.rollouts));
-  lgp::checkOutputDir(a.exportDir, "--export", lgp::MissingDir::kReject);
+  lgp::checkOutputDir(a.exportDir, "--export", lgp::MissingDir::kCreate);
 }
 
 int run(const Args& a, const CLI::App& app) {

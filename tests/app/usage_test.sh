@@ -113,13 +113,14 @@ case $case in
       --headless "$tower6" --rollouts 1000 --frames "$work/afile"
     refused --frames "the directory '$work/missing' of '$work/missing/frames' does not exist" \
       --headless "$tower6" --rollouts 1000 --frames "$work/missing/frames"
-    refused --export "the directory '$work/missing' does not exist" \
-      --headless "$tower6" --snapshot "$work/x.png" --rollouts 1000 --export "$work/missing"
+    refused --export "the directory '$work/missing' of '$work/missing/exports' does not exist" \
+      --headless "$tower6" --snapshot "$work/x.png" --rollouts 1000 --export "$work/missing/exports"
     refused --export "'$work/afile' exists and is not a directory" \
       --headless "$tower6" --snapshot "$work/x.png" --rollouts 1000 --export "$work/afile"
     # the window checks its export directory before it looks for a display
-    DISPLAY= WAYLAND_DISPLAY= refused --export "the directory '$work/missing' does not exist" \
-      "$tower6" --export "$work/missing"
+    DISPLAY= WAYLAND_DISPLAY= refused --export \
+      "the directory '$work/missing' of '$work/missing/exports' does not exist" \
+      "$tower6" --export "$work/missing/exports"
     ;;
 
   workbench_ignored_flags)

@@ -182,6 +182,16 @@ TEST_F(WorkbenchSession, ABadSessionIsAnErrorAndKeepsTheSearch) {
   wb_->ui().sessionPath = bad;
   wb_->apply(Command{Command::Kind::kOpenSession});
   EXPECT_NE(wb_->ui().problemError.find("bad.json"), std::string::npos) << wb_->ui().problemError;
+  // Saving into an export directory that is missing: made when its parent exists (issue 23
+  // item 7), else an error beside the export fields.
+  wb_->ui().exportDir = (dir_ / "new").string();
+  wb_->apply(Command{Command::Kind::kSaveSession});
+  EXPECT_TRUE(wb_->ui().exportError.empty()) << wb_->ui().exportError;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "new" / "tower3-session.json"));
+  wb_->ui().exportDir = (dir_ / "missing" / "deeper").string();
+  wb_->apply(Command{Command::Kind::kSaveSession});
+  EXPECT_NE(wb_->ui().exportError.find("does not exist"), std::string::npos)
+      << wb_->ui().exportError;
 }
 
 }  // namespace

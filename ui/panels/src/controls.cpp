@@ -87,6 +87,10 @@ void problemSection(UiState& ui) {
   fieldScrollsText("The directory exports and screenshots go to: " + ui.exportDir);
   ImGui::SameLine();
   if (ImGui::Button("Browse##export")) ui.browsingExport = true;
+  if (!ui.exportError.empty()) {
+    textWrappedColoured(ImVec4(1, 0.45f, 0.45f, 1), ui.exportError);
+    ui.recordItem("controls.exportError");
+  }
   // Sessions: the search and the view, to open again (the search replayed: the same tree).
   if (ImGui::Button("Save session")) ui.request(Command::Kind::kSaveSession);
   ui.recordItem("controls.saveSession");
@@ -289,7 +293,7 @@ void exportWindow(UiState& ui) {
   ImGui::SetNextWindowSize(ImVec2(std::min(620.f, display.x - 20.f), 0), ImGuiCond_Always);
   if (ImGui::Begin("Exported", &ui.showExported,
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize)) {
-    textWrappedf("%zu files written:", ui.exported.size());
+    textWrappedf("Export %d: %zu files written:", ui.exportCount, ui.exported.size());
     for (const std::string& f : ui.exported) ImGui::BulletText("%s", f.c_str());
     textWrappedf(
         ui.exportedSelfContained

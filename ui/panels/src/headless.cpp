@@ -138,7 +138,7 @@ HeadlessResult renderHeadless(const HeadlessOptions& o) {
                      "has no effect without the viewport (--panel all or viewport)");
   checkOutputFile(o.video, "--video");
   checkOutputDir(o.framesDir, "--frames", MissingDir::kCreate);
-  checkOutputDir(o.exportDir, "--export", MissingDir::kReject);
+  checkOutputDir(o.exportDir, "--export", MissingDir::kCreate);
   scene::Scene scene = scene::loadScene(o.scenePath);
 
   // One thread, the seed, exactly N iterations, no time budget: the same tree every run.

@@ -372,6 +372,7 @@ void Workbench::frame(const FrameInput& in) {
       if (exportRequested_) {
         files = exportAll(shot);
       } else {
+        ensureExportDir();
         // Its own numbered name: never the export's screenshot, never an earlier one.
         std::string path;
         for (int k = 1;; ++k) {
@@ -391,9 +392,14 @@ void Workbench::frame(const FrameInput& in) {
         ui_.exported = files;
         ui_.exportedSelfContained = ui_.exportSelfContained;
         ui_.showExported = true;
+        ++ui_.exportCount;
       }
+      ui_.exportError.clear();
     } catch (const std::exception& e) {
-      ui_.addLog(LogLevel::kError, std::string("export failed: ") + e.what());
+      // In the log and beside the export directory's field, whole (wrapped there).
+      ui_.exportError =
+          std::string(exportRequested_ ? "Export" : "Screenshot") + " failed: " + e.what();
+      ui_.addLog(LogLevel::kError, ui_.exportError);
     }
   }
   screenshotRequested_ = exportRequested_ = false;

@@ -172,8 +172,14 @@ void Workbench::apply(const Command& c) {
         screenshotRequested_ = true;
         break;
       case K::kSaveSession: {
-        const std::string file = saveSession(sessionFileName());
-        ui_.addLog(LogLevel::kInfo, "session saved: " + file);
+        try {
+          const std::string file = saveSession(sessionFileName());
+          ui_.addLog(LogLevel::kInfo, "session saved: " + file);
+          ui_.exportError.clear();
+        } catch (const std::exception& e) {
+          ui_.exportError = std::string("Save session failed: ") + e.what();
+          throw;
+        }
         break;
       }
       case K::kOpenSession:
@@ -297,6 +303,23 @@ std::string reproduceCommand(const search::Options& o, const std::string& sceneP
   return cmd;
 }
 
+void Workbench::ensureExportDir() const {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir(ui_.exportDir.empty() ? "." : ui_.exportDir);
+  if (fs::is_directory(dir, ec)) return;
+  if (fs::exists(dir, ec))
+    throw InputError("export", "'" + dir.string() + "' exists and is not a directory");
+  // One level is made (as --frames does); a missing parent is more likely a typo.
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw InputError("export", "the directory '" + parent.string() + "' of the export directory '" +
+                                   dir.string() + "' does not exist");
+  if (!fs::create_directory(dir, ec) && !fs::is_directory(dir))
+    throw InputError("export",
+                     "cannot create the export directory '" + dir.string() + "': " + ec.message());
+}
+
 std::shared_ptr<const planner::Snapshot> Workbench::wholeSnapshot() {
   // A running search's snapshot has only the first snapshotNodes: the search pauses for one
   // whole snapshot and goes on.
@@ -314,8 +337,7 @@ std::shared_ptr<const planner::Snapshot> Workbench::wholeSnapshot() {
 std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(ui_.exportDir, ec))
-    throw InputError("export", "the export directory '" + ui_.exportDir + "' does not exist");
+  ensureExportDir();
   const std::string stem = exportStem();
   // The export holds every node (wholeSnapshot). Everything below (the scene's iterations, the
   // plan, the tree) is of that one snapshot.

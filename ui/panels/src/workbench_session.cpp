@@ -18,6 +18,7 @@ namespace lgp::ui {
 std::string Workbench::sessionFileName() const { return exportStem() + "-session.json"; }
 
 std::string Workbench::saveSession(const std::string& path) {
+  if (path == sessionFileName()) ensureExportDir();
   checkOutputFile(path, "session");
   const std::shared_ptr<const planner::Snapshot> whole = wholeSnapshot();
   const planner::Snapshot& s = *whole;

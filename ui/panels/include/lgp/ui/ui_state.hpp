@@ -263,6 +263,8 @@ struct UiState {
   std::vector<std::string> exported;  // the files the last export wrote (the Exported window)
   bool showExported = false;
   bool exportedSelfContained = false;  // how the last export was written
+  int exportCount = 0;                 // exports written this run (the window numbers them)
+  std::string exportError;             // why the last export, screenshot or save failed ("": ok)
   std::string exportedCommand;         // the `lgp plan` line that reruns the exported scene
   // A Load, Generate or Browse pick that would discard a search of more than the root, waiting
   // for the user's yes (the Discard window); the nodes of the current search, per frame.
