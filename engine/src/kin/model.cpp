@@ -76,6 +76,11 @@ int Model::addFrame(Frame frame) {
       (j.upper.size() != 0 && j.upper.size() != dim) || j.lower.size() != j.upper.size())
     throw std::invalid_argument("kin::Model::addFrame: limits of '" + frame.name +
                                 "' must have jointDim entries");
+  for (const VecX* rate : {&j.maxVelocity, &j.maxAcceleration})
+    if ((rate->size() != 0 && rate->size() != dim) ||
+        (rate->size() > 0 && !(rate->array() > 0).all()) || !rate->allFinite())
+      throw std::invalid_argument("kin::Model::addFrame: velocity and acceleration limits of '" +
+                                  frame.name + "' must have jointDim finite entries > 0");
   j.qIndex = dim > 0 ? nq_ : -1;
   frame.origin.rot.normalize();
 
@@ -118,6 +123,22 @@ VecX Model::upperLimits() const {
   for (const Frame& f : frames_)
     if (f.joint.upper.size() > 0) hi.segment(f.joint.qIndex, f.joint.upper.size()) = f.joint.upper;
   return hi;
+}
+
+VecX Model::velocityLimits() const {
+  VecX v = VecX::Constant(nq_, std::numeric_limits<double>::infinity());
+  for (const Frame& f : frames_)
+    if (f.joint.maxVelocity.size() > 0)
+      v.segment(f.joint.qIndex, f.joint.maxVelocity.size()) = f.joint.maxVelocity;
+  return v;
+}
+
+VecX Model::accelerationLimits() const {
+  VecX a = VecX::Constant(nq_, std::numeric_limits<double>::infinity());
+  for (const Frame& f : frames_)
+    if (f.joint.maxAcceleration.size() > 0)
+      a.segment(f.joint.qIndex, f.joint.maxAcceleration.size()) = f.joint.maxAcceleration;
+  return a;
 }
 
 bool Model::isAncestor(int a, int b) const {

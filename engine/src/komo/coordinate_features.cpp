@@ -1,6 +1,7 @@
 // Features of the coordinates themselves (no kinematics): finite-difference accelerations and
 // velocities, the in-hand rigidity, homing, linear constraints, the quaternion gauge.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,56 @@ class FiniteDifference final : public Feature {
   std::string name_;
   int order_, power_;
   std::vector<int> coords_;
+};
+
+// +-(finite difference of order o) / dt^o - limit_k: rows 2i (+) and 2i + 1 (-) for coords[i].
+class RateLimit final : public Feature {
+ public:
+  RateLimit(std::string name, int order, std::vector<int> coords, VecX limits)
+      : name_(std::move(name)),
+        order_(order),
+        coords_(std::move(coords)),
+        limits_(std::move(limits)) {
+    if (coords_.empty()) throw std::invalid_argument("komo::" + name_ + ": no coordinates");
+    checkUnique(coords_, name_.c_str());
+    if (limits_.size() != static_cast<Eigen::Index>(coords_.size()))
+      throw std::invalid_argument("komo::" + name_ + ": one limit per coordinate");
+    for (Eigen::Index i = 0; i < limits_.size(); ++i)
+      if (!std::isfinite(limits_[i]) || !(limits_[i] > 0))
+        throw std::invalid_argument("komo::" + name_ + ": limits must be finite and > 0");
+  }
+  std::string name() const override { return name_; }
+  int order() const override { return order_; }
+  void pattern(const SliceView& v, Pattern& p) const override {
+    resolve(coords_, v.nq);
+    for (int k : coords_)
+      for (int sign = 0; sign < 2; ++sign) {
+        p.beginRow();
+        for (int j = 0; j <= order_; ++j) p.add(j, k);
+      }
+  }
+  void evaluate(const SliceView& v, const Pattern&, double* phi, double* jac) const override {
+    static constexpr double kCoef[3][3] = {{1, 0, 0}, {-1, 1, 0}, {1, -2, 1}};
+    const double* c = kCoef[order_];
+    const double s = order_ == 1 ? 1.0 / v.dt : 1.0 / (v.dt * v.dt);
+    for (size_t i = 0; i < coords_.size(); ++i) {
+      const int k = coords_[i];
+      double rate = 0.0;
+      for (int j = 0; j <= order_; ++j) rate += c[j] * v.q[j][k];
+      rate *= s;
+      for (const double sign : {1.0, -1.0}) {
+        *phi++ = sign * rate - limits_[static_cast<Eigen::Index>(i)];
+        if (jac)
+          for (int j = 0; j <= order_; ++j) *jac++ = sign * s * c[j];
+      }
+    }
+  }
+
+ private:
+  std::string name_;
+  int order_;
+  std::vector<int> coords_;
+  VecX limits_;
 };
 
 // A x_t[coords] - b; homing is A = I.
@@ -153,6 +204,14 @@ FeaturePtr acceleration(std::vector<int> coords) {
 
 FeaturePtr velocity(std::vector<int> coords) {
   return std::make_shared<FiniteDifference>("velocity", 1, 1, std::move(coords));
+}
+
+FeaturePtr velocityLimit(std::vector<int> coords, VecX limits) {
+  return std::make_shared<RateLimit>("velocity limit", 1, std::move(coords), std::move(limits));
+}
+
+FeaturePtr accelerationLimit(std::vector<int> coords, VecX limits) {
+  return std::make_shared<RateLimit>("acceleration limit", 2, std::move(coords), std::move(limits));
 }
 
 FeaturePtr coordinateChange(std::vector<int> coords) {

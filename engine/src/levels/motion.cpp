@@ -440,6 +440,26 @@ class MotionBuilder {
       // Scaled by dt^2: the squared second differences themselves, so that the cost does not
       // grow as 1/dt^4 against the constraints (whose precision is 1).
       add(komo::acceleration(), TermType::kSos, opt_.dt * opt_.dt, 0, T - 1, {"control"});
+      // The robot's rate limits (kin::Joint::maxVelocity, maxAcceleration: the scene's
+      // `limits: {velocity, acceleration}`), on every slice, scaled as the rest conditions:
+      // the finite differences themselves against the tolerance.
+      const VecX vmax = w_.base->velocityLimits(), amax = w_.base->accelerationLimits();
+      for (const bool velocity : {true, false}) {
+        const VecX& limit = velocity ? vmax : amax;
+        std::vector<int> coords;
+        std::vector<double> values;
+        for (int k : w_.robotCoords)
+          if (std::isfinite(limit[k])) coords.push_back(k), values.push_back(limit[k]);
+        if (coords.empty()) continue;
+        const VecX l =
+            Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(values.size()));
+        if (velocity)
+          add(komo::velocityLimit(coords, l), TermType::kIneq, P * opt_.dt, 0, T - 1,
+              {"velocity limit"});
+        else
+          add(komo::accelerationLimit(coords, l), TermType::kIneq, P * opt_.dt * opt_.dt, 0, T - 1,
+              {"acceleration limit"});
+      }
     }
     if (opt_.homingWeight > 0 && !w_.armCoords.empty()) {
       const VecX q0 = w_.base->neutralConfiguration();

@@ -109,6 +109,8 @@ kin::Model buildKinematics(const Scene& scene) {
     f.joint.axis = l.axis;
     f.joint.lower = l.lower;
     f.joint.upper = l.upper;
+    f.joint.maxVelocity = l.maxVelocity;
+    f.joint.maxAcceleration = l.maxAcceleration;
     for (const LinkShape& s : l.shapes) f.shapes.push_back({linkShape(s), s.local});
     frameOf[l.name] = model.addFrame(std::move(f));
   }

@@ -97,7 +97,7 @@ const std::vector<std::string> kRobotKeys = {"links", "end_effector"};
 const std::vector<std::string> kEffectorKeys = {"link", "point"};
 const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
                                             "position", "yaw",    "quat",  "shapes"};
-const std::vector<std::string> kLimitKeys = {"lower", "upper"};
+const std::vector<std::string> kLimitKeys = {"lower", "upper", "velocity", "acceleration"};
 const std::vector<std::string> kShapeKeys = {"type", "size",     "radius", "height", "length",
                                              "mesh", "position", "yaw",    "quat"};
 const std::vector<std::string> kObstacleKeys = {"name",   "type", "size",     "radius", "height",
@@ -567,8 +567,14 @@ class Parser {
       const Map lm = map(*e, kLimitKeys, "limits: a map");
       const std::string shape =
           "(one per coordinate of the " + std::string(kin::jointTypeName(l.joint)) + " joint)";
-      l.lower = numbers(need(lm, "lower", "the lower limits"), dim, shape.c_str());
-      l.upper = numbers(need(lm, "upper", "the upper limits"), dim, shape.c_str());
+      // Position limits come as a pair; the rate limits on their own.
+      if (lm.get("lower") || lm.get("upper") || (!lm.get("velocity") && !lm.get("acceleration"))) {
+        l.lower = numbers(need(lm, "lower", "the lower limits"), dim, shape.c_str());
+        l.upper = numbers(need(lm, "upper", "the upper limits"), dim, shape.c_str());
+      }
+      if (const Value* r = lm.get("velocity")) l.maxVelocity = numbers(*r, dim, shape.c_str());
+      if (const Value* r = lm.get("acceleration"))
+        l.maxAcceleration = numbers(*r, dim, shape.c_str());
     }
     l.origin = pose(m, false);
     if (const Value* e = m.get("shapes"))

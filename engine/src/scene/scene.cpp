@@ -138,7 +138,9 @@ bool operator==(const LinkShape& a, const LinkShape& b) {
 bool operator==(const RobotLink& a, const RobotLink& b) {
   return a.name == b.name && a.parent == b.parent && a.joint == b.joint && a.axis == b.axis &&
          sameVector(a.lower, b.lower) && sameVector(a.upper, b.upper) &&
-         samePose(a.origin, b.origin) && a.shapes == b.shapes;
+         sameVector(a.maxVelocity, b.maxVelocity) &&
+         sameVector(a.maxAcceleration, b.maxAcceleration) && samePose(a.origin, b.origin) &&
+         a.shapes == b.shapes;
 }
 
 bool operator==(const PlannerOptions& a, const PlannerOptions& b) {

@@ -475,6 +475,20 @@ class Validator {
                "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
                    std::to_string(k) + "] = " + num(l.upper[k]));
       }
+      // Rate limits: one positive finite number per coordinate (a rate of 0 would freeze the
+      // joint: a fixed joint says that).
+      for (const auto& [rate, key] :
+           {std::pair{&l.maxVelocity, "velocity"}, {&l.maxAcceleration, "acceleration"}}) {
+        if (rate->size() != 0 && rate->size() != dim)
+          fail(f + ".limits." + key, std::string("a ") + kin::jointTypeName(l.joint) +
+                                         " joint has " + std::to_string(dim) + " coordinates: '" +
+                                         key + "' needs " + std::to_string(dim) + " numbers");
+        for (int k = 0; k < rate->size(); ++k)
+          if (!std::isfinite((*rate)[k]) || !((*rate)[k] > 0) || (*rate)[k] > 1e6)
+            fail(f + ".limits." + key + "[" + std::to_string(k) + "]",
+                 std::string("a ") + key + " limit must be a number in (0, 1e6], got " +
+                     num((*rate)[k]));
+      }
       // The robot starts at q = 0 (each joint's neutral value: the identity rotation for ball
       // and free joints), where levels 2 and 3 set out from: the limits must hold it.
       if (l.lower.size() == dim) {

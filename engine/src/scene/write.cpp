@@ -178,10 +178,16 @@ class Writer {
     if (l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic)
       out_ << "      axis: " << list(l.axis) << "\n";
     pose(l.origin, "      ", false);
-    if (l.lower.size() > 0 || l.upper.size() > 0) {
+    if (l.lower.size() > 0 || l.upper.size() > 0 || l.maxVelocity.size() > 0 ||
+        l.maxAcceleration.size() > 0) {
       out_ << "      limits:\n";
-      out_ << "        lower: " << list(l.lower) << "\n";
-      out_ << "        upper: " << list(l.upper) << "\n";
+      if (l.lower.size() > 0 || l.upper.size() > 0) {
+        out_ << "        lower: " << list(l.lower) << "\n";
+        out_ << "        upper: " << list(l.upper) << "\n";
+      }
+      if (l.maxVelocity.size() > 0) out_ << "        velocity: " << list(l.maxVelocity) << "\n";
+      if (l.maxAcceleration.size() > 0)
+        out_ << "        acceleration: " << list(l.maxAcceleration) << "\n";
     }
     if (l.shapes.empty()) return;
     out_ << "      shapes:\n";

@@ -104,8 +104,7 @@ TEST_F(SessionDocument, BadFieldsAreNamed) {
     return d;
   };
   EXPECT_NE(error(with("/view/time"_json_pointer, -1)).find("view.time"), std::string::npos);
-  EXPECT_NE(error(with("/view/clip"_json_pointer, "physics")).find("view.clip"),
-            std::string::npos);
+  EXPECT_NE(error(with("/view/clip"_json_pointer, "physics")).find("view.clip"), std::string::npos);
   EXPECT_NE(error(with("/search/mode"_json_pointer, "greedy")).find("search.mode"),
             std::string::npos);
   EXPECT_NE(error(with("/search/refined/0"_json_pointer, 12)).find("search.refined[0]"),
@@ -116,8 +115,7 @@ TEST_F(SessionDocument, BadFieldsAreNamed) {
   EXPECT_NE(error(with("/result/candidates/0/level2"_json_pointer, "fine"))
                 .find("result.candidates[0].level2"),
             std::string::npos);
-  EXPECT_NE(error(with("/format"_json_pointer, "lgp-plan")).find("lgp-session"),
-            std::string::npos);
+  EXPECT_NE(error(with("/format"_json_pointer, "lgp-plan")).find("lgp-session"), std::string::npos);
   json noView = good;
   noView.erase("view");
   EXPECT_NE(error(noView).find("view"), std::string::npos);

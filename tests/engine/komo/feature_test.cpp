@@ -60,6 +60,15 @@ std::vector<TermCase> termTable() {
   t.push_back({"velocity", [=](const World&, Path& p) {
                  p.addTerm(velocity(), TermType::kSos, 0.5, 0, last);
                }});
+  t.push_back({"velocityLimit", [=](const World& w, Path& p) {
+                 VecX v(w.robotCoords.size());
+                 for (int i = 0; i < v.size(); ++i) v[i] = 0.1 + 0.05 * i;
+                 p.addTerm(velocityLimit(w.robotCoords, v), TermType::kIneq, 1.0, 0, last);
+               }});
+  t.push_back(
+      {"accelerationLimit", [=](const World&, Path& p) {
+         p.addTerm(accelerationLimit({4, 1}, Vec2(2.0, 0.5)), TermType::kIneq, 2.0, 0, last);
+       }});
   t.push_back({"coordinateChange", [=](const World& w, Path& p) {
                  p.addTerm(coordinateChange(w.manipCoords), TermType::kEq, 1.0, 0, last);
                }});
@@ -169,6 +178,36 @@ TEST(KomoFeatures, ObjectColumnsFollowTheSwitch) {
     const int entries = P.outerIndexPtr()[r0 + 1] - P.outerIndexPtr()[r0];
     EXPECT_EQ(entries, t >= 4 && t < 8 ? nq : 0) << "slice " << t;
   }
+}
+
+// The rate limits' values by hand: a coordinate moving 0.03 per slice of 0.1 s runs at 0.3 /s,
+// against a limit of 0.2 the + row is 0.1 over and the - row 0.5 under; its acceleration from
+// rest is 0.03 / 0.01 = 3 /s^2 at the first slice; bad limits are refused.
+TEST(KomoFeatures, RateLimitsByHand) {
+  const World w = fixtures::paperWorld();
+  const int nq = w.model->nq();
+  Path path(w.model, 3, 0.1, w.q0);
+  const int k = w.robotCoords.front();
+  path.addTerm(velocityLimit({k}, VecX::Constant(1, 0.2)), TermType::kIneq, 1.0, 0, 2);
+  path.addTerm(accelerationLimit({k}, VecX::Constant(1, 1.0)), TermType::kIneq, 1.0, 0, 0);
+  PathProblem problem(path);
+  VecX x(3 * nq);
+  for (int t = 0; t < 3; ++t) {
+    x.segment(t * nq, nq) = w.q0;
+    x[t * nq + k] = w.q0[k] + 0.03 * (t + 1);
+  }
+  VecX phi;
+  problem.evaluateSparse(x, phi, nullptr);
+  const auto [v0, v1] = problem.rows(0, 1);
+  ASSERT_EQ(v1 - v0, 2);
+  EXPECT_NEAR(phi[v0], 0.1, 1e-12);
+  EXPECT_NEAR(phi[v0 + 1], -0.5, 1e-12);
+  const auto [a0, a1] = problem.rows(1, 0);
+  ASSERT_EQ(a1 - a0, 2);
+  EXPECT_NEAR(phi[a0], 3.0 - 1.0, 1e-9);
+  EXPECT_THROW(velocityLimit({k}, VecX::Constant(1, 0.0)), std::invalid_argument);
+  EXPECT_THROW(velocityLimit({k, k}, Vec2(1, 1)), std::invalid_argument);
+  EXPECT_THROW(accelerationLimit({k}, Vec2(1, 1)), std::invalid_argument);
 }
 
 }  // namespace

@@ -104,6 +104,47 @@ TEST(Path, Tower3BuildsTheTower) {
   expectBuildsTheTower(*p, r, o.dt);
 }
 
+// The robot's rate limits (issue 24): with the base's velocity and acceleration limited to 60 %
+// of what the unlimited path uses, the path keeps them (to the tolerance: 0.01 m/s and
+// 0.1 m/s^2 at dt = 0.1 s), stays feasible and still builds the tower.
+TEST(Path, Tower3KeepsTheRobotsRateLimits) {
+  const auto p = plan("tower3", kTower3);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult free = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(free.feasible) << free.reason;
+  // The base is the first link (trans3): its peak speed and acceleration per coordinate.
+  ASSERT_EQ(p->scene.robot.front().joint, kin::JointType::kTrans3);
+  auto peaks = [&](const MotionResult& r) {
+    Vec3 v = Vec3::Zero(), a = Vec3::Zero();
+    for (int t = 1; t < r.slices; ++t)
+      for (int c = 0; c < 3; ++c) {
+        v[c] = std::max(v[c], std::abs(r.robot[t][c] - r.robot[t - 1][c]) / o.dt);
+        if (t >= 2)
+          a[c] =
+              std::max(a[c], std::abs(r.robot[t][c] - 2 * r.robot[t - 1][c] + r.robot[t - 2][c]) /
+                                 (o.dt * o.dt));
+      }
+    return std::pair{v, a};
+  };
+  const auto [v0, a0] = peaks(free);
+  scene::Scene limited = p->scene;
+  scene::RobotLink& base = limited.robot.front();
+  base.maxVelocity = (0.6 * v0).cwiseMax(0.05);
+  base.maxAcceleration = (0.6 * a0).cwiseMax(0.2);
+  scene::validateScene(limited);
+  const MotionResult r = solvePath(limited, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(r.feasible) << r.reason << " (" << r.termination << ")";
+  const auto [v, a] = peaks(r);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LE(v[c], base.maxVelocity[c] + 0.011) << "coordinate " << c;
+    EXPECT_LE(a[c], base.maxAcceleration[c] + 0.11) << "coordinate " << c;
+  }
+  EXPECT_LT(v.maxCoeff(), v0.maxCoeff());
+  expectBuildsTheTower(*p, r, o.dt);
+}
+
 TEST(Keyframes, AnUnreachablePlaceIsInfeasible) {
   auto p = plan("tower3", kTower3);
   // The carriage cannot descend: held 1.6 m above the table tops, its 0.82 m arm (0.65 m of

@@ -107,6 +107,8 @@ const BadCase kCases[] = {
      "unknown joint type 'hinj' (did you mean 'hinge'?)"},
     {"bad_limits", 39, 16, "robot.links[0].limits.upper",
      "expected a list of 3 numbers (one per coordinate of the trans3 joint), got 2 numbers"},
+    {"bad_rate_limits", 40, 23, "robot.links[0].limits.velocity[1]",
+     "a velocity limit must be a number in (0, 1e6], got 0"},
     {"bad_planner", 55, 13, "planner.rollouts", "expected a positive integer, got '0'"},
     {"bad_density", 18, 14, "objects[0].density", "the density must be a positive number (kg/m^3)"},
     {"bad_formulation", 6, 16, "objective.formulation",

@@ -75,6 +75,8 @@ Scene everything() {
   slide.axis = Vec3(1, 2, 2);
   slide.lower = VecX::Constant(1, -0.25);
   slide.upper = VecX::Constant(1, 0.5);
+  slide.maxVelocity = VecX::Constant(1, 0.75);
+  slide.maxAcceleration = VecX::Constant(1, 2.5);
   slide.origin = Pose(Vec3(0, 0, -0.3), Quat(Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized())));
   LinkShape cyl;
   cyl.type = geom::ShapeType::kCylinder;
@@ -96,6 +98,7 @@ Scene everything() {
   base2.name = "cart";
   base2.joint = kin::JointType::kTransXYPhi;
   base2.origin = Pose::translation(Vec3(-1, 0, 0));
+  base2.maxVelocity = Vec3(1.0, 1.0, 0.5);  // rate limits without position limits
   s.robot.push_back(base2);
   Obstacle rock;
   rock.name = "rock";
@@ -138,6 +141,9 @@ TEST(WriteScene, EqualityNoticesEachChange) {
   EXPECT_FALSE(t == s);
   t = s;
   t.robot[2].lower[0] = -0.2;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].maxAcceleration[0] = 2.0;
   EXPECT_FALSE(t == s);
   t = s;
   t.planner.seed = 1;

@@ -39,6 +39,11 @@ struct Joint {
   int qIndex = -1;            // first coordinate in q; assigned by Model::addFrame
   // Optional box limits per coordinate (size jointDim, or empty for unbounded).
   VecX lower, upper;
+  // Optional limits on each coordinate's rate and its rate's rate (size jointDim, entries > 0,
+  // or empty for none): m/s and m/s^2 for translations, rad/s and rad/s^2 for angles, 1/s and
+  // 1/s^2 for the components of a Ball or Free joint's quaternion. KOMO turns them into
+  // inequalities on the path's finite differences (komo::velocityLimit, accelerationLimit).
+  VecX maxVelocity, maxAcceleration;
 };
 
 /// A shape rigidly attached to a frame.
@@ -82,6 +87,9 @@ class Model {
   /// Box bounds on q (-inf/+inf where a joint has no limits).
   VecX lowerLimits() const;
   VecX upperLimits() const;
+  /// Joint::maxVelocity, maxAcceleration per coordinate (+inf where a joint has none).
+  VecX velocityLimits() const;
+  VecX accelerationLimits() const;
   /// True if frame a is b or an ancestor of b.
   bool isAncestor(int a, int b) const;
   /// The frames in an order in which every parent precedes its children; forward kinematics

@@ -124,6 +124,12 @@ using FeaturePtr = std::shared_ptr<const Feature>;
 FeaturePtr acceleration(std::vector<int> coords = {});
 /// (x_t - x_{t-1}) / dt on coords: order 1. Squared velocities (sos), zero velocity (eq).
 FeaturePtr velocity(std::vector<int> coords = {});
+/// Rate limits as inequalities (<= 0) on the finite differences, two rows per coordinate:
+/// velocityLimit: +-(x_t - x_{t-1}) / dt - limit (order 1); accelerationLimit:
+/// +-(x_t - 2 x_{t-1} + x_{t-2}) / dt^2 - limit (order 2). `limits` has one entry > 0 per
+/// coordinate of coords (kin::Model::velocityLimits and accelerationLimits give them).
+FeaturePtr velocityLimit(std::vector<int> coords, VecX limits);
+FeaturePtr accelerationLimit(std::vector<int> coords, VecX limits);
 /// x_t - x_{t-1} on coords (no dt): order 1. Rigidity of the in-hand relative pose (eq on the
 /// manipulation joint's coordinates while an object is held).
 FeaturePtr coordinateChange(std::vector<int> coords);

@@ -129,7 +129,10 @@ struct RobotLink {
   kin::JointType joint = kin::JointType::kFixed;
   Vec3 axis = Vec3::UnitZ();  // Hinge, Prismatic: axis in the origin frame (non-zero)
   VecX lower, upper;          // optional limits, kin::jointDim(joint) entries each, or empty
-  Pose origin;                // parent-frame pose of the joint's reference frame
+  // Optional rate limits (kin::Joint::maxVelocity, maxAcceleration): jointDim entries > 0, or
+  // empty. The paper's robot has none (paperRobot).
+  VecX maxVelocity, maxAcceleration;
+  Pose origin;  // parent-frame pose of the joint's reference frame
   std::vector<LinkShape> shapes;
 };
 
