@@ -40,6 +40,24 @@ Clip threeFrames() {
   return c;
 }
 
+// The Joints tab's rates (issue 24): backward differences over the frame times, as level 3's
+// rate limits read a path; none for a stepped clip.
+TEST(Clip, CoordinateRatesAreTheBackwardDifferences) {
+  Clip c = threeFrames();
+  c.times = {0.0, 0.5, 1.5};
+  c.robot[2][0] = 0.4;  // 0, 0.1, 0.4: rates 0.2 /s and 0.3 /s
+  const CoordinateRates r = coordinateRates(c, 0);
+  ASSERT_EQ(r.velocity.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.velocity[0], 0.0);
+  EXPECT_NEAR(r.velocity[1], 0.2, 1e-12);
+  EXPECT_NEAR(r.velocity[2], 0.3, 1e-12);
+  EXPECT_NEAR(r.acceleration[1], 0.4, 1e-12);                  // (0.2 - 0) / 0.5
+  EXPECT_NEAR(r.acceleration[2], 0.1, 1e-12);                  // (0.3 - 0.2) / 1
+  EXPECT_TRUE(std::isnan(coordinateRates(c, 7).velocity[1]));  // no such coordinate
+  c.stepped = true;
+  EXPECT_TRUE(coordinateRates(c, 0).velocity.empty());
+}
+
 TEST(Clip, SampleInterpolatesBetweenFrames) {
   const Clip c = threeFrames();
   const ClipSample s = sampleClip(c, 0.25);

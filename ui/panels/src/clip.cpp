@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lgp::ui {
 namespace {
@@ -212,6 +213,26 @@ Clip pathClip(const planner::CandidateView& view, int candidateIndex,
   if (!c.empty())
     c.key = mix(mix(cand.stateHash, static_cast<std::uint64_t>(c.source)), c.times.front() == 0);
   return c;
+}
+
+CoordinateRates coordinateRates(const Clip& clip, int k) {
+  CoordinateRates r;
+  if (clip.stepped || clip.empty()) return r;
+  const int n = clip.numFrames();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.velocity.assign(n, 0.0);
+  r.acceleration.assign(n, 0.0);
+  auto has = [&](int f) {
+    return f < static_cast<int>(clip.robot.size()) && k >= 0 && k < clip.robot[f].size();
+  };
+  for (int f = 1; f < n; ++f) {
+    const double dt = clip.times[f] - clip.times[f - 1];
+    r.velocity[f] =
+        has(f) && has(f - 1) && dt > 0 ? (clip.robot[f][k] - clip.robot[f - 1][k]) / dt : nan;
+    r.acceleration[f] = dt > 0 ? (r.velocity[f] - r.velocity[f - 1]) / dt : nan;
+  }
+  if (!has(0)) r.velocity[0] = r.acceleration[0] = nan;
+  return r;
 }
 
 VecX endRobot(const planner::CandidateView& view) {

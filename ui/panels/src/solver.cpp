@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "lgp/kin/model.hpp"
 #include "lgp/levels/motion.hpp"
 #include "lgp/ui/panels.hpp"
 #include "lgp/ui/plot.hpp"
@@ -204,6 +205,104 @@ void pathTab(UiState& ui) {
   }
 }
 
+// A robot coordinate's name: its link, and which of the joint's coordinates ("base.z",
+// "shoulder.qx", "elbow").
+std::string coordinateName(const kin::Model& m, int k) {
+  const kin::Frame& f = m.frame(m.frameOfCoordinate(k));
+  const int i = k - f.joint.qIndex;
+  static const char* const kTrans[] = {"x", "y", "z"};
+  static const char* const kQuat[] = {"qw", "qx", "qy", "qz"};
+  static const char* const kPlanar[] = {"x", "y", "phi"};
+  switch (f.joint.type) {
+    case kin::JointType::kTrans3:
+      return f.name + "." + kTrans[i];
+    case kin::JointType::kTransXYPhi:
+      return f.name + "." + kPlanar[i];
+    case kin::JointType::kBall:
+      return f.name + "." + kQuat[i];
+    case kin::JointType::kFree:
+      return f.name + "." + (i < 3 ? kTrans[i] : kQuat[i - 3]);
+    default:
+      return f.name;
+  }
+}
+
+// Joints: one robot coordinate's velocity and acceleration along the playing path, against the
+// joint's limits where it has them (kin::Joint::maxVelocity, maxAcceleration), synced to the
+// timeline.
+void jointsTab(const planner::Snapshot& s, UiState& ui) {
+  const kin::Model* km = s.model->robot.kinematics.get();
+  if (!km || km->nq() == 0) {
+    textDisabledWrapped("The scene has no robot.");
+    return;
+  }
+  if (!ui.clip || ui.clip->empty() || ui.clip->robot.empty()) {
+    textDisabledWrapped("Nothing plays: select a candidate with a level-3 path.");
+    return;
+  }
+  const Clip& clip = *ui.clip;
+  if (clip.stepped) {
+    textDisabledWrapped("Keyframes have no time between them: play the path (level 3).");
+    return;
+  }
+  const int nq = km->nq();
+  ui.jointCoordinate = std::clamp(ui.jointCoordinate, 0, nq - 1);
+  ImGui::SetNextItemWidth(std::min(180.f, ImGui::GetContentRegionAvail().x));
+  if (ImGui::BeginCombo("##coordinate", coordinateName(*km, ui.jointCoordinate).c_str())) {
+    for (int k = 0; k < nq; ++k)
+      if (ImGui::Selectable(coordinateName(*km, k).c_str(), k == ui.jointCoordinate))
+        ui.jointCoordinate = k;
+    ImGui::EndCombo();
+  }
+  ui.recordItem("solver.joints.coordinate");
+  const int k = ui.jointCoordinate;
+  const CoordinateRates rates = coordinateRates(clip, k);
+  const int f = frameAtTime(clip.times, ui.playback.time);
+  const VecX vmax = km->velocityLimits(), amax = km->accelerationLimits();
+  auto absolute = [](const std::vector<double>& v) {
+    std::vector<double> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = std::abs(v[i]);
+    return out;
+  };
+  auto peak = [](const std::vector<double>& v) {
+    double p = 0;
+    for (double x : v)
+      if (std::isfinite(x)) p = std::max(p, std::abs(x));
+    return p;
+  };
+  auto make = [&](const char* what, const std::vector<double>& values, double limit,
+                  std::uint32_t colour) {
+    char title[128], shorter[64];
+    const double here = f >= 0 && f < static_cast<int>(values.size()) ? values[f] : 0.0;
+    if (std::isfinite(limit))
+      std::snprintf(title, sizeof title, "|%s| %.3g (here), peak %.3g, limit %.3g", what,
+                    std::abs(here), peak(values), limit);
+    else
+      std::snprintf(title, sizeof title, "|%s| %.3g (here), peak %.3g, no limit", what,
+                    std::abs(here), peak(values));
+    std::snprintf(shorter, sizeof shorter, "|%s| %.3g", what, std::abs(here));
+    PlotSpec p;
+    p.title = title;
+    p.shortTitles = {shorter};
+    p.values = absolute(values);
+    p.colour = colour;
+    p.cursor = f;
+    if (std::isfinite(limit)) {
+      p.reference = limit;
+      p.referenceLabel = "limit";
+    }
+    return p;
+  };
+  const PlotSpec v = make("v", rates.velocity, vmax[k], kCostColour);
+  const PlotSpec a = make("a", rates.acceleration, amax[k], kViolationColour);
+  const int hit = plotPair("##jvel", v, "##jacc", a, 1);
+  ui.recordItem("solver.joints.acceleration");
+  if (hit >= 0 && hit < clip.numFrames()) {
+    ui.playback.time = clip.times[hit];
+    ui.playback.playing = false;
+  }
+}
+
 }  // namespace
 
 void solverPanel(const PanelContext& c, UiState& ui) {
@@ -233,6 +332,10 @@ void solverPanel(const PanelContext& c, UiState& ui) {
     }
     if (tab("Path", SolverTab::kPath)) {
       pathTab(ui);
+      ImGui::EndTabItem();
+    }
+    if (tab("Joints", SolverTab::kJoints)) {
+      jointsTab(c.snapshot, ui);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

@@ -82,6 +82,15 @@ inline int sliceOfFrame(const Clip& clip, int frame) {
   return frame < static_cast<int>(clip.slice.size()) ? clip.slice[frame] : -1;
 }
 
+/// Coordinate k of the robot's configuration along a clip, per frame: its rate (q_f - q_{f-1}) /
+/// (t_f - t_{f-1}) and the rate's rate (v_f - v_{f-1}) / (t_f - t_{f-1}), as level 3's
+/// finite differences and rate limits read a path (the first frame: 0; a frame without a robot
+/// configuration: NaN). Empty for a stepped (keyframe) clip: it has no time between frames.
+struct CoordinateRates {
+  std::vector<double> velocity, acceleration;
+};
+CoordinateRates coordinateRates(const Clip& clip, int k);
+
 /// The pose of everything at time t of a clip (interpolated between frames unless stepped).
 struct ClipSample {
   int frame = 0;          // the frame at or before t

@@ -123,7 +123,7 @@ struct Display {
 };
 
 /// The Solver panel's tabs.
-enum class SolverTab { kNone = -1, kLevel1, kLevel2, kLevel3, kPath };
+enum class SolverTab { kNone = -1, kLevel1, kLevel2, kLevel3, kPath, kJoints };
 
 /// Screen rectangle of a named item in the last frame (window pixels).
 struct ItemRect {
@@ -214,6 +214,7 @@ struct UiState {
   std::optional<NodeInspection> inspection;
   bool inspectionPending = false;  // a re-run is on its way (the inspector shows it)
   int solverIteration = -1;        // scrubbed iteration of the trace, -1: the last
+  int jointCoordinate = 0;         // the Joints tab's robot coordinate
   // The user moved the Level 1 solver slider (or clicked its plot): the viewport shows the
   // re-run's end configuration after that iteration (NodeInspection::level1.iteratePoses) until
   // a new re-run or playback.
