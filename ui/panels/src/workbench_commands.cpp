@@ -320,6 +320,15 @@ void Workbench::ensureExportDir() const {
                      "cannot create the export directory '" + dir.string() + "': " + ec.message());
 }
 
+search::Report Workbench::reportOf(const planner::Snapshot& s) {
+  search::Report report;
+  report.stop = s.stop;
+  report.message = s.message;
+  report.counters = s.counters;
+  for (const planner::CandidateView& c : s.candidates) report.candidates.push_back(c.candidate);
+  return report;
+}
+
 std::shared_ptr<const planner::Snapshot> Workbench::wholeSnapshot() {
   // A running search's snapshot has only the first snapshotNodes: the search pauses for one
   // whole snapshot and goes on.
@@ -394,11 +403,7 @@ std::vector<std::string> Workbench::exportAll(const render::Image& shot) {
   files.insert(files.begin(), scenePath);
   ui_.exportedCommand = reproduceCommand(s.options, scenePath);
 
-  search::Report report;
-  report.stop = s.stop;
-  report.message = s.message;
-  report.counters = s.counters;
-  for (const planner::CandidateView& c : s.candidates) report.candidates.push_back(c.candidate);
+  const search::Report report = reportOf(s);
   const std::string planPath = stem + "-plan.json";
   writeFileAtomic(planPath, io::planJson(scene_, io::PlanRun{scenePath, s.options}, report));
   files.push_back(planPath);

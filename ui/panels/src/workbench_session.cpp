@@ -68,11 +68,7 @@ std::string Workbench::saveSession(const std::string& path) {
   v.azimuth = ui_.camera.azimuth;
   v.elevation = ui_.camera.elevation;
 
-  search::Report report;
-  report.stop = s.stop;
-  report.message = s.message;
-  report.counters = s.counters;
-  for (const planner::CandidateView& c : s.candidates) report.candidates.push_back(c.candidate);
+  const search::Report report = reportOf(s);
   const std::string plan =
       io::planJson(scene_, io::PlanRun{scenePath_, s.options, options_.refine.levels}, report);
   writeFileAtomic(path, io::sessionJson(out, plan, io::snapshotJson(s)));

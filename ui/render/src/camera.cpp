@@ -49,8 +49,9 @@ void Camera::fit(const std::vector<Eigen::Vector3f>& points, float aspect, float
   // A point p (relative to the target) is at depth distance - p.back and lateral offsets p.right,
   // p.up: inside the frustum when |p.right| <= tanX * depth and |p.up| <= tanY * depth. The
   // smallest distance with every point inside, then the target moved so the projection's extreme
-  // angles are symmetric; a few rounds settle both (each moves the other only slightly).
-  for (int round = 0; round < 16; ++round) {
+  // angles are symmetric; 16 rounds settle both (each moves the other only slightly).
+  // The smallest distance from the current target with every point inside.
+  auto fittingDistance = [&] {
     float need = znear;
     for (const Eigen::Vector3f& q : points) {
       const Eigen::Vector3f p = q - target;
@@ -58,7 +59,10 @@ void Camera::fit(const std::vector<Eigen::Vector3f>& points, float aspect, float
       need = std::max({need, std::abs(p.dot(right)) / tanX + along,
                        std::abs(p.dot(up)) / tanY + along, along + 2.f * znear});
     }
-    distance = need;
+    return need;
+  };
+  for (int round = 0; round < 16; ++round) {
+    distance = fittingDistance();
     float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
     for (const Eigen::Vector3f& q : points) {
       const Eigen::Vector3f p = q - target;
@@ -72,14 +76,7 @@ void Camera::fit(const std::vector<Eigen::Vector3f>& points, float aspect, float
     // Shift the target sideways by the centre of the projected extent, at the target's depth.
     target += distance * (0.5f * (lo[0] + hi[0]) * right + 0.5f * (lo[1] + hi[1]) * up);
   }
-  float need = znear;
-  for (const Eigen::Vector3f& q : points) {
-    const Eigen::Vector3f p = q - target;
-    const float along = p.dot(back);
-    need = std::max({need, std::abs(p.dot(right)) / tanX + along,
-                     std::abs(p.dot(up)) / tanY + along, along + 2.f * znear});
-  }
-  distance = need;
+  distance = fittingDistance();
 }
 
 void Camera::centreOn(const Eigen::Vector3f& point) { target = point; }

@@ -175,6 +175,8 @@ class Workbench {
   // The session replay's next step once the snapshot allows it (workbench_session.cpp).
   void advanceReplay();
   std::shared_ptr<const planner::Snapshot> wholeSnapshot();  // pauses a running search for one
+  // The snapshot's stop, counters and candidates as the plan document's search::Report.
+  static search::Report reportOf(const planner::Snapshot& s);
   // The export directory, made when it is missing and its parent exists; throws InputError.
   void ensureExportDir() const;
   void pollPhysics(bool wait);
