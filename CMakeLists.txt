@@ -71,6 +71,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# urdfdom for robots from URDF files (engine/src/scene/urdf.cpp, Debian liburdfdom-dev 3.0): its
+# CMake config gives urdfdom::urdfdom_model, which brings console_bridge and the TinyXML (1) it
+# parses with.
+find_package(urdfdom REQUIRED)
 
 find_package(PkgConfig REQUIRED)
 # Bullet for the physics verifier (engine/physics, Debian libbullet-dev), the double-precision

@@ -11,12 +11,13 @@ add_library(lgp_search STATIC)
 target_link_libraries(lgp_search PUBLIC lgp_logic lgp_core)
 
 # lgp_engine: the planner without any graphics. It links Eigen, FCL, assimp, yaml-cpp, nlohmann_json,
-# Bullet and GLPK only; the link line is the proof that no GL, GLFW or ImGui reaches the engine.
+# urdfdom, Bullet and GLPK only; the link line is the proof that no GL, GLFW or ImGui reaches the
+# engine.
 add_library(lgp_engine STATIC)
 target_include_directories(lgp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(lgp_engine
   PUBLIC lgp_search lgp_logic lgp_core Eigen3::Eigen Threads::Threads
-  PRIVATE fcl assimp::assimp yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE fcl assimp::assimp yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model
           # Bullet's include path and BT_USE_DOUBLE_PRECISION reach src/physics/simulate.cpp only
           $<LINK_ONLY:PkgConfig::BULLET> glpk::glpk)
 # Linked into executables only (PIE by default on Debian): no -fPIC, which would make every

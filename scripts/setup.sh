@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config ccache
   libeigen3-dev libfcl-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev coinor-libipopt-dev libbullet-dev libglpk-dev
+  libgtest-dev libbenchmark-dev coinor-libipopt-dev libbullet-dev libglpk-dev liburdfdom-dev
   libimgui-dev libstb-dev libglfw3-dev libegl-dev libopengl-dev libgl-dev
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglm-dev xvfb xauth
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev)

@@ -4,7 +4,8 @@
 // evaluations, Newton iterations, feasibility, where the time went (kinematics, collision,
 // other features, linear algebra) and the path's cost per slice and evaluation (constant when
 // the work grows linearly in T). The 2015 figures beside them; `--check` exits 1 on a missed
-// target (keyframes: median <= 0.5 s over 10-29 objects; path: median <= 2 s at 25 objects).
+// target (keyframes: median <= 0.5 s over 10-29 objects; path: median <= 2 s at 25 objects;
+// every feasible path within the robot's rate limits and the approach rule, levels::checkMotion).
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "lgp/core/file.hpp"
 #include "lgp/core/stats.hpp"
 #include "lgp/levels/motion.hpp"
+#include "lgp/levels/motion_check.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/planner/refine.hpp"
@@ -40,6 +42,7 @@ struct Row {
   int objects = 0, seed = 0, actions = 0;
   levels::MotionResult keyframes, path;
   bool ranPath = false;
+  levels::MotionCheck motion;  // of a feasible path: the rate limits and the approach rule
   // When the first solves missed: the planner's refinement with its near-miss repairs
   // (planner::refine), "" when not needed; else the repair that passed or "none".
   std::string repair;
@@ -110,6 +113,9 @@ int benchPath(PathArgs& a) {
       if (r.keyframes.feasible) {
         r.path = levels::solvePath(s, manips, end, r.keyframes, options);
         r.ranPath = true;
+        if (r.path.feasible)
+          r.motion =
+              levels::checkMotion(planner::toTrajectory(r.path), levels::motionRules(s, options));
       }
       const levels::MotionResult& p = r.path;
       char perSlice[32] = "-";
@@ -127,6 +133,8 @@ int benchPath(PathArgs& a) {
           r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
           r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
           r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
+      for (const levels::MotionBreach& b : r.motion.breaches)
+        std::printf("|   | | | motion: %s |\n", b.text.c_str());
       if (!r.keyframes.feasible || (r.ranPath && !p.feasible)) {
         std::printf("|   | | | %s |\n", (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason
                                                                : "path: " + p.reason)
@@ -150,8 +158,14 @@ int benchPath(PathArgs& a) {
   const double keyMedian = median(keyTimes), pathMedian = median(pathTimes);
   const bool keyMet = keyTimes.empty() || keyMedian <= kKeyframeTarget;
   const bool pathMet = pathTimes.empty() || pathMedian <= kPathTarget;
-  int keyFeasible = 0, pathFeasible = 0, paths = 0, repaired = 0;
+  int keyFeasible = 0, pathFeasible = 0, paths = 0, repaired = 0, breaches = 0, windows = 0;
+  double lateral = 0, velocityRatio = 0, accelerationRatio = 0;
   for (const Row& r : rows) {
+    breaches += r.motion.breachCount;
+    windows += r.motion.windows;
+    lateral = std::max(lateral, r.motion.maxLateral);
+    velocityRatio = std::max(velocityRatio, r.motion.maxVelocityRatio);
+    accelerationRatio = std::max(accelerationRatio, r.motion.maxAccelerationRatio);
     repaired += r.repaired;
     keyFeasible += r.keyframes.feasible;
     paths += r.ranPath;
@@ -174,6 +188,13 @@ int benchPath(PathArgs& a) {
       "plans:     %d of %zu problems with feasible keyframes and path, %d of them after the "
       "planner's near-miss repair (not in the times above)\n",
       pathFeasible + repaired, rows.size(), repaired);
+  const bool motionMet = breaches == 0;
+  std::printf(
+      "motion:    held objects at most %.2f mm sideways per slice over %d approach and retreat "
+      "windows (limit %.2f mm); rates at most %.0f%% (velocity) and %.0f%% (acceleration) of the "
+      "limits; %d breaches (target: none: %s)\n",
+      1e3 * lateral, windows, 1e3 * options.approachLateral, 100 * velocityRatio,
+      100 * accelerationRatio, breaches, motionMet ? "met" : "MISSED");
   // What the workbench's record (levels::MotionResult::sliceCost .. closest) costs, included in
   // the times above.
   double keyRecord = 0, keySeconds = 0, pathRecord = 0, pathSeconds = 0;
@@ -194,7 +215,11 @@ int benchPath(PathArgs& a) {
               {"cpu", cpuModel()},
               {"keyframes_median_seconds", keyMedian},
               {"path_median_seconds_25", pathMedian},
-              {"targets_met", keyMet && pathMet},
+              {"max_lateral_per_slice", lateral},
+              {"max_velocity_ratio", velocityRatio},
+              {"max_acceleration_ratio", accelerationRatio},
+              {"motion_breaches", breaches},
+              {"targets_met", keyMet && pathMet && motionMet},
               {"rows", json::array()}};
     for (const Row& r : rows) {
       json row = {{"objects", r.objects},
@@ -202,13 +227,14 @@ int benchPath(PathArgs& a) {
                   {"actions", r.actions},
                   {"keyframes", motionJson(r.keyframes)}};
       if (r.ranPath) row["path"] = motionJson(r.path);
+      if (r.ranPath) row["motion_breaches"] = r.motion.breachCount;
       if (!r.repair.empty()) row["repair"] = r.repair;
       j["rows"].push_back(row);
     }
     writeFileAtomic(a.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", a.json.c_str());
   }
-  return !a.check || (keyMet && pathMet) ? 0 : 1;
+  return !a.check || (keyMet && pathMet && motionMet) ? 0 : 1;
 }
 
 }  // namespace

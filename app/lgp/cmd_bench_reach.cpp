@@ -106,7 +106,9 @@ struct Setup {
 
 komo::Path reachPath(const Setup& s, int T, bool collisions) {
   const kin::Model& m = *s.model;
-  komo::Path path(s.model, T, kDuration / T, m.neutralConfiguration());
+  VecX q0 = m.neutralConfiguration();  // the robot's coordinates come first (scene.hpp)
+  q0.head(s.scene.robotCoordinates()) = s.scene.startConfiguration();
+  komo::Path path(s.model, T, kDuration / T, q0);
   path.addTerm(komo::acceleration(), optim::TermType::kSos, 1.0, 0, T - 1);
   path.addTerm(komo::position(s.effectorFrame, s.effector.point, kTarget), optim::TermType::kEq,
                kPrecision, T - 1, T - 1);

@@ -109,7 +109,8 @@ int check(const std::string& path) {
   if (s.robot.empty()) {
     std::printf("robot      none\n");
   } else {
-    std::printf("robot      %zu links, %d coordinates\n", s.robot.size(), s.robotCoordinates());
+    std::printf("robot      %zu links, %d coordinates%s%s\n", s.robot.size(), s.robotCoordinates(),
+                s.urdf.empty() ? "" : ", from the URDF file ", s.urdf.file.c_str());
     width = 0;
     for (const auto& l : s.robot) width = std::max(width, l.name.size());
     const size_t parentWidth = std::max<size_t>(width, 5);  // "world"

@@ -11,6 +11,7 @@
 #include "lgp/io/plan_reader.hpp"
 #include "lgp/kin/data.hpp"
 #include "lgp/kin/model.hpp"
+#include "lgp/levels/motion_check.hpp"
 
 namespace lgp::app {
 namespace {
@@ -137,6 +138,13 @@ PlanCheck checkPlan(const std::string& text, const std::string& path, int levels
                                "', which is not an action of the plan");
           break;
         }
+      // Held objects leave their picks and come down into their places vertically (level 3's
+      // approach and retreat rows, checked from the path's values).
+      const levels::MotionCheck motion = levels::checkMotion(t, levels::MotionRules());
+      if (!motion.ok())
+        c.findings.push_back("the path breaks the approach rule " +
+                             std::to_string(motion.breachCount) +
+                             " times; first: " + motion.breaches.front().text);
       const TrajectorySlice& last = t.slices.back();
       for (size_t k = 0; k < b.objects.size() && k < last.bodies.size(); ++k) {
         const double d = (last.bodies[k].pos - b.objects[k].pose.pos).norm();

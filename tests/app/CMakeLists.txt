@@ -27,7 +27,7 @@ endforeach()
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
              plan_exhaustion_b3
-             plan_time_budget plan_goes_on_after_a_refutation
+             plan_time_budget plan_goes_on_after_a_refutation plan_urdf_robot
              bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
              bench_path_smoke bench_repairs_smoke)
   add_test(NAME lgp_cli_${case}
@@ -36,7 +36,7 @@ foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same
 endforeach()
 
 # `lgp verify` and `lgp plan --verify` (verify_test.sh, one ctest entry per case).
-foreach(case verify_plan_stands verify_board_off_cylinder_falls verify_bad_input
+foreach(case verify_plan_stands verify_motion verify_board_off_cylinder_falls verify_bad_input
              plan_verify_adds_verification)
   add_test(NAME lgp_cli_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.sh $<TARGET_FILE:lgp>

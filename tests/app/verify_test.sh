@@ -38,6 +38,37 @@ case $case in
     contains "$work/out" "1 s simulated"
     contains "$work/out" "limits 10.0 mm, 5 deg; friction 0.4"
     ;;
+  verify_motion)
+    # tower3's plan keeps the approach rule and (with --scene) the rate limits; the carriage's
+    # limits and a held object pushed 5 mm sideways right after its pick break them, by slice.
+    expect 0 plan "$tower3" --seed 1 -q --json "$work/plan.json"
+    expect 0 verify "$work/plan.json" --scene "$tower3"
+    contains "$work/out" "motion     keeps the rules: 6 approach and retreat windows"
+    contains "$work/out" "rates at most 0% (velocity)"
+    expect 0 verify "$work/plan.json"
+    contains "$work/out" "rate limits not checked (no --scene)"
+    python3 - "$work/plan.json" "$work/pushed.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["best"]["trajectory"]
+carry = next(p for p in t["phases"] if p["held_body"] >= 0)
+s = carry["first_slice"] + 1  # the second slice after the pick
+for sl in t["slices"][s:carry["last_slice"] + 1]:
+    sl["bodies"][carry["held_body"]][1] += 0.005
+json.dump(d, open(sys.argv[2], "w"))
+print(s)
+PY
+    expect 1 verify "$work/pushed.json"
+    contains "$work/out" "motion     breaks the rules 1 time"
+    grep -q -E "^  slice [0-9]+: the held body moves [4-7]\.[0-9]{2} mm sideways \(limit 2.00 mm per slice\) leaving its pick \(\(" "$work/out" ||
+      fail "breach line: $(cat "$work/out")"
+    # A scene whose robot is another: bad input, named.
+    sed -e "s|^domain: .*|domain: $src/assets/domains/tower.pddl|" \
+      -e '/^robot:/,/^planner:/{/^planner:/!d}' "$tower3" >"$work/norobot.yaml"
+    expect 2 verify "$work/plan.json" --scene "$work/norobot.yaml"
+    contains "$work/err" "--scene"
+    contains "$work/err" "not the plan's scene"
+    ;;
   verify_board_off_cylinder_falls)
     hand_made "$work/off.json" 0.09
     expect 1 verify "$work/off.json" --json "$work/v.json"

@@ -16,7 +16,8 @@ namespace {
 
 // Appends every mesh of the node tree, transformed into the scene root frame. An explicit stack:
 // the depth of the node tree is the file's (formats such as COLLADA nest nodes freely).
-void collect(const aiScene* scene, double scale, TriangleMesh& out) {
+void collect(const aiScene* scene, const Vec3& scale, TriangleMesh& out) {
+  const bool mirror = scale.prod() < 0;
   std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{{scene->mRootNode, aiMatrix4x4()}};
   while (!stack.empty()) {
     const auto [node, parent] = stack.back();
@@ -28,14 +29,18 @@ void collect(const aiScene* scene, double scale, TriangleMesh& out) {
       const int base = static_cast<int>(out.vertices.size());
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D p = T * mesh->mVertices[v];
-        out.vertices.emplace_back(scale * p.x, scale * p.y, scale * p.z);
+        out.vertices.emplace_back(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
       }
       for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
         const aiFace& face = mesh->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines after triangulation
-        out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
-                                   base + static_cast<int>(face.mIndices[1]),
-                                   base + static_cast<int>(face.mIndices[2]));
+        const int a = base + static_cast<int>(face.mIndices[0]);
+        const int b = base + static_cast<int>(face.mIndices[1]);
+        const int c = base + static_cast<int>(face.mIndices[2]);
+        if (mirror)
+          out.triangles.emplace_back(a, c, b);
+        else
+          out.triangles.emplace_back(a, b, c);
       }
       if (out.triangles.size() > kMaxMeshTriangles) return;  // reported by the caller
     }
@@ -49,7 +54,7 @@ namespace {
 
 // Our conversion of what assimp read: triangles only, indices checked, vertices finite.
 std::shared_ptr<const TriangleMesh> convert(const aiScene* scene, const Assimp::Importer& importer,
-                                            const std::string& name, double scale) {
+                                            const std::string& name, const Vec3& scale) {
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw InputError(name, 0, 0, "mesh",
                      std::string("unreadable mesh: ") + printable(importer.GetErrorString(), 200));
@@ -83,6 +88,10 @@ constexpr unsigned kImportSteps =
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, double scale) {
+  return loadMesh(path, Vec3::Constant(scale));
+}
+
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Vec3& scale) {
   const std::string is = describeNonRegularFile(path);
   if (!is.empty()) throw InputError(path, 0, 0, "mesh", "the mesh file " + is);
   std::error_code ec;
@@ -101,7 +110,7 @@ std::shared_ptr<const TriangleMesh> loadMeshFromMemory(const std::string& data,
   Assimp::Importer importer;
   return convert(
       importer.ReadFileFromMemory(data.data(), data.size(), kImportSteps, formatHint.c_str()),
-      importer, name, scale);
+      importer, name, Vec3::Constant(scale));
 }
 
 }  // namespace lgp::geom

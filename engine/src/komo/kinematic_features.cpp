@@ -1,6 +1,7 @@
-// Features of frame poses at slice t (order 0), through the slice's phase kinematics: their
-// columns are the coordinates that move the frames in that phase (after a grasp the object's
-// include the robot's and the manipulation joint's).
+// Features of frame poses at slice t (order 0) and of a point's displacement over a slice (order
+// 1), through each slice's phase kinematics: their columns are the coordinates that move the
+// frames in that phase (after a grasp the object's include the robot's and the manipulation
+// joint's).
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -162,6 +163,53 @@ class RelativePose final : public Feature {
   Pose rel_;
 };
 
+// A (p_t - p_{t-1}) - b (order 1) or A p_t - b (order 0) for the world position p of a point fixed
+// in a frame: bounds on where the point is and how it moves, in metres. Each slice's position
+// is taken in that slice's phase kinematics, so the rows are exact across a switch.
+class PositionBound final : public Feature {
+ public:
+  PositionBound(int order, int frame, Vec3 point, MatX A, VecX b)
+      : order_(order), frame_(frame), point_(point), A_(std::move(A)), b_(std::move(b)) {}
+  std::string name() const override {
+    return std::string(order_ == 0 ? "positionBound(" : "displacementBound(") +
+           std::to_string(frame_) + ")";
+  }
+  int order() const override { return order_; }
+  void pattern(const SliceView& v, Pattern& p) const override {
+    for (int j = 0; j <= order_; ++j)
+      checkFrame(v.modelAt(j), frame_, false, order_ == 0 ? "positionBound" : "displacementBound");
+    for (Eigen::Index r = 0; r < A_.rows(); ++r) {
+      p.beginRow();
+      for (int j = 0; j <= order_; ++j) p.add(j, dofs(v.modelAt(j), frame_));
+    }
+  }
+  void evaluate(const SliceView& v, const Pattern&, double* phi, double* jac) const override {
+    // Slice t is clique index `order_`; the displacement subtracts clique index 0 (slice t-1).
+    kin::Jacobian* Jt = jac ? &v.scratch->jac[0] : nullptr;
+    kin::Jacobian* Jp = jac ? &v.scratch->jac[1] : nullptr;
+    Vec3 d = kin::position(v.modelAt(order_), v.dataAt(order_), frame_, point_, Jt);
+    if (order_ == 1) d -= kin::position(v.modelAt(0), v.dataAt(0), frame_, point_, Jp);
+    const VecX e = A_ * d - b_;
+    for (Eigen::Index r = 0; r < e.size(); ++r) phi[r] = e[r];
+    if (!jac) return;
+    for (Eigen::Index r = 0; r < A_.rows(); ++r) {
+      if (order_ == 1) {
+        const Eigen::RowVectorXd before = -A_.row(r) * Jp->J;
+        for (Eigen::Index c = 0; c < before.size(); ++c) *jac++ = before[c];
+      }
+      const Eigen::RowVectorXd now = A_.row(r) * Jt->J;
+      for (Eigen::Index c = 0; c < now.size(); ++c) *jac++ = now[c];
+    }
+  }
+
+ private:
+  int order_;
+  int frame_;
+  Vec3 point_;
+  MatX A_;
+  VecX b_;
+};
+
 }  // namespace
 
 FeaturePtr position(int frame, Vec3 point, Vec3 target) {
@@ -182,6 +230,26 @@ FeaturePtr relativePose(int a, int b, Pose relative) {
     throw std::invalid_argument("komo::relativePose: relative pose must be finite");
   relative.rot.normalize();
   return std::make_shared<RelativePose>(a, b, relative);
+}
+
+namespace {
+FeaturePtr positionBoundFeature(int order, int frame, const Vec3& point, MatX A, VecX b,
+                                const char* name) {
+  if (A.cols() != 3 || A.rows() < 1 || b.size() != A.rows())
+    throw std::invalid_argument(std::string("komo::") + name +
+                                ": A must be m x 3 (m >= 1) and b of size m");
+  if (!point.allFinite() || !A.allFinite() || !b.allFinite())
+    throw std::invalid_argument(std::string("komo::") + name + ": values must be finite");
+  return std::make_shared<PositionBound>(order, frame, point, std::move(A), std::move(b));
+}
+}  // namespace
+
+FeaturePtr positionBound(int frame, Vec3 point, MatX A, VecX b) {
+  return positionBoundFeature(0, frame, point, std::move(A), std::move(b), "positionBound");
+}
+
+FeaturePtr displacementBound(int frame, Vec3 point, MatX A, VecX b) {
+  return positionBoundFeature(1, frame, point, std::move(A), std::move(b), "displacementBound");
 }
 
 }  // namespace lgp::komo

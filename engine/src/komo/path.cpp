@@ -148,9 +148,11 @@ void Path::setCollisionModel(std::shared_ptr<const collision::Model> model) {
   collision_ = std::move(model);
 }
 
-void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last) {
+void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last,
+                   VecX target) {
   if (!feature) fail("null feature");
   if (!(std::isfinite(scale) && scale != 0.0)) fail("term scale must be finite and non-zero");
+  if (!target.allFinite()) fail("term '" + feature->name() + "': target must be finite");
   if (first < 0 || last < first || last >= T_)
     fail("term '" + feature->name() + "' on slices " + std::to_string(first) + ".." +
          std::to_string(last) + " outside 0.." + std::to_string(T_ - 1));
@@ -163,7 +165,34 @@ void Path::addTerm(FeaturePtr feature, optim::TermType type, double scale, int f
     cm->excludeAdjacentFrames();
     collision_ = std::move(cm);
   }
-  terms_.push_back(Term{std::move(feature), type, scale, first, last});
+  terms_.push_back(Term{std::move(feature), type, scale, first, last, std::move(target)});
+}
+
+Path switchedPath(std::shared_ptr<const kin::Model> base, int slices, double dt, VecX initial,
+                  std::vector<Switch> switches) {
+  std::stable_sort(switches.begin(), switches.end(),
+                   [](const Switch& a, const Switch& b) { return a.slice < b.slice; });
+  for (const Switch& s : switches)
+    if (s.slice < 0 || s.slice >= slices)
+      fail("switch of frame " + std::to_string(s.frame) + " at slice " + std::to_string(s.slice) +
+           " outside 0.." + std::to_string(slices - 1));
+  std::shared_ptr<const kin::Model> model = std::move(base);
+  auto apply = [&](size_t& i) {
+    kin::Model next = *model;
+    const int slice = switches[i].slice;
+    for (; i < switches.size() && switches[i].slice == slice; ++i)
+      next = kin::reattach(next, switches[i].frame, switches[i].parent, switches[i].relative);
+    model = std::make_shared<const kin::Model>(std::move(next));
+  };
+  size_t i = 0;
+  if (!switches.empty() && switches.front().slice == 0) apply(i);
+  Path path(model, slices, dt, std::move(initial));
+  while (i < switches.size()) {
+    const int slice = switches[i].slice;
+    apply(i);
+    path.addPhase(slice, model);
+  }
+  return path;
 }
 
 }  // namespace lgp::komo

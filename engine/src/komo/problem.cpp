@@ -143,6 +143,11 @@ struct PathProblem::Impl {
         inst.pattern.clear(nq);
         term.feature->pattern(view(order, t, nullptr), inst.pattern);
         const Pattern& p = inst.pattern;
+        if (term.target.size() > 1 && term.target.size() != p.rows())
+          throw std::invalid_argument("komo::PathProblem: term '" + term.feature->name() +
+                                      "' has " + std::to_string(term.target.size()) +
+                                      " targets, its feature " + std::to_string(p.rows()) +
+                                      " rows at slice " + std::to_string(t));
         inst.dest.assign(p.entries(), -1);
         for (int r = 0; r < p.rows(); ++r, ++row) {
           types.push_back(term.type);
@@ -198,7 +203,12 @@ struct PathProblem::Impl {
         collision::update(*collisionModel, collisionData, path.modelAt(inst.t), data[inst.t]);
       f.evaluate(v, p, phiBuf.data(), values ? jacBuf.data() : nullptr);
       const double s = term.scale;
-      for (int r = 0; r < p.rows(); ++r) phi[inst.row + r] = s * phiBuf[r];
+      const VecX& y = term.target;
+      if (y.size() == 0)
+        for (int r = 0; r < p.rows(); ++r) phi[inst.row + r] = s * phiBuf[r];
+      else
+        for (int r = 0; r < p.rows(); ++r)
+          phi[inst.row + r] = s * (phiBuf[r] - y[y.size() == 1 ? 0 : r]);
       if (values)
         for (int e = 0; e < p.entries(); ++e)
           if (inst.dest[e] >= 0) values[inst.dest[e]] = s * jacBuf[e];

@@ -216,6 +216,10 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
     return out;
   }
   levels::MotionOptions motion = options.motion;
+  // The scene's approach rule (its `motion:` settings) holds for every refinement of it.
+  motion.approachSlices = scene.motion.approachSlices;
+  motion.approachHeight = scene.motion.approachHeight;
+  motion.approachLateral = scene.motion.approachLateral;
   motion.cancel = cancel;
   motion.deadline = deadline;
   try {

@@ -72,10 +72,11 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
         rs.size = ls.size;
         rs.local = ls.local;
         rs.mesh = ls.mesh;
+        rs.scale = ls.scale;
         m->robot.shapes.push_back(std::move(rs));
       }
     }
-    m->robot.home = kinematics->neutralConfiguration();
+    m->robot.home = scene.startConfiguration();  // robot.start (neutral where it gives none)
     m->robot.kinematics = std::move(kinematics);
   }
   return m;

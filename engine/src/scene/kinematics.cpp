@@ -19,7 +19,7 @@ geom::Shape linkShape(const LinkShape& s) {
     case geom::ShapeType::kCapsule:
       return geom::Shape::capsule(s.size.x(), s.size.y());
     case geom::ShapeType::kMesh:
-      return geom::Shape::fromMesh(s.meshData ? s.meshData : geom::loadMesh(s.mesh));
+      return geom::Shape::fromMesh(s.meshData ? s.meshData : geom::loadMesh(s.mesh, s.scale));
   }
   return geom::Shape();
 }
@@ -111,6 +111,7 @@ kin::Model buildKinematics(const Scene& scene) {
     f.joint.upper = l.upper;
     f.joint.maxVelocity = l.maxVelocity;
     f.joint.maxAcceleration = l.maxAcceleration;
+    // Collision geometry only: RobotLink::visuals are for drawing, never collided.
     for (const LinkShape& s : l.shapes) f.shapes.push_back({linkShape(s), s.local});
     frameOf[l.name] = model.addFrame(std::move(f));
   }

@@ -14,6 +14,7 @@
 #include "lgp/core/file.hpp"
 #include "lgp/core/input_file.hpp"
 #include "lgp/scene/limits.hpp"
+#include "lgp/scene/urdf.hpp"
 #include "lgp/search/worker_pool.hpp"
 #include "source_map.hpp"
 #include "unclosed_quote.hpp"
@@ -73,10 +74,11 @@ class Map {
   friend class Parser;
   Value self_;
   std::vector<std::pair<std::string, Value>> entries_;
+  std::vector<YAML::Mark> keyMarks_;  // per entry: where its key is
 };
 
-const std::vector<std::string> kRootKeys = {"name",    "domain",    "objective", "tables",
-                                            "objects", "obstacles", "robot",     "planner"};
+const std::vector<std::string> kRootKeys = {"name",      "domain", "objective", "tables", "objects",
+                                            "obstacles", "robot",  "planner",   "motion"};
 const std::vector<std::string> kObjectiveKeys = {"type",
                                                  "support_precision",
                                                  "spread_weight",
@@ -93,15 +95,25 @@ const std::vector<std::string> kTableKeys = {"name", "size", "position",
                                              "yaw",  "quat", "build_site"};
 const std::vector<std::string> kObjectKeys = {
     "name", "kind", "size", "radius", "height", "position", "yaw", "quat", "on", "mesh", "density"};
-const std::vector<std::string> kRobotKeys = {"links", "end_effector"};
+const std::vector<std::string> kRobotKeys = {"links",        "urdf",         "base_pose",
+                                             "end_effector", "joint_limits", "start"};
 const std::vector<std::string> kEffectorKeys = {"link", "point"};
-const std::vector<std::string> kLinkKeys = {"name",     "parent", "joint", "axis",  "limits",
-                                            "position", "yaw",    "quat",  "shapes"};
-const std::vector<std::string> kLimitKeys = {"lower", "upper", "velocity", "acceleration"};
-const std::vector<std::string> kShapeKeys = {"type", "size",     "radius", "height", "length",
-                                             "mesh", "position", "yaw",    "quat"};
-const std::vector<std::string> kObstacleKeys = {"name",   "type", "size",     "radius", "height",
-                                                "length", "mesh", "position", "yaw",    "quat"};
+const std::vector<std::string> kPoseKeys = {"position", "yaw", "quat"};
+const std::vector<std::string> kLinkKeys = {"name", "parent", "joint",    "joint_name",
+                                            "axis", "limits", "position", "yaw",
+                                            "quat", "shapes", "visuals"};
+const std::vector<std::string> kLimitKeys = {"lower", "upper", "velocity", "acceleration",
+                                             "effort"};
+const std::vector<std::string> kShapeKeys = {"type", "size",  "radius",   "height", "length",
+                                             "mesh", "scale", "position", "yaw",    "quat"};
+const std::vector<std::string> kVisualKeys = {"type",   "size", "radius", "height",
+                                              "length", "mesh", "scale",  "position",
+                                              "yaw",    "quat", "rgba"};
+const std::vector<std::string> kObstacleKeys = {"name",     "type",   "size", "radius",
+                                                "height",   "length", "mesh", "scale",
+                                                "position", "yaw",    "quat"};
+const std::vector<std::string> kMotionKeys = {"approach_slices", "approach_height",
+                                              "approach_lateral"};
 const std::vector<std::string> kPlannerKeys = {"rollouts", "seed", "threads", "seconds",
                                                "max_depth"};
 
@@ -149,11 +161,9 @@ class Parser {
     if (const Value* v = m.get("obstacles"))
       for (const Value& o : sequence(*v, kMaxObstacles, "obstacles"))
         s.obstacles.push_back(obstacle(o));
-    if (const Value* v = m.get("robot")) {
-      s.robot = robot(*v);
-      s.endEffector = endEffector(*v);
-    }
+    if (const Value* v = m.get("robot")) robot(*v, s);
     if (const Value* v = m.get("planner")) s.planner = planner(*v);
+    if (const Value* v = m.get("motion")) s.motion = motion(*v);
     detail::validate(s, where_);
     return s;
   }
@@ -208,10 +218,13 @@ class Parser {
       where_.add(v.path, v.mark.line + 1, v.mark.column + 1);
   }
 
-  Map map(const Value& v, const std::vector<std::string>& known, const char* what) {
+  // `anyKey`: the keys are names (robot.start, robot.joint_limits), not fields.
+  Map map(const Value& v, const std::vector<std::string>& known, const char* what,
+          bool anyKey = false) {
     if (!v.node.IsMap())
-      fail(v, std::string("expected ") + (*what ? what : "a map") + " with the fields " +
-                  joinKeys(known) + ", got " + describe(v.node));
+      fail(v, std::string("expected ") + (*what ? what : "a map") +
+                  (anyKey ? std::string() : " with the fields " + joinKeys(known)) + ", got " +
+                  describe(v.node));
     Map m;
     m.self_ = v;
     record(v);
@@ -227,7 +240,7 @@ class Parser {
              "duplicate field '" + printable(k) + "'" +
                  (first > 0 ? " (first given at line " + std::to_string(first) + ")" : ""));
       }
-      if (std::find(known.begin(), known.end(), k) == known.end()) {
+      if (!anyKey && std::find(known.begin(), known.end(), k) == known.end()) {
         const std::string close = detail::closestMatch(k, known);
         fail(key.Mark(), fieldPath,
              "unknown field '" + printable(k) + "'" +
@@ -239,6 +252,7 @@ class Parser {
       Value entry{val, empty ? key.Mark() : val.Mark(), fieldPath};
       record(entry);
       m.entries_.emplace_back(k, entry);
+      m.keyMarks_.push_back(key.Mark());
     }
     return m;
   }
@@ -394,10 +408,11 @@ class Parser {
     return p.string();
   }
 
-  std::string meshFile(const Value& v, std::shared_ptr<const geom::TriangleMesh>* data) {
+  std::string meshFile(const Value& v, std::shared_ptr<const geom::TriangleMesh>* data,
+                       const Vec3& scale = Vec3::Ones()) {
     const fs::path p = resolve(text(v));
     try {
-      *data = geom::loadMesh(p.string());
+      *data = geom::loadMesh(p.string(), scale);
     } catch (const InputError& e) {
       fail(v, "cannot load the mesh '" + p.string() + "': " + e.message() +
                   " (relative paths start at the scene file's directory)");
@@ -507,24 +522,141 @@ class Parser {
     return o;
   }
 
-  std::vector<RobotLink> robot(const Value& v) {
+  // robot: {links: [...]} or {urdf: FILE, base_pose, joint_limits}, then end_effector and start.
+  void robot(const Value& v, Scene& s) {
     const Map m = map(v, kRobotKeys, "the robot: a map");
-    std::vector<RobotLink> links;
-    for (const Value& l :
-         sequence(need(m, "links", "the list of links, parents first"), kMaxRobotLinks, "links"))
-      links.push_back(link(l));
-    return links;
-  }
-
-  EndEffector endEffector(const Value& v) {
-    const Map m = map(v, kRobotKeys, "the robot: a map");
-    EndEffector e;
+    const Value* links = m.get("links");
+    const Value* urdf = m.get("urdf");
+    if (links && urdf)
+      fail(*urdf,
+           "give either 'links' (the chain written here) or 'urdf' (a robot from a URDF file), "
+           "not both");
+    if (links) {
+      forbid(m, "base_pose",
+             "it places a robot from a URDF file (urdf:); a link's position places it");
+      forbid(m, "joint_limits",
+             "it sets the limits of a URDF file's joints (urdf:); a link has its own 'limits'");
+      for (const Value& l : sequence(*links, kMaxRobotLinks, "links")) s.robot.push_back(link(l));
+    } else if (urdf) {
+      s.urdf.file = urdfFile(*urdf);
+      if (const Value* b = m.get("base_pose"))
+        s.urdf.basePose = pose(map(*b, kPoseKeys, "base_pose: a map"), false);
+      s.robot = loadUrdf(s.urdf.file, s.urdf.basePose);
+      if (const Value* l = m.get("joint_limits")) jointLimits(*l, s);
+    } else {
+      need(m, "links", "the list of links, parents first, or 'urdf: FILE' (a URDF file)");
+    }
     if (const Value* ev = m.get("end_effector")) {
       const Map em = map(*ev, kEffectorKeys, "end_effector: a map");
-      e.link = text(need(em, "link", "the robot link that holds the end effector"));
-      e.point = vec3(need(em, "point", "the grasp point [x, y, z] in the link frame"), "[x, y, z]");
+      s.endEffector.link = text(need(em, "link", "the robot link that holds the end effector"));
+      s.endEffector.point =
+          vec3(need(em, "point", "the grasp point [x, y, z] in the link frame"), "[x, y, z]");
     }
-    return e;
+    if (const Value* st = m.get("start")) start(*st, s);
+  }
+
+  std::string urdfFile(const Value& v) {
+    const fs::path p = resolve(text(v));
+    const std::string is = describeNonRegularFile(p.string());
+    if (is == "does not exist")
+      fail(v, "the URDF file '" + printable(p.string(), 200) +
+                  "' does not exist (relative paths start at the scene file's directory)");
+    if (!is.empty()) fail(v, "the URDF file '" + printable(p.string(), 200) + "' " + is);
+    return p.string();
+  }
+
+  // A number for a joint of one coordinate, else a list of one number per coordinate.
+  VecX coordinates(const Value& v, int dim, const std::string& shape) {
+    if (dim == 1 && v.node.IsScalar()) return VecX::Constant(1, number(v));
+    return numbers(v, dim, shape.c_str());
+  }
+
+  // The link that a robot.start or robot.joint_limits key names: a URDF joint's name (a robot
+  // from a URDF file) or a link's name (links written here).
+  RobotLink& linkNamed(Scene& s, const std::string& key, const Value& at, bool byJoint) {
+    // `at` is the key (its name is what is wrong here), with the entry's field path.
+    std::vector<std::string> names;
+    for (RobotLink& l : s.robot) {
+      const std::string& n = byJoint ? l.jointName : l.name;
+      if (n == key) {
+        if (kin::jointDim(l.joint) == 0)
+          fail(at, std::string(byJoint ? "joint '" : "link '") + printable(key) +
+                       (byJoint ? "' is fixed in the robot (a fixed joint, or a mimic joint, "
+                                  "which is fixed at its offset): it has no coordinates"
+                                : "' has a fixed joint: it has no coordinates"));
+        return l;
+      }
+      if (!n.empty() && kin::jointDim(l.joint) > 0) names.push_back(n);
+    }
+    const std::string close = detail::closestMatch(key, names);
+    fail(at, std::string(byJoint ? "no joint named '" : "no link named '") + printable(key) + "'" +
+                 (byJoint ? " in " + printable(s.urdf.file, 200) : std::string()) +
+                 (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                 (byJoint ? "; keys here are the URDF's joint names" : ""));
+  }
+
+  // robot.joint_limits: {JOINT: {lower, upper, velocity, acceleration, effort}}, MoveIt style.
+  void jointLimits(const Value& v, Scene& s) {
+    const Map m = map(v, {}, "joint_limits: a map from URDF joint names to limits", true);
+    for (size_t i = 0; i < m.entries_.size(); ++i) {
+      const auto& [key, value] = m.entries_[i];
+      RobotLink& l = linkNamed(s, key, Value{value.node, m.keyMarks_[i], value.path}, true);
+      const int dim = kin::jointDim(l.joint);
+      const Map lm = map(value, kLimitKeys, "the joint's limits: a map");
+      const std::string shape = dim == 1 ? "(or one number: the joint has one coordinate)"
+                                         : "(one per coordinate of the " +
+                                               std::string(kin::jointTypeName(l.joint)) + " joint)";
+      JointLimitOverride o;
+      o.joint = key;
+      const Value* lower = lm.get("lower");
+      const Value* upper = lm.get("upper");
+      if (lower) o.lower = coordinates(*lower, dim, shape);
+      if (upper) o.upper = coordinates(*upper, dim, shape);
+      if ((lower == nullptr) != (upper == nullptr) && l.lower.size() == 0)
+        fail(lower ? *lower : *upper,
+             "joint '" + printable(key) +
+                 "' has no position limits in the URDF: give 'lower' and 'upper' together");
+      if (const Value* e = lm.get("velocity")) o.velocity = coordinates(*e, dim, shape);
+      if (const Value* e = lm.get("acceleration")) o.acceleration = coordinates(*e, dim, shape);
+      if (const Value* e = lm.get("effort")) o.effort = coordinates(*e, dim, shape);
+      if (o.lower.size()) l.lower = o.lower;
+      if (o.upper.size()) l.upper = o.upper;
+      if (o.velocity.size()) l.maxVelocity = o.velocity;
+      if (o.acceleration.size()) l.maxAcceleration = o.acceleration;
+      if (o.effort.size()) l.maxEffort = o.effort;
+      s.urdf.jointLimits.push_back(std::move(o));
+    }
+  }
+
+  // robot.start: {JOINT or LINK: value or [values]}; quaternions normalized as poses are.
+  void start(const Value& v, Scene& s) {
+    const bool byJoint = !s.urdf.empty();
+    const Map m = map(v, {},
+                      byJoint ? "start: a map from URDF joint names to start values"
+                              : "start: a map from link names to start values",
+                      true);
+    for (size_t i = 0; i < m.entries_.size(); ++i) {
+      const auto& [key, value] = m.entries_[i];
+      RobotLink& l = linkNamed(s, key, Value{value.node, m.keyMarks_[i], value.path}, byJoint);
+      const int dim = kin::jointDim(l.joint);
+      const std::string shape =
+          dim == 1 ? "(or one number: the joint has one coordinate)"
+                   : "(the " + std::string(kin::jointTypeName(l.joint)) + " joint's coordinates" +
+                         (l.joint == kin::JointType::kBall   ? ": a quaternion [w, x, y, z])"
+                          : l.joint == kin::JointType::kFree ? ": x, y, z, then a quaternion)"
+                                                             : ")");
+      VecX q = coordinates(value, dim, shape);
+      const int quat = l.joint == kin::JointType::kBall   ? 0
+                       : l.joint == kin::JointType::kFree ? 3
+                                                          : -1;
+      if (quat >= 0) {
+        const double n2 = q.segment(quat, 4).squaredNorm();
+        if (!(n2 > 1e-18)) fail(value, "the start quaternion [w, x, y, z] must not be zero");
+        // Keep a unit quaternion bit for bit, so that a written scene reads back equal.
+        if (std::abs(n2 - 1.0) > 1e-12) q.segment(quat, 4) /= std::sqrt(n2);
+      }
+      l.start = q;
+    }
   }
 
   RobotLink link(const Value& v) {
@@ -532,6 +664,7 @@ class Parser {
     RobotLink l;
     l.name = name(need(m, "name", "the link's name"));
     if (const Value* e = m.get("parent")) l.parent = text(*e);
+    if (const Value* e = m.get("joint_name")) l.jointName = text(*e);
     const Value joint =
         need(m, "joint", "fixed, hinge, prismatic, trans3, transXYPhi, ball or free");
     const std::string j = text(joint);
@@ -568,22 +701,34 @@ class Parser {
       const std::string shape =
           "(one per coordinate of the " + std::string(kin::jointTypeName(l.joint)) + " joint)";
       // Position limits come as a pair; the rate limits on their own.
-      if (lm.get("lower") || lm.get("upper") || (!lm.get("velocity") && !lm.get("acceleration"))) {
+      if (lm.get("lower") || lm.get("upper") ||
+          (!lm.get("velocity") && !lm.get("acceleration") && !lm.get("effort"))) {
         l.lower = numbers(need(lm, "lower", "the lower limits"), dim, shape.c_str());
         l.upper = numbers(need(lm, "upper", "the upper limits"), dim, shape.c_str());
       }
       if (const Value* r = lm.get("velocity")) l.maxVelocity = numbers(*r, dim, shape.c_str());
       if (const Value* r = lm.get("acceleration"))
         l.maxAcceleration = numbers(*r, dim, shape.c_str());
+      if (const Value* r = lm.get("effort")) l.maxEffort = numbers(*r, dim, shape.c_str());
     }
     l.origin = pose(m, false);
     if (const Value* e = m.get("shapes"))
       for (const Value& s : sequence(*e)) l.shapes.push_back(linkShape(s));
+    if (const Value* e = m.get("visuals"))
+      for (const Value& s : sequence(*e)) l.visuals.push_back(visual(s));
     return l;
   }
 
   LinkShape linkShape(const Value& v) {
     return shapeFields(map(v, kShapeKeys, "a shape: a map"), false);
+  }
+
+  // A link's visual: a shape drawn, never collided, with an optional colour.
+  LinkShape visual(const Value& v) {
+    const Map m = map(v, kVisualKeys, "a visual: a map");
+    LinkShape s = shapeFields(m, false);
+    if (const Value* e = m.get("rgba")) s.rgba = numbers(*e, 4, "[r, g, b, a], each in [0, 1]");
+    return s;
   }
 
   Obstacle obstacle(const Value& v) {
@@ -630,16 +775,33 @@ class Parser {
     for (const char* key : {"size", "radius", "height", "length", "mesh"})
       if (std::find(wanted.begin(), wanted.end(), key) == wanted.end())
         forbid(m, key, "a " + t + " shape has " + joinKeys(wanted));
+    if (s.type != geom::ShapeType::kMesh) forbid(m, "scale", "only a mesh shape has a scale");
     if (s.type == geom::ShapeType::kBox) {
       s.size =
           vec3(need(m, "size", "the box size [sx, sy, sz] in metres"), "[sx, sy, sz] in metres");
     } else if (s.type == geom::ShapeType::kMesh) {
-      s.mesh = meshFile(need(m, "mesh", "the mesh file"), &s.meshData);
+      if (const Value* e = m.get("scale")) {
+        s.scale = vec3(*e, "[sx, sy, sz], factors > 0");
+        if (!(s.scale.minCoeff() > 0)) fail(*e, "the scale factors must be positive numbers");
+      }
+      s.mesh = meshFile(need(m, "mesh", "the mesh file"), &s.meshData, s.scale);
     } else {
       for (size_t k = 0; k < wanted.size(); ++k)
         s.size[static_cast<int>(k)] = number(need(m, wanted[k], "in metres"));
     }
     s.local = pose(m, positionRequired);
+    return s;
+  }
+
+  MotionSettings motion(const Value& v) {
+    const Map m = map(v, kMotionKeys, "the motion settings: a map");
+    MotionSettings s;
+    if (const Value* e = m.get("approach_slices"))
+      s.approachSlices = static_cast<int>(integer(
+          *e, 0, MotionSettings::kMaxApproachSlices,
+          ("an integer in 0.." + std::to_string(MotionSettings::kMaxApproachSlices)).c_str()));
+    if (const Value* e = m.get("approach_height")) s.approachHeight = number(*e);
+    if (const Value* e = m.get("approach_lateral")) s.approachLateral = number(*e);
     return s;
   }
 

@@ -92,6 +92,47 @@ std::optional<BodyOverlap> OverlapChecker::deepestAtStart() const {
                  impl_->startSupporters);
 }
 
+std::vector<std::pair<int, int>> robotPairsThatTouch(const kin::Model& model,
+                                                     const std::vector<int>& robotFrames) {
+  const size_t n = static_cast<size_t>(model.numFrames());
+  std::vector<char> isRobot(n, 0);
+  for (int f : robotFrames) isRobot[static_cast<size_t>(f)] = 1;
+  auto robotParent = [&](int f) {
+    const int p = model.frame(f).parent;
+    return p >= 0 && isRobot[static_cast<size_t>(p)] ? p : -1;
+  };
+  // The body of a frame: the frame itself where its joint moves or it starts the robot, else its
+  // parent's body (frames fixed to each other through fixed joints are one rigid body).
+  std::vector<int> body(n, -1);
+  std::vector<char> bodyHasShapes(n, 0);
+  for (int f : model.topologicalOrder()) {
+    if (!isRobot[static_cast<size_t>(f)]) continue;
+    const int p = robotParent(f);
+    const bool rigid = p >= 0 && model.frame(f).joint.type == kin::JointType::kFixed;
+    const int b = rigid ? body[static_cast<size_t>(p)] : f;
+    body[static_cast<size_t>(f)] = b;
+    if (!model.frame(f).shapes.empty()) bodyHasShapes[static_cast<size_t>(b)] = 1;
+  }
+  // The body a body touches at its joint: the nearest one above it with shapes (a chain of
+  // shapeless links, e.g. the intermediate links of a URDF's three prismatic joints for one
+  // carriage, is one joint).
+  auto touched = [&](int b) {
+    for (int p = robotParent(b); p >= 0; p = robotParent(body[static_cast<size_t>(p)]))
+      if (bodyHasShapes[static_cast<size_t>(body[static_cast<size_t>(p)])])
+        return body[static_cast<size_t>(p)];
+    return -1;
+  };
+  std::vector<int> frames = robotFrames;
+  std::sort(frames.begin(), frames.end());
+  std::vector<std::pair<int, int>> out;
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (size_t j = i + 1; j < frames.size(); ++j) {
+      const int a = body[static_cast<size_t>(frames[i])], b = body[static_cast<size_t>(frames[j])];
+      if (a == b || touched(a) == b || touched(b) == a) out.emplace_back(frames[i], frames[j]);
+    }
+  return out;
+}
+
 std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene) {
   if (scene.robot.empty()) return std::nullopt;
   const kin::Model model = buildKinematics(scene);
@@ -99,12 +140,13 @@ std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene) {
   for (size_t i = 0; i < scene.robot.size(); ++i)
     linkOfFrame[static_cast<size_t>(model.findFrame(scene.robot[i].name))] = static_cast<int>(i);
   collision::Model cm(model);
-  for (int f = 0; f < model.numFrames(); ++f) {
-    const int p = model.frame(f).parent;
-    if (linkOfFrame[static_cast<size_t>(f)] >= 0 && p >= 0) cm.excludeFramePair(f, p);
-  }
+  std::vector<int> robotFrames;
+  for (const RobotLink& l : scene.robot) robotFrames.push_back(model.findFrame(l.name));
+  for (const auto& [a, b] : robotPairsThatTouch(model, robotFrames)) cm.excludeFramePair(a, b);
   kin::Data kd(model);
-  kin::forward(model, kd, model.neutralConfiguration());
+  VecX q = model.neutralConfiguration();  // the robot's coordinates come first (scene.hpp)
+  q.head(scene.robotCoordinates()) = scene.startConfiguration();
+  kin::forward(model, kd, q);
   collision::Data cd(cm);
   collision::update(cm, cd, model, kd);
   collision::ProximityOptions o;  // margin 0: the penetrating pairs

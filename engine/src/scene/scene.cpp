@@ -69,6 +69,22 @@ bool PlannerOptions::IsValid(std::string* why, std::string* field) const {
   return true;
 }
 
+bool MotionSettings::IsValid(std::string* why, std::string* field) const {
+  auto bad = [&](const char* name, const std::string& rule) {
+    if (why) *why = rule;
+    if (field) *field = name;
+    return false;
+  };
+  if (approachSlices < 0 || approachSlices > kMaxApproachSlices)
+    return bad("approach_slices", "must be an integer in 0.." + std::to_string(kMaxApproachSlices) +
+                                      " (a pick or place phase of 20 slices holds 2 k + 3)");
+  if (!(approachHeight >= 0 && approachHeight <= 1))
+    return bad("approach_height", "must be a number of metres in [0, 1]");
+  if (!(approachLateral > 0 && approachLateral <= 0.1))
+    return bad("approach_lateral", "must be a number of metres per slice in (0, 0.1]");
+  return true;
+}
+
 const Table& Scene::buildSite() const {
   for (const Table& t : tables)
     if (t.buildSite) return t;
@@ -99,6 +115,24 @@ int Scene::robotCoordinates() const {
   int n = 0;
   for (const RobotLink& l : robot) n += kin::jointDim(l.joint);
   return n;
+}
+
+VecX Scene::startConfiguration() const {
+  VecX q(robotCoordinates());
+  int k = 0;
+  for (const RobotLink& l : robot) {
+    const int dim = kin::jointDim(l.joint);
+    if (l.start.size() == dim) {
+      q.segment(k, dim) = l.start;
+    } else {
+      // The joint's neutral value, as kin::Model::neutralConfiguration has it.
+      q.segment(k, dim).setZero();
+      if (l.joint == kin::JointType::kBall) q[k] = 1;
+      if (l.joint == kin::JointType::kFree) q[k + 3] = 1;
+    }
+    k += dim;
+  }
+  return q;
 }
 
 namespace {
@@ -132,15 +166,27 @@ bool operator==(const Objective& a, const Objective& b) {
 }
 
 bool operator==(const LinkShape& a, const LinkShape& b) {
-  return a.type == b.type && a.size == b.size && samePose(a.local, b.local) && a.mesh == b.mesh;
+  return a.type == b.type && a.size == b.size && samePose(a.local, b.local) && a.mesh == b.mesh &&
+         a.scale == b.scale && a.rgba == b.rgba;
 }
 
 bool operator==(const RobotLink& a, const RobotLink& b) {
   return a.name == b.name && a.parent == b.parent && a.joint == b.joint && a.axis == b.axis &&
          sameVector(a.lower, b.lower) && sameVector(a.upper, b.upper) &&
          sameVector(a.maxVelocity, b.maxVelocity) &&
-         sameVector(a.maxAcceleration, b.maxAcceleration) && samePose(a.origin, b.origin) &&
-         a.shapes == b.shapes;
+         sameVector(a.maxAcceleration, b.maxAcceleration) && sameVector(a.maxEffort, b.maxEffort) &&
+         samePose(a.origin, b.origin) && a.shapes == b.shapes && a.visuals == b.visuals &&
+         a.jointName == b.jointName && sameVector(a.start, b.start);
+}
+
+bool operator==(const JointLimitOverride& a, const JointLimitOverride& b) {
+  return a.joint == b.joint && sameVector(a.lower, b.lower) && sameVector(a.upper, b.upper) &&
+         sameVector(a.velocity, b.velocity) && sameVector(a.acceleration, b.acceleration) &&
+         sameVector(a.effort, b.effort);
+}
+
+bool operator==(const RobotUrdf& a, const RobotUrdf& b) {
+  return a.file == b.file && samePose(a.basePose, b.basePose) && a.jointLimits == b.jointLimits;
 }
 
 bool operator==(const PlannerOptions& a, const PlannerOptions& b) {
@@ -152,11 +198,17 @@ bool operator==(const Obstacle& a, const Obstacle& b) {
   return a.name == b.name && a.shape == b.shape;
 }
 
+bool operator==(const MotionSettings& a, const MotionSettings& b) {
+  return a.approachSlices == b.approachSlices && a.approachHeight == b.approachHeight &&
+         a.approachLateral == b.approachLateral;
+}
+
 bool operator==(const Scene& a, const Scene& b) {
   return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
          a.tables == b.tables && a.objects == b.objects && a.obstacles == b.obstacles &&
-         a.robot == b.robot && a.endEffector.link == b.endEffector.link &&
-         a.endEffector.point == b.endEffector.point && a.planner == b.planner;
+         a.robot == b.robot && a.urdf == b.urdf && a.endEffector.link == b.endEffector.link &&
+         a.endEffector.point == b.endEffector.point && a.planner == b.planner &&
+         a.motion == b.motion;
 }
 
 std::vector<RobotLink> paperRobot(const Vec3& basePosition, const Vec3& lower, const Vec3& upper) {

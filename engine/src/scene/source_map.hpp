@@ -41,6 +41,10 @@ class SourceMap {
 /// The semantic checks of validateScene, reporting positions through `where`.
 void validate(const Scene& scene, const SourceMap& where);
 
+/// A name of the scene's rules (tables, objects, obstacles, robot links): a letter, then letters,
+/// digits, '_' or '-' (names become PDDL constants and frame names).
+bool isIdentifier(const std::string& s);
+
 /// Number formatting shared by the writer and the messages: the shortest text that reads back
 /// as the same double ("0.1", "1e-05"); -0 is written as 0.
 std::string formatNumber(double x);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -35,6 +36,14 @@ void SourceMap::fail(const std::string& field, const std::string& message) const
   throw InputError(file_, line, column, field, message);
 }
 
+// PDDL constants and frame names: a letter, then letters, digits, '_' or '-'.
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
 namespace {
 
 constexpr double kSupportTolerance = 1e-3;  // metres: bottom on the top face, overlaps
@@ -55,14 +64,6 @@ std::string vec(const Vec3& v) {
 std::string lowercase(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-// PDDL constants and frame names: a letter, then letters, digits, '_' or '-'.
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
 }
 
 // lvl<digits>: the logic problem names its depth levels so (levels/symbolic.cpp).
@@ -153,20 +154,23 @@ class Validator {
     return line > 0 ? field + " at line " + std::to_string(line) : field;
   }
 
-  void name(const std::string& n, const std::string& field, const char* what) {
+  // `who` opens the message where the field alone does not say what it is about (a link of a
+  // URDF file).
+  void name(const std::string& n, const std::string& field, const char* what,
+            const std::string& who = "") {
     if (!isIdentifier(n))
-      fail(field, std::string(what) +
+      fail(field, who + what +
                       " name starts with a letter and has only letters, "
                       "digits, '_' and '-' (names become PDDL constants and frame names), got '" +
                       printable(n) + "'");
     const std::string key = lowercase(n);
-    if (key == "world") fail(field, "'world' is reserved for the world frame");
+    if (key == "world") fail(field, who + "'world' is reserved for the world frame");
     if (isLevelName(key))
-      fail(field, "the name '" + n +
+      fail(field, who + "the name '" + n +
                       "' is reserved: lvl0, lvl1, ... are the depth levels of the tower domain");
     auto [it, fresh] = names_.emplace(key, field);
     if (!fresh)
-      fail(field, "duplicate name '" + n + "': " + ref(it->second) +
+      fail(field, who + "duplicate name '" + n + "': " + ref(it->second) +
                       " has it already (names are compared ignoring case, as in PDDL)");
   }
 
@@ -188,18 +192,20 @@ class Validator {
     }
   }
 
-  void point(const Vec3& p, const std::string& field, const char* what) {
-    if (!finite(p)) fail(field, std::string(what) + " must be finite");
+  void point(const Vec3& p, const std::string& field, const char* what,
+             const std::string& who = "") {
+    if (!finite(p)) fail(field, who + what + " must be finite");
     for (int k = 0; k < 3; ++k)
       if (const std::string why = magnitudes::coordinateProblem(p[k]); !why.empty())
-        fail(field + "[" + std::to_string(k) + "]", "a coordinate " + why);
+        fail(field + "[" + std::to_string(k) + "]", who + "a coordinate " + why);
   }
 
-  void pose(const Pose& p, const std::string& base, bool upright, const char* what) {
-    point(p.pos, base + ".position", "position");
+  void pose(const Pose& p, const std::string& base, bool upright, const char* what,
+            const std::string& who = "") {
+    point(p.pos, base + ".position", "position", who);
     const std::string rotField = where_.pick({base + ".quat", base + ".yaw"});
     if (!p.rot.coeffs().allFinite() || std::abs(p.rot.norm() - 1.0) > 1e-6)
-      fail(rotField, "the rotation quaternion must have unit length");
+      fail(rotField, who + "the rotation quaternion must have unit length");
     if (upright && !isUpright(p.rot))
       fail(rotField, std::string(what) +
                          " stand upright: only a rotation about the vertical z "
@@ -413,7 +419,7 @@ class Validator {
   void robotStart() {
     const std::optional<RobotOverlap> o = robotOverlapAtStart(scene_);
     if (!o) return;
-    std::string other = "robot.links[" + std::to_string(o->otherLink) + "]";
+    std::string other = o->otherLink >= 0 ? linkField(static_cast<size_t>(o->otherLink), "") : "";
     if (o->otherLink < 0) {
       for (size_t i = 0; i < scene_.tables.size(); ++i)
         if (scene_.tables[i].name == o->other) other = "tables[" + std::to_string(i) + "].position";
@@ -426,11 +432,108 @@ class Validator {
     char depth[32];
     std::snprintf(depth, sizeof depth, "%.3g mm", o->depth * 1e3);
     const RobotLink& l = scene_.robot[static_cast<size_t>(o->link)];
-    fail("robot.links[" + std::to_string(o->link) + "]",
-         "link '" + l.name + "' overlaps '" + o->other + "' (" + ref(other) + ") by " + depth +
-             " in the robot's start posture (q = 0, where levels 2 and 3 begin): the robot must "
-             "start clear of every body and of its own links (by more than " +
+    bool given = false;
+    for (const RobotLink& x : scene_.robot) given = given || x.start.size() > 0;
+    fail(linkField(static_cast<size_t>(o->link), ""),
+         linkWho(static_cast<size_t>(o->link)) + "link '" + l.name + "' overlaps '" + o->other +
+             "' (" + ref(other) + ") by " + depth + " in the robot's start posture (" +
+             (given ? "robot.start" : "q = 0") +
+             ", where levels 2 and 3 begin): the robot must start clear of every body and of "
+             "its own links (by more than " +
              num(kOverlapTolerance * 1e3) + " mm)");
+  }
+
+  bool fromUrdf() const { return !scene_.urdf.empty(); }
+
+  // Where link i's field `sub` ("limits.lower[0]", "shapes[1]", "" for the link) is: robot.
+  // links[i].sub for links written in the scene. A robot from a URDF file has no such fields:
+  // robot.joint_limits.JOINT.key where the scene set that limit, else robot.urdf.LINK.sub
+  // (located at robot.urdf), the link named by its URDF name.
+  std::string linkField(size_t i, const std::string& sub) const {
+    const std::string tail = sub.empty() ? "" : "." + sub;
+    if (!fromUrdf()) return "robot.links[" + std::to_string(i) + "]" + tail;
+    const RobotLink& l = scene_.robot[i];
+    if (sub.rfind("limits.", 0) == 0 && !l.jointName.empty()) {
+      std::string key = sub.substr(7);  // "lower[0]"
+      const size_t bracket = key.find('[');
+      const std::string base = "robot.joint_limits." + l.jointName + "." + key.substr(0, bracket);
+      if (where_.has(base))
+        return kin::jointDim(l.joint) == 1 || bracket == std::string::npos
+                   ? base
+                   : base + key.substr(bracket);
+    }
+    return "robot.urdf." + l.name + tail;
+  }
+
+  // "link 'hand' of panda.urdf: " for a link of a URDF file, "" for a link written here.
+  std::string linkWho(size_t i) const {
+    if (!fromUrdf()) return "";
+    const RobotLink& l = scene_.robot[i];
+    std::string s = "link '" + l.name + "'";
+    if (!l.jointName.empty()) s += " (joint '" + printable(l.jointName) + "')";
+    const std::string file = std::filesystem::path(scene_.urdf.file).filename().string();
+    return s + " of " + printable(file, 80) + ": ";
+  }
+
+  // robot.start.KEY (a URDF joint's name, or a link's), with [k] for joints of several
+  // coordinates.
+  std::string startField(size_t i, int k) const {
+    const RobotLink& l = scene_.robot[i];
+    const std::string f = "robot.start." + (fromUrdf() ? l.jointName : l.name);
+    return kin::jointDim(l.joint) > 1 ? f + "[" + std::to_string(k) + "]" : f;
+  }
+
+  // The link's start posture: its values (or the neutral ones) finite, a unit quaternion, inside
+  // its limits. levels 2 and 3 set out from there.
+  void start(size_t i) {
+    const RobotLink& l = scene_.robot[i];
+    const int dim = kin::jointDim(l.joint);
+    const std::string who = linkWho(i);
+    if (l.start.size() != 0 && l.start.size() != dim)
+      fail(startField(i, 0).substr(0, startField(i, 0).find('[')),
+           who + "a " + kin::jointTypeName(l.joint) + " joint has " + std::to_string(dim) +
+               " coordinates: its start needs " + std::to_string(dim) + " numbers");
+    const bool given = l.start.size() == dim && dim > 0;
+    VecX q = VecX::Zero(dim);
+    if (l.joint == kin::JointType::kBall) q[0] = 1;
+    if (l.joint == kin::JointType::kFree) q[3] = 1;
+    if (given) q = l.start;
+    for (int k = 0; k < dim; ++k) {
+      if (!std::isfinite(q[k])) fail(startField(i, k), who + "a start value must be finite");
+      if (const std::string why = magnitudes::coordinateProblem(q[k]); !why.empty())
+        fail(startField(i, k), who + "a start value " + why);
+    }
+    const int quat = l.joint == kin::JointType::kBall   ? 0
+                     : l.joint == kin::JointType::kFree ? 3
+                                                        : -1;
+    if (given && quat >= 0 && std::abs(q.segment(quat, 4).norm() - 1.0) > 1e-6)
+      fail(startField(i, quat), who + "the start quaternion [w, x, y, z] must have unit length");
+    if (l.lower.size() != dim || dim == 0) return;
+    for (int k = 0; k < dim; ++k) {
+      if (q[k] >= l.lower[k] && q[k] <= l.upper[k]) continue;
+      const std::string range = "[" + num(l.lower[k]) + ", " + num(l.upper[k]) + "]";
+      if (given)
+        fail(startField(i, k), who + "the start value " + num(q[k]) +
+                                   (dim > 1 ? " of coordinate " + std::to_string(k) : "") +
+                                   " lies outside the joint's limits " + range);
+      if (!fromUrdf())
+        fail(linkField(i, std::string(q[k] < l.lower[k] ? "limits.lower[" : "limits.upper[") +
+                              std::to_string(k) + "]"),
+             "the limits " + range + " of coordinate " + std::to_string(k) +
+                 " exclude its start value " + num(q[k]) +
+                 " (the robot starts at q = 0, the joint's neutral value, where robot.start "
+                 "gives none; place the link with its 'position' and give limits relative to "
+                 "it, or give its start in robot.start)");
+      const double mid = 0.5 * (l.lower[k] + l.upper[k]);
+      char example[32];
+      std::snprintf(example, sizeof example, "%.3g", mid);
+      fail(where_.pick({"robot.start", "robot.urdf"}),
+           who + "the limits " + range + (dim > 1 ? " of coordinate " + std::to_string(k) : "") +
+               " exclude its start value " + num(q[k]) +
+               " (the joint's neutral value: robot.start gives none for it); give one, e.g. "
+               "start: {" +
+               printable(l.jointName) + ": " + (dim > 1 ? "[...]" : example) + "}");
+    }
   }
 
   void robot() {
@@ -438,8 +541,9 @@ class Validator {
     for (size_t i = 0; i < scene_.robot.size(); ++i) index.emplace(scene_.robot[i].name, i);
     for (size_t i = 0; i < scene_.robot.size(); ++i) {
       const RobotLink& l = scene_.robot[i];
-      const std::string f = "robot.links[" + std::to_string(i) + "]";
-      name(l.name, f + ".name", "a link");
+      auto f = [&](const std::string& sub) { return linkField(i, sub); };
+      const std::string who = linkWho(i);
+      name(l.name, f("name"), "a link", who);
       if (l.parent != "world") {
         auto it = index.find(l.parent);
         if (it == index.end()) {
@@ -449,64 +553,69 @@ class Validator {
           std::vector<std::string> candidates{"world"};
           for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
           const std::string close = closestMatch(l.parent, candidates);
-          fail(f + ".parent", what + " (a parent is 'world' or an earlier link" +
-                                  (close.empty() ? "" : "; did you mean '" + close + "'?") + ")");
+          fail(f("parent"), who + what + " (a parent is 'world' or an earlier link" +
+                                (close.empty() ? "" : "; did you mean '" + close + "'?") + ")");
         }
         if (it->second >= i)
-          fail(f + ".parent", "link '" + l.parent + "' is listed " +
-                                  (it->second == i ? "as this very link" : "after this link") +
-                                  ": list each link after its parent");
+          fail(f("parent"), who + "link '" + l.parent + "' is listed " +
+                                (it->second == i ? "as this very link" : "after this link") +
+                                ": list each link after its parent");
       }
       const int dim = kin::jointDim(l.joint);
       if (l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic)
         if (!l.axis.allFinite() || l.axis.norm() < 1e-9)
-          fail(f + ".axis", "the joint axis must be a non-zero vector");
+          fail(f("axis"), who + "the joint axis must be a non-zero vector");
       if (l.lower.size() != l.upper.size() || (l.lower.size() != 0 && l.lower.size() != dim))
-        fail(f + ".limits", std::string("a ") + kin::jointTypeName(l.joint) + " joint has " +
-                                std::to_string(dim) + " coordinates: 'lower' and 'upper' need " +
-                                std::to_string(dim) + " numbers each");
+        fail(f("limits"), who + "a " + kin::jointTypeName(l.joint) + " joint has " +
+                              std::to_string(dim) + " coordinates: 'lower' and 'upper' need " +
+                              std::to_string(dim) + " numbers each");
       for (int k = 0; k < l.lower.size(); ++k) {
+        const std::string idx = "[" + std::to_string(k) + "]";
         for (const auto& [bound, key] : {std::pair{l.lower[k], "lower"}, {l.upper[k], "upper"}})
           if (const std::string why = magnitudes::coordinateProblem(bound);
               std::isfinite(bound) && !why.empty())
-            fail(f + ".limits." + key + "[" + std::to_string(k) + "]", "a limit " + why);
+            fail(f(std::string("limits.") + key + idx), who + "a limit " + why);
         if (!std::isfinite(l.lower[k]) || !std::isfinite(l.upper[k]) || l.lower[k] > l.upper[k])
-          fail(f + ".limits.lower[" + std::to_string(k) + "]",
-               "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
+          fail(where_.has(f("limits.lower" + idx)) || !where_.has(f("limits.upper" + idx))
+                   ? f("limits.lower" + idx)
+                   : f("limits.upper" + idx),
+               who + "lower[" + std::to_string(k) + "] = " + num(l.lower[k]) + " exceeds upper[" +
                    std::to_string(k) + "] = " + num(l.upper[k]));
       }
-      // Rate limits: one positive finite number per coordinate (a rate of 0 would freeze the
-      // joint: a fixed joint says that).
-      for (const auto& [rate, key] :
-           {std::pair{&l.maxVelocity, "velocity"}, {&l.maxAcceleration, "acceleration"}}) {
+      // Rate and effort limits: one positive finite number per coordinate (a rate of 0 would
+      // freeze the joint: a fixed joint says that).
+      for (const auto& [rate, key] : {std::pair{&l.maxVelocity, "velocity"},
+                                      {&l.maxAcceleration, "acceleration"},
+                                      {&l.maxEffort, "effort"}}) {
         if (rate->size() != 0 && rate->size() != dim)
-          fail(f + ".limits." + key, std::string("a ") + kin::jointTypeName(l.joint) +
-                                         " joint has " + std::to_string(dim) + " coordinates: '" +
-                                         key + "' needs " + std::to_string(dim) + " numbers");
+          fail(f(std::string("limits.") + key),
+               who + "a " + kin::jointTypeName(l.joint) + " joint has " + std::to_string(dim) +
+                   " coordinates: '" + key + "' needs " + std::to_string(dim) + " numbers");
         for (int k = 0; k < rate->size(); ++k)
           if (!std::isfinite((*rate)[k]) || !((*rate)[k] > 0) || (*rate)[k] > 1e6)
-            fail(f + ".limits." + key + "[" + std::to_string(k) + "]",
-                 std::string("a ") + key + " limit must be a number in (0, 1e6], got " +
-                     num((*rate)[k]));
+            fail(f(std::string("limits.") + key + "[" + std::to_string(k) + "]"),
+                 who + "a" + (key[0] == 'a' || key[0] == 'e' ? "n " : " ") + key +
+                     " limit must be a number in (0, 1e6], got " + num((*rate)[k]));
       }
-      // The robot starts at q = 0 (each joint's neutral value: the identity rotation for ball
-      // and free joints), where levels 2 and 3 set out from: the limits must hold it.
-      if (l.lower.size() == dim) {
-        VecX neutral = VecX::Zero(dim);
-        if (l.joint == kin::JointType::kBall) neutral[0] = 1;
-        if (l.joint == kin::JointType::kFree) neutral[3] = 1;
-        for (int k = 0; k < dim; ++k)
-          if (neutral[k] < l.lower[k] || neutral[k] > l.upper[k])
-            fail(f + (neutral[k] < l.lower[k] ? ".limits.lower[" : ".limits.upper[") +
-                     std::to_string(k) + "]",
-                 "the limits [" + num(l.lower[k]) + ", " + num(l.upper[k]) + "] of coordinate " +
-                     std::to_string(k) + " exclude its start value " + num(neutral[k]) +
-                     " (the robot starts at q = 0, the joint's neutral value; place the link "
-                     "with its 'position' and give limits relative to it)");
-      }
-      pose(l.origin, f, false, "links");
+      start(i);
+      pose(l.origin, f(""), false, "links", who);
       for (size_t k = 0; k < l.shapes.size(); ++k)
-        shape(l.shapes[k], f + ".shapes[" + std::to_string(k) + "]");
+        shape(l.shapes[k], f("shapes[" + std::to_string(k) + "]"));
+      for (size_t k = 0; k < l.visuals.size(); ++k) {
+        const std::string v = f("visuals[" + std::to_string(k) + "]");
+        shape(l.visuals[k], v);
+        const Vec4& c = l.visuals[k].rgba;
+        if (!c.allFinite() || c.minCoeff() < 0 || c.maxCoeff() > 1)
+          fail(v + ".rgba", who + "each of r, g, b, a lies in [0, 1]");
+      }
+    }
+    for (size_t i = 0; i < scene_.urdf.jointLimits.size(); ++i) {
+      const std::string& j = scene_.urdf.jointLimits[i].joint;
+      const bool known = std::any_of(
+          scene_.robot.begin(), scene_.robot.end(),
+          [&](const RobotLink& l) { return l.jointName == j && kin::jointDim(l.joint) > 0; });
+      if (!known)
+        fail("robot.joint_limits." + j, "no joint with coordinates named '" + printable(j) + "'");
     }
     const EndEffector& e = scene_.endEffector;
     if (e.link.empty()) return;
@@ -552,6 +661,8 @@ class Validator {
         break;
       case geom::ShapeType::kMesh:
         if (s.mesh.empty()) fail(f + ".mesh", "a mesh shape needs a mesh file");
+        if (!s.scale.allFinite() || !(s.scale.minCoeff() > 0))
+          fail(f + ".scale", "the scale factors must be positive numbers, got " + vec(s.scale));
         break;
     }
     pose(s.local, f, false, "shapes");
@@ -580,6 +691,7 @@ class Validator {
   void planner() {
     std::string why, field;
     if (!scene_.planner.IsValid(&why, &field)) fail("planner." + field, why);
+    if (!scene_.motion.IsValid(&why, &field)) fail("motion." + field, why);
   }
 
   const Scene& scene_;

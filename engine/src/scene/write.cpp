@@ -34,6 +34,9 @@ std::string list(const VecX& v) {
   return s + "]";
 }
 
+// A joint's values: one number for a joint of one coordinate, else a list.
+std::string coordinates(const VecX& v) { return v.size() == 1 ? num(v[0]) : list(v); }
+
 // Plain scalars where YAML reads them back as the same text, double-quoted otherwise.
 std::string str(const std::string& s) {
   bool plain = !s.empty() && s != "true" && s != "false" && s != "null" && s != "~" && s != "yes" &&
@@ -102,12 +105,32 @@ class Writer {
         shape(o.shape, "    ", "    ", true);
       }
     }
-    if (!s.robot.empty()) {
+    if (!s.urdf.empty()) {
+      // The reference, not the links it expands to: reading it again expands it the same way.
+      out_ << "robot:\n  urdf: " << str(path(s.urdf.file)) << "\n";
+      const Pose& b = s.urdf.basePose;
+      if (b.pos != Vec3::Zero() || b.rot.coeffs() != Quat::Identity().coeffs()) {
+        out_ << "  base_pose:\n";
+        pose(b, "    ", false);
+      }
+      effector(s.endEffector);
+      if (!s.urdf.jointLimits.empty()) out_ << "  joint_limits:\n";
+      for (const JointLimitOverride& o : s.urdf.jointLimits) {
+        out_ << "    " << str(o.joint) << ":\n";
+        const std::pair<const VecX*, const char*> fields[] = {{&o.lower, "lower"},
+                                                              {&o.upper, "upper"},
+                                                              {&o.velocity, "velocity"},
+                                                              {&o.acceleration, "acceleration"},
+                                                              {&o.effort, "effort"}};
+        for (const auto& [v, key] : fields)
+          if (v->size() > 0) out_ << "      " << key << ": " << coordinates(*v) << "\n";
+      }
+      start(s.robot, true);
+    } else if (!s.robot.empty()) {
       out_ << "robot:\n  links:\n";
       for (const RobotLink& l : s.robot) link(l);
-      if (!s.endEffector.link.empty())
-        out_ << "  end_effector:\n    link: " << str(s.endEffector.link)
-             << "\n    point: " << list(s.endEffector.point) << "\n";
+      effector(s.endEffector);
+      start(s.robot, false);
     }
     const PlannerOptions& p = s.planner;
     out_ << "planner:\n";
@@ -116,6 +139,12 @@ class Writer {
     out_ << "  threads: " << p.threads << "\n";
     out_ << "  seconds: " << num(p.seconds) << "\n";
     out_ << "  max_depth: " << p.maxDepth << "\n";
+    if (!(s.motion == MotionSettings())) {
+      out_ << "motion:\n";
+      out_ << "  approach_slices: " << s.motion.approachSlices << "\n";
+      out_ << "  approach_height: " << num(s.motion.approachHeight) << "\n";
+      out_ << "  approach_lateral: " << num(s.motion.approachLateral) << "\n";
+    }
     return out_.str();
   }
 
@@ -171,15 +200,33 @@ class Writer {
     out_ << indent << "quat: " << list(quatToWxyz(q)) << "\n";
   }
 
+  void effector(const EndEffector& e) {
+    if (e.link.empty()) return;
+    out_ << "  end_effector:\n    link: " << str(e.link) << "\n    point: " << list(e.point)
+         << "\n";
+  }
+
+  // robot.start: the links that have a start, keyed by their URDF joint's name or their own.
+  void start(const std::vector<RobotLink>& links, bool byJoint) {
+    bool any = false;
+    for (const RobotLink& l : links) {
+      if (l.start.size() == 0) continue;
+      if (!any) out_ << "  start:\n";
+      any = true;
+      out_ << "    " << str(byJoint ? l.jointName : l.name) << ": " << coordinates(l.start) << "\n";
+    }
+  }
+
   void link(const RobotLink& l) {
     out_ << "    - name: " << str(l.name) << "\n";
     out_ << "      parent: " << str(l.parent) << "\n";
     out_ << "      joint: " << kin::jointTypeName(l.joint) << "\n";
+    if (!l.jointName.empty()) out_ << "      joint_name: " << str(l.jointName) << "\n";
     if (l.joint == kin::JointType::kHinge || l.joint == kin::JointType::kPrismatic)
       out_ << "      axis: " << list(l.axis) << "\n";
     pose(l.origin, "      ", false);
     if (l.lower.size() > 0 || l.upper.size() > 0 || l.maxVelocity.size() > 0 ||
-        l.maxAcceleration.size() > 0) {
+        l.maxAcceleration.size() > 0 || l.maxEffort.size() > 0) {
       out_ << "      limits:\n";
       if (l.lower.size() > 0 || l.upper.size() > 0) {
         out_ << "        lower: " << list(l.lower) << "\n";
@@ -188,10 +235,15 @@ class Writer {
       if (l.maxVelocity.size() > 0) out_ << "        velocity: " << list(l.maxVelocity) << "\n";
       if (l.maxAcceleration.size() > 0)
         out_ << "        acceleration: " << list(l.maxAcceleration) << "\n";
+      if (l.maxEffort.size() > 0) out_ << "        effort: " << list(l.maxEffort) << "\n";
     }
-    if (l.shapes.empty()) return;
-    out_ << "      shapes:\n";
+    if (!l.shapes.empty()) out_ << "      shapes:\n";
     for (const LinkShape& s : l.shapes) shape(s, "        - ", "          ", false);
+    if (!l.visuals.empty()) out_ << "      visuals:\n";
+    for (const LinkShape& s : l.visuals) {
+      shape(s, "        - ", "          ", false);
+      if (s.rgba != Vec4::Zero()) out_ << "          rgba: " << list(s.rgba) << "\n";
+    }
   }
 
   // A shape's fields: the type line after `typePrefix` (it may open the list item), the others
@@ -216,6 +268,7 @@ class Writer {
         break;
       case geom::ShapeType::kMesh:
         out_ << in << "mesh: " << str(path(s.mesh)) << "\n";
+        if (s.scale != Vec3::Ones()) out_ << in << "scale: " << list(s.scale) << "\n";
         break;
     }
     pose(s.local, in, positionRequired);

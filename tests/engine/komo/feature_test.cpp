@@ -94,6 +94,26 @@ std::vector<TermCase> termTable() {
                  p.addTerm(position(w.box, Vec3(0.05, 0, 0.05), Vec3(0.3, 0.2, 0.8)), TermType::kEq,
                            1.0, 0, last);
                }});
+  t.push_back({"positionBound(hand)", [=](const World& w, Path& p) {
+                 MatX A(2, 3);
+                 A << 0, 0, -1, 1, -0.5, 0.2;
+                 p.addTerm(positionBound(w.hand, Vec3(0.01, 0, -0.1), A, Vec2(-0.7, 0.1)),
+                           TermType::kIneq, 10.0, 0, last);
+               }});
+  t.push_back({"displacementBound(hand)", [=](const World& w, Path& p) {
+                 MatX A(3, 3);
+                 A << 1, 0, 0, 0.7, 0.7, 0, 0, 0, 1;
+                 p.addTerm(displacementBound(w.hand, Vec3(0, 0.02, -0.17), A, Vec3(0.002, 0, 0)),
+                           TermType::kIneq, 100.0, 0, last);
+               }});
+  // The box switches parent at slices 4 and 8: its displacement there compares positions in two
+  // phases' kinematics.
+  t.push_back({"displacementBound(box)", [=](const World& w, Path& p) {
+                 MatX A(2, 3);
+                 A << 0, 0, 1, -1, 0.3, 0;
+                 p.addTerm(displacementBound(w.box, Vec3(0, 0, 0.05), A, Vec2(0.001, 0.002)),
+                           TermType::kEq, 1.0, 0, last);
+               }});
   t.push_back({"pose(hand)", [=](const World& w, Path& p) {
                  p.addTerm(pose(w.hand, kTarget), TermType::kEq, 1.0, 0, last);
                }});
@@ -208,6 +228,44 @@ TEST(KomoFeatures, RateLimitsByHand) {
   EXPECT_THROW(velocityLimit({k}, VecX::Constant(1, 0.0)), std::invalid_argument);
   EXPECT_THROW(velocityLimit({k, k}, Vec2(1, 1)), std::invalid_argument);
   EXPECT_THROW(accelerationLimit({k}, Vec2(1, 1)), std::invalid_argument);
+}
+
+// The position bounds' values by hand: the hand point moved 3 cm along x and 1 cm down over a
+// slice gives A d - b row by row; the height bound reads the point's z; bad shapes are refused.
+TEST(KomoFeatures, PositionBoundsByHand) {
+  const World w = fixtures::paperWorld();
+  const int nq = w.model->nq();
+  Path path(w.model, 2, 0.1, w.q0);
+  MatX A(3, 3);
+  A << 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  path.addTerm(displacementBound(w.hand, Vec3::Zero(), A, Vec3(0.002, 0.002, 0)), TermType::kIneq,
+               1.0, 1, 1);
+  MatX up(1, 3);
+  up << 0, 0, -1;
+  path.addTerm(positionBound(w.hand, Vec3::Zero(), up, VecX::Constant(1, -10.0)), TermType::kIneq,
+               1.0, 1, 1);
+  PathProblem problem(path);
+  VecX x(2 * nq);
+  x.head(nq) = w.q0;
+  x.tail(nq) = w.q0;
+  const int base = w.robotCoords.front();  // the carriage's x; its z is base + 2
+  x[nq + base] += 0.03;
+  x[nq + base + 2] -= 0.01;
+  VecX phi;
+  problem.evaluateSparse(x, phi, nullptr);
+  const auto [d0, d1] = problem.rows(0, 1);
+  ASSERT_EQ(d1 - d0, 3);
+  EXPECT_NEAR(phi[d0], 0.03 - 0.002, 1e-12);
+  EXPECT_NEAR(phi[d0 + 1], -0.002, 1e-12);
+  EXPECT_NEAR(phi[d0 + 2], -0.01, 1e-12);
+  kin::Data data(*w.model);
+  kin::forward(*w.model, data, x.tail(nq));
+  const auto [h0, h1] = problem.rows(1, 1);
+  ASSERT_EQ(h1 - h0, 1);
+  EXPECT_NEAR(phi[h0], 10.0 - data.pose[w.hand].pos.z(), 1e-12);
+  EXPECT_THROW(displacementBound(w.hand, Vec3::Zero(), MatX::Identity(2, 2), Vec2(0, 0)),
+               std::invalid_argument);
+  EXPECT_THROW(positionBound(w.hand, Vec3::Zero(), A, Vec2(0, 0)), std::invalid_argument);
 }
 
 }  // namespace

@@ -115,6 +115,40 @@ TEST(KomoPath, SizeGrowsLinearlyInTheNumberOfSlices) {
   EXPECT_EQ(band[1], band[2]);
 }
 
+// A term's target shifts its rows before the scale: one value for every row, or one per row;
+// the Jacobian is the feature's; a target of the wrong size is refused when the problem is
+// built, a non-finite one when the term is added.
+TEST(KomoPath, TermTargetsShiftTheRows) {
+  const World w = fixtures::paperWorld();
+  const int nq = w.model->nq();
+  Path path(w.model, 2, 0.1, w.q0);
+  const std::vector<int> c = {w.robotCoords[0], w.robotCoords[1]};
+  path.addTerm(homing(c, Vec2(0.1, 0.2)), TermType::kEq, 3.0, 0, 1, VecX::Constant(1, 0.5));
+  path.addTerm(homing(c, Vec2::Zero()), TermType::kIneq, 2.0, 1, 1, Vec2(0.25, -1.0));
+  PathProblem problem(path);
+  VecX x(2 * nq);
+  x << w.q0, w.q0;
+  x[nq + c[0]] = 1.0;
+  x[nq + c[1]] = 2.0;
+  VecX phi;
+  optim::SparseJacobian J;
+  problem.evaluateSparse(x, phi, &J);
+  const auto [a0, a1] = problem.rows(0, 1);
+  ASSERT_EQ(a1 - a0, 2);
+  EXPECT_NEAR(phi[a0], 3.0 * (1.0 - 0.1 - 0.5), 1e-12);
+  EXPECT_NEAR(phi[a0 + 1], 3.0 * (2.0 - 0.2 - 0.5), 1e-12);
+  const auto [b0, b1] = problem.rows(1, 1);
+  EXPECT_NEAR(phi[b0], 2.0 * (1.0 - 0.25), 1e-12);
+  EXPECT_NEAR(phi[b0 + 1], 2.0 * (2.0 + 1.0), 1e-12);
+  EXPECT_NEAR(MatX(J)(b0, nq + c[0]), 2.0, 1e-12);  // the target does not touch the Jacobian
+  Path bad(w.model, 2, 0.1, w.q0);
+  bad.addTerm(homing(c, Vec2::Zero()), TermType::kEq, 1.0, 0, 1, Vec3(1, 2, 3));
+  EXPECT_THROW(PathProblem{bad}, std::invalid_argument);
+  EXPECT_THROW(bad.addTerm(homing(c, Vec2::Zero()), TermType::kEq, 1.0, 0, 1,
+                           VecX::Constant(1, std::nan(""))),
+               std::invalid_argument);
+}
+
 TEST(KomoPath, JointLimitsAreBoundsOfEverySlice) {
   const World w = fixtures::paperWorld();
   Path path(w.model, 4, 0.1, w.q0);

@@ -12,9 +12,11 @@
 #include "lgp/kin/features.hpp"
 #include "lgp/komo/problem.hpp"
 #include "lgp/levels/end_space.hpp"
+#include "lgp/levels/motion_check.hpp"
 #include "lgp/levels/symbolic.hpp"
 #include "lgp/logic/domain.hpp"
 #include "lgp/logic/ground_action.hpp"
+#include "lgp/planner/refine.hpp"
 #include "lgp/scene/scene.hpp"
 #include "motion_fixtures.hpp"
 #include "support/finite_difference.hpp"
@@ -145,6 +147,57 @@ TEST(Path, Tower3KeepsTheRobotsRateLimits) {
   expectBuildsTheTower(*p, r, o.dt);
 }
 
+// Approach and retreat (issue 24): next to every pick and place the moving point goes straight
+// up or down: the held object over the first 3 slices after its pick and the last 5 before its
+// place (checkMotion), the hand likewise before each pick and after each place, and each is
+// 5 cm above its keyframe where that motion begins or ends. Without the rows (approachSlices 0)
+// tower3's path moves held objects sideways there, so the rows are what makes it vertical.
+TEST(Path, Tower3ApproachesAndRetreatsVertically) {
+  const auto p = plan("tower3", kTower3);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult r = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  expectBuildsTheTower(*p, r, o.dt);
+  const MotionRules rules = motionRules(p->scene, o);
+  const MotionCheck c = checkMotion(planner::toTrajectory(r), rules);
+  EXPECT_TRUE(c.ok()) << c.breachCount << " breaches, first: "
+                      << (c.breaches.empty() ? "" : c.breaches.front().text);
+  EXPECT_EQ(c.windows, 2 * static_cast<int>(p->manips.size()));
+  EXPECT_LE(c.maxLateral, o.approachLateral * 1.001);
+  const int n = o.approachSlices;
+  for (size_t m = 0; m < p->manips.size(); ++m) {
+    const int tp = r.keyframes[2 * m], tq = r.keyframes[2 * m + 1];
+    const int body = p->manips[m].body;
+    // The hand coming down onto the object, and leaving it upward after the place.
+    for (int t = tp - n - 1; t <= tp; ++t) {
+      const Vec3 d = r.endEffector[t].pos - r.endEffector[t - 1].pos;
+      EXPECT_LE(d.head<2>().norm(), o.approachLateral * 1.001) << "slice " << t;
+      EXPECT_LE(d.z(), 1e-6) << "slice " << t;
+    }
+    const int after = std::min(tq + n, r.slices - 1);
+    for (int t = tq + 1; t <= after; ++t) {
+      const Vec3 d = r.endEffector[t].pos - r.endEffector[t - 1].pos;
+      EXPECT_LE(d.head<2>().norm(), o.approachLateral * 1.001) << "slice " << t;
+      EXPECT_GE(d.z(), -1e-6) << "slice " << t;
+    }
+    // The heights where the vertical motion begins and ends.
+    EXPECT_GE(r.endEffector[tp - n - 2].pos.z(), r.endEffector[tp].pos.z() + 0.05 - 1e-4);
+    EXPECT_GE(r.bodies[tp + n][body].pos.z(), r.bodies[tp][body].pos.z() + 0.05 - 1e-4);
+    EXPECT_GE(r.bodies[tq - n - 2][body].pos.z(), r.bodies[tq][body].pos.z() + 0.05 - 1e-4);
+    if (tq + n < r.slices) {
+      EXPECT_GE(r.endEffector[tq + n].pos.z(), r.endEffector[tq].pos.z() + 0.05 - 1e-4);
+    }
+  }
+  // Without the rows the same path breaks the rule (the test would pass vacuously otherwise).
+  MotionOptions none = o;
+  none.approachSlices = 0;
+  const MotionResult loose = solvePath(p->scene, p->manips, p->level1.poses, k, none);
+  ASSERT_TRUE(loose.feasible) << loose.reason;
+  EXPECT_GT(checkMotion(planner::toTrajectory(loose), rules).breachCount, 0);
+}
+
 TEST(Keyframes, AnUnreachablePlaceIsInfeasible) {
   auto p = plan("tower3", kTower3);
   // The carriage cannot descend: held 1.6 m above the table tops, its 0.82 m arm (0.65 m of
@@ -231,7 +284,10 @@ TEST(MotionPath, JacobianMatchesFiniteDifferences) {
   std::vector<Pose> end;
   const std::vector<Manipulation> parked = parkAndReturn(*p, &end);
   MotionOptions o;
-  o.stepsPerPhase = 3;
+  // The smallest phases that hold every level-3 row: one slice of approach and retreat on each
+  // side of a keyframe (2 x 1 + 3 slices).
+  o.stepsPerPhase = 5;
+  o.approachSlices = 1;
   const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
   for (int level : {2, 3})
     for (int variant = 0; variant < 2; ++variant) {

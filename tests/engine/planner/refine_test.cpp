@@ -225,7 +225,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
                          ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
                                            NearMiss{30, 105, false, 2, "clearance"},
-                                           NearMiss{20, 103, true, 3, "clearance", 62},
+                                           NearMiss{25, 102, true, 3, "clearance", 1},
                                            NearMiss{25, 110, false, 2, "margins"}),
                          [](const auto& info) {
                            return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +

@@ -324,6 +324,33 @@ TEST(LoadScene, PlannerOptionsAreValidated) {
   EXPECT_EQ(s.planner.maxDepth, 40);
 }
 
+// The scene's motion settings (level 3's approach rule): read, written back only when not the
+// defaults, validated by field.
+TEST(LoadScene, MotionSettingsAreReadWrittenAndValidated) {
+  const std::string text = readFile(fixture("valid"));
+  const Scene plain = parseScene(text, fixture("inline"));
+  EXPECT_EQ(plain.motion, MotionSettings());
+  EXPECT_EQ(writeScene(plain).find("motion:"), std::string::npos);
+  const Scene s = parseScene(
+      text + "motion:\n  approach_slices: 4\n  approach_height: 0.08\n  approach_lateral: 0.001\n",
+      fixture("inline"));
+  EXPECT_EQ(s.motion.approachSlices, 4);
+  EXPECT_EQ(s.motion.approachHeight, 0.08);
+  EXPECT_EQ(s.motion.approachLateral, 0.001);
+  EXPECT_EQ(parseScene(writeScene(s), fixture("inline")), s);
+  InputError e = expectInputError(
+      [&] { parseScene(text + "motion:\n  approach_slices: 9\n", fixture("inline")); });
+  EXPECT_EQ(e.field(), "motion.approach_slices");
+  EXPECT_CONTAINS(e.message(), "expected an integer in 0..8");
+  e = expectInputError(
+      [&] { parseScene(text + "motion:\n  approach_lateral: 0\n", fixture("inline")); });
+  EXPECT_EQ(e.field(), "motion.approach_lateral");
+  EXPECT_CONTAINS(e.message(), "(0, 0.1]");
+  e = expectInputError(
+      [&] { parseScene(text + "motion:\n  approach_heigth: 0.1\n", fixture("inline")); });
+  EXPECT_CONTAINS(e.message(), "approach_height");
+}
+
 TEST(LoadScene, ABoardIsThin) {
   const InputError e = variantError(23, "    size: [0.3, 0.4, 0.35]");
   EXPECT_EQ(e.field(), "objects[1].size[2]");

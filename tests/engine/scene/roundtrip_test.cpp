@@ -28,7 +28,9 @@ TEST_P(RoundTrip, WrittenSceneReadsBackEqualAndWritesTheSameBytes) {
 INSTANTIATE_TEST_SUITE_P(ShippedAndFixture, RoundTrip,
                          ::testing::Values(shippedScene("tower3"), shippedScene("tower6"),
                                            shippedScene("tower12"), shippedScene("random100"),
-                                           fixture("valid")),
+                                           fixture("valid"),
+                                           sourcePath("tests/data/urdf/all_joints.yaml"),
+                                           sourcePath("tests/data/urdf/gripper.yaml")),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                            const std::string& p = i.param;
                            const size_t slash = p.rfind('/');
@@ -77,7 +79,20 @@ Scene everything() {
   slide.upper = VecX::Constant(1, 0.5);
   slide.maxVelocity = VecX::Constant(1, 0.75);
   slide.maxAcceleration = VecX::Constant(1, 2.5);
+  slide.maxEffort = VecX::Constant(1, 87.5);
+  slide.jointName = "slide joint: \"quoted\"";
+  slide.start = VecX::Constant(1, 0.1 + 1.0 / 3.0);
   slide.origin = Pose(Vec3(0, 0, -0.3), Quat(Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized())));
+  LinkShape look;  // a visual: drawn, never collided
+  look.type = geom::ShapeType::kMesh;
+  look.mesh = sourcePath("tests/data/meshes/tetra.obj");
+  look.scale = Vec3(2, 1, 0.5);
+  look.rgba = Vec4(0.1, 0.2, 0.3, 0.75);
+  slide.visuals.push_back(look);
+  LinkShape plain;
+  plain.type = geom::ShapeType::kSphere;
+  plain.size = Vec3(0.01, 0, 0);
+  slide.visuals.push_back(plain);
   LinkShape cyl;
   cyl.type = geom::ShapeType::kCylinder;
   cyl.size = Vec3(0.02, 0.1, 0);
@@ -93,6 +108,7 @@ Scene everything() {
   free.joint = kin::JointType::kFree;
   free.lower = VecX::Constant(7, -1);
   free.upper = VecX::Constant(7, 1);
+  free.start = (VecX(7) << 0.25, 0, -0.5, 0.6, 0, 0.8, 0).finished();
   s.robot.push_back(free);
   RobotLink base2;
   base2.name = "cart";
@@ -166,6 +182,40 @@ TEST(WriteScene, EqualityNoticesEachChange) {
   t = s;
   t.obstacles.pop_back();
   EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].maxEffort[0] = 80;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].jointName = "slide";
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].start[0] = 0.5;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].visuals[0].rgba[3] = 1;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].visuals[0].scale.x() = 1;
+  EXPECT_FALSE(t == s);
+  t = s;
+  t.robot[2].visuals.pop_back();
+  EXPECT_FALSE(t == s);
+}
+
+TEST(WriteScene, LinkFieldsOfUrdfRobotsRoundTripWrittenAsLinks) {
+  const std::string text = writeScene(everything(), fixture("everything"));
+  EXPECT_CONTAINS(text, "\n      joint_name: \"slide joint: \\\"quoted\\\"\"\n");
+  EXPECT_CONTAINS(text, "\n        effort: [87.5]\n");
+  EXPECT_CONTAINS(text,
+                  "\n      visuals:\n        - type: mesh\n          mesh: ../meshes/tetra.obj\n"
+                  "          scale: [2, 1, 0.5]\n          rgba: [0.1, 0.2, 0.3, 0.75]\n"
+                  "        - type: sphere\n          radius: 0.01\n");
+  EXPECT_CONTAINS(text,
+                  "\n  start:\n    slide: 0.43333333333333335\n"
+                  "    floating: [0.25, 0, -0.5, 0.6, 0, 0.8, 0]\nplanner:\n");
+  // The scaled mesh is loaded scaled.
+  const Scene back = parseScene(text, fixture("everything"));
+  EXPECT_LT((back.robot[2].visuals[0].meshData->upper() - Vec3(0.2, 0.1, 0.05)).norm(), 1e-7);
 }
 
 TEST(WriteScene, DensityAndFormulationRoundTrip) {

@@ -135,7 +135,9 @@ TEST_F(Animation, TheViewportAloneFramesTheWorkspaceWithoutChrome) {
   o.camera = CameraView{};
   o.camera->frame = CameraView::Frame::kScene;
   const HeadlessResult scene = renderHeadless(o);
-  EXPECT_LT(workspace.camera.distance, scene.camera.distance);
+  // The distance itself may be larger: the workspace holds the hand's whole path, which rises
+  // 5 cm over every pick and place (level 3's approach), while the scene framing holds only the
+  // bodies. What a viewer sees is the pixels the bodies cover.
   EXPECT_GT(colouredPixels(workspace.image), 1.5 * colouredPixels(scene.image))
       << colouredPixels(workspace.image) << " against " << colouredPixels(scene.image);
   // The caption writes over the picture where it is on.

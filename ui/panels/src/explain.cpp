@@ -72,7 +72,7 @@ void add(Explanation& e, int level, search::LevelStatus status, std::string reas
 }  // namespace
 
 ViolationUnit violationUnit(const Violation& v) {
-  // The engine's labels end with the row's own measure (levels/motion.cpp).
+  // The engine's labels end with the row's own measure (levels/motion_explain.cpp).
   const std::string& l = v.label;
   if (endsWith(l, "rad off")) return ViolationUnit::kAngle;
   if (endsWith(l, "mm off") || l.find(" mm inside ") != std::string::npos ||

@@ -63,6 +63,11 @@ inline constexpr std::size_t kMaxMeshTriangles = 1'000'000;          // triangle
 /// that is not finite. `scale` multiplies every vertex.
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, double scale = 1.0);
 
+/// The same with a factor per axis (URDF's <mesh scale="sx sy sz">): each vertex v becomes
+/// (sx vx, sy vy, sz vz); a mirroring scale (negative product) flips every triangle so that it
+/// stays counter-clockwise seen from outside.
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Vec3& scale);
+
 /// The same for the bytes of a mesh file in memory; `formatHint` is its extension without the
 /// dot ("obj"), `name` names it in messages and in TriangleMesh::source.
 std::shared_ptr<const TriangleMesh> loadMeshFromMemory(const std::string& data,

@@ -144,6 +144,15 @@ FeaturePtr quaternionNorm();
 /// World position of `point` (metres, in frame's coordinates) minus `target` (world, metres):
 /// order 0, 3 rows.
 FeaturePtr position(int frame, Vec3 point, Vec3 target);
+/// Linear bounds on the world position p_t of `point` (metres, in frame's coordinates):
+/// A p_t - b, order 0, one row per row of A (m x 3, b of size m). As ineq: the approach height
+/// (-e_z^T p_t + z_min <= 0).
+FeaturePtr positionBound(int frame, Vec3 point, MatX A, VecX b);
+/// Linear bounds on the point's displacement over one slice: A (p_t - p_{t-1}) - b, order 1,
+/// each slice's position in its own phase's kinematics (metres per slice, no dt). As ineq: the
+/// vertical approach and retreat (lateral motion inside a polygon of radius delta, z falling
+/// or rising).
+FeaturePtr displacementBound(int frame, Vec3 point, MatX A, VecX b);
 /// Full world pose of a frame against `target`: [p - target.pos; log(R target.R^T)], order 0,
 /// 6 rows (metres, radians).
 FeaturePtr pose(int frame, Pose target);

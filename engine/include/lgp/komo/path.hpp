@@ -67,6 +67,11 @@ struct Term {
   double scale = 1.0;  // phi and its Jacobian are multiplied by this
   int first = 0;       // first slice, 0 <= first <= last <= T - 1
   int last = 0;        // last slice (inclusive)
+  // The row values the term drives phi to (in the feature's units, before the scale): the
+  // problem's rows are scale * (phi - target). Empty: zero; one entry: every row; else one per
+  // row of the feature at every slice (checked when the problem is built). An inequality
+  // phi <= target, e.g. a collision row allowed a slack.
+  VecX target;
 };
 
 class Path {
@@ -107,9 +112,11 @@ class Path {
   PairRules& pairRules(int phase) { return rules_[phase]; }
   const PairRules& pairRules(int phase) const { return rules_[phase]; }
 
-  /// Adds a term on slices first..last (inclusive, 0 <= first <= last < T). scale must be
-  /// finite and non-zero. Throws std::invalid_argument otherwise.
-  void addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last);
+  /// Adds a term on slices first..last (inclusive, 0 <= first <= last < T) with its target
+  /// (Term::target). scale must be finite and non-zero, the target finite. Throws
+  /// std::invalid_argument otherwise.
+  void addTerm(FeaturePtr feature, optim::TermType type, double scale, int first, int last,
+               VecX target = VecX());
   const std::vector<Term>& terms() const { return terms_; }
 
   /// Joint limits of the models (kin::Model lower/upper) as box bounds of the problem:
@@ -128,5 +135,23 @@ class Path {
   std::shared_ptr<const collision::Model> collision_;
   bool jointLimits_ = true;
 };
+
+/// A kinematic switch (paper 4.2): from `slice` on, `frame` (a frame with a Fixed joint) hangs
+/// under `parent` (-1: the world) at `relative`, its pose in the parent's frame. A grasp puts
+/// an object under the manipulation frame (relative: identity, the grasp equality makes it so),
+/// a place puts it under the world at its place pose.
+struct Switch {
+  int slice = 0;
+  int frame = -1;
+  int parent = -1;
+  Pose relative;
+};
+
+/// The path of `base` with `switches` applied in slice order (several at one slice in the order
+/// given): phase 0 is `base` after the switches at slice 0, and every later slice with switches
+/// starts a phase whose model is the previous phase's, reattached (kin::reattach). Throws
+/// std::invalid_argument for a slice outside 0..slices-1 and as Path and kin::reattach do.
+Path switchedPath(std::shared_ptr<const kin::Model> base, int slices, double dt, VecX initial,
+                  std::vector<Switch> switches);
 
 }  // namespace lgp::komo

@@ -83,7 +83,20 @@ struct MotionOptions {
   // Level 2: the seed of restart k is restartSeed + k (other initializations: the planner's
   // near-miss repair raises it).
   int restartSeed = 0;
-  bool collisions = true;  // add the non-collision rows
+  // Level 3, approach and retreat (docs/komo.md, "Approach and retreat"): over the
+  // approachSlices slices of motion before each pick (the end-effector point) and place (the
+  // held object) and after each pick (the held object) and place (the end-effector point), the
+  // point moves along the support face's normal (world z: every support is a top face): at most
+  // approachLateral sideways per slice, descending into a keyframe and rising after it; and it
+  // is at least approachHeight above its keyframe height where that motion begins. Arriving, the
+  // motion ends 2 slices before the keyframe (zero velocity and acceleration there are backward
+  // differences: the last 3 slices are at rest). 0 slices: no such rows.
+  // The defaults are the scene's (scene::MotionSettings); planner::refine takes them from the
+  // scene it refines.
+  int approachSlices = scene::MotionSettings().approachSlices;
+  double approachHeight = scene::MotionSettings().approachHeight;    // metres
+  double approachLateral = scene::MotionSettings().approachLateral;  // metres per slice
+  bool collisions = true;                                            // add the non-collision rows
   const std::atomic<bool>* cancel = nullptr;
   // The solve stops (cancelled) after the Newton iteration that sees this time pass.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();

@@ -50,6 +50,7 @@ struct RobotShape {
   Vec3 size = Vec3::Zero();                       // as geom::Shape::size, metres
   Pose local;                                     // the shape centre in its link's frame
   std::string mesh;                               // Mesh: the file
+  Vec3 scale = Vec3::Ones();  // Mesh: factor per axis of the file's vertices (URDF's scale)
 };
 
 /// The scene's robot as the UI draws it: its links' shapes, its rest configuration and the

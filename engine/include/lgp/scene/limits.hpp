@@ -10,6 +10,10 @@ namespace lgp::scene {
 // The largest shipped scene (random100.yaml) is 20 KB; a generated 1000-object scene ~250 KB.
 inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;  // bytes of a scene file
 
+// A URDF file a scene's robot names (urdf.hpp): a Panda's is 30 KB, a humanoid's with every
+// sensor and transmission a few MB.
+inline constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;  // bytes of a URDF file
+
 // Maps and lists inside each other: robot.links[i].shapes[j].position is 5 deep. yaml-cpp's own
 // guard (about 500 levels) stops its recursive parser first for deeper text; both are reported
 // with this limit.
@@ -28,7 +32,7 @@ inline constexpr std::size_t kMaxNameLength = 128;
 inline constexpr int kMaxObjects = 2000;    // objects of a scene (lgp gen writes at most 1000)
 inline constexpr int kMaxTables = 64;       // tables of a scene
 inline constexpr int kMaxObstacles = 1000;  // obstacles of a scene
-inline constexpr int kMaxRobotLinks = 64;   // links of the robot
+inline constexpr int kMaxRobotLinks = 64;   // links of the robot (a URDF's included)
 
 // The limits of mesh files are geom::kMaxMeshBytes and geom::kMaxMeshTriangles (shape.hpp).
 

@@ -9,9 +9,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lgp/core/pose.hpp"
+#include "lgp/kin/model.hpp"
 #include "lgp/scene/scene.hpp"
 
 namespace lgp::scene {
@@ -55,6 +57,18 @@ class OverlapChecker {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The pairs of robot frames (indices into `model`, first < second) whose contact does not count,
+/// as MoveIt's adjacent links: links fixed to each other through fixed joints are one rigid body
+/// (a Panda's hand, fixed on link8, fixed on link7: their shapes overlap by design and never move
+/// apart), and a body touches the body it hangs from at its joint, shapeless links in between
+/// skipped (a URDF carriage of three prismatic joints through two shapeless links is one joint).
+/// For a chain whose links all have shapes and move: each link and its parent, as before. Every
+/// pair of frames of one body, and of a body and the body it touches, is listed. `robotFrames`:
+/// the frames of the robot's links, in any order; one whose parent is not among them starts a
+/// body.
+std::vector<std::pair<int, int>> robotPairsThatTouch(const kin::Model& model,
+                                                     const std::vector<int>& robotFrames);
+
 /// A robot link that interpenetrates a body or another link in the robot's start posture.
 struct RobotOverlap {
   int link = -1;       // index into Scene::robot
@@ -63,11 +77,12 @@ struct RobotOverlap {
   double depth = 0;    // penetration depth, metres (> kOverlapTolerance)
 };
 
-/// The deepest overlap of a robot link, in the start posture (q = 0: kin::Model::
-/// neutralConfiguration, where levels 2 and 3 begin and the workbench shows the robot), with a
-/// table, object or obstacle at its start pose, or with a link other than its parent (the pairs
-/// levels 2 and 3 count: motion.cpp); nothing when none is deeper than kOverlapTolerance or the
-/// scene has no robot. The scene must be valid otherwise.
+/// The deepest overlap of a robot link, in the start posture (Scene::startConfiguration: robot.
+/// start, q = 0 where it gives none; where levels 2 and 3 begin and the workbench shows the
+/// robot), with a
+/// table, object or obstacle at its start pose, or with another link (but robotPairsThatTouch);
+/// nothing when none is deeper than kOverlapTolerance or the scene has no robot. The scene must
+/// be valid otherwise.
 std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene);
 
 }  // namespace lgp::scene

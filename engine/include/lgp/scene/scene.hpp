@@ -111,7 +111,7 @@ struct Objective {
   double clearance = 0.002;
 };
 
-/// One shape attached to a robot link.
+/// One shape attached to a robot link (or an obstacle's shape).
 struct LinkShape {
   geom::ShapeType type = geom::ShapeType::kBox;
   // As geom::Shape::size: Box (sx, sy, sz); Cylinder (radius, height, 0); Sphere (radius, 0, 0);
@@ -119,7 +119,11 @@ struct LinkShape {
   Vec3 size = Vec3::Zero();
   Pose local;        // pose of the shape centre in the link frame
   std::string mesh;  // Mesh: resolved file path; meshData its triangles (null until loaded)
-  std::shared_ptr<const geom::TriangleMesh> meshData;
+  std::shared_ptr<const geom::TriangleMesh> meshData;  // already scaled by `scale`
+  Vec3 scale = Vec3::Ones();  // Mesh: factor per axis of the file's vertices (> 0; URDF's scale)
+  // Visuals only (RobotLink::visuals): colour r, g, b, a, each in [0, 1], from a URDF visual's
+  // material or a link's `rgba`; all zero: none given (the renderer's default colour).
+  Vec4 rgba = Vec4::Zero();
 };
 
 /// One link of the robot's kinematic chain: world_T_link = world_T_parent * origin * joint(q).
@@ -132,8 +136,19 @@ struct RobotLink {
   // Optional rate limits (kin::Joint::maxVelocity, maxAcceleration): jointDim entries > 0, or
   // empty. The paper's robot has none (paperRobot).
   VecX maxVelocity, maxAcceleration;
-  Pose origin;  // parent-frame pose of the joint's reference frame
-  std::vector<LinkShape> shapes;
+  // Optional effort limits, N (prismatic, translations) or N m (hinges), jointDim entries > 0, or
+  // empty: a URDF's <limit effort>. Kept with the robot; no level uses them yet (no dynamics).
+  VecX maxEffort;
+  Pose origin;                     // parent-frame pose of the joint's reference frame
+  std::vector<LinkShape> shapes;   // collision geometry (what levels 1-3 and validation see)
+  std::vector<LinkShape> visuals;  // drawn only, never collided (a URDF's <visual>s)
+  // The name of the joint that attaches this link, as a URDF names it (joints are what users
+  // name: robot.joint_limits, robot.start); empty for links given in the scene without one.
+  std::string jointName;
+  // The start posture of this joint: jointDim values (a quaternion for ball and free joints,
+  // unit length), or empty for the neutral value (zeros, identity rotations). Scene::
+  // startConfiguration puts every link's in q.
+  VecX start;
 };
 
 /// A shape fixed in the world that is neither a table nor an object: something the robot must
@@ -156,6 +171,29 @@ struct EndEffector {
 /// Empty link when there are no links.
 EndEffector defaultEndEffector(const std::vector<RobotLink>& links);
 
+/// Limits a scene sets on a URDF joint by its name (robot.joint_limits), like MoveIt's
+/// joint_limits.yaml: each field given replaces the URDF's value or adds one (acceleration limits
+/// come only from here: URDF has none). Each: empty (not given) or one number per coordinate.
+struct JointLimitOverride {
+  std::string joint;  // the URDF joint's name (RobotLink::jointName)
+  VecX lower, upper;  // position limits, metres or radians
+  VecX velocity;      // m/s or rad/s (> 0)
+  VecX acceleration;  // m/s^2 or rad/s^2 (> 0)
+  VecX effort;        // N or N m (> 0)
+};
+
+/// Where a robot read from a URDF file comes from (robot: {urdf: ...}). The writer writes this
+/// reference back, not the links it expands to; Scene::robot holds those links (urdf.hpp).
+struct RobotUrdf {
+  std::string file;  // the URDF file, absolute after loadScene; empty: the robot is given as links
+  // World pose of the URDF's root link; a root link named `world` is the scene's world, and
+  // base_pose then places the URDF's world frame (identity by default: the scene's own).
+  Pose basePose;
+  std::vector<JointLimitOverride> jointLimits;  // in the order of the scene file
+
+  bool empty() const { return file.empty(); }
+};
+
 /// Options of `lgp plan` stored with the scene, so that a saved scene runs unchanged.
 struct PlannerOptions {
   int rollouts = 100;     // random rollouts (> 0)
@@ -170,6 +208,21 @@ struct PlannerOptions {
   bool IsValid(std::string* why, std::string* field = nullptr) const;
 };
 
+/// How the robot's motion (levels 2 and 3) treats this scene, stored with it (docs/scene-format.md,
+/// `motion`): the approach and retreat rule of level 3 (levels::MotionOptions, docs/komo.md).
+struct MotionSettings {
+  // Slices of vertical motion next to each pick and place (0: no such rule). A pick or place
+  // phase has 20 slices and needs 2 approachSlices + 3 of them: 0..8.
+  int approachSlices = 3;
+  double approachHeight = 0.05;    // metres above the keyframe where that motion begins or ends
+  double approachLateral = 0.002;  // the sideways motion allowed there, metres per slice
+
+  static constexpr int kMaxApproachSlices = 8;
+  /// False, with the rule in *why and the key as the file writes it in *field (either may be
+  /// null); validateScene reports it as 'motion.<field>'.
+  bool IsValid(std::string* why, std::string* field = nullptr) const;
+};
+
 struct Scene {
   std::string name;
   std::string domain;  // the logic domain (PDDL) file; absolute after loadScene
@@ -178,8 +231,10 @@ struct Scene {
   std::vector<Object> objects;      // may be empty (a scene for motion only, e.g. reach7.yaml)
   std::vector<Obstacle> obstacles;  // optional
   std::vector<RobotLink> robot;     // in order, parents first; empty: no robot
+  RobotUrdf urdf;                   // the URDF file `robot` was read from; empty: links in the file
   EndEffector endEffector;          // as written in the file; empty link: defaultEndEffector(robot)
   PlannerOptions planner;
+  MotionSettings motion;  // the file's `motion:` (absent: the defaults)
 
   /// The table marked as build site (the scene must be valid).
   const Table& buildSite() const;
@@ -192,6 +247,11 @@ struct Scene {
   EndEffector effector() const;
   /// Number of configuration coordinates of the robot (the paper's robot: 15).
   int robotCoordinates() const;
+  /// The robot's start posture (robot.start): robotCoordinates() numbers in buildKinematics' q
+  /// layout (the robot's coordinates come first there, link by link in scene order), each link's
+  /// RobotLink::start, or its neutral value where it has none (kin::Model::
+  /// neutralConfiguration). Where levels 2 and 3 set out from and the workbench draws the robot.
+  VecX startConfiguration() const;
 };
 
 // Equality of every value (meshData is compared by path only): loadScene(writeScene(s)) == s.
@@ -201,11 +261,16 @@ bool operator==(const Objective& a, const Objective& b);
 bool operator==(const LinkShape& a, const LinkShape& b);
 bool operator==(const RobotLink& a, const RobotLink& b);
 bool operator==(const Obstacle& a, const Obstacle& b);
+bool operator==(const JointLimitOverride& a, const JointLimitOverride& b);
+bool operator==(const RobotUrdf& a, const RobotUrdf& b);
 bool operator==(const PlannerOptions& a, const PlannerOptions& b);
+bool operator==(const MotionSettings& a, const MotionSettings& b);
 bool operator==(const Scene& a, const Scene& b);
 
-/// Reads and validates a scene file. Relative `domain:` and `mesh:` paths are resolved against
-/// the scene file's directory and stored absolute; meshes are loaded. Throws lgp::InputError
+/// Reads and validates a scene file. Relative `domain:`, `mesh:` and `urdf:` paths are resolved
+/// against the scene file's directory and stored absolute; meshes are loaded, a URDF robot is
+/// read into Scene::robot (urdf.hpp) with its joint_limits and start applied. Throws
+/// lgp::InputError
 /// naming the file, the 1-based line and column, the field path (e.g. "objects[3].size") and
 /// what was expected.
 Scene loadScene(const std::string& path);
@@ -216,13 +281,14 @@ Scene parseScene(const std::string& yamlText, const std::string& path);
 /// Checks everything about a scene that does not need its file: names, sizes, references,
 /// supports (bottom on the supporter's top face within 1 mm, centre over it), no bodies that
 /// interpenetrate (by > 1 mm, any pair: overlap.hpp), one build site, robot links and a start
-/// posture (q = 0) within the limits and clear of the bodies and itself, objective, planner
-/// options. Throws lgp::InputError with the field path (no file position).
+/// posture (startConfiguration) within the limits and clear of the bodies and itself, objective,
+/// planner options. Throws lgp::InputError with the field path (no file position).
 void validateScene(const Scene& scene);
 
 /// The scene as YAML text that parseScene reads back into an equal Scene. Numbers are written
 /// in their shortest exact form. With `outputPath`, file paths are written relative to its
-/// directory; without, as stored.
+/// directory; without, as stored. A robot from a URDF file is written as its `urdf:` reference
+/// (with base_pose, joint_limits and start), not as the links it expands to.
 std::string writeScene(const Scene& scene, const std::string& outputPath = "");
 
 /// The kinematic model: every table a frame attached to the world at its pose (Fixed), then
