@@ -1,4 +1,4 @@
-// Non-collision as rai's accumulated collisions: one row per slice, the sum over the phase's
+// Non-collision as rai's accumulated collisions: one row per slice, the sum over the mode's
 // counted shape pairs of max(0, margin - d). One row (not one per pair) keeps the pattern fixed
 // while pairs come into and leave the margin; its columns are all coordinates of the slice.
 #include <cmath>

@@ -1,6 +1,6 @@
 // Features of frame poses at slice t (order 0) and of a point's displacement over a slice (order
-// 1), through each slice's phase kinematics: their columns are the coordinates that move the
-// frames in that phase (after a grasp the object's include the robot's and the manipulation
+// 1), through each slice's mode kinematics: their columns are the coordinates that move the
+// frames in that mode (after a grasp the object's include the robot's and the manipulation
 // joint's).
 #include <algorithm>
 #include <stdexcept>
@@ -165,7 +165,7 @@ class RelativePose final : public Feature {
 
 // A (p_t - p_{t-1}) - b (order 1) or A p_t - b (order 0) for the world position p of a point fixed
 // in a frame: bounds on where the point is and how it moves, in metres. Each slice's position
-// is taken in that slice's phase kinematics, so the rows are exact across a switch.
+// is taken in that slice's mode kinematics, so the rows are exact across a switch.
 class PositionBound final : public Feature {
  public:
   PositionBound(int order, int frame, Vec3 point, MatX A, VecX b)

@@ -1,5 +1,5 @@
-// komo::Path: phases validated against phase 0 (the switch representation of docs/komo.md),
-// per-phase pair rules, terms.
+// komo::Path: modes validated against mode 0 (the switch representation of docs/komo.md),
+// per-mode pair rules, terms.
 #include "lgp/komo/path.hpp"
 
 #include <algorithm>
@@ -31,28 +31,28 @@ bool sameShape(const kin::ShapeInstance& a, const kin::ShapeInstance& b) {
          sameMesh(a.shape.mesh, b.shape.mesh) && samePose(a.local, b.local);
 }
 
-// The phase invariant: same frames, shapes, joints and layout; only Fixed frames may change
+// The mode invariant: same frames, shapes, joints and layout; only Fixed frames may change
 // parent and origin.
-void checkSameLayout(const kin::Model& m0, const kin::Model& m, int phase) {
-  const std::string where = "phase " + std::to_string(phase) + ": ";
+void checkSameLayout(const kin::Model& m0, const kin::Model& m, int mode) {
+  const std::string where = "mode " + std::to_string(mode) + ": ";
   if (m.numFrames() != m0.numFrames())
-    fail(where + "has " + std::to_string(m.numFrames()) + " frames, phase 0 has " +
+    fail(where + "has " + std::to_string(m.numFrames()) + " frames, mode 0 has " +
          std::to_string(m0.numFrames()));
   if (m.nq() != m0.nq())
-    fail(where + "has nq = " + std::to_string(m.nq()) + ", phase 0 has " + std::to_string(m0.nq()));
+    fail(where + "has nq = " + std::to_string(m.nq()) + ", mode 0 has " + std::to_string(m0.nq()));
   for (int i = 0; i < m.numFrames(); ++i) {
     const kin::Frame& a = m0.frame(i);
     const kin::Frame& b = m.frame(i);
     const std::string f = where + "frame " + std::to_string(i) + " ('" + b.name + "') ";
-    if (a.name != b.name) fail(f + "is named '" + a.name + "' in phase 0");
-    if (a.shapes.size() != b.shapes.size()) fail(f + "has other shapes than in phase 0");
+    if (a.name != b.name) fail(f + "is named '" + a.name + "' in mode 0");
+    if (a.shapes.size() != b.shapes.size()) fail(f + "has other shapes than in mode 0");
     for (size_t s = 0; s < a.shapes.size(); ++s)
-      if (!sameShape(a.shapes[s], b.shapes[s])) fail(f + "has other shapes than in phase 0");
+      if (!sameShape(a.shapes[s], b.shapes[s])) fail(f + "has other shapes than in mode 0");
     const kin::Joint& ja = a.joint;
     const kin::Joint& jb = b.joint;
     if (ja.type != jb.type || ja.qIndex != jb.qIndex || ja.axis != jb.axis ||
         ja.lower.size() != jb.lower.size() || ja.lower != jb.lower || ja.upper != jb.upper)
-      fail(f + "has another joint than in phase 0 (type, axis, qIndex or limits)");
+      fail(f + "has another joint than in mode 0 (type, axis, qIndex or limits)");
     if (ja.type != kin::JointType::kFixed &&
         (a.parent != b.parent || !samePose(a.origin, b.origin)))
       fail(f + "has a " + kin::jointTypeName(ja.type) +
@@ -117,19 +117,19 @@ Path::Path(std::shared_ptr<const kin::Model> model, int slices, double dt, VecX 
   rules_.emplace_back();
 }
 
-int Path::addPhase(int first, std::shared_ptr<const kin::Model> model) {
+int Path::addMode(int first, std::shared_ptr<const kin::Model> model) {
   if (!model) fail("null model");
   if (first <= begin_.back() || first >= T_)
-    fail("phase must start after slice " + std::to_string(begin_.back()) + " and before " +
+    fail("mode must start after slice " + std::to_string(begin_.back()) + " and before " +
          std::to_string(T_) + ", got " + std::to_string(first));
-  checkSameLayout(*models_.front(), *model, numPhases());
+  checkSameLayout(*models_.front(), *model, numModes());
   models_.push_back(std::move(model));
   begin_.push_back(first);
   rules_.emplace_back();
-  return numPhases() - 1;
+  return numModes() - 1;
 }
 
-int Path::phaseOf(int t) const {
+int Path::modeOf(int t) const {
   if (t <= 0) return 0;
   const auto it = std::upper_bound(begin_.begin(), begin_.end(), t);
   return static_cast<int>(it - begin_.begin()) - 1;
@@ -138,12 +138,12 @@ int Path::phaseOf(int t) const {
 void Path::setCollisionModel(std::shared_ptr<const collision::Model> model) {
   if (!model) fail("null collision model");
   const kin::Model& m0 = *models_.front();
-  if (model->numShapes() != m0.numShapes()) fail("collision model has other shapes than phase 0");
+  if (model->numShapes() != m0.numShapes()) fail("collision model has other shapes than mode 0");
   for (int s = 0; s < model->numShapes(); ++s) {
     const collision::ShapeId id = model->shapeId(s);
     if (id.frame >= m0.numFrames() ||
         id.shape >= static_cast<int>(m0.frame(id.frame).shapes.size()))
-      fail("collision model has other shapes than phase 0");
+      fail("collision model has other shapes than mode 0");
   }
   collision_ = std::move(model);
 }
@@ -190,7 +190,7 @@ Path switchedPath(std::shared_ptr<const kin::Model> base, int slices, double dt,
   while (i < switches.size()) {
     const int slice = switches[i].slice;
     apply(i);
-    path.addPhase(slice, model);
+    path.addMode(slice, model);
   }
   return path;
 }

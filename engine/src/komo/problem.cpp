@@ -52,10 +52,10 @@ struct PathProblem::Impl {
   VecX prefixQ;
   kin::Data prefixData;
   std::vector<VecX> q;          // per slice
-  std::vector<kin::Data> data;  // per slice, of its phase model
+  std::vector<kin::Data> data;  // per slice, of its mode model
   std::shared_ptr<const collision::Model> collisionModel;
   collision::Data collisionData;
-  std::vector<std::vector<CollisionPair>> collisionPairs;  // per phase
+  std::vector<std::vector<CollisionPair>> collisionPairs;  // per mode
   Scratch scratch;
   std::vector<double> phiBuf, jacBuf;
   Timing timing;
@@ -74,15 +74,15 @@ struct PathProblem::Impl {
     buildPattern();
   }
 
-  // Per phase, the shape pairs a collision feature counts: allowed by the collision model, not
-  // excluded in the phase, and not rigidly attached to each other there (equal coordinate sets:
+  // Per mode, the shape pairs a collision feature counts: allowed by the collision model, not
+  // excluded in the mode, and not rigidly attached to each other there (equal coordinate sets:
   // no moving joint lies between the two frames, so their distance is constant).
   void buildCollisionPairs() {
     collisionModel = path.collisionModel();
     collisionData = collision::Data(*collisionModel);
     const collision::Model& cm = *collisionModel;
-    collisionPairs.resize(path.numPhases());
-    for (int p = 0; p < path.numPhases(); ++p) {
+    collisionPairs.resize(path.numModes());
+    for (int p = 0; p < path.numModes(); ++p) {
       const kin::Model& km = path.model(p);
       const PairRules& rules = path.pairRules(p);
       for (int a = 0; a < cm.numShapes(); ++a)
@@ -108,7 +108,7 @@ struct PathProblem::Impl {
     v.order = order;
     v.nq = nq;
     v.dt = path.dt();
-    v.phase = path.phaseOf(t);
+    v.mode = path.modeOf(t);
     for (int j = 0; j <= order; ++j) {
       const int s = t - order + j;
       v.variable[j] = s >= 0;
@@ -119,9 +119,9 @@ struct PathProblem::Impl {
     if (collisionModel) {
       v.collisionModel = collisionModel.get();
       v.collisionData = &collisionData;
-      v.collisionPairs = &collisionPairs[v.phase];
+      v.collisionPairs = &collisionPairs[v.mode];
     }
-    v.pairs = &path.pairRules(v.phase);
+    v.pairs = &path.pairRules(v.mode);
     v.scratch = &scratch;
     return v;
   }
@@ -317,7 +317,7 @@ std::vector<std::vector<NearPair>> PathProblem::nearPairs(const VecX& x, double 
   for (int t = 0; t < I.T; ++t) {
     collision::update(cm, cd, I.path.modelAt(t), I.data[t]);
     std::vector<NearPair>& near = out[static_cast<size_t>(t)];
-    for (const CollisionPair& pair : I.collisionPairs[I.path.phaseOf(t)]) {
+    for (const CollisionPair& pair : I.collisionPairs[I.path.modeOf(t)]) {
       const double m = pair.margin >= 0 ? pair.margin : margin;
       const double reach = m + within;
       // The collision feature's two bounds on the distance from below (collision_feature.cpp).

@@ -65,7 +65,7 @@ Pose MotionBuilder::supporterPose(int s, int k) const {
 void MotionBuilder::buildPhases(double dt) {
   // Switches: manipulation k's object becomes a child of the manipulation frame at its pick
   // slice, and a child of the world at its level-1 pose (last place) or of its parking frame
-  // on the slice after its place. Level 2 picks at slice 0: the path starts in that phase
+  // on the slice after its place. Level 2 picks at slice 0: the path starts in that mode
   // (the prefix is only the robot's start configuration, which the objects do not touch).
   std::vector<komo::Switch> switches;
   const int K = static_cast<int>(manips_.size());
@@ -79,14 +79,15 @@ void MotionBuilder::buildPhases(double dt) {
   }
   path_ = std::make_shared<komo::Path>(
       komo::switchedPath(w_.base, L_.T, dt, w_.start, std::move(switches)));
-  // Pair rules per phase: while manipulation k holds its object, the end-effector link does
-  // not count against it (they touch by construction), the object touches its old and new
-  // supporters (margin 0: no penetration) and keeps heldMargin from everything else.
+  // Pair rules per mode (the slices between two switches): while manipulation k holds its object,
+  // the end-effector link does not count against it (they touch by construction), the object
+  // touches its old and new supporters (margin 0: no penetration) and keeps heldMargin from
+  // everything else.
   const Structure initial = initialStructure(scene_);
-  for (int p = 0; p < path_->numPhases(); ++p) {
-    const int first = path_->phaseBegin(p);
+  for (int p = 0; p < path_->numModes(); ++p) {
+    const int first = path_->modeBegin(p);
     komo::PairRules& rules = path_->pairRules(p);
-    // What rests on what during the phase touches it (a parked object on its supporter, and
+    // What rests on what during the mode touches it (a parked object on its supporter, and
     // anything placed on a parked object): margin 0, no penetration.
     std::vector<std::vector<int>> on = initial.supporters;
     for (int k = 0; k < K; ++k)

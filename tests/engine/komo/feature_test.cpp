@@ -21,11 +21,11 @@ using optim::TermType;
 constexpr int kSlices = 12;
 const Pose kTarget(Vec3(0.1, 1.0, 0.65), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())));
 
-// Three phases: the box on the table (slices 0-3), held (4-7), placed on the build table (8-11).
+// Three modes: the box on the table (slices 0-3), held (4-7), placed on the build table (8-11).
 Path switchedPath(const World& w) {
   Path path(w.model, kSlices, 0.1, w.q0);
-  path.addPhase(4, fixtures::heldModel(w, Pose(Vec3(0.01, -0.02, -0.05), Quat::Identity())));
-  path.addPhase(8, fixtures::placedModel(w, kTarget));
+  path.addMode(4, fixtures::heldModel(w, Pose(Vec3(0.01, -0.02, -0.05), Quat::Identity())));
+  path.addMode(8, fixtures::placedModel(w, kTarget));
   return path;
 }
 
@@ -107,7 +107,7 @@ std::vector<TermCase> termTable() {
                            TermType::kIneq, 100.0, 0, last);
                }});
   // The box switches parent at slices 4 and 8: its displacement there compares positions in two
-  // phases' kinematics.
+  // modes' kinematics.
   t.push_back({"displacementBound(box)", [=](const World& w, Path& p) {
                  MatX A(2, 3);
                  A << 0, 0, 1, -1, 0.3, 0;

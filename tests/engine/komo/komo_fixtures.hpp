@@ -13,7 +13,7 @@
 namespace lgp::komo::fixtures {
 
 struct World {
-  std::shared_ptr<const kin::Model> model;  // phase 0: the box on the table
+  std::shared_ptr<const kin::Model> model;  // mode 0: the box on the table
   int table = -1, build = -1, box = -1, hand = -1, manip = -1;
   std::vector<int> robotCoords;  // base and arm (15)
   std::vector<int> manipCoords;  // the manipulation joint's 7
@@ -64,7 +64,7 @@ inline World paperWorld() {
   return w;
 }
 
-/// Phase models of a pick and place of the box: 1 = the box held (a fixed child of the
+/// Mode models of a pick and place of the box: 1 = the box held (a fixed child of the
 /// manipulation frame, origin `grasp`), 2 = the box placed in the world at `target`.
 inline std::shared_ptr<const kin::Model> heldModel(const World& w, const Pose& grasp = Pose()) {
   return std::make_shared<kin::Model>(kin::reattach(*w.model, w.box, w.manip, grasp));

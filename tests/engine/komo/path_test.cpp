@@ -1,4 +1,4 @@
-// The path's structure: phase validation, the band (no row couples slices more than k = 2
+// The path's structure: mode validation, the band (no row couples slices more than k = 2
 // apart), a fixed sparsity pattern, linear growth in T, interpolation and frame poses.
 #include <gtest/gtest.h>
 
@@ -23,8 +23,8 @@ const Pose kTarget(Vec3(0.1, 1.0, 0.65), Quat::Identity());
 Path everyTermPath(const World& w, int T) {
   const int pick = T / 3, place = 2 * T / 3, last = T - 1;
   Path path(w.model, T, 0.1, w.q0);
-  path.addPhase(pick + 1, fixtures::heldModel(w));
-  path.addPhase(place + 1, fixtures::placedModel(w, kTarget));
+  path.addMode(pick + 1, fixtures::heldModel(w));
+  path.addMode(place + 1, fixtures::placedModel(w, kTarget));
   path.pairRules(1).exclude(w.hand, w.box);
   path.addTerm(acceleration(), TermType::kSos, 1.0, 0, last);
   path.addTerm(velocity(w.robotCoords), TermType::kSos, 0.1, 0, last);
@@ -169,7 +169,7 @@ TEST(KomoPath, JointLimitsAreBoundsOfEverySlice) {
   EXPECT_FALSE(unbounded.bounds(lo, hi));
 }
 
-TEST(KomoPath, PhasesMustKeepFramesAndLayout) {
+TEST(KomoPath, ModesMustKeepFramesAndLayout) {
   const World w = fixtures::paperWorld();
   Path path(w.model, 10, 0.1, w.q0);
   // A moving frame may not switch.
@@ -177,7 +177,7 @@ TEST(KomoPath, PhasesMustKeepFramesAndLayout) {
   // Another frame layout: the hand's ball joint re-parented by reparent renumbers frames.
   const kin::SwitchResult renumbered =
       kin::reparent(*w.model, w.q0, w.box, w.manip, kin::Joint(), Pose());
-  EXPECT_THROW(path.addPhase(5, std::make_shared<kin::Model>(renumbered.model)),
+  EXPECT_THROW(path.addMode(5, std::make_shared<kin::Model>(renumbered.model)),
                std::invalid_argument);
   // A model with an extra coordinate.
   kin::Model bigger = *w.model;
@@ -185,15 +185,15 @@ TEST(KomoPath, PhasesMustKeepFramesAndLayout) {
   extra.name = "extra";
   extra.joint.type = kin::JointType::kHinge;
   bigger.addFrame(extra);
-  EXPECT_THROW(path.addPhase(5, std::make_shared<kin::Model>(bigger)), std::invalid_argument);
-  // Phases must start after the previous one and inside the path.
-  EXPECT_THROW(path.addPhase(0, fixtures::heldModel(w)), std::invalid_argument);
-  EXPECT_THROW(path.addPhase(10, fixtures::heldModel(w)), std::invalid_argument);
-  EXPECT_EQ(path.addPhase(5, fixtures::heldModel(w)), 1);
-  EXPECT_THROW(path.addPhase(5, fixtures::heldModel(w)), std::invalid_argument);
-  EXPECT_EQ(path.phaseOf(4), 0);
-  EXPECT_EQ(path.phaseOf(5), 1);
-  EXPECT_EQ(path.phaseOf(9), 1);
+  EXPECT_THROW(path.addMode(5, std::make_shared<kin::Model>(bigger)), std::invalid_argument);
+  // Modes must start after the previous one and inside the path.
+  EXPECT_THROW(path.addMode(0, fixtures::heldModel(w)), std::invalid_argument);
+  EXPECT_THROW(path.addMode(10, fixtures::heldModel(w)), std::invalid_argument);
+  EXPECT_EQ(path.addMode(5, fixtures::heldModel(w)), 1);
+  EXPECT_THROW(path.addMode(5, fixtures::heldModel(w)), std::invalid_argument);
+  EXPECT_EQ(path.modeOf(4), 0);
+  EXPECT_EQ(path.modeOf(5), 1);
+  EXPECT_EQ(path.modeOf(9), 1);
   // Terms inside the path only.
   EXPECT_THROW(path.addTerm(acceleration(), TermType::kSos, 1.0, 0, 10), std::invalid_argument);
   EXPECT_THROW(path.addTerm(acceleration(), TermType::kSos, 0.0, 0, 9), std::invalid_argument);
@@ -251,10 +251,10 @@ TEST(KomoPath, InterpolationIsLinearWithUnitQuaternions) {
   EXPECT_THROW(interpolate(path, {{10, key}}), std::invalid_argument);
 }
 
-TEST(KomoPath, FramePosesUseEachSlicesPhase) {
+TEST(KomoPath, FramePosesUseEachSlicesMode) {
   const World w = fixtures::paperWorld();
   Path path(w.model, 6, 0.1, w.q0);
-  path.addPhase(3, fixtures::heldModel(w));
+  path.addMode(3, fixtures::heldModel(w));
   VecX x = interpolate(path, {});
   const int nq = w.model->nq();
   for (int t = 0; t < 6; ++t) x[t * nq + 1] = 0.1 * t;  // the base moves in y

@@ -28,8 +28,8 @@ struct PickPlace {
 
   PickPlace() : path(w.model, kSlices, 0.1, w.q0) {
     const int last = kSlices - 1;
-    path.addPhase(kPick + 1, fixtures::heldModel(w));
-    path.addPhase(kPlace + 1, fixtures::placedModel(w, kTarget));
+    path.addMode(kPick + 1, fixtures::heldModel(w));
+    path.addMode(kPlace + 1, fixtures::placedModel(w, kTarget));
     path.addTerm(acceleration(), TermType::kSos, 1.0, 0, last);
     path.addTerm(quaternionNorm(), TermType::kSos, 1.0, 0, last);
     // Grasp: the manipulation frame on the box, within the graspable region below the gripper.
@@ -46,7 +46,7 @@ struct PickPlace {
     }
     path.addTerm(coordinateChange(w.manipCoords), TermType::kEq, 1e1, kPick + 1, kPlace);
     path.addTerm(pose(w.box, kTarget), TermType::kEq, 1e2, kPlace, kPlace);
-    // Non-collision with the pair rules of the three phases.
+    // Non-collision with the pair rules of the three modes.
     path.pairRules(0).setMargin(w.hand, w.box, 0.0);
     path.pairRules(1).exclude(w.hand, w.box);
     path.pairRules(1).setMargin(w.box, w.table, 0.0);

@@ -60,7 +60,7 @@ struct SliceState {
 };
 
 // Every closest pair: at most 4 per slice, nearest first, within margin + 0.05, with the margin
-// of the phase's rules, and its distance and witness points those of a shape pair of its two
+// of the mode's rules, and its distance and witness points those of a shape pair of its two
 // frames by collision::signedDistance.
 int expectClosestPairsAgree(const scene::Scene& scene, const komo::Path& path,
                             const MotionResult& r, const MotionOptions& o) {
@@ -81,7 +81,7 @@ int expectClosestPairsAgree(const scene::Scene& scene, const komo::Path& path,
       const int fa = s.model.findFrame(c[i].a), fb = s.model.findFrame(c[i].b);
       EXPECT_TRUE(fa >= 0 && fb >= 0);
       if (fa < 0 || fb < 0) continue;
-      EXPECT_DOUBLE_EQ(c[i].margin, path.pairRules(path.phaseOf(t)).margin(fa, fb, o.margin));
+      EXPECT_DOUBLE_EQ(c[i].margin, path.pairRules(path.modeOf(t)).margin(fa, fb, o.margin));
       bool found = false;
       for (int sa : cm.shapesOfFrame(fa))
         for (int sb : cm.shapesOfFrame(fb)) {
@@ -209,7 +209,7 @@ TEST(MotionRecord, CollisionRowsNameTheLinkAndTheBody) {
     SliceState s(*mp.path, r.x, w.slice);
     const collision::Model& cm = *mp.path->collisionModel();
     const int fa = s.model.findFrame(w.names[0]), fb = s.model.findFrame(w.names[1]);
-    const double margin = mp.path->pairRules(mp.path->phaseOf(w.slice)).margin(fa, fb, o.margin);
+    const double margin = mp.path->pairRules(mp.path->modeOf(w.slice)).margin(fa, fb, o.margin);
     double nearest = 1e9;
     for (int sa : cm.shapesOfFrame(fa))
       for (int sb : cm.shapesOfFrame(fb)) {

@@ -24,13 +24,13 @@ namespace lgp::komo {
 
 class PairRules;
 
-/// A shape pair that collision features count in a phase (the problem lists them once per
-/// phase: allowed by the collision model, not excluded by the phase's rules, not rigidly
-/// attached to each other in the phase's kinematics).
+/// A shape pair that collision features count in a mode (the problem lists them once per
+/// mode: allowed by the collision model, not excluded by the mode's rules, not rigidly
+/// attached to each other in the mode's kinematics).
 struct CollisionPair {
   int shapeA = -1, shapeB = -1;  // flat shape indices of the collision model, shapeA < shapeB
   int frameA = -1, frameB = -1;  // their frames
-  double margin = -1;            // the phase's override (metres), or negative: the feature's margin
+  double margin = -1;            // the mode's override (metres), or negative: the feature's margin
   double radii = 0;  // sum of both shapes' bounding-sphere radii about their centres, metres
   Vec3 halfA = Vec3::Zero(), halfB = Vec3::Zero();  // half extents of each shape about its
                                                     // centre, in the shape's frame, metres
@@ -47,19 +47,19 @@ struct Scratch {
 struct SliceView {
   int t = 0;                                 // the slice the term is evaluated at, 0..T-1
   int order = 0;                             // the feature's order
-  int nq = 0;                                // configuration size (the same in every phase)
+  int nq = 0;                                // configuration size (the same in every mode)
   double dt = 0;                             // seconds per slice
-  int phase = 0;                             // phase of slice t
+  int mode = 0;                              // mode of slice t
   std::array<const double*, 3> q{};          // configuration of slice t-order+j (nq values)
-  std::array<const kin::Model*, 3> model{};  // that slice's phase kinematics
+  std::array<const kin::Model*, 3> model{};  // that slice's mode kinematics
   std::array<const kin::Data*, 3> data{};    // forward kinematics at q[j]
   std::array<bool, 3> variable{};            // false for prefix slices (constants)
-  // Collision: the path's one model (shared by all phases), a Data updated to slice t before
-  // a feature with usesCollision() is evaluated, and the pair rules of slice t's phase.
+  // Collision: the path's one model (shared by all modes), a Data updated to slice t before
+  // a feature with usesCollision() is evaluated, and the pair rules of slice t's mode.
   const collision::Model* collisionModel = nullptr;
   collision::Data* collisionData = nullptr;
   const PairRules* pairs = nullptr;
-  const std::vector<CollisionPair>* collisionPairs = nullptr;  // counted pairs of the phase
+  const std::vector<CollisionPair>* collisionPairs = nullptr;  // counted pairs of the mode
   Scratch* scratch = nullptr;
 
   const kin::Model& modelAt(int j) const { return *model[j]; }
@@ -149,7 +149,7 @@ FeaturePtr position(int frame, Vec3 point, Vec3 target);
 /// (-e_z^T p_t + z_min <= 0).
 FeaturePtr positionBound(int frame, Vec3 point, MatX A, VecX b);
 /// Linear bounds on the point's displacement over one slice: A (p_t - p_{t-1}) - b, order 1,
-/// each slice's position in its own phase's kinematics (metres per slice, no dt). As ineq: the
+/// each slice's position in its own mode's kinematics (metres per slice, no dt). As ineq: the
 /// vertical approach and retreat (lateral motion inside a polygon of radius delta, z falling
 /// or rising).
 FeaturePtr displacementBound(int frame, Vec3 point, MatX A, VecX b);
@@ -161,10 +161,10 @@ FeaturePtr pose(int frame, Pose target);
 /// the manipulation frame and b = the object: the grasp equality.
 FeaturePtr relativePose(int a, int b, Pose relative);
 /// Non-collision: sum over the counted shape pairs of max(0, margin_p - d_p), d_p the signed
-/// distance (metres) and margin_p the pair's margin (this default, or the phase's override):
+/// distance (metres) and margin_p the pair's margin (this default, or the mode's override):
 /// order 0, one row per slice whose columns are all nq coordinates of slice t. Counted: pairs
-/// the collision model allows, not excluded in the phase, and not rigidly attached to each
-/// other in the phase (their distance is constant). Use it as ineq (<= 0) or sos.
+/// the collision model allows, not excluded in the mode, and not rigidly attached to each
+/// other in the mode (their distance is constant). Use it as ineq (<= 0) or sos.
 FeaturePtr collision(double margin);
 
 }  // namespace lgp::komo

@@ -1,19 +1,21 @@
 #pragma once
 // A KOMO path (docs/komo.md): T time slices x_0 .. x_{T-1} in R^nq with k = 2 and a fixed dt,
-// the prefix x_{-2} = x_{-1} = the initial configuration (constants), a list of phases and the
+// the prefix x_{-2} = x_{-1} = the initial configuration (constants), a list of modes and the
 // terms. Building a path is plain data; komo::PathProblem (problem.hpp) turns it into an
 // optim::Problem and komo::solve (solve.hpp) solves it.
 //
-//   komo::Path path(model0, 60, 0.1, q0);              // phase 0 from slice 0
-//   path.addPhase(20, model1);                          // a kinematic switch at slice 20
+//   komo::Path path(model0, 60, 0.1, q0);              // mode 0 from slice 0
+//   path.addMode(20, model1);                          // a kinematic switch at slice 20
 //   path.addTerm(komo::acceleration(), optim::TermType::kSos, 1.0, 0, 59);
 //   path.addTerm(komo::position(hand, Vec3::Zero(), goal), optim::TermType::kEq, 1e2, 59, 59);
 //
-// Phases: every phase model has the same frames (names, shapes, order, ids) and the same
-// configuration layout (nq and every joint's qIndex and type) as phase 0; only frames with a
-// Fixed joint may change parent and origin between phases (kin::reattach makes such models):
-// that is a kinematic switch. Frame and shape ids are therefore the same in every phase, and
-// one collision::Model (built from phase 0) serves them all.
+// Modes: a mode is a run of slices between two kinematic switches, with one kinematic model (the
+// word of multi-modal manipulation planning; "phase" names an action's reach or carry, a span of
+// an action's time: levels::MotionPhase, Trajectory::phases). Every mode's model has the same
+// frames (names, shapes, order, ids) and the same configuration layout (nq and every joint's qIndex
+// and type) as mode 0; only frames with a Fixed joint may change parent and origin between modes
+// (kin::reattach makes such models): that is a kinematic switch. Frame and shape ids are therefore
+// the same in every mode, and one collision::Model (built from mode 0) serves them all.
 
 #include <memory>
 #include <string>
@@ -39,10 +41,10 @@ int addManipulationFrame(kin::Model& model, int frame, const Vec3& point,
 /// a Fixed joint).
 std::vector<int> coordinatesOf(const kin::Model& model, int frame);
 
-/// Per-phase collision pair rules, by frame pairs (frame ids of the path's models).
+/// Per-mode collision pair rules, by frame pairs (frame ids of the path's models).
 class PairRules {
  public:
-  /// Never count shapes of frame a against shapes of frame b in this phase (the hand and the
+  /// Never count shapes of frame a against shapes of frame b in this mode (the hand and the
   /// object it holds).
   void exclude(int frameA, int frameB);
   /// Use `margin` (metres, >= 0) for this pair instead of the feature's (0 for a pair that
@@ -76,7 +78,7 @@ struct Term {
 
 class Path {
  public:
-  /// Phase 0 is `model` from slice 0 on. slices >= 1, dt > 0 (seconds), initial of size nq:
+  /// Mode 0 is `model` from slice 0 on. slices >= 1, dt > 0 (seconds), initial of size nq:
   /// the configuration of the prefix slices -2 and -1. Throws std::invalid_argument otherwise.
   Path(std::shared_ptr<const kin::Model> model, int slices, double dt, VecX initial);
 
@@ -87,30 +89,30 @@ class Path {
   int dimension() const { return T_ * nq(); }
   const VecX& initial() const { return initial_; }
 
-  /// Starts a new phase at slice `first` (greater than the previous phase's first, < T) with
-  /// `model`, which must match phase 0 as described above (names, shapes, joints, layout; only
+  /// Starts a new mode at slice `first` (greater than the previous mode's first, < T) with
+  /// `model`, which must match mode 0 as described above (names, shapes, joints, layout; only
   /// Fixed frames may differ in parent and origin). Throws std::invalid_argument naming the
-  /// first mismatch. Returns the phase index.
-  int addPhase(int first, std::shared_ptr<const kin::Model> model);
-  int numPhases() const { return static_cast<int>(models_.size()); }
-  /// First slice of phase p.
-  int phaseBegin(int p) const { return begin_[p]; }
-  /// Phase of slice t (t < 0: phase 0, the prefix).
-  int phaseOf(int t) const;
-  const kin::Model& model(int phase) const { return *models_[phase]; }
-  /// Kinematics of slice t (t < 0: phase 0).
-  const kin::Model& modelAt(int t) const { return *models_[phaseOf(t)]; }
+  /// first mismatch. Returns the mode index.
+  int addMode(int first, std::shared_ptr<const kin::Model> model);
+  int numModes() const { return static_cast<int>(models_.size()); }
+  /// First slice of mode p.
+  int modeBegin(int p) const { return begin_[p]; }
+  /// Mode of slice t (t < 0: mode 0, the prefix).
+  int modeOf(int t) const;
+  const kin::Model& model(int mode) const { return *models_[mode]; }
+  /// Kinematics of slice t (t < 0: mode 0).
+  const kin::Model& modelAt(int t) const { return *models_[modeOf(t)]; }
 
-  /// The collision model every phase shares. Default: built from phase 0 with
+  /// The collision model every mode shares. Default: built from mode 0 with
   /// collision::Model::excludeAdjacentFrames() when the first term with a collision feature is
-  /// added and none was set. A given model must have been built from a model with phase 0's
+  /// added and none was set. A given model must have been built from a model with mode 0's
   /// shapes (checked: shape count and frames).
   void setCollisionModel(std::shared_ptr<const collision::Model> model);
   /// The collision model, or null when none was set and no collision term was added.
   const std::shared_ptr<const collision::Model>& collisionModel() const { return collision_; }
-  /// The pair rules of phase p (empty by default).
-  PairRules& pairRules(int phase) { return rules_[phase]; }
-  const PairRules& pairRules(int phase) const { return rules_[phase]; }
+  /// The pair rules of mode p (empty by default).
+  PairRules& pairRules(int mode) { return rules_[mode]; }
+  const PairRules& pairRules(int mode) const { return rules_[mode]; }
 
   /// Adds a term on slices first..last (inclusive, 0 <= first <= last < T) with its target
   /// (Term::target). scale must be finite and non-zero, the target finite. Throws
@@ -148,8 +150,8 @@ struct Switch {
 };
 
 /// The path of `base` with `switches` applied in slice order (several at one slice in the order
-/// given): phase 0 is `base` after the switches at slice 0, and every later slice with switches
-/// starts a phase whose model is the previous phase's, reattached (kin::reattach). Throws
+/// given): mode 0 is `base` after the switches at slice 0, and every later slice with switches
+/// starts a mode whose model is the previous mode's, reattached (kin::reattach). Throws
 /// std::invalid_argument for a slice outside 0..slices-1 and as Path and kin::reattach do.
 Path switchedPath(std::shared_ptr<const kin::Model> base, int slices, double dt, VecX initial,
                   std::vector<Switch> switches);

@@ -31,7 +31,7 @@ struct TermValue {
 
 /// A counted collision pair at one slice, with its distance (PathProblem::nearPairs).
 struct NearPair {
-  CollisionPair pair;                // shapes and frames (pair.margin: the phase's override)
+  CollisionPair pair;                // shapes and frames (pair.margin: the mode's override)
   double margin = 0;                 // the margin its collision row keeps, metres
   collision::DistanceResult result;  // signed distance (metres) and world witness points
 };
@@ -56,10 +56,10 @@ class PathProblem final : public optim::Problem {
   /// Per-term values at x (evaluates once; does not touch timing()).
   std::vector<TermValue> termValues(const VecX& x);
 
-  /// Per slice of x, the counted collision pairs of its phase (those collision features sum
+  /// Per slice of x, the counted collision pairs of its mode (those collision features sum
   /// over) whose signed distance is below their margin + `within` (metres, >= 0), the deepest
   /// into its margin first (distance - margin ascending). `margin` (metres) is the margin of the
-  /// pairs the phase's rules leave at the feature's. Bounding spheres and world AABBs skip the
+  /// pairs the mode's rules leave at the feature's. Bounding spheres and world AABBs skip the
   /// pairs that are farther for certain, as in an evaluation; about one evaluation's collision
   /// work with a wider threshold. T empty vectors when the path has no collision term. Does not
   /// touch timing().

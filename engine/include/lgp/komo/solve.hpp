@@ -60,7 +60,7 @@ struct Keyframe {
 /// or out-of-range slices or wrong sizes.
 VecX interpolate(const Path& path, const std::vector<Keyframe>& keyframes);
 
-/// World poses of `frames` at every slice of x, with each slice's phase kinematics:
+/// World poses of `frames` at every slice of x, with each slice's mode kinematics:
 /// result[t][i] is frames[i] at slice t.
 std::vector<std::vector<Pose>> framePoses(const Path& path, const VecX& x,
                                           const std::vector<int>& frames);
