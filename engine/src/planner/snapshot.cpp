@@ -65,7 +65,9 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
       f.joint.upper = link.upper;
       linkFrames.push_back(kinematics->addFrame(std::move(f)));
       m->robot.links.push_back(link.name);
-      for (const scene::LinkShape& ls : link.shapes) {
+      // What a person sees of the link: its visuals (a URDF's meshes and colours), else what
+      // collides.
+      for (const scene::LinkShape& ls : link.visuals.empty() ? link.shapes : link.visuals) {
         RobotShape rs;
         rs.link = static_cast<int>(m->robot.links.size()) - 1;
         rs.shape = ls.type;
@@ -73,6 +75,7 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
         rs.local = ls.local;
         rs.mesh = ls.mesh;
         rs.scale = ls.scale;
+        rs.rgba = ls.rgba;
         m->robot.shapes.push_back(std::move(rs));
       }
     }

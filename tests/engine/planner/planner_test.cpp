@@ -117,6 +117,36 @@ TEST(Planner, StartsIdleAndRunsToTheBudget) {
 
 // The bodies are listed once per scene load (the model) and shared by every snapshot; each
 // configuration is a pose vector of the model's size.
+// The robot as drawn: a link's URDF visuals where it has any (with their colours), else its
+// collision shapes (all_joints.urdf: base's grey box visual, tool's red sphere; link1 only a
+// collision cylinder).
+TEST(SceneModel, RobotDrawsUrdfVisualsElseCollisionShapes) {
+  const scene::Scene s =
+      scene::loadScene(std::string(LGP_SOURCE_DIR) + "/tests/data/urdf/all_joints.yaml");
+  const std::shared_ptr<const SceneModel> m = sceneModel(s);
+  auto shapesOf = [&](const std::string& link) {
+    std::vector<RobotShape> out;
+    const auto it = std::find(m->robot.links.begin(), m->robot.links.end(), link);
+    EXPECT_NE(it, m->robot.links.end()) << link;
+    const int k = static_cast<int>(it - m->robot.links.begin());
+    for (const RobotShape& r : m->robot.shapes)
+      if (r.link == k) out.push_back(r);
+    return out;
+  };
+  const std::vector<RobotShape> base = shapesOf("base"), tool = shapesOf("tool"),
+                                link1 = shapesOf("link1");
+  ASSERT_EQ(base.size(), 1u);
+  EXPECT_EQ(base[0].shape, geom::ShapeType::kBox);
+  EXPECT_TRUE(base[0].rgba.isApprox(Vec4(0.5, 0.5, 0.5, 1)));
+  ASSERT_EQ(tool.size(), 1u);  // the tool has no collision shape: its visual alone
+  EXPECT_EQ(tool[0].shape, geom::ShapeType::kSphere);
+  EXPECT_TRUE(tool[0].rgba.isApprox(Vec4(1, 0, 0, 0.5)));
+  ASSERT_EQ(link1.size(), 1u);
+  EXPECT_EQ(link1[0].shape, geom::ShapeType::kCylinder);
+  EXPECT_TRUE(link1[0].rgba.isZero());  // a collision shape has no colour: the robot's shade
+  EXPECT_EQ(robotShapePoses(*m, VecX()).size(), m->robot.shapes.size());
+}
+
 TEST(Planner, SnapshotsShareTheSceneModel) {
   Planner p(tower3(), randomOptions(30));
   const auto idle = p.snapshot();

@@ -126,7 +126,8 @@ render::DrawItem robotItemOf(const planner::RobotShape& s, const Pose& pose,
       // A mesh that cannot be drawn shows as a small box at its centre rather than nothing.
       it.primitive = mesh >= 0 ? render::Primitive::kMesh : render::Primitive::kBox;
       it.mesh = mesh;
-      it.size = mesh >= 0 ? Eigen::Vector3f::Ones() : Eigen::Vector3f::Constant(0.03f);
+      it.size = mesh >= 0 ? Eigen::Vector3f(s.scale.cast<float>())
+                          : Eigen::Vector3f(Eigen::Vector3f::Constant(0.03f));
       break;
     case geom::ShapeType::kBox:
       it.primitive = render::Primitive::kBox;
@@ -135,7 +136,8 @@ render::DrawItem robotItemOf(const planner::RobotShape& s, const Pose& pose,
   }
   it.position = pose.pos.cast<float>();
   it.rotation = pose.rot.cast<float>();
-  it.colour = robotColour(s.link);
+  // A URDF material's colour where the description gives one, else the robot's shade per link.
+  it.colour = s.rgba.isZero() ? robotColour(s.link) : s.rgba.cast<float>();
   return it;
 }
 

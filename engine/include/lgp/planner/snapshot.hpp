@@ -51,10 +51,13 @@ struct RobotShape {
   Pose local;                                     // the shape centre in its link's frame
   std::string mesh;                               // Mesh: the file
   Vec3 scale = Vec3::Ones();  // Mesh: factor per axis of the file's vertices (URDF's scale)
+  Vec4 rgba = Vec4::Zero();   // the URDF material's colour (linear RGBA); all zero: none given
 };
 
-/// The scene's robot as the UI draws it: its links' shapes, its rest configuration and the
-/// chain that places the shapes at any configuration (immutable, shared by every snapshot).
+/// The scene's robot as the UI draws it: its links' shapes (a link's visual geometry where it has
+/// any, as a URDF's <visual> elements give it, else its collision shapes), its rest configuration
+/// and the chain that places the shapes at any configuration (immutable, shared by every
+/// snapshot).
 struct RobotModel {
   std::vector<std::string> links;  // link names, parents first (scene order)
   std::vector<RobotShape> shapes;
