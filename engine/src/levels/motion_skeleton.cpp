@@ -25,10 +25,10 @@ MotionBuilder::MotionBuilder(const scene::Scene& scene, const std::vector<Manipu
   buildPhases(level == 2 ? 1.0 : options.dt);
   auto cm = std::make_shared<collision::Model>(*w_.base);
   // Links touch the links they hang from at the joint (through shapeless links in between, as
-  // a URDF's chains of single-axis joints have them: scene::robotPairsThatTouch, the pairs the
-  // scene's start check leaves out too); bodies are never excluded: an object must not pass
-  // through the table it stood on.
-  for (const auto& [a, b] : scene::robotPairsThatTouch(*w_.base, w_.robotFrames))
+  // a URDF's chains of single-axis joints have them), and the scene's disabled_collisions never
+  // count (scene::robotPairsNotCounted, the pairs the scene's start check leaves out too);
+  // bodies are never excluded: an object must not pass through the table it stood on.
+  for (const auto& [a, b] : scene::robotPairsNotCounted(scene, *w_.base, w_.robotFrames))
     cm->excludeFramePair(a, b);
   path_->setCollisionModel(cm);
   buildTerms();

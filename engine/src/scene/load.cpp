@@ -95,8 +95,8 @@ const std::vector<std::string> kTableKeys = {"name", "size", "position",
                                              "yaw",  "quat", "build_site"};
 const std::vector<std::string> kObjectKeys = {
     "name", "kind", "size", "radius", "height", "position", "yaw", "quat", "on", "mesh", "density"};
-const std::vector<std::string> kRobotKeys = {"links",        "urdf",         "base_pose",
-                                             "end_effector", "joint_limits", "start"};
+const std::vector<std::string> kRobotKeys = {
+    "links", "urdf", "base_pose", "end_effector", "joint_limits", "start", "disabled_collisions"};
 const std::vector<std::string> kEffectorKeys = {"link", "point"};
 const std::vector<std::string> kPoseKeys = {"position", "yaw", "quat"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint",    "joint_name",
@@ -553,6 +553,13 @@ class Parser {
           vec3(need(em, "point", "the grasp point [x, y, z] in the link frame"), "[x, y, z]");
     }
     if (const Value* st = m.get("start")) start(*st, s);
+    if (const Value* d = m.get("disabled_collisions"))
+      for (const Value& pair :
+           sequence(*d, kMaxRobotLinks * kMaxRobotLinks, "disabled_collisions")) {
+        const std::vector<Value> names = sequence(pair, 2, "a pair");
+        if (names.size() != 2) fail(pair, "a pair of link names [a, b] is expected");
+        s.disabledCollisions.emplace_back(text(names[0]), text(names[1]));
+      }
   }
 
   std::string urdfFile(const Value& v) {

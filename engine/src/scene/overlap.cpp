@@ -133,6 +133,16 @@ std::vector<std::pair<int, int>> robotPairsThatTouch(const kin::Model& model,
   return out;
 }
 
+std::vector<std::pair<int, int>> robotPairsNotCounted(const Scene& scene, const kin::Model& model,
+                                                      const std::vector<int>& robotFrames) {
+  std::vector<std::pair<int, int>> out = robotPairsThatTouch(model, robotFrames);
+  for (const auto& [a, b] : scene.disabledCollisions) {
+    const int fa = model.findFrame(a), fb = model.findFrame(b);
+    if (fa >= 0 && fb >= 0 && fa != fb) out.emplace_back(std::min(fa, fb), std::max(fa, fb));
+  }
+  return out;
+}
+
 std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene) {
   if (scene.robot.empty()) return std::nullopt;
   const kin::Model model = buildKinematics(scene);
@@ -142,7 +152,8 @@ std::optional<RobotOverlap> robotOverlapAtStart(const Scene& scene) {
   collision::Model cm(model);
   std::vector<int> robotFrames;
   for (const RobotLink& l : scene.robot) robotFrames.push_back(model.findFrame(l.name));
-  for (const auto& [a, b] : robotPairsThatTouch(model, robotFrames)) cm.excludeFramePair(a, b);
+  for (const auto& [a, b] : robotPairsNotCounted(scene, model, robotFrames))
+    cm.excludeFramePair(a, b);
   kin::Data kd(model);
   VecX q = model.neutralConfiguration();  // the robot's coordinates come first (scene.hpp)
   q.head(scene.robotCoordinates()) = scene.startConfiguration();

@@ -207,7 +207,8 @@ bool operator==(const Scene& a, const Scene& b) {
   return a.name == b.name && a.domain == b.domain && a.objective == b.objective &&
          a.tables == b.tables && a.objects == b.objects && a.obstacles == b.obstacles &&
          a.robot == b.robot && a.urdf == b.urdf && a.endEffector.link == b.endEffector.link &&
-         a.endEffector.point == b.endEffector.point && a.planner == b.planner &&
+         a.endEffector.point == b.endEffector.point &&
+         a.disabledCollisions == b.disabledCollisions && a.planner == b.planner &&
          a.motion == b.motion;
 }
 

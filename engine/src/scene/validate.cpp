@@ -617,6 +617,19 @@ class Validator {
       if (!known)
         fail("robot.joint_limits." + j, "no joint with coordinates named '" + printable(j) + "'");
     }
+    for (size_t i = 0; i < scene_.disabledCollisions.size(); ++i) {
+      const auto& [a, b] = scene_.disabledCollisions[i];
+      const std::string f = "robot.disabled_collisions[" + std::to_string(i) + "]";
+      for (const std::string* n : {&a, &b})
+        if (index.find(*n) == index.end()) {
+          std::vector<std::string> candidates;
+          for (const RobotLink& x : scene_.robot) candidates.push_back(x.name);
+          const std::string close = closestMatch(*n, candidates);
+          fail(f, "no link named '" + printable(*n) + "'" +
+                      (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+        }
+      if (a == b) fail(f, "a link is paired with itself ('" + printable(a) + "')");
+    }
     const EndEffector& e = scene_.endEffector;
     if (e.link.empty()) return;
     if (index.find(e.link) == index.end()) {

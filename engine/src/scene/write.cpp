@@ -126,11 +126,13 @@ class Writer {
           if (v->size() > 0) out_ << "      " << key << ": " << coordinates(*v) << "\n";
       }
       start(s.robot, true);
+      disabled(s);
     } else if (!s.robot.empty()) {
       out_ << "robot:\n  links:\n";
       for (const RobotLink& l : s.robot) link(l);
       effector(s.endEffector);
       start(s.robot, false);
+      disabled(s);
     }
     const PlannerOptions& p = s.planner;
     out_ << "planner:\n";
@@ -207,6 +209,13 @@ class Writer {
   }
 
   // robot.start: the links that have a start, keyed by their URDF joint's name or their own.
+  void disabled(const Scene& s) {
+    if (s.disabledCollisions.empty()) return;
+    out_ << "  disabled_collisions:\n";
+    for (const auto& [a, b] : s.disabledCollisions)
+      out_ << "    - [" << str(a) << ", " << str(b) << "]\n";
+  }
+
   void start(const std::vector<RobotLink>& links, bool byJoint) {
     bool any = false;
     for (const RobotLink& l : links) {

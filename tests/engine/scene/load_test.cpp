@@ -7,6 +7,7 @@
 
 #include "lgp/core/timer.hpp"
 #include "lgp/kin/model.hpp"
+#include "lgp/scene/overlap.hpp"
 #include "lgp/scene/scene.hpp"
 #include "scene_test_util.hpp"
 
@@ -349,6 +350,31 @@ TEST(LoadScene, MotionSettingsAreReadWrittenAndValidated) {
   e = expectInputError(
       [&] { parseScene(text + "motion:\n  approach_heigth: 0.1\n", fixture("inline")); });
   EXPECT_CONTAINS(e.message(), "approach_height");
+}
+
+// robot.disabled_collisions (an SRDF's disable_collisions): written back, its names checked,
+// and the pair is among the robot pairs that levels 2 and 3 and the start check do not count.
+TEST(LoadScene, DisabledCollisionsAreKeptCheckedAndNotCounted) {
+  Scene s = parseScene(readFile(fixture("valid")), fixture("inline"));
+  ASSERT_GE(s.robot.size(), 2u);
+  s.disabledCollisions = {{"arm", "base"}};
+  const std::string text = writeScene(s);
+  EXPECT_CONTAINS(text, "  disabled_collisions:\n    - [arm, base]\n");
+  const Scene back = parseScene(text, fixture("inline"));
+  EXPECT_EQ(back, s);
+  const kin::Model model = buildKinematics(back);
+  const int arm = model.findFrame("arm"), base = model.findFrame("base");
+  const std::vector<std::pair<int, int>> pairs = robotPairsNotCounted(back, model, {base, arm});
+  EXPECT_NE(
+      std::find(pairs.begin(), pairs.end(), std::pair{std::min(arm, base), std::max(arm, base)}),
+      pairs.end());
+  s.disabledCollisions = {{"arm", "bsae"}};
+  InputError e = expectInputError([&] { validateScene(s); });
+  EXPECT_EQ(e.field(), "robot.disabled_collisions[0]");
+  EXPECT_CONTAINS(e.message(), "no link named 'bsae' (did you mean 'base'?)");
+  s.disabledCollisions = {{"arm", "arm"}};
+  e = expectInputError([&] { validateScene(s); });
+  EXPECT_CONTAINS(e.message(), "paired with itself");
 }
 
 TEST(LoadScene, ABoardIsThin) {

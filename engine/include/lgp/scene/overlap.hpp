@@ -69,6 +69,12 @@ class OverlapChecker {
 std::vector<std::pair<int, int>> robotPairsThatTouch(const kin::Model& model,
                                                      const std::vector<int>& robotFrames);
 
+/// robotPairsThatTouch and the scene's robot.disabled_collisions (frame pairs, first < second):
+/// every pair of robot links whose contact levels 2 and 3 and the start check do not count.
+/// `model` is buildKinematics(scene) or a model that extends it (frames found by name).
+std::vector<std::pair<int, int>> robotPairsNotCounted(const Scene& scene, const kin::Model& model,
+                                                      const std::vector<int>& robotFrames);
+
 /// A robot link that interpenetrates a body or another link in the robot's start posture.
 struct RobotOverlap {
   int link = -1;       // index into Scene::robot

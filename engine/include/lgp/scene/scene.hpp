@@ -233,6 +233,10 @@ struct Scene {
   std::vector<RobotLink> robot;     // in order, parents first; empty: no robot
   RobotUrdf urdf;                   // the URDF file `robot` was read from; empty: links in the file
   EndEffector endEffector;          // as written in the file; empty link: defaultEndEffector(robot)
+  // Pairs of robot links whose contact never counts (the file's robot.disabled_collisions, as an
+  // SRDF's disable_collisions: links that their collision shapes make touch although the real
+  // links never do); added to scene::robotPairsThatTouch's.
+  std::vector<std::pair<std::string, std::string>> disabledCollisions;
   PlannerOptions planner;
   MotionSettings motion;  // the file's `motion:` (absent: the defaults)
 
