@@ -294,9 +294,9 @@ TEST(BadUrdfFile, MissingMeshNamesTheResolvedFile) {
 TEST(BadUrdfFile, TextErrorsNameTheElement) {
   const std::string path = urdfFixture("inline.urdf");
   auto message = [&](const std::string& body) {
-    return expectInputError(
-               [&] { parseUrdf("<robot name=\"r\">\n" + body + "\n</robot>\n", path); })
-        .what();
+    return std::string(expectInputError([&] {
+                         parseUrdf("<robot name=\"r\">\n" + body + "\n</robot>\n", path);
+                       }).what());
   };
   EXPECT_EQ(message("<link name=\"a\"/><link name=\"A\"/>"),
             path +
