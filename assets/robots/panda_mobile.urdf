@@ -91,7 +91,7 @@
 
   <!-- ===================== The mobile base: x, y, yaw, then the lift ===================== -->
   <!-- base_x, base_y: a holonomic (omnidirectional, like [RB]) base as two prismatic joints.
-       Limits: +-5 m, a 10 m x 10 m room; a placeholder that scenes narrow to their floor with
+       Limits: +-5 m, a 10 m x 10 m room; the default range; a scene narrows it to its floor with
        robot.joint_limits: {base_x: {lower: ..., upper: ...}}. velocity 1.0 m/s: [RB]
        control.yaml (linear x and y max_velocity 1.0 m/s); acceleration 1.0 m/s^2 ([RB]
        control.yaml max_acceleration) goes in joint_limits. effort="0": no actuator is modelled. -->

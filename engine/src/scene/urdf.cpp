@@ -39,7 +39,7 @@ std::string num(double x) { return detail::formatNumber(x); }
 
 // urdfdom's strToDouble: the classic locale's >>, which skips leading blanks and must then read
 // the whole text. Finite numbers only.
-bool toDouble(std::string_view s, double* x) {
+bool parseDouble(std::string_view s, double* x) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   if (!s.empty() && s.front() == '+') {
     s.remove_prefix(1);
@@ -139,7 +139,7 @@ class UrdfReader {
     const char* v = need ? required(e, name, owner) : e->Attribute(name);
     if (!v) return fallback;
     double x = 0;
-    if (!toDouble(v, &x))
+    if (!parseDouble(v, &x))
       fail(e,
            owner + "<" + e->ValueStr() + "> " + name + " '" + printable(v) + "' is not a number");
     return x;
@@ -158,7 +158,7 @@ class UrdfReader {
       if (end == std::string::npos) end = s.size();
       if (end > start) {
         double x = 0;
-        if (!toDouble(std::string_view(s).substr(start, end - start), &x)) ok = false;
+        if (!parseDouble(std::string_view(s).substr(start, end - start), &x)) ok = false;
         out.push_back(x);
       }
       start = end + 1;
