@@ -10,6 +10,8 @@ add_library(lgp_fuzz_scene STATIC
   ${PROJECT_SOURCE_DIR}/engine/src/scene/validate.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/scene.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/unclosed_quote.cpp
+  # A scene's robot may come from a URDF file (robot: {urdf: FILE}).
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/urdf.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/geom/mesh.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/geom/shape.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/write.cpp
@@ -23,7 +25,7 @@ add_library(lgp_fuzz_scene STATIC
   ${PROJECT_SOURCE_DIR}/engine/src/collision/model.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/collision/distance.cpp)
 target_include_directories(lgp_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
-target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp fcl)
+target_link_libraries(lgp_fuzz_scene PUBLIC lgp_core PRIVATE yaml-cpp assimp::assimp fcl urdfdom::urdfdom_model)
 
 # The plan reader (io::parsePlan) with what it reads into: search's level statuses, the
 # trajectory value (lgp_core), the scene's kinds and default densities (lgp_fuzz_scene).
@@ -32,11 +34,13 @@ target_include_directories(lgp_fuzz_plan PUBLIC ${PROJECT_SOURCE_DIR}/engine/inc
 target_link_libraries(lgp_fuzz_plan PUBLIC lgp_fuzz_scene lgp_search lgp_core
                       PRIVATE nlohmann_json::nlohmann_json)
 
-set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh fuzz_plan)
+set(LGP_FUZZERS fuzz_scene fuzz_domain fuzz_problem fuzz_mesh fuzz_plan fuzz_urdf)
 add_executable(fuzz_scene scene_fuzzer.cpp)
 target_link_libraries(fuzz_scene PRIVATE lgp_fuzz_scene)
 add_executable(fuzz_mesh mesh_fuzzer.cpp)
 target_link_libraries(fuzz_mesh PRIVATE lgp_fuzz_scene)
+add_executable(fuzz_urdf urdf_fuzzer.cpp)
+target_link_libraries(fuzz_urdf PRIVATE lgp_fuzz_scene)
 add_executable(fuzz_domain domain_fuzzer.cpp)
 target_link_libraries(fuzz_domain PRIVATE lgp_logic)
 add_executable(fuzz_problem problem_fuzzer.cpp)

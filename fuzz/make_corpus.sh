@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates the seed corpora fuzz/corpus/<target>/ from tests/data and the shipped assets
-# (small text files only), keeping the crash-* inputs that earlier findings left there.
+# (small text files only), keeping the crash-* and leak-* inputs that earlier findings left there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-for t in scene domain problem mesh; do
+for t in scene domain problem mesh urdf; do
   mkdir -p "fuzz/corpus/$t"
-  find "fuzz/corpus/$t" -type f ! -name 'crash-*' -delete
+  find "fuzz/corpus/$t" -type f ! -name 'crash-*' ! -name 'leak-*' -delete
 done
 for f in tests/data/scenes/*.yaml assets/scenes/*.yaml; do
   cp "$f" "fuzz/corpus/scene/$(basename "$(dirname "$f")")-$(basename "$f")"
@@ -28,5 +28,9 @@ cat >fuzz/corpus/problem/fuzz-empty-goal.pddl <<'PDDL'
 PDDL
 for f in assets/meshes/*.obj tests/data/meshes/*.obj; do
   cp "$f" "fuzz/corpus/mesh/$(basename "$(dirname "$f")")-$(basename "$f")"
+done
+for f in assets/robots/*.urdf tests/data/urdf/*.urdf tests/data/urdf/bad/*.urdf \
+  tests/data/urdf/gripper_description/urdf/*.urdf; do
+  cp "$f" "fuzz/corpus/urdf/$(basename "$(dirname "$f")")-$(basename "$f")"
 done
 du -sh fuzz/corpus/*

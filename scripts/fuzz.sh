@@ -5,7 +5,7 @@
 #   scripts/fuzz.sh [--seconds S] [--build-dir D] [--jobs J] [target...]
 #
 # S: seconds per target (default 60). D: the clang build directory (default build-fuzz).
-# J: how many targets run at the same time (default 1). Targets: scene domain problem mesh plan
+# J: how many targets run at the same time (default 1). Targets: scene domain problem mesh plan urdf
 # (default all). Exits 1 on any finding (crash, leak, timeout, out of memory, sanitizer report),
 # leaving the input that caused it in D/fuzz/findings/<target>/ and naming it; exits 2 when clang
 # or the libFuzzer runtime is missing. Installs nothing.
@@ -29,7 +29,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -gt 0 ]] || { echo "fuzz.sh: --seconds must be a positive integer, got '$seconds'" >&2; exit 2; }
 [[ "$jobs" =~ ^[0-9]+$ && "$jobs" -gt 0 ]] || { echo "fuzz.sh: --jobs must be a positive integer, got '$jobs'" >&2; exit 2; }
-all=(scene domain problem mesh plan)
+all=(scene domain problem mesh plan urdf)
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2; }
@@ -61,8 +61,9 @@ bins=()
 for t in "${targets[@]}"; do bins+=("fuzz_$t"); done
 cmake --build "$build" -j"$(nproc)" --target "${bins[@]}"
 
-# Limits of one input: -max_len covers the largest seed (the shipped cup mesh is 7 KB); 2 GB of
-# memory and 10 s per input are far beyond what a valid input of that size needs.
+# Limits of one input: -max_len covers the largest seed (random100.yaml is 13 KB; the URDF
+# target's panda_mobile.urdf is 26 KB, so that target gets 32 KB); 2 GB of memory and 10 s per
+# input are far beyond what a valid input of that size needs.
 max_len=16384
 rss_mb=2048
 timeout_s=10
@@ -80,8 +81,9 @@ run_one() {
   local start
   start=$(ls "$work/corpus" | wc -l)
   # Run in the scratch directory: the scene target resolves relative paths there.
-  local rc=0
-  (cd "$work" && "$root/$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=$max_len \
+  local rc=0 len=$max_len
+  [[ $t == urdf ]] && len=32768
+  (cd "$work" && "$root/$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=$len \
     -rss_limit_mb=$rss_mb -timeout=$timeout_s -print_final_stats=1 \
     -artifact_prefix="$root/$findings/" corpus) >"$work/log" 2>&1 || rc=$?
   local runs end
@@ -99,8 +101,12 @@ run_one() {
 # What the seed scenes name relative to their directory (../domains/tower.pddl,
 # ../meshes/cup.obj) exists beside the scratch directories, so the seeds reach the later checks.
 mkdir -p "$build/fuzz/work"
-cp -r assets/domains assets/meshes "$build/fuzz/work/"
+cp -r assets/domains assets/meshes assets/robots "$build/fuzz/work/"
 cp tests/data/meshes/* "$build/fuzz/work/meshes/"
+# The URDF seeds name their meshes relative to the file (../meshes/) and by
+# package://gripper_description/, which the reader looks for upwards from the scratch directory.
+cp -r tests/data/urdf/gripper_description "$build/fuzz/work/"
+cp tests/data/urdf/gripper_description/meshes/* "$build/fuzz/work/meshes/"
 
 echo "== run ${targets[*]} for $seconds s each, $jobs at a time"
 status=0

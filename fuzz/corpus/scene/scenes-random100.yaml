@@ -586,10 +586,10 @@ robot:
     - name: base
       parent: world
       joint: trans3
-      position: [0, 0, 1.6]
+      position: [1.59, 0, 1.6]
       limits:
-        lower: [-1.59, -1.58, -0.8]
-        upper: [2.59, 1.58, 9.13]
+        lower: [-3.18, -1.58, -0.8]
+        upper: [1, 1.58, 9.13]
       shapes:
         - type: box
           size: [0.2, 0.2, 0.1]

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<!-- A collision mesh that does not exist. -->
+<robot name="missing_mesh">
+  <link name="base">
+    <collision>
+      <geometry>
+        <mesh filename="meshes/no_such_mesh.stl"/>
+      </geometry>
+    </collision>
+  </link>
+</robot>
