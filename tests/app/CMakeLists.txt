@@ -27,7 +27,7 @@ endforeach()
 # (plan_test.sh, one ctest entry per case).
 foreach(case plan_summary_and_json plan_flags_override_scene plan_same_seed_same_plan plan_bad_input
              plan_exhaustion_b3
-             plan_time_budget plan_goes_on_after_a_refutation plan_urdf_robot
+             plan_time_budget plan_goes_on_after_a_refutation plan_urdf_robot plan_panda
              bench_endspace_smoke bench_rollout_smoke bench_quality_smoke bench_reach_smoke
              bench_path_smoke bench_repairs_smoke)
   add_test(NAME lgp_cli_${case}

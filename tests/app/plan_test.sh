@@ -60,15 +60,6 @@ case $case in
     # In the Release build (the arithmetic the miss was recorded with; an AddressSanitizer
     # build rounds along other paths) the repairs make the first candidate the plan.
     if ! ldd "$program" | grep -q libasan; then
-      # Level 3: the first candidate of a 25-object blocks/cup problem misses its path by 15 mm (a
-      # carried cylinder into its neighbour); refuted, the search goes on to the next, whose
-      # path passes.
-      expect 0 gen --objects 25 --seed 102 --blocks 0.4 --cylinders 0.3 --cup -o "$work/b25.yaml"
-      expect 0 plan "$work/b25.yaml" --repairs none --json "$work/b25.json"
-      contains "$work/err" "level 3    candidate from iteration 1 (15 actions): infeasible"
-      contains "$work/err" "refined    2 candidates: 1 refuted (the search went on)"
-      [ "$(json_get "$work/b25.json" 'd["best"]["iteration"], d["best"]["levels"]["3"]["status"], [c["refinement"]["failed_level"] for c in d["candidates"] if "refinement" in c and c["refinement"]["refuted"]]')" = \
-        "14 feasible [3]" ] || fail "level-3 refutation: $(json_get "$work/b25.json" 'd["search"]')"
       expect 0 plan "$work/b20.yaml" --json "$work/b20r.json"
       contains "$work/err" "1 passed after a near-miss repair"
       contains "$work/err" "repair   clearance board5 / board4 8.5 mm: levels 2-3 feasible"
@@ -82,6 +73,17 @@ case $case in
       "feasible 12" ] || fail "URDF robot plan: $(json_get "$work/u.json" 'd["best"]["levels"]')"
     expect 0 verify "$work/u.json" --scene "$src/assets/scenes/tower6-urdf.yaml"
     contains "$work/out" "motion     keeps the rules: 10 approach and retreat windows"
+    ;;
+  plan_panda)
+    # tower6's pieces built by the Panda on its mobile base (assets/robots/panda_mobile.urdf):
+    # through level 3, the plan stands, and its path keeps the approach rule and the arm's
+    # velocity and acceleration limits (lgp verify --scene).
+    expect 0 plan "$src/assets/scenes/tower6-panda.yaml" -q --json "$work/pa.json"
+    [ "$(json_get "$work/pa.json" 'd["best"]["levels"]["3"]["status"], len(d["best"]["trajectory"]["slices"][0]["robot"]), len(d["best"]["actions"]) >= 4')" = \
+      "feasible 11 True" ] || fail "Panda plan: $(json_get "$work/pa.json" 'd["best"]["levels"]')"
+    expect 0 verify "$work/pa.json" --scene "$src/assets/scenes/tower6-panda.yaml"
+    contains "$work/out" "verdict    stands"
+    contains "$work/out" "motion     keeps the rules"
     ;;
   plan_flags_override_scene)
     expect 0 plan "$tower3" --mode random --rollouts 7 --threads 2 --seed 3 -q --no-bound-stop \

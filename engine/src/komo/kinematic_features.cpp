@@ -210,7 +210,41 @@ class PositionBound final : public Feature {
   VecX b_;
 };
 
+// (R e_z)_{x,y}; its derivative along a coordinate with angular Jacobian column w is w x (R e_z).
+class Upright final : public Feature {
+ public:
+  explicit Upright(int frame) : frame_(frame) {}
+  std::string name() const override { return "upright(" + std::to_string(frame_) + ")"; }
+  int order() const override { return 0; }
+  void pattern(const SliceView& v, Pattern& p) const override {
+    checkFrame(v.modelAt(0), frame_, false, "upright");
+    for (int r = 0; r < 2; ++r) {
+      p.beginRow();
+      p.add(0, dofs(v.modelAt(0), frame_));
+    }
+  }
+  void evaluate(const SliceView& v, const Pattern&, double* phi, double* jac) const override {
+    const Vec3 z = v.dataAt(0).pose[frame_].rot * Vec3::UnitZ();
+    phi[0] = z.x();
+    phi[1] = z.y();
+    if (!jac) return;
+    kin::Jacobian& J = v.scratch->jac[0];
+    kin::angularJacobian(v.modelAt(0), v.dataAt(0), frame_, &J);
+    const Eigen::Index n = J.J.cols();
+    for (int r = 0; r < 2; ++r)
+      for (Eigen::Index c = 0; c < n; ++c) {
+        const Vec3 w = J.J.col(c);
+        *jac++ = w.cross(z)[r];
+      }
+  }
+
+ private:
+  int frame_;
+};
+
 }  // namespace
+
+FeaturePtr upright(int frame) { return std::make_shared<Upright>(frame); }
 
 FeaturePtr position(int frame, Vec3 point, Vec3 target) {
   if (!point.allFinite() || !target.allFinite())

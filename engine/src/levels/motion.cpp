@@ -32,6 +32,8 @@ bool MotionOptions::IsValid(std::string* why) const {
   if (!(dt > 0) || !std::isfinite(dt)) return fail("dt must be positive");
   if (!(margin >= 0) || !(heldMargin >= 0)) return fail("margins must be >= 0");
   if (!(homingWeight >= 0)) return fail("homingWeight must be >= 0");
+  if (!(uprightWeight >= 0) || !std::isfinite(uprightWeight))
+    return fail("uprightWeight must be finite and >= 0");
   if (!(tolerance > 0)) return fail("tolerance must be positive");
   if (!(gripInset >= 0 && gripInset < 1)) return fail("gripInset must be in [0, 1)");
   if (maxEvaluations < 1) return fail("maxEvaluations must be >= 1");

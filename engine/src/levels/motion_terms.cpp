@@ -97,10 +97,13 @@ void MotionBuilder::buildTerms() {
     // a free direction of the Newton matrix costs the solver dozens of damped steps).
     add(komo::homing({w_.graspQ, w_.graspQ + 1, w_.graspQ + 6}, VecX::Zero(3)), TermType::kSos, 1.0,
         tp, tp, {"grasp prior", {m.body}});
-    // Rigid while held.
+    // Rigid while held, and upright on the way (level 3; the keyframes' rows hold it exactly).
     if (tq > tp)
       add(komo::coordinateChange(w_.graspCoords), TermType::kEq, P, tp + 1, tq,
           {"rigid grasp", {m.body}});
+    if (level_ == 3 && opt_.uprightWeight > 0 && tq - 1 >= tp + 1)
+      add(komo::upright(w_.graspFrame), TermType::kSos, opt_.uprightWeight, tp + 1, tq - 1,
+          {"upright while held", {m.body}});
     // The place.
     if (m.last) {
       add(komo::pose(w_.graspFrame, end_[m.body]), TermType::kEq, P, tq, tq,

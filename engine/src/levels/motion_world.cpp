@@ -24,7 +24,7 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   kin::Frame grasp;
   grasp.name = "@manipulation";
   grasp.parent = w.eeFrame;
-  grasp.origin = Pose::translation(ee.point);
+  grasp.origin = Pose(ee.point, ee.rotation);
   grasp.joint.type = kin::JointType::kFree;
   w.graspFrame = model.addFrame(grasp);
   w.graspQ = model.frame(w.graspFrame).joint.qIndex;

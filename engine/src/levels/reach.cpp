@@ -95,13 +95,15 @@ Reach reachOf(const scene::Scene& scene) {
         return r;
     }
   }
-  // The end-effector point under the top grasp: the link's z axis upright, turned about z only,
-  // so the point sits point.z above the link origin at |point.xy| from its vertical. Without any
+  // The end-effector point under the top grasp: the manipulation frame's z axis upright, turned
+  // about z only (R_grasp = Rz), so the link is turned by Rz * rotation^-1 and the point sits
+  // o.z above the link origin at |o.xy| from its vertical, o = rotation^-1 * point. Without any
   // rotating joint the link keeps R, and the point is a fixed offset.
   if (rotating) {
-    lo.z() += e.point.z();
-    hi.z() += e.point.z();
-    radius += e.point.head<2>().norm();
+    const Vec3 o = e.rotation.inverse() * e.point;
+    lo.z() += o.z();
+    hi.z() += o.z();
+    radius += o.head<2>().norm();
   } else {
     lo += R * e.point;
     hi += R * e.point;

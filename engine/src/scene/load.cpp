@@ -97,7 +97,7 @@ const std::vector<std::string> kObjectKeys = {
     "name", "kind", "size", "radius", "height", "position", "yaw", "quat", "on", "mesh", "density"};
 const std::vector<std::string> kRobotKeys = {
     "links", "urdf", "base_pose", "end_effector", "joint_limits", "start", "disabled_collisions"};
-const std::vector<std::string> kEffectorKeys = {"link", "point"};
+const std::vector<std::string> kEffectorKeys = {"link", "point", "quat"};
 const std::vector<std::string> kPoseKeys = {"position", "yaw", "quat"};
 const std::vector<std::string> kLinkKeys = {"name", "parent", "joint",    "joint_name",
                                             "axis", "limits", "position", "yaw",
@@ -551,6 +551,7 @@ class Parser {
       s.endEffector.link = text(need(em, "link", "the robot link that holds the end effector"));
       s.endEffector.point =
           vec3(need(em, "point", "the grasp point [x, y, z] in the link frame"), "[x, y, z]");
+      if (em.get("quat")) s.endEffector.rotation = pose(em, false).rot;
     }
     if (const Value* st = m.get("start")) start(*st, s);
     if (const Value* d = m.get("disabled_collisions"))

@@ -208,6 +208,7 @@ bool operator==(const Scene& a, const Scene& b) {
          a.tables == b.tables && a.objects == b.objects && a.obstacles == b.obstacles &&
          a.robot == b.robot && a.urdf == b.urdf && a.endEffector.link == b.endEffector.link &&
          a.endEffector.point == b.endEffector.point &&
+         a.endEffector.rotation.coeffs() == b.endEffector.rotation.coeffs() &&
          a.disabledCollisions == b.disabledCollisions && a.planner == b.planner &&
          a.motion == b.motion;
 }

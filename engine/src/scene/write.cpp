@@ -206,6 +206,8 @@ class Writer {
     if (e.link.empty()) return;
     out_ << "  end_effector:\n    link: " << str(e.link) << "\n    point: " << list(e.point)
          << "\n";
+    if (e.rotation.coeffs() != Quat::Identity().coeffs())
+      out_ << "    quat: " << list(quatToWxyz(e.rotation)) << "\n";
   }
 
   // robot.start: the links that have a start, keyed by their URDF joint's name or their own.

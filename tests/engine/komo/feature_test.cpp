@@ -114,6 +114,13 @@ std::vector<TermCase> termTable() {
                  p.addTerm(displacementBound(w.box, Vec3(0, 0, 0.05), A, Vec2(0.001, 0.002)),
                            TermType::kEq, 1.0, 0, last);
                }});
+  t.push_back({"upright(hand)", [=](const World& w, Path& p) {
+                 p.addTerm(upright(w.hand), TermType::kSos, 2.0, 0, last);
+               }});
+  // The box is held by the hand between its switches: its z axis turns with the arm's joints.
+  t.push_back({"upright(box)", [=](const World& w, Path& p) {
+                 p.addTerm(upright(w.box), TermType::kEq, 1.0, 0, last);
+               }});
   t.push_back({"pose(hand)", [=](const World& w, Path& p) {
                  p.addTerm(pose(w.hand, kTarget), TermType::kEq, 1.0, 0, last);
                }});
@@ -266,6 +273,31 @@ TEST(KomoFeatures, PositionBoundsByHand) {
   EXPECT_THROW(displacementBound(w.hand, Vec3::Zero(), MatX::Identity(2, 2), Vec2(0, 0)),
                std::invalid_argument);
   EXPECT_THROW(positionBound(w.hand, Vec3::Zero(), A, Vec2(0, 0)), std::invalid_argument);
+}
+
+// upright: the horizontal part of the frame's z axis; the hand's ball joint turned by 0.3 rad
+// about x under an upright arm tilts it by 0.3 rad.
+TEST(KomoFeatures, UprightByHand) {
+  const World w = fixtures::paperWorld();
+  Path path(w.model, 1, 0.1, w.q0);
+  path.addTerm(upright(w.hand), TermType::kSos, 1.0, 0, 0);
+  PathProblem problem(path);
+  VecX x = w.q0;
+  const int qi = w.model->frame(w.hand).joint.qIndex;
+  x.segment<4>(qi) << std::cos(0.15), std::sin(0.15), 0, 0;
+  VecX phi;
+  problem.evaluateSparse(x, phi, nullptr);
+  const auto [r0, r1] = problem.rows(0, 0);
+  ASSERT_EQ(r1 - r0, 2);
+  kin::Data data(*w.model);
+  kin::forward(*w.model, data, x);
+  const Vec3 z = data.pose[w.hand].rot * Vec3::UnitZ();
+  EXPECT_NEAR(phi[r0], z.x(), 1e-12);
+  EXPECT_NEAR(phi[r0 + 1], z.y(), 1e-12);
+  EXPECT_NEAR(Vec2(phi[r0], phi[r0 + 1]).norm(), std::sin(0.3), 1e-9);
+  x.segment<4>(qi) << 1, 0, 0, 0;
+  problem.evaluateSparse(x, phi, nullptr);
+  EXPECT_NEAR(Vec2(phi[r0], phi[r0 + 1]).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

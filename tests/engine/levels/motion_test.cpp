@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "lgp/kin/features.hpp"
 #include "lgp/komo/problem.hpp"
@@ -196,6 +198,35 @@ TEST(Path, Tower3ApproachesAndRetreatsVertically) {
   const MotionResult loose = solvePath(p->scene, p->manips, p->level1.poses, k, none);
   ASSERT_TRUE(loose.feasible) << loose.reason;
   EXPECT_GT(checkMotion(planner::toTrajectory(loose), rules).breachCount, 0);
+}
+
+// The largest tilt (degrees) of a held object between its pick and its place.
+double maxHeldTilt(const Planned& p, const MotionResult& r) {
+  double most = 0;
+  for (size_t m = 0; m < p.manips.size(); ++m)
+    for (int t = r.keyframes[2 * m]; t <= r.keyframes[2 * m + 1]; ++t) {
+      const Vec3 z = r.bodies[t][p.manips[m].body].rot * Vec3::UnitZ();
+      most = std::max(most, std::acos(std::clamp(z.z(), -1.0, 1.0)) * 180 / std::numbers::pi);
+    }
+  return most;
+}
+
+TEST(Path, Tower3KeepsHeldObjectsUpright) {
+  const auto p = plan("tower3", kTower3);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult r = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  expectBuildsTheTower(*p, r, o.dt);
+  MotionOptions free = o;
+  free.uprightWeight = 0;
+  const MotionResult loose = solvePath(p->scene, p->manips, p->level1.poses, k, free);
+  ASSERT_TRUE(loose.feasible) << loose.reason;
+  // Measured: 0.7 degrees at most with the cost, 23 without it.
+  const double kept = maxHeldTilt(*p, r), tilted = maxHeldTilt(*p, loose);
+  EXPECT_LT(kept, 0.2 * tilted) << kept << " against " << tilted << " degrees";
+  EXPECT_LT(kept, 2.0);
 }
 
 TEST(Keyframes, AnUnreachablePlaceIsInfeasible) {

@@ -139,6 +139,11 @@ struct NearMiss {
   int failedLevel;       // of the first attempt
   const char* strategy;  // the repair that makes it pass
   int iteration = -1;    // the candidate first reached in this iteration; -1: the best
+  // Level 3's cost keeping held objects upright (MotionOptions::uprightWeight) the miss was
+  // recorded with: the level-3 miss below is one of a path without it (with it, that path
+  // passes at the first attempt, and no generated problem of 20-30 objects, seeds 100-110,
+  // either variant, misses level 3 at all).
+  double uprightWeight = levels::MotionOptions().uprightWeight;
 };
 
 class RefineRepair : public ::testing::TestWithParam<NearMiss> {};
@@ -174,6 +179,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   const logic::Problem problem = levels::towerProblem(s, domain);
 
   RefineOptions plain;
+  plain.motion.uprightWeight = m.uprightWeight;
   plain.repairs.clear();
   const Refinement missed = refine(s, problem, best, plain);
   ASSERT_TRUE(missed.refuted());
@@ -184,6 +190,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 
   // The named strategy alone repairs it (and so does the default order of all three).
   RefineOptions alone;
+  alone.motion.uprightWeight = m.uprightWeight;
   const std::optional<Repair> strategy = parseRepair(m.strategy);
   ASSERT_TRUE(strategy);
   alone.repairs = {*strategy};
@@ -203,8 +210,10 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   // Cut short once the first attempt has failed (the cancel flag set from the level callback,
   // as a pause would): no verdict, so that the search records nothing and may try again.
   std::atomic<bool> cancel{false};
+  RefineOptions recorded;
+  recorded.motion.uprightWeight = m.uprightWeight;
   const Refinement cut =
-      refine(s, problem, best, RefineOptions(), &cancel, [&](int level, const Refinement& sofar) {
+      refine(s, problem, best, recorded, &cancel, [&](int level, const Refinement& sofar) {
         const search::LevelResult& l = level == 2 ? sofar.level2 : sofar.level3;
         if (l.solved() && !l.feasible()) cancel = true;
       });
@@ -225,7 +234,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
                          ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
                                            NearMiss{30, 105, false, 2, "clearance"},
-                                           NearMiss{25, 102, true, 3, "clearance", 1},
+                                           NearMiss{25, 102, true, 3, "clearance", 1, 0.0},
                                            NearMiss{25, 110, false, 2, "margins"}),
                          [](const auto& info) {
                            return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +

@@ -248,6 +248,26 @@ TEST(LoadScene, EndEffectorIsReadAndValidated) {
                fixture("inline"));
   });
   EXPECT_EQ(e.field(), "robot.end_effector.point");
+  // The manipulation frame's orientation: a unit quaternion [w, x, y, z], written only when
+  // not the identity, and read back equal.
+  const Scene turned = parseScene(replaceLine(text, 53,
+                                              "          position: [0, 0, -0.2]\n  end_effector:\n"
+                                              "    link: arm\n    point: [0, 0, 0.01]\n"
+                                              "    quat: [0, 1, 0, 0]"),
+                                  fixture("inline"));
+  EXPECT_TRUE(turned.endEffector.rotation.isApprox(Quat(0, 1, 0, 0)));
+  const std::string written = writeScene(turned, fixture("inline"));
+  EXPECT_CONTAINS(written, "    quat: [0, 1, 0, 0]");
+  EXPECT_TRUE(parseScene(written, fixture("inline")) == turned);
+  EXPECT_FALSE(parseScene(written, fixture("inline")) == s);
+  EXPECT_EQ(writeScene(s, fixture("inline")).find("    quat:"), std::string::npos);
+  e = expectInputError([&] {
+    parseScene(replaceLine(text, 53,
+                           "          position: [0, 0, -0.2]\n  end_effector:\n    link: arm\n"
+                           "    point: [0, 0, 0]\n    quat: [0, 0, 0, 0]"),
+               fixture("inline"));
+  });
+  EXPECT_CONTAINS(e.message(), "must not be zero");
 }
 
 // reach7.yaml: a motion scene without objects, with an obstacle fixed in the world, and the

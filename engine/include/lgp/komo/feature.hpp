@@ -153,6 +153,10 @@ FeaturePtr positionBound(int frame, Vec3 point, MatX A, VecX b);
 /// vertical approach and retreat (lateral motion inside a polygon of radius delta, z falling
 /// or rising).
 FeaturePtr displacementBound(int frame, Vec3 point, MatX A, VecX b);
+/// The horizontal part of a frame's z axis in the world, (R e_z)_x and (R e_z)_y: order 0,
+/// 2 rows (zero when the frame stands upright; sin of the tilt in norm). As sos on the
+/// manipulation frame while carrying: held objects kept upright (level 3).
+FeaturePtr upright(int frame);
 /// Full world pose of a frame against `target`: [p - target.pos; log(R target.R^T)], order 0,
 /// 6 rows (metres, radians).
 FeaturePtr pose(int frame, Pose target);

@@ -71,11 +71,15 @@ struct MotionOptions {
   double heldMargin = 0.001;  // the held object against everything else, metres (below level
                               // 1's clearance of 2 mm between neighbours)
   double homingWeight = 0.1;  // the weak prior on the arm's joints (sos scale)
-  double tolerance = 1e-3;    // largest constraint violation of a feasible motion (metres,
-                              // radians)
-  double gripInset = 0.3;     // the end-effector point stays this fraction of the top face's
-                              // half size inside its edge
-  int maxEvaluations = 400;   // of the solver, per level (per attempt)
+  // Level 3: held objects upright on the way from pick to place, a cost on the horizontal part
+  // of the manipulation frame's z axis (komo::upright, sos scale per slice; 0: none). The
+  // keyframes hold them upright exactly; between them only this cost does.
+  double uprightWeight = 1.0;
+  double tolerance = 1e-3;   // largest constraint violation of a feasible motion (metres,
+                             // radians)
+  double gripInset = 0.3;    // the end-effector point stays this fraction of the top face's
+                             // half size inside its edge
+  int maxEvaluations = 400;  // of the solver, per level (per attempt)
   // Level 2: further attempts from perturbed starts (the arm's joints and the carriage off the
   // straight-down start by N(0, 0.1), seeded by the attempt) when a solve ends infeasible: the
   // keyframe NLP is not convex (which way the arm bends, the hand's yaw among neighbours).

@@ -164,6 +164,10 @@ struct Obstacle {
 struct EndEffector {
   std::string link;           // a robot link; empty: the default (Scene::effector)
   Vec3 point = Vec3::Zero();  // in the link frame, metres
+  // The manipulation frame's orientation in the link frame. Its z axis is the grasp's up: a
+  // grasp from the top holds the object below the point along -z. A URDF tool frame whose z
+  // points out of the fingers (the Panda's panda_hand_tcp) is turned by pi about x.
+  Quat rotation = Quat::Identity();
 };
 
 /// The default end effector of a chain: its last link, at the lowest point of that link's shapes
