@@ -6,6 +6,8 @@
 // the work grows linearly in T). The 2015 figures beside them; `--check` exits 1 on a missed
 // target (keyframes: median <= 0.5 s over 10-29 objects; path: median <= 2 s at 25 objects;
 // every feasible path within the robot's rate limits and the approach rule, levels::checkMotion).
+// Then the same on the scenes of other robots (`--robot-scenes`, default the shipped scenes of
+// the Panda on its mobile base), whose motions count for the motion target.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
@@ -20,6 +23,7 @@
 #include "lgp/levels/motion.hpp"
 #include "lgp/levels/motion_check.hpp"
 #include "lgp/levels/symbolic.hpp"
+#include "lgp/logic/domain.hpp"
 #include "lgp/planner/evaluators.hpp"
 #include "lgp/planner/refine.hpp"
 
@@ -32,13 +36,19 @@ constexpr double kKeyframeTarget = 0.5;  // seconds, median over problems of 10-
 constexpr double kPathTarget = 2.0;      // seconds, median over problems of 25 objects
 constexpr int kPathTargetObjects = 25;
 
+// The shipped scenes of robots other than the paper's (below assets/).
+const std::vector<std::string> kRobotScenes = {"scenes/tower6-panda.yaml",
+                                               "scenes/tower12-panda.yaml"};
+
 struct PathArgs {
   TowerProblemSet set;
+  std::vector<std::string> robotScenes;  // empty: kRobotScenes; {"none"}: none
   bool check = false;
   std::string json;
 };
 
 struct Row {
+  std::string scene;  // a robot scene's name; empty for a generated problem
   int objects = 0, seed = 0, actions = 0;
   levels::MotionResult keyframes, path;
   bool ranPath = false;
@@ -78,6 +88,14 @@ json motionJson(const levels::MotionResult& m) {
 int benchPath(PathArgs& a) {
   checkOutputFile(a.json, "--json");  // before any work, not after it
   std::shared_ptr<const logic::Domain> domain = a.set.validateAndLoadDomain();
+  // The robot scenes, read before any work (a bad one exits 2 naming its file and field).
+  std::vector<scene::Scene> robotScenes;
+  if (!(a.robotScenes.size() == 1 && a.robotScenes[0] == "none")) {
+    std::vector<std::string> files = a.robotScenes;
+    if (files.empty())
+      for (const std::string& f : kRobotScenes) files.push_back(findAsset(f, "--robot-scenes"));
+    for (const std::string& f : files) robotScenes.push_back(scene::loadScene(f));
+  }
   std::printf(
       "lgp bench path: random tower problems of %d-%d objects (step %d), %d seed%s each; the "
       "default search's best plan, built bottom-up; %s\n",
@@ -90,68 +108,85 @@ int benchPath(PathArgs& a) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   std::vector<Row> rows;
-  const levels::MotionOptions options;
+  const levels::MotionOptions defaults;
+  // One problem: the default search's best plan, its keyframes and its path.
+  auto run = [&](const scene::Scene& s, const std::shared_ptr<const logic::Domain>& dom, Row r) {
+    levels::MotionOptions options = defaults;
+    options.approachSlices = s.motion.approachSlices;
+    options.approachHeight = s.motion.approachHeight;
+    options.approachLateral = s.motion.approachLateral;
+    const std::string label = r.scene.empty() ? std::to_string(r.objects)
+                                              : std::to_string(r.objects) + " (" + r.scene + ")";
+    const std::string seed = r.scene.empty() ? std::to_string(r.seed) : "-";
+    const logic::Problem problem = levels::towerProblem(s, dom);
+    const search::Report report = planner::planScene(s, planner::searchOptionsFromScene(s));
+    const search::Candidate* best = report.best();
+    if (!best || !best->levels.level1.feasible()) {
+      std::printf("| %s | %s | - | no feasible level-1 plan |\n", label.c_str(), seed.c_str());
+      return;
+    }
+    const std::vector<logic::GroundAction> actions =
+        levels::bottomUpOrder(s, problem, best->actions);
+    const std::vector<levels::Manipulation> manips = levels::manipulations(s, problem, actions);
+    r.actions = static_cast<int>(manips.size());
+    const std::vector<Pose>& end = best->levels.level1.poses;
+    r.keyframes = levels::solveKeyframes(s, manips, end, options);
+    if (r.keyframes.feasible) {
+      r.path = levels::solvePath(s, manips, end, r.keyframes, options);
+      r.ranPath = true;
+      if (r.path.feasible)
+        r.motion =
+            levels::checkMotion(planner::toTrajectory(r.path), levels::motionRules(s, options));
+    }
+    const levels::MotionResult& p = r.path;
+    char perSlice[32] = "-";
+    if (r.ranPath && p.evaluations > 0)
+      std::snprintf(perSlice, sizeof perSlice, "%.1f us",
+                    1e6 * p.seconds / (static_cast<double>(p.evaluations) * p.slices));
+    std::printf(
+        "| %s | %s | %d | %s | %d | %d | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s "
+        "|\n",
+        label.c_str(), seed.c_str(), r.actions, benchTime(r.keyframes.seconds).c_str(),
+        r.keyframes.evaluations, r.keyframes.iterations, r.keyframes.feasible ? "yes" : "no",
+        r.ranPath ? benchTime(p.seconds).c_str() : "-", p.slices, p.evaluations, p.iterations,
+        r.ranPath ? (p.feasible ? "yes" : "no") : "-",
+        r.ranPath ? benchTime(p.kinematicsSeconds).c_str() : "-",
+        r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
+        r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
+        r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
+    for (const levels::MotionBreach& b : r.motion.breaches)
+      std::printf("|   | | | motion: %s |\n", b.text.c_str());
+    if (!r.keyframes.feasible || (r.ranPath && !p.feasible)) {
+      std::printf("|   | | | %s |\n",
+                  (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason : "path: " + p.reason)
+                      .c_str());
+      // What the planner does with such a miss: the near-miss repairs (docs/search.md).
+      const planner::Refinement fixed =
+          planner::refine(s, problem, *best, planner::RefineOptions());
+      r.repaired = !fixed.refuted() && fixed.level3.feasible();
+      r.repair = r.repaired ? fixed.repair : "none";
+      std::printf("|   | | | repaired by the planner: %s |\n",
+                  r.repaired ? fixed.repair.c_str() : "no");
+    }
+    std::fflush(stdout);
+    rows.push_back(std::move(r));
+  };
   for (int n = a.set.minObjects; n <= a.set.maxObjects; n += a.set.stepObjects)
     for (int k = 0; k < a.set.seeds; ++k) {
       Row r;
       r.objects = n;
       r.seed = static_cast<int>(TowerProblemSet::seedOf(n, k));
-      const scene::Scene s = a.set.generate(n, k);
-      const logic::Problem problem = levels::towerProblem(s, domain);
-      const search::Report report = planner::planScene(s, planner::searchOptionsFromScene(s));
-      const search::Candidate* best = report.best();
-      if (!best || !best->levels.level1.feasible()) {
-        std::printf("| %d | %d | - | no feasible level-1 plan |\n", n, r.seed);
-        continue;
-      }
-      const std::vector<logic::GroundAction> actions =
-          levels::bottomUpOrder(s, problem, best->actions);
-      const std::vector<levels::Manipulation> manips = levels::manipulations(s, problem, actions);
-      r.actions = static_cast<int>(manips.size());
-      const std::vector<Pose>& end = best->levels.level1.poses;
-      r.keyframes = levels::solveKeyframes(s, manips, end, options);
-      if (r.keyframes.feasible) {
-        r.path = levels::solvePath(s, manips, end, r.keyframes, options);
-        r.ranPath = true;
-        if (r.path.feasible)
-          r.motion =
-              levels::checkMotion(planner::toTrajectory(r.path), levels::motionRules(s, options));
-      }
-      const levels::MotionResult& p = r.path;
-      char perSlice[32] = "-";
-      if (r.ranPath && p.evaluations > 0)
-        std::snprintf(perSlice, sizeof perSlice, "%.1f us",
-                      1e6 * p.seconds / (static_cast<double>(p.evaluations) * p.slices));
-      std::printf(
-          "| %d | %d | %d | %s | %d | %d | %s | %s | %d | %d | %d | %s | %s | %s | %s | %s | %s "
-          "|\n",
-          n, r.seed, r.actions, benchTime(r.keyframes.seconds).c_str(), r.keyframes.evaluations,
-          r.keyframes.iterations, r.keyframes.feasible ? "yes" : "no",
-          r.ranPath ? benchTime(p.seconds).c_str() : "-", p.slices, p.evaluations, p.iterations,
-          r.ranPath ? (p.feasible ? "yes" : "no") : "-",
-          r.ranPath ? benchTime(p.kinematicsSeconds).c_str() : "-",
-          r.ranPath ? benchTime(p.collisionSeconds).c_str() : "-",
-          r.ranPath ? benchTime(p.featureSeconds).c_str() : "-",
-          r.ranPath ? benchTime(p.linearSeconds).c_str() : "-", perSlice);
-      for (const levels::MotionBreach& b : r.motion.breaches)
-        std::printf("|   | | | motion: %s |\n", b.text.c_str());
-      if (!r.keyframes.feasible || (r.ranPath && !p.feasible)) {
-        std::printf("|   | | | %s |\n", (!r.keyframes.feasible ? "keyframes: " + r.keyframes.reason
-                                                               : "path: " + p.reason)
-                                            .c_str());
-        // What the planner does with such a miss: the near-miss repairs (docs/search.md).
-        const planner::Refinement fixed =
-            planner::refine(s, problem, *best, planner::RefineOptions());
-        r.repaired = !fixed.refuted() && fixed.level3.feasible();
-        r.repair = r.repaired ? fixed.repair : "none";
-        std::printf("|   | | | repaired by the planner: %s |\n",
-                    r.repaired ? fixed.repair.c_str() : "no");
-      }
-      std::fflush(stdout);
-      rows.push_back(std::move(r));
+      run(a.set.generate(n, k), domain, std::move(r));
     }
+  for (const scene::Scene& s : robotScenes) {
+    Row r;
+    r.scene = s.name;
+    r.objects = static_cast<int>(s.objects.size());
+    run(s, std::make_shared<const logic::Domain>(logic::loadDomain(s.domain)), std::move(r));
+  }
   std::vector<double> keyTimes, pathTimes;
   for (const Row& r : rows) {
+    if (!r.scene.empty()) continue;  // the targets are the generated problems'
     if (r.objects >= 10 && r.objects <= 29) keyTimes.push_back(r.keyframes.seconds);
     if (r.objects == kPathTargetObjects && r.ranPath) pathTimes.push_back(r.path.seconds);
   }
@@ -193,7 +228,7 @@ int benchPath(PathArgs& a) {
       "motion:    held objects at most %.2f mm sideways per slice over %d approach and retreat "
       "windows (limit %.2f mm); rates at most %.0f%% (velocity) and %.0f%% (acceleration) of the "
       "limits; %d breaches (target: none: %s)\n",
-      1e3 * lateral, windows, 1e3 * options.approachLateral, 100 * velocityRatio,
+      1e3 * lateral, windows, 1e3 * defaults.approachLateral, 100 * velocityRatio,
       100 * accelerationRatio, breaches, motionMet ? "met" : "MISSED");
   // What the workbench's record (levels::MotionResult::sliceCost .. closest) costs, included in
   // the times above.
@@ -223,6 +258,7 @@ int benchPath(PathArgs& a) {
               {"rows", json::array()}};
     for (const Row& r : rows) {
       json row = {{"objects", r.objects},
+                  {"scene", r.scene},
                   {"seed", r.seed},
                   {"actions", r.actions},
                   {"keyframes", motionJson(r.keyframes)}};
@@ -250,6 +286,13 @@ void registerBenchPath(CLI::App& bench, Runner& run) {
   a->set.stepObjects = 5;
   a->set.seeds = 2;
   a->set.addOptions(*cmd);
+  std::string shipped;
+  for (const std::string& f : kRobotScenes) shipped += (shipped.empty() ? "" : ", ") + f;
+  cmd->add_option("--robot-scenes", a->robotScenes,
+                  "Scene files of other robots, run after the generated problems (default: the "
+                  "shipped " +
+                      shipped + " below assets/; 'none': none)")
+      ->delimiter(',');
   cmd->add_flag("--check", a->check, "Exit 1 when a target is missed");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return benchPath(*a); }; });

@@ -25,6 +25,7 @@ struct GenArgs {
   std::string output;
   double cylinders = 0.6;
   double blocks = 0.0;
+  double reach = scene::GeneratorOptions::kDefaultReach;
   bool cup = false;
   std::string cupMesh;
   std::string domain;
@@ -52,6 +53,7 @@ int gen(const GenArgs& a) {
   o.cylinderFraction = a.cylinders;
   o.blockFraction = a.blocks;
   o.cup = a.cup;
+  o.reach = a.reach;
   o.name = a.name;
   // Flags first, each with the flag's name; IsValid is the last word on the options.
   if (a.objects < 1 || a.objects > 1000)
@@ -64,6 +66,8 @@ int gen(const GenArgs& a) {
   if (a.cylinders + a.blocks > 1 + 1e-12)
     throw InputError("--blocks", "--cylinders " + num(a.cylinders) + " and --blocks " +
                                      num(a.blocks) + " sum to more than 1 (the rest are boards)");
+  if (!(a.reach >= 0 && a.reach <= 10))
+    throw InputError("--reach", "metres in [0, 10] are expected, got " + num(a.reach));
   o.domain = absolute(a.domain.empty() ? findTowerDomain() : a.domain);
   if (!a.cupMesh.empty()) {
     if (!a.cup) throw InputError("--cup-mesh", "needs --cup");
@@ -118,6 +122,10 @@ void registerGenCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--cylinders", a->cylinders, "Fraction of cylinders in [0, 1] (default 0.6)");
   cmd->add_option("--blocks", a->blocks,
                   "Fraction of blocks in [0, 1] (default 0); the rest are boards");
+  cmd->add_option("--reach", a->reach,
+                  "How far the robot's carriage may rise above its start, metres in [0, 10] "
+                  "(default " +
+                      num(scene::GeneratorOptions::kDefaultReach) + ")");
   cmd->add_flag("--cup", a->cup, "One object is a cup; the objective becomes cup_height");
   cmd->add_option("--cup-mesh", a->cupMesh, "Mesh file for the cup (with --cup)");
   cmd->add_option("--domain", a->domain,

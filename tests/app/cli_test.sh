@@ -24,11 +24,24 @@ case $case in
 --objects 10 --cup-mesh $src/assets/meshes/cup.obj --domain $domain
 --objects 10 --cup --cup-mesh $work/missing.obj --domain $domain
 --objects 10 --no-such-flag --domain $domain
+--objects 10 --reach -0.5 --domain $domain
+--objects 10 --reach 11 --domain $domain
+--objects 10 --reach nan --domain $domain
 EOF2
     expect 2 gen --objects 0 --domain "$domain" -o "$out"
     contains "$work/err" "'--objects': the number of objects must be in 1..1000, got 0"
     expect 2 gen --objects 10 --cylinders 0.7 --blocks 0.4 --domain "$domain" -o "$out"
     contains "$work/err" "'--blocks': --cylinders 0.7 and --blocks 0.4 sum to more than 1"
+    expect 2 gen --objects 10 --reach 12 --domain "$domain" -o "$out"
+    contains "$work/err" "'--reach': metres in [0, 10] are expected, got 12"
+    # The carriage rises by --reach, whatever the pieces (the default 2 m).
+    expect 0 gen --objects 50 --seed 3 --reach 0.5 --domain "$domain" -o "$work/r.yaml"
+    grep -F "upper: [" "$work/r.yaml" | head -1 | grep -q ", 0.5]" ||
+      fail "--reach 0.5: $(grep -F "upper:" "$work/r.yaml" | head -2)"
+    expect 0 gen --objects 50 --seed 3 --domain "$domain" -o "$work/r.yaml"
+    grep -F "upper: [" "$work/r.yaml" | head -1 | grep -q ", 2]" ||
+      fail "default reach: $(grep -F "upper:" "$work/r.yaml" | head -2)"
+    rm -f "$work/r.yaml"
     expect 2 gen --objects 10 --domain "$domain"  # no -o
     nothing_written "lgp gen without -o"
     expect 2 gen --objects 10 --domain "$domain" -o "$work/no/such/dir/scene.yaml"

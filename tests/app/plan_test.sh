@@ -223,15 +223,24 @@ EOF2
     nothing_written "bad bench flags"
     ;;
   bench_path_smoke)
-    # not a timing test: two small problems get keyframes and a path, both feasible; the table
-    # and the JSON say so; bad flags exit 2 before any work and write nothing
+    # not a timing test: two small problems get keyframes and a path, both feasible, then the
+    # Panda's two shipped scenes; the table and the JSON say so; bad flags exit 2 before any work
+    # and write nothing
     expect 0 bench path --min-objects 5 --max-objects 6 --step 1 --seeds 1 \
       --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
     contains "$work/out" "| objects | seed | actions | keyframes |"
+    contains "$work/out" "| 6 (tower6-panda) | - | 5 |"
     contains "$work/out" "keyframes: median"
-    [ "$(json_get "$work/path.json" 'd["benchmark"], len(d["rows"]), [r["keyframes"]["feasible"] for r in d["rows"]], [r["path"]["feasible"] for r in d["rows"]], [r["path"]["slices"] == 40 * r["actions"] for r in d["rows"]]')" = \
-      "path 2 [True, True] [True, True] [True, True]" ] || fail "bench path JSON: $(head -c 600 "$work/path.json")"
+    contains "$work/out" "0 breaches (target: none: met)"
+    [ "$(json_get "$work/path.json" 'd["benchmark"], len(d["rows"]), [r["scene"] for r in d["rows"]], [r["path"]["feasible"] for r in d["rows"]], [r["path"]["slices"] == 40 * r["actions"] for r in d["rows"]], d["motion_breaches"]')" = \
+      "path 4 ['', '', 'tower6-panda', 'tower12-panda'] [True, True, True, True] [True, True, True, True] 0" ] || fail "bench path JSON: $(head -c 600 "$work/path.json")"
     rm "$work/path.json"
+    expect 0 bench path --min-objects 5 --max-objects 5 --seeds 1 --robot-scenes none \
+      --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
+    [ "$(json_get "$work/path.json" 'len(d["rows"])')" = "1" ] || fail "--robot-scenes none"
+    rm "$work/path.json"
+    expect 2 bench path --robot-scenes "$work/missing.yaml" --domain "$src/assets/domains/tower.pddl" \
+      --json "$work/path.json"
     expect 2 bench path --min-objects 0 --domain "$src/assets/domains/tower.pddl" --json "$work/path.json"
     expect 2 bench path --domain "$src/assets/domains/tower.pddl" --json "$work/no/such/dir/p.json"
     [ ! -e "$work/path.json" ] || fail "a refused bench wrote its JSON"

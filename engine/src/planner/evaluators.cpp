@@ -194,6 +194,8 @@ void fitToScene(search::Options& o, const scene::Scene& scene) {
   const levels::RewardBound b = levels::rewardBound(scene);
   o.stopDepth = 0;
   o.stopReward = std::numeric_limits<double>::infinity();
+  // Rollouts no longer than the reach lets a column grow (not a stop: the tree may go deeper).
+  o.stackingDepth = b.depth < b.piecesDepth ? b.depth : 0;
   if (!o.boundStop) return;
   if (scene.objective.type == scene::ObjectiveType::kCupHeight) {
     if (b.reward > 0) o.stopReward = b.reward - 1e-6;

@@ -21,10 +21,6 @@ constexpr double kSiteSize = 0.6;         // the build site's top, square
 constexpr double kSiteDistance = 0.4;     // between the tables' edges
 // The carriage flies this high above the table tops; its trans3 limits are relative to it.
 constexpr double kCarriageHeight = 1.0;
-// From the carriage to the bottom of the gripper with the arm hanging straight down (paperRobot:
-// joints 0.05, 0.3 and 0.3 below each other, the gripper's bottom 0.17 below the last one).
-constexpr double kArmReach = 0.82;
-constexpr double kReachMargin = 0.1;  // above the held piece's bottom over the tower's top
 
 // Rounded by division, so that the result is the double nearest to the decimal and the writer
 // prints it short ("0.1234", not "0.12340000000000001").
@@ -67,30 +63,6 @@ Packing pack(const std::vector<Vec2>& cells, double rowWidth) {
   return p;
 }
 
-// The tallest construction the pieces allow, metres above the build table: a column of
-// alternating pillars and boards (pillars stand on the table and on boards, boards on pillars)
-// with the tallest pillars and the thickest boards, the cup on top. levels::rewardBound counts
-// the same column.
-double tallestTower(const std::vector<Object>& objects) {
-  std::vector<double> pillars, boards;
-  double cup = 0;
-  for (const Object& o : objects) {
-    if (o.kind == ObjectKind::kBoard)
-      boards.push_back(o.height());
-    else if (o.kind == ObjectKind::kCup)
-      cup = o.height();
-    else
-      pillars.push_back(o.height());
-  }
-  std::sort(pillars.begin(), pillars.end(), std::greater<>());
-  std::sort(boards.begin(), boards.end(), std::greater<>());
-  const size_t p = std::min(pillars.size(), boards.size() + 1);
-  const size_t b = std::min(boards.size(), pillars.size());
-  return std::accumulate(pillars.begin(), pillars.begin() + static_cast<std::ptrdiff_t>(p), 0.0) +
-         std::accumulate(boards.begin(), boards.begin() + static_cast<std::ptrdiff_t>(b), 0.0) +
-         cup;
-}
-
 }  // namespace
 
 bool GeneratorOptions::IsValid(std::string* why) const {
@@ -105,6 +77,7 @@ bool GeneratorOptions::IsValid(std::string* why) const {
     return bad("the block fraction must be in [0, 1]");
   if (cylinderFraction + blockFraction > 1 + 1e-12)
     return bad("the cylinder and block fractions must sum to at most 1 (the rest are boards)");
+  if (!(reach >= 0 && reach <= 10)) return bad("the reach must be in [0, 10] metres");
   if (domain.empty()) return bad("the domain file must be given");
   return true;
 }
@@ -214,8 +187,9 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   site.pose.pos = Vec3(siteX, 0, kTableTop - kTableThickness / 2);
   s.tables = {big, site};
 
-  // The carriage flies 1 m above the table tops and can reach over both tables, and high
-  // enough to hold the tallest piece above the tallest tower the pieces allow. It starts over
+  // The carriage flies 1 m above the table tops, reaches over both tables and rises by the
+  // options' reach (whatever the pieces allow: a tall enough problem trades height against
+  // reach). It starts over
   // the middle of the gap between the tables: the arm hanging down reaches 0.78 m, below the
   // top of a 0.2 m piece on the table (0.8 m), so over the table it could start inside one;
   // over the gap it is clear of every piece and both tables (validateScene checks the start
@@ -223,12 +197,7 @@ Scene generateTowerProblem(const GeneratorOptions& opt) {
   const double baseX = cm(big.size.x() / 2 + kSiteDistance / 2);
   const Vec3 base(baseX, 0, kTableTop + kCarriageHeight);
   const double reachY = cm(std::max(big.size.y(), kSiteSize) / 2 + 0.2);
-  double tallestPiece = 0;
-  for (const Object& o : s.objects) tallestPiece = std::max(tallestPiece, o.height());
-  const double reachZ = std::max(0.6, std::ceil((tallestTower(s.objects) + tallestPiece +
-                                                 kArmReach + kReachMargin - kCarriageHeight) *
-                                                100) /
-                                          100);
+  const double reachZ = cm(opt.reach);
   // The limits are relative to the start: the reach in the world spans both tables.
   s.robot = paperRobot(base, Vec3(cm(-big.size.x() / 2 - 0.2 - baseX), -reachY, -0.8),
                        Vec3(cm(siteX + kSiteSize / 2 + 0.2 - baseX), reachY, reachZ));

@@ -61,6 +61,7 @@ void Mcts::setOptions(const Options& options) {
   options_.patience = options.patience;
   options_.stopDepth = options.stopDepth;
   options_.stopReward = options.stopReward;
+  options_.stackingDepth = options.stackingDepth;
   if (options.threads != options_.threads) {
     options_.threads = options.threads;
     impl_->pool.reset();

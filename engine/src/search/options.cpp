@@ -89,6 +89,8 @@ bool Options::IsValid(std::string* why, std::string* field) const {
   if (!(widening >= 0) || !std::isfinite(widening))
     return fail("widening", "must be finite and >= 0, got " + std::to_string(widening));
   if (patience < 0) return fail("patience", "must be >= 0, got " + std::to_string(patience));
+  if (stackingDepth < 0)
+    return fail("stackingDepth", "must be >= 0, got " + std::to_string(stackingDepth));
   if (stopDepth < 0) return fail("stopDepth", "must be >= 0, got " + std::to_string(stopDepth));
   if (std::isnan(stopReward)) return fail("stopReward", "must be a number or +inf");
   if (!(simplifyTolerance >= 0) || !std::isfinite(simplifyTolerance))

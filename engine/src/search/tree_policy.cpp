@@ -195,6 +195,8 @@ void Mcts::defaultPolicy(Job& job, int leaf, logic::State& state, Rng& rng) {
   if (job.ownState) return;  // its successors are exhausted: evaluate the node's own state
   int limit = options_.maxDepth - n.depth;
   if (options_.mode == Mode::kGuided) {
+    if (options_.stackingDepth > 0)
+      limit = std::max(0, std::min(limit, options_.stackingDepth - n.depth));
     job.rolloutSteps =
         stackingRollout(state, limit, options_.stackingEpsilon, s.policy, rng, s.ws, job.actions);
   } else {

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "lgp/scene/generator.hpp"
 
@@ -21,10 +23,12 @@ scene::Object piece(scene::ObjectKind kind, double height) {
   return o;
 }
 
-scene::Scene generated(int objects, uint64_t seed) {
+scene::Scene generated(int objects, uint64_t seed,
+                       double reach = scene::GeneratorOptions::kDefaultReach) {
   scene::GeneratorOptions g;
   g.objects = objects;
   g.seed = seed;
+  g.reach = reach;
   g.domain = std::string(LGP_SOURCE_DIR) + "/assets/domains/tower.pddl";
   return scene::generateTowerProblem(g);
 }
@@ -62,11 +66,56 @@ TEST(RewardBound, AlternatingColumnOfThePieces) {
   EXPECT_EQ(rewardBound(s).height, 0.0);  // no cup
 }
 
-// The generated problems of the issue: 60 % cylinders, the rest boards: 2 B + 1 levels.
+// The generated problems of the issue: 60 % cylinders, the rest boards: 2 B + 1 levels, as far
+// as the carriage's 2 m rise lets the column grow (at 50 objects 30 levels, 3.30 m of the 3.38
+// m that level 1's reach bound allows above the build table; 41 with a 10 m rise).
 TEST(RewardBound, GeneratedProblems) {
-  for (const auto& [n, depth] : {std::pair{8, 7}, {12, 11}, {20, 17}, {30, 25}, {50, 41}}) {
+  for (const auto& [n, depth] : {std::pair{8, 7}, {12, 11}, {20, 17}, {30, 25}, {50, 30}}) {
     EXPECT_EQ(rewardBound(generated(n, 100)).depth, depth) << n << " objects";
   }
+  const RewardBound tall = rewardBound(generated(50, 100, 10.0));
+  EXPECT_EQ(tall.depth, 41);
+  EXPECT_EQ(tall.unreachable, 0);
+  const RewardBound b = rewardBound(generated(50, 100));
+  EXPECT_NEAR(b.heightBudget, 3.38, 1e-9);
+  EXPECT_LT(b.reward, tall.reward);
+}
+
+// The reach decides what counts: the column's top under the highest point the end effector
+// reaches, and only the pieces it can take where they stand.
+TEST(RewardBound, CountsOnlyWhatTheRobotReaches) {
+  scene::Scene s = generated(20, 100, 0.0);
+  // No rise: the gripper's point reaches 1.38 m above the build table (carriage 1 m above it,
+  // the arm pointing up from its joint 0.05 m below: 0.6 m of links less the hand's 0.17 m).
+  RewardBound b = rewardBound(s);
+  EXPECT_NEAR(b.heightBudget, 1.38, 1e-9);
+  const RewardBound free = rewardBound(generated(20, 100, 10.0));
+  EXPECT_LT(b.depth, free.depth);
+  // The lowest column of b.depth levels fits, one more does not.
+  std::vector<double> pillars, boards;
+  for (const scene::Object& o : s.objects)
+    (o.kind == scene::ObjectKind::kBoard ? boards : pillars).push_back(o.height());
+  std::sort(pillars.begin(), pillars.end());
+  std::sort(boards.begin(), boards.end());
+  auto lowest = [&](int len) {
+    double h = 0;
+    for (int i = 0; i < (len + 1) / 2; ++i) h += pillars[i];
+    for (int i = 0; i < len / 2; ++i) h += boards[i];
+    return h;
+  };
+  EXPECT_LE(lowest(b.depth), b.heightBudget);
+  EXPECT_GT(lowest(b.depth + 1), b.heightBudget);
+  // A piece beyond the carriage's range in x is not counted.
+  scene::Scene far = generated(12, 100);
+  const int pillarsBefore = rewardBound(far).pillars;
+  for (scene::Object& o : far.objects)
+    if (o.kind == scene::ObjectKind::kCylinder) {
+      o.pose.pos.x() -= 10.0;
+      break;
+    }
+  const RewardBound f = rewardBound(far);
+  EXPECT_EQ(f.unreachable, 1);
+  EXPECT_EQ(f.pillars, pillarsBefore - 1);
 }
 
 }  // namespace

@@ -144,6 +144,10 @@ struct NearMiss {
   // passes at the first attempt, and no generated problem of 20-30 objects, seeds 100-110,
   // either variant, misses level 3 at all).
   double uprightWeight = levels::MotionOptions().uprightWeight;
+  // The carriage's rise the problem was generated with (GeneratorOptions::reach): where the
+  // miss was recorded with the generator's earlier rule, which raised it to fit the tallest
+  // tower (2.96 m at 30 objects, seed 105), that rise.
+  double reach = scene::GeneratorOptions::kDefaultReach;
 };
 
 class RefineRepair : public ::testing::TestWithParam<NearMiss> {};
@@ -160,6 +164,7 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
   scene::GeneratorOptions g;
   g.objects = m.objects;
   g.seed = m.seed;
+  g.reach = m.reach;
   if (m.blocksAndCup) {
     g.cylinderFraction = 0.3;
     g.blockFraction = 0.4;
@@ -233,9 +238,9 @@ TEST_P(RefineRepair, TheNamedStrategyRepairsTheRecordedNearMiss) {
 
 INSTANTIATE_TEST_SUITE_P(Recorded, RefineRepair,
                          ::testing::Values(NearMiss{20, 105, false, 2, "starts"},
-                                           NearMiss{30, 105, false, 2, "clearance"},
+                                           NearMiss{30, 105, false, 2, "clearance", -1, 1.0, 2.96},
                                            NearMiss{25, 102, true, 3, "clearance", 1, 0.0},
-                                           NearMiss{25, 110, false, 2, "margins"}),
+                                           NearMiss{25, 110, false, 2, "margins", -1, 1.0, 2.52}),
                          [](const auto& info) {
                            return std::string(info.param.blocksAndCup ? "blocks_cup_" : "") +
                                   std::to_string(info.param.objects) + "objects_seed" +

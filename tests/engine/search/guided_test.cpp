@@ -108,6 +108,44 @@ TEST(Stacking, PreferenceBuildsTheColumnOfTheTallestPieces) {
   EXPECT_THROW(tallest.setPreference({1.0, 2.0}), std::invalid_argument);
 }
 
+// A problem taller than the robot reaches (20 objects, a carriage that cannot rise: 1.38 m above
+// the build table, 12 of the 17 levels the pieces allow): the stacking rollouts end at the
+// reach's depth (Options::stackingDepth, from planner::fitToScene), and the search reaches it.
+// Without the limit every rollout stacks all 17 levels, above the reach, and no end is feasible.
+TEST(Guided, StopsStackingWhereTheReachEnds) {
+  scene::GeneratorOptions go = Generated::options(20, 100, false);
+  go.reach = 0.0;
+  const Generated g(go);
+  const levels::RewardBound bound = levels::rewardBound(g.scene);
+  ASSERT_EQ(bound.piecesDepth, 17);
+  ASSERT_EQ(bound.depth, 12);
+  Options o = planner::searchOptionsFromScene(g.scene);
+  EXPECT_EQ(o.stackingDepth, 12);
+  o.rollouts = 20;
+  Mcts mcts(*g.problem,
+            planner::level1Evaluator(g.scene, *g.problem, planner::searchEndSpaceSolverOptions()),
+            o);
+  mcts.run();
+  const Report r = mcts.report();
+  ASSERT_NE(r.best(), nullptr);
+  EXPECT_TRUE(r.best()->levels.level1.feasible());
+  EXPECT_EQ(r.stop, StopReason::kBound);
+  EXPECT_EQ(r.best()->levels.level1.depth, 12);
+  Options unlimited = o;
+  unlimited.stackingDepth = 0;
+  unlimited.boundStop = false;
+  unlimited.rollouts = 3;
+  Mcts full(*g.problem,
+            planner::level1Evaluator(g.scene, *g.problem, planner::searchEndSpaceSolverOptions()),
+            unlimited);
+  full.run();
+  const Report f = full.report();
+  ASSERT_NE(f.best(), nullptr);
+  EXPECT_FALSE(f.best()->levels.level1.feasible());
+  // Scenes whose pieces, not the reach, decide the depth keep full rollouts.
+  EXPECT_EQ(planner::searchOptionsFromScene(Generated(20, 100).scene).stackingDepth, 0);
+}
+
 // The default search of generated problems of 8 and 12 objects reaches the bound, feasibly,
 // tower and cup_height; the paper's random rollouts at the same iterations do not.
 TEST(Guided, ReachesTheBoundOnSmallGeneratedProblems) {

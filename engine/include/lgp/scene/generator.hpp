@@ -20,6 +20,11 @@ struct GeneratorOptions {
   std::string cupMesh;            // optional mesh file of the cup (stored as given)
   std::string domain;             // Scene::domain (stored as given; must not be empty)
   std::string name;               // Scene::name; empty: "random<objects>_seed<seed>"
+  // How far the carriage may rise above its start (1 m above the table tops), metres, in
+  // [0, 10]: a gantry's vertical travel. It bounds the tower (level 1's reach bound; the bound of
+  // the pieces counts only the column that fits under it, levels::rewardBound).
+  double reach = kDefaultReach;
+  static constexpr double kDefaultReach = 2.0;
 
   bool IsValid(std::string* why) const;
 };
@@ -29,9 +34,10 @@ struct GeneratorOptions {
 /// every object stands upright, boards lie flat, all axis-aligned. The objects are shelf-packed
 /// in rows with at least 1 cm between footprints and seeded jitter, on a large table sized to fit
 /// them (top at z = 0.6 m); the build site is a 0.6 x 0.6 m table beside it. The robot is
-/// paperRobot() over both tables, its carriage 1 m above them, able to rise until the gripper
-/// holds the tallest piece 0.1 m above the tallest column the pieces allow (alternating
-/// pillars and boards, levels::rewardBound); the planner seed is the generator's seed. Uses
+/// paperRobot() over both tables, its carriage 1 m above them, able to descend 0.8 m and to rise
+/// by `reach` whatever the pieces (the default 2 m: the gripper's point then gets at most 2.18 m
+/// above the tables with the arm hanging down, and level 1's outer reach bound allows 3.38 m,
+/// the arm pointing up); the planner seed is the generator's seed. Uses
 /// lgp::Rng only: the same options give the same scene, and writeScene the same bytes. Options must
 /// be valid.
 Scene generateTowerProblem(const GeneratorOptions& options);

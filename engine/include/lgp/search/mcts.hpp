@@ -88,6 +88,11 @@ struct Options {
   /// Guided only: chance that a step of the stacking rollout takes a uniformly random action
   /// instead of one placing an object on the top, in [0, 1].
   double stackingEpsilon = 0.1;
+  /// Guided only: the stacking rollout ends once the sequence has this many actions (the tree
+  /// path included; 0: maxDepth alone). planner::fitToScene sets the bound's depth when the
+  /// robot's reach, not the pieces, decides it: a rollout that stacked every piece would end
+  /// above the reach, infeasible, every time (levels/bound.hpp).
+  int stackingDepth = 0;
   /// Guided only: a node may have 1 + widening sqrt(visits) children (progressive widening),
   /// >= 0; the others wait in its untried list, the highest-placing first.
   double widening = 1.0;
