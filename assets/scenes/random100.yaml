@@ -589,7 +589,7 @@ robot:
       position: [1.59, 0, 1.6]
       limits:
         lower: [-3.18, -1.58, -0.8]
-        upper: [1, 1.58, 2]
+        upper: [1, 1.58, 2.5]
       shapes:
         - type: box
           size: [0.2, 0.2, 0.1]

@@ -34,12 +34,12 @@ EOF2
     contains "$work/err" "'--blocks': --cylinders 0.7 and --blocks 0.4 sum to more than 1"
     expect 2 gen --objects 10 --reach 12 --domain "$domain" -o "$out"
     contains "$work/err" "'--reach': metres in [0, 10] are expected, got 12"
-    # The carriage rises by --reach, whatever the pieces (the default 2 m).
+    # The carriage rises by --reach, whatever the pieces (the default 2.5 m).
     expect 0 gen --objects 50 --seed 3 --reach 0.5 --domain "$domain" -o "$work/r.yaml"
     grep -F "upper: [" "$work/r.yaml" | head -1 | grep -q ", 0.5]" ||
       fail "--reach 0.5: $(grep -F "upper:" "$work/r.yaml" | head -2)"
     expect 0 gen --objects 50 --seed 3 --domain "$domain" -o "$work/r.yaml"
-    grep -F "upper: [" "$work/r.yaml" | head -1 | grep -q ", 2]" ||
+    grep -F "upper: [" "$work/r.yaml" | head -1 | grep -q ", 2.5]" ||
       fail "default reach: $(grep -F "upper:" "$work/r.yaml" | head -2)"
     rm -f "$work/r.yaml"
     expect 2 gen --objects 10 --domain "$domain"  # no -o

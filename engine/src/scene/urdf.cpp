@@ -639,6 +639,40 @@ class UrdfReader {
     return s;
   }
 
+  // URDF has no capsule; the common spelling is a cylinder followed by two spheres of its radius
+  // centred at its end faces (docs/robots.md). Those three are one capsule, the same set of
+  // points: one shape for FCL's capsule distance instead of three.
+  static void mergeCapsules(std::vector<LinkShape>& shapes) {
+    std::vector<LinkShape> out;
+    auto same = [](double a, double b) {
+      return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a));
+    };
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      const LinkShape& c = shapes[i];
+      if (c.type == geom::ShapeType::kCylinder && i + 2 < shapes.size()) {
+        const double r = c.size.x(), half = c.size.y() / 2;
+        const Vec3 axis = c.local.rot * Vec3(0, 0, half);
+        const Vec3 ends[2] = {c.local.pos + axis, c.local.pos - axis};
+        const LinkShape& a = shapes[i + 1];
+        const LinkShape& b = shapes[i + 2];
+        auto cap = [&](const LinkShape& s, const Vec3& at) {
+          return s.type == geom::ShapeType::kSphere && same(s.size.x(), r) &&
+                 (s.local.pos - at).norm() <= 1e-9;
+        };
+        if ((cap(a, ends[0]) && cap(b, ends[1])) || (cap(a, ends[1]) && cap(b, ends[0]))) {
+          LinkShape capsule = c;
+          capsule.type = geom::ShapeType::kCapsule;
+          capsule.size = Vec3(r, 2 * half, 0);
+          out.push_back(capsule);
+          i += 2;
+          continue;
+        }
+      }
+      out.push_back(c);
+    }
+    shapes = std::move(out);
+  }
+
   void geometry(const urdf::Link& link, const XmlLink& xml, RobotLink& out) {
     const std::string owner = who("link", link.name) + ": ";
     for (size_t k = 0; k < link.collision_array.size(); ++k) {
@@ -646,6 +680,7 @@ class UrdfReader {
       out.shapes.push_back(shape(*c.geometry, c.origin, xml.collisions[k],
                                  owner + "<collision> " + std::to_string(k + 1) + ": "));
     }
+    mergeCapsules(out.shapes);
     for (size_t k = 0; k < link.visual_array.size(); ++k) {
       const urdf::Visual& v = *link.visual_array[k];
       LinkShape s = shape(*v.geometry, v.origin, xml.visuals[k],

@@ -67,17 +67,17 @@ TEST(RewardBound, AlternatingColumnOfThePieces) {
 }
 
 // The generated problems of the issue: 60 % cylinders, the rest boards: 2 B + 1 levels, as far
-// as the carriage's 2 m rise lets the column grow (at 50 objects 30 levels, 3.30 m of the 3.38
+// as the carriage's 2.5 m rise lets the column grow (at 50 objects 34 levels, 3.74 m of the 3.88
 // m that level 1's reach bound allows above the build table; 41 with a 10 m rise).
 TEST(RewardBound, GeneratedProblems) {
-  for (const auto& [n, depth] : {std::pair{8, 7}, {12, 11}, {20, 17}, {30, 25}, {50, 30}}) {
+  for (const auto& [n, depth] : {std::pair{8, 7}, {12, 11}, {20, 17}, {30, 25}, {50, 34}}) {
     EXPECT_EQ(rewardBound(generated(n, 100)).depth, depth) << n << " objects";
   }
   const RewardBound tall = rewardBound(generated(50, 100, 10.0));
   EXPECT_EQ(tall.depth, 41);
   EXPECT_EQ(tall.unreachable, 0);
   const RewardBound b = rewardBound(generated(50, 100));
-  EXPECT_NEAR(b.heightBudget, 3.38, 1e-9);
+  EXPECT_NEAR(b.heightBudget, 3.88, 1e-9);
   EXPECT_LT(b.reward, tall.reward);
 }
 

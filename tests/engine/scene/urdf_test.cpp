@@ -128,6 +128,54 @@ TEST(Urdf, CollisionsBecomeShapesAndVisualsKeepTheirColour) {
   EXPECT_EQ(m.numShapes(), 8);
 }
 
+// URDF's spelling of a capsule, a cylinder and two spheres of its radius at its end faces (in
+// either order), is read as one capsule; a triple that does not close the ends stays three.
+TEST(Urdf, ACylinderWithSpheresAtItsEndsIsACapsule) {
+  const std::string path = urdfFixture("inline.urdf");
+  auto link = [&](const std::string& collisions) {
+    return parseUrdf("<robot name=\"r\">\n<link name=\"a\">\n" + collisions + "</link>\n</robot>\n",
+                     path)
+        .at(0);
+  };
+  auto collision = [](const std::string& xyz, const std::string& rpy, const std::string& geom) {
+    return "<collision><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><geometry>" + geom +
+           "</geometry></collision>\n";
+  };
+  // Along x (turned by pi/2 about y), centred at (0.1, 0, 0.2), length 0.3: ends at x = -0.05 and
+  // 0.25.
+  const std::string cylinder = collision("0.1 0 0.2", "0 1.5707963267948966 0",
+                                         "<cylinder radius=\"0.04\" length=\"0.3\"/>");
+  const std::string sphereA = collision("0.25 0 0.2", "0 0 0", "<sphere radius=\"0.04\"/>");
+  const std::string sphereB = collision("-0.05 0 0.2", "0 0 0", "<sphere radius=\"0.04\"/>");
+  for (const std::string& spheres : {sphereA + sphereB, sphereB + sphereA}) {
+    const RobotLink l = link(cylinder + spheres);
+    ASSERT_EQ(l.shapes.size(), 1u);
+    EXPECT_EQ(l.shapes[0].type, geom::ShapeType::kCapsule);
+    EXPECT_EQ(l.shapes[0].size, Vec3(0.04, 0.3, 0));
+    EXPECT_TRUE(l.shapes[0].local.pos.isApprox(Vec3(0.1, 0, 0.2), 1e-15));
+  }
+  // A sphere of another radius, or off the end, or before the cylinder: three shapes.
+  EXPECT_EQ(
+      link(cylinder + sphereA + collision("-0.05 0 0.2", "0 0 0", "<sphere radius=\"0.05\"/>"))
+          .shapes.size(),
+      3u);
+  EXPECT_EQ(
+      link(cylinder + sphereA + collision("-0.06 0 0.2", "0 0 0", "<sphere radius=\"0.04\"/>"))
+          .shapes.size(),
+      3u);
+  EXPECT_EQ(link(sphereA + cylinder + sphereB).shapes.size(), 3u);
+  // The Panda's capsules: 3 shapes each in the file, one each in the robot.
+  const std::vector<RobotLink> panda = loadUrdf(sourcePath("assets/robots/panda_mobile.urdf"));
+  int capsules = 0, shapes = 0;
+  for (const RobotLink& l : panda)
+    for (const LinkShape& s : l.shapes) {
+      ++shapes;
+      capsules += s.type == geom::ShapeType::kCapsule;
+    }
+  EXPECT_GT(capsules, 10);
+  EXPECT_EQ(shapes, capsules + 5);  // boxes: the platform's two, the lift's, the two fingers
+}
+
 // Hand computation for the chain base - link1 - link2 - link3 - tool with the base at `base`:
 // link1 = T(0, 0, 0.1) Rz(0.5 + q1); link2 = link1 T(0, 0, 0.2) Ry(q2); link3 = link2 T(0, 0,
 // 0.15) T(q3, 0, 0); tool = link3 T(0, 0, 0.05) Ry(pi/2). At q1 = pi/2 - 0.5 (so Rz(pi/2)),

@@ -24,7 +24,7 @@ struct GeneratorOptions {
   // [0, 10]: a gantry's vertical travel. It bounds the tower (level 1's reach bound; the bound of
   // the pieces counts only the column that fits under it, levels::rewardBound).
   double reach = kDefaultReach;
-  static constexpr double kDefaultReach = 2.0;
+  static constexpr double kDefaultReach = 2.5;
 
   bool IsValid(std::string* why) const;
 };
@@ -35,8 +35,8 @@ struct GeneratorOptions {
 /// in rows with at least 1 cm between footprints and seeded jitter, on a large table sized to fit
 /// them (top at z = 0.6 m); the build site is a 0.6 x 0.6 m table beside it. The robot is
 /// paperRobot() over both tables, its carriage 1 m above them, able to descend 0.8 m and to rise
-/// by `reach` whatever the pieces (the default 2 m: the gripper's point then gets at most 2.18 m
-/// above the tables with the arm hanging down, and level 1's outer reach bound allows 3.38 m,
+/// by `reach` whatever the pieces (the default 2.5 m: the gripper's point then gets at most 2.68
+/// m above the tables with the arm hanging down, and level 1's outer reach bound allows 3.88 m,
 /// the arm pointing up); the planner seed is the generator's seed. Uses
 /// lgp::Rng only: the same options give the same scene, and writeScene the same bytes. Options must
 /// be valid.

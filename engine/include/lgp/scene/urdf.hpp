@@ -30,7 +30,9 @@
 // visuals entry (drawn, never collided; with its material's rgba when it has one), at the
 // element's <origin> in the link frame: box (full extents), cylinder (radius, length; along local
 // z, as ours), sphere, mesh (any format the project's assimp loader reads, scaled per axis by
-// `scale`). Mesh filenames:
+// `scale`). A <collision> cylinder followed by two sphere <collision>s of its radius centred at
+// its end faces (URDF's usual spelling of a capsule) becomes one capsule, the same points in one
+// shape. Mesh filenames:
 //   package://NAME/rest   NAME is a directory searched upwards from the URDF file's directory:
 //                         that directory itself when its name is NAME, or a directory NAME in it
 //                         or in one of its ancestors; rest is relative to it
