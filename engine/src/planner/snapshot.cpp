@@ -65,6 +65,7 @@ std::shared_ptr<const SceneModel> sceneModel(const scene::Scene& scene) {
       f.joint.upper = link.upper;
       linkFrames.push_back(kinematics->addFrame(std::move(f)));
       m->robot.links.push_back(link.name);
+      m->robot.joints.push_back(link.jointName);
       // What a person sees of the link: its visuals (a URDF's meshes and colours), else what
       // collides.
       for (const scene::LinkShape& ls : link.visuals.empty() ? link.shapes : link.visuals) {

@@ -145,6 +145,12 @@ TEST(SceneModel, RobotDrawsUrdfVisualsElseCollisionShapes) {
   EXPECT_EQ(link1[0].shape, geom::ShapeType::kCylinder);
   EXPECT_TRUE(link1[0].rgba.isZero());  // a collision shape has no colour: the robot's shade
   EXPECT_EQ(robotShapePoses(*m, VecX()).size(), m->robot.shapes.size());
+  // Each link's URDF joint name beside it (the workbench's Joints tab names coordinates so).
+  ASSERT_EQ(m->robot.joints.size(), m->robot.links.size());
+  for (size_t l = 0; l < s.robot.size(); ++l) EXPECT_EQ(m->robot.joints[l], s.robot[l].jointName);
+  EXPECT_NE(std::count_if(m->robot.joints.begin(), m->robot.joints.end(),
+                          [](const std::string& j) { return !j.empty(); }),
+            0);
 }
 
 TEST(Planner, SnapshotsShareTheSceneModel) {

@@ -206,9 +206,14 @@ void pathTab(UiState& ui) {
 }
 
 // A robot coordinate's name: its link, and which of the joint's coordinates ("base.z",
-// "shoulder.qx", "elbow").
-std::string coordinateName(const kin::Model& m, int k) {
+// "shoulder.qx", "elbow"); a URDF robot's one-coordinate joints by the joint's name
+// ("panda_joint4"), as the URDF and the scene's joint_limits and start call them.
+std::string coordinateName(const planner::RobotModel& robot, int k) {
+  const kin::Model& m = *robot.kinematics;
   const kin::Frame& f = m.frame(m.frameOfCoordinate(k));
+  for (std::size_t l = 0; l < robot.links.size() && l < robot.joints.size(); ++l)
+    if (robot.links[l] == f.name && !robot.joints[l].empty() && kin::jointDim(f.joint.type) == 1)
+      return robot.joints[l];
   const int i = k - f.joint.qIndex;
   static const char* const kTrans[] = {"x", "y", "z"};
   static const char* const kQuat[] = {"qw", "qx", "qy", "qz"};
@@ -248,9 +253,10 @@ void jointsTab(const planner::Snapshot& s, UiState& ui) {
   const int nq = km->nq();
   ui.jointCoordinate = std::clamp(ui.jointCoordinate, 0, nq - 1);
   ImGui::SetNextItemWidth(std::min(180.f, ImGui::GetContentRegionAvail().x));
-  if (ImGui::BeginCombo("##coordinate", coordinateName(*km, ui.jointCoordinate).c_str())) {
+  const planner::RobotModel& robot = s.model->robot;
+  if (ImGui::BeginCombo("##coordinate", coordinateName(robot, ui.jointCoordinate).c_str())) {
     for (int k = 0; k < nq; ++k)
-      if (ImGui::Selectable(coordinateName(*km, k).c_str(), k == ui.jointCoordinate))
+      if (ImGui::Selectable(coordinateName(robot, k).c_str(), k == ui.jointCoordinate))
         ui.jointCoordinate = k;
     ImGui::EndCombo();
   }

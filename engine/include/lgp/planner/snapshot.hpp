@@ -59,7 +59,8 @@ struct RobotShape {
 /// and the chain that places the shapes at any configuration (immutable, shared by every
 /// snapshot).
 struct RobotModel {
-  std::vector<std::string> links;  // link names, parents first (scene order)
+  std::vector<std::string> links;   // link names, parents first (scene order)
+  std::vector<std::string> joints;  // per link: its URDF joint's name (empty: none, or no URDF)
   std::vector<RobotShape> shapes;
   VecX home;  // the configuration the scene starts in (scene robot coordinates; size 0: no robot)
   std::shared_ptr<const kin::Model> kinematics;  // the robot's chain alone (null: no robot)
