@@ -43,8 +43,13 @@ struct World {
   int graspQ = -1;               // first coordinate of the manipulation joint (x, y, z, quat)
   std::vector<int> bodyFrame;    // per body (Structure numbering)
   std::vector<int> robotFrames;  // frames of the robot's links
-  std::vector<int> parkFrame;    // per manipulation: its parking frame, or -1
-  std::vector<int> parkQ;        // per manipulation: the parking joint's first coordinate
+  // The gripper: the end-effector link, the robot links fixed to it (fixed joints up and down)
+  // and every robot link below those (a URDF hand's fingers), eeFrame first. They all touch
+  // the object they take: none counts against it from the reach to the release but eeFrame,
+  // which may touch it, not enter it, while reaching and just after the place.
+  std::vector<int> gripperFrames;
+  std::vector<int> parkFrame;  // per manipulation: its parking frame, or -1
+  std::vector<int> parkQ;      // per manipulation: the parking joint's first coordinate
   std::vector<detail::BodyGeometry> geo;
   std::vector<int> armCoords;    // robot coordinates of rotating joints (the homing prior)
   std::vector<int> robotCoords;  // 0 .. nqRobot - 1

@@ -1,5 +1,6 @@
 // Levels 2 and 3: the builder, where each object is at each manipulation, the kinematic switches
 // and the collision pair rules (motion_builder.hpp).
+#include <algorithm>
 #include <stdexcept>
 
 #include "lgp/levels/structure.hpp"
@@ -80,9 +81,10 @@ void MotionBuilder::buildPhases(double dt) {
   path_ = std::make_shared<komo::Path>(
       komo::switchedPath(w_.base, L_.T, dt, w_.start, std::move(switches)));
   // Pair rules per mode (the slices between two switches): while manipulation k holds its object,
-  // the end-effector link does not count against it (they touch by construction), the object
-  // touches its old and new supporters (margin 0: no penetration) and keeps heldMargin from
-  // everything else.
+  // the gripper (World::gripperFrames) does not count against it (they touch by construction),
+  // the object touches its old and new supporters (margin 0: no penetration) and keeps
+  // heldMargin from everything else. Reaching for it and just after its place, the
+  // end-effector link may touch it (margin 0) and the rest of the gripper does not count.
   const Structure initial = initialStructure(scene_);
   for (int p = 0; p < path_->numModes(); ++p) {
     const int first = path_->modeBegin(p);
@@ -101,16 +103,21 @@ void MotionBuilder::buildPhases(double dt) {
       const bool reaching = first <= L_.pick(k) && (k == 0 || first > L_.place(k - 1));
       // Just released: the end effector leaves the object's top from contact.
       const bool released = first == L_.place(k) + 1;
+      const auto& gripper = w_.gripperFrames;
       if (holding) {
-        rules.exclude(w_.eeFrame, obj);
+        for (int g : gripper) rules.exclude(g, obj);
         for (int b = 0; b < static_cast<int>(w_.bodyFrame.size()); ++b)
           if (b != m.body) rules.setMargin(obj, w_.bodyFrame[b], opt_.heldMargin);
         for (int s : m.from) rules.setMargin(obj, w_.bodyFrame[s], 0.0);
         for (int s : m.to) rules.setMargin(obj, w_.bodyFrame[s], 0.0);
         for (int f : w_.robotFrames)
-          if (f != w_.eeFrame) rules.setMargin(obj, f, opt_.heldMargin);
+          if (std::find(gripper.begin(), gripper.end(), f) == gripper.end())
+            rules.setMargin(obj, f, opt_.heldMargin);
       }
-      if (reaching || released) rules.setMargin(w_.eeFrame, obj, 0.0);
+      if (reaching || released) {
+        rules.setMargin(w_.eeFrame, obj, 0.0);
+        for (size_t g = 1; g < gripper.size(); ++g) rules.exclude(gripper[g], obj);
+      }
     }
   }
 }

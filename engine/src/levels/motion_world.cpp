@@ -1,4 +1,5 @@
 // Levels 2 and 3: the kinematic world of a motion and its slice layout (motion_builder.hpp).
+#include <algorithm>
 #include <string>
 
 #include "lgp/levels/symbolic.hpp"
@@ -15,6 +16,25 @@ World buildWorld(const scene::Scene& scene, const std::vector<Manipulation>& man
   w.eeFrame = model.findFrame(ee.link);
   for (const scene::RobotLink& l : scene.robot) w.robotFrames.push_back(model.findFrame(l.name));
   w.nqRobot = model.nq();
+  {
+    // The top of the end effector's rigid group, then every robot frame below it.
+    auto isRobot = [&](int f) {
+      return std::find(w.robotFrames.begin(), w.robotFrames.end(), f) != w.robotFrames.end();
+    };
+    int top = w.eeFrame;
+    while (model.frame(top).joint.type == kin::JointType::kFixed &&
+           isRobot(model.frame(top).parent))
+      top = model.frame(top).parent;
+    w.gripperFrames.push_back(w.eeFrame);
+    for (int f : w.robotFrames) {
+      if (f == w.eeFrame) continue;
+      for (int a = f; a >= 0 && isRobot(a); a = model.frame(a).parent)
+        if (a == top) {
+          w.gripperFrames.push_back(f);
+          break;
+        }
+    }
+  }
   for (int k = 0; k < w.nqRobot; ++k) {
     const kin::JointType t = model.frame(model.frameOfCoordinate(k)).joint.type;
     if (t == kin::JointType::kHinge || t == kin::JointType::kBall) w.armCoords.push_back(k);

@@ -31,10 +31,11 @@ struct Planned {
   std::vector<Manipulation> manips;
 };
 
-inline std::unique_ptr<Planned> plan(const std::string& sceneName,
-                                     const std::vector<std::string>& texts) {
+// The actions `texts` on the scene file at `path`, level 1 solved.
+inline std::unique_ptr<Planned> planFile(const std::string& path,
+                                         const std::vector<std::string>& texts) {
   auto p = std::make_unique<Planned>();
-  p->scene = scene::loadScene(shipped(sceneName));
+  p->scene = scene::loadScene(path);
   p->domain = std::make_shared<const logic::Domain>(logic::loadDomain(p->scene.domain));
   p->problem = std::make_unique<logic::Problem>(towerProblem(p->scene, p->domain));
   logic::State s = p->problem->initialState();
@@ -48,6 +49,12 @@ inline std::unique_ptr<Planned> plan(const std::string& sceneName,
   EXPECT_TRUE(p->level1.feasible);
   p->manips = manipulations(p->scene, *p->problem, p->actions);
   return p;
+}
+
+// The same on a shipped scene (assets/scenes/NAME.yaml).
+inline std::unique_ptr<Planned> plan(const std::string& sceneName,
+                                     const std::vector<std::string>& texts) {
+  return planFile(shipped(sceneName), texts);
 }
 
 inline const std::vector<std::string> kTower3 = {

@@ -28,6 +28,7 @@ namespace {
 
 using motion_fixtures::kTower3;
 using motion_fixtures::plan;
+using motion_fixtures::planFile;
 using motion_fixtures::Planned;
 
 double distance(const Pose& a, const Pose& b) {
@@ -227,6 +228,23 @@ TEST(Path, Tower3KeepsHeldObjectsUpright) {
   const double kept = maxHeldTilt(*p, r), tilted = maxHeldTilt(*p, loose);
   EXPECT_LT(kept, 0.2 * tilted) << kept << " against " << tilted << " degrees";
   EXPECT_LT(kept, 2.0);
+}
+
+// A hand's fingers below the end-effector point (tests/data/urdf/paper_fingers.urdf: 5 mm down,
+// 3 cm to either side, inside the top of what the hand takes) are the gripper's
+// (World::gripperFrames: the end-effector link, what is fixed to it and what hangs below): they
+// do not count against the object the hand takes, reaching, holding or leaving it (they still
+// count against everything else). Counted, they would stand 5 mm inside it at every pick, 15 mm
+// short of the robot's 1 cm margin: neither level would be feasible.
+TEST(Keyframes, AGrippersFingersMayEnterWhatItTakes) {
+  const auto p =
+      planFile(std::string(LGP_SOURCE_DIR) + "/tests/data/urdf/tower3_fingers.yaml", kTower3);
+  const MotionOptions o;
+  const MotionResult k = solveKeyframes(p->scene, p->manips, p->level1.poses, o);
+  ASSERT_TRUE(k.feasible) << k.reason;
+  const MotionResult r = solvePath(p->scene, p->manips, p->level1.poses, k, o);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  expectBuildsTheTower(*p, r, o.dt);
 }
 
 TEST(Keyframes, AnUnreachablePlaceIsInfeasible) {
