@@ -43,6 +43,14 @@ std::vector<GeneratorVariant> parseVariants(const std::string& text, const char*
 /// A comma-separated list of object counts (1..1000); throws InputError naming `flag`.
 std::vector<int> parseInts(const std::string& text, const char* flag);
 
+/// The shipped scenes of robots other than the paper's, below assets/ (the Panda's).
+extern const std::vector<std::string> kRobotScenes;
+/// `--robot-scenes`: the scene files given (empty: kRobotScenes, found as the tower domain is;
+/// {"none"}: none), each loaded (a bad one throws InputError naming its file and field).
+std::vector<scene::Scene> loadRobotScenes(const std::vector<std::string>& given);
+/// The flag's help text.
+std::string robotScenesHelp();
+
 /// The random tower problems that `lgp bench endspace` and `lgp bench rollout` share: object
 /// counts min..max by step, `seeds` problems each (generator seed 1000 n + k), rollouts of at
 /// most `maxDepth` actions, the tower domain.

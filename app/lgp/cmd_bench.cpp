@@ -12,6 +12,26 @@
 
 namespace lgp::app {
 
+const std::vector<std::string> kRobotScenes = {"scenes/tower6-panda.yaml",
+                                               "scenes/tower12-panda.yaml"};
+
+std::vector<scene::Scene> loadRobotScenes(const std::vector<std::string>& given) {
+  std::vector<scene::Scene> scenes;
+  if (given.size() == 1 && given[0] == "none") return scenes;
+  std::vector<std::string> files = given;
+  if (files.empty())
+    for (const std::string& f : kRobotScenes) files.push_back(findAsset(f, "--robot-scenes"));
+  for (const std::string& f : files) scenes.push_back(scene::loadScene(f));
+  return scenes;
+}
+
+std::string robotScenesHelp() {
+  std::string shipped;
+  for (const std::string& f : kRobotScenes) shipped += (shipped.empty() ? "" : ", ") + f;
+  return "Scene files of other robots, run after the generated problems (default: the shipped " +
+         shipped + " below assets/; 'none': none)";
+}
+
 void registerBenchCommand(CLI::App& app, Runner& run) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Benchmarks: time the engine's solvers, side by side with reference solvers");

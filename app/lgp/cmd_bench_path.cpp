@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "assets.hpp"
 #include "bench.hpp"
 #include "lgp/core/error.hpp"
 #include "lgp/core/file.hpp"
@@ -35,10 +34,6 @@ using json = nlohmann::ordered_json;
 constexpr double kKeyframeTarget = 0.5;  // seconds, median over problems of 10-29 objects
 constexpr double kPathTarget = 2.0;      // seconds, median over problems of 25 objects
 constexpr int kPathTargetObjects = 25;
-
-// The shipped scenes of robots other than the paper's (below assets/).
-const std::vector<std::string> kRobotScenes = {"scenes/tower6-panda.yaml",
-                                               "scenes/tower12-panda.yaml"};
 
 struct PathArgs {
   TowerProblemSet set;
@@ -89,13 +84,7 @@ int benchPath(PathArgs& a) {
   checkOutputFile(a.json, "--json");  // before any work, not after it
   std::shared_ptr<const logic::Domain> domain = a.set.validateAndLoadDomain();
   // The robot scenes, read before any work (a bad one exits 2 naming its file and field).
-  std::vector<scene::Scene> robotScenes;
-  if (!(a.robotScenes.size() == 1 && a.robotScenes[0] == "none")) {
-    std::vector<std::string> files = a.robotScenes;
-    if (files.empty())
-      for (const std::string& f : kRobotScenes) files.push_back(findAsset(f, "--robot-scenes"));
-    for (const std::string& f : files) robotScenes.push_back(scene::loadScene(f));
-  }
+  const std::vector<scene::Scene> robotScenes = loadRobotScenes(a.robotScenes);
   std::printf(
       "lgp bench path: random tower problems of %d-%d objects (step %d), %d seed%s each; the "
       "default search's best plan, built bottom-up; %s\n",
@@ -286,13 +275,7 @@ void registerBenchPath(CLI::App& bench, Runner& run) {
   a->set.stepObjects = 5;
   a->set.seeds = 2;
   a->set.addOptions(*cmd);
-  std::string shipped;
-  for (const std::string& f : kRobotScenes) shipped += (shipped.empty() ? "" : ", ") + f;
-  cmd->add_option("--robot-scenes", a->robotScenes,
-                  "Scene files of other robots, run after the generated problems (default: the "
-                  "shipped " +
-                      shipped + " below assets/; 'none': none)")
-      ->delimiter(',');
+  cmd->add_option("--robot-scenes", a->robotScenes, robotScenesHelp())->delimiter(',');
   cmd->add_flag("--check", a->check, "Exit 1 when a target is missed");
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->callback([&run, a] { run = [a] { return benchPath(*a); }; });

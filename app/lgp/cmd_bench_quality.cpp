@@ -10,6 +10,9 @@
 // search misses a target: median depth >= 90 % of the bound up to 30 objects, >= 75 % above,
 // >= 95 % of its plans standing, and with levels 2-3 a plan on >= 99 % of the problems, the
 // median first plan within 1 s at 20 objects and 5 s at 50, the whole run within 10 s at 50.
+// Then the scenes of other robots (`--robot-scenes`, default the Panda's shipped scenes), one
+// problem each, a row each: their plans count for the plan, stand and margin rates, their depth
+// and times are reported only.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -77,6 +80,7 @@ struct QualityArgs {
   double seconds = 10;  // per problem and mode
   int rollouts = 0;     // 0: the scene's planner block (lgp plan's default)
   std::string domain;
+  std::vector<std::string> robotScenes;  // empty: kRobotScenes; {"none"}: none
   std::string json;
   bool check = false;
   bool noVerify = false;
@@ -167,6 +171,7 @@ int benchQuality(QualityArgs& a) {
   TowerProblemSet set;
   set.domain = a.domain;
   const auto domain = set.validateAndLoadDomain();
+  const std::vector<scene::Scene> robotScenes = loadRobotScenes(a.robotScenes);
 
   std::printf(
       "lgp bench quality: variants %s, objects %s x %d seeds (from %d), modes %s, levels 1-%d, "
@@ -178,6 +183,87 @@ int benchQuality(QualityArgs& a) {
       cpuModel().c_str());
   std::fflush(stdout);
   std::vector<Run> runs;
+  // One problem under every mode.
+  auto runProblem = [&](const std::string& name, int n, uint64_t seed, const scene::Scene& sc,
+                        const logic::Problem& problem) {
+    for (search::Mode mode : modes) {
+      // What `lgp plan SCENE --mode M --seconds S` does.
+      search::Options o = planner::searchOptionsFromScene(sc);
+      o.mode = mode;
+      o.seconds = a.seconds;
+      if (a.rollouts > 0) o.rollouts = a.rollouts;
+      search::Mcts mcts(
+          problem, planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()),
+          o);
+      planner::configureSearch(mcts, sc, problem);  // as lgp plan
+      planner::RefineOptions ro;
+      ro.levels = a.levels;
+      if (a.levels >= 2) mcts.setRefiner(planner::refiner(sc, problem, ro), ro.top);
+      Stopwatch clock;
+      mcts.run();
+      const search::Report rep = mcts.report();
+      Run r;
+      r.variant = name;
+      r.objects = n;
+      r.seed = seed;
+      r.mode = mode;
+      r.bound = levels::rewardBound(sc);
+      r.seconds = clock.seconds();
+      r.iterations = rep.counters.iterations;
+      r.simplifications = rep.counters.simplifications;
+      r.firstFeasible = rep.counters.firstFeasibleSeconds;
+      r.best = rep.counters.bestSeconds;
+      r.stop = search::stopReasonName(rep.stop);
+      r.refinements = rep.counters.refinements;
+      r.refuted = rep.counters.refuted;
+      r.repaired = rep.counters.repaired;
+      for (const search::Candidate& c : rep.candidates)
+        if (c.refined && !c.refuted() && !c.repair.empty())
+          r.repairs.push_back(c.repair.substr(0, c.repair.find(' ')));
+      r.firstPlan = a.levels >= 2 ? rep.counters.firstPlanSeconds : r.firstFeasible;
+      // The plan: the best candidate that passed every requested level (lgp plan's).
+      const int planIndex = planner::bestPlan(rep.candidates, a.levels);
+      r.plan = planIndex >= 0;
+      const search::Candidate* b =
+          a.levels >= 2 ? (r.plan ? &rep.candidates[static_cast<size_t>(planIndex)] : nullptr)
+                        : rep.best();
+      if (b) {
+        r.found = true;
+        const search::Level1Result& e = b->levels.level1;
+        r.feasible = e.feasible();
+        // An infeasible plan counts as depth 0: it does not stand.
+        r.depth = r.feasible ? e.depth : 0;
+        r.reward = r.feasible ? e.reward : 0;
+        r.score = e.score;
+        r.actions = static_cast<int>(b->actions.size());
+        if (a.stands)
+          if (const std::optional<Verified> v = a.stands(sc, *b)) {
+            r.stands = v->stands;
+            r.margin = v->margin;
+          }
+      }
+      if (a.reference > 0 && mode == search::Mode::kGuided) {
+        // The same search with `reference` times the budget, level 1 (the reward is its).
+        search::Options big = o;
+        big.rollouts = o.rollouts * a.reference;
+        big.seconds = o.seconds * a.reference;
+        search::Mcts ref(
+            problem, planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()),
+            big);
+        planner::configureSearch(ref, sc, problem);
+        ref.run();
+        r.referenceReward = 0;
+        for (const search::Candidate& c : ref.candidates())
+          if (c.levels.level1.feasible())
+            r.referenceReward = std::max(r.referenceReward, c.levels.level1.reward);
+      }
+      runs.push_back(r);
+      std::fprintf(stderr, "\r  %s, %d objects, seed %llu, %s: depth %d of %d%s   ", name.c_str(),
+                   n, static_cast<unsigned long long>(seed), search::modeName(mode), r.depth,
+                   r.bound.depth, a.levels >= 2 && !r.plan ? ", no plan" : "");
+      std::fflush(stderr);
+    }
+  };
   for (const GeneratorVariant& variant : variants) {
     for (int n : counts) {
       for (int k = 0; k < a.seeds; ++k) {
@@ -186,87 +272,17 @@ int benchQuality(QualityArgs& a) {
         scene::Scene sc = scene::generateTowerProblem(g);
         if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
         if (a.clearance >= 0) sc.objective.clearance = a.clearance;
-        const logic::Problem problem = levels::towerProblem(sc, domain);
-        for (search::Mode mode : modes) {
-          // What `lgp plan SCENE --mode M --seconds S` does.
-          search::Options o = planner::searchOptionsFromScene(sc);
-          o.mode = mode;
-          o.seconds = a.seconds;
-          if (a.rollouts > 0) o.rollouts = a.rollouts;
-          search::Mcts mcts(
-              problem,
-              planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), o);
-          planner::configureSearch(mcts, sc, problem);  // as lgp plan
-          planner::RefineOptions ro;
-          ro.levels = a.levels;
-          if (a.levels >= 2) mcts.setRefiner(planner::refiner(sc, problem, ro), ro.top);
-          Stopwatch clock;
-          mcts.run();
-          const search::Report rep = mcts.report();
-          Run r;
-          r.variant = variant.name;
-          r.objects = n;
-          r.seed = g.seed;
-          r.mode = mode;
-          r.bound = levels::rewardBound(sc);
-          r.seconds = clock.seconds();
-          r.iterations = rep.counters.iterations;
-          r.simplifications = rep.counters.simplifications;
-          r.firstFeasible = rep.counters.firstFeasibleSeconds;
-          r.best = rep.counters.bestSeconds;
-          r.stop = search::stopReasonName(rep.stop);
-          r.refinements = rep.counters.refinements;
-          r.refuted = rep.counters.refuted;
-          r.repaired = rep.counters.repaired;
-          for (const search::Candidate& c : rep.candidates)
-            if (c.refined && !c.refuted() && !c.repair.empty())
-              r.repairs.push_back(c.repair.substr(0, c.repair.find(' ')));
-          r.firstPlan = a.levels >= 2 ? rep.counters.firstPlanSeconds : r.firstFeasible;
-          // The plan: the best candidate that passed every requested level (lgp plan's).
-          const int planIndex = planner::bestPlan(rep.candidates, a.levels);
-          r.plan = planIndex >= 0;
-          const search::Candidate* b =
-              a.levels >= 2 ? (r.plan ? &rep.candidates[static_cast<size_t>(planIndex)] : nullptr)
-                            : rep.best();
-          if (b) {
-            r.found = true;
-            const search::Level1Result& e = b->levels.level1;
-            r.feasible = e.feasible();
-            // An infeasible plan counts as depth 0: it does not stand.
-            r.depth = r.feasible ? e.depth : 0;
-            r.reward = r.feasible ? e.reward : 0;
-            r.score = e.score;
-            r.actions = static_cast<int>(b->actions.size());
-            if (a.stands)
-              if (const std::optional<Verified> v = a.stands(sc, *b)) {
-                r.stands = v->stands;
-                r.margin = v->margin;
-              }
-          }
-          if (a.reference > 0 && mode == search::Mode::kGuided) {
-            // The same search with `reference` times the budget, level 1 (the reward is its).
-            search::Options big = o;
-            big.rollouts = o.rollouts * a.reference;
-            big.seconds = o.seconds * a.reference;
-            search::Mcts ref(
-                problem,
-                planner::level1Evaluator(sc, problem, planner::searchEndSpaceSolverOptions()), big);
-            planner::configureSearch(ref, sc, problem);
-            ref.run();
-            r.referenceReward = 0;
-            for (const search::Candidate& c : ref.candidates())
-              if (c.levels.level1.feasible())
-                r.referenceReward = std::max(r.referenceReward, c.levels.level1.reward);
-          }
-          runs.push_back(r);
-          std::fprintf(stderr, "\r  %s, %d objects, seed %llu, %s: depth %d of %d%s   ",
-                       variant.name.c_str(), n, static_cast<unsigned long long>(g.seed),
-                       search::modeName(mode), r.depth, r.bound.depth,
-                       a.levels >= 2 && !r.plan ? ", no plan" : "");
-          std::fflush(stderr);
-        }
+        runProblem(variant.name, n, g.seed, sc, levels::towerProblem(sc, domain));
       }
     }
+  }
+  // The other robots' scenes: one problem each, its own domain and seed.
+  for (scene::Scene sc : robotScenes) {
+    if (a.margin >= 0) sc.objective.stabilityMargin = a.margin;
+    if (a.clearance >= 0) sc.objective.clearance = a.clearance;
+    const auto own = std::make_shared<const logic::Domain>(logic::loadDomain(sc.domain));
+    runProblem(sc.name, static_cast<int>(sc.objects.size()), sc.planner.seed, sc,
+               levels::towerProblem(sc, own));
   }
   std::fprintf(stderr, "\r%60s\r", "");
 
@@ -280,12 +296,26 @@ int benchQuality(QualityArgs& a) {
   int guidedMargins = 0, guidedMarginsMet = 0;  // plans checked, with margin >= the target
   int guidedRuns = 0, guidedPlans = 0;          // problems and plans of the guided search
   json rows = json::array();
-  for (const GeneratorVariant& variant : variants) {
-    for (int n : counts) {
+  // The rows: each variant and object count, then each robot scene (reported, its depth and
+  // times not among the targets: those are the generated problems').
+  struct Group {
+    std::string name;
+    int n = 0;
+    bool cup = false, robot = false;
+  };
+  std::vector<Group> groups;
+  for (const GeneratorVariant& variant : variants)
+    for (int n : counts) groups.push_back({variant.name, n, variant.cup, false});
+  for (const scene::Scene& sc : robotScenes)
+    groups.push_back({sc.name, static_cast<int>(sc.objects.size()),
+                      sc.objective.type == scene::ObjectiveType::kCupHeight, true});
+  for (const Group& gr : groups) {
+    const int n = gr.n;
+    {
       for (search::Mode mode : modes) {
         std::vector<Run> group;
         for (const Run& r : runs)
-          if (r.variant == variant.name && r.objects == n && r.mode == mode) group.push_back(r);
+          if (r.variant == gr.name && r.objects == n && r.mode == mode) group.push_back(r);
         const double depth = medianOf(group, [](const Run& r) { return r.depth; });
         const double bound = medianOf(group, [](const Run& r) { return r.bound.depth; });
         const double share = bound > 0 ? depth / bound : 1.0;
@@ -328,9 +358,9 @@ int benchQuality(QualityArgs& a) {
           guidedPlans += a.levels >= 2 ? plans : feasible;
         }
         // The depth targets are the tower objective's (cup_height rewards the cup's height).
-        const bool ok = !guided || variant.cup || share >= depthTarget(n) - 1e-12;
+        const bool ok = !guided || gr.cup || gr.robot || share >= depthTarget(n) - 1e-12;
         // With levels 2-3: the time targets of the first plan and of the whole run.
-        const bool timeOk = !guided || a.levels < 2 ||
+        const bool timeOk = !guided || a.levels < 2 || gr.robot ||
                             (firstPlan <= firstPlanTarget(n) && (n != 50 || time <= kRunTarget50));
         depthMet = depthMet && ok;
         timeMet = timeMet && timeOk;
@@ -338,7 +368,7 @@ int benchQuality(QualityArgs& a) {
         std::printf(
             "| %s | %d | %s | %zu | %d | %.1f | %.0f | %.0f%%%s | %.1f | %.1f | %.1f | %s | %s%s | "
             "%s | %d | %d | %d | %s | %s |\n",
-            variant.name.c_str(), n, search::modeName(mode), group.size(),
+            gr.name.c_str(), n, search::modeName(mode), group.size(),
             a.levels >= 2 ? plans : feasible, depth, bound, 100 * share, ok ? "" : " (missed)",
             reward, rewardBound, actions, secondsText(first).c_str(),
             std::isfinite(firstPlan) ? secondsText(firstPlan).c_str() : "never",
@@ -369,7 +399,8 @@ int benchQuality(QualityArgs& a) {
                              {"margin", r.stands ? json(r.margin) : json(nullptr)},
                              {"reference_reward",
                               r.referenceReward >= 0 ? json(r.referenceReward) : json(nullptr)}});
-        rows.push_back({{"variant", variant.name},
+        rows.push_back({{"variant", gr.name},
+                        {"robot_scene", gr.robot},
                         {"objects", n},
                         {"mode", search::modeName(mode)},
                         {"plans", a.levels >= 2 ? plans : feasible},
@@ -491,6 +522,7 @@ void registerBenchQuality(CLI::App& bench, Runner& run) {
   cmd->add_option("--rollouts", a->rollouts,
                   "Iteration budget per run (default 0: the scene's, as lgp plan)");
   cmd->add_option("--domain", a->domain, "The tower domain (default: assets/domains/tower.pddl)");
+  cmd->add_option("--robot-scenes", a->robotScenes, robotScenesHelp())->delimiter(',');
   cmd->add_option("--json", a->json, "Write the results as JSON to this file (atomically)");
   cmd->add_flag("--check", a->check,
                 "Exit 1 when the guided search misses a target (depth, stand rate, plans, time "

@@ -268,20 +268,23 @@ EOF2
     # stands in the verifier; the paper's random rollouts run beside it; --check passes (level 1
     # only: with levels 2-3 --check has time targets, which a test must not have)
     expect 0 bench quality --objects 8 --seeds 1 --modes guided,random --seconds 5 --check \
-      --variants default --levels 1 --domain "$src/assets/domains/tower.pddl" \
+      --variants default --levels 1 --robot-scenes none --domain "$src/assets/domains/tower.pddl" \
       --json "$work/quality.json"
     contains "$work/out" "| default | 8 | guided | 1 | 1 | 7.0 | 7 | 100% |"
     contains "$work/out" "stand rate of the guided search's plans (>= 95%): 1/1 = 100.0%: met"
     [ "$(json_get "$work/quality.json" 'd["benchmark"], len(d["rows"]), d["rows"][0]["runs"][0]["stands"]')" = \
       "quality 2 True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
     rm "$work/quality.json"
-    # Levels 1-3 on both generator variants: a plan that passed every level on each problem.
+    # Levels 1-3 on both generator variants and the Panda's two scenes: a plan that passed every
+    # level on each problem, and it stands.
     expect 0 bench quality --objects 8 --seeds 1 --modes guided --seconds 5 \
       --domain "$src/assets/domains/tower.pddl" --json "$work/quality.json"
-    contains "$work/out" "plans of the guided search (levels 1-3, >= 99% of the problems): 2/2 = 100.0%: met"
-    [ "$(json_get "$work/quality.json" '[r["variant"] for r in d["rows"]], d["rows"][1]["runs"][0]["plan"], d["rows"][0]["runs"][0]["refinements"] >= 1')" = \
-      "['default', 'blocks-cup'] True True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
+    contains "$work/out" "plans of the guided search (levels 1-3, >= 99% of the problems): 4/4 = 100.0%: met"
+    contains "$work/out" "stand rate of the guided search's plans (>= 95%): 4/4 = 100.0%: met"
+    [ "$(json_get "$work/quality.json" '[r["variant"] for r in d["rows"]], [r["robot_scene"] for r in d["rows"]], [r["runs"][0]["plan"] for r in d["rows"]], d["rows"][0]["runs"][0]["refinements"] >= 1')" = \
+      "['default', 'blocks-cup', 'tower6-panda', 'tower12-panda'] [False, False, True, True] [True, True, True, True] True" ] || fail "bench JSON: $(head -c 400 "$work/quality.json")"
     rm "$work/quality.json"
+    expect 2 bench quality --robot-scenes "$work/missing.yaml" --json "$work/quality.json"
     expect 2 bench quality --variants tall --json "$work/quality.json"
     expect 2 bench quality --levels 0 --json "$work/quality.json"
     expect 2 bench quality --modes guided,fast --json "$work/quality.json"
