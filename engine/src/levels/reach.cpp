@@ -9,7 +9,8 @@ namespace lgp::levels {
 double Reach::excess(const Vec3& p) const {
   if (!bounded) return -std::numeric_limits<double>::infinity();
   const Vec3 d = p - p.cwiseMax(lower).cwiseMin(upper);
-  return d.norm() - radius;
+  const double dxy = std::max(0.0, d.head<2>().norm() - horizontal);
+  return std::hypot(dxy, d.z()) - radius;
 }
 
 Reach reachOf(const scene::Scene& scene) {
@@ -42,18 +43,32 @@ Reach reachOf(const scene::Scene& scene) {
     lo += c - h;
     hi += c + h;
   };
-  size_t i = 0;
-  bool rotating = false;
-  double radius = 0.0;
-  for (; i < chain.size(); ++i) {
-    const scene::RobotLink& l = *chain[i];
-    if (!rotating) {
-      lo += R * l.origin.pos;
-      hi += R * l.origin.pos;
-      R = R * l.origin.rotationMatrix();
+  // Where the walk is: the stage (R constant), turning about the vertical only (R known up to a
+  // turn about world z: heights exact, horizontal lengths into `horizontal`), or turning freely.
+  enum class Phase { kStage, kVertical, kFree } phase = Phase::kStage;
+  double horizontal = 0.0, radius = 0.0;
+  auto vertical = [&](const Vec3& axis) {
+    const Vec3 a = (R * axis).normalized();
+    return std::abs(std::abs(a.z()) - 1.0) < 1e-9;
+  };
+  // An offset o in the current frame.
+  auto offset = [&](const Vec3& o) {
+    if (phase == Phase::kStage) {
+      lo += R * o;
+      hi += R * o;
+    } else if (phase == Phase::kVertical) {
+      const Vec3 w = R * o;
+      lo.z() += w.z();
+      hi.z() += w.z();
+      horizontal += w.head<2>().norm();
     } else {
-      radius += l.origin.pos.norm();
+      radius += o.norm();
     }
+  };
+  for (size_t i = 0; i < chain.size(); ++i) {
+    const scene::RobotLink& l = *chain[i];
+    offset(l.origin.pos);
+    if (phase != Phase::kFree) R = R * l.origin.rotationMatrix();
     const bool limited = l.lower.size() > 0;
     switch (l.joint) {
       case kin::JointType::kFixed:
@@ -78,17 +93,33 @@ Reach reachOf(const scene::Scene& scene) {
           a = Vec3(l.lower[0], l.lower[1], 0);
           b = Vec3(l.upper[0], l.upper[1], 0);
         }
-        if (!rotating) {
+        if (phase == Phase::kStage) {
           rotateBox(a, b);
+        } else if (phase == Phase::kVertical && l.joint == kin::JointType::kPrismatic &&
+                   vertical(l.axis)) {
+          // A lift: its travel along the vertical, in height.
+          const double s = (R * l.axis.normalized()).z();
+          lo.z() += std::min(s * l.lower[0], s * l.upper[0]);
+          hi.z() += std::max(s * l.lower[0], s * l.upper[0]);
+        } else if (phase == Phase::kVertical) {
+          // Any other travel, turned about the vertical: its largest extent, at its height
+          // range (a conservative split: all of it horizontal and all of it vertical).
+          const double most = std::max(a.norm(), b.norm());
+          horizontal += most;
+          lo.z() -= most;
+          hi.z() += most;
         } else {
           radius += std::max(a.norm(), b.norm());
         }
-        if (l.joint == kin::JointType::kTransXYPhi) rotating = true;  // the yaw turns the rest
+        if (l.joint == kin::JointType::kTransXYPhi && phase != Phase::kFree)
+          phase = vertical(Vec3::UnitZ()) ? Phase::kVertical : Phase::kFree;  // the yaw
         break;
       }
       case kin::JointType::kHinge:
+        if (phase != Phase::kFree) phase = vertical(l.axis) ? Phase::kVertical : Phase::kFree;
+        break;
       case kin::JointType::kBall:
-        rotating = true;
+        phase = Phase::kFree;
         break;
       case kin::JointType::kFree:
         r.why = "link '" + l.name + "' has a free joint";
@@ -97,20 +128,22 @@ Reach reachOf(const scene::Scene& scene) {
   }
   // The end-effector point under the top grasp: the manipulation frame's z axis upright, turned
   // about z only (R_grasp = Rz), so the link is turned by Rz * rotation^-1 and the point sits
-  // o.z above the link origin at |o.xy| from its vertical, o = rotation^-1 * point. Without any
-  // rotating joint the link keeps R, and the point is a fixed offset.
-  if (rotating) {
+  // o.z above the link origin at |o.xy| from its vertical, o = rotation^-1 * point. On the stage
+  // alone the link keeps R, and the point is a fixed offset.
+  if (phase != Phase::kStage) {
     const Vec3 o = e.rotation.inverse() * e.point;
     lo.z() += o.z();
     hi.z() += o.z();
-    radius += o.head<2>().norm();
+    horizontal += o.head<2>().norm();
   } else {
     lo += R * e.point;
     hi += R * e.point;
   }
-  r.bounded = std::isfinite(radius) && lo.allFinite() && hi.allFinite();
+  r.bounded =
+      std::isfinite(radius) && std::isfinite(horizontal) && lo.allFinite() && hi.allFinite();
   r.lower = lo;
   r.upper = hi;
+  r.horizontal = horizontal;
   r.radius = radius;
   if (!r.bounded) r.why = "the chain's offsets are not finite";
   return r;

@@ -55,8 +55,10 @@ TEST(Reach, UnboundedWithoutARobotOrLimits) {
 }
 
 TEST(Reach, AHingeChainSumsItsOffsets) {
-  // A stem and two hinges: no translation, so the box is the first joint's position and the
-  // radius the offsets after it plus the end-effector point's horizontal distance.
+  // A stem and two hinges: no translation, so the box is the first joint's position. The first
+  // hinge turns about the vertical: b's offset keeps its height (0.4 up) and adds its 0.3 to the
+  // horizontal radius; b turns about x, but under the top grasp the end effector's link is
+  // upright, so the point hangs 0.3 below b's joint, 0.1 aside.
   scene::Scene s = towerScene({});
   scene::RobotLink stem;
   stem.name = "stem";
@@ -75,9 +77,44 @@ TEST(Reach, AHingeChainSumsItsOffsets) {
   s.endEffector = {"b", Vec3(0.1, 0, -0.3)};
   const Reach r = reachOf(s);
   ASSERT_TRUE(r.bounded);
-  EXPECT_TRUE(r.lower.isApprox(Vec3(0, 0, 1.2 - 0.3), 1e-12));
+  EXPECT_TRUE(r.lower.isApprox(Vec3(0, 0, 1.2 + 0.4 - 0.3), 1e-12)) << r.lower.transpose();
   EXPECT_TRUE(r.upper.isApprox(r.lower, 1e-12));
-  EXPECT_NEAR(r.radius, 0.5 + 0.1, 1e-12);
+  EXPECT_NEAR(r.horizontal, 0.3 + 0.1, 1e-12);
+  EXPECT_NEAR(r.radius, 0.0, 1e-12);
+  EXPECT_NEAR(r.excess(Vec3(0.4, 0, 1.3)), 0.0, 1e-12);
+  EXPECT_NEAR(r.excess(Vec3(0, 0.7, 1.3)), 0.3, 1e-12);
+  EXPECT_NEAR(r.excess(Vec3(0.6, 0, 1.0)), std::hypot(0.2, 0.3), 1e-12);
+  // The second hinge about the vertical too: its offset's height is kept, no ball at all; about
+  // a horizontal axis first, everything after it turns freely (a ball of the offsets).
+  s.robot[2].axis = Vec3::UnitZ();
+  EXPECT_NEAR(reachOf(s).radius, 0.0, 1e-12);
+  s.robot[1].axis = Vec3::UnitY();
+  const Reach free = reachOf(s);
+  EXPECT_NEAR(free.radius, 0.5, 1e-12);  // |(0, 0.3, 0.4)|
+  EXPECT_NEAR(free.horizontal, 0.1, 1e-12);
+  EXPECT_TRUE(free.lower.isApprox(Vec3(0, 0, 1.2 - 0.3), 1e-12));
+}
+
+// The Panda on its mobile base (panda_mobile.urdf, tower6-panda.yaml): the base's x and y travel
+// is the box; its yaw, the lift and the arm's first joint turn about or slide along the vertical
+// (heights exact: the lift's 0.6-1.1 m and the shoulder's 0.333 m; the mount 0.25 m ahead of the
+// base's centre in the horizontal radius); from joint 2 on a ball of the arm's offsets (1.09 m).
+TEST(Reach, OfThePandaOnItsMobileBase) {
+  const scene::Scene s =
+      scene::loadScene(std::string(LGP_SOURCE_DIR) + "/assets/scenes/tower6-panda.yaml");
+  const Reach r = reachOf(s);
+  ASSERT_TRUE(r.bounded) << r.why;
+  EXPECT_TRUE(r.lower.isApprox(Vec3(-0.5, -0.5, 0.6 + 0.333 - 0.0095), 1e-9))
+      << r.lower.transpose();
+  EXPECT_TRUE(r.upper.isApprox(Vec3(0.5, 0.5, 1.1 + 0.333 - 0.0095), 1e-9)) << r.upper.transpose();
+  EXPECT_NEAR(r.horizontal, 0.25, 1e-9);
+  // joints 3-7, the flange and the hand's TCP: 0.316 + 0.0825 + |(-0.0825, 0.384)| + 0.088 +
+  // 0.107 + 0.1034
+  EXPECT_NEAR(r.radius, 0.316 + 0.0825 + std::hypot(0.0825, 0.384) + 0.088 + 0.107 + 0.1034, 1e-9);
+  // Every piece of the scene lies within it; a point 2 m beyond the base's range does not.
+  for (const scene::Object& o : s.objects)
+    EXPECT_LE(r.excess(o.pose.pos + Vec3(0, 0, o.height() / 2)), 0.0) << o.name;
+  EXPECT_GT(r.excess(Vec3(2.5, 0, 0.8)), 0.0);
 }
 
 // A column of cylinders and boards on the build table: a row per placed object, exact.

@@ -6,11 +6,14 @@
 //
 // The bound is an outer one, derived from the chain alone: the translational joints at the root
 // of the chain (trans3, prismatic, and the translation of transXYPhi before any rotation) move a
-// "stage" frame inside a box; every link after it turns about its joint, so the end-effector link's
-// origin lies within the sum of the link offsets from the stage (the triangle inequality) of it;
-// under the top grasp the end-effector point hangs at its fixed height offset below that origin,
-// turned only about z. A placement outside the bound is certainly unreachable; one inside it may
-// still be, which level 2 decides.
+// "stage" frame inside a box; then, while every joint turns about the vertical (a mobile base's
+// yaw, an arm's first joint) or slides along it (a lift), each link offset keeps its height and
+// adds its horizontal length to a radius about the vertical (a cylinder); every link after the
+// first other rotation turns freely, so the end-effector link's origin lies within the sum of
+// the later link offsets (the triangle inequality: a ball); under the top grasp the
+// end-effector point hangs at its fixed height offset below that origin, turned only about z. A
+// placement outside the bound is certainly unreachable; one inside it may still be, which level
+// 2 decides.
 
 #include <string>
 
@@ -21,9 +24,11 @@ namespace lgp::levels {
 
 struct Reach {
   bool bounded = false;  // false: no robot, or a joint without limits: no bound
-  // Where the end-effector point can be: within `radius` of the box [lower, upper] (world
-  // frame, metres).
+  // Where the end-effector point can be: within `radius` of the box [lower, upper] widened
+  // horizontally by `horizontal` (the box's footprint grown by a disc of that radius, its
+  // height kept; world frame, metres).
   Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();
+  double horizontal = 0.0;
   double radius = 0.0;
   std::string why;  // when unbounded: the reason (for docs and the inspector)
 
