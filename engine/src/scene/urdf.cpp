@@ -37,8 +37,8 @@ std::string lowercase(std::string s) {
 
 std::string num(double x) { return detail::formatNumber(x); }
 
-// urdfdom's strToDouble: the classic locale's >>, which skips leading blanks and must then read
-// the whole text. Finite numbers only.
+// A number as urdfdom reads one (the classic locale's >>): leading blanks skipped, then the
+// whole text must be the number. Finite numbers only.
 bool parseDouble(std::string_view s, double* x) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   if (!s.empty() && s.front() == '+') {
@@ -133,7 +133,8 @@ class UrdfReader {
     return v;
   }
 
-  // One number (urdfdom's strToDouble); `fallback` where the attribute is absent and optional.
+  // One number, read as urdfdom reads it (parseDouble); `fallback` where the attribute is absent
+  // and optional.
   double number(const TiXmlElement* e, const char* name, const std::string& owner, bool need,
                 double fallback = 0) const {
     const char* v = need ? required(e, name, owner) : e->Attribute(name);
