@@ -101,9 +101,7 @@ int benchPath(PathArgs& a) {
   // One problem: the default search's best plan, its keyframes and its path.
   auto run = [&](const scene::Scene& s, const std::shared_ptr<const logic::Domain>& dom, Row r) {
     levels::MotionOptions options = defaults;
-    options.approachSlices = s.motion.approachSlices;
-    options.approachHeight = s.motion.approachHeight;
-    options.approachLateral = s.motion.approachLateral;
+    options.applyScene(s.motion);
     const std::string label = r.scene.empty() ? std::to_string(r.objects)
                                               : std::to_string(r.objects) + " (" + r.scene + ")";
     const std::string seed = r.scene.empty() ? std::to_string(r.seed) : "-";

@@ -217,9 +217,7 @@ Refinement refine(const scene::Scene& scene, const logic::Problem& problem,
   }
   levels::MotionOptions motion = options.motion;
   // The scene's approach rule (its `motion:` settings) holds for every refinement of it.
-  motion.approachSlices = scene.motion.approachSlices;
-  motion.approachHeight = scene.motion.approachHeight;
-  motion.approachLateral = scene.motion.approachLateral;
+  motion.applyScene(scene.motion);
   motion.cancel = cancel;
   motion.deadline = deadline;
   try {

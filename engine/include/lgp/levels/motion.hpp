@@ -101,6 +101,12 @@ struct MotionOptions {
   double approachHeight = scene::MotionSettings().approachHeight;    // metres
   double approachLateral = scene::MotionSettings().approachLateral;  // metres per slice
   bool collisions = true;                                            // add the non-collision rows
+  /// The scene's approach rule (its `motion:` settings) in place of these options'.
+  void applyScene(const scene::MotionSettings& m) {
+    approachSlices = m.approachSlices;
+    approachHeight = m.approachHeight;
+    approachLateral = m.approachLateral;
+  }
   const std::atomic<bool>* cancel = nullptr;
   // The solve stops (cancelled) after the Newton iteration that sees this time pass.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
